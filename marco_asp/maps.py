@@ -1,0 +1,271 @@
+"""Maps: places on a grid, path segments between them, objects and named positions.
+
+One in-memory model (:class:`Map`) with two readers: the project's own YAML format
+(documented in ``maps/README.md``) and the SAIL corpus XML format.  Both readers
+validate and raise :class:`~marco_asp.errors.MapError` with one line naming the file
+and the offending element.
+
+Heading convention (SAIL's): degrees, 0 moves to y-1, 90 to x+1, 180 to y+1, 270 to
+x-1.  A right turn adds 90, a left turn subtracts 90.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from .errors import MapError
+
+FLOORS = ("blue", "brick", "concrete", "flower", "grass", "gravel", "wood", "yellow")
+PICTURES = ("butterfly", "fish", "tower")
+OBJECTS = ("barstool", "chair", "easel", "hatrack", "lamp", "sofa")
+HEADINGS = (0, 90, 180, 270)
+#: heading -> (dx, dy) of one travel step
+STEP = {0: (0, -1), 90: (1, 0), 180: (0, 1), 270: (-1, 0)}
+
+Place = tuple[int, int]
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A path segment between two grid-adjacent places."""
+
+    a: Place
+    b: Place
+    floor: str
+    picture: str | None = None
+
+    def other(self, place: Place) -> Place:
+        return self.b if place == self.a else self.a
+
+
+@dataclass
+class Map:
+    name: str
+    #: place -> object at the place (None for nothing)
+    places: dict[Place, str | None] = field(default_factory=dict)
+    #: frozenset({a, b}) -> segment
+    segments: dict[frozenset, Segment] = field(default_factory=dict)
+    #: named position id -> place
+    positions: dict[int, Place] = field(default_factory=dict)
+    source: str = ""
+
+    # -- queries -------------------------------------------------------------
+    def segment(self, a: Place, b: Place) -> Segment | None:
+        return self.segments.get(frozenset((a, b)))
+
+    def neighbour(self, place: Place, heading: int) -> Place | None:
+        """The place one travel step away along ``heading``, if a segment leads there."""
+        dx, dy = STEP[heading % 360]
+        nxt = (place[0] + dx, place[1] + dy)
+        return nxt if frozenset((place, nxt)) in self.segments else None
+
+    def segment_towards(self, place: Place, heading: int) -> Segment | None:
+        nxt = self.neighbour(place, heading)
+        return None if nxt is None else self.segment(place, nxt)
+
+    def object_at(self, place: Place) -> str | None:
+        return self.places.get(place)
+
+    def resolve_place(self, spec: str) -> Place:
+        """A named position ("4") or a place ("3,5" / "(3, 5)") -> place."""
+        text = str(spec).strip().strip("()[]")
+        parts = [p for p in text.replace(" ", "").split(",") if p]
+        try:
+            if len(parts) == 1:
+                pid = int(parts[0])
+                if pid not in self.positions:
+                    raise MapError(f"{self.source or self.name}: no named position {pid}"
+                                   f" (known: {', '.join(map(str, sorted(self.positions)))})")
+                return self.positions[pid]
+            if len(parts) == 2:
+                place = (int(parts[0]), int(parts[1]))
+                if place not in self.places:
+                    raise MapError(f"{self.source or self.name}: no place at {place[0]},{place[1]}")
+                return place
+        except ValueError:
+            pass
+        raise MapError(f"'{spec}' is neither a named position nor a place 'x,y'")
+
+    def position_of(self, place: Place) -> int | None:
+        for pid, p in self.positions.items():
+            if p == place:
+                return pid
+        return None
+
+    # -- writing ---------------------------------------------------------------
+    def to_yaml_data(self) -> dict:
+        places = []
+        pos_by_place = {p: i for i, p in self.positions.items()}
+        for (x, y), obj in sorted(self.places.items()):
+            entry: dict = {"at": [x, y]}
+            if obj:
+                entry["object"] = obj
+            if (x, y) in pos_by_place:
+                entry["position"] = pos_by_place[(x, y)]
+            places.append(entry)
+        segments = []
+        for seg in sorted(self.segments.values(), key=lambda s: (min(s.a, s.b), max(s.a, s.b))):
+            a, b = sorted((seg.a, seg.b))
+            entry = {"from": list(a), "to": list(b), "floor": seg.floor}
+            if seg.picture:
+                entry["picture"] = seg.picture
+            segments.append(entry)
+        return {"name": self.name, "places": places, "segments": segments}
+
+    def to_yaml(self) -> str:
+        data = self.to_yaml_data()
+        # flow style per entry keeps the file readable: one place / segment a line
+        lines = [f"name: {data['name']}",
+                 "# headings: 0 -> y-1, 90 -> x+1, 180 -> y+1, 270 -> x-1 (see maps/README.md)",
+                 "places:"]
+        lines += ["  - " + yaml.safe_dump(p, default_flow_style=True, sort_keys=False).strip()
+                  for p in data["places"]]
+        lines.append("segments:")
+        lines += ["  - " + yaml.safe_dump(s, default_flow_style=True, sort_keys=False).strip()
+                  for s in data["segments"]]
+        return "\n".join(lines) + "\n"
+
+
+# -- building and validating -------------------------------------------------------
+
+
+class _Builder:
+    """Collects places and segments, validating each as it comes (where = for errors)."""
+
+    def __init__(self, name: str, source: str):
+        self.map = Map(name=name, source=source)
+        self.source = source
+
+    def fail(self, where: str, what: str) -> None:
+        raise MapError(f"{self.source}: {where}: {what}")
+
+    def add_place(self, where: str, place: Place, obj: str | None, position: int | None) -> None:
+        if place in self.map.places:
+            self.fail(where, f"duplicate place {place[0]},{place[1]}")
+        if obj is not None and obj not in OBJECTS:
+            self.fail(where, f"unknown object '{obj}' (known: {', '.join(OBJECTS)})")
+        self.map.places[place] = obj
+        if position is not None:
+            if position in self.map.positions:
+                self.fail(where, f"duplicate named position {position}")
+            self.map.positions[position] = place
+
+    def add_segment(self, where: str, a: Place, b: Place, floor: str, picture: str | None) -> None:
+        for p in (a, b):
+            if p not in self.map.places:
+                self.fail(where, f"segment to missing place {p[0]},{p[1]}")
+        if abs(a[0] - b[0]) + abs(a[1] - b[1]) != 1:
+            self.fail(where, f"segment {a[0]},{a[1]} - {b[0]},{b[1]} is not one grid step")
+        if floor not in FLOORS:
+            self.fail(where, f"unknown floor '{floor}' (known: {', '.join(FLOORS)})")
+        if picture is not None and picture not in PICTURES:
+            self.fail(where, f"unknown picture '{picture}' (known: {', '.join(PICTURES)})")
+        key = frozenset((a, b))
+        if key in self.map.segments:
+            self.fail(where, f"duplicate segment {a[0]},{a[1]} - {b[0]},{b[1]}")
+        self.map.segments[key] = Segment(a, b, floor, picture)
+
+
+def _xy(value, where: str, b: _Builder) -> Place:
+    try:
+        if isinstance(value, str):
+            x, y = (int(v) for v in value.strip("()[] ").split(","))
+        else:
+            x, y = (int(v) for v in value)
+        return (x, y)
+    except (TypeError, ValueError):
+        b.fail(where, f"bad coordinates {value!r} (want x,y)")
+        raise  # unreachable
+
+
+def load_yaml_map(path: str | Path) -> Map:
+    path = Path(path)
+    source = str(path)
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise MapError(f"{source}: cannot read: {exc.strerror}") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = f"line {mark.line + 1}: " if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise MapError(f"{source}: {line}YAML syntax error: {problem}") from None
+    if not isinstance(data, dict):
+        raise MapError(f"{source}: not a map (want a mapping with name, places, segments)")
+    b = _Builder(str(data.get("name") or path.stem), source)
+    places = data.get("places")
+    segments = data.get("segments")
+    if not isinstance(places, list) or not places:
+        b.fail("places", "missing or empty list")
+    if not isinstance(segments, list):
+        b.fail("segments", "missing list")
+    for i, entry in enumerate(places):
+        where = f"places[{i}]"
+        if not isinstance(entry, dict) or "at" not in entry:
+            b.fail(where, "want {at: [x, y], object: ..., position: ...}")
+        pos = entry.get("position")
+        if pos is not None and not isinstance(pos, int):
+            b.fail(where, f"position must be an integer, not {pos!r}")
+        b.add_place(where, _xy(entry["at"], where, b), entry.get("object") or None, pos)
+    for i, entry in enumerate(segments):
+        where = f"segments[{i}]"
+        if not isinstance(entry, dict) or "from" not in entry or "to" not in entry:
+            b.fail(where, "want {from: [x, y], to: [x, y], floor: ..., picture: ...}")
+        if "floor" not in entry:
+            b.fail(where, "segment without floor")
+        b.add_segment(where, _xy(entry["from"], where, b), _xy(entry["to"], where, b),
+                      str(entry["floor"]), entry.get("picture") or None)
+    return b.map
+
+
+def load_xml_map(path: str | Path) -> Map:
+    """Read a SAIL corpus map (``<map><node .../><edge .../></map>``)."""
+    path = Path(path)
+    source = str(path)
+    try:
+        root = ET.parse(path).getroot()
+    except OSError as exc:
+        raise MapError(f"{source}: cannot read: {exc.strerror}") from None
+    except ET.ParseError as exc:
+        raise MapError(f"{source}: XML syntax error: {exc}") from None
+    if root.tag != "map":
+        raise MapError(f"{source}: root element is <{root.tag}>, want <map>")
+    b = _Builder(root.get("name") or path.stem, source)
+    for node in root.iter("node"):
+        where = f"<node x={node.get('x')!r} y={node.get('y')!r}>"
+        place = _xy((node.get("x"), node.get("y")), where, b)
+        pid = node.get("id")
+        try:
+            position = int(pid) if pid not in (None, "") else None
+        except ValueError:
+            b.fail(where, f"bad id {pid!r}")
+        b.add_place(where, place, node.get("item") or None, position)
+    for edge in root.iter("edge"):
+        where = f"<edge node1={edge.get('node1')!r} node2={edge.get('node2')!r}>"
+        b.add_segment(where, _xy(edge.get("node1"), where, b), _xy(edge.get("node2"), where, b),
+                      edge.get("floor") or "", edge.get("wall") or None)
+    return b.map
+
+
+def load_map(path: str | Path) -> Map:
+    """Read a map file by its suffix: .yaml/.yml (project format) or .xml (SAIL)."""
+    suffix = Path(path).suffix.lower()
+    if suffix in (".yaml", ".yml"):
+        return load_yaml_map(path)
+    if suffix == ".xml":
+        return load_xml_map(path)
+    raise MapError(f"{path}: unknown map format (want .yaml, .yml or .xml)")
+
+
+def find_map(name: str, maps_dir: str | Path) -> Map:
+    """The map named ``name`` ("grid", "L", "demo") in ``maps_dir``: map-NAME.xml, NAME.yaml ..."""
+    d = Path(maps_dir)
+    low = name.lower()
+    for cand in (f"map-{low}.xml", f"{low}.yaml", f"{low}.yml", f"map-{low}.yaml", f"{low}.xml"):
+        if (d / cand).exists():
+            return load_map(d / cand)
+    raise MapError(f"{d}: no map named '{name}' (looked for map-{low}.xml, {low}.yaml)")

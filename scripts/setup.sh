@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# One-stop set-up on a fresh machine: Debian packages (WordNet 3.0 for the lexicon's
+# fallback), the Python package with its test extra, and WordNet placed where nltk's
+# reader looks.  Safe to run again; prints what it does.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if ! [ -f /usr/share/wordnet/data.noun ] || ! [ -f /usr/share/wordnet/index.sense ]; then
+    if command -v apt-get >/dev/null 2>&1; then
+        SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+        echo "setup: installing Debian packages wordnet-base wordnet-sense-index"
+        $SUDO apt-get update -qq >/dev/null
+        DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq wordnet-base wordnet-sense-index >/dev/null
+    else
+        echo "setup: no apt-get here: WordNet fallback stays off" >&2
+    fi
+fi
+
+echo "setup: installing the marco-asp package (editable, with the test extra)"
+python3 -m pip install -q --disable-pip-version-check -e '.[test]'
+command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
+
+python3 -m marco_asp.language.wordnet_setup
