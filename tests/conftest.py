@@ -1,0 +1,42 @@
+"""Shared fixtures: the read-only development corpus and its maps.
+
+The corpus lives outside the repository (``../shared/corpus`` from the repo root) and
+must never be copied in.  Tests that need it fail loudly when it is missing rather than
+being skipped silently, since every developer machine and CI has it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+CORPUS_DIR = REPO_ROOT.parent / "shared" / "corpus"
+
+
+@pytest.fixture(scope="session")
+def corpus_dir() -> Path:
+    """``../shared/corpus`` (holds ``sail/`` and ``oracle/``)."""
+    assert CORPUS_DIR.is_dir(), f"corpus not found at {CORPUS_DIR}"
+    return CORPUS_DIR
+
+
+@pytest.fixture(scope="session")
+def maps_dir(corpus_dir: Path) -> Path:
+    """The SAIL maps folder (``map-grid.xml``, ``map-l.xml``)."""
+    return corpus_dir / "sail" / "maps"
+
+
+@pytest.fixture(scope="session")
+def grid_map(maps_dir: Path):
+    from marco_asp.maps import find_map
+
+    return find_map("grid", maps_dir)
+
+
+@pytest.fixture(scope="session")
+def l_map(maps_dir: Path):
+    from marco_asp.maps import find_map
+
+    return find_map("l", maps_dir)
