@@ -1,0 +1,55 @@
+"""Baseline followers: ``stay`` (does nothing) and ``gold`` (replays the gold path).
+
+``stay`` gives the floor of the scores (how often the start already is the target);
+``gold`` checks that the corpus's gold paths are legal on the maps, and so that the
+harness and the simulator agree with the corpus.  ``gold`` is the only follower that
+reads :attr:`Instruction.path`.
+"""
+
+from __future__ import annotations
+
+from ..errors import IllegalMove
+from ..simulator import Pose, Simulator, actions_between
+from . import Follower, Outcome, Task, action_record
+
+
+class StayFollower(Follower):
+    name = "stay"
+
+    def follow(self, task: Task) -> Outcome:
+        return Outcome(final=task.start)
+
+
+class GoldFollower(Follower):
+    name = "gold"
+
+    def follow(self, task: Task) -> Outcome:
+        sim = Simulator(task.map, task.start)
+        actions: list[dict] = []
+        path = task.instruction.path
+        # The run starts at the harness's start pose (its heading fixes an unknown -1,
+        # or replaces the recorded one when the protocol runs all four headings); the
+        # first gold pose is therefore only a place, and gold turns from the start
+        # heading to whatever the path does next.
+        first = path[0]
+        if (first[0], first[1]) != task.start.place:
+            return Outcome(final=sim.pose, error=f"gold path starts at {first[:2]}, "
+                                                 f"not at the run's start {task.start.place}")
+        for i, (x, y, h) in enumerate(path[1:], 1):
+            nxt = Pose((x, y), h)
+            moves = actions_between(task.map, sim.pose, nxt)
+            if moves is None:
+                # the corpus has a few poses that are not one action apart (e.g. L
+                # path 807 moves north while its heading says east): stop and say so
+                # rather than invent moves
+                prev = path[i - 1]
+                return Outcome(final=sim.pose, actions=actions,
+                               error=f"gold path step {i}: {tuple(prev)} -> {(x, y, h)} "
+                                     f"is not a legal action from {sim.pose}")
+            for move in moves:
+                actions.append(action_record(move, sim.pose))
+                try:
+                    sim.do(move)
+                except IllegalMove as exc:  # pragma: no cover - actions_between checks
+                    return Outcome(final=sim.pose, actions=actions, error=str(exc))
+        return Outcome(final=sim.pose, actions=actions)
