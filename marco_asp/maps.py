@@ -119,7 +119,9 @@ class Map:
     def to_yaml(self) -> str:
         data = self.to_yaml_data()
         # flow style per entry keeps the file readable: one place / segment a line
-        lines = [f"name: {data['name']}",
+        # safe_dump quotes a name that YAML would misread (e.g. one with ': ')
+        name = yaml.safe_dump(data["name"], default_style=None).strip().removesuffix("...").strip()
+        lines = [f"name: {name}",
                  "# headings: 0 -> y-1, 90 -> x+1, 180 -> y+1, 270 -> x-1 (see maps/README.md)",
                  "places:"]
         lines += ["  - " + yaml.safe_dump(p, default_flow_style=True, sort_keys=False).strip()
@@ -208,7 +210,7 @@ def load_yaml_map(path: str | Path) -> Map:
         if not isinstance(entry, dict) or "at" not in entry:
             b.fail(where, "want {at: [x, y], object: ..., position: ...}")
         pos = entry.get("position")
-        if pos is not None and not isinstance(pos, int):
+        if pos is not None and (not isinstance(pos, int) or isinstance(pos, bool)):
             b.fail(where, f"position must be an integer, not {pos!r}")
         b.add_place(where, _xy(entry["at"], where, b), entry.get("object") or None, pos)
     for i, entry in enumerate(segments):

@@ -99,21 +99,28 @@ class View:
     behind: str | None = None
 
     def text(self) -> str:
-        """A readable rendering for ``marco-asp view``."""
-        lines = [f"view from {self.pose}:"]
+        """A readable rendering for ``marco-asp view``: one aligned row per place."""
+        h = self.pose.heading
+        lines = [f"view from {self.pose.place[0]},{self.pose.place[1]} facing {h}"
+                 f" ({_DIRECTION[h]}); left is {left_of(h)}, right is {right_of(h)}"]
+        rows = [("", "place", "object", "left", "right", "ahead")]
         for pv in self.places:
-            where = "here" if pv.distance == 0 else f"+{pv.distance}"
-            parts = [f"{where:>5} {pv.place[0]},{pv.place[1]}",
-                     f"object {pv.object or '-'}",
-                     f"left {pv.left or 'wall'}",
-                     f"right {pv.right or 'wall'}"]
             if pv.floor_ahead:
-                parts.append(f"ahead {pv.floor_ahead} floor, {pv.picture_ahead or 'no'} picture")
+                ahead = f"{pv.floor_ahead} floor, {pv.picture_ahead or 'no'} picture"
             else:
-                parts.append("ahead wall (end of the view)")
-            lines.append("  ".join(parts))
-        lines.append(f"behind: {self.behind or 'wall'}")
-        return "\n".join(lines)
+                ahead = "wall (end of the view)"
+            rows.append(("here" if pv.distance == 0 else f"+{pv.distance}",
+                         f"{pv.place[0]},{pv.place[1]}", pv.object or "-",
+                         pv.left or "wall", pv.right or "wall", ahead))
+        widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
+        for r in rows:
+            lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(r, widths)) + "  " + r[-1])
+        lines.append(f"behind: {self.behind + ' floor' if self.behind else 'wall'}")
+        return "\n".join(line.rstrip() for line in lines)
+
+
+#: heading -> the grid direction it moves in (for readable output)
+_DIRECTION = {0: "towards y-1", 90: "towards x+1", 180: "towards y+1", 270: "towards x-1"}
 
 
 def _floor(m: Map, place: Place, heading: int) -> str | None:
