@@ -1,0 +1,30 @@
+"""``marco-asp import-map FILE.xml -o FILE.yaml``: a SAIL corpus map in the project's YAML format."""
+
+from __future__ import annotations
+
+HELP = "convert a SAIL XML map to the project's YAML map format"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("source", metavar="FILE.xml", help="SAIL map (e.g. map-grid.xml)")
+    parser.add_argument("-o", "--output", metavar="FILE.yaml", required=True,
+                        help="YAML file to write (replaced atomically)")
+
+
+def run(args) -> int:
+    from ..errors import MapError
+    from ..maps import load_map, load_xml_map
+    from ._output import write_text_atomic
+
+    if not str(args.source).lower().endswith(".xml"):
+        raise MapError(f"{args.source}: import-map reads SAIL .xml maps")
+    m = load_xml_map(args.source)
+    text = m.to_yaml()
+    write_text_atomic(args.output, text)
+    # read the written file back: an import that does not round-trip is a bug, not output
+    back = load_map(args.output)
+    if (back.places, back.positions, back.segments) != (m.places, m.positions, m.segments):
+        raise MapError(f"{args.output}: written map does not read back the same as {args.source}")
+    print(f"{args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"
+          f" {len(m.positions)} named positions")
+    return 0
