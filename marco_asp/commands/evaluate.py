@@ -1,0 +1,60 @@
+"""``marco-asp evaluate``: score a follower on corpus files by the standard protocol."""
+
+from __future__ import annotations
+
+HELP = "score a follower on corpus files (SAIL .xml, Oracle .ccgsettrc) by the standard protocol"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("files", nargs="+", metavar="FILE", help="corpus files (.xml, .ccgsettrc)")
+    parser.add_argument("--maps", required=True, metavar="DIR",
+                        help="folder with the maps (map-grid.xml, map-l.xml, ...)")
+    parser.add_argument("--follower", default="stay", metavar="NAME",
+                        help="stay, gold or asp (default: stay)")
+    parser.add_argument("--jobs", type=int, default=None, metavar="N",
+                        help="parallel worker processes (default: number of cores)")
+    parser.add_argument("--json", metavar="PATH", help="write the full report as JSON")
+    parser.add_argument("--markdown", metavar="PATH", help="write the tables as Markdown")
+    parser.add_argument("--limit", type=int, default=None, metavar="N",
+                        help="only the first N instructions of each file (quick runs)")
+    follower = parser.add_argument_group("follower options (passed on to the follower)")
+    follower.add_argument("--variant", metavar="NAME", help="named set of rule modules")
+    follower.add_argument("--without", action="append", metavar="MODULE",
+                          help="leave a rule module out (repeatable)")
+    follower.add_argument("--rules", metavar="DIR", help="folder of (edited) rule modules")
+    follower.add_argument("--mode", choices=("joint", "stepwise"), help="planning mode")
+    follower.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
+                          help="time limit per run")
+
+
+def follower_options(args) -> dict:
+    """The follower options given on the command line (absent ones left out)."""
+    options = {}
+    for key in ("variant", "without", "rules", "mode", "time_limit"):
+        value = getattr(args, key, None)
+        if value not in (None, [], ""):
+            options[key] = value
+    return options
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from ..errors import MarcoError
+    from ..evaluation import (evaluate_files, format_markdown, format_tables, report_json,
+                              write_atomic)
+
+    if not Path(args.maps).is_dir():
+        raise MarcoError(f"--maps {args.maps}: no such folder")
+    if args.jobs is not None and args.jobs < 1:
+        raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
+    if args.time_limit is not None and args.time_limit <= 0:
+        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
+    report = evaluate_files(args.files, args.maps, follower=args.follower,
+                            options=follower_options(args), jobs=args.jobs, limit=args.limit)
+    print(format_tables(report))
+    if args.json:
+        write_atomic(args.json, report_json(report))
+    if args.markdown:
+        write_atomic(args.markdown, format_markdown(report))
+    return 0

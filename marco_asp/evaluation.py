@@ -1,0 +1,376 @@
+"""The evaluation harness: the corpus's scoring protocol, run in parallel.
+
+Protocol (``../shared/corpus/README.md``):
+
+- single sentence: success when the final pose (x, y, heading) equals the last gold
+  pose; where the start heading is unknown (-1) the four start headings are run and
+  the item scores the mean;
+- paragraph: success when the final place is the intended destination ``end``; the
+  four start headings are always run and the item scores the mean.
+
+:func:`evaluate_files` returns the JSON report (documented in the module's callers and
+in ``marco-asp evaluate --help``); :func:`summary_rows` recomputes its tables from any
+subset of its ``items`` (the ablation study uses that), :func:`format_tables` and
+:func:`format_markdown` print them.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from .corpus import Instruction, load_corpus
+from .errors import CorpusError, MarcoError
+from .maps import HEADINGS, Map, find_map
+from .simulator import Pose
+
+TASKS = ("single", "paragraph")
+TASK_TITLES = {"single": "single sentences", "paragraph": "paragraphs"}
+
+#: the MARCO paper's Table 1 bins of mean human rating: x < rating <= y.  The scale's
+#: floor (a mean of exactly 1) belongs to the first bin, as nothing lies below it.
+RATING_BINS = (("1-2.5", 1.0, 2.5), ("2.5-3.5", 2.5, 3.5), ("3.5-5", 3.5, 5.0), ("5-6", 5.0, 6.0))
+
+
+def rating_bin(rating: float | None) -> str | None:
+    """The bin name of a mean human rating (x < rating <= y), None outside 1..6."""
+    if rating is None:
+        return None
+    if rating == RATING_BINS[0][1]:
+        return RATING_BINS[0][0]
+    for name, low, high in RATING_BINS:
+        if low < rating <= high:
+            return name
+    return None
+
+
+# -- the protocol ---------------------------------------------------------------------
+
+
+def start_headings(ins: Instruction) -> tuple[int, ...]:
+    """The start headings the protocol runs for ``ins``."""
+    if ins.kind == "single" and ins.start_heading is not None:
+        return (ins.start_heading,)
+    return HEADINGS
+
+
+def target_of(ins: Instruction) -> list[int]:
+    """The report's target: [x, y] for paragraphs, [x, y, h] (h = -1 unknown) for singles."""
+    if ins.kind == "paragraph":
+        return [ins.end[0], ins.end[1]]
+    return [ins.end[0], ins.end[1], -1 if ins.end_heading is None else ins.end_heading]
+
+
+def is_success(ins: Instruction, start: Pose, final: Pose) -> bool:
+    if ins.kind == "paragraph":
+        return final.place == ins.end
+    # A last gold pose with unknown heading only occurs on one-pose paths (the
+    # sentence moves nowhere): the gold pose is then the run's own start pose.
+    heading = start.heading if ins.end_heading is None else ins.end_heading
+    return final.place == ins.end and final.heading == heading
+
+
+# -- running --------------------------------------------------------------------------
+
+#: per-process state of a worker (or of the main process when jobs == 1)
+_STATE: dict = {}
+
+
+def _init_worker(follower: str, options: dict, instructions: list[Instruction],
+                 maps: dict[str, Map]) -> None:
+    from .followers import get_follower
+
+    _STATE["follower"] = get_follower(follower, **options)
+    _STATE["instructions"] = instructions
+    _STATE["maps"] = maps
+
+
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return f"{type(exc).__name__}: {text[0] if text else ''}".rstrip(": ")
+
+
+def _pose_list(p: Pose) -> list[int]:
+    return [p.place[0], p.place[1], p.heading]
+
+
+def _run_one(job: tuple[int, int]) -> tuple[int, dict]:
+    """Run instruction ``index`` from start heading ``heading``: (index, run record)."""
+    from .followers import Outcome, Task
+
+    index, heading = job
+    ins: Instruction = _STATE["instructions"][index]
+    start = Pose(ins.start, heading)
+    task = Task(instruction=ins, map=_STATE["maps"][ins.map], start=start)
+    t0 = time.perf_counter()
+    try:
+        outcome = _STATE["follower"].follow(task)
+        if not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose):
+            raise TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
+    except Exception as exc:  # one broken run must not end the evaluation
+        outcome = Outcome(final=start, error=_one_line(exc))
+    ms = (time.perf_counter() - t0) * 1000.0
+    return index, {
+        "start": _pose_list(start),
+        "final": _pose_list(outcome.final),
+        "success": is_success(ins, start, outcome.final),
+        "declared": bool(outcome.declared),
+        "error": outcome.error,
+        "actions": list(outcome.actions),
+        "details": dict(outcome.details),
+        "ms": round(ms, 3),
+    }
+
+
+def _load(paths, maps_dir, limit) -> tuple[list[Instruction], dict[str, Map]]:
+    instructions: list[Instruction] = []
+    for p in paths:
+        items = load_corpus(p, maps_dir)
+        instructions.extend(items[:limit] if limit is not None else items)
+    maps: dict[str, Map] = {}
+    for ins in instructions:
+        if ins.map not in maps:
+            maps[ins.map] = find_map(ins.map, maps_dir)
+        if ins.start not in maps[ins.map].places:
+            raise CorpusError(f"{ins.source}: entry {ins.id}: start {ins.start} is not a place "
+                              f"on map {ins.map}")
+    return instructions, maps
+
+
+class _Progress:
+    """A one-line progress counter on stderr (only when asked, i.e. on a terminal)."""
+
+    def __init__(self, total: int, enabled: bool):
+        self.total, self.done, self.enabled = total, 0, enabled
+        self.t0 = time.monotonic()
+        self.last = 0.0
+
+    def tick(self) -> None:
+        self.done += 1
+        now = time.monotonic()
+        if self.enabled and (now - self.last > 0.1 or self.done == self.total):
+            self.last = now
+            width = 30
+            fill = int(width * self.done / max(self.total, 1))
+            sys.stderr.write(f"\revaluate [{'#' * fill}{'.' * (width - fill)}] "
+                             f"{self.done}/{self.total} runs {now - self.t0:.0f}s")
+            sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None = None,
+                   jobs: int | None = None, limit: int | None = None,
+                   progress: bool | None = None) -> dict:
+    """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report."""
+    from .followers import get_follower
+
+    options = dict(options or {})
+    paths = [str(p) for p in paths]
+    if not paths:
+        raise MarcoError("no corpus files given")
+    if limit is not None and limit < 0:
+        raise MarcoError(f"--limit must be >= 0, not {limit}")
+    t0 = time.perf_counter()
+    instructions, maps = _load(paths, maps_dir, limit)
+    get_follower(follower, **options)  # fail early, in one line, on a bad name/option
+    runs = [(i, h) for i, ins in enumerate(instructions) for h in start_headings(ins)]
+    jobs = max(1, int(jobs or os.cpu_count() or 1))
+    jobs = min(jobs, max(1, len(runs)))
+    bar = _Progress(len(runs), sys.stderr.isatty() if progress is None else progress)
+    results: dict[int, list[dict]] = {i: [] for i in range(len(instructions))}
+    init_args = (follower, options, instructions, maps)
+    try:
+        if jobs == 1:
+            _init_worker(*init_args)
+            for job in runs:
+                index, run = _run_one(job)
+                results[index].append(run)
+                bar.tick()
+        else:
+            # each worker builds its follower and receives the maps once (initializer);
+            # jobs then carry only (instruction index, start heading)
+            chunk = max(1, min(16, len(runs) // (jobs * 8)))
+            with multiprocessing.get_context().Pool(jobs, _init_worker, init_args) as pool:
+                for index, run in pool.imap_unordered(_run_one, runs, chunksize=chunk):
+                    results[index].append(run)
+                    bar.tick()
+    finally:
+        bar.close()
+        _STATE.clear()
+    items = []
+    for i, ins in enumerate(instructions):
+        item_runs = sorted(results[i], key=lambda r: r["start"][2])
+        items.append({
+            "id": ins.id, "task": ins.kind, "map": ins.map, "director": ins.director,
+            "file": ins.source, "text": ins.text, "rating": ins.rating,
+            "human_success": ins.human_success,
+            "start": [ins.start[0], ins.start[1],
+                      -1 if ins.start_heading is None else ins.start_heading],
+            "target": target_of(ins),
+            "success": sum(r["success"] for r in item_runs) / len(item_runs),
+            "gold_path": [list(p) for p in ins.path],
+            "runs": item_runs,
+        })
+    report = {"follower": follower, "options": options, "files": paths}
+    report.update(summary_rows(items))
+    report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}
+    for task in TASKS:
+        ms = [r["ms"] for it in items if it["task"] == task for r in it["runs"]]
+        if ms:
+            report["timing"][task] = {"median_ms": round(statistics.median(ms), 3),
+                                      "p95_ms": round(_percentile(ms, 95), 3), "n": len(ms)}
+    report["items"] = items
+    return report
+
+
+def _percentile(values: list[float], q: float) -> float:
+    """Nearest-rank percentile (no interpolation: a value that was measured)."""
+    ordered = sorted(values)
+    rank = max(1, -(-len(ordered) * q // 100))
+    return ordered[int(rank) - 1]
+
+
+# -- tables ---------------------------------------------------------------------------
+
+
+def _mean(values) -> float:
+    values = list(values)
+    return sum(values) / len(values) if values else 0.0
+
+
+def summary_rows(items: list[dict]) -> dict:
+    """The report's ``summary``, ``by_director`` and ``by_rating`` rows for ``items``."""
+    summary, by_director, by_rating = [], [], []
+    for task in TASKS:
+        task_items = [it for it in items if it["task"] == task]
+        if not task_items:
+            continue
+        maps = sorted({it["map"] for it in task_items}) + ["all"]
+
+        def pick(rows, m):
+            return rows if m == "all" else [it for it in rows if it["map"] == m]
+
+        for m in maps:
+            sel = pick(task_items, m)
+            summary.append({"task": task, "map": m, "n": len(sel),
+                            "success": _mean(it["success"] for it in sel)})
+        for director in sorted({it["director"] for it in task_items}):
+            d_items = [it for it in task_items if it["director"] == director]
+            for m in maps:
+                sel = pick(d_items, m)
+                if sel:
+                    by_director.append({"task": task, "map": m, "director": director,
+                                        "n": len(sel),
+                                        "success": _mean(it["success"] for it in sel)})
+        rated = [it for it in task_items if rating_bin(it.get("rating")) is not None]
+        for name, _, _ in RATING_BINS:
+            b_items = [it for it in rated if rating_bin(it["rating"]) == name]
+            for m in maps:
+                sel = pick(b_items, m)
+                if sel:
+                    hs = [it["human_success"] for it in sel if it.get("human_success") is not None]
+                    by_rating.append({"task": task, "map": m, "bin": name, "n": len(sel),
+                                      "success": _mean(it["success"] for it in sel),
+                                      "human_success": _mean(hs) if hs else None})
+    return {"summary": summary, "by_director": by_director, "by_rating": by_rating}
+
+
+def _pct(x: float | None) -> str:
+    return "-" if x is None else f"{100 * x:.1f}%"
+
+
+def _tables(report: dict) -> list[tuple[str, list[str], list[list[str]]]]:
+    """(title, header, rows) of every table in the report."""
+    tables = []
+    for task in TASKS:
+        rows = [r for r in report["summary"] if r["task"] == task]
+        if not rows:
+            continue
+        title = TASK_TITLES[task]
+        tables.append((f"{title} by map", ["map", "n", "success"],
+                       [[r["map"], str(r["n"]), _pct(r["success"])] for r in rows]))
+        maps = [r["map"] for r in rows]
+        d_rows = [r for r in report["by_director"] if r["task"] == task]
+        cells = {(r["director"], r["map"]): r for r in d_rows}
+        directors = sorted({r["director"] for r in d_rows})
+        body = []
+        for d in directors + ["all"]:
+            line = [d or "?"]
+            for m in maps:
+                r = cells.get((d, m)) if d != "all" else next(x for x in rows if x["map"] == m)
+                line.append(f"{_pct(r['success'])} ({r['n']})" if r else "-")
+            body.append(line)
+        tables.append((f"{title} by director: success (n)", ["director"] + maps, body))
+        b_rows = [r for r in report["by_rating"] if r["task"] == task and r["map"] == "all"]
+        if b_rows:
+            tables.append((f"{title} by mean human rating (x < rating <= y)",
+                           ["rating", "n", "success", "human success"],
+                           [[r["bin"], str(r["n"]), _pct(r["success"]),
+                             _pct(r["human_success"])] for r in b_rows]))
+    return tables
+
+
+def format_tables(report: dict) -> str:
+    out = [f"follower {report['follower']}"
+           + (f" {json.dumps(report['options'], sort_keys=True)}" if report["options"] else "")
+           + f", {len(report['items'])} instructions, {report['timing']['wall_s']:.1f} s"]
+    for title, header, rows in _tables(report):
+        widths = [max(len(str(c)) for c in col) for col in zip(header, *rows)]
+        out.append("")
+        out.append(title)
+        for line in [header] + rows:
+            out.append("  " + "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
+                                         for i, (c, w) in enumerate(zip(line, widths))))
+    errors = sum(1 for it in report["items"] for r in it["runs"] if r["error"])
+    if errors:
+        out.append("")
+        out.append(f"{errors} run(s) ended with an error (see the JSON report's runs)")
+    return "\n".join(out)
+
+
+def format_markdown(report: dict) -> str:
+    out = [f"# Evaluation: follower `{report['follower']}`", ""]
+    if report["options"]:
+        out += [f"Options: `{json.dumps(report['options'], sort_keys=True)}`", ""]
+    out += ["Files: " + ", ".join(f"`{f}`" for f in report["files"]), ""]
+    for title, header, rows in _tables(report):
+        out += [f"## {title[0].upper()}{title[1:]}", "",
+                "| " + " | ".join(header) + " |",
+                "|" + "|".join("---" if i == 0 else "---:" for i in range(len(header))) + "|"]
+        out += ["| " + " | ".join(line) + " |" for line in rows]
+        out.append("")
+    return "\n".join(out)
+
+
+def write_atomic(path: str | Path, text: str) -> None:
+    """Write ``text`` to ``path`` via a temp file and rename: never half-written."""
+    path = Path(path)
+    directory = path.parent if str(path.parent) else Path(".")
+    if not directory.is_dir():
+        raise MarcoError(f"{path}: folder {directory} does not exist")
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=directory)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def report_json(report: dict) -> str:
+    # default=str: a follower's details might hold a stray non-JSON value; keep the report
+    return json.dumps(report, indent=1, default=str) + "\n"
