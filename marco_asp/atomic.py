@@ -1,0 +1,41 @@
+"""Atomic file writes: write to a temporary file beside the target, then rename.
+
+A reader (or a user after an interrupted run) sees the old file or the whole new one,
+never half a file: the rename is atomic on one file system.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from .errors import MarcoError
+
+
+def write_bytes(path: str | Path, data: bytes) -> Path:
+    path = Path(path)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as exc:
+        raise MarcoError(f"{path}: cannot write: {exc.strerror}") from None
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException as exc:
+        Path(tmp).unlink(missing_ok=True)
+        if isinstance(exc, OSError):
+            raise MarcoError(f"{path}: cannot write: {exc.strerror}") from None
+        raise
+    return path
+
+
+def write_text(path: str | Path, text: str) -> Path:
+    return write_bytes(path, text.encode("utf-8"))
+
+
+def write_json(path: str | Path, data, indent: int | None = 1) -> Path:
+    return write_text(path, json.dumps(data, indent=indent, ensure_ascii=False) + "\n")

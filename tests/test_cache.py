@@ -1,0 +1,172 @@
+"""The result cache: stable keys, invalidation by rule-file content, storage."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from marco_asp import cache as cache_mod
+from marco_asp.cache import ResultCache, default_cache, map_digest
+from marco_asp.maps import Map, Segment
+
+TEXTS = ["turn left", "go down the blue hall to the lamp", "this is position 4"]
+STARTS = [(1, 1, 0), (1, 1, 90)]
+
+
+def _variants(tmp_path: Path) -> dict[str, list[Path]]:
+    """Two fake variants sharing world.lp, each with a module of its own."""
+    rules = tmp_path / "asp"
+    (rules / "infer").mkdir(parents=True)
+    files = {
+        "world": rules / "world.lp",
+        "travel": rules / "infer" / "travel.lp",
+        "turn": rules / "infer" / "turn.lp",
+    }
+    files["world"].write_text("place(P) :- link(P,_,_).\n")
+    files["travel"].write_text("implicit(travel) :- step(T).\n")
+    files["turn"].write_text("implicit(turn) :- step(T).\n")
+    return {"with_travel": [files["world"], files["travel"]],
+            "with_turn": [files["world"], files["turn"]]}
+
+
+def _tiny_map() -> Map:
+    m = Map(name="tiny")
+    m.places = {(1, 1): None, (2, 1): "lamp"}
+    m.segments = {frozenset(((1, 1), (2, 1))): Segment((1, 1), (2, 1), "blue", None)}
+    m.positions = {1: (1, 1)}
+    return m
+
+
+def _keys(c: ResultCache, variants, m) -> dict[tuple, str]:
+    return {(v, t, s): c.run_key(text=t, map=m, start=s, mode="paragraph", rule_files=files)
+            for v, files in variants.items() for t in TEXTS for s in STARTS}
+
+
+def test_key_is_stable_and_order_independent_in_parts():
+    a = ResultCache.key(text="turn left", start=[1, 2, 90], mode="single")
+    b = ResultCache.key(mode="single", start=(1, 2, 90), text="turn left")
+    assert a == b and len(a) == 64
+    assert a != ResultCache.key(text="turn right", start=[1, 2, 90], mode="single")
+    assert a != ResultCache.key(text="turn left", start=[1, 2, 0], mode="single")
+    assert a != ResultCache.key(text="turn left", start=[1, 2, 90], mode="paragraph")
+
+
+def test_editing_one_rule_file_invalidates_exactly_its_variants_keys(tmp_path):
+    variants = _variants(tmp_path)
+    c = ResultCache(tmp_path / "cache")
+    m = _tiny_map()
+    before = _keys(c, variants, m)
+    assert len(set(before.values())) == len(before)  # every run has its own key
+    assert _keys(c, variants, m) == before  # recomputing gives the same keys
+
+    travel = variants["with_travel"][1]
+    travel.write_text(travel.read_text() + "% a comment is an edit too\n")
+    after = _keys(c, variants, m)
+    changed = {k for k in before if before[k] != after[k]}
+    assert changed == {k for k in before if k[0] == "with_travel"}
+
+    # the shared module: every key changes
+    world = variants["with_turn"][0]
+    world.write_text(world.read_text() + "link(p(1,1),90,p(2,1)).\n")
+    again = _keys(c, variants, m)
+    assert all(again[k] != after[k] for k in after)
+
+
+def test_identical_copy_of_rules_elsewhere_hits_the_same_keys(tmp_path):
+    variants = _variants(tmp_path / "a")
+    copy = _variants(tmp_path / "b")  # same contents, other folder
+    c = ResultCache(tmp_path / "cache")
+    m = _tiny_map()
+    assert _keys(c, variants, m) == _keys(c, copy, m)
+
+
+def test_map_content_not_name_or_source_matters(tmp_path):
+    m1, m2 = _tiny_map(), _tiny_map()
+    m2.source = "/elsewhere/tiny.xml"
+    assert map_digest(m1) == map_digest(m2)
+    m2.places[(2, 1)] = "chair"
+    assert map_digest(m1) != map_digest(m2)
+    c = ResultCache(tmp_path)
+    assert c.key(map=m1) != c.key(map=m2)
+
+
+def test_front_end_version_follows_lexicon_and_language_files(tmp_path, monkeypatch):
+    (tmp_path / "lexicon").mkdir()
+    (tmp_path / "marco_asp" / "language").mkdir(parents=True)
+    lex = tmp_path / "lexicon" / "floors.yaml"
+    lex.write_text("blue: [blue, navy]\n")
+    (tmp_path / "marco_asp" / "language" / "parse.py").write_text("X = 1\n")
+    v1 = cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path)
+    assert v1 == cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path)
+    lex.write_text("blue: [blue, navy, azure]\n")
+    assert cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path) != v1
+    # an unrelated file does not count
+    (tmp_path / "notes.txt").write_text("hello")
+    v2 = cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path)
+    (tmp_path / "notes.txt").write_text("changed")
+    assert cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path) == v2
+
+
+def test_get_put_clear_roundtrip(tmp_path):
+    c = ResultCache(tmp_path / "cache")
+    k = c.key(text="turn left")
+    assert c.get(k) is None and k not in c
+    value = {"final": [1, 2, 90], "actions": [{"action": "left", "implicit": None}], "ok": True}
+    c.put(k, value)
+    assert c.get(k) == value and k in c and len(c) == 1
+    # no temporary files left behind by the atomic write
+    assert [p.name for p in (tmp_path / "cache").rglob("*")
+            if p.is_file()] == [f"{k}.json"]
+    # a second cache object on the same directory sees it (another worker process)
+    assert ResultCache(tmp_path / "cache").get(k) == value
+    c.put(k, {"final": [0, 0, 0]})
+    assert c.get(k) == {"final": [0, 0, 0]}
+    c.clear()
+    assert c.get(k) is None and len(c) == 0
+
+
+def test_corrupt_entry_is_a_miss(tmp_path):
+    c = ResultCache(tmp_path)
+    k = c.key(text="x")
+    c.put(k, {"a": 1})
+    path = next(tmp_path.rglob(f"{k}.json"))
+    path.write_text('{"a": ')  # e.g. a disk that filled up under another writer
+    assert c.get(k) is None
+    path.write_text(json.dumps([1, 2]))
+    assert c.get(k) is None
+
+
+def test_clear_leaves_other_files_alone(tmp_path):
+    keep = tmp_path / "README"
+    keep.write_text("mine")
+    c = ResultCache(tmp_path)
+    c.put(c.key(a=1), {"v": 1})
+    c.clear()
+    assert keep.read_text() == "mine"
+
+
+def test_bad_key_and_bad_parts_are_refused(tmp_path):
+    c = ResultCache(tmp_path)
+    with pytest.raises(ValueError):
+        c.get("../../etc/passwd")
+    with pytest.raises(TypeError):
+        c.key(thing=object())
+
+
+def test_missing_rule_file_is_a_clear_error(tmp_path):
+    from marco_asp.errors import MarcoError
+
+    with pytest.raises(MarcoError, match="nothere.lp"):
+        ResultCache(tmp_path).key(rules=[tmp_path / "nothere.lp"])
+
+
+def test_default_cache_honours_environment(tmp_path, monkeypatch):
+    monkeypatch.setenv("MARCO_ASP_CACHE", "off")
+    assert default_cache() is None
+    monkeypatch.setenv("MARCO_ASP_CACHE", str(tmp_path / "c"))
+    c = default_cache()
+    assert c is not None and c.directory == tmp_path / "c"
+    monkeypatch.delenv("MARCO_ASP_CACHE")
+    assert default_cache().directory == Path(".marco-cache")
