@@ -331,11 +331,24 @@ def format_tables(report: dict) -> str:
         for line in [header] + rows:
             out.append("  " + "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
                                          for i, (c, w) in enumerate(zip(line, widths))))
-    errors = sum(1 for it in report["items"] for r in it["runs"] if r["error"])
-    if errors:
-        out.append("")
-        out.append(f"{errors} run(s) ended with an error (see the JSON report's runs)")
+    out += _error_lines(report)
     return "\n".join(out)
+
+
+def _error_lines(report: dict, shown: int = 10) -> list[str]:
+    """A count of runs that ended with an error and the first few, one item a line."""
+    errors = sum(1 for it in report["items"] for r in it["runs"] if r["error"])
+    if not errors:
+        return []
+    lines = ["", f"{errors} run(s) ended with an error (all are in the JSON report's runs):"]
+    failed = [it for it in report["items"] if any(r["error"] for r in it["runs"])]
+    for it in failed[:shown]:
+        runs = [r for r in it["runs"] if r["error"]]
+        lines.append(f"  {it['task']} {it['map']} {it['id']} ({len(runs)} of {len(it['runs'])}"
+                     f" runs): {runs[0]['error']}")
+    if len(failed) > shown:
+        lines.append(f"  ... and {len(failed) - shown} more item(s)")
+    return lines
 
 
 def format_markdown(report: dict) -> str:

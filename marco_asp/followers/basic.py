@@ -27,22 +27,23 @@ class GoldFollower(Follower):
         sim = Simulator(task.map, task.start)
         actions: list[dict] = []
         path = task.instruction.path
-        # The run starts at the harness's start pose (its heading fixes an unknown -1,
-        # or replaces the recorded one when the protocol runs all four headings); the
-        # first gold pose is therefore only a place, and gold turns from the start
-        # heading to whatever the path does next.
+        # The run starts at the harness's start pose.  Its heading fixes an unknown
+        # first heading (-1): gold then turns from it to the path's next heading.  A
+        # known first heading (Oracle traces) that differs from the run's (the protocol
+        # runs all four) is turned to first, as the path's own first step.
         first = path[0]
         if (first[0], first[1]) != task.start.place:
             return Outcome(final=sim.pose, error=f"gold path starts at {first[:2]}, "
                                                  f"not at the run's start {task.start.place}")
-        for i, (x, y, h) in enumerate(path[1:], 1):
+        begin = 1 if first[2] == -1 else 0
+        for i, (x, y, h) in enumerate(path[begin:], begin):
             nxt = Pose((x, y), h)
             moves = actions_between(task.map, sim.pose, nxt)
             if moves is None:
                 # the corpus has a few poses that are not one action apart (e.g. L
                 # path 807 moves north while its heading says east): stop and say so
                 # rather than invent moves
-                prev = path[i - 1]
+                prev = path[i - 1] if i else _pose_tuple(task.start)
                 return Outcome(final=sim.pose, actions=actions,
                                error=f"gold path step {i}: {tuple(prev)} -> {(x, y, h)} "
                                      f"is not a legal action from {sim.pose}")
@@ -53,3 +54,7 @@ class GoldFollower(Follower):
                 except IllegalMove as exc:  # pragma: no cover - actions_between checks
                     return Outcome(final=sim.pose, actions=actions, error=str(exc))
         return Outcome(final=sim.pose, actions=actions)
+
+
+def _pose_tuple(pose: Pose) -> tuple[int, int, int]:
+    return (pose.place[0], pose.place[1], pose.heading)
