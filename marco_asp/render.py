@@ -1,0 +1,348 @@
+"""Route pictures: a map with routes drawn on it, as plain SVG text (no dependencies).
+
+The drawing keeps the map's own orientation: x grows to the right, y grows downwards,
+so heading 0 (towards y-1) points up the page.  Segments are thick lines coloured by
+floor; each segment's wall picture is a small lettered tag beside its middle (B
+butterfly, F fish, T tower); objects are labelled diamonds at their places; named
+positions are numbered discs.  Each trace is a polyline through the places it visits,
+shifted a few pixels per trace so that routes sharing a hall stay apart, with a circle
+at its first pose and an arrow (final heading known) or a square (unknown) at its last.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from xml.sax.saxutils import escape, quoteattr
+
+from .errors import MarcoError
+from .maps import FLOORS, HEADINGS, PICTURES, STEP, Map
+
+#: floor -> line colour, chosen to resemble the SAIL environments' textures
+FLOOR_COLORS = {
+    "blue": "#3a6fd8",
+    "brick": "#a0412d",
+    "concrete": "#a8a8a8",
+    "flower": "#e79ad6",
+    "grass": "#4aa84a",
+    "gravel": "#6b5e4f",
+    "wood": "#c08a4e",
+    "yellow": "#f1cf2f",
+}
+PICTURE_LETTERS = {"butterfly": "B", "fish": "F", "tower": "T"}
+#: colours for traces that the caller did not colour (none is a floor colour)
+TRACE_PALETTE = ("#d62728", "#111111", "#8e44ad", "#ff7f0e", "#17becf", "#7f7f00")
+
+CELL = 80  # pixels per grid step
+MARGIN = 56  # around the map (room for axis labels and tags)
+RIGHT = 90  # right of the map: room for object names at the east edge
+TOP = 44  # room for the title
+LEGEND_W = 200
+UNKNOWN_HEADING = -1
+
+assert set(FLOOR_COLORS) == set(FLOORS) and set(PICTURE_LETTERS) == set(PICTURES)
+
+
+@dataclass
+class Trace:
+    """A route to draw: poses (x, y, heading), heading -1 when unknown."""
+
+    poses: list[tuple[int, int, int]] = field(default_factory=list)
+    label: str = ""
+    color: str = "#d62728"
+
+
+# -- parsing traces given on the command line ---------------------------------------
+
+_TUPLE = re.compile(r"\(\s*(-?\d+)\s*,\s*(-?\d+)\s*(?:,\s*(-?\d+)\s*)?\)")
+
+
+def parse_trace(text: str, where: str = "trace", color: str = TRACE_PALETTE[0]) -> Trace:
+    """``"x,y,h;x,y,h;..."`` (heading optional) or SAIL's ``"[(x, y, h), ...]"`` -> Trace.
+
+    An optional ``"label:"`` prefix names the trace.  ``where`` names the source in
+    errors (``--trace 2``, ``routes.txt:3``).
+    """
+    label, body = "", text.strip()
+    if ":" in body:
+        label, body = (s.strip() for s in body.split(":", 1))
+    if "(" in body:
+        found = _TUPLE.findall(body)
+        if not found or _TUPLE.sub("", body).strip("[] ,\t") != "":
+            raise MarcoError(f"{where}: cannot read poses in '{text.strip()}'"
+                             " (want [(x, y, heading), ...])")
+        items = [[a, b] + ([c] if c else []) for a, b, c in found]
+    else:
+        items = [[v.strip() for v in part.split(",")] for part in body.split(";") if part.strip()]
+    poses = []
+    for i, parts in enumerate(items, 1):
+        try:
+            if len(parts) not in (2, 3):
+                raise ValueError
+            x, y = int(parts[0]), int(parts[1])
+            h = int(parts[2]) if len(parts) == 3 else UNKNOWN_HEADING
+        except ValueError:
+            raise MarcoError(f"{where}: pose {i} '{','.join(parts)}': want x,y or x,y,heading")\
+                from None
+        if h not in HEADINGS and h != UNKNOWN_HEADING:
+            raise MarcoError(f"{where}: pose {i} '{','.join(parts)}': heading {h} is not one of"
+                             f" {', '.join(map(str, HEADINGS))} (or -1 for unknown)")
+        poses.append((x, y, h))
+    if not poses:
+        raise MarcoError(f"{where}: no poses")
+    return Trace(poses=poses, label=label, color=color)
+
+
+# -- drawing ------------------------------------------------------------------------
+
+
+class _Canvas:
+    """Grid coordinates -> pixels for one map."""
+
+    def __init__(self, m: Map):
+        xs = [p[0] for p in m.places]
+        ys = [p[1] for p in m.places]
+        self.x0, self.y0 = min(xs), min(ys)
+        self.map_w = (max(xs) - self.x0) * CELL + MARGIN + RIGHT
+        self.map_h = (max(ys) - self.y0) * CELL + 2 * MARGIN
+
+    def px(self, x: float, y: float) -> tuple[float, float]:
+        return (MARGIN + (x - self.x0) * CELL, TOP + MARGIN + (y - self.y0) * CELL)
+
+
+def _f(v: float) -> str:
+    """A compact coordinate: 12, 12.5 (not 12.000000)."""
+    return f"{v:.1f}".rstrip("0").rstrip(".")
+
+
+def _text(x: float, y: float, s: str, size: int = 11, anchor: str = "start",
+          weight: str = "normal", fill: str = "#222") -> str:
+    return (f'<text x="{_f(x)}" y="{_f(y)}" font-size="{size}" text-anchor="{anchor}"'
+            f' font-weight="{weight}" fill="{fill}">{escape(s)}</text>')
+
+
+def _picture_tag(x: float, y: float, letter: str, name: str) -> str:
+    return (f'<g class="picture"><title>{escape(name)}</title>'
+            f'<rect x="{_f(x - 7)}" y="{_f(y - 7)}" width="14" height="14" rx="3"'
+            f' fill="#fffdf2" stroke="#555" stroke-width="1"/>'
+            + _text(x, y + 3.8, letter, size=10, anchor="middle", weight="bold", fill="#333")
+            + "</g>")
+
+
+def _diamond(x: float, y: float, r: float = 5) -> str:
+    pts = f"{_f(x)},{_f(y - r)} {_f(x + r)},{_f(y)} {_f(x)},{_f(y + r)} {_f(x - r)},{_f(y)}"
+    return f'<polygon points="{pts}" fill="#fff" stroke="#222" stroke-width="1.5"/>'
+
+
+def _arrow(x: float, y: float, heading: int, color_attr: str) -> str:
+    """A triangle centred on (x, y) pointing along ``heading`` (colour: a quoted attribute)."""
+    dx, dy = STEP[heading]
+    px_, py_ = -dy, dx  # perpendicular
+    tip = (x + dx * 10, y + dy * 10)
+    b1 = (x - dx * 6 + px_ * 7, y - dy * 6 + py_ * 7)
+    b2 = (x - dx * 6 - px_ * 7, y - dy * 6 - py_ * 7)
+    pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (tip, b1, b2))
+    return f'<polygon class="end" points="{pts}" fill={color_attr} stroke="#fff" stroke-width="1.5"/>'
+
+
+def _marks(t: Trace, start: tuple[float, float], end: tuple[float, float]) -> str:
+    """A trace's start circle and its end arrow (final heading) or square (unknown)."""
+    c = quoteattr(t.color)
+    (sx, sy), (ex, ey) = start, end
+    parts = [f'<g class="trace-marks"><circle class="start" cx="{_f(sx)}" cy="{_f(sy)}" r="6.5"'
+             f' fill={c} stroke="#fff" stroke-width="2"/>']
+    h_end = t.poses[-1][2]
+    if h_end in HEADINGS:
+        parts.append(_arrow(ex, ey, h_end, c))
+    else:
+        parts.append(f'<rect class="end" x="{_f(ex - 6)}" y="{_f(ey - 6)}" width="12"'
+                     f' height="12" fill={c} stroke="#fff" stroke-width="1.5"/>')
+    return "".join(parts) + "</g>"
+
+
+def _check_trace(m: Map, t: Trace, number: int) -> None:
+    name = t.label or f"trace {number}"
+    for i, pose in enumerate(t.poses, 1):
+        if len(pose) != 3:
+            raise MarcoError(f"{name}: pose {i} {pose!r}: want (x, y, heading)")
+        x, y, h = pose
+        if (x, y) not in m.places:
+            raise MarcoError(f"{name}: pose {i} ({x}, {y}, {h}): no place {x},{y} on map {m.name}")
+        if h not in HEADINGS and h != UNKNOWN_HEADING:
+            raise MarcoError(f"{name}: pose {i} ({x}, {y}, {h}): heading {h} is not one of"
+                             f" {', '.join(map(str, HEADINGS))} (or -1)")
+
+
+def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None) -> str:
+    """The map ``m`` with ``traces`` drawn on it, as an SVG document (text)."""
+    if not m.places:
+        raise MarcoError(f"{m.source or m.name}: map has no places to draw")
+    for n, t in enumerate(traces, 1):
+        _check_trace(m, t, n)
+    cv = _Canvas(m)
+    out: list[str] = []
+
+    # segments: a dark casing under the floor colour keeps pale floors visible on white
+    out.append('<g class="segments" stroke-linecap="round">')
+    segs = sorted(m.segments.values(), key=lambda s: (min(s.a, s.b), max(s.a, s.b)))
+    for s in segs:
+        (ax, ay), (bx, by) = cv.px(*s.a), cv.px(*s.b)
+        out.append(f'<line x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}" y2="{_f(by)}"'
+                   ' stroke="#444" stroke-width="15"/>')
+    for s in segs:
+        (ax, ay), (bx, by) = cv.px(*s.a), cv.px(*s.b)
+        out.append(f'<line class="floor-{s.floor}" x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}"'
+                   f' y2="{_f(by)}" stroke="{FLOOR_COLORS[s.floor]}" stroke-width="12">'
+                   f'<title>{escape(s.floor)} floor</title></line>')
+    out.append("</g>")
+
+    # places as small dots where halls meet
+    out.append('<g class="places">')
+    for (x, y) in sorted(m.places):
+        cx, cy = cv.px(x, y)
+        out.append(f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="3.5" fill="#fff" stroke="#333"'
+                   f' stroke-width="1"><title>{x},{y}</title></circle>')
+    out.append("</g>")
+
+    # wall pictures: a tag beside the middle of the segment (above a horizontal one,
+    # left of a vertical one) so that routes along the hall never hide it
+    out.append('<g class="pictures">')
+    for s in segs:
+        if not s.picture:
+            continue
+        (ax, ay), (bx, by) = cv.px(*s.a), cv.px(*s.b)
+        mx, my = (ax + bx) / 2, (ay + by) / 2
+        if ay == by:
+            my -= 17
+        else:
+            mx -= 17
+        out.append(_picture_tag(mx, my, PICTURE_LETTERS[s.picture], s.picture))
+    out.append("</g>")
+
+    # objects: a diamond and its name below-right of the place
+    out.append('<g class="objects">')
+    for (x, y), obj in sorted(m.places.items()):
+        if not obj:
+            continue
+        cx, cy = cv.px(x, y)
+        out.append(f'<g class="object"><title>{escape(obj)} at {x},{y}</title>'
+                   + _diamond(cx + 15, cy + 15)
+                   + _text(cx + 23, cy + 19, obj, size=11, fill="#111") + "</g>")
+    out.append("</g>")
+
+    # traces, each shifted along the diagonal so that two routes in one hall stay apart
+    n = len(traces)
+    marks: list[str] = []
+    for i, t in enumerate(traces):
+        off = (i - (n - 1) / 2) * 7
+        pts = []
+        for x, y, _h in t.poses:
+            p = cv.px(x, y)
+            p = (p[0] + off, p[1] + off)
+            if not pts or pts[-1] != p:
+                pts.append(p)
+        name = t.label or f"trace {i + 1}"
+        ptxt = " ".join(f"{_f(a)},{_f(b)}" for a, b in pts)
+        out.append(f'<g class="trace"><title>{escape(name)}</title>')
+        out.append(f'<polyline points="{ptxt}" fill="none" stroke="#fff" stroke-width="7"'
+                   ' stroke-linejoin="round" stroke-linecap="round" opacity="0.85"/>')
+        out.append(f'<polyline class="route" points="{ptxt}" fill="none" stroke={quoteattr(t.color)}'
+                   ' stroke-width="3.5" stroke-linejoin="round" stroke-linecap="round"/>')
+        out.append("</g>")
+        marks.append(_marks(t, pts[0], pts[-1]))
+
+    # named positions go above the route lines (a route passing a position must not
+    # hide it); the routes' start and end marks above everything
+    out.append('<g class="positions">')
+    for pid, (x, y) in sorted(m.positions.items()):
+        cx, cy = cv.px(x, y)
+        out.append(f'<g class="position"><title>position {pid} at {x},{y}</title>'
+                   f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="11" fill="#1b1b1b" stroke="#fff"'
+                   f' stroke-width="2"/>'
+                   + _text(cx, cy + 4.5, str(pid), size=13, anchor="middle", weight="bold",
+                           fill="#fff") + "</g>")
+    out.append("</g>")
+    out.extend(marks)
+
+    # axis labels: the grid coordinates along the top and the left
+    xs = sorted({p[0] for p in m.places})
+    ys = sorted({p[1] for p in m.places})
+    out.append('<g class="axes">')
+    for x in range(xs[0], xs[-1] + 1):
+        cx, _ = cv.px(x, ys[0])
+        out.append(_text(cx, TOP + 14, f"x={x}", size=10, anchor="middle", fill="#888"))
+    for y in range(ys[0], ys[-1] + 1):
+        _, cy = cv.px(xs[0], y)
+        out.append(_text(6, cy + 3.5, f"y={y}", size=10, fill="#888"))
+    out.append("</g>")
+
+    legend, legend_h = _legend(cv.map_w + 10, TOP + 10, traces)
+    out.append(legend)
+
+    width = cv.map_w + LEGEND_W
+    height = max(TOP + cv.map_h, TOP + 20 + legend_h)
+    heading_title = title if title is not None else f"map {m.name}"
+    head = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{_f(width)}" height="{_f(height)}"'
+        f' viewBox="0 0 {_f(width)} {_f(height)}" font-family="DejaVu Sans, Arial, sans-serif">',
+        f"<title>{escape(heading_title)}</title>",
+        f'<rect width="{_f(width)}" height="{_f(height)}" fill="#ffffff"/>',
+        _text(12, 26, heading_title, size=16, weight="bold"),
+    ]
+    return "\n".join(head + out + ["</svg>"]) + "\n"
+
+
+def _legend(x: float, y: float, traces: Sequence[Trace]) -> tuple[str, float]:
+    """The legend block at (x, y) and its height."""
+    out = ['<g class="legend">']
+    row = y
+
+    def heading(s: str) -> None:
+        nonlocal row
+        row += 20
+        out.append(_text(x, row, s, size=12, weight="bold"))
+        row += 6
+
+    heading("Floors")
+    for floor in FLOORS:
+        row += 17
+        out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
+                   ' stroke="#444" stroke-width="12" stroke-linecap="round"/>')
+        out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
+                   f' stroke="{FLOOR_COLORS[floor]}" stroke-width="9" stroke-linecap="round"/>')
+        out.append(_text(x + 40, row, floor))
+    heading("Wall pictures")
+    for pic in PICTURES:
+        row += 19
+        out.append(_picture_tag(x + 14, row - 4, PICTURE_LETTERS[pic], pic))
+        out.append(_text(x + 40, row, pic))
+    heading("Marks")
+    row += 21
+    out.append(f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="9" fill="#1b1b1b"/>'
+               + _text(x + 14, row, "n", size=11, anchor="middle", weight="bold", fill="#fff")
+               + _text(x + 40, row, "named position"))
+    row += 19
+    out.append(_diamond(x + 14, row - 4) + _text(x + 40, row, "object"))
+    row += 19
+    out.append(_text(x, row, "up = heading 0, right = 90", size=10, fill="#555"))
+    if traces:
+        heading("Routes")
+        for i, t in enumerate(traces):
+            row += 19
+            name = t.label or f"trace {i + 1}"
+            c = quoteattr(t.color)
+            out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
+                       f' stroke={c} stroke-width="3.5"/>'
+                       f'<circle cx="{_f(x)}" cy="{_f(row - 4)}" r="4" fill={c}/>')
+            out.append(_text(x + 40, row, _shorten(name, 22)))
+        row += 19
+        out.append(_text(x, row, "circle = start, arrow = end", size=10, fill="#555"))
+    out.append("</g>")
+    return "\n".join(out), row - y
+
+
+def _shorten(s: str, n: int) -> str:
+    return s if len(s) <= n else s[: n - 1] + "\u2026"
+
