@@ -1,0 +1,77 @@
+"""``marco-asp ablate``: the MARCO paper's Table 1 for the rule-module variants."""
+
+from __future__ import annotations
+
+HELP = "run rule-module variants over corpus files: success by rating bin, McNemar vs full"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("files", nargs="+", metavar="FILE", help="corpus files (.xml, .ccgsettrc)")
+    parser.add_argument("--maps", required=True, metavar="DIR",
+                        help="folder with the maps (map-grid.xml, map-l.xml, ...)")
+    parser.add_argument("--variants", metavar="A,B,...",
+                        help="variants to run (default: full, no_implicit_travel, no_implicit_turn,"
+                             " explicit_only); '+A,B' runs the defaults plus A and B")
+    parser.add_argument("--rules", metavar="DIR", help="folder of (edited) rule modules")
+    parser.add_argument("--jobs", type=int, default=None, metavar="N",
+                        help="parallel worker processes per variant (default: number of cores)")
+    parser.add_argument("--limit", type=int, default=None, metavar="N",
+                        help="only the first N instructions of each file (quick runs)")
+    parser.add_argument("--json", metavar="PATH", help="write table, significance and summaries")
+    parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
+    parser.add_argument("--plot", metavar="PATH.png", help="success against rating, per variant")
+    parser.add_argument("--save-runs", metavar="DIR", dest="save_runs",
+                        help="also write each variant's full evaluation report to DIR/VARIANT.json"
+                             " (input for marco-asp report)")
+    parser.add_argument("--follower", default="asp", metavar="NAME",
+                        help="follower to ablate (default: asp; stay/gold ignore variants)")
+
+
+def run(args) -> int:
+    import sys
+    from pathlib import Path
+
+    from ..ablation import (format_markdown, format_text, known_variants, parse_variants,
+                            run_ablation)
+    from ..atomic import write_json, write_text
+    from ..errors import MarcoError
+
+    if not Path(args.maps).is_dir():
+        raise MarcoError(f"--maps {args.maps}: no such folder")
+    for f in args.files:
+        if not Path(f).is_file():
+            raise MarcoError(f"{f}: no such corpus file")
+    if args.rules and not Path(args.rules).is_dir():
+        raise MarcoError(f"--rules {args.rules}: no such folder")
+    if args.jobs is not None and args.jobs < 1:
+        raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
+    if args.plot and not args.plot.lower().endswith(".png"):
+        raise MarcoError(f"--plot {args.plot}: want a .png path")
+    # check output folders before hours of solving, not after
+    for opt in ("json", "markdown", "plot"):
+        value = getattr(args, opt)
+        if value and not Path(value).resolve().parent.is_dir():
+            raise MarcoError(f"--{opt} {value}: folder {Path(value).parent} does not exist")
+    known = known_variants(args.rules) if args.follower == "asp" else None
+    variants = parse_variants(args.variants, known)
+
+    def progress(msg: str) -> None:
+        print(f"ablate: {msg}", file=sys.stderr, flush=True)
+
+    result = run_ablation(args.files, args.maps, variants, jobs=args.jobs, limit=args.limit,
+                          rules=args.rules, follower=args.follower, progress=progress,
+                          keep_reports=bool(args.save_runs))
+    full_reports = result.pop("full_reports", None)
+    print(format_text(result["table"]), end="")
+    if full_reports:
+        for name, report in full_reports.items():
+            write_json(Path(args.save_runs) / f"{name}.json", report)
+    if args.json:
+        write_json(args.json, result)
+    if args.markdown:
+        write_text(args.markdown, format_markdown(result["table"]))
+    if args.plot:
+        from ..plot import plot_ablation
+
+        plot_ablation(result["table"], args.plot)
+    return 0

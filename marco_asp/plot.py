@@ -1,0 +1,88 @@
+"""The rating plot: success against mean human rating per variant (the paper's Figure 5).
+
+One line per variant (and the human followers), one point per rating bin at the mean
+rating of the instructions in that bin, with standard-error bars.  Files without ratings
+(SAIL) have no bins: then the plot is a bar chart of overall success with the same bars.
+matplotlib runs headless (Agg); the PNG is written to a temporary file and renamed, so
+a failed plot never leaves half a file behind.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from .ablation import ALL, BINS, HUMAN
+from .atomic import write_bytes
+from .errors import MarcoError
+
+#: bin -> its centre, used when a bin has no mean rating recorded
+BIN_CENTRES = {"1-2.5": 1.75, "2.5-3.5": 3.0, "3.5-5": 4.25, "5-6": 5.5}
+
+
+def _x(row: Mapping) -> float:
+    """A bin's x position: the mean rating of its instructions, else the bin centre."""
+    return row["mean_rating"] if row["mean_rating"] is not None else BIN_CENTRES[row["bin"]]
+
+
+def _series(rows: Sequence[Mapping]) -> dict[str, list[Mapping]]:
+    out: dict[str, list[Mapping]] = {}
+    for r in rows:
+        out.setdefault(r["variant"], []).append(r)
+    return out
+
+
+def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None = None) -> Path:
+    """Draw the ablation table ``rows`` (from :func:`ablation_table`) into a PNG at ``path``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    if not rows:
+        raise MarcoError(f"{path}: nothing to plot (no ablation rows)")
+    series = _series(rows)
+    rated = any(r["bin"] != ALL and r["n"] for r in rows)
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+    try:
+        if rated:
+            for k, (name, rs) in enumerate(series.items()):
+                # a small sideways dodge per series keeps equal lines and bars apart
+                dodge = 0.04 * (k - (len(series) - 1) / 2)
+                pts = sorted(
+                    (_x(r) + dodge, 100 * r["success"], 100 * (r["se"] or 0.0))
+                    for r in rs if r["bin"] in BINS and r["n"])
+                if not pts:
+                    continue
+                xs, ys, es = zip(*pts)
+                style = dict(color="black", linestyle="--", marker="s") if name == HUMAN \
+                    else dict(marker="o")
+                ax.errorbar(xs, ys, yerr=es, capsize=3, label=name, **style)
+            ax.set_xlabel("mean human rating of the instructions (bin mean)")
+            ax.set_xlim(1, 6)
+            for edge in (2.5, 3.5, 5):
+                ax.axvline(edge, color="0.85", linewidth=0.8, zorder=0)
+        else:
+            names = [n for n, rs in series.items() if any(r["bin"] == ALL for r in rs)]
+            alls = [next(r for r in series[n] if r["bin"] == ALL) for n in names]
+            ax.bar(range(len(names)), [100 * (r["success"] or 0) for r in alls],
+                   yerr=[100 * (r["se"] or 0) for r in alls], capsize=4,
+                   color=["0.4" if n == HUMAN else "C0" for n in names])
+            ax.set_xticks(range(len(names)), names, rotation=20, ha="right")
+            ax.set_xlabel("variant (no ratings in these files: overall success)")
+        ax.set_ylabel("success (%)")
+        ax.set_ylim(0, 104)
+        ax.grid(axis="y", color="0.9")
+        ax.set_title(title or ("Success by instruction rating" if rated else "Overall success")
+                     + " (error bars: standard error)")
+        if rated:
+            ax.legend(loc="lower right", fontsize="small", framealpha=0.9)
+        fig.tight_layout()
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png")
+        write_bytes(path, buf.getvalue())
+    finally:
+        plt.close(fig)
+    return path
