@@ -109,17 +109,19 @@ def _run_one(job: tuple[int, int]) -> tuple[int, dict]:
     start = Pose(ins.start, heading)
     task = Task(instruction=ins, map=_STATE["maps"][ins.map], start=start)
     t0 = time.perf_counter()
+    crashed = False
     try:
         outcome = _STATE["follower"].follow(task)
         if not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose):
             raise TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     except Exception as exc:  # one broken run must not end the evaluation
-        outcome = Outcome(final=start, error=_one_line(exc))
+        # a crash is a failure even where the start happens to be the target
+        outcome, crashed = Outcome(final=start, error=_one_line(exc)), True
     ms = (time.perf_counter() - t0) * 1000.0
     return index, {
         "start": _pose_list(start),
         "final": _pose_list(outcome.final),
-        "success": is_success(ins, start, outcome.final),
+        "success": not crashed and is_success(ins, start, outcome.final),
         "declared": bool(outcome.declared),
         "error": outcome.error,
         "actions": list(outcome.actions),
