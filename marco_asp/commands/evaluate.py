@@ -50,6 +50,10 @@ def run(args) -> int:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.time_limit is not None and args.time_limit <= 0:
         raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
+    for out in (args.json, args.markdown):
+        # checked before the (possibly long) run, not after it
+        if out and not Path(out).resolve().parent.is_dir():
+            raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
     report = evaluate_files(args.files, args.maps, follower=args.follower,
                             options=follower_options(args), jobs=args.jobs, limit=args.limit)
     print(format_tables(report))
