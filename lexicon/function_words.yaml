@@ -1,0 +1,52 @@
+# Words that carry no route content of their own: the grammar reads the tag, not the word.
+category: DET
+concepts:
+  the: [the, teh, th, a, an, this, that, these, those, its, their, another, antoher, any,
+        each, some, same, other, said]
+---
+category: POSN
+concepts:
+  position: [position, pos, postion, postition, positon, spot number, location number]
+---
+category: PRON
+concepts:
+  it: [it, itself, there, here, them, they, one, which, that one, this one]
+  you: [you, your, yourself, yours, i, me, we, u, he, she]
+---
+category: CONJ
+concepts:
+  and: [and, plus, but, also, as well as, along with, or, nor, while]
+  then: [then, next, now, afterwards, after that, and then, once there, once here, from there,
+         from here, from that point, at that point, thereafter]
+---
+category: BE
+concepts:
+  be: [is, are, be, am, was, were, been, being, s, will, should, would, could, can, may,
+       might, must, shall, ll, re, do, does, did, done, appear, appears, seem, seems, become,
+       has to, have to, need to, want to, going to, now, also, still, then be]
+---
+category: NEG
+concepts:
+  "no": ["no", not, nothing, none, without, never, doesn, don, isn, aren, t go, cannot,
+         empty, blank, vacant, no longer]
+---
+category: MOD
+concepts:
+  long: [long, longer, longest, longetr, short, shorter, shortest, big, small, large, wide,
+         narrow, winding, curving, twisting, perpendicular, intersecting, side, main, whole,
+         entire, only, new, previous, same, far, very, lovely,
+         dark, bright, solid, pretty, colored, coloured, patterned, painted, hexagon,
+         dotted, normal, regular, tall, open, visible, sure, certain,
+         directly, exactly, just, all, about, roughly, approximately]
+---
+category: FILL
+concepts:
+  filler: [please, okay, ok, well, so, again, too, however, though, although, maybe, probably,
+           believe, think, guess, hopefully, regardless, of course, perspective, able,
+           possible, really, actually, quite, still, almost, sure, certain, way, ways,
+           direction, directions, choice, choices, option, options, thing, things, something,
+           for, as, like, kind, sort, either, even, just, which, whose, who, what,
+           many, more, much, most, less, total, click, series, together, brings, leads, lead,
+           intersects, intersected, intersecting, crosses, form, forms, located,
+           standing, sitting, hanging, hang, visible, distance, middle, top, bottom, stem,
+           is at, off of, out, up, let, lets, let s, yes]

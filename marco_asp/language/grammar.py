@@ -1,0 +1,40 @@
+"""Verb-argument structure: a cascade of nltk chunk grammars over the lexicon's tags.
+
+Stage NP groups determiners, counts, modifiers and nouns ("the second red brick hall");
+stage DIRP a counted direction ("the second left"); stage PP a condition word with its
+object ("until the end", "to your left"); stage VP a verb with the arguments after it.
+What is left at top level (conditions before the verb, "you should see ...", bare
+phrases) is read by :mod:`.frames`.
+"""
+
+from __future__ import annotations
+
+import functools
+
+from .lexicon import Token
+
+GRAMMAR = r"""
+NP:   {<DET>?<ORD|NUM>?<MOD|NEG>*<FLOOR|FLOORN|PATH|PLACE|OBJ|PIC|PICN|UNIT|MOD>*<FLOOR|FLOORN|PATH|PLACE|OBJ|PIC|PICN|UNIT>}
+      {<POSN><NUM|ORD>?}
+      {<NUM><POSN>}
+DIRP: {<DET>?<ORD|NUM>?<DIR>}
+PP:   {<PREP>+<DET>?<NP|DIRP|SIDE|PRON|NUM>}
+      {<SIDE>}
+VP:   {<VERB><PRON>?<DIRP|NP|PP|TIMES|NUM|ENDPHRASE|TEEPHRASE>*}
+"""
+
+
+@functools.lru_cache(maxsize=1)
+def parser():
+    import nltk  # heavy: imported on first use
+
+    return nltk.RegexpParser(GRAMMAR)
+
+
+def chunk(tokens: list[Token]):
+    """The chunk tree of a tagged clause; leaves are (index, category) pairs."""
+    if not tokens:
+        import nltk
+
+        return nltk.Tree("S", [])
+    return parser().parse([(str(i), t.cat) for i, t in enumerate(tokens)])
