@@ -1,0 +1,15 @@
+%*
+infer_turn.lp -- implicit Turn before a Travel.
+
+Models:  "Go down the brick hallway" said to a follower not facing it needs a Turn
+         first; so does any travel that cannot go on from the current heading.
+         The module offers a turn in place to any heading with an open path in
+         front, at a cost, so the optimiser turns only when that meets more of what
+         was said (the path, the until-view, the count) than going straight on.
+Reads:   step/2, pose/2, heading/1, dirsee/4, rel/3.
+Defines: imp(K,P,H,P,H2,implicit_turn), penalty(K,implicit_turn,1).
+*%
+
+imp(K,P,H,P,H2,implicit_turn) :- step(K,travel), pose(P,H), rel(H,R,H2), R != front,
+                                 dirsee(P,H,R,path).
+penalty(K,implicit_turn,1) :- impl(K,_,_,implicit_turn).

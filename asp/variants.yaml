@@ -1,0 +1,17 @@
+# Named module sets: which rule files under asp/ a solve loads.  Edit freely; a user's
+# --rules DIR may hold its own variants.yaml whose entries add to or replace these.
+# A variant lists modules by file stem; `base: NAME` plus `without: [...]` derives one.
+# The static modules (world, perception) are grounded once per map.
+full:
+  modules: [defined, world, perception, views, steps, cas_turn, cas_travel,
+            cas_conditions, verify, infer_turn, infer_travel, explore, recover,
+            prefer, show]
+no_implicit_travel:
+  base: full
+  without: [infer_travel]
+no_implicit_turn:
+  base: full
+  without: [infer_turn]
+explicit_only:
+  base: full
+  without: [infer_travel, infer_turn, explore]
