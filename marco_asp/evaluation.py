@@ -8,10 +8,21 @@ Protocol (``../shared/corpus/README.md``):
 - paragraph: success when the final place is the intended destination ``end``; the
   four start headings are always run and the item scores the mean.
 
-:func:`evaluate_files` returns the JSON report (documented in the module's callers and
-in ``marco-asp evaluate --help``); :func:`summary_rows` recomputes its tables from any
-subset of its ``items`` (the ablation study uses that), :func:`format_tables` and
-:func:`format_markdown` print them.
+:func:`evaluate_files` returns the JSON report that ``marco-asp evaluate --json`` writes::
+
+    {"follower": NAME, "options": {...}, "files": [PATH, ...],
+     "summary":     [{"task", "map", "n", "success"}, ...],        map "grid" | "l" | "all"
+     "by_director": [{"task", "map", "director", "n", "success"}, ...],
+     "by_rating":   [{"task", "map", "bin", "n", "success", "human_success"}, ...],
+     "timing": {"wall_s", "single": {"median_ms", "p95_ms", "n"}, "paragraph": {...}},
+     "items": [{"id", "task", "map", "director", "file", "text", "rating",
+                "human_success", "start": [x, y, h|-1], "target": [x, y] | [x, y, h],
+                "success": mean over runs, "gold_path": [[x, y, h], ...],
+                "runs": [{"start", "final", "success", "declared", "error",
+                          "actions", "details", "ms"}, ...]}, ...]}
+
+:func:`summary_rows` recomputes the three tables from any subset of ``items`` (the
+ablation study uses that); :func:`format_tables` and :func:`format_markdown` print them.
 """
 
 from __future__ import annotations
