@@ -1,0 +1,126 @@
+"""The ASP follower: front end -> instruction facts -> clingo plan -> simulated walk.
+
+Options (from the command line): ``variant`` (default full), ``without`` (modules to
+drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
+``time_limit`` (seconds per solve), ``cache`` (False to bypass the result cache).
+A planner is built once per map and reused; parses are cached by text.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from ..cache import default_cache
+from ..executor import execute
+from ..planner import Plan, Planner
+from . import Follower, Outcome, Task
+
+
+@lru_cache(maxsize=512)
+def _parse(text: str):
+    from ..language import parse_text
+
+    return parse_text(text)
+
+
+def plan_lines(plan: Plan, sentences: dict[int, str] | None = None) -> list[str]:
+    """The plan, readably: per sentence its steps, with implicit phases marked."""
+    lines: list[str] = []
+    current = None
+    for st in plan.steps:
+        if st.sentence != current:
+            current = st.sentence
+            text = (sentences or {}).get(st.sentence, "")
+            lines.append(f"sentence {st.sentence} (reading {st.reading}): {text}".rstrip(": "))
+        if st.inferred:
+            lines.append(f"  [{st.inferred}] {st.begin} -> {st.mid}")
+        what = st.kind + (f" {st.direction}" if st.direction else "")
+        flags = []
+        if st.skipped:
+            flags.append("skipped")
+        if st.relaxed:
+            flags.append("relaxed")
+        if st.unmet:
+            flags.append("unmet: " + ", ".join(st.unmet))
+        lines.append(f"  {what}: {st.mid} -> {st.end}" + (f"  ({'; '.join(flags)})" if flags else ""))
+    return lines
+
+
+class AspFollower(Follower):
+    name = "asp"
+
+    def __init__(self, **options):
+        super().__init__(**options)
+        self.variant = options.get("variant") or "full"
+        self.without = tuple(options.get("without") or ())
+        self.rules = options.get("rules")
+        self.mode = options.get("mode") or "joint"
+        self.time_limit = float(options.get("time_limit") or 10.0)
+        self.cache = default_cache() if options.get("cache", True) else None
+        self._planners: dict[str, Planner] = {}
+
+    def planner(self, m) -> Planner:
+        key = m.source or m.name
+        if key not in self._planners:
+            self._planners[key] = Planner(m, self.variant, self.without, self.rules,
+                                          self.time_limit)
+        return self._planners[key]
+
+    def follow(self, task: Task) -> Outcome:
+        planner = self.planner(task.map)
+        text = instruction_text(task.instruction)
+        key = None
+        if self.cache is not None:
+            key = self.cache.run_key(text=text, map=task.map, start=task.start, mode=self.mode,
+                                     rule_files=planner.files, time_limit=self.time_limit)
+            hit = self.cache.get(key)
+            if hit is not None:
+                return outcome_from_dict(hit)
+        outcome = self.follow_text(planner, text, task.start)
+        if key is not None and not outcome.error:
+            self.cache.put(key, outcome_to_dict(outcome))
+        return outcome
+
+    def follow_text(self, planner: Planner, text: str, start) -> Outcome:
+        parsed = _parse(text)
+        facts = parsed.facts()
+        plan = planner.solve(facts, start, self.mode)
+        sentences = {s.index: s.text for s in parsed.sentences}
+        details = {
+            "facts": facts,
+            "status": plan.status,
+            "plan": plan_lines(plan, sentences),
+            "skipped": [st.term for st in plan.steps if st.skipped],
+            "unmet": [f"{st.term}:{c}" for st in plan.steps for c in st.unmet],
+            "inferred": [f"{st.term}:{st.inferred}" for st in plan.steps if st.inferred],
+            "warnings": list(parsed.warnings),
+            "cost": plan.cost,
+            "ground_ms": round(plan.ground_ms, 2),
+            "solve_ms": round(plan.solve_ms, 2),
+        }
+        if not plan.ok:
+            return Outcome(final=start, error=f"no plan: {plan.reason}", details=details)
+        ex = execute(planner.map, plan, start)
+        return Outcome(final=ex.final, actions=ex.actions, declared=ex.declared,
+                       error=ex.error, details=details)
+
+
+def instruction_text(ins) -> str:
+    """The text to follow; Oracle paragraphs come as sentences without full stops."""
+    if len(ins.sentences) > 1:
+        return ". ".join(s.strip().rstrip(".") for s in ins.sentences) + "."
+    return ins.text
+
+
+def outcome_to_dict(o: Outcome) -> dict:
+    return {"final": [o.final.place[0], o.final.place[1], o.final.heading],
+            "actions": o.actions, "declared": o.declared, "error": o.error,
+            "details": o.details}
+
+
+def outcome_from_dict(d: dict) -> Outcome:
+    from ..simulator import Pose
+
+    x, y, h = d["final"]
+    return Outcome(final=Pose((x, y), h), actions=d["actions"], declared=d["declared"],
+                   error=d["error"], details=d["details"])
