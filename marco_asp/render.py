@@ -6,7 +6,8 @@ floor; each segment's wall picture is a small lettered tag beside its middle (B
 butterfly, F fish, T tower); objects are labelled diamonds at their places; named
 positions are numbered discs.  Each trace is a polyline through the places it visits,
 shifted a few pixels per trace so that routes sharing a hall stay apart, with a circle
-at its first pose and an arrow (final heading known) or a square (unknown) at its last.
+(a ring) at its first pose and an arrow (final heading known) or a square ring
+(unknown) at its last.
 """
 
 from __future__ import annotations
@@ -136,28 +137,35 @@ def _diamond(x: float, y: float, r: float = 5) -> str:
 
 
 def _arrow(x: float, y: float, heading: int, color_attr: str) -> str:
-    """A triangle centred on (x, y) pointing along ``heading`` (colour: a quoted attribute)."""
+    """A triangle just ahead of (x, y) pointing along ``heading``, leaving the place's
+    position disc visible (colour: a quoted attribute)."""
     dx, dy = STEP[heading]
     px_, py_ = -dy, dx  # perpendicular
-    tip = (x + dx * 10, y + dy * 10)
-    b1 = (x - dx * 6 + px_ * 7, y - dy * 6 + py_ * 7)
-    b2 = (x - dx * 6 - px_ * 7, y - dy * 6 - py_ * 7)
+    tip = (x + dx * 24, y + dy * 24)
+    b1 = (x + dx * 11 + px_ * 7, y + dy * 11 + py_ * 7)
+    b2 = (x + dx * 11 - px_ * 7, y + dy * 11 - py_ * 7)
     pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (tip, b1, b2))
     return f'<polygon class="end" points="{pts}" fill={color_attr} stroke="#fff" stroke-width="1.5"/>'
 
 
 def _marks(t: Trace, start: tuple[float, float], end: tuple[float, float]) -> str:
-    """A trace's start circle and its end arrow (final heading) or square (unknown)."""
+    """A trace's start ring and its end arrow (final heading) or square ring (unknown).
+
+    Rings rather than discs, so that a named position under them stays readable."""
     c = quoteattr(t.color)
     (sx, sy), (ex, ey) = start, end
-    parts = [f'<g class="trace-marks"><circle class="start" cx="{_f(sx)}" cy="{_f(sy)}" r="6.5"'
-             f' fill={c} stroke="#fff" stroke-width="2"/>']
+    parts = ['<g class="trace-marks">',
+             f'<circle cx="{_f(sx)}" cy="{_f(sy)}" r="16" fill="none" stroke="#fff"'
+             ' stroke-width="5"/>',
+             f'<circle class="start" cx="{_f(sx)}" cy="{_f(sy)}" r="16" fill="none"'
+             f' stroke={c} stroke-width="3"/>']
     h_end = t.poses[-1][2]
     if h_end in HEADINGS:
         parts.append(_arrow(ex, ey, h_end, c))
     else:
-        parts.append(f'<rect class="end" x="{_f(ex - 6)}" y="{_f(ey - 6)}" width="12"'
-                     f' height="12" fill={c} stroke="#fff" stroke-width="1.5"/>')
+        box = f'x="{_f(ex - 15)}" y="{_f(ey - 15)}" width="30" height="30"'
+        parts.append(f'<rect {box} fill="none" stroke="#fff" stroke-width="5"/>')
+        parts.append(f'<rect class="end" {box} fill="none" stroke={c} stroke-width="3"/>')
     return "".join(parts) + "</g>"
 
 
@@ -335,10 +343,11 @@ def _legend(x: float, y: float, traces: Sequence[Trace]) -> tuple[str, float]:
             c = quoteattr(t.color)
             out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
                        f' stroke={c} stroke-width="3.5"/>'
-                       f'<circle cx="{_f(x)}" cy="{_f(row - 4)}" r="4" fill={c}/>')
+                       f'<circle cx="{_f(x)}" cy="{_f(row - 4)}" r="5" fill="#fff" stroke={c}'
+                       ' stroke-width="2.5"/>')
             out.append(_text(x + 40, row, _shorten(name, 22)))
         row += 19
-        out.append(_text(x, row, "circle = start, arrow = end", size=10, fill="#555"))
+        out.append(_text(x, row, "ring = start, arrow = end heading", size=10, fill="#555"))
     out.append("</g>")
     return "\n".join(out), row - y
 
