@@ -1,0 +1,439 @@
+"""Error analysis: one self-contained HTML page listing the failures of an evaluation run.
+
+Input is the JSON report of ``marco-asp evaluate`` (or one of ``ablate --save-runs``).
+For every instruction with a failed run the page shows the text, the instruction facts,
+each failed run's plan with the implicit actions marked, and the map with the gold
+path and the follower's paths drawn (via :func:`marco_asp.render.render_svg`).  A table
+of the most frequent failure kinds heads the page; select boxes filter by director,
+map and failure kind.  No server and no network: CSS, JS and SVG are inline.
+
+Failure kinds are read off the run record alone (see :func:`failure_kinds`): a run
+gets one *outcome* kind (why it ended where it did) and any number of *symptom* kinds
+(what the follower reported skipping or leaving unmet on the way).
+"""
+
+from __future__ import annotations
+
+import html
+import json
+from collections import Counter
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from . import PROJECT_ROOT
+from .errors import MarcoError
+
+# outcome kinds (exactly one per failed run)
+NO_PLAN = "no plan"
+ILLEGAL = "illegal move"
+ERROR = "error"
+WRONG_HEADING = "right place, wrong heading"
+STAYED = "stayed"
+OVERSHOT = "passed the target"
+WRONG_PLACE = "wrong place"
+# symptom kinds (zero or more)
+SKIPPED = "skipped step"
+UNMET = "unmet condition"
+OUTCOME_KINDS = (NO_PLAN, ILLEGAL, ERROR, WRONG_HEADING, STAYED, OVERSHOT, WRONG_PLACE)
+KIND_HELP = {
+    NO_PLAN: "the solver found no plan (unsatisfiable or timed out)",
+    ILLEGAL: "the plan tried a move the simulator refused (e.g. into a wall)",
+    ERROR: "the follower failed with an error",
+    WRONG_HEADING: "single sentence: ended at the right place facing the wrong way",
+    STAYED: "never moved from the start place",
+    OVERSHOT: "went through the target place but ended elsewhere",
+    WRONG_PLACE: "moved, but never reached the target place",
+    SKIPPED: "the follower skipped part of the instruction (details.skipped)",
+    UNMET: "a condition of the instruction did not hold (details.unmet)",
+}
+
+GOLD_COLOR = "#111111"
+RUN_COLORS = ("#d62728", "#8e44ad", "#ff7f0e", "#17becf")
+#: instructions whose map is drawn; the rest are listed without a picture (page size)
+DEFAULT_MAX_PICTURES = 500
+
+
+# -- reading the run ---------------------------------------------------------------
+
+
+def load_run(path: str | Path) -> dict:
+    """Read and check an evaluation JSON report; MarcoError naming file and item if not one."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
+    except ValueError as exc:
+        raise MarcoError(f"{path}: not JSON: {exc}") from None
+    if not isinstance(data, dict) or not isinstance(data.get("items"), list):
+        raise MarcoError(f"{path}: not an evaluation report (no 'items' list; "
+                         "an ablation's per-variant runs come from ablate --save-runs)")
+    for i, item in enumerate(data["items"]):
+        where = f"{path}: items[{i}]"
+        if not isinstance(item, dict):
+            raise MarcoError(f"{where}: not an object")
+        for key in ("id", "map", "runs"):
+            if key not in item:
+                raise MarcoError(f"{where}: missing '{key}'")
+        if not isinstance(item["runs"], list):
+            raise MarcoError(f"{where} ({item['id']}): 'runs' is not a list")
+        for j, run in enumerate(item["runs"]):
+            if not isinstance(run, dict) or "success" not in run or "final" not in run:
+                raise MarcoError(f"{where} ({item['id']}): runs[{j}]: want success and final")
+            for k, a in enumerate(run.get("actions") or ()):
+                if not isinstance(a, dict) or not _is_pose(a.get("from")):
+                    raise MarcoError(f"{where} ({item['id']}): runs[{j}].actions[{k}]:"
+                                     " want {action, from: [x, y, h], ...}")
+            if not _is_pose(run["final"]):
+                raise MarcoError(f"{where} ({item['id']}): runs[{j}].final is not [x, y, h]")
+    return data
+
+
+def _is_pose(value) -> bool:
+    return (isinstance(value, list) and len(value) == 3
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in value))
+
+
+# -- failure kinds -------------------------------------------------------------------
+
+
+def _places_passed(run: Mapping) -> list[tuple[int, int]]:
+    return [tuple(a["from"][:2]) for a in run.get("actions") or ()]
+
+
+def failure_kinds(item: Mapping, run: Mapping) -> list[str]:
+    """The kinds of a failed run: its outcome kind first, then its symptoms."""
+    kinds: list[str] = []
+    error = run.get("error")
+    final = tuple(run["final"])
+    start = tuple(run.get("start") or item.get("start") or final)
+    target = item.get("target") or []
+    moved = any(a.get("action") == "forward" for a in run.get("actions") or ())
+    if error:
+        low = str(error).lower()
+        if low.startswith("no plan") or "unsatisfiable" in low:
+            kinds.append(NO_PLAN)
+        elif "illegal" in low or "into a wall" in low:
+            kinds.append(ILLEGAL)
+        else:
+            kinds.append(ERROR)
+    elif (item.get("task") == "single" and len(target) == 3
+          and final[:2] == tuple(target[:2]) and final[2] != target[2]):
+        kinds.append(WRONG_HEADING)
+    elif not moved and final[:2] == start[:2]:
+        kinds.append(STAYED)
+    elif len(target) >= 2 and tuple(target[:2]) in _places_passed(run)[1:]:
+        kinds.append(OVERSHOT)
+    else:
+        kinds.append(WRONG_PLACE)
+    details = run.get("details") or {}
+    if details.get("skipped"):
+        kinds.append(SKIPPED)
+    if details.get("unmet"):
+        kinds.append(UNMET)
+    return kinds
+
+
+def failures(report: Mapping) -> list[tuple[dict, list[tuple[dict, list[str]]]]]:
+    """(item, [(failed run, kinds)]) for every item with at least one failed run."""
+    out = []
+    for item in report.get("items", ()):
+        failed = [(run, failure_kinds(item, run)) for run in item["runs"] if not run["success"]]
+        if failed:
+            out.append((item, failed))
+    return out
+
+
+def kind_counts(failed: Sequence) -> list[tuple[str, int, int]]:
+    """(kind, failed runs, instructions) by decreasing number of runs."""
+    runs: Counter = Counter()
+    items: Counter = Counter()
+    for _item, fr in failed:
+        seen = set()
+        for _run, kinds in fr:
+            runs.update(kinds)
+            seen.update(kinds)
+        items.update(seen)
+    return sorted(((k, runs[k], items[k]) for k in runs), key=lambda t: (-t[1], t[0]))
+
+
+def off_route_sentence(item: Mapping, run: Mapping) -> tuple[int | None, list[int]] | None:
+    """Where the run first left the gold route: (sentence index or None, place), if it did."""
+    gold = {tuple(p[:2]) for p in item.get("gold_path") or ()}
+    if not gold:
+        return None
+    for a in run.get("actions") or ():
+        if a.get("action") != "forward":
+            continue
+        from .maps import STEP
+
+        x, y, h = a["from"]
+        dx, dy = STEP.get(h % 360, (0, 0))
+        if (x + dx, y + dy) not in gold:
+            return a.get("sentence"), [x, y]
+    return None
+
+
+# -- finding the maps --------------------------------------------------------------------
+
+
+def resolve_maps_dir(report: Mapping, given: str | Path | None) -> Path:
+    """``--maps`` if given; else beside the report's corpus files; else the shared corpus."""
+    if given is not None:
+        d = Path(given)
+        if not d.is_dir():
+            raise MarcoError(f"--maps {given}: no such folder")
+        return d
+    candidates = []
+    for f in report.get("files") or ():
+        p = Path(str(f))
+        candidates += [p.parent / "maps", p.parent.parent / "sail" / "maps"]
+    candidates += [Path("../shared/corpus/sail/maps"),
+                   PROJECT_ROOT.parent / "shared" / "corpus" / "sail" / "maps"]
+    for d in candidates:
+        if d.is_dir():
+            return d
+    raise MarcoError("no maps folder found beside the report's corpus files or in "
+                     "../shared/corpus/sail/maps: give --maps DIR")
+
+
+# -- the page ------------------------------------------------------------------------------
+
+
+def _e(value) -> str:
+    return html.escape("" if value is None else str(value), quote=True)
+
+
+def _pose(p) -> str:
+    if not p:
+        return "?"
+    return "(" + ", ".join(str(v) for v in p) + ")"
+
+
+def _slug(kind: str) -> str:
+    return kind.replace(",", "").replace(" ", "-")
+
+
+def _svg_inline(svg: str) -> str:
+    # an inline <svg> in HTML must not carry the XML declaration
+    if svg.startswith("<?xml"):
+        svg = svg.split("?>", 1)[1].lstrip()
+    return svg
+
+
+def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
+    from .maps import find_map
+    from .render import Trace, render_svg
+
+    name = str(item["map"])
+    if name not in maps:
+        maps[name] = find_map(name, maps_dir)
+    traces = []
+    gold = [tuple(p) for p in item.get("gold_path") or ()]
+    if gold:
+        traces.append(Trace(poses=gold, label="gold path", color=GOLD_COLOR))
+    for n, (run, _kinds) in enumerate(failed):
+        poses = [tuple(a["from"]) for a in run.get("actions") or ()] + [tuple(run["final"])]
+        traces.append(Trace(poses=poses, label=f"follower from {_pose(run.get('start'))}",
+                            color=RUN_COLORS[n % len(RUN_COLORS)]))
+    return _svg_inline(render_svg(maps[name], traces, title=f"{item['id']} on {maps[name].name}"))
+
+
+def _actions_table(run: Mapping) -> str:
+    actions = run.get("actions") or []
+    if not actions:
+        return '<p class="muted">no actions</p>'
+    rows = []
+    for i, a in enumerate(actions, 1):
+        implicit = a.get("implicit")
+        cls = ' class="implicit"' if implicit else ""
+        mark = f'<span class="tag imp">implicit: {_e(implicit)}</span>' if implicit else ""
+        sent = "" if a.get("sentence") is None else _e(a["sentence"])
+        rows.append(f"<tr{cls}><td>{i}</td><td>{_e(a.get('action'))}</td>"
+                    f"<td>{_e(_pose(a.get('from')))}</td><td>{sent}</td><td>{mark}</td></tr>")
+    return ('<table class="acts"><thead><tr><th>#</th><th>action</th><th>from</th>'
+            "<th>sentence</th><th></th></tr></thead><tbody>" + "".join(rows) + "</tbody></table>")
+
+
+def _plan(run: Mapping) -> str:
+    plan = (run.get("details") or {}).get("plan")
+    if not plan:
+        return ""
+    lines = []
+    for step in plan:
+        text = step if isinstance(step, str) else json.dumps(step)
+        cls = ' class="implicit"' if "implicit" in text else ""
+        lines.append(f"<li{cls}>{_e(text)}</li>")
+    return '<div class="plan"><b>plan</b><ol>' + "".join(lines) + "</ol></div>"
+
+
+def _list_block(title: str, values) -> str:
+    if not values:
+        return ""
+    items = "".join(f"<li>{_e(v if isinstance(v, str) else json.dumps(v))}</li>" for v in values)
+    return f'<div class="lst"><b>{_e(title)}</b><ul>{items}</ul></div>'
+
+
+def _run_block(n: int, item: Mapping, run: Mapping, kinds: list[str]) -> str:
+    color = RUN_COLORS[n % len(RUN_COLORS)]
+    tags = "".join(f'<span class="tag k-{_e(_slug(k))}">{_e(k)}</span>' for k in kinds)
+    off = off_route_sentence(item, run)
+    off_txt = ""
+    if off:
+        sent, place = off
+        where = f"at {_pose(place)}" + ("" if sent is None else f" (sentence {_e(sent)})")
+        off_txt = f'<div class="muted">left the gold route {where}</div>'
+    err = f'<div class="err">{_e(run.get("error"))}</div>' if run.get("error") else ""
+    details = run.get("details") or {}
+    return (f'<div class="run"><div class="runhead"><span class="swatch" style="background:'
+            f'{color}"></span>start {_e(_pose(run.get("start")))} &rarr; final '
+            f'{_e(_pose(run.get("final")))} {tags}'
+            f'{" <span class=muted>(declared goal)</span>" if run.get("declared") else ""}'
+            f"</div>{err}{off_txt}"
+            + _actions_table(run) + _plan(run)
+            + _list_block("skipped", details.get("skipped"))
+            + _list_block("unmet", details.get("unmet")) + "</div>")
+
+
+def _item_block(item: Mapping, failed, picture: str | None) -> str:
+    kinds = sorted({k for _r, ks in failed for k in ks})
+    facts = None
+    for run, _k in failed:
+        facts = (run.get("details") or {}).get("facts") or facts
+    rating = item.get("rating")
+    meta = [f"{_e(item.get('task', ''))}", f"map {_e(item['map'])}",
+            f"director {_e(item.get('director', ''))}",
+            f"start {_e(_pose(item.get('start')))}", f"target {_e(_pose(item.get('target')))}",
+            f"success {100 * float(item.get('success') or 0):.0f}%"]
+    if rating is not None:
+        meta.append(f"rating {float(rating):.2f}")
+    if item.get("human_success") is not None:
+        meta.append(f"humans {100 * float(item['human_success']):.0f}%")
+    facts_html = (f'<details><summary>facts</summary><pre>{_e(facts)}</pre></details>'
+                  if facts else '<p class="muted">no facts recorded</p>')
+    if picture is not None:
+        pic = (f'<details class="map"><summary>map with gold (black) and follower paths'
+               f'</summary><template>{picture}</template></details>')
+    else:
+        pic = '<p class="muted">map not drawn (picture limit; see --max-pictures)</p>'
+    return (f'<section class="item" data-director="{_e(item.get("director", ""))}"'
+            f' data-map="{_e(item["map"])}" data-kinds="{_e("|".join(kinds))}">'
+            f'<h3>{_e(item["id"])}</h3><div class="meta">{" &middot; ".join(meta)}</div>'
+            f'<blockquote>{_e(item.get("text", ""))}</blockquote>{facts_html}'
+            + "".join(_run_block(n, item, r, k) for n, (r, k) in enumerate(failed))
+            + pic + "</section>")
+
+
+CSS = """
+body{font-family:system-ui,Arial,sans-serif;margin:1.5em;color:#222;max-width:1100px}
+h1{font-size:1.4em} h3{margin:.2em 0;font-size:1.05em}
+table{border-collapse:collapse} td,th{border:1px solid #ccc;padding:2px 8px;text-align:left}
+th{background:#f3f3f3} .num{text-align:right}
+.item{border:1px solid #ddd;border-radius:6px;padding:.6em 1em;margin:1em 0}
+.meta,.muted{color:#666;font-size:.9em}
+blockquote{background:#f8f8f0;border-left:4px solid #cc9;margin:.5em 0;padding:.4em .8em}
+pre{background:#f4f4f4;padding:.5em;overflow:auto;max-height:24em;font-size:.85em}
+.run{border-top:1px dashed #ccc;margin-top:.5em;padding-top:.4em}
+.swatch{display:inline-block;width:.9em;height:.9em;border-radius:2px;vertical-align:middle}
+.tag{display:inline-block;background:#eee;border-radius:3px;padding:0 5px;margin-left:4px;
+  font-size:.85em} .tag.imp{background:#fde8b0}
+tr.implicit td,li.implicit{background:#fff4d6}
+.acts td{font-size:.85em;padding:1px 6px}
+.err{color:#a00;font-family:monospace;font-size:.9em}
+#filters{position:sticky;top:0;background:#fff;padding:.5em 0;border-bottom:1px solid #ddd}
+#kinds td a{cursor:pointer;color:#0645ad}
+"""
+
+JS = """
+(function(){
+  var sel = {director: document.getElementById('f-director'),
+             map: document.getElementById('f-map'), kind: document.getElementById('f-kind')};
+  var items = Array.prototype.slice.call(document.querySelectorAll('section.item'));
+  function apply(){
+    var d = sel.director.value, m = sel.map.value, k = sel.kind.value, shown = 0;
+    items.forEach(function(it){
+      var ok = (!d || it.dataset.director === d) && (!m || it.dataset.map === m) &&
+               (!k || it.dataset.kinds.split('|').indexOf(k) >= 0);
+      it.style.display = ok ? '' : 'none';
+      if (ok) shown++;
+    });
+    document.getElementById('shown').textContent = shown;
+  }
+  Object.keys(sel).forEach(function(k){ sel[k].addEventListener('change', apply); });
+  Array.prototype.forEach.call(document.querySelectorAll('#kinds a[data-kind]'), function(a){
+    a.addEventListener('click', function(){ sel.kind.value = a.dataset.kind; apply(); });
+  });
+  // draw a map only when its box is opened: hundreds of inline SVGs slow a page down
+  Array.prototype.forEach.call(document.querySelectorAll('details.map'), function(d){
+    d.addEventListener('toggle', function(){
+      var t = d.querySelector('template');
+      if (d.open && t) { d.appendChild(t.content.cloneNode(true)); t.remove(); }
+    });
+  });
+  apply();
+})();
+"""
+
+
+def _select(ident: str, label: str, values: Sequence[str]) -> str:
+    opts = "".join(f'<option value="{_e(v)}">{_e(v)}</option>' for v in values)
+    return (f'<label>{_e(label)} <select id="{ident}"><option value="">all</option>'
+            f"{opts}</select></label> ")
+
+
+def build_html(report: Mapping, maps_dir: Path, source: str = "",
+               max_pictures: int | None = DEFAULT_MAX_PICTURES) -> str:
+    """The whole page as text."""
+    failed = failures(report)
+    n_runs = sum(len(it["runs"]) for it in report.get("items", ()))
+    n_failed = sum(len(fr) for _it, fr in failed)
+    counts = kind_counts(failed)
+    maps: dict = {}
+    blocks = []
+    for i, (item, fr) in enumerate(failed):
+        pic = _picture(item, fr, maps, maps_dir) if max_pictures is None or i < max_pictures \
+            else None
+        blocks.append(_item_block(item, fr, pic))
+    rows = "".join(
+        f'<tr><td><a data-kind="{_e(k)}">{_e(k)}</a></td><td class="num">{r}</td>'
+        f'<td class="num">{100 * r / n_failed:.1f}%</td><td class="num">{it}</td>'
+        f'<td class="muted">{_e(KIND_HELP.get(k, ""))}</td></tr>'
+        for k, r, it in counts)
+    directors = sorted({str(it.get("director", "")) for it, _ in failed})
+    map_names = sorted({str(it["map"]) for it, _ in failed})
+    kinds = [k for k, _r, _i in counts]
+    options = report.get("options") or {}
+    title = f"Failures of {report.get('follower', '?')}" + (
+        f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
+    files = ", ".join(str(f) for f in report.get("files") or ())
+    summary = (f"<p>{n_failed} failed runs of {n_runs}, in {len(failed)} of "
+               f"{len(report.get('items', ()))} instructions. Source: {_e(source)}; corpus: "
+               f"{_e(files)}.</p>")
+    kinds_table = ("<table id=kinds><thead><tr><th>failure kind</th><th>runs</th>"
+                   "<th>share of failed runs</th><th>instructions</th><th>meaning</th></tr>"
+                   f"</thead><tbody>{rows}</tbody></table>"
+                   '<p class="muted">A run has one outcome kind and may have symptoms '
+                   "(skipped step, unmet condition), so shares can add up to more than 100%."
+                   " Click a kind to filter.</p>") if counts else "<p>No failures.</p>"
+    filters = ('<div id="filters">' + _select("f-director", "director", directors)
+               + _select("f-map", "map", map_names) + _select("f-kind", "failure kind", kinds)
+               + f' <span class="muted">showing <span id="shown">{len(failed)}</span> of '
+               f"{len(failed)} instructions</span></div>")
+    return ("<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8>"
+            f"<title>{_e(title)}</title><style>{CSS}</style></head><body>"
+            f"<h1>{_e(title)}</h1>{summary}<h2>Most frequent failure kinds</h2>{kinds_table}"
+            f"{filters}" + "\n".join(blocks) + f"<script>{JS}</script></body></html>\n")
+
+
+def write_report(run_path: str | Path, out_dir: str | Path, maps_dir: str | Path | None = None,
+                 max_pictures: int | None = DEFAULT_MAX_PICTURES) -> Path:
+    """Read ``run_path`` and write ``out_dir/index.html`` (atomically); returns its path."""
+    from .atomic import write_text
+
+    report = load_run(run_path)
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise MarcoError(f"-o {out_dir}: exists and is not a folder")
+    page = build_html(report, resolve_maps_dir(report, maps_dir), source=str(run_path),
+                      max_pictures=max_pictures)
+    return write_text(out / "index.html", page)

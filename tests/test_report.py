@@ -1,0 +1,152 @@
+"""The failure report: failure kinds from run data, the HTML page, bad input."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+from marco_asp import report as rp
+from marco_asp.cli import main
+
+
+def _act(action, x, y, h, implicit=None, sentence=None):
+    return {"action": action, "from": [x, y, h], "implicit": implicit, "sentence": sentence}
+
+
+def _run(final, actions=(), success=False, error=None, start=(0, 0, 90), **details):
+    return {"start": list(start), "final": list(final), "success": success, "declared": False,
+            "error": error, "actions": list(actions), "details": details, "ms": 1.0}
+
+
+def test_outcome_kinds():
+    para = {"task": "paragraph", "target": [2, 0], "start": [0, 0, -1]}
+    single = {"task": "single", "target": [1, 0, 90], "start": [0, 0, 90]}
+    moved = [_act("forward", 0, 0, 90)]
+    assert rp.failure_kinds(para, _run([0, 0, 90], error="no plan: unsatisfiable")) == ["no plan"]
+    assert rp.failure_kinds(para, _run([0, 0, 90], error="travel into a wall at (0, 0, 0)")) \
+        == ["illegal move"]
+    assert rp.failure_kinds(para, _run([0, 0, 90], error="KeyError: 'x'")) == ["error"]
+    assert rp.failure_kinds(single, _run([1, 0, 0], moved + [_act("left", 1, 0, 90)])) \
+        == ["right place, wrong heading"]
+    assert rp.failure_kinds(para, _run([0, 0, 0], [_act("left", 0, 0, 90)])) == ["stayed"]
+    # went 0,0 -> 1,0 -> 2,0 (the target) -> 3,0
+    through = [_act("forward", 0, 0, 90), _act("forward", 1, 0, 90), _act("forward", 2, 0, 90)]
+    assert rp.failure_kinds(para, _run([3, 0, 90], through)) == ["passed the target"]
+    assert rp.failure_kinds(para, _run([1, 0, 90], moved)) == ["wrong place"]
+
+
+def test_symptom_kinds_follow_the_outcome():
+    para = {"task": "paragraph", "target": [2, 0]}
+    kinds = rp.failure_kinds(para, _run([1, 0, 90], [_act("forward", 0, 0, 90)],
+                                        skipped=["sentence 2"], unmet=["view(lamp)"]))
+    assert kinds == ["wrong place", "skipped step", "unmet condition"]
+
+
+def _report():
+    items = [
+        {"id": "A<1>", "task": "paragraph", "map": "grid", "director": "EDA", "file": "x",
+         "text": "go to the <lamp> & stop", "rating": 4.0, "human_success": 1.0,
+         "start": [0, 11, -1], "target": [0, 9], "success": 0.5,
+         "gold_path": [[0, 11, -1], [0, 11, 0], [0, 10, 0], [0, 9, 0]],
+         "runs": [
+             _run([0, 9, 0], [_act("forward", 0, 11, 0), _act("forward", 0, 10, 0)],
+                  success=True, start=(0, 11, 0)),
+             _run([0, 11, 90], [_act("right", 0, 11, 0, implicit="infer_turn", sentence=0)],
+                  start=(0, 11, 0), facts="verb(1,go).\ngoal(1,lamp).",
+                  plan=["turn(1,right) % implicit: infer_turn"]),
+         ]},
+        {"id": "B", "task": "paragraph", "map": "l", "director": "KXP", "file": "x",
+         "text": "walk", "rating": None, "human_success": None, "start": [24, 21, -1],
+         "target": [21, 23], "success": 0.0, "gold_path": [],
+         "runs": [_run([24, 21, 0], error="no plan: <unsat>", start=(24, 21, 0))]},
+        {"id": "C", "task": "paragraph", "map": "l", "director": "KXP", "file": "x",
+         "text": "fine", "start": [24, 21, -1], "target": [24, 21], "success": 1.0,
+         "runs": [_run([24, 21, 0], success=True, start=(24, 21, 0))]},
+    ]
+    return {"follower": "asp", "options": {"variant": "full"}, "files": ["x"], "items": items}
+
+
+def test_failures_and_counts():
+    failed = rp.failures(_report())
+    assert [it["id"] for it, _ in failed] == ["A<1>", "B"]
+    assert [len(fr) for _, fr in failed] == [1, 1]
+    assert rp.kind_counts(failed) == [("no plan", 1, 1), ("stayed", 1, 1)]
+
+
+def test_page_lists_failures_escaped_with_filters_and_maps(tmp_path, maps_dir):
+    path = tmp_path / "run.json"
+    path.write_text(json.dumps(_report()))
+    out = rp.write_report(path, tmp_path / "rep", maps_dir)
+    page = out.read_text()
+    assert out == tmp_path / "rep" / "index.html"
+    # escaped: no raw markup from the data reaches the page
+    assert "go to the &lt;lamp&gt; &amp; stop" in page and "<lamp>" not in page
+    assert "A&lt;1&gt;" in page and "no plan: &lt;unsat&gt;" in page
+    # filters with the directors, maps and kinds that occur
+    for ident in ("f-director", "f-map", "f-kind"):
+        assert f'id="{ident}"' in page
+    assert '<option value="KXP">' in page and '<option value="l">' in page
+    assert 'data-kinds="stayed"' in page and 'data-kinds="no plan"' in page
+    # facts, the plan and the implicit action are shown
+    assert "goal(1,lamp)." in page and "implicit: infer_turn" in page
+    assert 'class="implicit"' in page
+    # one map per failed instruction, gold and follower traces drawn, self-contained
+    assert page.count("<svg") == 2 and "<?xml" not in page
+    assert "gold path" in page and "follower from (0, 11, 0)" in page
+    assert not re.search(r'(src|href)="https?://', page)
+    # the passing instruction is not listed
+    assert 'data-map="l" data-kinds=""' not in page and "<h3>C</h3>" not in page
+    assert "2 failed runs of 4, in 2 of 3 instructions" in page
+
+
+def test_picture_limit(tmp_path, maps_dir):
+    page = rp.build_html(_report(), maps_dir, max_pictures=1)
+    assert page.count("<svg") == 1 and "picture limit" in page
+
+
+def test_command_on_a_real_evaluation_run(tmp_path, corpus_dir, maps_dir, capsys):
+    run_json = tmp_path / "stay.json"
+    oracle = corpus_dir / "oracle" / "dev-fold2.ccgsettrc"
+    assert main(["evaluate", str(oracle), "--maps", str(maps_dir), "--follower", "stay",
+                 "--limit", "6", "--jobs", "1", "--json", str(run_json)]) == 0
+    assert main(["report", str(run_json), "-o", str(tmp_path / "out")]) == 0
+    page = (tmp_path / "out" / "index.html").read_text()
+    data = json.loads(run_json.read_text())
+    n_failed = sum(1 for it in data["items"] for r in it["runs"] if not r["success"])
+    assert n_failed > 0
+    assert f"{n_failed} failed runs of" in page
+    # the stay follower never moves: every failure is of that kind
+    assert re.search(rf'<a data-kind="stayed">stayed</a></td><td class="num">{n_failed}<', page)
+    capsys.readouterr()
+
+
+@pytest.mark.parametrize("content, message", [
+    (None, "cannot read"),
+    ("{not json", "not JSON"),
+    ('{"follower": "asp"}', "not an evaluation report"),
+    ('{"items": [{"id": "x", "map": "grid"}]}', "items[0]: missing 'runs'"),
+    ('{"items": [{"id": "x", "map": "grid", "runs": [{"success": false, "final": [1, 2]}]}]}',
+     "runs[0].final"),
+])
+def test_bad_input_is_one_line_and_writes_nothing(tmp_path, content, message, capsys):
+    path = tmp_path / "run.json"
+    if content is not None:
+        path.write_text(content)
+    assert main(["report", str(path), "-o", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert message in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_unknown_map_and_bad_maps_dir(tmp_path, maps_dir, capsys):
+    data = _report()
+    data["items"][0]["map"] = "jelly"
+    path = tmp_path / "run.json"
+    path.write_text(json.dumps(data))
+    assert main(["report", str(path), "-o", str(tmp_path / "o"), "--maps", str(maps_dir)]) == 2
+    assert "no map named 'jelly'" in capsys.readouterr().err
+    assert main(["report", str(path), "-o", str(tmp_path / "o"), "--maps", "/no/such"]) == 2
+    assert "--maps /no/such: no such folder" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
