@@ -267,3 +267,16 @@ def test_demo_supports_the_readme_instruction(demo):
         walked.append(place)
     assert place == demo.positions[4] and len(walked) == 4
     assert demo.neighbour(place, (270 - 90) % 360) is not None  # turning left faces a path
+
+
+def test_import_map_output_is_an_ordinary_file(tmp_path, capsys, maps_dir):
+    import os
+
+    out = tmp_path / "grid.yaml"
+    assert main(["import-map", str(maps_dir / "map-grid.xml"), "-o", str(out)]) == 0
+    umask = os.umask(0)
+    os.umask(umask)
+    assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # not mkstemp's private 0600
+    _assert_cli_error(capsys, ["import-map", str(maps_dir / "map-grid.xml"), "-o", str(tmp_path)],
+                      ["cannot write"])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["grid.yaml"]
