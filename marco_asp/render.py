@@ -5,9 +5,9 @@ so heading 0 (towards y-1) points up the page.  Segments are thick lines coloure
 floor; each segment's wall picture is a small lettered tag beside its middle (B
 butterfly, F fish, T tower); objects are labelled diamonds at their places; named
 positions are numbered discs.  Each trace is a polyline through the places it visits,
-shifted a few pixels per trace so that routes sharing a hall stay apart, with a circle
-(a ring) at its first pose and an arrow (final heading known) or a square ring
-(unknown) at its last.
+shifted a few pixels per trace so that routes sharing a hall stay apart, with a ring
+at its first pose and an arrow (final heading known) or a square ring (unknown) at its
+last; rings and arrows leave a named position under them readable.
 """
 
 from __future__ import annotations
