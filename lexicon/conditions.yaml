@@ -12,18 +12,17 @@ concepts:
   past: [past, passing, pst, beyond, by, after passing, pass by]
   away: [away from, away]
   along: [along, down, up, through, throughout, over, across, the length of]
-  on: [on, in, inside, within]
+  "on": ["on", in, inside, within]
   with: [with, witht, wiht, containing, contains, contain, conataining, containg, contained,
          has, have, having, holding, featuring, which has, that has]
   of: [of]
-  from: [from, out of, off]
+  from: [from, out of, "off"]
   after: [after, beyond that]
   before: [before, just before, prior to]
   between: [between]
   near: [near, next to, beside, close to, alongside, adjacent to]
   facing: [facing]
   so: [so, so that, such that, in such a way that, in order that]
-  behind: [behind, at your back, to your back, on your back, behind you, at your rear]
   backto: [with your back to, your back to, your back against, with your back against,
            back to, back against, with back to, with the back to]
 ---
@@ -35,6 +34,8 @@ concepts:
           the right, right side, on your right side, to your right side, right of you]
   side: [to either side, on either side, on both sides, either side, to the side,
          on the side, both sides, one side]
+  back: [behind, behind you, at your back, to your back, on your back, at your rear,
+         in back of you, your back]
   front: [in front of you, in front, ahead of you, before you, directly ahead,
           straight ahead of you, in front of]
 ---

@@ -49,4 +49,4 @@ concepts:
            many, more, much, most, less, total, click, series, together, brings, leads, lead,
            intersects, intersected, intersecting, crosses, form, forms, located,
            standing, sitting, hanging, hang, visible, distance, middle, top, bottom, stem,
-           is at, off of, out, up, let, lets, let s, yes]
+           is at, off of, out, up, let, lets, let s, "yes"]

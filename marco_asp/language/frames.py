@@ -105,9 +105,9 @@ def _starts_clause(items: list[dict], j: int) -> bool:
         return True
     if c["kind"] == "tok" and c["cat"] == "PRON" and c["concept"] == "you":
         return True
-    if c["kind"] == "dirp" and (j + 1 >= len(items) or not (items[j + 1]["kind"] == "tok" and items[j + 1]["cat"] == "CONJ")):
+    if c["kind"] == "dirp" and c["dir"] != "back" and (j + 1 >= len(items) or not (items[j + 1]["kind"] == "tok" and items[j + 1]["cat"] == "CONJ")):
         return True
-    if c["kind"] == "tok" and c["cat"] == "DET" and j + 1 < len(items) and items[j + 1]["kind"] == "tok" and items[j + 1]["cat"] == "BE":
+    if c["kind"] == "tok" and c["cat"] in ("DET", "PRON") and j + 1 < len(items) and items[j + 1]["kind"] == "tok" and items[j + 1]["cat"] == "BE":
         return True
     if c["kind"] == "tok" and c["cat"] == "PREP" and c["concept"] in ("when", "at"):
         return True
@@ -213,6 +213,9 @@ def _clause_frame(items: list[dict]) -> dict:
             f["args"].append({"prep": prep, "np": c})
             last_np, prep = c, None
         elif k == "dirp":
+            if c["dir"] == "back" and last_np is not None and last_np.get("where"):
+                last_np.setdefault("also", []).append("back")  # "the wall on your right and back"
+                continue
             if prep is not None and prep not in ("to", "toward", "onto", "into"):
                 f["args"].append({"prep": prep, "np": c})
                 prep = None
@@ -236,6 +239,12 @@ def _clause_frame(items: list[dict]) -> dict:
                 else:
                     f["dropped"].append(c["words"])
                 continue
+            if obj["kind"] == "np" and obj["headcat"] == "POSN":
+                f["decl"], f["pos"] = True, obj["pos"] if obj["pos"] is not None else f["pos"]
+                continue
+            if obj["kind"] == "tok" and obj["cat"] == "NUM" and p == "at":
+                f["pos_at"] = int(obj["concept"])   # "you are at 6": a named position
+                continue
             if obj["kind"] == "np" and p in ("with", "of") and last_np is not None:
                 last_np["with"].append(obj)
                 continue
@@ -254,6 +263,8 @@ def _clause_frame(items: list[dict]) -> dict:
             if obj["kind"] == "np":
                 last_np = obj
             prep = None
+    if f.get("pos_at") is not None and f["verb"] is None:
+        f["decl"], f["pos"] = True, f["pos_at"]
     if prep is not None and not f["args"]:
         f["dangling"] = prep
     return f

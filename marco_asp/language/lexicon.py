@@ -74,9 +74,15 @@ class Lexicon:
                 raise MarcoError(f"{path}: document {n} needs 'category' and a 'concepts' mapping")
             cat = str(doc["category"])
             for concept, phrases in doc["concepts"].items():
+                if isinstance(concept, bool):
+                    raise MarcoError(f"{path}: {cat}: concept {concept!r} must be quoted")
                 if not isinstance(phrases, list):
                     raise MarcoError(f"{path}: {cat}/{concept}: phrases must be a list")
                 for phrase in phrases:
+                    if not isinstance(phrase, (str, int)) or isinstance(phrase, bool):
+                        # YAML reads a bare on/off/yes/no as a boolean: it must be quoted
+                        raise MarcoError(f"{path}: {cat}/{concept}: phrase {phrase!r} is not a "
+                                         f"string (quote words like \"on\", \"no\")")
                     words = tuple(tokenize(str(phrase)))
                     if not words:
                         raise MarcoError(f"{path}: {cat}/{concept}: empty phrase {phrase!r}")

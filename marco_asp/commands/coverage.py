@@ -1,0 +1,82 @@
+"""``marco-asp coverage FILE...``: how much of a corpus the language front end models."""
+
+from __future__ import annotations
+
+HELP = "run the language front end over corpus files and report its coverage"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("files", nargs="+", metavar="FILE", help="SAIL XML or Oracle corpus files")
+    parser.add_argument("--json", metavar="PATH", help="also write the figures as JSON to PATH")
+    parser.add_argument("--top", type=int, default=15, help="how many unknown words and gaps to list")
+
+
+def measure(texts: list[str], top: int = 15) -> dict:
+    """Coverage figures over instruction texts (each text is one or more sentences)."""
+    from collections import Counter
+
+    from ..language import parse_text
+
+    sentences = with_cas = 0
+    unknown, gaps, skipped = Counter(), Counter(), Counter()
+    for text in texts:
+        result = parse_text(text)
+        for sm in result.sentences:
+            sentences += 1
+            if any(r.steps for r in sm.readings):
+                with_cas += 1
+            else:
+                skipped[_shape(sm)] += 1
+            unknown.update(sm.unknown)
+            for d in sm.dropped:
+                gaps[d.lower()] += 1
+    return {
+        "sentences": sentences,
+        "with_cas": with_cas,
+        "coverage": round(with_cas / sentences, 4) if sentences else 0.0,
+        "unknown_words": dict(unknown.most_common(top)),
+        "gaps": dict(gaps.most_common(top)),
+        "skipped_shapes": dict(skipped.most_common(top)),
+    }
+
+
+def _shape(sm) -> str:
+    """A sentence's tag sequence ("PRON BE VERB DET OBJ"): what kind of text is missed."""
+    return " ".join(t.cat for t in sm.tokens) or "(empty)"
+
+
+def run(args) -> int:
+    import json
+    import os
+    import tempfile
+
+    from ..corpus import load_corpus
+
+    texts = []
+    for path in args.files:
+        for ins in load_corpus(path):
+            texts.append(ins.text)
+    figures = measure(texts, args.top)
+    print(f"sentences: {figures['sentences']}")
+    print(f"with at least one compound action specification: {figures['with_cas']}")
+    print(f"coverage: {figures['coverage']:.4f}")
+    print("unknown words: " + (", ".join(f"{w} ({n})" for w, n in figures["unknown_words"].items()) or "none"))
+    print("most frequent dropped constituents:")
+    for g, n in figures["gaps"].items():
+        print(f"  {n:4d}  {g}")
+    print("most frequent shapes of skipped sentences:")
+    for g, n in figures["skipped_shapes"].items():
+        print(f"  {n:4d}  {g}")
+    if args.json:
+        # write to a temporary file beside the target, then rename: never half-written
+        target = os.path.abspath(args.json)
+        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(target), prefix=".coverage-", suffix=".json")
+        try:
+            with os.fdopen(fd, "w") as fh:
+                json.dump(figures, fh, indent=2)
+            os.replace(tmp, target)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+    return 0

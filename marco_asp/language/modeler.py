@@ -1,0 +1,488 @@
+"""The instruction modeler: clause frames -> readings of steps (compound action
+specifications) -> the instruction facts of ``docs/facts.md``.
+
+Each noun phrase becomes a *view description* (what is seen where), its ``Where``
+chosen by the role the phrase plays: the object of "down/along/take" is the path in
+``front``; the goal of "until/to" is a side path (``side``) or a place ``here``; the
+object of "face" is ``front`` (floors) or ``ahead`` (objects); a verify expects floors
+at ``any`` direction unless the text names one.  Nothing more is put in a view than
+the text says.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .frames import build_frames
+from .lexicon import tag
+from .text import split_sentences, tokenize
+
+MAX_READINGS = 3
+_PRE = {"at", "when", "after"}
+_UNTIL = {"until", "to", "into", "onto", "before"}
+_PATH = {"along", "on"}
+_STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
+                   "tee": "tee", "end": "end"}
+
+
+@dataclass(frozen=True)
+class View:
+    """A conjunction of (polarity, what, where) atoms: ("sees", "floor(brick)", "right")."""
+
+    atoms: tuple
+
+    def describe(self) -> str:
+        parts = []
+        for pol, what, where in self.atoms:
+            w = what.replace("obj(", "").replace("floor(", "floor ").replace("pic(", "picture ").rstrip(")")
+            parts.append(("not " if pol == "unsees" else "") + f"{w} {'at ' if where in ('here',) else 'on ' if where in ('left', 'right', 'side', 'back') else ''}{where}")
+        return "[" + ", ".join(parts) + "]"
+
+
+@dataclass
+class Step:
+    kind: str                       # turn | travel | verify | declare
+    args: dict = field(default_factory=dict)
+
+    def describe(self) -> str:
+        a = self.args
+        words = [self.kind]
+        if "direction" in a:
+            words.append(a["direction"])
+        if "count" in a:
+            words.append(f"x{a['count']}")
+        for key in ("pre", "path", "toward", "past", "away", "until", "post", "expect"):
+            if key in a:
+                words.append(f"{key} {a[key].describe()}")
+        if "goal" in a:
+            words.append(f"goal {a['goal']}")
+        return " ".join(words)
+
+
+@dataclass
+class Reading:
+    cost: int
+    steps: list
+
+
+@dataclass
+class SentenceModel:
+    index: int
+    text: str
+    tokens: list = field(default_factory=list)
+    frames: list = field(default_factory=list)
+    readings: list = field(default_factory=list)
+    dropped: list = field(default_factory=list)
+    unknown: list = field(default_factory=list)
+    error: str | None = None
+
+
+# -- views -----------------------------------------------------------------------------
+
+def _where(np: dict, default: str) -> str:
+    w = np.get("where")
+    return {"front": "front", "left": "left", "right": "right", "side": "side", "back": "back"}.get(w, default)
+
+
+def view_of(np: dict, role: str) -> View | None:
+    """The view that noun phrase ``np`` describes in ``role`` (path, until, pre, past,
+    toward, away, face, verify, post, back)."""
+    if np is None or np.get("kind") != "np":
+        return None
+    atoms = []
+    parts = [np] + [w for w in np.get("with", []) if w.get("kind") == "np"]
+    floors = [f for p in parts for f in p["floors"]]
+    several_floors = len(set(floors)) > 1
+    for p in parts:
+        head, headcat = p["head"], p["headcat"]
+        if p.get("neg"):
+            continue  # "no furniture", "empty": not modelled (a wrong guess misleads)
+        if role == "verify" and p["objs"] and any(q.get("where") in ("left", "right", "back", "side") for q in parts):
+            continue  # "the bench ... should be to your left": an object off to the side is not a Where
+        for o in p["objs"]:
+            where = {"toward": "ahead", "face": "ahead", "away": "ahead"}.get(role, "here")
+            if role == "verify" and p.get("where") == "front":
+                where = "ahead"
+            atoms.append(("sees", f"obj({o})", where))
+        if p["objs"]:
+            continue
+        if role == "path" and headcat not in ("PATH", "FLOORN", "FLOOR", "PIC", "PICN"):
+            continue  # only a corridor's floor or pictures describe a path to follow
+        if role in ("toward", "away") and headcat == "PLACE":
+            pass  # "towards the brick intersection": only its floors are seen from afar
+        elif headcat == "PLACE" and head in _STRUCT_AT_HERE:
+            atoms.append(("sees", _STRUCT_AT_HERE[head], "here"))
+        elif headcat == "PLACE" and head == "wall":
+            default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
+            atoms.append(("sees", "wall", _where(p, default)))
+            for extra in p.get("also", []):
+                atoms.append(("sees", "wall", extra))
+        floor_default = {"path": "front", "face": "front", "post": "front", "until": "side",
+                         "pre": "side", "past": "side", "toward": "ahead", "away": "ahead",
+                         "verify": "any", "back": "back"}.get(role, "any")
+        if several_floors and role in ("until", "pre", "verify", "past"):
+            floor_default = "any"
+        for fl in p["floors"]:
+            atoms.append(("sees", f"floor({fl})", _where(p, floor_default)))
+        for pic in p["pics"]:
+            atoms.append(("sees", f"pic({pic})", _where(p, "front" if role in ("path", "face", "post") else "ahead")))
+        if headcat == "PATH" and not p["floors"] and not p["pics"] and p is np and role in ("until", "pre") \
+                and (p.get("ord") or p.get("num") or p.get("where") in ("left", "right", "side")):
+            atoms.append(("sees", "path", _where(p, "side")))
+    if not atoms:
+        return None
+    seen, out = set(), []
+    for a in atoms:
+        if a not in seen:
+            seen.add(a)
+            out.append(a)
+    return View(tuple(out))
+
+
+# -- clauses -> steps ------------------------------------------------------------------
+
+def _count_of(np: dict) -> int | None:
+    n = np.get("ord") or np.get("num")
+    return n if n and n > 0 else None
+
+
+class _Builder:
+    """Turns the clause frames of one sentence into readings."""
+
+    def __init__(self, model: SentenceModel):
+        self.model = model
+        self.alternatives: list[tuple[int, list[Step]]] = []  # (insert position, alt steps)
+
+    def drop(self, what: str) -> None:
+        if what and what not in self.model.dropped:
+            self.model.dropped.append(what)
+
+    def build(self, frames: list[dict]) -> list[Reading]:
+        steps: list[Step] = []
+        pending_pre: list[dict] = []
+        alt: list[Step] | None = None
+        for i, f in enumerate(frames):
+            for d in f.get("dropped", []):
+                self.drop(d)
+            has_action = f["verb"] is not None or f["dirs"] or f["decl"] or f["pos"] is not None or f["end"]
+            if not has_action and f["args"] and all(a["prep"] in _PRE for a in f["args"]) and not f["be"]:
+                pending_pre.extend(f["args"])
+                continue
+            new, variant = self.clause(f, pending_pre, frames[i + 1:] if i + 1 < len(frames) else [])
+            pending_pre = []
+            if variant is not None and alt is None:
+                alt = steps + variant
+            elif alt is not None:
+                alt = alt + new
+            steps += new
+        for a in pending_pre:
+            self.drop(a["np"].get("words", ""))
+        readings = [Reading(0, steps)] if steps else []
+        if alt and steps and alt != steps:
+            readings.append(Reading(1, alt))
+        return readings[:MAX_READINGS]
+
+    # one clause -> steps (and maybe an alternative list for the whole clause)
+    def clause(self, f: dict, pre_args: list[dict], rest: list[dict]):
+        verb = f["verb"]
+        args = list(pre_args) + f["args"]
+        steps: list[Step] = []
+        variant = None
+        # "with your back to the wall", "place your back against the wall"
+        back = [a for a in args if a["prep"] == "backto"]
+        args = [a for a in args if a["prep"] != "backto"]
+        for a in back:
+            v = view_of(a["np"], "back")
+            np = a["np"]
+            if np.get("kind") == "np" and np["objs"]:
+                steps.append(Step("turn", {"away": View(tuple(("sees", f"obj({o})", "ahead") for o in np["objs"]))}))
+            elif v is not None:
+                steps.append(Step("turn", {"until": v}))
+            else:
+                self.drop(np.get("words", ""))
+        pre = self.view_from(args, _PRE, "pre")
+        args = [a for a in args if a["prep"] not in _PRE]
+        dirs = [d for d in f["dirs"]]
+        turn_dirs = [d for d in dirs if d["dir"] in ("left", "right", "around")]
+        if verb is None and (turn_dirs and not f["be"]):
+            verb = "take"
+        if f["decl"] or f["pos"] is not None or verb == "stop":
+            travel = self.travel(f, args, dirs) if (verb == "stop" and self.has_goal(args)) or (verb in ("go", "follow") and args) else None
+            if travel is not None:
+                if pre is not None:
+                    travel.args["pre"] = pre
+                    pre = None
+                steps.append(travel)
+            d = Step("declare")
+            if f["pos"] is not None:
+                d.args["goal"] = f["pos"]
+            if pre is not None:
+                d.args["pre"] = pre
+            elif travel is None and args and not f["you"]:
+                v = self.view_from(args, {None, "at", "on", "in", "to"}, "pre")
+                if v is not None:
+                    d.args["pre"] = v
+            steps.append(d)
+            return steps, None
+        descriptive = verb is None and not dirs and not f["times"] and not f["end"]
+        if verb in ("see",) or descriptive or (verb == "reach" and f["be"]):
+            v = self.verify_view(args, f)
+            if v is not None:
+                steps.append(Step("verify", {"expect": v}))
+            else:
+                self.drop(f["words"])
+            return steps, None
+        if verb == "face" or (verb == "turn" and not turn_dirs):
+            target = self.view_from(args, {None, "to", "toward", "so", "facing", "into", "onto", "along", "on"}, "face")
+            if verb == "turn" and target is None:
+                if any(d["dir"] == "back" for d in dirs):
+                    steps.append(Step("turn", {"direction": "around"}))
+                elif rest and rest[0]["verb"] in ("go", "follow", "take"):
+                    pass  # "turn and walk down the brick": the travel's path settles the turn
+                else:
+                    self.drop(f["words"])
+                return steps, None
+            if target is None:
+                self.drop(f["words"])
+                return steps, None
+            s = Step("turn", {"until": target})
+            if turn_dirs:
+                s.args = {"direction": turn_dirs[0]["dir"], "post": target}
+            if pre is not None:
+                s.args["pre"] = pre
+            steps.append(s)
+            return steps, None
+        if verb == "turn":
+            d = turn_dirs[0]
+            s = Step("turn", {"direction": d["dir"]})
+            if pre is not None:
+                s.args["pre"] = pre
+                n = self.pre_count(pre_args + f["args"])
+                if n:
+                    s.args["count"] = n
+            post = self.view_from(args, {"to", "toward", "so", "facing", "into", "onto"}, "post")
+            if post is not None:
+                s.args["post"] = post
+            steps.append(s)
+            travel_args = [a for a in args if a["prep"] in ("into", "onto", "along", "down", "on")]
+            if post is not None and travel_args:
+                path = self.view_from(travel_args, {"into", "onto", "along", "on"}, "path")
+                if path is not None:
+                    variant = [Step("turn", {k: v for k, v in s.args.items() if k != "post"}),
+                               Step("travel", {"path": path})]
+            for extra in turn_dirs[1:]:
+                steps.append(Step("turn", {"direction": extra["dir"]}))
+            return steps, variant
+        if verb == "take" and turn_dirs:
+            d = turn_dirs[0]
+            n = d.get("ord") or d.get("num")
+            if n and n > 0:
+                steps.append(Step("travel", {"count": n, "until": View((("sees", "path", d["dir"]),))}))
+                if pre is not None:
+                    steps[-1].args["pre"] = pre
+                    pre = None
+            s = Step("turn", {"direction": d["dir"]})
+            if pre is not None:
+                s.args["pre"] = pre
+            steps.append(s)
+            travel = self.travel(f, args, [x for x in dirs if x is not d]) if args or f["times"] or f["end"] else None
+            if travel is not None:
+                steps.append(travel)
+            elif not n:
+                variant = steps[:-1] + [Step("turn", dict(s.args)), Step("travel", {})]
+            return steps, variant
+        if verb == "place" and not args and not dirs:
+            if not steps:
+                self.drop(f["words"])
+            return steps, None
+        if verb in ("go", "follow", "take", "reach", "place") or verb is None:
+            if verb is None and not args and not f["times"] and not dirs and not f["end"]:
+                self.drop(f["words"])
+                return steps, None
+            if turn_dirs:
+                # "go left onto the red brick": turn that way, then travel
+                s = Step("turn", {"direction": turn_dirs[0]["dir"]})
+                if pre is not None:
+                    s.args["pre"] = pre
+                    pre = None
+                steps.append(s)
+            travel = self.travel(f, args, dirs)
+            if pre is not None:
+                travel.args["pre"] = pre
+            steps.append(travel)
+            return steps, None
+        self.drop(f["words"])
+        return steps, None
+
+    def has_goal(self, args: list[dict]) -> bool:
+        return any(a["prep"] in _UNTIL | {"at"} for a in args)
+
+    def pre_count(self, args: list[dict]) -> int | None:
+        for a in args:
+            if a["prep"] in _PRE and a["np"].get("kind") == "np":
+                n = a["np"].get("ord")
+                if n and n > 1:
+                    return n
+        return None
+
+    def view_from(self, args: list[dict], preps: set, role: str) -> View | None:
+        atoms = []
+        for a in args:
+            if a["prep"] in preps:
+                v = view_of(a["np"], role)
+                if v is not None:
+                    atoms.extend(v.atoms)
+                elif a["np"].get("kind") == "np":
+                    self.drop(a["np"]["words"]) if a["np"]["headcat"] not in ("PATH", "UNIT") else None
+        return View(tuple(dict.fromkeys(atoms))) if atoms else None
+
+    def verify_view(self, args: list[dict], f: dict) -> View | None:
+        atoms = []
+        off = any(a["np"].get("where") in ("left", "right", "back", "side") for a in args)
+        for a in args:
+            if off and a["np"].get("kind") == "np" and a["np"]["objs"]:
+                continue  # "the bench ... should be to your left": an object off to the side is not a Where
+            role = "face" if a["prep"] == "facing" else "verify"
+            v = view_of(a["np"], role)
+            if v is not None:
+                atoms.extend(v.atoms)
+        return View(tuple(dict.fromkeys(atoms))) if atoms else None
+
+    def travel(self, f: dict, args: list[dict], dirs: list[dict]) -> Step:
+        s = Step("travel")
+        if any(d["dir"] == "back" for d in dirs):
+            s.args["direction"] = "back"
+        distance = f["times"]
+        until_atoms, count = [], None
+        for a in args:
+            np, prep = a["np"], a["prep"]
+            if np.get("kind") != "np":
+                continue
+            if np["headcat"] == "UNIT" and prep in (None, "for", "along"):
+                distance = _count_of(np) or 1
+                continue
+            if prep is None and np["headcat"] == "PATH" and (np.get("num") or np.get("ord")) and not np["floors"]:
+                # "move two alleys": the N-th side path
+                count = _count_of(np)
+                until_atoms.append(("sees", "path", _where(np, "side")))
+                continue
+            if prep in _UNTIL or (prep is None and f["verb"] == "reach"):
+                if np["headcat"] == "PATH" and not np["floors"] and not np["pics"] and not np.get("with") \
+                        and not np.get("ord") and np.get("where") is None:
+                    if prep in ("into", "onto"):
+                        continue
+                    until_atoms.append(("sees", "end", "here"))  # "to the end of the hall" / "to the hall's end"
+                    continue
+                role = "path" if prep in ("onto", "into") and np["headcat"] in ("PATH", "FLOORN", "FLOOR") else "until"
+                v = view_of(np, role)
+                if v is None:
+                    self.drop(np["words"])
+                    continue
+                if role == "path":
+                    s.args["path"] = v
+                    continue
+                until_atoms.extend(v.atoms)
+                n = np.get("ord")
+                if n and n > 0:
+                    count = n
+            elif prep in ("along", "on", None, "from"):
+                v = view_of(np, "path")
+                if v is not None and prep != "from":
+                    s.args["path"] = v
+                elif v is None and np["headcat"] not in ("PATH",):
+                    self.drop(np["words"])
+            elif prep == "past":
+                v = view_of(np, "past")
+                if v is not None:
+                    s.args["past"] = v
+            elif prep in ("toward",):
+                v = view_of(np, "toward")
+                if v is not None:
+                    s.args["toward"] = v
+            elif prep == "away":
+                v = view_of(np, "away")
+                if v is not None:
+                    s.args["away"] = v
+            elif prep == "facing":
+                v = view_of(np, "face")
+                if v is not None:
+                    s.args["post"] = v
+            else:
+                self.drop(f"{prep} {np['words']}")
+        if f["end"] and not until_atoms:
+            until_atoms.append(("sees", "end", "here"))
+        if any(a["prep"] is not None and a["np"].get("kind") == "pron" and a["prep"] in _UNTIL for a in args) and not until_atoms:
+            pass  # "move to it": the referent is not resolved; the planner decides the distance
+        view = View(tuple(dict.fromkeys(until_atoms))) if until_atoms else None
+        if distance:
+            s.args["count"] = distance
+            if view is not None:
+                s.args["post"] = view   # "one segment to the intersection": a distance, then a check
+        elif view is not None:
+            s.args["until"] = view
+            if count:
+                s.args["count"] = count
+        return s
+
+
+# -- the whole text ----------------------------------------------------------------------
+
+class ParseResult:
+    def __init__(self, sentences: list[SentenceModel], warnings: list[str]):
+        self.sentences = sentences
+        self.warnings = warnings
+
+    def facts(self) -> str:
+        lines = []
+        for sm in self.sentences:
+            S = sm.index
+            lines.append(f"sentence({S}).")
+            for r, reading in enumerate(sm.readings, 1):
+                lines.append(f"reading({S},{r},{reading.cost}).")
+                j = 0
+                for i, step in enumerate(reading.steps, 1):
+                    K = f"s({S},{r},{i})"
+                    lines.append(f"step({K},{step.kind}).")
+                    for key, value in step.args.items():
+                        if isinstance(value, View):
+                            j += 1
+                            V = f"v({S},{r},{j})"
+                            lines.append(f"{key}({K},{V}). view({V}).")
+                            for pol, what, where in value.atoms:
+                                lines.append(f"{pol}({V},{what},{where}).")
+                        else:
+                            lines.append(f"{key}({K},{value}).")
+        return "\n".join(lines) + ("\n" if lines else "")
+
+
+def model_sentence(index: int, text: str) -> SentenceModel:
+    sm = SentenceModel(index, text)
+    try:
+        sm.tokens = tag(tokenize(text))
+        sm.unknown = [t.word for t in sm.tokens if t.cat == "UNK"]
+        sm.frames = build_frames(sm.tokens)
+        sm.readings = _Builder(sm).build(sm.frames)
+        if not sm.readings:
+            sm.error = "no action could be modelled"
+    except Exception as exc:  # a front-end bug must not stop the other sentences
+        sm.readings = []
+        sm.error = f"internal error: {type(exc).__name__}: {exc}"
+    return sm
+
+
+def parse_text(text) -> ParseResult:
+    try:
+        pieces = split_sentences(text if isinstance(text, str) else str(text))
+    except Exception as exc:
+        return ParseResult([], [f"text could not be split: {type(exc).__name__}"])
+    sentences, warnings = [], []
+    for n, piece in enumerate(pieces, 1):
+        sm = model_sentence(n, piece)
+        sentences.append(sm)
+        if sm.error:
+            warnings.append(f"sentence {n} skipped ({sm.error}): {piece[:80]!r}")
+        for d in sm.dropped:
+            warnings.append(f"sentence {n}: dropped unmodelled constituent {d!r}")
+        for u in sm.unknown:
+            warnings.append(f"sentence {n}: unknown word {u!r}")
+    return ParseResult(sentences, warnings)
