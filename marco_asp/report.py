@@ -234,7 +234,9 @@ def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
         traces.append(Trace(poses=gold, label="gold path", color=GOLD_COLOR))
     for n, (run, _kinds) in enumerate(failed):
         poses = [tuple(a["from"]) for a in run.get("actions") or ()] + [tuple(run["final"])]
-        traces.append(Trace(poses=poses, label=f"follower from {_pose(run.get('start'))}",
+        start = run.get("start") or [None, None, "?"]
+        # short: the legend keeps about 22 characters
+        traces.append(Trace(poses=poses, label=f"follower, heading {start[2]}",
                             color=RUN_COLORS[n % len(RUN_COLORS)]))
     return _svg_inline(render_svg(maps[name], traces, title=f"{item['id']} on {maps[name].name}"))
 
@@ -364,11 +366,13 @@ JS = """
     a.addEventListener('click', function(){ sel.kind.value = a.dataset.kind; apply(); });
   });
   // draw a map only when its box is opened: hundreds of inline SVGs slow a page down
+  function draw(d){
+    var t = d.querySelector('template');
+    if (d.open && t) { d.appendChild(t.content.cloneNode(true)); t.remove(); }
+  }
   Array.prototype.forEach.call(document.querySelectorAll('details.map'), function(d){
-    d.addEventListener('toggle', function(){
-      var t = d.querySelector('template');
-      if (d.open && t) { d.appendChild(t.content.cloneNode(true)); t.remove(); }
-    });
+    d.addEventListener('toggle', function(){ draw(d); });
+    draw(d);
   });
   apply();
 })();
