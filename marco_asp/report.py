@@ -245,28 +245,33 @@ def _actions_table(run: Mapping) -> str:
     actions = run.get("actions") or []
     if not actions:
         return '<p class="muted">no actions</p>'
+    with_step = any("step" in a for a in actions)
     rows = []
     for i, a in enumerate(actions, 1):
         implicit = a.get("implicit")
         cls = ' class="implicit"' if implicit else ""
         mark = f'<span class="tag imp">implicit: {_e(implicit)}</span>' if implicit else ""
         sent = "" if a.get("sentence") is None else _e(a["sentence"])
+        step = f"<td>{_e(a.get('step'))}</td>" if with_step else ""
         rows.append(f"<tr{cls}><td>{i}</td><td>{_e(a.get('action'))}</td>"
-                    f"<td>{_e(_pose(a.get('from')))}</td><td>{sent}</td><td>{mark}</td></tr>")
+                    f"<td>{_e(_pose(a.get('from')))}</td><td>{sent}</td>{step}<td>{mark}</td></tr>")
+    head = "<th>step</th>" if with_step else ""
     return ('<table class="acts"><thead><tr><th>#</th><th>action</th><th>from</th>'
-            "<th>sentence</th><th></th></tr></thead><tbody>" + "".join(rows) + "</tbody></table>")
+            f"<th>sentence</th>{head}<th></th></tr></thead><tbody>" + "".join(rows)
+            + "</tbody></table>")
 
 
 def _plan(run: Mapping) -> str:
+    """The follower's plan listing (``details.plan``), implicit steps highlighted."""
     plan = (run.get("details") or {}).get("plan")
     if not plan:
         return ""
     lines = []
     for step in plan:
         text = step if isinstance(step, str) else json.dumps(step)
-        cls = ' class="implicit"' if "implicit" in text else ""
-        lines.append(f"<li{cls}>{_e(text)}</li>")
-    return '<div class="plan"><b>plan</b><ol>' + "".join(lines) + "</ol></div>"
+        cls = "implicit" if "implicit" in text else ""
+        lines.append(f'<span class="{cls}">{_e(text)}</span>')
+    return '<div class="plan"><b>plan</b><pre>' + "\n".join(lines) + "</pre></div>"
 
 
 def _list_block(title: str, values) -> str:
@@ -292,9 +297,10 @@ def _run_block(n: int, item: Mapping, run: Mapping, kinds: list[str]) -> str:
             f'{_e(_pose(run.get("final")))} {tags}'
             f'{" <span class=muted>(declared goal)</span>" if run.get("declared") else ""}'
             f"</div>{err}{off_txt}"
-            + _actions_table(run) + _plan(run)
+            + '<div class="rundetail">' + _actions_table(run) + _plan(run) + "</div>"
             + _list_block("skipped", details.get("skipped"))
-            + _list_block("unmet", details.get("unmet")) + "</div>")
+            + _list_block("unmet", details.get("unmet"))
+            + _list_block("warnings", details.get("warnings")) + "</div>")
 
 
 def _item_block(item: Mapping, failed, picture: str | None) -> str:
@@ -339,8 +345,10 @@ pre{background:#f4f4f4;padding:.5em;overflow:auto;max-height:24em;font-size:.85e
 .swatch{display:inline-block;width:.9em;height:.9em;border-radius:2px;vertical-align:middle}
 .tag{display:inline-block;background:#eee;border-radius:3px;padding:0 5px;margin-left:4px;
   font-size:.85em} .tag.imp{background:#fde8b0}
-tr.implicit td,li.implicit{background:#fff4d6}
+tr.implicit td,span.implicit{background:#fff4d6}
 .acts td{font-size:.85em;padding:1px 6px}
+.rundetail{display:flex;gap:1em;align-items:flex-start;flex-wrap:wrap}
+.rundetail .plan{flex:1;min-width:20em} .rundetail pre{margin:.2em 0}
 .err{color:#a00;font-family:monospace;font-size:.9em}
 #filters{position:sticky;top:0;background:#fff;padding:.5em 0;border-bottom:1px solid #ddd}
 #kinds td a{cursor:pointer;color:#0645ad}
@@ -361,9 +369,23 @@ JS = """
     });
     document.getElementById('shown').textContent = shown;
   }
-  Object.keys(sel).forEach(function(k){ sel[k].addEventListener('change', apply); });
+  // the filters live in the URL hash (#director=EDA&kind=stayed) so a view can be shared
+  function fromHash(){
+    location.hash.replace(/^#/, '').split('&').forEach(function(kv){
+      var p = kv.split('='), s = sel[p[0]];
+      if (s && p.length === 2) s.value = decodeURIComponent(p[1]);
+    });
+  }
+  function toHash(){
+    var parts = Object.keys(sel).filter(function(k){ return sel[k].value; })
+      .map(function(k){ return k + '=' + encodeURIComponent(sel[k].value); });
+    history.replaceState(null, '', parts.length ? '#' + parts.join('&') : location.pathname);
+  }
+  Object.keys(sel).forEach(function(k){
+    sel[k].addEventListener('change', function(){ apply(); toHash(); });
+  });
   Array.prototype.forEach.call(document.querySelectorAll('#kinds a[data-kind]'), function(a){
-    a.addEventListener('click', function(){ sel.kind.value = a.dataset.kind; apply(); });
+    a.addEventListener('click', function(){ sel.kind.value = a.dataset.kind; apply(); toHash(); });
   });
   // draw a map only when its box is opened: hundreds of inline SVGs slow a page down
   function draw(d){
@@ -374,6 +396,7 @@ JS = """
     d.addEventListener('toggle', function(){ draw(d); });
     draw(d);
   });
+  fromHash();
   apply();
 })();
 """
