@@ -223,12 +223,13 @@ def _summary_of(report: Mapping) -> dict:
 def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
                  jobs: int | None = None, limit: int | None = None, rules: str | None = None,
                  follower: str = "asp", progress: Callable[[str], None] | None = None,
-                 keep_reports: bool = False) -> dict:
+                 keep_reports: bool = False, options: Mapping | None = None) -> dict:
     """Evaluate each variant (one after the other, each with the whole process pool).
 
     Returns ``{"follower", "files", "variants", "baseline", "table", "significance",
     "reports": {variant: {options, summary, by_director, by_rating, timing}}}``;
     with ``keep_reports`` also ``"full_reports"`` (the complete evaluation reports).
+    ``options`` go to the follower with every variant (e.g. mode, time_limit, cache).
     """
     from .evaluation import evaluate_files
 
@@ -238,11 +239,11 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
     for i, name in enumerate(variants, 1):
         if progress:
             progress(f"variant {name} ({i}/{len(variants)})")
-        options: dict = {"variant": name}
+        opts: dict = {**(options or {}), "variant": name}
         if rules:
-            options["rules"] = str(rules)
+            opts["rules"] = str(rules)
         reports[name] = evaluate_files(list(paths), maps_dir, follower=follower,
-                                       options=options, jobs=jobs, limit=limit)
+                                       options=opts, jobs=jobs, limit=limit)
     baseline = "full" if "full" in reports else list(reports)[0]
     result = {
         "follower": follower,

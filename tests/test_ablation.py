@@ -151,3 +151,10 @@ def test_bad_input_is_one_line(argv, message, corpus_dir, maps_dir, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1
+
+
+def test_unknown_variant_fails_before_running(corpus_dir, maps_dir, capsys):
+    oracle = corpus_dir / "oracle" / "dev-fold0.ccgsettrc"
+    assert main(["ablate", str(oracle), "--maps", str(maps_dir), "--variants", "full,nosuch"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown variant 'nosuch'" in err and "explicit_only" in err

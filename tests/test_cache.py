@@ -170,3 +170,29 @@ def test_default_cache_honours_environment(tmp_path, monkeypatch):
     assert c is not None and c.directory == tmp_path / "c"
     monkeypatch.delenv("MARCO_ASP_CACHE")
     assert default_cache().directory == Path(".marco-cache")
+
+
+def test_editing_a_shipped_module_via_rules_dir_recomputes_only_variants_using_it(tmp_path):
+    """The real variants: an edited infer_travel.lp in --rules changes the keys of the
+    variants that load it (full, no_implicit_turn) and no others."""
+    from marco_asp import ASP_DIR
+    from marco_asp.rules import load_variants, module_files
+
+    edited = tmp_path / "rules"
+    edited.mkdir()
+    (edited / "infer_travel.lp").write_text((ASP_DIR / "infer_travel.lp").read_text()
+                                            + "\n% edited\n")
+    c = ResultCache(tmp_path / "cache")
+    m = _tiny_map()
+    variants = load_variants()
+    changed = set()
+    for v in ("full", "no_implicit_travel", "no_implicit_turn", "explicit_only"):
+        before = c.run_key(text="go to the lamp", map=m, start=(1, 1, 0), mode=None,
+                           rule_files=module_files(v))
+        after = c.run_key(text="go to the lamp", map=m, start=(1, 1, 0), mode=None,
+                          rule_files=module_files(v, rules_dir=edited))
+        if before != after:
+            changed.add(v)
+    assert changed == {v for v in ("full", "no_implicit_travel", "no_implicit_turn",
+                                   "explicit_only") if "infer_travel" in variants[v]}
+    assert changed == {"full", "no_implicit_turn"}

@@ -23,6 +23,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--save-runs", metavar="DIR", dest="save_runs",
                         help="also write each variant's full evaluation report to DIR/VARIANT.json"
                              " (input for marco-asp report)")
+    parser.add_argument("--mode", choices=("joint", "stepwise"), help="planning mode")
+    parser.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
+                        help="time limit per run")
+    parser.add_argument("--no-cache", action="store_true", dest="no_cache",
+                        help="recompute every run (ignore and do not fill the result cache)")
     parser.add_argument("--follower", default="asp", metavar="NAME",
                         help="follower to ablate (default: asp; stay/gold ignore variants)")
 
@@ -52,6 +57,15 @@ def run(args) -> int:
         value = getattr(args, opt)
         if value and not Path(value).resolve().parent.is_dir():
             raise MarcoError(f"--{opt} {value}: folder {Path(value).parent} does not exist")
+    if args.time_limit is not None and args.time_limit <= 0:
+        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
+    options: dict = {}
+    if args.mode:
+        options["mode"] = args.mode
+    if args.time_limit:
+        options["time_limit"] = args.time_limit
+    if args.no_cache:
+        options["cache"] = False
     known = known_variants(args.rules) if args.follower == "asp" else None
     variants = parse_variants(args.variants, known)
 
@@ -60,7 +74,7 @@ def run(args) -> int:
 
     result = run_ablation(args.files, args.maps, variants, jobs=args.jobs, limit=args.limit,
                           rules=args.rules, follower=args.follower, progress=progress,
-                          keep_reports=bool(args.save_runs))
+                          keep_reports=bool(args.save_runs), options=options)
     full_reports = result.pop("full_reports", None)
     print(format_text(result["table"]), end="")
     if full_reports:
