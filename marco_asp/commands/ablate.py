@@ -57,6 +57,8 @@ def run(args) -> int:
         value = getattr(args, opt)
         if value and not Path(value).resolve().parent.is_dir():
             raise MarcoError(f"--{opt} {value}: folder {Path(value).parent} does not exist")
+    if args.save_runs and Path(args.save_runs).exists() and not Path(args.save_runs).is_dir():
+        raise MarcoError(f"--save-runs {args.save_runs}: exists and is not a folder")
     if args.time_limit is not None and args.time_limit <= 0:
         raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
     options: dict = {}
