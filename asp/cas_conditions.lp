@@ -12,7 +12,7 @@ Models:  the soft conditions of a step, each a cost when the plan does not meet 
          post   holds when the step ends (purpose clauses: "so that you face ...");
          until  (turns with a direction) holds when the turn ends.
 Reads:   pre/2, path/2, past/2, toward/2, away/2, post/2, until/2, step/2, direction/2;
-         mid/3, done/3, fin/4, theading/3, travel_dist/2, ahead/4, rotate/3, holds/3.
+         mid/3, done/3, fin/6, theading/3, ahead/4, rotate/3, holds/3.
 Defines: unmet(K,C) (a condition kind C of step K is not met), penalty(K,C,W).
 *%
 
@@ -25,18 +25,17 @@ unmet(K,until) :- step(K,turn), direction(K,_), until(K,V), active(K),
                   done(K,P,H), not holds(V,P,H).
 
 % a travel starts facing its path and every segment travelled is on it
-unmet(K,path) :- step(K,travel), path(K,V), fin(K,_,_,explicit), mid(K,P,H),
+unmet(K,path) :- step(K,travel), path(K,V), fin(K,P,H,_,_,explicit),
                  theading(K,H,T), not holds(V,P,T).
-unmet(K,while) :- step(K,travel), path(K,V), fin(K,_,_,explicit), mid(K,P,H),
-                  theading(K,H,T), travel_dist(K,D), ahead(P,T,D2,Q), D2 < D, D2 >= 1,
-                  not holds(V,Q,T).
+unmet(K,while) :- step(K,travel), path(K,V), fin(K,P,H,Q1,T,explicit), theading(K,H,T),
+                  ahead(P,T,D,Q1), ahead(P,T,D2,Q), D2 < D, D2 >= 1, not holds(V,Q,T).
 
 % with an until-view, the landmark of "past" lies strictly before the stop
-passed(K) :- step(K,travel), until(K,_), past(K,V), mid(K,P,H), theading(K,H,T),
-             travel_dist(K,D), ahead(P,T,D2,Q), D2 < D, holds(V,Q,T).
-unmet(K,past) :- step(K,travel), until(K,_), past(K,_), fin(K,_,_,explicit), not passed(K).
+passed(K) :- step(K,travel), until(K,_), past(K,V), fin(K,P,H,Q1,T,explicit),
+             theading(K,H,T), ahead(P,T,D,Q1), ahead(P,T,D2,Q), D2 < D, holds(V,Q,T).
+unmet(K,past) :- step(K,travel), until(K,_), past(K,_), fin(K,_,_,_,_,explicit), not passed(K).
 
-unmet(K,toward) :- step(K,travel), toward(K,V), fin(K,_,_,explicit), mid(K,P,H),
+unmet(K,toward) :- step(K,travel), toward(K,V), fin(K,P,H,_,_,explicit),
                    theading(K,H,T), not holds(V,P,T).
 unmet(K,away) :- away(K,V), active(K), done(K,P,H), rotate(H,around,Hb), not holds(V,P,Hb).
 

@@ -10,7 +10,7 @@ Models:  travel forward (or back: turn around first) and stop where the
          never leaves the corridor the follower sees (ahead/4).
 Reads:   step/2, direction/2, count/2, until/2, path/2, past/2 (instruction facts);
          pose/2, rotate/3, ahead/4, holds/3; cnt/2 (steps.lp).
-Defines: theading(K,H,T)  travel heading T from heading H;
+Defines: theading(K,H,T)  travel heading T from heading H; tstart(K,P,T);
          stop(K,P,T,D,C)  stopping D segments ahead of P along T costs C;
          main(K,P,H,Q,T,explicit) for travel steps; travel_dist(K,D);
          penalty(K,stop,C).
@@ -19,26 +19,29 @@ Defines: theading(K,H,T)  travel heading T from heading H;
 theading(K,H,H)  :- step(K,travel), heading(H), not direction(K,back).
 theading(K,H,H2) :- step(K,travel), direction(K,back), rotate(H,around,H2).
 
+% where travel K may start: (P,T) = its mid place and travel heading (grounding guard)
+tstart(K,P,T) :- mid(K,P,H), theading(K,H,T).
+
 has_until(K) :- step(K,travel), until(K,_).
 has_count(K) :- step(K,travel), count(K,_).
 has_past(K)  :- step(K,travel), past(K,_).
 
 % -- until a view: the N-th match, counted from the next place -------------------
 until_fails(K,Q,T) :- step(K,travel), until(K,V), pose(Q,T), not holds(V,Q,T).
-umatch(K,P,T,D) :- has_until(K), ahead(P,T,D,Q), D >= 1, not until_fails(K,Q,T).
+umatch(K,P,T,D) :- tstart(K,P,T), has_until(K), ahead(P,T,D,Q), D >= 1, not until_fails(K,Q,T).
 urank(K,P,T,D,N) :- umatch(K,P,T,D), N = #count { D2 : umatch(K,P,T,D2), D2 <= D }.
 stop(K,P,T,D,0) :- urank(K,P,T,D,N), cnt(K,N).
 % ... or counting the place where the follower stands as the first
-stop(K,P,T,D,1) :- has_until(K), cnt(K,N), N > 1, not until_fails(K,P,T), pose(P,T),
+stop(K,P,T,D,1) :- tstart(K,P,T), has_until(K), cnt(K,N), N > 1, not until_fails(K,P,T),
                    urank(K,P,T,D,N-1).
 
 % -- a counted distance in segments ----------------------------------------------
 stop(K,P,T,N,0) :- has_count(K), not has_until(K), not has_past(K), count(K,N),
-                   ahead(P,T,N,_), pose(P,T).
+                   ahead(P,T,N,_), tstart(K,P,T).
 
 % -- past a landmark: stop at the next place after it (further on costs more) ----
 past_fails(K,Q,T) :- step(K,travel), past(K,V), pose(Q,T), not holds(V,Q,T).
-pmatch(K,P,T,D) :- has_past(K), ahead(P,T,D,Q), not past_fails(K,Q,T).
+pmatch(K,P,T,D) :- tstart(K,P,T), has_past(K), ahead(P,T,D,Q), not past_fails(K,Q,T).
 first_past(K,P,T,D) :- pmatch(K,P,T,D), not pmatch_before(K,P,T,D).
 pmatch_before(K,P,T,D) :- pmatch(K,P,T,D), pmatch(K,P,T,D2), D2 < D.
 stop(K,P,T,D+1,0) :- has_past(K), not has_until(K), first_past(K,P,T,D), ahead(P,T,D+1,_).
@@ -47,20 +50,21 @@ stop(K,P,T,D,2)   :- has_past(K), not has_until(K), first_past(K,P,T,D0),
 
 % -- no termination: the end of the described path, one segment, or the hall's end
 open_ended(K) :- step(K,travel), not has_until(K), not has_count(K), not has_past(K).
-path_breaks(K,P,T,D) :- open_ended(K), path(K,V), ahead(P,T,D,Q), not holds(V,Q,T).
+path_breaks(K,P,T,D) :- tstart(K,P,T), open_ended(K), path(K,V), ahead(P,T,D,Q), not holds(V,Q,T).
 run_end(K,P,T,D) :- path_breaks(K,P,T,D), D >= 1,
                     not path_breaks_before(K,P,T,D).
 path_breaks_before(K,P,T,D) :- path_breaks(K,P,T,D), path_breaks(K,P,T,D2), D2 < D, D2 >= 1.
 stop(K,P,T,D,0) :- run_end(K,P,T,D).
-stop(K,P,T,D,1) :- open_ended(K), ahead(P,T,D,Q), D >= 1, pk(Q,T,end).
-stop(K,P,T,1,1) :- open_ended(K), ahead(P,T,1,_).
-stop(K,P,T,D,2) :- open_ended(K), ahead(P,T,D,_), D >= 1.
+stop(K,P,T,D,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,Q), D >= 1, pk(Q,T,end).
+stop(K,P,T,1,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,1,_).
+stop(K,P,T,D,2) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,_), D >= 1.
 
 best_stop(K,P,T,D,C) :- stop(K,P,T,D,_), C = #min { C2 : stop(K,P,T,D,C2) }.
 
-main(K,P,H,Q,T,explicit) :- step(K,travel), pose(P,H), theading(K,H,T),
+main(K,P,H,Q,T,explicit) :- step(K,travel), mid(K,P,H), theading(K,H,T),
                             best_stop(K,P,T,D,_), ahead(P,T,D,Q), D >= 1.
 
-travel_dist(K,D) :- step(K,travel), mid(K,P,H), theading(K,H,T),
-                    fin(K,Q,T,explicit), ahead(P,T,D,Q), D >= 1.
-penalty(K,stop,C) :- travel_dist(K,D), mid(K,P,H), theading(K,H,T), best_stop(K,P,T,D,C), C > 0.
+travel_dist(K,D) :- step(K,travel), fin(K,P,H,Q,T,explicit), theading(K,H,T),
+                    ahead(P,T,D,Q), D >= 1.
+penalty(K,stop,C) :- step(K,travel), fin(K,P,H,Q,T,explicit), theading(K,H,T),
+                     ahead(P,T,D,Q), best_stop(K,P,T,D,C), C > 0.

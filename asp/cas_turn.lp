@@ -24,11 +24,11 @@ has_face(K) :- back_view(K,_).
 turn_face_fails(K,P,H) :- face_view(K,V), pose(P,H), not holds(V,P,H).
 turn_face_fails(K,P,H) :- back_view(K,V), rotate(H,around,Hb), pose(P,H), not holds(V,P,Hb).
 
-main(K,P,H,P,H2,explicit) :- step(K,turn), direction(K,D), pose(P,H), rotate(H,D,H2).
+main(K,P,H,P,H2,explicit) :- step(K,turn), direction(K,D), mid(K,P,H), rotate(H,D,H2).
 main(K,P,H,P,H2,explicit) :- step(K,turn), not has_dir(K), has_face(K),
-                             pose(P,H), heading(H2), not turn_face_fails(K,P,H2).
+                             mid(K,P,H), heading(H2), not turn_face_fails(K,P,H2).
 main(K,P,H,P,H2,explicit) :- step(K,turn), not has_dir(K), not has_face(K),
-                             pose(P,H), heading(H2), H2 != H.
+                             mid(K,P,H), heading(H2), H2 != H.
 
 penalty(K,facing_wall,2) :- step(K,turn), not has_view_goal(K),
-                            fin(K,P,H,explicit), dirsee(P,H,front,wall).
+                            fin(K,_,_,P,H,explicit), dirsee(P,H,front,wall).

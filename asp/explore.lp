@@ -12,13 +12,13 @@ Defines: imp(K,P,H,Q,T,explore), penalty(K,explore,C).
 
 can_face(K,P) :- step(K,turn), has_face(K), pose(P,H), not turn_face_fails(K,P,H),
                  not direction(K,_).
-explore_dir(K,P,H,H,2) :- step(K,turn), has_face(K), not direction(K,_), pose(P,H),
+explore_dir(K,P,H,H,2) :- step(K,turn), has_face(K), not direction(K,_), begin(K,P,H),
                           not can_face(K,P).
-explore_dir(K,P,H,T,3) :- step(K,turn), has_face(K), not direction(K,_), pose(P,H),
+explore_dir(K,P,H,T,3) :- step(K,turn), has_face(K), not direction(K,_), begin(K,P,H),
                           not can_face(K,P), rel(H,R,T), R != front, dirsee(P,H,R,path).
 explore_hit(K,P,H,T,D) :- explore_dir(K,P,H,T,_), ahead(P,T,D,Q), D >= 1, can_face(K,Q).
 imp(K,P,H,Q,T,explore) :- explore_hit(K,P,H,T,D), ahead(P,T,D,Q),
                           not explore_hit_before(K,P,H,T,D).
 explore_hit_before(K,P,H,T,D) :- explore_hit(K,P,H,T,D), explore_hit(K,P,H,T,D2), D2 < D.
 explore_cost(K,P,H,Q,T,C) :- imp(K,P,H,Q,T,explore), explore_dir(K,P,H,T,C).
-penalty(K,explore,C) :- impl(K,Q,T,explore), begin(K,P,H), explore_cost(K,P,H,Q,T,C).
+penalty(K,explore,C) :- impl(K,P,H,Q,T,explore), explore_cost(K,P,H,Q,T,C).

@@ -16,16 +16,16 @@ pre_count(K,1) :- pre(K,_), not pre_count_given(K).
 pre_count_given(K) :- step(K,turn), count(K,_).
 
 pre_fails(K,Q,H) :- pre(K,V), pose(Q,H), not holds(V,Q,H).
-pre_match(K,P,H,D) :- pre(K,_), ahead(P,H,D,Q), D >= 1, not pre_fails(K,Q,H).
+pre_match(K,P,H,D) :- begin(K,P,H), pre(K,_), ahead(P,H,D,Q), D >= 1, not pre_fails(K,Q,H).
 pre_rank(K,P,H,D,N) :- pre_match(K,P,H,D), N = #count { D2 : pre_match(K,P,H,D2), D2 <= D }.
 imp(K,P,H,Q,H,implicit_travel) :- pre_rank(K,P,H,D,N), pre_count(K,N), ahead(P,H,D,Q).
 
 side_open(K,Q,H) :- step(K,turn), direction(K,R), R != around, dirsee(Q,H,R,path).
 imp(K,P,H,Q,H,implicit_travel) :- step(K,turn), direction(K,R), R != around,
-                                  not pre(K,_), pose(P,H), not side_open(K,P,H),
+                                  not pre(K,_), begin(K,P,H), not side_open(K,P,H),
                                   ahead(P,H,D,Q), D >= 1, side_open(K,Q,H),
                                   not side_open_before(K,P,H,D).
-side_open_before(K,P,H,D) :- ahead(P,H,D,_), side_open(K,Q,H), ahead(P,H,D2,Q),
-                             D2 >= 1, D2 < D, step(K,turn).
+side_open_before(K,P,H,D) :- begin(K,P,H), ahead(P,H,D,_), side_open(K,Q,H), ahead(P,H,D2,Q),
+                             D2 >= 1, D2 < D.
 
-penalty(K,implicit_travel,1) :- impl(K,_,_,implicit_travel).
+penalty(K,implicit_travel,1) :- impl(K,_,_,_,_,implicit_travel).

@@ -10,6 +10,6 @@ Reads:   step/2, pose/2, heading/1, dirsee/4, rel/3.
 Defines: imp(K,P,H,P,H2,implicit_turn), penalty(K,implicit_turn,1).
 *%
 
-imp(K,P,H,P,H2,implicit_turn) :- step(K,travel), pose(P,H), rel(H,R,H2), R != front,
+imp(K,P,H,P,H2,implicit_turn) :- step(K,travel), begin(K,P,H), rel(H,R,H2), R != front,
                                  dirsee(P,H,R,path).
-penalty(K,implicit_turn,1) :- impl(K,_,_,implicit_turn).
+penalty(K,implicit_turn,1) :- impl(K,_,_,_,_,implicit_turn).

@@ -10,10 +10,10 @@ Defines: main(K,P,H,Q,T,relaxed), main(K,P,H,P,H,skip), penalty(K,relaxed,7),
          penalty(K,skip,10).
 *%
 
-main(K,P,H,Q,T,relaxed) :- step(K,travel), pose(P,H), theading(K,H,T),
+main(K,P,H,Q,T,relaxed) :- step(K,travel), mid(K,P,H), theading(K,H,T),
                            ahead(P,T,D,Q), D >= 1, pk(Q,T,end).
-main(K,P,H,P,H,skip) :- step(K,turn), pose(P,H).
-main(K,P,H,P,H,skip) :- step(K,travel), pose(P,H).
+main(K,P,H,P,H,skip) :- step(K,turn), mid(K,P,H).
+main(K,P,H,P,H,skip) :- step(K,travel), mid(K,P,H).
 
-penalty(K,relaxed,7) :- fin(K,_,_,relaxed).
-penalty(K,skip,10) :- fin(K,_,_,skip).
+penalty(K,relaxed,7) :- fin(K,_,_,_,_,relaxed).
+penalty(K,skip,10) :- fin(K,_,_,_,_,skip).

@@ -12,7 +12,8 @@ Models:  the planner picks one reading per sentence; the chosen readings' steps 
 Reads:   sentence/1, reading/3, step/2, start/2 (instruction and start facts);
          pose/2; imp/6, main/6 (other modules).
 Defines: chosen(S,R), active(K), begin(K,P,H) (pose before K), mid(K,P,H) (after the
-         implicit phase), done(K,P,H) (after the step), impl(K,P,H,M), fin(K,P,H,T),
+         implicit phase), done(K,P,H) (after the step), impl(K,P,H,P2,H2,M) and
+         fin(K,P,H,P2,H2,T) (the moves chosen for the two phases),
          ends(S,P,H) (pose after sentence S), final(P,H), last_sentence(S),
          cnt(K,N) (the count of K, default 1), has_view_goal(K).
 *%
@@ -38,13 +39,13 @@ final(P,H) :- last_sentence(S), ends(S,P,H).
 final(P,H) :- start(P,H), not has_sentence.
 
 % The implicit phase: doing nothing is always offered.
-imp(K,P,H,P,H,none) :- step(K,_), pose(P,H).
-1 { impl(K,P2,H2,M) : imp(K,P,H,P2,H2,M) } 1 :- begin(K,P,H).
-mid(K,P,H) :- impl(K,P,H,_).
+imp(K,P,H,P,H,none) :- begin(K,P,H).
+1 { impl(K,P,H,P2,H2,M) : imp(K,P,H,P2,H2,M) } 1 :- begin(K,P,H).
+mid(K,P2,H2) :- impl(K,_,_,P2,H2,_).
 
 % The main phase: exactly one of the moves the step allows from where it starts.
-1 { fin(K,P2,H2,T) : main(K,P,H,P2,H2,T) } 1 :- mid(K,P,H).
-done(K,P,H) :- fin(K,P,H,_).
+1 { fin(K,P,H,P2,H2,T) : main(K,P,H,P2,H2,T) } 1 :- mid(K,P,H).
+done(K,P2,H2) :- fin(K,_,_,P2,H2,_).
 
 cnt(K,N) :- count(K,N).
 cnt(K,1) :- step(K,_), not count(K,_).

@@ -10,8 +10,8 @@ Defines: main(K,P,H,P,H,explicit) for verify and declare steps; unmet(K,expect);
          penalty(K,expect,3); declared.
 *%
 
-main(K,P,H,P,H,explicit) :- step(K,verify), pose(P,H).
-main(K,P,H,P,H,explicit) :- step(K,declare), pose(P,H).
+main(K,P,H,P,H,explicit) :- step(K,verify), mid(K,P,H).
+main(K,P,H,P,H,explicit) :- step(K,declare), mid(K,P,H).
 
 unmet(K,expect) :- step(K,verify), expect(K,V), active(K), mid(K,P,H), not holds(V,P,H).
 penalty(K,expect,3) :- unmet(K,expect).
