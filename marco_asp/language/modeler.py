@@ -101,8 +101,8 @@ def view_of(np: dict, role: str) -> View | None:
             continue  # "the bench ... should be to your left": an object off to the side is not a Where
         for o in p["objs"]:
             where = {"toward": "ahead", "face": "ahead", "away": "ahead"}.get(role, "here")
-            if role == "verify" and p.get("where") == "front":
-                where = "ahead"
+            if p.get("where") == "front":
+                where = "ahead"  # "the chair is in front of you": somewhere down the corridor
             atoms.append(("sees", f"obj({o})", where))
         if p["objs"]:
             continue
@@ -200,6 +200,7 @@ class _Builder:
                 steps.append(Step("turn", {"until": v}))
             else:
                 self.drop(np.get("words", ""))
+        all_args = list(args)
         pre = self.view_from(args, _PRE, "pre")
         args = [a for a in args if a["prep"] not in _PRE]
         dirs = [d for d in f["dirs"]]
@@ -207,6 +208,10 @@ class _Builder:
         if verb is None and (turn_dirs and not f["be"]):
             verb = "take"
         if f["decl"] or f["pos"] is not None or verb == "stop":
+            if verb == "stop" and pre is not None and not f["be"]:
+                # "stop at the chair": travel until the chair, then declare
+                args = args + [{"prep": "until", "np": a["np"]} for a in list(pre_args) + f["args"] if a["prep"] in _PRE]
+                pre = None
             travel = self.travel(f, args, dirs) if (verb == "stop" and self.has_goal(args)) or (verb in ("go", "follow") and args) else None
             if travel is not None:
                 if pre is not None:
@@ -226,7 +231,7 @@ class _Builder:
             return steps, None
         descriptive = verb is None and not dirs and not f["times"] and not f["end"]
         if verb in ("see",) or descriptive or (verb == "reach" and f["be"]):
-            v = self.verify_view(args, f)
+            v = self.verify_view(all_args, f)
             if v is not None:
                 steps.append(Step("verify", {"expect": v}))
             else:
@@ -414,7 +419,7 @@ class _Builder:
         if any(a["prep"] is not None and a["np"].get("kind") == "pron" and a["prep"] in _UNTIL for a in args) and not until_atoms:
             pass  # "move to it": the referent is not resolved; the planner decides the distance
         view = View(tuple(dict.fromkeys(until_atoms))) if until_atoms else None
-        if distance:
+        if distance and not count:
             s.args["count"] = distance
             if view is not None:
                 s.args["post"] = view   # "one segment to the intersection": a distance, then a check

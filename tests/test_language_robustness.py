@@ -1,0 +1,115 @@
+"""Robustness of the language front end: any string gives a result, never a traceback;
+unknown words are reported; unmodelled constituents dropped, the rest kept; spelling
+repair works in context through the helper's ``repair``."""
+
+import subprocess
+import sys
+
+import pytest
+
+from marco_asp.errors import MarcoError
+from marco_asp.language import lexicon, parse_text
+
+
+@pytest.mark.parametrize("text", [
+    "", "   ", ".", "!!!???", "\x00\x01\x02 turn left \x7f", "<b>turn</b> <i>left</i>",
+    "caf\u00e9 \u2192 tourner \u00e0 gauche \u65e5\u672c", "&amp; &#12; turn right",
+    "1234567890", "left left left left", "the the the", "and and then , , ,",
+    "a" * 5000, "turn " * 3000,
+])
+def test_any_text_gives_a_result(text):
+    result = parse_text(text)
+    facts = result.facts()
+    assert isinstance(facts, str)
+    for sm in result.sentences:
+        assert f"sentence({sm.index})." in facts
+        assert sm.readings or sm.error
+
+
+def test_ten_thousand_words_quickly():
+    import time
+    text = " ".join(["walk forward twice and turn left"] * 1700)  # ~10,000 words, no full stops
+    start = time.perf_counter()
+    result = parse_text(text)
+    assert time.perf_counter() - start < 10
+    assert len(result.sentences) > 1  # cut into bounded sentences
+    assert "step(s(1,1,1),travel)." in result.facts()
+
+
+def test_non_string_input_does_not_raise():
+    assert parse_text(None).sentences[0].error
+    assert "turn" in parse_text(b"turn left".decode()).facts()
+
+
+def test_skipped_sentence_still_gets_sentence_fact_and_warning():
+    result = parse_text("Turn left. Blorp zzzt quux. Walk forward once.")
+    assert result.sentences[1].readings == [] and result.sentences[1].error
+    assert "sentence(2)." in result.facts()
+    assert "step(s(3,1,1),travel)." in result.facts()
+    assert any("sentence 2 skipped" in w for w in result.warnings)
+    assert any("unknown word 'blorp'" in w for w in result.warnings)
+
+
+def test_unmodelled_constituent_is_dropped_and_rest_kept():
+    result = parse_text("go toward the lamp, looking down each of the streets on the right")
+    sm = result.sentences[0]
+    facts = result.facts()
+    assert "toward(s(1,1,1),v(1,1,1))." in facts and "sees(v(1,1,1),obj(lamp),ahead)." in facts
+
+
+def test_spelling_repair_in_context(monkeypatch):
+    """A misspelled word goes to the helper's repair(word, vocabulary) and the repaired
+    word is then read in context ("intesection" joins the counted place)."""
+    import nltk
+
+    def repair(word, vocabulary):
+        best = min(vocabulary, key=lambda v: nltk.edit_distance(word, v))
+        return best if nltk.edit_distance(word, best) <= 2 else None
+
+    monkeypatch.setattr(lexicon, "_helpers", lambda: (repair, None))
+    lexicon._resolve_unknown.cache_clear()
+    try:
+        facts = parse_text("walk to the second intesection and face the aesal").facts()
+        assert "count(s(1,1,1),2)." in facts
+        assert "sees(v(1,1,1),intersection,here)." in facts
+        assert "sees(v(1,1,2),obj(easel),ahead)." in facts   # "aesal" is in the lexicon
+        facts = parse_text("move to the easle conataining lampl").facts()
+        assert "sees(v(1,1,1),obj(easel),here)." in facts
+    finally:
+        lexicon._resolve_unknown.cache_clear()
+
+
+def test_without_helpers_unknown_words_are_reported(monkeypatch):
+    monkeypatch.setattr(lexicon, "_helpers", lambda: (None, None))
+    lexicon._resolve_unknown.cache_clear()
+    try:
+        result = parse_text("turn lfet and walk forward once")
+        assert "lfet" in result.sentences[0].unknown
+        assert "step(s(1,1,1),travel)." in result.facts() or "step(s(1,1,2),travel)." in result.facts()
+    finally:
+        lexicon._resolve_unknown.cache_clear()
+
+
+def test_inflections_are_normalised():
+    assert parse_text("walking forward twice").facts() == parse_text("walk forward twice").facts()
+    assert "obj(sofa)" in parse_text("go to the sofas").facts()
+
+
+def test_bad_lexicon_file_is_one_clear_error(tmp_path):
+    (tmp_path / "floors.yaml").write_text("category: FLOOR\nconcepts:\n  blue: [on]\n")
+    with pytest.raises(MarcoError, match="floors.yaml: FLOOR/blue: phrase True is not a string"):
+        lexicon.Lexicon(tmp_path)
+    (tmp_path / "floors.yaml").write_text("category: FLOOR\nconcepts: [1, 2\n")
+    with pytest.raises(MarcoError, match="floors.yaml: cannot read lexicon file"):
+        lexicon.Lexicon(tmp_path)
+    with pytest.raises(MarcoError, match="no lexicon files"):
+        lexicon.Lexicon(tmp_path / "missing")
+
+
+def test_parse_command_prints_tokens_frames_and_facts():
+    out = subprocess.run([sys.executable, "-m", "marco_asp.cli", "parse", "turn left at the chair"],
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert "tokens:" in out.stdout and "frames:" in out.stdout
+    assert "direction(s(1,1,1),left)." in out.stdout and "obj(chair)" in out.stdout
+    assert "Traceback" not in out.stderr
