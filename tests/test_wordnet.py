@@ -1,0 +1,225 @@
+"""WordNet fallback and its offline set-up (marco_asp.language.wordnet, .wordnet_setup).
+
+Needs Debian's WordNet 3.0 (``scripts/setup.sh`` installs it); the tests fail with a
+pointer to the set-up when it is missing rather than being skipped.
+"""
+
+from __future__ import annotations
+
+import gzip
+import re
+import warnings
+from pathlib import Path
+
+import pytest
+
+from marco_asp.language import spelling, wordnet, wordnet_setup
+from marco_asp.language.wordnet import WordNetUnavailableWarning, nearest_concept
+
+# Lexicon words -> concepts, as the SAIL lexicon would have them.
+CONCEPTS = {
+    **{w: w for w in """barstool chair easel hatrack lamp sofa blue brick concrete
+        flower grass gravel wood yellow butterfly fish tower hall hallway corridor alley
+        intersection corner wall end turn go walk face stop""".split()},
+    "couch": "sofa", "stool": "barstool", "coat rack": "hatrack", "rug": "carpet",
+}
+
+
+@pytest.fixture(scope="module")
+def installed():
+    wordnet.reset()
+    assert wordnet_setup.source_complete(), (
+        f"WordNet missing in {wordnet_setup.DEBIAN_WORDNET_DIR}: run scripts/setup.sh")
+    assert wordnet.available()
+    yield
+    wordnet.reset()
+
+
+@pytest.fixture
+def missing(monkeypatch, tmp_path):
+    """WordNet as on a machine without it: nothing in nltk's path, no Debian files."""
+    monkeypatch.setattr(wordnet, "_nltk_paths", lambda: [str(tmp_path)])
+    monkeypatch.setattr(wordnet, "_debian_dir", lambda: tmp_path / "no-wordnet")
+    wordnet.reset()
+    yield
+    wordnet.reset()
+
+
+# --- nearest concept ---------------------------------------------------------------
+
+@pytest.mark.parametrize("word, concept", [
+    ("futon", "sofa"),       # the paper's example: futon -> mattress, part of a bed,
+                             # of which a couch is a kind
+    ("couch", "sofa"),       # a lexicon word maps to its concept directly
+    ("couches", "sofa"),     # ... in any inflection
+    ("loveseat", "sofa"),    # a kind of sofa
+    ("armchair", "chair"),
+    ("lantern", "lamp"),
+    ("steeple", "tower"),
+    ("sunflower", "flower"),
+    ("bricks", "brick"),
+    ("cement", "concrete"),
+    ("daisy", "flower"),
+    ("moth", "butterfly"),   # a sibling under lepidopteran
+    ("wooden", "wood"),      # adjective -> similar adjective -> its noun
+    ("grassy", "grass"),
+    ("stroll", "walk"),
+    ("pivot", "turn"),
+    ("halt", "stop"),
+])
+def test_nearest_concept(word, concept, installed):
+    assert nearest_concept(word, CONCEPTS) == concept
+
+
+def test_stool_reaches_barstool_both_ways(installed):
+    concepts = {"barstool": "barstool", "stool": "barstool", "lamp": "lamp"}
+    assert nearest_concept("stool", concepts) == "barstool"
+    # WordNet 3.0 has no "barstool"; kinds of stool reach it through "stool".
+    assert nearest_concept("footstool", concepts) == "barstool"
+    assert nearest_concept("taboret", concepts) == "barstool"
+    assert nearest_concept("footstool", {"barstool": "barstool", "lamp": "lamp"}) is None
+
+
+@pytest.mark.parametrize("word", [
+    "sky", "idea", "banana", "dog", "music", "table", "window", "tree", "quickly",
+    "xyzzy",
+])
+def test_unrelated_words_map_to_nothing(word, installed):
+    assert nearest_concept(word, CONCEPTS) is None
+
+
+def test_equally_near_concepts_give_none(installed):
+    # An ottoman is a seat, as a chair, a sofa and a stool are: a coin toss.
+    assert nearest_concept("ottoman", CONCEPTS) is None
+
+
+def test_part_of_speech_hint(installed):
+    # Read as a verb "head" leads to going; read as a noun to nothing near.
+    assert nearest_concept("head", CONCEPTS, pos="n") is None
+    assert nearest_concept("proceed", CONCEPTS, pos="v") == "go"
+    assert wordnet.readings("dog") == ["n"]          # its verb sense is rare
+    assert wordnet.readings("rose") == ["n"]         # not read as the past of "rise"
+    assert wordnet.readings("walked") == ["v"]
+
+
+def test_results_are_cached(installed):
+    concepts = {"couch": "sofa"}
+    first = nearest_concept("futon", concepts)
+    size = len(wordnet._concept_cache)
+    assert nearest_concept("futon", concepts) == first == "sofa"
+    assert len(wordnet._concept_cache) == size
+
+
+def test_known_word_uses_inflections(installed):
+    assert wordnet.known_word("hallways") and wordnet.known_word("walked")
+    assert wordnet.known_word("easel") and wordnet.known_word("went")  # went: verb.exc
+    assert not wordnet.known_word("aesal") and not wordnet.known_word("intesection")
+    assert ("hallway", "noun") in wordnet.base_forms("hallways")
+
+
+# --- without WordNet --------------------------------------------------------------
+
+def test_missing_wordnet_warns_once_and_returns_none(missing):
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        assert wordnet.available() is False
+        assert nearest_concept("futon", CONCEPTS) is None
+        assert nearest_concept("sky", CONCEPTS) is None
+        assert wordnet.known_word("dog") is False
+        assert wordnet.reader() is None
+        # Spelling repair still works, with only its built-in function words.
+        assert spelling.SpellingRepairer({"easel", "the"}).repair("aesal") == "easel"
+        assert spelling.SpellingRepairer({"the"}).repair("then") is None
+    ours = [w for w in caught if issubclass(w.category, WordNetUnavailableWarning)]
+    assert len(ours) == 1
+    assert "scripts/setup.sh" in str(ours[0].message)
+
+
+def test_switched_off_by_environment(monkeypatch):
+    monkeypatch.setenv("MARCO_WORDNET", "off")
+    wordnet.reset()
+    try:
+        with pytest.warns(WordNetUnavailableWarning):
+            assert not wordnet.available()
+    finally:
+        monkeypatch.delenv("MARCO_WORDNET")
+        wordnet.reset()
+
+
+def test_falls_back_to_debian_files_via_temp_copy(monkeypatch, installed):
+    monkeypatch.setattr(wordnet, "_nltk_paths", lambda: [])
+    wordnet.reset()
+    try:
+        root = wordnet.data_dir()
+        assert root is not None and root.name.startswith("marco-wordnet-")
+        assert (root / "lexnames").is_file()
+        assert wordnet.known_word("futon")
+    finally:
+        wordnet.reset()
+
+
+def test_unreadable_data_switches_off_without_crash(monkeypatch, tmp_path):
+    broken = tmp_path / "corpora" / "wordnet"
+    broken.mkdir(parents=True)
+    for name in wordnet_setup.REQUIRED_FILES:
+        (broken / name).write_text("garbage that is no WordNet index\n")
+    (broken / "lexnames").write_text("not a lexnames file\n")
+    monkeypatch.setattr(wordnet, "_nltk_paths", lambda: [str(tmp_path)])
+    wordnet.reset()
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            assert nearest_concept("futon", CONCEPTS) is None
+            assert nearest_concept("futon", {"couch": "sofa"}) is None
+        assert sum(issubclass(w.category, WordNetUnavailableWarning) for w in caught) == 1
+    finally:
+        wordnet.reset()
+
+
+# --- set-up ----------------------------------------------------------------------
+
+def test_lexnames_match_the_wordnet_documentation():
+    lines = wordnet_setup.lexnames_text().splitlines()
+    assert len(lines) == 45
+    assert lines[0] == "00\tadj.all\t3" and lines[44] == "44\tadj.ppl\t3"
+    assert lines[6] == "06\tnoun.artifact\t1" and lines[38] == "38\tverb.motion\t2"
+    man = Path("/usr/share/man/man5/lexnames.5WN.gz")
+    if man.is_file():  # Debian ships the man page with wordnet-base; compare when there
+        documented = re.findall(r"^(\d\d)\t(\S+)", gzip.open(man, "rt").read(), re.M)
+        assert [tuple(line.split("\t")[:2]) for line in lines] == documented
+
+
+def test_lexnames_cover_the_data_files(installed):
+    # Every lex_filenum field (the 2nd of a data line) has a name.
+    numbers = set()
+    for pos in ("noun", "verb", "adj", "adv"):
+        with open(wordnet_setup.DEBIAN_WORDNET_DIR / f"data.{pos}", encoding="utf-8") as fp:
+            numbers |= {int(line.split()[1]) for line in fp if not line.startswith(" ")}
+    assert max(numbers) < len(wordnet_setup.LEXNAMES)
+
+
+def test_setup_populates_an_nltk_data_dir(monkeypatch, tmp_path, capsys, installed):
+    monkeypatch.setenv("NLTK_DATA", str(tmp_path / "data"))
+    assert wordnet_setup.main() == 0
+    out = capsys.readouterr().out.strip()
+    target = tmp_path / "data" / "corpora" / "wordnet"
+    assert out.count("\n") == 0 and str(target) in out and "verified" in out
+    for name in wordnet_setup.REQUIRED_FILES + ("lexnames",):
+        assert (target / name).is_file(), name
+    assert not list(target.glob(".*"))  # no temp files left behind
+    # Idempotent: a second population writes nothing.
+    assert wordnet_setup.populate(wordnet_setup.DEBIAN_WORDNET_DIR, target) == []
+    # And nltk finds it the ordinary way through its data path.
+    import nltk
+
+    assert nltk.data.find("corpora/wordnet/lexnames", paths=[str(tmp_path / "data")])
+
+
+def test_setup_without_debian_files_warns_and_exits_zero(monkeypatch, tmp_path, capsys):
+    monkeypatch.setattr(wordnet_setup, "DEBIAN_WORDNET_DIR", tmp_path / "none")
+    monkeypatch.setenv("NLTK_DATA", str(tmp_path / "data"))
+    assert wordnet_setup.main() == 0
+    captured = capsys.readouterr()
+    assert "warning" in captured.err and "stays off" in captured.err
+    assert captured.err.count("\n") == 1 and captured.out == ""
+    assert not (tmp_path / "data").exists()
