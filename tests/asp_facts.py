@@ -1,0 +1,49 @@
+"""Helpers for the ASP rule tests: ground modules over a map directly with clingo,
+and write instruction facts (docs/facts.md) tersely.
+
+``atoms`` runs the named modules (files under ``marco_asp.ASP_DIR``) over the map
+facts plus any extra facts and returns the single model's atoms as strings, so a
+test can ask whether ``ahead(p(0,0),90,2,p(2,0))`` is derived.  The world,
+perception and views modules are stratified, so there is exactly one model.
+"""
+
+from __future__ import annotations
+
+import clingo
+
+from marco_asp import ASP_DIR
+from marco_asp.world_facts import map_facts
+
+
+def atoms(m, modules=("world", "perception"), extra: str = "") -> set[str]:
+    ctl = clingo.Control(["--models=0", "-Wnone"])
+    ctl.add("base", [], map_facts(m))
+    ctl.add("base", [], extra)
+    for name in modules:
+        ctl.add("base", [], (ASP_DIR / f"{name}.lp").read_text(encoding="utf-8"))
+    ctl.ground([("base", [])])
+    models = []
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            models.append({str(s) for s in model.symbols(atoms=True)})
+    assert len(models) == 1, f"want one model, got {len(models)}"
+    return models[0]
+
+
+def p(place) -> str:
+    return f"p({place[0]},{place[1]})"
+
+
+def one_step(kind: str, args: str = "", views: dict | None = None) -> str:
+    """Facts of a one-sentence, one-reading, one-step instruction.
+
+    ``args`` are extra facts about ``K`` (written with the literal ``K``), ``views``
+    maps a view number J to its conditions, e.g. {1: "sees(V,obj(chair),here)"}
+    (``V`` stands for ``v(1,1,J)``).
+    """
+    k = "s(1,1,1)"
+    text = f"sentence(1). reading(1,1,0). step({k},{kind}). " + args.replace("K", k)
+    for j, conds in (views or {}).items():
+        v = f"v(1,1,{j})"
+        text += f" view({v}). " + conds.replace("V", v)
+    return text + "\n"
