@@ -21,7 +21,9 @@ FILES = ["SingleSentence.grid.xml", "SingleSentence.l.xml", "Paragraph.grid.xml"
 def main() -> int:
     texts = [ins.text for name in FILES for ins in load_corpus(CORPUS / name)]
     start = time.perf_counter()
-    parse_text("turn left")  # first call loads the lexicon, nltk and the helpers
+    # the first calls load the lexicon, nltk and the helpers (WordNet loads on the first
+    # word that neither the lexicon nor spelling repair knows): counted as start-up
+    parse_text("turn left toward the zorbulating furniture")
     warm = time.perf_counter() - start
     sentences = steps = 0
     for text in texts:

@@ -59,7 +59,6 @@ CASES = {
     ],
     "Place your back against the wall of the 'T' intersection": [
         'reading(1,1,0).',
-        'sees(v(1,1,1),tee,here).',
         'sees(v(1,1,1),wall,back).',
         'sentence(1).',
         'step(s(1,1,1),turn).',

@@ -99,8 +99,10 @@ def view_of(np: dict, role: str) -> View | None:
             continue  # "no furniture", "empty": not modelled (a wrong guess misleads)
         if role == "verify" and p["objs"] and any(q.get("where") in ("left", "right", "back", "side") for q in parts):
             continue  # "the bench ... should be to your left": an object off to the side is not a Where
+        if p["objs"] and p.get("where") in ("left", "right", "back", "side"):
+            continue  # "the easel is to your right", "the hatrack behind you": no Where says that
         for o in p["objs"]:
-            where = {"toward": "ahead", "face": "ahead", "away": "ahead"}.get(role, "here")
+            where = {"toward": "ahead", "face": "ahead", "away": "ahead", "see": "ahead"}.get(role, "here")
             if p.get("where") == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
             atoms.append(("sees", f"obj({o})", where))
@@ -110,6 +112,8 @@ def view_of(np: dict, role: str) -> View | None:
             continue  # only a corridor's floor or pictures describe a path to follow
         if role in ("toward", "away") and headcat == "PLACE":
             pass  # "towards the brick intersection": only its floors are seen from afar
+        elif role in ("back", "face") and headcat == "PLACE" and head in _STRUCT_AT_HERE:
+            pass  # "the wall of the T", "facing the end of the hall": seen behind or far off, not here
         elif headcat == "PLACE" and head in _STRUCT_AT_HERE:
             atoms.append(("sees", _STRUCT_AT_HERE[head], "here"))
         elif headcat == "PLACE" and head == "wall":
@@ -119,8 +123,8 @@ def view_of(np: dict, role: str) -> View | None:
                 atoms.append(("sees", "wall", extra))
         floor_default = {"path": "front", "face": "front", "post": "front", "until": "side",
                          "pre": "side", "past": "side", "toward": "ahead", "away": "ahead",
-                         "verify": "any", "back": "back"}.get(role, "any")
-        if several_floors and role in ("until", "pre", "verify", "past"):
+                         "verify": "any", "see": "any", "back": "back"}.get(role, "any")
+        if several_floors and role in ("until", "pre", "verify", "see", "past"):
             floor_default = "any"
         for fl in p["floors"]:
             atoms.append(("sees", f"floor({fl})", _where(p, floor_default)))
@@ -344,10 +348,16 @@ class _Builder:
     def verify_view(self, args: list[dict], f: dict) -> View | None:
         atoms = []
         off = any(a["np"].get("where") in ("left", "right", "back", "side") for a in args)
+        # "one block away from an easel", "one intersection past the lamp": the object is
+        # elsewhere, a check here would mislead
+        off = off or any(a["prep"] in ("past", "after", "before", "away", "from") or
+                         (a["np"].get("kind") == "np" and (a["np"]["headcat"] == "UNIT" or a["np"].get("ord")))
+                         for a in args)
         for a in args:
             if off and a["np"].get("kind") == "np" and a["np"]["objs"]:
                 continue  # "the bench ... should be to your left": an object off to the side is not a Where
-            role = "face" if a["prep"] == "facing" else "verify"
+            # "you should see an easel": seen down the corridor; "there is an easel here": here
+            role = "face" if a["prep"] == "facing" else "see" if f["verb"] == "see" else "verify"
             v = view_of(a["np"], role)
             if v is not None:
                 atoms.extend(v.atoms)
