@@ -26,6 +26,7 @@ import tempfile
 import threading
 import warnings
 from collections.abc import Mapping
+from functools import lru_cache
 from pathlib import Path
 
 from .wordnet_setup import DEBIAN_WORDNET_DIR, load_reader, populate, source_complete
@@ -139,6 +140,7 @@ def reset() -> None:
         _root, _located, _warned, _lemmas, _exceptions, _reader = (
             None, False, False, None, None, None)
         _concept_cache.clear()
+        _readings.cache_clear()
 
 
 def available() -> bool:
@@ -264,9 +266,14 @@ def _neighbours(synset, descended: bool):
 
 
 def _main_sense(wn, lemma_name: str, synset) -> bool:
-    """True when ``synset`` is among the first CONCEPT_SENSES senses of ``lemma_name``."""
+    """True when ``synset`` is a main meaning of the concept word ``lemma_name``.
+
+    That is: among its first CONCEPT_SENSES senses, in a part of speech the word is
+    commonly read as ("bear" in "bear left" is a verb: a dog is no bear).
+    """
     pos = "a" if synset.pos() == "s" else synset.pos()
-    return synset in wn.synsets(lemma_name, pos)[:CONCEPT_SENSES]
+    return (synset in wn.synsets(lemma_name, pos)[:CONCEPT_SENSES]
+            and pos in _readings(_key(lemma_name)))
 
 
 def readings(word: str) -> list[str]:
@@ -278,10 +285,14 @@ def readings(word: str) -> list[str]:
     the commonest one are dropped: "dog" is a noun, and its rare verb sense (to chase)
     must not lead to "go".
     """
+    return list(_readings(_key(word)))
+
+
+@lru_cache(maxsize=8192)
+def _readings(form: str) -> tuple[str, ...]:
     wn = reader()
     if wn is None:
-        return []
-    form = _key(word)
+        return ()
     forms = base_forms(form)
     exact = {pos for lemma, pos in forms if lemma == form}
     wanted = exact or {pos for _, pos in forms}
@@ -294,7 +305,7 @@ def readings(word: str) -> list[str]:
                           for l in wn.lemmas(lemma, pos) if l.name().lower() == lemma)
     top = max(counts.values(), default=0)
     keep = [pos for pos, n in counts.items() if 4 * n >= top]
-    return sorted(keep, key=lambda pos: -counts[pos])  # stable: n before a before v
+    return tuple(sorted(keep, key=lambda pos: -counts[pos]))  # stable: n, a, v
 
 
 def concept_candidates(word: str, concept_words: Mapping[str, str], pos: str,
