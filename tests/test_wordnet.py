@@ -147,6 +147,10 @@ def test_switched_off_by_environment(monkeypatch):
 
 
 def test_falls_back_to_debian_files_via_temp_copy(monkeypatch, installed):
+    import nltk
+
+    # A machine where set-up never placed WordNet for nltk: nothing in its data path.
+    monkeypatch.setattr(nltk.data, "path", [])
     monkeypatch.setattr(wordnet, "_nltk_paths", lambda: [])
     wordnet.reset()
     try:
@@ -154,6 +158,7 @@ def test_falls_back_to_debian_files_via_temp_copy(monkeypatch, installed):
         assert root is not None and root.name.startswith("marco-wordnet-")
         assert (root / "lexnames").is_file()
         assert wordnet.known_word("futon")
+        assert nearest_concept("futon", {"couch": "sofa"}) == "sofa"
     finally:
         wordnet.reset()
 

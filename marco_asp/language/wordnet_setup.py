@@ -131,14 +131,30 @@ def load_reader(root: Path):
     is added there first when it is not below one already.
     """
     import nltk
-    from nltk.corpus.reader.wordnet import WordNetCorpusReader
 
     if str(root) not in nltk.data.path:
         nltk.data.path.append(str(root))
     with warnings.catch_warnings():
         # The reader warns that multilingual functions are off without OMW: expected.
         warnings.simplefilter("ignore")
-        return WordNetCorpusReader(str(root), None)
+        return _reader_class()(str(root), None)
+
+
+def _reader_class():
+    from nltk.corpus.reader.wordnet import WordNetCorpusReader
+
+    class LocalWordNetReader(WordNetCorpusReader):
+        """nltk's reader without the WordNet-version map that only OMW data uses.
+
+        nltk builds that map on every load by reading ``index.sense`` twice, the
+        second time from whatever ``corpora/wordnet`` its data path finds: half the
+        load time, and a LookupError when the data sits only in a private directory.
+        """
+
+        def map_wn(self, version="wordnet"):
+            return None
+
+    return LocalWordNetReader
 
 
 def main(argv: list[str] | None = None) -> int:
