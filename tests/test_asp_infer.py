@@ -1,0 +1,122 @@
+"""asp/infer_turn.lp, asp/infer_travel.lp, asp/explore.lp: the implicit actions.
+
+The comb map (tests/asp_maps.py):
+
+    A ---- B ---- L ---- Z ---- o ---- F        blue A..Z, brick Z..F
+           |    (lamp) (easel)       (sofa)     B, Z intersections
+           G             H (chair)              wood side halls south
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from asp_facts import one_step
+from asp_maps import MA, MB, MF, MG, MZ, comb
+from marco_asp.planner import Planner
+from marco_asp.simulator import Pose
+
+DOWN_THE_WOOD_HALL = one_step("travel", "path(K,v(1,1,1)).", {1: "sees(V,floor(wood),front)."})
+AT_THE_EASEL_TURN_RIGHT = one_step("turn", "direction(K,right). pre(K,v(1,1,1)).",
+                                   {1: "sees(V,obj(easel),here)."})
+FACE_THE_CHAIR = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),front)."})
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return Planner(comb())
+
+
+# -- infer_turn ------------------------------------------------------------------------
+
+@pytest.mark.parametrize("heading", [0, 90, 270])
+def test_travel_down_a_hall_not_faced_turns_first(planner, heading):
+    plan = planner.solve(DOWN_THE_WOOD_HALL, Pose(MB, heading))
+    st = plan.steps[0]
+    assert st.inferred == "implicit_turn"
+    assert st.mid == Pose(MB, 180)
+    assert plan.final == Pose(MG, 180)
+    assert st.unmet == []
+
+
+def test_no_implicit_turn_when_already_facing(planner):
+    st = planner.solve(DOWN_THE_WOOD_HALL, Pose(MB, 180)).steps[0]
+    assert st.inferred is None and st.end == Pose(MG, 180)
+
+
+def test_travel_from_a_dead_end_facing_the_wall_turns_first(planner):
+    # at A facing west (wall): "go two blocks" can only go east
+    plan = planner.solve(one_step("travel", "count(K,2)."), Pose(MA, 270))
+    assert plan.steps[0].inferred == "implicit_turn"
+    assert plan.final == Pose((2, 0), 90)
+
+
+# -- infer_travel ------------------------------------------------------------------------
+
+def test_at_the_easel_turn_right_travels_there_first(planner):
+    plan = planner.solve(AT_THE_EASEL_TURN_RIGHT, Pose(MA, 90))
+    st = plan.steps[0]
+    assert st.inferred == "implicit_travel"
+    assert st.mid == Pose(MZ, 90)
+    assert plan.final == Pose(MZ, 180)
+    assert st.unmet == []
+
+
+@pytest.mark.parametrize("n, place", [(1, MB), (2, MZ)])
+def test_at_the_nth_intersection_turn_right(planner, n, place):
+    facts = one_step("turn", f"direction(K,right). count(K,{n}). pre(K,v(1,1,1)).",
+                     {1: "sees(V,intersection,here)."})
+    plan = planner.solve(facts, Pose(MA, 90))
+    assert plan.steps[0].inferred == "implicit_travel"
+    assert plan.final == Pose(place, 180)
+
+
+def test_turn_towards_a_wall_travels_to_the_next_opening(planner):
+    # at A facing east the right is a wall: "turn right" happens at B, the next opening
+    plan = planner.solve(one_step("turn", "direction(K,right)."), Pose(MA, 90))
+    st = plan.steps[0]
+    assert st.inferred == "implicit_travel"
+    assert st.mid == Pose(MB, 90)
+    assert plan.final == Pose(MB, 180)
+
+
+def test_turn_to_an_open_side_needs_no_travel(planner):
+    st = planner.solve(one_step("turn", "direction(K,right)."), Pose(MB, 90)).steps[0]
+    assert st.inferred is None and st.end == Pose(MB, 180)
+
+
+# -- explore -------------------------------------------------------------------------------
+
+def test_face_a_view_only_visible_from_elsewhere(planner):
+    # "face the chair": no heading at A shows it; walking east, Z facing south does
+    plan = planner.solve(FACE_THE_CHAIR, Pose(MA, 90))
+    st = plan.steps[0]
+    assert st.inferred == "explore"
+    assert st.mid == Pose(MZ, 90)
+    assert plan.final == Pose(MZ, 180)
+    assert not st.skipped
+
+
+def test_explore_turns_onto_another_path(planner):
+    # at B facing the dead-end side hall south: the search goes east along the hall
+    plan = planner.solve(FACE_THE_CHAIR, Pose(MB, 180))
+    st = plan.steps[0]
+    assert st.inferred == "explore"
+    assert st.mid == Pose(MZ, 90) and plan.final == Pose(MZ, 180)
+
+
+def test_no_exploration_when_a_heading_here_shows_the_view(planner):
+    facts = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(sofa),front)."})
+    plan = planner.solve(facts, Pose(MA, 270))
+    assert plan.steps[0].inferred is None and plan.final == Pose(MA, 90)
+
+
+def test_without_explore_the_facing_is_skipped():
+    plan = Planner(comb(), without=("explore",)).solve(FACE_THE_CHAIR, Pose(MA, 90))
+    assert plan.steps[0].skipped and plan.final == Pose(MA, 90)
+
+
+def test_the_sofa_at_the_end_needs_no_implicit_action(planner):
+    facts = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(sofa),here)."})
+    plan = planner.solve(facts, Pose(MA, 90))
+    assert plan.steps[0].inferred is None and plan.final == Pose(MF, 90)
