@@ -14,7 +14,13 @@ out of its root) and read from there.  When neither exists (or
 
 Two levels of cost: :func:`known_word` reads only the index and exception files (about
 0.1 s, once) and is what spelling repair uses; :func:`nearest_concept` needs the full
-reader (about 4 s to load, once per process, on first use).
+reader (about 2 s to load, once per process, on first use).
+
+The search (:func:`concept_candidates`): from the word's first senses in its likely
+parts of speech (:func:`readings`), breadth-first up to :data:`MAX_DISTANCE` steps
+along hypernyms and holonyms, adjective similarity and derivation, with at most one
+step down to a hyponym under a specific synset; the first synset one of whose lemma
+names is a concept word, in a main sense of that word, gives the concept.
 """
 
 from __future__ import annotations
