@@ -1,0 +1,91 @@
+"""asp/recover.lp: an impossible step is skipped or relaxed with the full variant;
+without the module the same instruction has no plan, with a reason, and fast.
+
+The comb map (tests/asp_maps.py) has no barstool anywhere.
+"""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from asp_facts import one_step
+from asp_maps import MA, MF, ML, comb
+from marco_asp.planner import Planner
+from marco_asp.simulator import Pose
+
+FACE_THE_BARSTOOL = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(barstool),front)."})
+TO_THE_BARSTOOL = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(barstool),here)."})
+START = Pose(MA, 90)
+
+
+@pytest.fixture(scope="module")
+def full():
+    return Planner(comb())
+
+
+@pytest.fixture(scope="module")
+def no_recover():
+    return Planner(comb(), without=("recover",))
+
+
+def test_impossible_turn_is_skipped(full):
+    plan = full.solve(FACE_THE_BARSTOOL, START)
+    assert plan.status == "optimal"
+    st = plan.steps[0]
+    assert st.skipped and not st.relaxed
+    assert plan.final == START
+    assert plan.cost[0] == 10  # penalty(K,skip,10)
+
+
+def test_unreachable_travel_goal_is_relaxed_to_the_hall_end(full):
+    plan = full.solve(TO_THE_BARSTOOL, START)
+    st = plan.steps[0]
+    assert st.relaxed and not st.skipped
+    assert plan.final == Pose(MF, 90)
+    assert plan.cost[0] == 7  # penalty(K,relaxed,7)
+
+
+def test_the_rest_is_followed_after_a_skipped_sentence(full):
+    facts = FACE_THE_BARSTOOL + ("sentence(2). reading(2,1,0). step(s(2,1,1),travel). "
+                                 "count(s(2,1,1),2).\n")
+    plan = full.solve(facts, START)
+    assert [st.skipped for st in plan.steps] == [True, False]
+    assert plan.final == Pose(ML, 90)
+
+
+@pytest.mark.parametrize("facts", [FACE_THE_BARSTOOL, TO_THE_BARSTOOL], ids=["turn", "travel"])
+def test_without_recover_there_is_no_plan(no_recover, facts):
+    t0 = time.perf_counter()
+    plan = no_recover.solve(facts, START)
+    assert time.perf_counter() - t0 < 5
+    assert plan.status == "no plan" and not plan.ok
+    assert "cannot be carried out" in plan.reason
+    assert plan.steps == [] and plan.final == START
+
+
+def test_without_recover_a_possible_instruction_still_plans(no_recover):
+    plan = no_recover.solve(one_step("travel", "count(K,2)."), START)
+    assert plan.ok and plan.final == Pose(ML, 90)
+
+
+def test_stepwise_reports_which_sentence_has_no_plan(no_recover):
+    facts = one_step("travel", "count(K,2).") + (
+        "sentence(2). reading(2,1,0). step(s(2,1,1),turn). until(s(2,1,1),v(2,1,1)). "
+        "view(v(2,1,1)). sees(v(2,1,1),obj(barstool),front).\n")
+    plan = no_recover.solve(facts, START, mode="stepwise")
+    assert plan.status == "no plan" and plan.reason.startswith("sentence 2:")
+
+
+def test_the_time_limit_is_honoured():
+    # a zero time limit: whatever the solver managed, the answer comes at once
+    planner = Planner(comb(), time_limit=0)
+    t0 = time.perf_counter()
+    plan = planner.solve(one_step("travel", "count(K,2)."), START)
+    assert time.perf_counter() - t0 < 2
+    assert plan.status in ("optimal", "best found in time", "no plan")
+    if plan.status == "no plan":
+        assert "within 0 s" in plan.reason
+    else:
+        assert plan.final == Pose(ML, 90) or plan.status == "best found in time"
