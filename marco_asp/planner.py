@@ -27,7 +27,9 @@ from .rules import STATIC_MODULES, content_hash, module_files
 from .simulator import Pose
 from .world_facts import map_facts, place_term
 
-CLINGO_ARGS = ["--opt-mode=opt", "-Wnone", "--models=0"]
+# core-guided optimisation (usc,oll) proves these plans optimal several times faster than
+# the default model-guided search (measured on the slowest corpus paragraphs)
+CLINGO_ARGS = ["--opt-mode=opt", "--opt-strategy=usc,oll", "-Wnone", "--models=0"]
 
 
 @dataclass
