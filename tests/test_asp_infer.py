@@ -71,6 +71,15 @@ def test_at_the_nth_intersection_turn_right(planner, n, place):
     assert plan.final == Pose(place, 180)
 
 
+def test_implicit_travel_before_a_travel(planner):
+    # "at the intersection, go on one block": first to B, then one segment
+    facts = one_step("travel", "pre(K,v(1,1,1)).", {1: "sees(V,intersection,here)."})
+    plan = planner.solve(facts, Pose(MA, 90))
+    st = plan.steps[0]
+    assert st.inferred == "implicit_travel" and st.mid == Pose(MB, 90)
+    assert plan.final == Pose((2, 0), 90) and st.unmet == []
+
+
 def test_turn_towards_a_wall_travels_to_the_next_opening(planner):
     # at A facing east the right is a wall: "turn right" happens at B, the next opening
     plan = planner.solve(one_step("turn", "direction(K,right)."), Pose(MA, 90))

@@ -89,3 +89,20 @@ def test_the_time_limit_is_honoured():
         assert "within 0 s" in plan.reason
     else:
         assert plan.final == Pose(ML, 90) or plan.status == "best found in time"
+
+
+@pytest.mark.parametrize("mode", ["joint", "stepwise"])
+def test_a_sentence_with_no_reading_is_passed_over(full, mode):
+    # sentence 2 could not be modelled (sentence(2) without readings): 1 and 3 are followed
+    facts = one_step("travel", "count(K,1).") + (
+        "sentence(2). sentence(3). reading(3,1,0). step(s(3,1,1),turn). "
+        "direction(s(3,1,1),right).\n")
+    plan = full.solve(facts, START, mode=mode)
+    assert plan.ok and plan.chosen == {1: 1, 3: 1}
+    assert [st.sentence for st in plan.steps] == [1, 3]
+    assert plan.final == Pose((1, 0), 180)
+
+
+def test_no_instruction_stays_put(full):
+    plan = full.solve("", START)
+    assert plan.ok and plan.steps == [] and plan.final == START
