@@ -35,6 +35,12 @@ stop(K,P,T,D,0) :- urank(K,P,T,D,N), cnt(K,N).
 stop(K,P,T,D,1) :- tstart(K,P,T), has_until(K), cnt(K,N), N > 1, not until_fails(K,P,T),
                    urank(K,P,T,D,N-1).
 
+% ... and with a landmark to pass ("past the lamp to the intersection"): the N-th
+% match after the first place where the landmark is seen
+amatch(K,P,T,D) :- umatch(K,P,T,D), has_past(K), first_past(K,P,T,D0), D > D0.
+arank(K,P,T,D,N) :- amatch(K,P,T,D), N = #count { D2 : amatch(K,P,T,D2), D2 <= D }.
+stop(K,P,T,D,0) :- arank(K,P,T,D,N), cnt(K,N).
+
 % -- a counted distance in segments ----------------------------------------------
 stop(K,P,T,N,0) :- has_count(K), not has_until(K), not has_past(K), count(K,N),
                    ahead(P,T,N,_), tstart(K,P,T).

@@ -75,7 +75,10 @@ def shipped_modules() -> list[str]:
 
 def module_files(variant: str = "full", without=(), rules_dir: str | Path | None = None) -> list[Path]:
     """The rule files of a variant, in load order, after --without and --rules."""
-    modules = list(load_variants(rules_dir)[variant])
+    variants = load_variants(rules_dir)
+    if variant not in variants:
+        raise MarcoError(f"unknown variant '{variant}' (known: {', '.join(sorted(variants))})")
+    modules = list(variants[variant])
     known = set(shipped_modules())
     extra_files: list[Path] = []
     if rules_dir is not None:

@@ -44,7 +44,7 @@ def test_unreachable_travel_goal_is_relaxed_to_the_hall_end(full):
     st = plan.steps[0]
     assert st.relaxed and not st.skipped
     assert plan.final == Pose(MF, 90)
-    assert plan.cost[0] == 7  # penalty(K,relaxed,7)
+    assert plan.cost[0] == 6  # penalty(K,relaxed,6): relaxed to the end of the hall
 
 
 def test_the_rest_is_followed_after_a_skipped_sentence(full):

@@ -105,10 +105,6 @@ def test_travel_stays_in_the_corridor_it_sees(planner):
     assert plan.steps[0].relaxed
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "cas_travel.lp: with an until-view, only the N-th match counted from the start can "
-    "end the travel, so 'past the lamp to the intersection' stops at the first "
-    "intersection B (before the lamp, unmet past) instead of Z, the first after it"))
 def test_past_with_until_stops_at_the_first_match_after_the_landmark(planner):
     facts = one_step("travel", "past(K,v(1,1,1)). until(K,v(1,1,2)).",
                      {1: "sees(V,obj(lamp),here).", 2: "sees(V,intersection,here)."})

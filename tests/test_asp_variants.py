@@ -63,10 +63,6 @@ def test_without_an_unknown_module_is_an_error():
         Planner(comb(), without=("telepathy",))
 
 
-@pytest.mark.xfail(strict=True, raises=KeyError, reason=(
-    "rules.module_files indexes load_variants(...)[variant] directly: an unknown variant "
-    "is a KeyError (a traceback in `follow --variant NAME`), not the MarcoError that "
-    "load_variants' resolve() would raise"))
 def test_unknown_variant_is_an_error():
     with pytest.raises(MarcoError, match="unknown variant 'fullest'"):
         module_files("fullest")

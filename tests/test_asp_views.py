@@ -98,11 +98,11 @@ CASES = [
     ("hook", "sees(V,corner,here).", A, 90, True),
     ("hook", "sees(V,corner,here).", B, 90, False),
     ("hook", "sees(V,corner,ahead).", C, 270, True),
-    ("hook", "sees(V,corner,ahead).", A, 90, False),
+    ("hook", "sees(V,corner,ahead).", A, 90, True),            # ahead includes here: A
     ("hook", "sees(V,deadend,here).", D, 270, True),
     ("hook", "sees(V,deadend,ahead).", A, 90, True),
     ("hook", "sees(V,deadend,ahead).", C, 180, True),          # F
-    ("hook", "sees(V,deadend,ahead).", E, 0, False),           # A is a corner
+    ("hook", "sees(V,deadend,ahead).", E, 0, True),            # E itself (A is a corner)
     ("hook", "sees(V,tee,here).", C, 0, True),
     ("hook", "sees(V,tee,here).", C, 90, False),
     ("hook", "sees(V,tee,here).", A, 270, False),              # path only on one side
@@ -152,8 +152,6 @@ def test_views_are_independent():
     assert not any(a.startswith(f"holds(v(1,1,1),{p(q)},") for q in (CN, CE, CX, CW) for a in found)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="docs/facts.md says 'ahead' is at distance 0 or more "
-                   "for structures too, views.lp asks D >= 1 for intersection/corner/... ahead")
 def test_structure_ahead_includes_here_as_documented():
     # standing in the intersection C, looking east along the hall
     assert holds("hook", "sees(V,intersection,ahead).", C, 90)

@@ -79,9 +79,6 @@ def test_bad_start(capsys, start, word):
     assert out == ""
 
 
-@pytest.mark.xfail(strict=True, raises=KeyError, reason=(
-    "rules.module_files raises KeyError for an unknown variant, so `follow --variant NAME` "
-    "ends in a traceback instead of one line and exit 2"))
 def test_unknown_variant(capsys):
     one_line_error(*follow(capsys, "--map", "maps/demo.yaml", "--start", "1",
                            "--variant", "fullest", TEXT), "fullest")
