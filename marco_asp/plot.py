@@ -78,7 +78,7 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
         ax.set_title(title or ("Success by instruction rating" if rated else "Overall success")
                      + " (error bars: standard error)")
         if rated:
-            ax.legend(loc="lower right", fontsize="small", framealpha=0.9)
+            ax.legend(loc="best", fontsize="small", framealpha=0.9)
         fig.tight_layout()
         buf = io.BytesIO()
         fig.savefig(buf, format="png")
