@@ -6,7 +6,7 @@ Models:  the soft conditions of a step, each a cost when the plan does not meet 
          pre    holds where the step's main phase starts ("at the corner, turn");
          path   the travel starts facing the described path ("down the brick hall")
                 and stays on it (while-condition: every segment travelled matches);
-         past   with an until-view, the landmark is passed on the way;
+         past   the landmark is passed on the way;
          toward the view is ahead when the step starts;
          away   the view is behind the follower when the step ends;
          post   holds when the step ends (purpose clauses: "so that you face ...");
@@ -30,10 +30,11 @@ unmet(K,path) :- step(K,travel), path(K,V), fin(K,P,H,_,_,explicit),
 unmet(K,while) :- step(K,travel), path(K,V), fin(K,P,H,Q1,T,explicit), theading(K,H,T),
                   ahead(P,T,D,Q1), ahead(P,T,D2,Q), D2 < D, D2 >= 1, not holds(V,Q,T).
 
-% with an until-view, the landmark of "past" lies strictly before the stop
-passed(K) :- step(K,travel), until(K,_), past(K,V), fin(K,P,H,Q1,T,explicit),
+% the landmark of "past" lies strictly before the stop (with "past" alone, the
+% stop is chosen just after it by cas_travel.lp)
+passed(K) :- step(K,travel), past(K,V), fin(K,P,H,Q1,T,explicit),
              theading(K,H,T), ahead(P,T,D,Q1), ahead(P,T,D2,Q), D2 < D, holds(V,Q,T).
-unmet(K,past) :- step(K,travel), until(K,_), past(K,_), fin(K,_,_,_,_,explicit), not passed(K).
+unmet(K,past) :- step(K,travel), past(K,_), fin(K,_,_,_,_,explicit), not passed(K).
 
 unmet(K,toward) :- step(K,travel), toward(K,V), fin(K,P,H,_,_,explicit),
                    theading(K,H,T), not holds(V,P,T).

@@ -42,7 +42,7 @@ arank(K,P,T,D,N) :- amatch(K,P,T,D), N = #count { D2 : amatch(K,P,T,D2), D2 <= D
 stop(K,P,T,D,0) :- arank(K,P,T,D,N), cnt(K,N).
 
 % -- a counted distance in segments ----------------------------------------------
-stop(K,P,T,N,0) :- has_count(K), not has_until(K), not has_past(K), count(K,N),
+stop(K,P,T,N,0) :- has_count(K), not has_until(K), count(K,N),
                    ahead(P,T,N,_), tstart(K,P,T).
 
 % -- past a landmark: stop at the next place after it (further on costs more) ----
@@ -50,8 +50,9 @@ past_fails(K,Q,T) :- step(K,travel), past(K,V), pose(Q,T), not holds(V,Q,T).
 pmatch(K,P,T,D) :- tstart(K,P,T), has_past(K), ahead(P,T,D,Q), not past_fails(K,Q,T).
 first_past(K,P,T,D) :- pmatch(K,P,T,D), not pmatch_before(K,P,T,D).
 pmatch_before(K,P,T,D) :- pmatch(K,P,T,D), pmatch(K,P,T,D2), D2 < D.
-stop(K,P,T,D+1,0) :- has_past(K), not has_until(K), first_past(K,P,T,D), ahead(P,T,D+1,_).
-stop(K,P,T,D,2)   :- has_past(K), not has_until(K), first_past(K,P,T,D0),
+stop(K,P,T,D+1,0) :- has_past(K), not has_until(K), not has_count(K), first_past(K,P,T,D),
+                     ahead(P,T,D+1,_).
+stop(K,P,T,D,2)   :- has_past(K), not has_until(K), not has_count(K), first_past(K,P,T,D0),
                      ahead(P,T,D,_), D > D0+1.
 
 % -- no termination: the end of the described path, one segment, or the hall's end
