@@ -288,8 +288,8 @@ def _run_block(n: int, item: Mapping, run: Mapping, kinds: list[str]) -> str:
     off_txt = ""
     if off:
         sent, place = off
-        where = f"at {_pose(place)}" + ("" if sent is None else f" (sentence {_e(sent)})")
-        off_txt = f'<div class="muted">left the gold route {where}</div>'
+        where = f"{_pose(place)}" + ("" if sent is None else f" (sentence {_e(sent)})")
+        off_txt = f'<div class="muted">first move off the gold route: from {where}</div>'
     err = f'<div class="err">{_e(run.get("error"))}</div>' if run.get("error") else ""
     details = run.get("details") or {}
     return (f'<div class="run"><div class="runhead"><span class="swatch" style="background:'

@@ -150,3 +150,14 @@ def test_unknown_map_and_bad_maps_dir(tmp_path, maps_dir, capsys):
     assert main(["report", str(path), "-o", str(tmp_path / "o"), "--maps", "/no/such"]) == 2
     assert "--maps /no/such: no such folder" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_first_move_off_the_gold_route():
+    item = {"gold_path": [[0, 0, 90], [1, 0, 90], [1, 0, 180], [1, 1, 180]]}
+    on = _run([1, 1, 180], [_act("forward", 0, 0, 90, sentence=1), _act("right", 1, 0, 90),
+                            _act("forward", 1, 0, 180, sentence=2)])
+    assert rp.off_route_sentence(item, on) is None
+    off = _run([2, 0, 90], [_act("forward", 0, 0, 90, sentence=1),
+                            _act("forward", 1, 0, 90, sentence=2)])
+    assert rp.off_route_sentence(item, off) == (2, [1, 0])
+    assert rp.off_route_sentence({"gold_path": []}, off) is None
