@@ -47,6 +47,6 @@ concepts:
            direction, directions, choice, choices, option, options, thing, things, something,
            for, as, like, kind, sort, either, even, just, which, whose, who, what,
            many, more, much, most, less, total, click, series, together, brings, leads, lead,
-           intersects, intersected, intersecting, crosses, form, forms, located,
+           intersect, intersects, intersected, intersecting, crosses, form, forms, located,
            standing, sitting, hanging, hang, visible, distance, middle, top, bottom, stem,
            is at, off of, out, up, let, lets, let s, "yes"]

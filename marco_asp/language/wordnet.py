@@ -80,10 +80,23 @@ _concept_cache: dict[tuple[str, frozenset], str | None] = {}
 
 
 def _nltk_paths() -> list[str]:
-    """Where nltk looks for data (a function so that tests can point it elsewhere)."""
-    import nltk
+    """Where nltk looks for data (a function so that tests can point it elsewhere).
 
-    return list(nltk.data.path)
+    nltk's own list when nltk is loaded; otherwise the same list built the way
+    ``nltk.data`` builds it, because importing nltk only to read it costs about 3 s
+    (nltk pulls in scipy) and spelling repair asks on its first unknown word."""
+    import sys
+
+    nltk = sys.modules.get("nltk")
+    if nltk is not None and hasattr(nltk, "data"):
+        return list(nltk.data.path)
+    paths = [os.path.expanduser(d) for d in os.environ.get("NLTK_DATA", "").split(os.pathsep) if d]
+    if "APPENGINE_RUNTIME" not in os.environ and os.path.expanduser("~/") != "~/":
+        paths.append(os.path.expanduser("~/nltk_data"))
+    paths += [os.path.join(sys.prefix, "nltk_data"), os.path.join(sys.prefix, "share", "nltk_data"),
+              os.path.join(sys.prefix, "lib", "nltk_data"), "/usr/share/nltk_data",
+              "/usr/local/share/nltk_data", "/usr/lib/nltk_data", "/usr/local/lib/nltk_data"]
+    return paths
 
 
 def _debian_dir() -> Path:
