@@ -3,12 +3,13 @@ infer_travel.lp -- implicit Travel before a step.
 
 Models:  "At the corner, turn left" needs a Travel to the corner first: travel ahead
          to the first place (or, for "at the second intersection", the N-th place)
-         where the step's precondition holds.  "Turn left" where the left is a wall
+         where the step's precondition holds; if it lies down another path, turn to
+         that path first (costlier).  "Turn left" where the left is a wall
          means the turn comes further on: travel to the next place where that side
          opens (the travel between two consecutive turns, or after a travel whose end
          the text left open).
-Reads:   step/2, pre/2, count/2, direction/2, pose/2, ahead/4, dirsee/4, holds/3.
-Defines: imp(K,P,H,Q,H,implicit_travel), penalty(K,implicit_travel,1).
+Reads:   step/2, pre/2, count/2, direction/2, begin/3, ahead/4, rel/3, dirsee/4, holds/3.
+Defines: imp(K,P,H,Q,T,implicit_travel), penalty(K,implicit_travel,1|2).
 *%
 
 pre_count(K,N) :- step(K,turn), pre(K,_), count(K,N).
@@ -19,6 +20,12 @@ pre_fails(K,Q,H) :- pre(K,V), pose(Q,H), not holds(V,Q,H).
 pre_match(K,P,H,D) :- begin(K,P,H), pre(K,_), ahead(P,H,D,Q), D >= 1, not pre_fails(K,Q,H).
 pre_rank(K,P,H,D,N) :- pre_match(K,P,H,D), N = #count { D2 : pre_match(K,P,H,D2), D2 <= D }.
 imp(K,P,H,Q,H,implicit_travel) :- pre_rank(K,P,H,D,N), pre_count(K,N), ahead(P,H,D,Q).
+% ... or down another path, turning to it first, when the place lies elsewhere
+pre_match_turned(K,P,H,T,D) :- begin(K,P,H), pre(K,_), rel(H,R,T), R != front,
+                               dirsee(P,H,R,path), ahead(P,T,D,Q), D >= 1, not pre_fails(K,Q,T).
+pre_rank_turned(K,P,H,T,D,N) :- pre_match_turned(K,P,H,T,D),
+                                N = #count { D2 : pre_match_turned(K,P,H,T,D2), D2 <= D }.
+imp(K,P,H,Q,T,implicit_travel) :- pre_rank_turned(K,P,H,T,D,N), pre_count(K,N), ahead(P,T,D,Q).
 
 side_open(K,Q,H) :- step(K,turn), direction(K,R), R != around, dirsee(Q,H,R,path).
 imp(K,P,H,Q,H,implicit_travel) :- step(K,turn), direction(K,R), R != around,
@@ -28,4 +35,5 @@ imp(K,P,H,Q,H,implicit_travel) :- step(K,turn), direction(K,R), R != around,
 side_open_before(K,P,H,D) :- begin(K,P,H), ahead(P,H,D,_), side_open(K,Q,H), ahead(P,H,D2,Q),
                              D2 >= 1, D2 < D.
 
-penalty(K,implicit_travel,1) :- impl(K,_,_,_,_,implicit_travel).
+penalty(K,implicit_travel,1) :- impl(K,_,H,_,H,implicit_travel).
+penalty(K,implicit_travel,2) :- impl(K,_,H,_,T,implicit_travel), T != H.
