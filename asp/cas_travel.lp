@@ -5,11 +5,13 @@ Models:  travel forward (or back: turn around first) and stop where the
          instruction says: at the N-th place where the until-view holds (counted
          from the next place; counting the current place too is a costlier
          reading), after N segments ("twice", "two blocks"), just past a landmark,
-         or -- with no termination -- at the end of the described path (its floor
-         changes or the hall ends), one segment, or the end of the hall.  Travel
+         or -- with no termination -- where the next step's precondition first
+         holds (look-ahead), at the end of the described path (its floor changes or
+         the hall ends), one segment, or the end of the hall.  Travel
          never leaves the corridor the follower sees (ahead/4).
-Reads:   step/2, direction/2, count/2, until/2, path/2, past/2 (instruction facts);
-         pose/2, rotate/3, ahead/4, holds/3; cnt/2 (steps.lp).
+Reads:   step/2, direction/2, count/2, until/2, path/2, past/2, pre/2 (instruction
+         facts); pose/2, rotate/3, ahead/4, pk/3, holds/3; cnt/2, follows/2, active/1,
+         mid/3, fin/6 (steps.lp).
 Defines: theading(K,H,T)  travel heading T from heading H; tstart(K,P,T);
          stop(K,P,T,D,C)  stopping D segments ahead of P along T costs C;
          main(K,P,H,Q,T,explicit) for travel steps; travel_dist(K,D);
@@ -62,6 +64,13 @@ run_end(K,P,T,D) :- path_breaks(K,P,T,D), D >= 1,
                     not path_breaks_before(K,P,T,D).
 path_breaks_before(K,P,T,D) :- path_breaks(K,P,T,D), path_breaks(K,P,T,D2), D2 < D, D2 >= 1.
 stop(K,P,T,D,0) :- run_end(K,P,T,D).
+% look ahead: an open travel ends where the next step's precondition first holds
+% ("go down the hall. at the chair, turn left"; "... the first intersection is 7")
+next_pre_fails(K,Q,T) :- open_ended(K), follows(K,K2), pre(K2,V), pose(Q,T), not holds(V,Q,T).
+next_pre_at(K,P,T,D) :- tstart(K,P,T), open_ended(K), follows(K,K2), active(K2), pre(K2,_),
+                        ahead(P,T,D,Q), D >= 1, not next_pre_fails(K,Q,T).
+stop(K,P,T,D,0) :- next_pre_at(K,P,T,D), not next_pre_before(K,P,T,D).
+next_pre_before(K,P,T,D) :- next_pre_at(K,P,T,D), next_pre_at(K,P,T,D2), D2 < D.
 stop(K,P,T,D,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,Q), D >= 1, pk(Q,T,end).
 stop(K,P,T,1,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,1,_).
 stop(K,P,T,D,2) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,_), D >= 1.

@@ -15,7 +15,7 @@ Defines: chosen(S,R), active(K), begin(K,P,H) (pose before K), mid(K,P,H) (after
          implicit phase), done(K,P,H) (after the step), impl(K,P,H,P2,H2,M) and
          fin(K,P,H,P2,H2,T) (the moves chosen for the two phases),
          ends(S,P,H) (pose after sentence S), final(P,H), last_sentence(S),
-         cnt(K,N) (the count of K, default 1), has_view_goal(K).
+         cnt(K,N) (the count of K, default 1), has_view_goal(K), follows(K,K2).
 *%
 
 has_reading(S) :- reading(S,_,_).
@@ -25,6 +25,10 @@ active(s(S,R,I)) :- step(s(S,R,I),_), chosen(S,R).
 next(s(S,R,I),s(S,R,I+1)) :- step(s(S,R,I),_), step(s(S,R,I+1),_).
 last(S,R,s(S,R,I)) :- step(s(S,R,I),_), not step(s(S,R,I+1),_).
 prev_sentence(S-1,S) :- sentence(S).
+% the step that may come right after K (the next one of its reading, or the first
+% of a reading of the next sentence)
+follows(K,K2) :- next(K,K2).
+follows(K,s(S+1,R2,1)) :- last(S,R,K), step(s(S+1,R2,1),_).
 
 has_sentence :- sentence(_).
 first_sentence(S) :- S = #min { X : sentence(X) }, sentence(S).
