@@ -66,9 +66,14 @@ path_breaks_before(K,P,T,D) :- path_breaks(K,P,T,D), path_breaks(K,P,T,D2), D2 <
 stop(K,P,T,D,0) :- run_end(K,P,T,D).
 % look ahead: an open travel ends where the next step's precondition first holds
 % ("go down the hall. at the chair, turn left"; "... the first intersection is 7")
-next_pre_fails(K,Q,T) :- open_ended(K), follows(K,K2), pre(K2,V), pose(Q,T), not holds(V,Q,T).
-next_pre_at(K,P,T,D) :- tstart(K,P,T), open_ended(K), follows(K,K2), active(K2), pre(K2,_),
-                        ahead(P,T,D,Q), D >= 1, not next_pre_fails(K,Q,T).
+% or where what the next sentence says you should see first holds ("walk on. you
+% should see a chair in front of you")
+next_cond(K,K2,V) :- open_ended(K), follows(K,K2), pre(K2,V).
+next_cond(K,K2,V) :- open_ended(K), follows(K,K2), step(K2,verify), expect(K2,V).
+has_next_cond(K,K2) :- next_cond(K,K2,_).
+next_pre_fails(K,K2,Q,T) :- next_cond(K,K2,V), pose(Q,T), not holds(V,Q,T).
+next_pre_at(K,P,T,D) :- tstart(K,P,T), has_next_cond(K,K2), active(K2),
+                        ahead(P,T,D,Q), D >= 1, not next_pre_fails(K,K2,Q,T).
 stop(K,P,T,D,0) :- next_pre_at(K,P,T,D), not next_pre_before(K,P,T,D).
 next_pre_before(K,P,T,D) :- next_pre_at(K,P,T,D), next_pre_at(K,P,T,D2), D2 < D.
 stop(K,P,T,D,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,Q), D >= 1, pk(Q,T,end).
