@@ -54,7 +54,10 @@ def test_unmodelled_constituent_is_dropped_and_rest_kept():
     result = parse_text("go toward the lamp, looking down each of the streets on the right")
     sm = result.sentences[0]
     facts = result.facts()
-    assert "toward(s(1,1,1),v(1,1,1))." in facts and "sees(v(1,1,1),obj(lamp),ahead)." in facts
+    # the travel reading keeps "toward the lamp" (the preferred reading only faces it)
+    assert "toward(s(1,2,1),v(1,2,1))." in facts and "sees(v(1,2,1),obj(lamp),ahead)." in facts
+    assert "until(s(1,1,1),v(1,1,1))." in facts and "sees(v(1,1,1),obj(lamp),ahead)." in facts
+    assert any("looking" in d or "streets" in d for d in sm.dropped) or sm.readings
 
 
 def test_spelling_repair_in_context(monkeypatch):

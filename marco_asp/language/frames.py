@@ -127,6 +127,12 @@ def _split(items: list[dict]) -> list[list[dict]]:
     for j, c in enumerate(items):
         sep = c["kind"] == "tok" and c["cat"] in ("COMMA", "CONJ")
         if sep:
+            side_pair = (c["concept"] != "then" and j > 0 and items[j - 1]["kind"] == "pp"
+                         and (items[j - 1].get("obj") or {}).get("kind") == "side"
+                         and j + 1 < len(items) and items[j + 1]["kind"] == "dirp")
+            if side_pair:
+                cur.append(c)   # "to your left and right (should be ...)": one place, two sides
+                continue
             if c["concept"] == "then" or _starts_clause(items, j + 1):
                 if cur:
                     clauses.append(cur)
@@ -177,6 +183,10 @@ def _clause_frame(items: list[dict]) -> dict:
                 elif prep is not None:
                     f["args"].append({"prep": prep, "np": {"kind": "pron", "words": c["words"]}})
                     prep = None
+                elif f["verb"] is not None and not f["args"] and not f["be"]:
+                    # "take it", "go there": the verb's object refers back (resolved by
+                    # the modeler to the last thing mentioned)
+                    f["args"].append({"prep": None, "np": {"kind": "pron", "words": c["words"]}})
             elif cat == "NEG":
                 f["neg"] = True
             elif cat == "DECL":
@@ -191,6 +201,9 @@ def _clause_frame(items: list[dict]) -> dict:
             elif cat == "NUM":
                 if prep is None and f["pos"] is None and f["args"] and f["args"][-1]["np"].get("headcat") == "POSN":
                     f["args"][-1]["np"]["pos"] = int(concept)
+                elif prep is None and f["verb"] is None:
+                    f["bare_num"] = int(concept)   # "the end of this hall is 5", "3 is at ..."
+                    f["num_first"] = c is items[0]
                 else:
                     f["dropped"].append(c["words"])
             elif cat in ("DET", "FILL", "MOD", "CONJ", "COMMA"):
@@ -234,8 +247,9 @@ def _clause_frame(items: list[dict]) -> dict:
                 if target is not None and target.get("where") is None:
                     target["where"] = obj["where"]
                 elif obj["where"] in ("left", "right"):
+                    # "side": said as a place ("to your left is ..."), not a direction word
                     f["dirs"].append({"kind": "dirp", "dir": obj["where"], "ord": None, "num": None,
-                                      "words": c["words"]})
+                                      "words": c["words"], "side": True})
                 else:
                     f["dropped"].append(c["words"])
                 continue
@@ -263,6 +277,8 @@ def _clause_frame(items: list[dict]) -> dict:
             if obj["kind"] == "np":
                 last_np = obj
             prep = None
+    if f.get("bare_num") is not None and (f["be"] or f.get("num_first")) and f["pos"] is None and not f["decl"]:
+        f["decl"], f["pos"] = True, f["bare_num"]   # a bare number beside "is": a position
     if f.get("pos_at") is not None and f["verb"] is None:
         f["decl"], f["pos"] = True, f["pos_at"]
     if prep is not None and not f["args"]:

@@ -18,9 +18,15 @@ from .lexicon import tag
 from .text import split_sentences, tokenize
 
 MAX_READINGS = 3
+#: "go towards the coat rack", "take a right onto the blue path" (no distance): the
+#: preferred reading only turns to face it; the costlier one also travels (open-ended).
+#: Measured on both corpora.
+TOWARD_TURN_ONLY_FIRST = True
 _PRE = {"at", "when", "after"}
 _UNTIL = {"until", "to", "into", "onto", "before"}
 _PATH = {"along", "on"}
+#: noun phrases that "it" / "there" can refer back to
+_REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}
 _STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
                    "tee": "tee", "end": "end"}
 
@@ -102,7 +108,8 @@ def view_of(np: dict, role: str) -> View | None:
         if p["objs"] and p.get("where") in ("left", "right", "back", "side"):
             continue  # "the easel is to your right", "the hatrack behind you": no Where says that
         for o in p["objs"]:
-            where = {"toward": "ahead", "face": "ahead", "away": "ahead", "see": "ahead"}.get(role, "here")
+            where = {"toward": "ahead", "face": "ahead", "away": "ahead", "see": "ahead",
+                     "far": "front"}.get(role, "here")
             if p.get("where") == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
             atoms.append(("sees", f"obj({o})", where))
@@ -110,7 +117,7 @@ def view_of(np: dict, role: str) -> View | None:
             continue
         if role == "path" and headcat not in ("PATH", "FLOORN", "FLOOR", "PIC", "PICN"):
             continue  # only a corridor's floor or pictures describe a path to follow
-        if role in ("toward", "away") and headcat == "PLACE":
+        if role in ("toward", "away", "far") and headcat == "PLACE":
             pass  # "towards the brick intersection": only its floors are seen from afar
         elif role in ("back", "face") and headcat == "PLACE" and head in _STRUCT_AT_HERE:
             pass  # "the wall of the T", "facing the end of the hall": seen behind or far off, not here
@@ -123,14 +130,14 @@ def view_of(np: dict, role: str) -> View | None:
                 atoms.append(("sees", "wall", extra))
         floor_default = {"path": "front", "face": "front", "post": "front", "until": "side",
                          "pre": "side", "past": "side", "toward": "ahead", "away": "ahead",
-                         "verify": "any", "see": "any", "back": "back"}.get(role, "any")
+                         "verify": "any", "see": "any", "back": "back", "far": "ahead"}.get(role, "any")
         if several_floors and role in ("until", "pre", "verify", "see", "past"):
             floor_default = "any"
         for fl in p["floors"]:
             atoms.append(("sees", f"floor({fl})", _where(p, floor_default)))
         for pic in p["pics"]:
             atoms.append(("sees", f"pic({pic})", _where(p, "front" if role in ("path", "face", "post") else "ahead")))
-        if headcat == "PATH" and not p["floors"] and not p["pics"] and p is np and role in ("until", "pre") \
+        if headcat == "PATH" and not p["floors"] and not p["pics"] and p is np and role in ("until", "pre", "verify", "see") \
                 and (p.get("ord") or p.get("num") or p.get("where") in ("left", "right", "side")):
             atoms.append(("sees", "path", _where(p, "side")))
     if not atoms:
@@ -153,8 +160,11 @@ def _count_of(np: dict) -> int | None:
 class _Builder:
     """Turns the clause frames of one sentence into readings."""
 
-    def __init__(self, model: SentenceModel):
+    def __init__(self, model: SentenceModel, context: dict | None = None):
         self.model = model
+        #: "referent": the last object, path or place mentioned (this or an earlier
+        #: sentence), what "it" / "there" / "that" stand for
+        self.context = context if context is not None else {}
         self.alternatives: list[tuple[int, list[Step]]] = []  # (insert position, alt steps)
 
     def drop(self, what: str) -> None:
@@ -171,8 +181,11 @@ class _Builder:
             has_action = f["verb"] is not None or f["dirs"] or f["decl"] or f["pos"] is not None or f["end"]
             if not has_action and f["args"] and all(a["prep"] in _PRE for a in f["args"]) and not f["be"]:
                 pending_pre.extend(f["args"])
+                self.remember(f)
                 continue
+            self.resolve_references(f)
             new, variant = self.clause(f, pending_pre, frames[i + 1:] if i + 1 < len(frames) else [])
+            self.remember(f)
             pending_pre = []
             if variant is not None and alt is None:
                 alt = steps + variant
@@ -185,6 +198,37 @@ class _Builder:
         if alt and steps and alt != steps:
             readings.append(Reading(1, alt))
         return readings[:MAX_READINGS]
+
+    def remember(self, f: dict) -> None:
+        """Keep the clause's last object, path or place as the referent of a later
+        "it" / "there" (also from clauses that gave no step: "an alley to your left.")."""
+        for a in f["args"]:
+            np = a["np"]
+            if np.get("kind") == "np" and not np.get("neg") and np["headcat"] in _REFERABLE \
+                    and not (np["headcat"] == "PLACE" and np["head"] in ("wall", "end", "place")):
+                self.context["referent"] = np
+
+    def resolve_references(self, f: dict) -> None:
+        """Replace a pronoun argument by (a copy of) the referent: "face the chair. move
+        to it" travels until the chair; "an alley to your left. take it." turns left and
+        travels; "go there" travels to the last place or object mentioned."""
+        ref = self.context.get("referent")
+        for a in f["args"]:
+            if a["np"].get("kind") != "pron" or ref is None:
+                continue
+            np = dict(ref, words=a["np"]["words"])
+            np["with"] = list(ref.get("with", []))
+            if a["prep"] is None and f["verb"] == "go":
+                a["prep"] = "to"      # "go there"
+            if a["prep"] is None and np["headcat"] == "OBJ":
+                a["prep"] = "to"      # "take it" of an object: go to it
+            where = np.get("where")
+            if where in ("left", "right") and np["headcat"] in ("PATH", "FLOOR", "FLOORN") \
+                    and not any(d["dir"] in ("left", "right", "around") for d in f["dirs"]):
+                # the path was on one side: taking it is a turn that way first
+                f["dirs"].append({"kind": "dirp", "dir": where, "ord": None, "num": None, "words": np["words"]})
+                np["where"] = None
+            a["np"] = np
 
     # one clause -> steps (and maybe an alternative list for the whole clause)
     def clause(self, f: dict, pre_args: list[dict], rest: list[dict]):
@@ -209,6 +253,23 @@ class _Builder:
         args = [a for a in args if a["prep"] not in _PRE]
         dirs = [d for d in f["dirs"]]
         turn_dirs = [d for d in dirs if d["dir"] in ("left", "right", "around")]
+        if verb is None and f["be"] and any(d.get("side") for d in turn_dirs) and f["args"]:
+            # "to your left is gray floor", "to your left and right should be blue carpet":
+            # a description of the side paths here, not a turn
+            sides = list(dict.fromkeys(d["dir"] for d in turn_dirs if d["dir"] in ("left", "right")))
+            placed = []
+            for a in args:
+                np = a["np"]
+                if np.get("kind") == "np" and np.get("where") is None and a["prep"] is None:
+                    placed += [{"prep": None, "np": dict(np, where=w)} for w in sides]
+                else:
+                    placed.append(a)
+            v = self.verify_view(placed, dict(f, dirs=[]))
+            if v is not None:
+                steps.append(Step("verify", {"expect": v}))
+            else:
+                self.drop(f["words"])
+            return steps, None
         if verb is None and (turn_dirs and not f["be"]):
             verb = "take"
         if f["decl"] or f["pos"] is not None or verb == "stop":
@@ -217,6 +278,19 @@ class _Builder:
                 args = args + [{"prep": "until", "np": a["np"]} for a in list(pre_args) + f["args"] if a["prep"] in _PRE]
                 pre = None
             travel = self.travel(f, args, dirs) if (verb == "stop" and self.has_goal(args)) or (verb in ("go", "follow") and args) else None
+            subject = self.place_ahead(args) if verb is None and travel is None else None
+            if subject is not None:
+                # "the next intersection is position 7", "the end of this hall is 5", "one
+                # intersection past the lamp is 7": the place named lies ahead: go there
+                np = subject["np"]
+                as_goal = [{"prep": None if np["headcat"] == "UNIT" else "to", "np": np}]
+                travel = self.travel(f, as_goal + [a for a in args if a is not subject and a["prep"] == "past"], [])
+                n = _count_of(np)
+                if n and "until" in travel.args and np["headcat"] != "UNIT":
+                    travel.args["count"] = n
+                for extra in self.split_past(travel):
+                    steps.append(extra)
+                args = [a for a in args if a is not subject and a["prep"] != "past"]
             if travel is not None:
                 if pre is not None:
                     travel.args["pre"] = pre
@@ -233,7 +307,11 @@ class _Builder:
                     d.args["pre"] = v
             steps.append(d)
             return steps, None
-        descriptive = verb is None and not dirs and not f["times"] and not f["end"]
+        # "there is a bench two segments farther down the hall", "the lamp will be ahead":
+        # a clause with "is/will be" and no verb describes a view, even with a distance
+        # or "farther" in it; only a turn direction makes it an action ("then left")
+        descriptive = verb is None and not f["times"] and not f["end"] and \
+            (not dirs or (f["be"] and not turn_dirs))
         if verb in ("see",) or descriptive or (verb == "reach" and f["be"]):
             v = self.verify_view(all_args, f)
             if v is not None:
@@ -297,6 +375,9 @@ class _Builder:
             travel = self.travel(f, args, [x for x in dirs if x is not d]) if args or f["times"] or f["end"] else None
             if travel is not None:
                 steps.append(travel)
+                turn_only = self.turn_onto(s, travel)
+                if turn_only is not None:
+                    return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
             elif not n:
                 variant = steps[:-1] + [Step("turn", dict(s.args)), Step("travel", {})]
             return steps, variant
@@ -318,10 +399,66 @@ class _Builder:
             travel = self.travel(f, args, dirs)
             if pre is not None:
                 travel.args["pre"] = pre
+            steps += self.split_past(travel)
             steps.append(travel)
+            if turn_dirs and len(steps) >= 2 and steps[-2].kind == "turn":
+                turn_only = self.turn_onto(steps[-2], travel)
+                if turn_only is not None:
+                    return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
+            if not turn_dirs and "toward" in travel.args \
+                    and not any(k in travel.args for k in ("until", "count", "past", "direction")):
+                # "take the black path towards the brick intersection", "go towards the
+                # coat rack": often only the orientation, the distance comes next
+                atoms = travel.args["path"].atoms if "path" in travel.args else ()
+                face = Step("turn", {"until": View(tuple(dict.fromkeys(atoms + travel.args["toward"].atoms)))})
+                if pre is not None:
+                    face.args["pre"] = pre
+                if TOWARD_TURN_ONLY_FIRST:
+                    return [face], steps
+                return steps, [face]
             return steps, None
         self.drop(f["words"])
         return steps, None
+
+    @staticmethod
+    def turn_onto(turn: Step, travel: Step) -> list[Step] | None:
+        """"take a right onto the blue path", "go left onto the red brick" with no end
+        given: the reading that only turns (so that the path is in front), the distance
+        coming in the next sentence; None when the travel has an end of its own."""
+        if any(k in travel.args for k in ("until", "count", "past", "toward", "direction")) \
+                or "path" not in travel.args:
+            return None
+        return [Step("turn", dict(turn.args) | {"post": travel.args["path"]})]
+
+    @staticmethod
+    def split_past(travel: Step) -> list[Step]:
+        """"walk one alley past the chair": the count starts at the landmark, so first a
+        travel to it (returned), then ``travel`` (changed in place) counts on from there."""
+        # only a count of places ("one alley", "two intersections"): "two segments,
+        # passing the bench" is a distance with the bench on the way
+        if "past" not in travel.args or "count" not in travel.args or "until" not in travel.args:
+            return []
+        first = Step("travel", {k: v for k, v in travel.args.items() if k in ("path", "pre", "direction")})
+        first.args["until"] = travel.args.pop("past")
+        travel.args.pop("pre", None)
+        travel.args.pop("direction", None)
+        return [first]
+
+    @staticmethod
+    def place_ahead(args: list[dict]) -> dict | None:
+        """The subject of "X is position N" when X names a place further on: counted or
+        ordered ("the next intersection", "one section down") or the hall's end."""
+        for a in args:
+            np = a["np"]
+            if a["prep"] is not None or np.get("kind") != "np":
+                continue
+            if np["headcat"] == "PLACE" and np["head"] == "end":
+                return a
+            if np["headcat"] in ("PLACE", "UNIT") and np["head"] not in ("wall", "place") \
+                    and (np.get("ord") or np.get("num")) and (np.get("ord") or 0) >= 0:
+                return a
+            return None
+        return None
 
     def has_goal(self, args: list[dict]) -> bool:
         return any(a["prep"] in _UNTIL | {"at"} for a in args)
@@ -347,15 +484,34 @@ class _Builder:
 
     def verify_view(self, args: list[dict], f: dict) -> View | None:
         atoms = []
+        def is_np(a):
+            return a["np"].get("kind") == "np"
+        # "two segments farther down the hall", "straight ahead", "at the end of the hall":
+        # the thing described is down the corridor, not here
+        far = any(is_np(a) and a["np"]["headcat"] == "UNIT" for a in args) \
+            or any(d["dir"] == "forward" for d in f["dirs"]) \
+            or any(a["prep"] == "along" and is_np(a) and a["np"]["headcat"] == "PATH" for a in args) \
+            or any(is_np(a) and a["np"].get("where") == "front" for a in args)
+        at_end = [a for a in args if a["prep"] in _PRE and is_np(a) and a["np"]["head"] == "end"
+                  and a["np"]["headcat"] == "PLACE"]
         off = any(a["np"].get("where") in ("left", "right", "back", "side") for a in args)
         # "one block away from an easel", "one intersection past the lamp": the object is
         # elsewhere, a check here would mislead
         off = off or any(a["prep"] in ("past", "after", "before", "away", "from") or
-                         (a["np"].get("kind") == "np" and (a["np"]["headcat"] == "UNIT" or a["np"].get("ord")))
+                         (is_np(a) and a["np"].get("ord"))
                          for a in args)
         for a in args:
-            if off and a["np"].get("kind") == "np" and a["np"]["objs"]:
+            if off and is_np(a) and a["np"]["objs"]:
                 continue  # "the bench ... should be to your left": an object off to the side is not a Where
+            if is_np(a) and a["np"]["headcat"] == "UNIT":
+                continue
+            if (far or at_end) and is_np(a):
+                if a in at_end:
+                    continue  # "at the end of the hall there is a chair": seen ahead, from afar
+                v = view_of(a["np"], "far" if far else "toward")
+                if v is not None:
+                    atoms.extend(v.atoms)
+                continue
             # "you should see an easel": seen down the corridor; "there is an easel here": here
             role = "face" if a["prep"] == "facing" else "see" if f["verb"] == "see" else "verify"
             v = view_of(a["np"], role)
@@ -380,6 +536,17 @@ class _Builder:
                 # "move two alleys": the N-th side path
                 count = _count_of(np)
                 until_atoms.append(("sees", "path", _where(np, "side")))
+                continue
+            if prep in _UNTIL and np["headcat"] == "PLACE" and np["head"] == "end" and not np["floors"] \
+                    and not np["objs"] and np.get("with") \
+                    and all(w.get("kind") == "np" and w["headcat"] in ("PATH", "FLOORN", "FLOOR") for w in np["with"]):
+                # "to the end of the blue hall": the hall named is the one travelled, to its end
+                hall = dict(np["with"][0], where=None)
+                hall["with"] = list(np["with"][1:])
+                v = view_of(hall, "path")
+                if v is not None and "path" not in s.args:
+                    s.args["path"] = v
+                until_atoms.append(("sees", "end", "here"))
                 continue
             if prep in _UNTIL or (prep is None and f["verb"] == "reach"):
                 if np["headcat"] == "PATH" and not np["floors"] and not np["pics"] and not np.get("with") \
@@ -470,13 +637,15 @@ class ParseResult:
         return "\n".join(lines) + ("\n" if lines else "")
 
 
-def model_sentence(index: int, text: str) -> SentenceModel:
+def model_sentence(index: int, text: str, context: dict | None = None) -> SentenceModel:
+    """Model one sentence; ``context`` carries what earlier sentences mentioned (the
+    referents of "it", "there") and is updated."""
     sm = SentenceModel(index, text)
     try:
         sm.tokens = tag(tokenize(text))
         sm.unknown = [t.word for t in sm.tokens if t.cat == "UNK"]
         sm.frames = build_frames(sm.tokens)
-        sm.readings = _Builder(sm).build(sm.frames)
+        sm.readings = _Builder(sm, context).build(sm.frames)
         if not sm.readings:
             sm.error = "no action could be modelled"
     except Exception as exc:  # a front-end bug must not stop the other sentences
@@ -491,8 +660,9 @@ def parse_text(text) -> ParseResult:
     except Exception as exc:
         return ParseResult([], [f"text could not be split: {type(exc).__name__}"])
     sentences, warnings = [], []
+    context: dict = {}
     for n, piece in enumerate(pieces, 1):
-        sm = model_sentence(n, piece)
+        sm = model_sentence(n, piece, context)
         sentences.append(sm)
         if sm.error:
             warnings.append(f"sentence {n} skipped ({sm.error}): {piece[:80]!r}")

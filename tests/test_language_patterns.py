@@ -1,0 +1,99 @@
+"""General English patterns found by error analysis of the planner's failures (issue 3):
+descriptions are checks, the hall named in "the end of the X hall" is the one travelled,
+"it"/"there" refer back, side descriptions, positions named as places ahead, counts that
+start at a landmark, and turn-only readings of open-ended "onto"/"towards"."""
+
+from marco_asp.language import parse_text
+
+
+def steps_of(text, reading=0):
+    """[(kind, {arg: value-or-atoms})] of each sentence's reading ``reading``."""
+    out = []
+    for sm in parse_text(text).sentences:
+        if len(sm.readings) <= reading:
+            out.append(None)
+            continue
+        out.append([(s.kind, {k: (v.atoms if hasattr(v, "atoms") else v) for k, v in s.args.items()})
+                    for s in sm.readings[reading].steps])
+    return out
+
+
+def test_there_is_with_a_distance_is_a_check_ahead_not_a_travel():
+    [steps] = steps_of("There is a bench two segments farther down the hall (in front of you)")
+    assert steps == [("verify", {"expect": (("sees", "obj(barstool)", "front"),)})]
+    [steps] = steps_of("you should see a chair two blocks ahead")
+    assert steps == [("verify", {"expect": (("sees", "obj(chair)", "front"),)})]
+    [steps] = steps_of("at the end of the hall there is a chair")
+    assert steps == [("verify", {"expect": (("sees", "obj(chair)", "ahead"),)})]
+    [steps] = steps_of("there is a lamp in this intersection")
+    assert steps[0][0] == "verify" and ("sees", "obj(lamp)", "here") in steps[0][1]["expect"]
+
+
+def test_end_of_a_named_hall_travels_that_hall_to_its_end():
+    [steps] = steps_of("move to the end of the rock floor alley")
+    assert steps == [("travel", {"path": (("sees", "floor(gravel)", "front"),),
+                                 "until": (("sees", "end", "here"),)})]
+    [steps] = steps_of("go to the end of the hall")
+    assert steps == [("travel", {"until": (("sees", "end", "here"),)})]
+
+
+def test_it_and_there_refer_to_the_last_thing_mentioned():
+    _, move = steps_of("face the chair. move to it")
+    assert move == [("travel", {"until": (("sees", "obj(chair)", "here"),)})]
+    _, go = steps_of("you will see a lamp. go there")
+    assert go == [("travel", {"until": (("sees", "obj(lamp)", "here"),)})]
+    seen, take = steps_of("an alley to your left. take it.")
+    assert seen == [("verify", {"expect": (("sees", "path", "left"),)})]
+    assert take == [("turn", {"direction": "left"}), ("travel", {})]
+    # the coordinated object is what one moves to
+    _, move = steps_of("you should be facing flowered carpet and an easel. move to it")
+    assert move[0][0] == "travel" and ("sees", "obj(easel)", "here") in move[0][1]["until"]
+    # without anything to refer to, the travel stays open
+    [steps] = steps_of("move to it")
+    assert steps == [("travel", {})]
+
+
+def test_side_descriptions_are_checks_not_turns():
+    [steps] = steps_of("to your left and right should be blue carpet")
+    assert steps == [("verify", {"expect": (("sees", "floor(blue)", "left"), ("sees", "floor(blue)", "right"))})]
+    [steps] = steps_of("to your left is gray floor")
+    assert steps == [("verify", {"expect": (("sees", "floor(gravel)", "left"),)})]
+    [steps] = steps_of("go to your left and turn right")   # a verb: still actions
+    assert [k for k, _ in steps] == ["turn", "travel", "turn"]
+
+
+def test_a_position_named_as_a_place_ahead_is_reached_first():
+    [steps] = steps_of("the next junction is position 2")
+    assert steps == [("travel", {"count": 1, "until": (("sees", "intersection", "here"),)}),
+                     ("declare", {"goal": 2})]
+    [steps] = steps_of("the end of this hall is 5")
+    assert steps == [("travel", {"until": (("sees", "end", "here"),)}), ("declare", {"goal": 5})]
+    [steps] = steps_of("one intersection past the lamp is 7")
+    assert steps == [("travel", {"until": (("sees", "obj(lamp)", "here"),)}),
+                     ("travel", {"count": 1, "until": (("sees", "intersection", "here"),)}),
+                     ("declare", {"goal": 7})]
+    [steps] = steps_of("this is position 5")
+    assert steps == [("declare", {"goal": 5})]
+    [steps] = steps_of("three is at the intersection of the blue hall")
+    assert steps[-1][0] == "declare" and steps[-1][1]["goal"] == 3
+
+
+def test_count_past_a_landmark_starts_at_the_landmark():
+    [steps] = steps_of("walk one alley past the chair")
+    assert steps == [("travel", {"until": (("sees", "obj(chair)", "here"),)}),
+                     ("travel", {"count": 1, "until": (("sees", "path", "side"),)})]
+    # a distance in segments is not counted from the landmark
+    [steps] = steps_of("Go forward two segments, passing the bench")
+    assert steps == [("travel", {"count": 2, "past": (("sees", "obj(barstool)", "here"),)})]
+
+
+def test_open_ended_onto_and_towards_prefer_the_turn():
+    [turn] = steps_of("take a right onto the blue path")
+    [both] = steps_of("take a right onto the blue path", reading=1)
+    assert turn == [("turn", {"direction": "right", "post": (("sees", "floor(blue)", "front"),)})]
+    assert both == [("turn", {"direction": "right"}), ("travel", {"path": (("sees", "floor(blue)", "front"),)})]
+    [turn] = steps_of("take the black path towards the red brick intersection")
+    assert turn == [("turn", {"until": (("sees", "floor(gravel)", "front"), ("sees", "floor(brick)", "ahead"))})]
+    # with an end of its own the travel is the only reading
+    sm = parse_text("take a right onto the blue path until you reach the chair").sentences[0]
+    assert len(sm.readings) == 1 and [s.kind for s in sm.readings[0].steps] == ["turn", "travel"]
