@@ -97,3 +97,18 @@ def test_open_ended_onto_and_towards_prefer_the_turn():
     # with an end of its own the travel is the only reading
     sm = parse_text("take a right onto the blue path until you reach the chair").sentences[0]
     assert len(sm.readings) == 1 and [s.kind for s in sm.readings[0].steps] == ["turn", "travel"]
+
+
+def test_open_ended_sentence_travels_when_the_next_one_does_not():
+    sentences = parse_text("follow the plain cement towards the blue path intersection. "
+                           "this will be position 3.").sentences
+    assert [s.kind for s in sentences[0].readings[0].steps] == ["travel"]
+    assert sentences[0].readings[0].cost == 0 and sentences[0].readings[1].cost == 1
+    sentences = parse_text("take a right onto the blue path. follow it to the chair").sentences
+    assert [s.kind for s in sentences[0].readings[0].steps] == ["turn"]
+
+
+def test_pronouns_in_conditions_are_not_resolved():
+    # "where there is ...", "until they intersect": subjects of a condition, not goals
+    _, stop = steps_of("move forward past the hatrack. stop at the alley where there is green octagon floor to your left")
+    assert all("obj(hatrack)" not in str(args) for _, args in stop)

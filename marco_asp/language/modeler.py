@@ -81,6 +81,8 @@ class SentenceModel:
     dropped: list = field(default_factory=list)
     unknown: list = field(default_factory=list)
     error: str | None = None
+    #: reading 1 only turns ("go towards the lamp"), reading 2 also travels
+    turn_only_first: bool = False
 
 
 # -- views -----------------------------------------------------------------------------
@@ -165,6 +167,7 @@ class _Builder:
         #: "referent": the last object, path or place mentioned (this or an earlier
         #: sentence), what "it" / "there" / "that" stand for
         self.context = context if context is not None else {}
+        self.turn_only_first = False   # set when reading 1 only turns, reading 2 travels
         self.alternatives: list[tuple[int, list[Step]]] = []  # (insert position, alt steps)
 
     def drop(self, what: str) -> None:
@@ -189,8 +192,10 @@ class _Builder:
             pending_pre = []
             if variant is not None and alt is None:
                 alt = steps + variant
+                self.model.turn_only_first = self.turn_only_first
             elif alt is not None:
                 alt = alt + new
+            self.turn_only_first = False
             steps += new
         for a in pending_pre:
             self.drop(a["np"].get("words", ""))
@@ -213,9 +218,13 @@ class _Builder:
         to it" travels until the chair; "an alley to your left. take it." turns left and
         travels; "go there" travels to the last place or object mentioned."""
         ref = self.context.get("referent")
+        if f["verb"] is None:
+            return  # "until they intersect", "it is on your left": a subject, not a goal
         for a in f["args"]:
             if a["np"].get("kind") != "pron" or ref is None:
                 continue
+            if a["prep"] not in (None, "to", "into", "onto", "toward", "along", "on"):
+                continue  # "until it ends", "where there is ...": the subject of a condition
             np = dict(ref, words=a["np"]["words"])
             np["with"] = list(ref.get("with", []))
             if a["prep"] is None and f["verb"] == "go":
@@ -377,6 +386,7 @@ class _Builder:
                 steps.append(travel)
                 turn_only = self.turn_onto(s, travel)
                 if turn_only is not None:
+                    self.turn_only_first = TOWARD_TURN_ONLY_FIRST
                     return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
             elif not n:
                 variant = steps[:-1] + [Step("turn", dict(s.args)), Step("travel", {})]
@@ -404,6 +414,7 @@ class _Builder:
             if turn_dirs and len(steps) >= 2 and steps[-2].kind == "turn":
                 turn_only = self.turn_onto(steps[-2], travel)
                 if turn_only is not None:
+                    self.turn_only_first = TOWARD_TURN_ONLY_FIRST
                     return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
             if not turn_dirs and "toward" in travel.args \
                     and not any(k in travel.args for k in ("until", "count", "past", "direction")):
@@ -414,6 +425,7 @@ class _Builder:
                 if pre is not None:
                     face.args["pre"] = pre
                 if TOWARD_TURN_ONLY_FIRST:
+                    self.turn_only_first = True
                     return [face], steps
                 return steps, [face]
             return steps, None
@@ -637,6 +649,19 @@ class ParseResult:
         return "\n".join(lines) + ("\n" if lines else "")
 
 
+def _prefer_travel_unless_next_travels(sm: SentenceModel, nxt: SentenceModel) -> None:
+    """"take the black path towards the brick intersection. this will be position 3": an
+    open-ended turn-or-travel sentence travels when the next sentence does not (the
+    look-ahead for a travel's termination); followed by a travel ("... follow it to the
+    end") or by nothing, turning only stays preferred."""
+    if not getattr(sm, "turn_only_first", False) or len(sm.readings) < 2:
+        return
+    first = nxt.readings[0].steps[0] if nxt.readings and nxt.readings[0].steps else None
+    if first is None or first.kind != "travel":
+        sm.readings[0].cost, sm.readings[1].cost = sm.readings[1].cost, sm.readings[0].cost
+        sm.readings.reverse()
+
+
 def model_sentence(index: int, text: str, context: dict | None = None) -> SentenceModel:
     """Model one sentence; ``context`` carries what earlier sentences mentioned (the
     referents of "it", "there") and is updated."""
@@ -663,6 +688,8 @@ def parse_text(text) -> ParseResult:
     context: dict = {}
     for n, piece in enumerate(pieces, 1):
         sm = model_sentence(n, piece, context)
+        if sentences:
+            _prefer_travel_unless_next_travels(sentences[-1], sm)
         sentences.append(sm)
         if sm.error:
             warnings.append(f"sentence {n} skipped ({sm.error}): {piece[:80]!r}")
