@@ -183,7 +183,7 @@ def _clause_frame(items: list[dict]) -> dict:
                 elif prep is not None:
                     f["args"].append({"prep": prep, "np": {"kind": "pron", "words": c["words"]}})
                     prep = None
-                elif f["verb"] is not None and not f["args"] and not f["be"]:
+                elif f["verb"] is not None and not f["args"] and not f["be"] and c["words"] != "here":
                     # "take it", "go there": the verb's object refers back (resolved by
                     # the modeler to the last thing mentioned)
                     f["args"].append({"prep": None, "np": {"kind": "pron", "words": c["words"]}})

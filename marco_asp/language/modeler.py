@@ -220,6 +220,10 @@ class _Builder:
         ref = self.context.get("referent")
         if f["verb"] is None:
             return  # "until they intersect", "it is on your left": a subject, not a goal
+        if ref is None:
+            # nothing to refer to: "take it" is as if it were not said
+            f["args"] = [a for a in f["args"] if not (a["np"].get("kind") == "pron" and a["prep"] is None)]
+            return
         for a in f["args"]:
             if a["np"].get("kind") != "pron" or ref is None:
                 continue
@@ -293,6 +297,10 @@ class _Builder:
                 # intersection past the lamp is 7": the place named lies ahead: go there
                 np = subject["np"]
                 as_goal = [{"prep": None if np["headcat"] == "UNIT" else "to", "np": np}]
+                if pre is not None:
+                    # "the first intersection at the black": the place is described, not a start
+                    as_goal += [{"prep": "to", "np": a["np"]} for a in all_args if a["prep"] in _PRE]
+                    pre = None
                 travel = self.travel(f, as_goal + [a for a in args if a is not subject and a["prep"] == "past"], [])
                 n = _count_of(np)
                 if n and "until" in travel.args and np["headcat"] != "UNIT":
@@ -319,8 +327,9 @@ class _Builder:
         # "there is a bench two segments farther down the hall", "the lamp will be ahead":
         # a clause with "is/will be" and no verb describes a view, even with a distance
         # or "farther" in it; only a turn direction makes it an action ("then left")
+        seen = any(a["np"].get("kind") == "np" and a["np"]["headcat"] != "UNIT" for a in args)
         descriptive = verb is None and not f["times"] and not f["end"] and \
-            (not dirs or (f["be"] and not turn_dirs))
+            (not dirs or (f["be"] and not turn_dirs and seen))
         if verb in ("see",) or descriptive or (verb == "reach" and f["be"]):
             v = self.verify_view(all_args, f)
             if v is not None:
@@ -384,7 +393,7 @@ class _Builder:
             travel = self.travel(f, args, [x for x in dirs if x is not d]) if args or f["times"] or f["end"] else None
             if travel is not None:
                 steps.append(travel)
-                turn_only = self.turn_onto(s, travel)
+                turn_only = self.turn_onto(s, travel, args)
                 if turn_only is not None:
                     self.turn_only_first = TOWARD_TURN_ONLY_FIRST
                     return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
@@ -412,7 +421,7 @@ class _Builder:
             steps += self.split_past(travel)
             steps.append(travel)
             if turn_dirs and len(steps) >= 2 and steps[-2].kind == "turn":
-                turn_only = self.turn_onto(steps[-2], travel)
+                turn_only = self.turn_onto(steps[-2], travel, args)
                 if turn_only is not None:
                     self.turn_only_first = TOWARD_TURN_ONLY_FIRST
                     return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
@@ -433,12 +442,13 @@ class _Builder:
         return steps, None
 
     @staticmethod
-    def turn_onto(turn: Step, travel: Step) -> list[Step] | None:
+    def turn_onto(turn: Step, travel: Step, args: list[dict]) -> list[Step] | None:
         """"take a right onto the blue path", "go left onto the red brick" with no end
         given: the reading that only turns (so that the path is in front), the distance
-        coming in the next sentence; None when the travel has an end of its own."""
+        coming in the next sentence; None when the travel has an end of its own, or
+        says it goes along ("take a right down the blue corridor")."""
         if any(k in travel.args for k in ("until", "count", "past", "toward", "direction")) \
-                or "path" not in travel.args:
+                or "path" not in travel.args or any(a["prep"] == "along" for a in args):
             return None
         return [Step("turn", dict(turn.args) | {"post": travel.args["path"]})]
 
