@@ -80,11 +80,13 @@ stop(K,P,T,D,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,Q), D >= 1, pk(Q,T,
 stop(K,P,T,1,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,1,_).
 stop(K,P,T,D,2) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,_), D >= 1.
 
-% an open travel that names only its path, followed by another travel, may just
-% orient onto the path: the travel that follows says how far ("take the blue path.
+% an open travel that names only its path, followed by another move, may just
+% orient onto the path: the step that follows says how far ("take the blue path.
 % go forward two segments")
-followed_by_move(K) :- open_ended(K), follows(K,K2), active(K2), step(K2,travel).
-followed_by_move(K) :- open_ended(K), follows(K,K2), active(K2), step(K2,turn).
+names_path(K) :- path(K,_).
+names_path(K) :- toward(K,_).
+followed_by_move(K) :- open_ended(K), names_path(K), follows(K,K2), active(K2), step(K2,travel).
+followed_by_move(K) :- open_ended(K), names_path(K), follows(K,K2), active(K2), step(K2,turn).
 stop(K,P,T,0,0) :- tstart(K,P,T), followed_by_move(K).
 
 best_stop(K,P,T,D,C) :- stop(K,P,T,D,_), C = #min { C2 : stop(K,P,T,D,C2) }.
