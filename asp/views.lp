@@ -29,10 +29,14 @@ sat(V,X,here,P,H)  :- cond(V,X,here), dfeat(X), X != wall, dirsee(P,H,_,X).
 sat(V,wall,here,P,H) :- cond(V,wall,here), dirsee(P,H,front,wall).
 sat(V,X,ahead,P,H) :- cond(V,X,ahead), dfeat(X), X != wall,
                       ahead(P,H,_,Q), dirsee(Q,H,front,X).
-sat(V,X,ahead,P,H) :- cond(V,X,ahead), dfeat(X), X != wall,
+% down the corridor the side paths' floors show, not the pictures along them
+ispic(pic(W)) :- dfeat(pic(W)).
+sat(V,X,ahead,P,H) :- cond(V,X,ahead), dfeat(X), X != wall, not ispic(X),
                       ahead(P,H,_,Q), dirsee(Q,H,left,X).
-sat(V,X,ahead,P,H) :- cond(V,X,ahead), dfeat(X), X != wall,
+sat(V,X,ahead,P,H) :- cond(V,X,ahead), dfeat(X), X != wall, not ispic(X),
                       ahead(P,H,_,Q), dirsee(Q,H,right,X).
+sat(V,X,ahead,P,H) :- cond(V,X,ahead), ispic(X), dirsee(P,H,left,X).
+sat(V,X,ahead,P,H) :- cond(V,X,ahead), ispic(X), dirsee(P,H,right,X).
 sat(V,wall,ahead,P,H) :- cond(V,wall,ahead), dirsee(P,H,front,wall).
 
 % objects: at this place, or down the corridor

@@ -45,9 +45,51 @@ class Execution:
     actions: list[dict] = field(default_factory=list)
     declared: bool = False
     error: str | None = None
+    #: per Verify step: {"step", "pose", "holds"} as judged from the simulator's view
+    verified: list[dict] = field(default_factory=list)
 
 
-def execute(m: Map, plan: Plan, start: Pose) -> Execution:
+def _expectations(facts: str) -> dict[str, list[str]]:
+    """step term -> the view terms it expects (from ``expect(K,V)`` facts)."""
+    out: dict[str, list[str]] = {}
+    for sym in _symbols(facts):
+        if sym.name == "expect" and len(sym.arguments) == 2:
+            out.setdefault(str(sym.arguments[0]), []).append(str(sym.arguments[1]))
+    return out
+
+
+def _symbols(facts: str):
+    import clingo
+
+    for chunk in facts.split("."):
+        chunk = chunk.strip()
+        if chunk and not chunk.startswith("%"):
+            try:
+                yield clingo.parse_term(chunk)
+            except RuntimeError:
+                continue
+
+
+def check_verifies(m: Map, plan: Plan, facts: str) -> list[dict]:
+    """Judge each Verify step of the plan with the simulator's perception (checker.py)."""
+    from .checker import views_holding
+
+    expected = _expectations(facts)
+    view_facts = "\n".join(f"{s}." for s in _symbols(facts)
+                           if s.name in ("view", "sees", "unsees"))
+    results = []
+    for st in plan.steps:
+        if st.kind != "verify" or st.term not in expected:
+            continue
+        held = views_holding(m, st.end, view_facts)
+        results.append({"step": st.term, "pose": str(st.end),
+                        "holds": all(v in held for v in expected[st.term])})
+    return results
+
+
+def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None) -> Execution:
+    """Replay ``plan`` from ``start``; with the instruction ``facts``, also check each
+    Verify against the simulator's view and against what the planner believed."""
     sim = Simulator(m, start)
     out = Execution(final=start)
 
@@ -76,4 +118,11 @@ def execute(m: Map, plan: Plan, start: Pose) -> Execution:
         out.error = f"illegal plan: {exc}"
     out.final = sim.pose
     out.declared = sim.declared
+    if facts is not None and out.error is None:
+        out.verified = check_verifies(m, plan, facts)
+        believed = {st.term: "expect" not in st.unmet for st in plan.steps}
+        wrong = [v["step"] for v in out.verified if v["holds"] != believed.get(v["step"])]
+        if wrong:
+            out.error = ("perception mismatch: planner and simulator disagree on "
+                         f"verify {', '.join(wrong)}")
     return out

@@ -1,0 +1,59 @@
+"""marco_asp/checker.py: the simulator's perception, fed to views.lp, judges every view
+description exactly as the planner's own perception (asp/perception.lp) does.
+
+Two independent derivations of what the follower sees -- Python (simulator.view) and
+ASP (perception.lp over map facts) -- must agree on every pose of both corpus maps.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import clingo
+import pytest
+
+from marco_asp import ASP_DIR
+from marco_asp.checker import views_holding
+from marco_asp.simulator import Pose
+from marco_asp.world_facts import map_facts
+
+WHATS = ["obj(chair)", "obj(lamp)", "floor(blue)", "floor(brick)", "floor(concrete)",
+         "pic(fish)", "pic(tower)", "path", "wall", "intersection", "corner", "deadend",
+         "tee", "end"]
+WHERES = ["here", "front", "left", "right", "back", "side", "ahead", "any"]
+VIEWS = {f"v(1,1,{i})": f"sees(v(1,1,{i}),{what},{where})."
+         for i, (what, where) in enumerate(itertools.product(WHATS, WHERES), 1)}
+VIEW_FACTS = "\n".join(f"view({v}). {fact}" for v, fact in VIEWS.items())
+
+
+def planner_holds(m) -> dict[tuple, set[str]]:
+    ctl = clingo.Control(["-Wnone"])
+    ctl.add("base", [], map_facts(m) + VIEW_FACTS)
+    for name in ("world", "perception", "views"):
+        ctl.load(str(ASP_DIR / f"{name}.lp"))
+    ctl.ground([("base", [])])
+    out: dict[tuple, set[str]] = {}
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            for s in model.symbols(atoms=True):
+                if s.name == "holds":
+                    v, p, h = s.arguments
+                    key = ((p.arguments[0].number, p.arguments[1].number), h.number)
+                    out.setdefault(key, set()).add(str(v))
+    return out
+
+
+@pytest.mark.parametrize("which", ["grid_map", "l_map"])
+def test_simulator_and_planner_perception_agree_on_every_pose(which, request):
+    m = request.getfixturevalue(which)
+    expected = planner_holds(m)
+    for place in m.places:
+        for h in (0, 90, 180, 270):
+            held = views_holding(m, Pose(place, h), VIEW_FACTS)
+            assert held == expected.get((place, h), set()), (place, h)
+
+
+def test_a_view_that_fails_is_reported_as_failing(grid_map):
+    # (3,5) facing 180 looks down the yellow hall: yellow ahead, no blue in front
+    facts = "view(a). sees(a,floor(yellow),front). view(b). sees(b,floor(blue),front)."
+    assert views_holding(grid_map, Pose((3, 5), 180), facts) == {"a"}
