@@ -297,9 +297,10 @@ class _Builder:
                 # intersection past the lamp is 7": the place named lies ahead: go there
                 np = subject["np"]
                 as_goal = [{"prep": None if np["headcat"] == "UNIT" else "to", "np": np}]
-                if pre is not None:
+                at_args = [a for a in all_args if a["prep"] == "at"]
+                if pre is not None and at_args and len(at_args) == len([a for a in all_args if a["prep"] in _PRE]):
                     # "the first intersection at the black": the place is described, not a start
-                    as_goal += [{"prep": "to", "np": a["np"]} for a in all_args if a["prep"] in _PRE]
+                    as_goal += [{"prep": "to", "np": a["np"]} for a in at_args]
                     pre = None
                 travel = self.travel(f, as_goal + [a for a in args if a is not subject and a["prep"] == "past"], [])
                 n = _count_of(np)
@@ -445,10 +446,11 @@ class _Builder:
     def turn_onto(turn: Step, travel: Step, args: list[dict]) -> list[Step] | None:
         """"take a right onto the blue path", "go left onto the red brick" with no end
         given: the reading that only turns (so that the path is in front), the distance
-        coming in the next sentence; None when the travel has an end of its own, or
-        says it goes along ("take a right down the blue corridor")."""
+        coming in the next sentence; None when the travel has an end of its own.  (Also
+        for "take a left down the red hall": measured, excluding "down" loses more
+        single sentences than it wins.)"""
         if any(k in travel.args for k in ("until", "count", "past", "toward", "direction")) \
-                or "path" not in travel.args or any(a["prep"] == "along" for a in args):
+                or "path" not in travel.args:
             return None
         return [Step("turn", dict(turn.args) | {"post": travel.args["path"]})]
 
