@@ -1,11 +1,8 @@
 #!/usr/bin/env python3
 """Time the language front end over the whole development corpus (both SingleSentence
-files and both Paragraph files) and print the figure.  Target: under 10 seconds.
-
-``--refresh-wordnet-cache`` first stores WordNet's answers for the corpus words that
-reach it (marco_asp/language/wordnet_cache.json): run it after a lexicon change, since
-a cache made for another lexicon is ignored (and WordNet's reader, about 3 s to load,
-is then needed again)."""
+files and both Paragraph files) in one fresh process and print the figure, start-up
+(lexicon, nltk's chunker, WordNet's reader when an unknown word needs it) included.
+Target: under 10 seconds."""
 
 from __future__ import annotations
 
@@ -25,17 +22,10 @@ FILES = ["SingleSentence.grid.xml", "SingleSentence.l.xml", "Paragraph.grid.xml"
 
 def main() -> int:
     texts = [ins.text for name in FILES for ins in load_corpus(CORPUS / name)]
-    if "--refresh-wordnet-cache" in sys.argv[1:]:
-        from marco_asp.language import lexicon
-        for text in texts:
-            parse_text(text)
-        n = lexicon.refresh_wordnet_cache(lexicon.wordnet_queries)
-        print(f"WordNet cache: {n} words -> {lexicon.WORDNET_CACHE}")
-        return 0
     start = time.perf_counter()
     # the first call loads the lexicon and the chunker: counted as start-up (WordNet's
-    # reader loads only for a word that the lexicon, inflection, spelling repair and
-    # the WordNet cache all fail on)
+    # reader loads later, for the first word that the lexicon, inflection and spelling
+    # repair all fail on; its load is counted in the total)
     parse_text("turn left toward the hatrack")
     warm = time.perf_counter() - start
     sentences = steps = 0

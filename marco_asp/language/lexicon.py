@@ -140,72 +140,6 @@ def _helpers():
     return repair, nearest
 
 
-#: WordNet's answers for the unknown words of the development corpus, so that a process
-#: need not load WordNet's reader (about 3 s) for them; valid only for the lexicon and
-#: search settings it was made with (see :func:`_wordnet_key`), else ignored.  Written
-#: by ``scripts/bench_language.py --refresh-wordnet-cache``.
-WORDNET_CACHE = Path(__file__).with_name("wordnet_cache.json")
-
-
-def _wordnet_key(lex: Lexicon) -> str:
-    import hashlib
-    import json
-
-    from . import wordnet as _wn
-    settings = [_wn.MAX_DISTANCE, _wn.WORD_SENSES, _wn.CONCEPT_SENSES, _wn.MIN_DEPTH_TO_DESCEND]
-    text = json.dumps([sorted(lex.concept_words().items()), settings])
-    return hashlib.sha256(text.encode()).hexdigest()
-
-
-@functools.lru_cache(maxsize=1)
-def _wordnet_cache_for(lex: Lexicon) -> dict:
-    import json
-
-    try:
-        data = json.loads(WORDNET_CACHE.read_text())
-    except (OSError, ValueError):
-        return {}
-    if not isinstance(data, dict) or data.get("key") != _wordnet_key(lex) \
-            or not isinstance(data.get("words"), dict):
-        return {}   # made for another lexicon: a stale answer could be wrong
-    return data["words"]
-
-
-def _wordnet_cache(lex: Lexicon) -> dict:
-    return _wordnet_cache_for(lex) if lex is default_lexicon() else {}
-
-
-def refresh_wordnet_cache(words) -> int:
-    """Ask WordNet about ``words`` (those the lexicon, inflection and spelling repair do
-    not resolve) and store the answers in :data:`WORDNET_CACHE`; returns how many."""
-    import json
-    import os
-    import tempfile
-
-    lex = default_lexicon()
-    _, nearest = _helpers()
-    if nearest is None:
-        raise MarcoError("WordNet is not available: cannot refresh its cache (run scripts/setup.sh)")
-    answers = {}
-    for w in sorted(set(words)):
-        try:
-            answers[w] = nearest(w, lex.concept_words())
-        except Exception:
-            answers[w] = None
-    fd, tmp = tempfile.mkstemp(dir=WORDNET_CACHE.parent, suffix=".tmp")
-    with os.fdopen(fd, "w") as fp:
-        json.dump({"key": _wordnet_key(lex), "words": answers}, fp, indent=0, sort_keys=True)
-        fp.write("\n")
-    os.replace(tmp, WORDNET_CACHE)
-    _wordnet_cache_for.cache_clear()
-    _resolve_unknown.cache_clear()
-    return len(answers)
-
-
-#: words that went to WordNet in this process (for refresh_wordnet_cache)
-wordnet_queries: set = set()
-
-
 @functools.lru_cache(maxsize=4096)
 def _resolve_unknown(word: str) -> tuple[str, str] | None:
     """(resolved word or "CAT:concept", source) for a word not in the lexicon, or None."""
@@ -222,15 +156,10 @@ def _resolve_unknown(word: str) -> tuple[str, str] | None:
         if fixed and lex.lookup(fixed):
             return fixed, "spelling"
     if nearest is not None and len(word) >= 3:
-        cached = _wordnet_cache(lex)
-        wordnet_queries.add(word)
-        if word in cached:
-            cid = cached[word]
-        else:
-            try:
-                cid = nearest(word, lex.concept_words())
-            except Exception:
-                cid = None
+        try:
+            cid = nearest(word, lex.concept_words())
+        except Exception:
+            cid = None
         if cid and ":" in cid:
             return cid, "wordnet"
     return None

@@ -29,7 +29,7 @@ import re
 from collections.abc import Callable, Iterable
 from functools import lru_cache
 
-from .distance import edit_distance  # not nltk's: importing nltk costs 3 s
+from nltk.metrics.distance import edit_distance
 
 # Closed-class English words that WordNet (nouns, verbs, adjectives, adverbs only) does
 # not list, and contractions: all real words, so never misspellings of something else.
