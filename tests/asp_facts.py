@@ -15,6 +15,11 @@ from marco_asp import ASP_DIR
 from marco_asp.world_facts import map_facts
 
 
+#: Module tests read objects strictly (a chair is only a chair); asp/fuzzy.lp, which lets
+#: one seat stand for another, has its own test (tests/test_asp_fuzzy.py).
+STRICT = ("fuzzy",)
+
+
 def atoms(m, modules=("world", "perception"), extra: str = "") -> set[str]:
     ctl = clingo.Control(["--models=0", "-Wnone"])
     ctl.add("base", [], map_facts(m))

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import one_step
+from asp_facts import STRICT, one_step
 from asp_maps import CX, MA, MB, MF, ML, comb, cross
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -16,17 +16,17 @@ from marco_asp.simulator import Pose
 
 @pytest.fixture(scope="module")
 def on_comb():
-    return Planner(comb())
+    return Planner(comb(), without=STRICT)
 
 
 @pytest.fixture(scope="module")
 def on_comb_explicit():
-    return Planner(comb(), variant="explicit_only")
+    return Planner(comb(), without=STRICT, variant="explicit_only")
 
 
 @pytest.fixture(scope="module")
 def on_cross():
-    return Planner(cross())
+    return Planner(cross(), without=STRICT)
 
 
 def test_pre_unmet_when_no_place_ahead_matches(on_comb):

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import one_step
+from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MF, MG, MZ, comb
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -24,7 +24,7 @@ FACE_THE_CHAIR = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),f
 
 @pytest.fixture(scope="module")
 def planner():
-    return Planner(comb())
+    return Planner(comb(), without=STRICT)
 
 
 # -- infer_turn ------------------------------------------------------------------------
@@ -121,7 +121,7 @@ def test_no_exploration_when_a_heading_here_shows_the_view(planner):
 
 
 def test_without_explore_the_facing_is_skipped():
-    plan = Planner(comb(), without=("explore",)).solve(FACE_THE_CHAIR, Pose(MA, 90))
+    plan = Planner(comb(), without=STRICT + ("explore",)).solve(FACE_THE_CHAIR, Pose(MA, 90))
     assert plan.steps[0].skipped and plan.final == Pose(MA, 90)
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import one_step
+from asp_facts import STRICT, one_step
 from asp_maps import CX, MA, MB, cross, comb, hall
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -18,7 +18,7 @@ TO_THE_LAMP = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(lamp),her
 
 @pytest.fixture(scope="module")
 def on_hall():
-    return Planner(hall())
+    return Planner(hall(), without=STRICT)
 
 
 @pytest.mark.parametrize("start, end", [
@@ -37,7 +37,7 @@ def test_the_nearer_of_two_equal_goals_wins(on_hall, start, end):
 
 def test_open_ended_travel_takes_one_block_rather_than_the_whole_hall():
     # "go forward": one segment and the hall's end cost the same, one segment is shorter
-    plan = Planner(comb()).solve(one_step("travel"), Pose(MA, 90))
+    plan = Planner(comb(), without=STRICT).solve(one_step("travel"), Pose(MA, 90))
     assert plan.final == Pose(MB, 90)
 
 
@@ -45,7 +45,7 @@ def test_preferred_reading_wins_when_nothing_else_differs():
     facts = ("sentence(1). reading(1,1,0). reading(1,2,1). "
              "step(s(1,1,1),turn). direction(s(1,1,1),left). "
              "step(s(1,2,1),turn). direction(s(1,2,1),right).\n")
-    plan = Planner(cross()).solve(facts, Pose(CX, 0))
+    plan = Planner(cross(), without=STRICT).solve(facts, Pose(CX, 0))
     assert plan.chosen == {1: 1} and plan.final == Pose(CX, 270)
 
 
@@ -64,7 +64,7 @@ view(v(2,1,1)). sees(v(2,1,1),obj(chair),front).
 
 @pytest.fixture(scope="module")
 def on_cross():
-    return Planner(cross())
+    return Planner(cross(), without=STRICT)
 
 
 def test_joint_mode_lets_the_second_sentence_settle_the_first(on_cross):

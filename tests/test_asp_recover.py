@@ -10,7 +10,7 @@ import time
 
 import pytest
 
-from asp_facts import one_step
+from asp_facts import STRICT, one_step
 from asp_maps import MA, MF, ML, comb
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -22,12 +22,12 @@ START = Pose(MA, 90)
 
 @pytest.fixture(scope="module")
 def full():
-    return Planner(comb())
+    return Planner(comb(), without=STRICT)
 
 
 @pytest.fixture(scope="module")
 def no_recover():
-    return Planner(comb(), without=("recover",))
+    return Planner(comb(), without=STRICT + ("recover",))
 
 
 def test_impossible_turn_is_skipped(full):
@@ -80,7 +80,7 @@ def test_stepwise_reports_which_sentence_has_no_plan(no_recover):
 
 def test_the_time_limit_is_honoured():
     # a zero time limit: whatever the solver managed, the answer comes at once
-    planner = Planner(comb(), time_limit=0)
+    planner = Planner(comb(), without=STRICT, time_limit=0)
     t0 = time.perf_counter()
     plan = planner.solve(one_step("travel", "count(K,2)."), START)
     assert time.perf_counter() - t0 < 2

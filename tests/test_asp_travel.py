@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import one_step
+from asp_facts import STRICT, one_step
 from asp_maps import M4, MA, MB, MF, MG, ML, MZ, comb
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -22,7 +22,7 @@ EAST = 90
 
 @pytest.fixture(scope="module")
 def planner():
-    return Planner(comb())
+    return Planner(comb(), without=STRICT)
 
 
 @pytest.mark.parametrize("n, place", [(1, MB), (2, ML), (3, MZ), (4, M4), (5, MF)])

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import one_step
+from asp_facts import STRICT, one_step
 from asp_maps import CX, MB, comb, cross
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -17,12 +17,12 @@ HEADINGS = (0, 90, 180, 270)
 
 @pytest.fixture(scope="module")
 def on_cross():
-    return Planner(cross())
+    return Planner(cross(), without=STRICT)
 
 
 @pytest.fixture(scope="module")
 def on_comb():
-    return Planner(comb())
+    return Planner(comb(), without=STRICT)
 
 
 @pytest.mark.parametrize("heading", HEADINGS)

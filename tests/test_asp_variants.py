@@ -15,7 +15,7 @@ import shutil
 
 import pytest
 
-from asp_facts import one_step
+from asp_facts import STRICT, one_step
 from asp_maps import CX, MA, MB, MG, ML, MZ, comb, cross
 from marco_asp import ASP_DIR
 from marco_asp.errors import MarcoError
@@ -23,7 +23,7 @@ from marco_asp.planner import Planner
 from marco_asp.rules import load_variants, module_files
 from marco_asp.simulator import Pose
 
-FULL = ["defined", "world", "perception", "views", "steps", "cas_turn", "cas_travel",
+FULL = ["defined", "world", "perception", "views", "fuzzy", "steps", "cas_turn", "cas_travel",
         "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "recover",
         "prefer", "show"]
 
@@ -93,8 +93,8 @@ def test_a_module_in_the_rules_folder_replaces_the_shipped_one(tmp_path):
     assert stems(files) == FULL  # same modules, same order
 
     start = Pose(CX, 0)
-    assert Planner(cross()).solve(TURN_LEFT, start).final == Pose(CX, 270)
-    assert Planner(cross(), rules_dir=tmp_path).solve(TURN_LEFT, start).final == Pose(CX, 90)
+    assert Planner(cross(), without=STRICT).solve(TURN_LEFT, start).final == Pose(CX, 270)
+    assert Planner(cross(), without=STRICT, rules_dir=tmp_path).solve(TURN_LEFT, start).final == Pose(CX, 90)
 
 
 def test_a_new_module_in_the_rules_folder_is_added(tmp_path):
@@ -103,7 +103,7 @@ def test_a_new_module_in_the_rules_folder_is_added(tmp_path):
     files = module_files("full", rules_dir=tmp_path)
     assert stems(files) == FULL + ["never_west"]
     assert stems(module_files("explicit_only", rules_dir=tmp_path))[-1] == "never_west"
-    plan = Planner(cross(), rules_dir=tmp_path).solve(TURN_LEFT, Pose(CX, 0))
+    plan = Planner(cross(), without=STRICT, rules_dir=tmp_path).solve(TURN_LEFT, Pose(CX, 0))
     assert plan.final == Pose(CX, 0) and plan.steps[0].skipped
 
 
@@ -121,8 +121,8 @@ def test_a_copied_static_module_is_used_too(tmp_path):
         text.replace("objsee(P,O) :- object(P,O).", "objsee(P,O) :- object(P,O), #false."),
         encoding="utf-8")
     facts = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(easel),here)."})
-    assert Planner(comb()).solve(facts, Pose(MA, 90)).final == Pose(MZ, 90)
-    assert Planner(comb(), rules_dir=tmp_path).solve(facts, Pose(MA, 90)).steps[0].relaxed
+    assert Planner(comb(), without=STRICT).solve(facts, Pose(MA, 90)).final == Pose(MZ, 90)
+    assert Planner(comb(), without=STRICT, rules_dir=tmp_path).solve(facts, Pose(MA, 90)).steps[0].relaxed
 
 
 def test_a_variants_file_in_the_rules_folder(tmp_path):
@@ -138,9 +138,9 @@ def test_a_variants_file_in_the_rules_folder(tmp_path):
     assert stems(module_files("west_free", rules_dir=tmp_path))[-1] == "never_west"
 
     impossible = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(barstool),front)."})
-    assert Planner(comb(), variant="strict", rules_dir=tmp_path).solve(
+    assert Planner(comb(), without=STRICT, variant="strict", rules_dir=tmp_path).solve(
         impossible, Pose(MA, 90)).status == "no plan"
-    assert Planner(cross(), variant="west_free", rules_dir=tmp_path).solve(
+    assert Planner(cross(), without=STRICT, variant="west_free", rules_dir=tmp_path).solve(
         TURN_LEFT, Pose(CX, 0)).steps[0].skipped
 
 
@@ -160,7 +160,7 @@ def test_a_module_with_a_syntax_error_names_its_file(tmp_path):
     shutil.copy(ASP_DIR / "prefer.lp", tmp_path / "prefer.lp")
     (tmp_path / "prefer.lp").write_text("#minimize { 1 : step(K,_) \n", encoding="utf-8")
     with pytest.raises(MarcoError, match="prefer.lp"):
-        Planner(comb(), rules_dir=tmp_path).solve(TURN_LEFT, Pose(MA, 90))
+        Planner(comb(), without=STRICT, rules_dir=tmp_path).solve(TURN_LEFT, Pose(MA, 90))
 
 
 # -- the must-show: implicit actions and the ablation variants ------------------------------------
@@ -185,7 +185,7 @@ NO_TRAVEL_POSE = Pose(MA, 180)      # turned right on the spot, facing A's south
     ("explicit_only", (NO_TURN_POSE, None), (NO_TRAVEL_POSE, None)),
 ])
 def test_implicit_actions_by_variant(variant, turn_case, travel_case):
-    planner = Planner(comb(), variant=variant)
+    planner = Planner(comb(), without=STRICT, variant=variant)
     for (facts, start), (pose, inferred) in ((NEEDS_TURN, turn_case), (NEEDS_TRAVEL, travel_case)):
         plan = planner.solve(facts, start)
         assert plan.ok

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import one_step
+from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MG, ML, MZ, comb
 from marco_asp.executor import execute, moves, turns
 from marco_asp.planner import Plan, Planner, StepPlan
@@ -22,7 +22,7 @@ MAP = comb()
 
 @pytest.fixture(scope="module")
 def planner():
-    return Planner(MAP)
+    return Planner(MAP, without=STRICT)
 
 
 def replay(start: Pose, actions: list[dict]) -> list[Pose]:
