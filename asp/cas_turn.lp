@@ -5,12 +5,14 @@ Models:  "turn left/right/around" rotates by the direction; "face the blue hall"
          "turn toward the lamp", "turn so that the wall is behind you" (no direction,
          a view goal) turns to a heading where the view holds (turning to look is
          part of the instruction here, so no module infers it); a bare "turn" turns
-         to any other heading.  A turn that ends facing a wall when no view asked for
+         to any other heading.  Facing a hall whose floor runs both ways means its
+         longer stretch.  A turn that ends facing a wall when no view asked for
          one costs a little (people rarely mean it).
-Reads:   step/2, direction/2, until/2, toward/2, away/2 (instruction facts);
-         pose/2, rotate/3, dirsee/4; holds/3 (views.lp).
+Reads:   step/2, direction/2, until/2, toward/2, away/2, sees/3 (instruction facts);
+         pose/2, rotate/3, dirsee/4, ahead/4; holds/3 (views.lp); mid/3, fin/6.
 Defines: main(K,P,H,P,H2,explicit) for turn steps; turn_face_fails(K,P,H);
-         penalty(K,facing_wall,C).
+         run_length(K,P,H,F,N) (N segments of floor F ahead); penalty(K,facing_wall,2),
+         penalty(K,shorter_stretch,1).
 *%
 
 has_dir(K) :- direction(K,_).
@@ -32,3 +34,13 @@ main(K,P,H,P,H2,explicit) :- step(K,turn), not has_dir(K), not has_face(K),
 
 penalty(K,facing_wall,2) :- step(K,turn), not has_view_goal(K),
                             fin(K,_,_,P,H,explicit), dirsee(P,H,front,wall).
+
+% "face the (long) red hallway" where the red floor runs both ways: the hall meant is
+% its longer stretch
+face_floor(K,F) :- face_view(K,V), sees(V,floor(F),front).
+frun(K,P,H,F,1) :- face_floor(K,F), mid(K,P,_), heading(H), dirsee(P,H,front,floor(F)).
+frun(K,P,H,F,D+1) :- frun(K,P,H,F,D), ahead(P,H,D,Q), dirsee(Q,H,front,floor(F)).
+run_length(K,P,H,F,N) :- frun(K,P,H,F,_), N = #max { D : frun(K,P,H,F,D) }.
+longest_run(K,P,F,N) :- run_length(K,P,_,F,_), N = #max { L : run_length(K,P,_,F,L) }.
+penalty(K,shorter_stretch,1) :- step(K,turn), fin(K,P,_,P,H,explicit), run_length(K,P,H,F,L),
+                                longest_run(K,P,F,M), L < M.

@@ -81,3 +81,22 @@ def test_turn_to_face_a_wall_is_done_but_costs(on_comb):
     # the same turn to an open side costs nothing
     plan = on_comb.solve(one_step("turn", "direction(K,right)."), Pose(MB, 90))
     assert plan.final == Pose(MB, 180) and plan.cost[0] == 0
+
+
+# -- the longer stretch ------------------------------------------------------------------
+#
+#        x=0        x=1        x=2        x=3
+# y=0    W -------- S -------- T -------- E         brick all along
+#
+# From S the brick runs one segment west and two east: "face the brick hall" means east.
+
+def test_face_a_hall_that_runs_both_ways_faces_its_longer_stretch():
+    from asp_maps import make_map
+
+    places = {(0, 0): None, (1, 0): None, (2, 0): None, (3, 0): None}
+    segs = [((0, 0), (1, 0), "brick", None), ((1, 0), (2, 0), "brick", None),
+            ((2, 0), (3, 0), "brick", None)]
+    planner = Planner(make_map("stretch", places, segs), without=STRICT)
+    facts = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,floor(brick),front)."})
+    for h in (0, 90, 180, 270):
+        assert planner.solve(facts, Pose((1, 0), h)).final == Pose((1, 0), 90), h
