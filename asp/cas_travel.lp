@@ -46,6 +46,10 @@ stop(K,P,T,D,0) :- arank(K,P,T,D,N), cnt(K,N).
 % -- a counted distance in segments ----------------------------------------------
 stop(K,P,T,N,0) :- has_count(K), not has_until(K), count(K,N),
                    ahead(P,T,N,_), tstart(K,P,T).
+% ... or counted from a landmark to pass ("one block past the lamp": the lamp, then
+% one block more), the other reading of a count with "past"
+stop(K,P,T,D0+N,1) :- has_count(K), has_past(K), not has_until(K), count(K,N),
+                      first_past(K,P,T,D0), ahead(P,T,D0+N,_).
 
 % -- past a landmark: stop at the next place after it (further on costs more) ----
 past_fails(K,Q,T) :- step(K,travel), past(K,V), pose(Q,T), not holds(V,Q,T).

@@ -112,3 +112,18 @@ def test_past_with_until_stops_at_the_first_match_after_the_landmark(planner):
     assert plan.final == Pose(MZ, EAST)
     assert plan.steps[0].unmet == []
 
+
+
+def test_a_count_past_a_landmark_is_counted_from_it_when_it_is_not_on_the_way(planner):
+    # "walk one block past the lamp" from A: the lamp (L, two segments on) is not passed
+    # within one block, so the block is counted from the lamp: stop at Z
+    facts = one_step("travel", "count(K,1). past(K,v(1,1,1)).", {1: "sees(V,obj(lamp),here)."})
+    plan = planner.solve(facts, Pose(MA, EAST))
+    assert plan.final == Pose(MZ, EAST)
+    assert plan.steps[0].unmet == []
+
+
+def test_a_count_that_passes_the_landmark_on_the_way_is_counted_from_the_start(planner):
+    # "walk three blocks, passing the lamp": A -> Z passes L
+    facts = one_step("travel", "count(K,3). past(K,v(1,1,1)).", {1: "sees(V,obj(lamp),here)."})
+    assert planner.solve(facts, Pose(MA, EAST)).final == Pose(MZ, EAST)
