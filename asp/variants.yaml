@@ -4,14 +4,14 @@
 # The static modules (world, perception) are grounded once per map.
 full:
   modules: [defined, world, perception, views, fuzzy, steps, cas_turn, cas_travel,
-            cas_conditions, verify, infer_turn, infer_travel, explore, recover,
+            cas_conditions, verify, infer_turn, infer_travel, explore, find, recover,
             prefer, show]
 no_implicit_travel:
   base: full
-  without: [infer_travel]
+  without: [infer_travel, find]
 no_implicit_turn:
   base: full
   without: [infer_turn]
 explicit_only:
   base: full
-  without: [infer_travel, infer_turn, explore]
+  without: [infer_travel, infer_turn, explore, find]

@@ -28,10 +28,41 @@ def turns(frm: int, to: int, direction: str | None = None) -> list[str]:
     return list(_TURNS[diff])
 
 
-def moves(a: Pose, b: Pose, direction: str | None = None) -> list[str]:
-    """Simple actions from pose a to pose b (same place, or b straight ahead of a)."""
+def route(m: Map, a: Pose, b: Pose) -> list[str]:
+    """A shortest sequence of simple actions leading from pose a to pose b (breadth
+    first over poses): how the executor walks a search (find.lp) between two poses."""
+    from collections import deque
+
+    from .simulator import step as take
+
+    back: dict[Pose, tuple[Pose, str] | None] = {a: None}
+    queue = deque([a])
+    while queue:
+        pose = queue.popleft()
+        if pose == b:
+            out = []
+            while back[pose] is not None:
+                pose, act = back[pose]
+                out.append(act)
+            return out[::-1]
+        for act in ("forward", "left", "right"):
+            try:
+                nxt = take(m, pose, act)
+            except IllegalMove:
+                continue
+            if nxt not in back:
+                back[nxt] = (pose, act)
+                queue.append(nxt)
+    raise IllegalMove(f"no route from {a} to {b}")
+
+
+def moves(a: Pose, b: Pose, direction: str | None = None, m: Map | None = None) -> list[str]:
+    """Simple actions from pose a to pose b: a turn in place, a straight travel (with a
+    turn before and after), or -- given the map -- any route between them."""
     if a.place == b.place:
         return turns(a.heading, b.heading, direction)
+    if m is not None:
+        return route(m, a, b)
     dx, dy = b.place[0] - a.place[0], b.place[1] - a.place[1]
     if dx and dy:
         raise IllegalMove(f"plan moves diagonally from {a} to {b}")
@@ -105,7 +136,9 @@ def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None) -> Execut
         for step in plan.steps:
             if sim.pose != step.begin:
                 raise IllegalMove(f"step {step.term} begins at {step.begin}, follower is at {sim.pose}")
-            run(moves(step.begin, step.mid), step, step.inferred)
+            # a search (find) walks a route; every other phase is a turn or a straight travel
+            walk = m if step.inferred == "find" else None
+            run(moves(step.begin, step.mid, m=walk), step, step.inferred)
             direction = step.direction if step.kind == "turn" else None
             run(moves(step.mid, step.end, direction), step, None)
             if step.kind == "verify":

@@ -12,7 +12,8 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT, one_step
-from asp_maps import MA, MB, MF, MG, MZ, comb
+from asp_maps import MA, MB, MF, MG, MH, MZ, comb
+from marco_asp.executor import execute
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
 
@@ -129,3 +130,27 @@ def test_the_sofa_at_the_end_needs_no_implicit_action(planner):
     facts = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(sofa),here)."})
     plan = planner.solve(facts, Pose(MA, 90))
     assert plan.steps[0].inferred is None and plan.final == Pose(MF, 90)
+
+
+# -- find: a described place round a corner -------------------------------------------
+#
+# comb: A ---- B ---- L ---- Z ---- o ---- F      the chair stands at H, down the side
+#              |    (lamp) (easel)                 hall that leaves Z to the south
+#              G             H (chair)
+
+AT_THE_CHAIR_DECLARE = one_step("declare", "pre(K,v(1,1,1)).", {1: "sees(V,obj(chair),here)."})
+
+
+def test_find_walks_round_a_corner_to_the_described_place(planner):
+    start = Pose(MA, 90)
+    plan = planner.solve(AT_THE_CHAIR_DECLARE, start)
+    st = plan.steps[0]
+    assert st.inferred == "find" and st.mid.place == MH and st.unmet == []
+    ex = execute(comb(), plan, start)
+    assert ex.error is None and ex.final.place == MH and ex.declared
+    assert all(a["implicit"] == "find" for a in ex.actions if a["action"] != "declare")
+
+
+def test_without_find_the_place_round_the_corner_is_not_reached():
+    plan = Planner(comb(), without=STRICT + ("find",)).solve(AT_THE_CHAIR_DECLARE, Pose(MA, 90))
+    assert plan.final.place != MH and plan.steps[0].unmet == ["pre"]

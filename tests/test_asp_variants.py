@@ -24,7 +24,7 @@ from marco_asp.rules import load_variants, module_files
 from marco_asp.simulator import Pose
 
 FULL = ["defined", "world", "perception", "views", "fuzzy", "steps", "cas_turn", "cas_travel",
-        "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "recover",
+        "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "find", "recover",
         "prefer", "show"]
 
 
@@ -36,9 +36,9 @@ def stems(files) -> list[str]:
 
 @pytest.mark.parametrize("variant, dropped", [
     ("full", []),
-    ("no_implicit_travel", ["infer_travel"]),
+    ("no_implicit_travel", ["infer_travel", "find"]),
     ("no_implicit_turn", ["infer_turn"]),
-    ("explicit_only", ["infer_travel", "infer_turn", "explore"]),
+    ("explicit_only", ["infer_travel", "infer_turn", "explore", "find"]),
 ])
 def test_module_files_of_each_shipped_variant(variant, dropped):
     files = module_files(variant)
@@ -200,5 +200,5 @@ def test_implicit_actions_by_variant(variant, turn_case, travel_case):
 
 def test_without_flags_match_the_named_variants():
     for without, variant in ((("infer_turn",), "no_implicit_turn"),
-                             (("infer_travel",), "no_implicit_travel")):
+                             (("infer_travel", "find"), "no_implicit_travel")):
         assert module_files("full", without) == module_files(variant)
