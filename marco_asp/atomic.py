@@ -20,10 +20,15 @@ def _umask() -> int:
     return old
 
 
-def write_bytes(path: str | Path, data: bytes) -> Path:
+def write_bytes(path: str | Path, data: bytes, parents: bool = True) -> Path:
+    """Write ``data`` atomically; ``parents`` creates missing folders, else a missing
+    folder is an error (for output paths a user typed)."""
     path = Path(path)
+    directory = path.parent if str(path.parent) else Path(".")
+    if not parents and not directory.is_dir():
+        raise MarcoError(f"{path}: cannot write: directory {directory} does not exist")
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
+        directory.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     except OSError as exc:
         raise MarcoError(f"{path}: cannot write: {exc.strerror}") from None
@@ -41,8 +46,8 @@ def write_bytes(path: str | Path, data: bytes) -> Path:
     return path
 
 
-def write_text(path: str | Path, text: str) -> Path:
-    return write_bytes(path, text.encode("utf-8"))
+def write_text(path: str | Path, text: str, parents: bool = True) -> Path:
+    return write_bytes(path, text.encode("utf-8"), parents)
 
 
 def write_json(path: str | Path, data, indent: int | None = 1) -> Path:
