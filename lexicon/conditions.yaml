@@ -23,7 +23,8 @@ concepts:
   near: [near, next to, beside, close to, alongside, adjacent to]
   facing: [facing]
   so: [so, so that, such that, in such a way that, in order that]
-  backto: [with your back to, your back to, your back against, with your back against,
+  backto: [with your back to, your back to, your back is to, your back is against, your back is toward,
+           your back is facing, your back against, with your back against,
            back to, back against, with back to, with the back to]
 ---
 category: SIDE

@@ -49,4 +49,7 @@ concepts:
            many, more, much, most, less, total, click, series, together, brings, leads, lead,
            intersect, intersects, intersected, intersecting, crosses, form, forms, located,
            standing, sitting, hanging, hang, visible, distance, middle, top, bottom, stem,
-           is at, off of, out, up, let, lets, let s, "yes"]
+           is at, off of, out, up, let, lets, let s, "yes",
+           # "right" meaning correct, not a side: "if you are in the right place"
+           the right place, the right spot, the right position, the right track,
+           the right way, right place, right spot, the correct place, the correct spot]

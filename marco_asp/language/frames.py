@@ -162,8 +162,12 @@ def _clause_frame(items: list[dict]) -> dict:
          "end": False, "pos": None, "dropped": [], "words": " ".join(c["words"] for c in items)}
     prep = None          # a condition word waiting for its object
     last_np = None
+    last_with = None     # the noun phrase just attached with "with/containing/of", if any
     for c in items:
         k = c["kind"]
+        prev_with, last_with = last_with, None
+        if k == "tok" and c["cat"] in ("DET", "FILL", "MOD"):
+            last_with = prev_with   # words that do not end the phrase
         if k == "tok":
             cat, concept = c["cat"], c["concept"]
             if cat == "VERB":
@@ -217,7 +221,7 @@ def _clause_frame(items: list[dict]) -> dict:
                 continue
             if prep in ("with", "of") and last_np is not None:
                 last_np["with"].append(c)
-                prep = None
+                prep, last_with = None, c
                 continue
             if prep is None and last_np is not None and f["args"] and f["args"][-1]["np"] is last_np \
                     and items and _coordinated(items, c):
@@ -244,6 +248,10 @@ def _clause_frame(items: list[dict]) -> dict:
                 continue
             if obj["kind"] == "side":
                 target = last_np
+                if obj["where"] == "back" and prev_with is not None and prev_with.get("where") is None:
+                    # "the hall with the end containing the easel at your back": what is
+                    # behind is the thing just described, not the hall
+                    target = prev_with
                 if target is not None and target.get("where") is None:
                     target["where"] = obj["where"]
                 elif obj["where"] in ("left", "right"):
@@ -261,7 +269,20 @@ def _clause_frame(items: list[dict]) -> dict:
                 continue
             if obj["kind"] == "np" and p in ("with", "of") and last_np is not None:
                 last_np["with"].append(obj)
+                last_with = obj
                 continue
+            if obj["kind"] == "np" and p == "at" and prev_with is not None \
+                    and obj["headcat"] == "PLACE" and obj["head"] == "end":
+                # "the black hallway with the easel at the end of it": where the easel
+                # stands along the hall, not a place to go to first
+                prev_with["with"].append(obj)
+                last_with = prev_with
+                continue
+            if p == "when" and c["words"].split()[0] == "where" and obj["kind"] == "np" \
+                    and (f["end"] or any(a["prep"] in ("to", "until", "into") for a in f["args"])):
+                # "all the way to the end of the hall where the green and yellow paths
+                # meet": the where-clause describes the goal just named
+                p = "to"
             if obj["kind"] == "dirp" and p in ("to", "toward", "onto", "into"):
                 f["dirs"].append(obj)
                 continue

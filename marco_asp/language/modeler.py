@@ -27,6 +27,11 @@ _UNTIL = {"until", "to", "into", "onto", "before"}
 _PATH = {"along", "on"}
 #: noun phrases that "it" / "there" can refer back to
 _REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}
+#: "your back against the T / the dead end / the end of the hall": what that puts behind
+_BACK_TO_PLACE = {"tee": (("sees", "wall", "back"), ("sees", "path", "left"), ("sees", "path", "right")),
+                  "deadend": (("sees", "wall", "back"), ("sees", "path", "front")),
+                  "end": (("sees", "wall", "back"),),
+                  "wall": (("sees", "wall", "back"),)}
 _STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
                    "tee": "tee", "end": "end"}
 
@@ -259,6 +264,9 @@ class _Builder:
                 steps.append(Step("turn", {"away": View(tuple(("sees", f"obj({o})", "ahead") for o in np["objs"]))}))
             elif v is not None:
                 steps.append(Step("turn", {"until": v}))
+            elif np.get("kind") == "np" and np["headcat"] == "PLACE" and np["head"] in _BACK_TO_PLACE:
+                # "place your back against the T intersection": its wall is behind
+                steps.append(Step("turn", {"until": View(_BACK_TO_PLACE[np["head"]])}))
             else:
                 self.drop(np.get("words", ""))
         all_args = list(args)
@@ -285,6 +293,8 @@ class _Builder:
             return steps, None
         if verb is None and (turn_dirs and not f["be"]):
             verb = "take"
+        if verb is None and self.fragment_travel(f, args):
+            verb = "go"   # "grassy hall to blue hall", "down the red hall till you hit ..."
         if f["decl"] or f["pos"] is not None or verb == "stop":
             if verb == "stop" and pre is not None and not f["be"]:
                 # "stop at the chair": travel until the chair, then declare
@@ -345,13 +355,22 @@ class _Builder:
                     steps.append(Step("turn", {"direction": "around"}))
                 elif rest and rest[0]["verb"] in ("go", "follow", "take"):
                     pass  # "turn and walk down the brick": the travel's path settles the turn
-                else:
+                elif not steps:   # "turn so that your back is to the wall" gave its step
                     self.drop(f["words"])
                 return steps, None
-            if target is None:
+            away = self.away_view(args)
+            if target is None and away is not None and any(
+                    a["prep"] == "away" and a["np"].get("kind") == "np" and a["np"]["headcat"] == "PLACE"
+                    and a["np"]["head"] in _BACK_TO_PLACE for a in args):
+                # "face away from the dead end": the way out, the end's wall behind
+                target = View((("sees", "path", "front"), ("sees", "wall", "back")))
+                away = None if not any(at[1].startswith(("obj(", "floor(")) for at in away.atoms) else away
+            if target is None and away is None:
                 self.drop(f["words"])
                 return steps, None
-            s = Step("turn", {"until": target})
+            s = Step("turn", {"until": target} if target is not None else {})
+            if away is not None:
+                s.args["away"] = away
             if turn_dirs:
                 s.args = {"direction": turn_dirs[0]["dir"], "post": target}
             if pre is not None:
@@ -467,6 +486,48 @@ class _Builder:
         travel.args.pop("pre", None)
         travel.args.pop("direction", None)
         return [first]
+
+    @staticmethod
+    def away_view(args: list[dict]) -> View | None:
+        """What should be behind after a turn: "away from the easel", and objects said
+        to be at your back inside a description ("the hall with the end containing the
+        easel at your back")."""
+        atoms = []
+        for a in args:
+            np = a["np"]
+            if np.get("kind") != "np":
+                continue
+            if a["prep"] == "away":
+                v = view_of(np, "away")
+                if v is not None:
+                    atoms.extend(v.atoms)
+                elif np["headcat"] == "PLACE" and np["head"] in _BACK_TO_PLACE:
+                    atoms.append(("sees", "wall", "back"))
+            for w in [np] + np.get("with", []):
+                if w.get("kind") == "np" and w.get("where") == "back" and not w.get("neg"):
+                    atoms.extend(("sees", f"obj({o})", "ahead") for o in w["objs"])
+        return View(tuple(dict.fromkeys(atoms))) if atoms else None
+
+    @staticmethod
+    def fragment_travel(f: dict, args: list[dict]) -> bool:
+        """A verb-less, be-less clause that names a path and where it goes ("yellow hall
+        to blue hall", "down the grassy hall till you hit the yellow hall", "till you get
+        to a grey hall" continuing the last sentence): the travel's verb is left unsaid.
+        A description needs "is/should be" ("the blue hall is to your left") or names no
+        goal, so it stays a verify."""
+        if f["be"] or f["decl"] or f["pos"] is not None or f.get("bare_num") is not None:
+            return False
+        nps = [a for a in args if a["np"].get("kind") == "np"]
+        if not nps or not any(a["prep"] in _UNTIL | {"along"} for a in nps):
+            return False
+        for a in nps:
+            np = a["np"]
+            if a["prep"] not in (None, "along", "on", "until", "to", "into", "onto", "toward", "past"):
+                return False
+            if a["prep"] is None and (np["headcat"] not in ("PATH", "FLOOR", "FLOORN")
+                                      or np["objs"] or np.get("where")):
+                return False   # "the chair to the left of the hall": a description
+        return True
 
     @staticmethod
     def place_ahead(args: list[dict]) -> dict | None:

@@ -1,0 +1,79 @@
+"""Second round of error-driven patterns (issue 3): verb-less travel fragments, what is
+behind after a turn, descriptions attached to the noun they describe, and "right" that
+means correct, not a side."""
+
+from marco_asp.language import parse_text
+
+
+def steps_of(text, reading=0):
+    """[(kind, {arg: value-or-atoms})] of each sentence's reading ``reading``."""
+    out = []
+    for sm in parse_text(text).sentences:
+        if len(sm.readings) <= reading:
+            out.append(None)
+            continue
+        out.append([(s.kind, {k: (v.atoms if hasattr(v, "atoms") else v) for k, v in s.args.items()})
+                    for s in sm.readings[reading].steps])
+    return out
+
+
+def test_verbless_path_to_path_is_a_travel():
+    [steps] = steps_of("yellow hall to blue hall")
+    assert steps == [("travel", {"path": (("sees", "floor(yellow)", "front"),),
+                                 "until": (("sees", "floor(blue)", "side"),)})]
+    [steps] = steps_of("down the grassy hall till you hit the yellow hall")
+    assert steps == [("travel", {"path": (("sees", "floor(grass)", "front"),),
+                                 "until": (("sees", "floor(yellow)", "side"),)})]
+    [steps] = steps_of("then the grassy hall to the yellow hall until they intersect")
+    assert steps[0][0] == "travel" and steps[0][1]["path"] == (("sees", "floor(grass)", "front"),)
+
+
+def test_a_continuation_with_until_travels():
+    [first, second] = steps_of("go down the blue hall. until you get to a dead end.")
+    assert second == [("travel", {"until": (("sees", "deadend", "here"),)})]
+
+
+def test_descriptions_without_a_goal_stay_checks():
+    # is/should be, or no goal named: a view, not a move
+    [steps] = steps_of("the blue hall is to your left")
+    assert steps[0][0] == "verify"
+    [steps] = steps_of("a grey hall to your right")
+    assert steps is None or steps[0][0] != "travel"
+
+
+def test_right_meaning_correct_is_not_a_turn():
+    [steps] = steps_of("if you are in the right place you should be at the intersection of black and yellow")
+    assert [k for k, _ in steps] == ["verify"]
+    assert ("sees", "intersection", "here") in steps[0][1]["expect"]
+
+
+def test_what_is_at_your_back_inside_a_description_is_behind():
+    [steps] = steps_of("Orient yourself along the stone hall with the end of the hall containing the easel at your back")
+    assert steps == [("turn", {"until": (("sees", "floor(gravel)", "front"),),
+                               "away": (("sees", "obj(easel)", "ahead"),)})]
+
+
+def test_at_the_end_of_it_describes_the_hall_faced():
+    [steps] = steps_of("turn to face the black hallway with the easel at the end of it")
+    assert steps == [("turn", {"until": (("sees", "floor(gravel)", "front"), ("sees", "obj(easel)", "ahead"))})]
+
+
+def test_where_after_a_goal_describes_the_goal():
+    [steps] = steps_of("take a right onto the green path all the way to the end of the hall "
+                       "where the green and yellow paths meet in a corner")
+    turn, travel = steps
+    assert turn == ("turn", {"direction": "right"})        # no precondition: no implicit travel
+    assert travel[0] == "travel" and ("sees", "end", "here") in travel[1]["until"]
+    assert ("sees", "floor(yellow)", "any") in travel[1]["until"]
+
+
+def test_face_away_and_back_against_structures():
+    [steps] = steps_of("Face away from the dead end")
+    assert steps == [("turn", {"until": (("sees", "path", "front"), ("sees", "wall", "back"))})]
+    [steps] = steps_of("face away from the easel")
+    assert steps == [("turn", {"away": (("sees", "obj(easel)", "ahead"),)})]
+    [steps] = steps_of("Place your back against the 'T' intersection")
+    assert steps == [("turn", {"until": (("sees", "wall", "back"), ("sees", "path", "left"),
+                                         ("sees", "path", "right"))})]
+    [steps] = steps_of("turn so that your back is to the wall")
+    assert steps == [("turn", {"until": (("sees", "wall", "back"),)})]
