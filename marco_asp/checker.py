@@ -75,11 +75,20 @@ def perception_facts(m: Map, v: View) -> str:
     return "\n".join(lines) + "\n"
 
 
-def views_holding(m: Map, pose: Pose, view_facts: str) -> set[str]:
-    """The view descriptions (as strings, e.g. ``v(3,1,1)``) that hold at ``pose``."""
+#: the modules that say when a view description holds (not how the follower plans)
+VIEW_MODULES = ("views", "fuzzy")
+
+
+def views_holding(m: Map, pose: Pose, view_facts: str, modules=None) -> set[str]:
+    """The view descriptions (as strings, e.g. ``v(3,1,1)``) that hold at ``pose``.
+
+    ``modules``: the rule files of the planner's variant; those among VIEW_MODULES
+    are used (default: the shipped views.lp alone)."""
     ctl = clingo.Control(["-Wnone"])
     ctl.add("base", [], perception_facts(m, view(m, pose)) + view_facts)
-    ctl.load(str(ASP_DIR / "views.lp"))
+    files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or [ASP_DIR / "views.lp"]
+    for f in files:
+        ctl.load(str(f))
     ctl.ground([("base", [])])
     held: set[str] = set()
     p = place_term(pose.place)

@@ -101,8 +101,9 @@ def _symbols(facts: str):
                 continue
 
 
-def check_verifies(m: Map, plan: Plan, facts: str) -> list[dict]:
-    """Judge each Verify step of the plan with the simulator's perception (checker.py)."""
+def check_verifies(m: Map, plan: Plan, facts: str, modules=None) -> list[dict]:
+    """Judge each Verify step of the plan with the simulator's perception (checker.py),
+    by the view semantics among the planner's ``modules``."""
     from .checker import views_holding
 
     expected = _expectations(facts)
@@ -112,13 +113,14 @@ def check_verifies(m: Map, plan: Plan, facts: str) -> list[dict]:
     for st in plan.steps:
         if st.kind != "verify" or st.term not in expected:
             continue
-        held = views_holding(m, st.end, view_facts)
+        held = views_holding(m, st.end, view_facts, modules)
         results.append({"step": st.term, "pose": str(st.end),
                         "holds": all(v in held for v in expected[st.term])})
     return results
 
 
-def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None) -> Execution:
+def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None,
+            modules=None) -> Execution:
     """Replay ``plan`` from ``start``; with the instruction ``facts``, also check each
     Verify against the simulator's view and against what the planner believed."""
     sim = Simulator(m, start)
@@ -152,7 +154,7 @@ def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None) -> Execut
     out.final = sim.pose
     out.declared = sim.declared
     if facts is not None and out.error is None:
-        out.verified = check_verifies(m, plan, facts)
+        out.verified = check_verifies(m, plan, facts, modules)
         believed = {st.term: "expect" not in st.unmet for st in plan.steps}
         wrong = [v["step"] for v in out.verified if v["holds"] != believed.get(v["step"])]
         if wrong:

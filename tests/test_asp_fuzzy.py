@@ -48,3 +48,13 @@ def test_only_seats_are_alike(fuzzy):
 def test_a_verify_of_a_chair_ahead_is_met_by_the_sofa(fuzzy, strict):
     assert fuzzy.solve(SEE_A_CHAIR, Pose(MZ, 90)).steps[0].unmet == []
     assert strict.solve(SEE_A_CHAIR, Pose(MZ, 90)).steps[0].unmet == ["expect"]
+
+
+def test_the_executor_judges_verifies_with_the_same_fuzzy_meanings(fuzzy):
+    from marco_asp.executor import execute
+
+    start = Pose(MZ, 90)
+    plan = fuzzy.solve(SEE_A_CHAIR, start)
+    ex = execute(comb(), plan, start, SEE_A_CHAIR, fuzzy.files)
+    assert ex.error is None
+    assert [v["holds"] for v in ex.verified] == [True]

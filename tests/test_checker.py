@@ -17,7 +17,7 @@ from marco_asp.checker import views_holding
 from marco_asp.simulator import Pose
 from marco_asp.world_facts import map_facts
 
-WHATS = ["obj(chair)", "obj(lamp)", "floor(blue)", "floor(brick)", "floor(concrete)",
+WHATS = ["obj(chair)", "obj(barstool)", "obj(lamp)", "floor(blue)", "floor(brick)", "floor(concrete)",
          "pic(fish)", "pic(tower)", "path", "wall", "intersection", "corner", "deadend",
          "tee", "end"]
 WHERES = ["here", "front", "left", "right", "back", "side", "ahead", "any"]
@@ -26,10 +26,10 @@ VIEWS = {f"v(1,1,{i})": f"sees(v(1,1,{i}),{what},{where})."
 VIEW_FACTS = "\n".join(f"view({v}). {fact}" for v, fact in VIEWS.items())
 
 
-def planner_holds(m) -> dict[tuple, set[str]]:
+def planner_holds(m, view_modules) -> dict[tuple, set[str]]:
     ctl = clingo.Control(["-Wnone"])
     ctl.add("base", [], map_facts(m) + VIEW_FACTS)
-    for name in ("world", "perception", "views"):
+    for name in ("world", "perception") + view_modules:
         ctl.load(str(ASP_DIR / f"{name}.lp"))
     ctl.ground([("base", [])])
     out: dict[tuple, set[str]] = {}
@@ -43,13 +43,15 @@ def planner_holds(m) -> dict[tuple, set[str]]:
     return out
 
 
+@pytest.mark.parametrize("view_modules", [("views",), ("views", "fuzzy")])
 @pytest.mark.parametrize("which", ["grid_map", "l_map"])
-def test_simulator_and_planner_perception_agree_on_every_pose(which, request):
+def test_simulator_and_planner_perception_agree_on_every_pose(which, view_modules, request):
     m = request.getfixturevalue(which)
-    expected = planner_holds(m)
+    expected = planner_holds(m, view_modules)
+    files = [ASP_DIR / f"{name}.lp" for name in view_modules]
     for place in m.places:
         for h in (0, 90, 180, 270):
-            held = views_holding(m, Pose(place, h), VIEW_FACTS)
+            held = views_holding(m, Pose(place, h), VIEW_FACTS, files)
             assert held == expected.get((place, h), set()), (place, h)
 
 

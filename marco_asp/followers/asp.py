@@ -100,7 +100,7 @@ class AspFollower(Follower):
         }
         if not plan.ok:
             return Outcome(final=start, error=f"no plan: {plan.reason}", details=details)
-        ex = execute(planner.map, plan, start, facts)
+        ex = execute(planner.map, plan, start, facts, planner.files)
         details["verified"] = ex.verified
         return Outcome(final=ex.final, actions=ex.actions, declared=ex.declared,
                        error=ex.error, details=details)
