@@ -45,9 +45,8 @@ DEFAULT_DIR = ".marco-cache"
 FRONT_END_GLOBS = ("lexicon/**/*.yaml", "marco_asp/language/**/*.py")
 #: the Python side of a run after the facts: map facts, solving, executing, scoring
 ENGINE_GLOBS = ("marco_asp/world_facts.py", "marco_asp/planner.py", "marco_asp/executor.py",
-                "marco_asp/simulator.py",
-                "marco_asp/maps.py", "marco_asp/rules.py", "marco_asp/modeler.py",
-                "marco_asp/followers/**/*.py")
+                "marco_asp/checker.py", "marco_asp/simulator.py", "marco_asp/maps.py",
+                "marco_asp/rules.py", "marco_asp/followers/**/*.py")
 
 
 def file_digest(path: str | Path) -> str:
