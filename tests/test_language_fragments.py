@@ -77,3 +77,36 @@ def test_face_away_and_back_against_structures():
                                          ("sees", "path", "right"))})]
     [steps] = steps_of("turn so that your back is to the wall")
     assert steps == [("turn", {"until": (("sees", "wall", "back"),)})]
+
+
+def test_a_full_stop_before_a_digit_ends_a_sentence_except_after_an_abbreviation():
+    from marco_asp.language.text import split_sentences
+
+    assert split_sentences("take the 1st rt. 1st lft.") == ["take the 1st rt", "1st lft"]
+    assert split_sentences("go to pos. 5") == ["go to pos. 5"]
+    assert split_sentences("this is position no. 4") == ["this is position no. 4"]
+    # the second sentence's turn is no longer lost
+    kinds = [[s.kind for s in sm.readings[0].steps] for sm in parse_text("1st rt. 1st lft.").sentences]
+    assert kinds == [["travel", "turn"], ["travel", "turn"]]
+
+
+def test_towards_an_intersection_named_by_its_path_can_travel_to_it():
+    sm = parse_text("take the wood path towards the red brick intersection").sentences[0]
+    turn, travel = sm.readings
+    assert [s.kind for s in turn.steps] == ["turn"]          # alone: only the orientation
+    [step] = travel.steps
+    assert step.kind == "travel" and ("sees", "intersection", "here") in step.args["until"].atoms
+    # followed by a sentence that does not travel ("this will be position 3"): it goes there
+    first = parse_text("follow the plain cement towards the blue path intersection. "
+                       "this will be position 3.").sentences[0]
+    assert ("sees", "floor(blue)", "side") in first.readings[0].steps[0].args["until"].atoms
+
+
+def test_digits_with_times_repeat():
+    [steps] = steps_of("walk forward 3 times")
+    assert steps == [("travel", {"count": 3})]
+
+
+def test_pictures_of_an_of_phrase_are_where_the_head_noun_is():
+    [steps] = steps_of("turn so that the pics of towers are to your back")
+    assert steps == [("turn", {"until": (("sees", "pic(tower)", "back"),)})]

@@ -191,6 +191,11 @@ def tag(words: list[str], lexicon: Lexicon | None = None) -> list[Token]:
             i += 1
             continue
         dv = digit_value(w)
+        if dv and dv[0] == "NUM" and i + 1 < len(words) and words[i + 1] in ("times", "time"):
+            # "walk forward 3 times": digits with "times" repeat, like "three times"
+            tokens.append(Token(f"{w} {words[i + 1]}", "TIMES", str(dv[1]), "digits"))
+            i += 2
+            continue
         if dv:
             tokens.append(Token(w, dv[0], str(dv[1]), "digits"))
             i += 1

@@ -104,6 +104,11 @@ def view_of(np: dict, role: str) -> View | None:
         return None
     atoms = []
     parts = [np] + [w for w in np.get("with", []) if w.get("kind") == "np"]
+    if np["headcat"] in ("PICN", "FLOORN") and np.get("where"):
+        # "the pics of towers are to your back": the pictures named in the of-phrase
+        # are where the head noun is said to be
+        parts = [np] + [dict(w, where=np["where"]) if w is not np and not w.get("where") else w
+                        for w in parts[1:]]
     floors = [f for p in parts for f in p["floors"]]
     several_floors = len(set(floors)) > 1
     for p in parts:
@@ -446,7 +451,8 @@ class _Builder:
                     self.turn_only_first = TOWARD_TURN_ONLY_FIRST
                     return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
             if not turn_dirs and "toward" in travel.args \
-                    and not any(k in travel.args for k in ("until", "count", "past", "direction")):
+                    and not any(k in travel.args for k in ("count", "past", "direction")) \
+                    and ("until" not in travel.args or getattr(travel, "toward_goal", False)):
                 # "take the black path towards the brick intersection", "go towards the
                 # coat rack": often only the orientation, the distance comes next
                 atoms = travel.args["path"].atoms if "path" in travel.args else ()
@@ -610,6 +616,7 @@ class _Builder:
             s.args["direction"] = "back"
         distance = f["times"]
         until_atoms, count = [], None
+        toward_goal = []   # until atoms that come only from "towards the X intersection"
         for a in args:
             np, prep = a["np"], a["prep"]
             if np.get("kind") != "np":
@@ -666,6 +673,14 @@ class _Builder:
                 v = view_of(np, "toward")
                 if v is not None:
                     s.args["toward"] = v
+                if np["headcat"] == "PLACE" and np["head"] in ("intersection", "corner", "tee") \
+                        and (np["floors"] or np.get("with")) and f["verb"] in ("take", "follow", "go"):
+                    # "take the wood path towards the red brick intersection": a place named
+                    # by its crossing path is where the travel goes ("once here, ...")
+                    u = view_of(np, "until")
+                    if u is not None:
+                        until_atoms.extend(u.atoms)
+                        toward_goal.extend(u.atoms)
             elif prep == "away":
                 v = view_of(np, "away")
                 if v is not None:
@@ -681,6 +696,8 @@ class _Builder:
         if any(a["prep"] is not None and a["np"].get("kind") == "pron" and a["prep"] in _UNTIL for a in args) and not until_atoms:
             pass  # "move to it": the referent is not resolved; the planner decides the distance
         view = View(tuple(dict.fromkeys(until_atoms))) if until_atoms else None
+        #: the travel's end is only the place it goes towards: a turn-only reading remains
+        s.toward_goal = bool(toward_goal) and len(toward_goal) == len(until_atoms)
         if distance and not count:
             s.args["count"] = distance
             if view is not None:
