@@ -11,9 +11,9 @@ Defines: ahead(P,H,D,Q)    from (P,H) place Q is seen D segments down the corrid
          dirsee(P,H,R,X)   from (P,H), in relative direction R (front, left, right,
                            back), X is seen: path, wall, floor(F), pic(W);
          objsee(P,O)       object O stands where the follower is (at P);
-         pk(P,H,K)         the place P, seen facing H, is of kind K: intersection,
-                           corner, deadend, tee (wall ahead, paths left and right),
-                           end (wall ahead).
+         pk(P,H,K)         the place P, seen facing H, is of kind K: intersection
+                           (three or four paths, or a corner), corner, deadend, tee
+                           (wall ahead, paths left and right), end (wall ahead).
 Static:  grounded once per map.  Every other module reads these atoms, never the map
          facts themselves ("views, not maps").
 *%
@@ -36,6 +36,8 @@ dirsee(P,H,R,pic(W))   :- pose(P,H), rel(H,R,H2), link(P,H2,Q), picture(P,Q,W).
 objsee(P,O) :- object(P,O).
 
 pk(P,H,intersection) :- pose(P,H), nopen(P,N), N >= 3.
+% where two halls meet at a corner is an intersection too, as directors say
+pk(P,H,intersection) :- pose(P,H), nopen(P,2), not straight(P).
 pk(P,H,corner)       :- pose(P,H), nopen(P,2), not straight(P).
 pk(P,H,deadend)      :- pose(P,H), nopen(P,1).
 pk(P,H,tee)          :- dirsee(P,H,front,wall), dirsee(P,H,left,path), dirsee(P,H,right,path).

@@ -60,11 +60,12 @@ def perception_facts(m: Map, v: View) -> str:
         if back_open:
             open_dirs.add("back")
         kinds = []
-        if len(open_dirs) >= 3:
+        corner = len(open_dirs) == 2 and open_dirs not in ({"front", "back"}, {"left", "right"})
+        if len(open_dirs) >= 3 or corner:
             kinds.append("intersection")
         if len(open_dirs) == 1:
             kinds.append("deadend")
-        if len(open_dirs) == 2 and open_dirs not in ({"front", "back"}, {"left", "right"}):
+        if corner:
             kinds.append("corner")
         if pv.floor_ahead is None:
             kinds.append("end")

@@ -116,9 +116,9 @@ def kinds(found, place, heading) -> set[str]:
 
 
 @pytest.mark.parametrize("place, heading, expected", [
-    (A, 90, {"corner"}),
-    (A, 270, {"corner", "end"}),             # wall ahead, path left (south), wall right
-    (A, 0, {"corner", "end"}),               # wall ahead, wall left, path right
+    (A, 90, {"corner", "intersection"}),     # halls meeting at a corner intersect too
+    (A, 270, {"corner", "intersection", "end"}),  # wall ahead, path left (south), wall right
+    (A, 0, {"corner", "intersection", "end"}),    # wall ahead, wall left, path right
     (B, 90, set()),                          # a straight hall, looking along it
     (B, 0, {"tee", "end"}),                  # facing the hall's side wall: paths left and right
     (C, 90, {"intersection"}),

@@ -94,7 +94,7 @@ CASES = [
     ("hook", "sees(V,intersection,front).", A, 90, True),      # C, two places on
     ("hook", "sees(V,intersection,ahead).", A, 90, True),
     ("hook", "sees(V,intersection,ahead).", D, 270, True),
-    ("hook", "sees(V,intersection,ahead).", B, 270, False),
+    ("hook", "sees(V,intersection,ahead).", B, 270, True),    # A, a corner, is one too
     ("hook", "sees(V,corner,here).", A, 90, True),
     ("hook", "sees(V,corner,here).", B, 90, False),
     ("hook", "sees(V,corner,ahead).", C, 270, True),
