@@ -2,19 +2,10 @@
 behind after a turn, descriptions attached to the noun they describe, and "right" that
 means correct, not a side."""
 
+from language_steps import steps_of
 from marco_asp.language import parse_text
 
 
-def steps_of(text, reading=0):
-    """[(kind, {arg: value-or-atoms})] of each sentence's reading ``reading``."""
-    out = []
-    for sm in parse_text(text).sentences:
-        if len(sm.readings) <= reading:
-            out.append(None)
-            continue
-        out.append([(s.kind, {k: (v.atoms if hasattr(v, "atoms") else v) for k, v in s.args.items()})
-                    for s in sm.readings[reading].steps])
-    return out
 
 
 def test_verbless_path_to_path_is_a_travel():

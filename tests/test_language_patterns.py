@@ -3,19 +3,10 @@ descriptions are checks, the hall named in "the end of the X hall" is the one tr
 "it"/"there" refer back, side descriptions, positions named as places ahead, counts that
 start at a landmark, and turn-only readings of open-ended "onto"/"towards"."""
 
+from language_steps import steps_of
 from marco_asp.language import parse_text
 
 
-def steps_of(text, reading=0):
-    """[(kind, {arg: value-or-atoms})] of each sentence's reading ``reading``."""
-    out = []
-    for sm in parse_text(text).sentences:
-        if len(sm.readings) <= reading:
-            out.append(None)
-            continue
-        out.append([(s.kind, {k: (v.atoms if hasattr(v, "atoms") else v) for k, v in s.args.items()})
-                    for s in sm.readings[reading].steps])
-    return out
 
 
 def test_there_is_with_a_distance_is_a_check_ahead_not_a_travel():

@@ -1,0 +1,15 @@
+"""A helper shared by the language tests: the steps the front end makes of a text."""
+
+from marco_asp.language import parse_text
+
+
+def steps_of(text, reading=0):
+    """[(kind, {arg: value-or-atoms})] of each sentence's reading ``reading``."""
+    out = []
+    for sm in parse_text(text).sentences:
+        if len(sm.readings) <= reading:
+            out.append(None)
+            continue
+        out.append([(s.kind, {k: (v.atoms if hasattr(v, "atoms") else v) for k, v in s.args.items()})
+                    for s in sm.readings[reading].steps])
+    return out
