@@ -39,8 +39,13 @@ def run(args) -> int:
     for warning in parsed.warnings:
         print(f"note: {warning}")
     if args.facts:
-        print("% facts passed to clingo (instruction facts; map facts: world_facts.map_facts)")
+        from ..world_facts import map_facts
+
+        print("% facts passed to clingo: the instruction facts (docs/facts.md) ...")
         print(parsed.facts().rstrip())
+        print("% ... the start pose, start(P,H), an external set per start heading, and the map")
+        print("% facts, from which world.lp and perception.lp are grounded once per map")
+        print(map_facts(m).rstrip())
     headings = [args.heading] if args.heading is not None else [0, 90, 180, 270]
     best = None
     for h in headings:
