@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from .errors import IllegalMove
 from .maps import Map
-from .planner import Plan, StepPlan
+from .planner import Plan, StepPlan, fact_symbols
 from .simulator import Pose, Simulator
 
 #: heading change (degrees clockwise) -> simple turns, per the step's stated direction
@@ -83,22 +83,10 @@ class Execution:
 def _expectations(facts: str) -> dict[str, list[str]]:
     """step term -> the view terms it expects (from ``expect(K,V)`` facts)."""
     out: dict[str, list[str]] = {}
-    for sym in _symbols(facts):
+    for sym in fact_symbols(facts):
         if sym.name == "expect" and len(sym.arguments) == 2:
             out.setdefault(str(sym.arguments[0]), []).append(str(sym.arguments[1]))
     return out
-
-
-def _symbols(facts: str):
-    import clingo
-
-    for chunk in facts.split("."):
-        chunk = chunk.strip()
-        if chunk and not chunk.startswith("%"):
-            try:
-                yield clingo.parse_term(chunk)
-            except RuntimeError:
-                continue
 
 
 def check_verifies(m: Map, plan: Plan, facts: str, modules=None) -> list[dict]:
@@ -107,7 +95,7 @@ def check_verifies(m: Map, plan: Plan, facts: str, modules=None) -> list[dict]:
     from .checker import views_holding
 
     expected = _expectations(facts)
-    view_facts = "\n".join(f"{s}." for s in _symbols(facts)
+    view_facts = "\n".join(f"{s}." for s in fact_symbols(facts)
                            if s.name in ("view", "sees", "unsees"))
     results = []
     for st in plan.steps:

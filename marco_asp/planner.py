@@ -134,23 +134,31 @@ def static_facts(m: Map, files: list[Path]) -> str:
     return _STATIC_CACHE[key]
 
 
-def split_by_sentence(facts: str) -> dict[int, str]:
-    """Instruction facts grouped by sentence number (first argument S, s(S,..) or v(S,..))."""
-    groups: dict[int, list[str]] = {}
+def fact_symbols(facts: str) -> list[clingo.Symbol]:
+    """The ground facts of an instruction-facts text (docs/facts.md) as symbols;
+    comment lines are skipped."""
+    symbols = []
     for line in facts.splitlines():
         line = line.strip()
         if not line or line.startswith("%"):
             continue
-        for fact in [f for f in line.split(". ") if f]:
-            fact = fact.rstrip(".")
-            sym = clingo.parse_term(fact)
-            arg = sym.arguments[0] if sym.arguments else None
-            if arg is None:
-                continue
-            if arg.type == clingo.SymbolType.Function and arg.arguments:
-                arg = arg.arguments[0]
-            if arg.type == clingo.SymbolType.Number:
-                groups.setdefault(arg.number, []).append(fact + ".")
+        for fact in line.split("."):
+            if fact.strip():
+                symbols.append(clingo.parse_term(fact.strip()))
+    return symbols
+
+
+def split_by_sentence(facts: str) -> dict[int, str]:
+    """Instruction facts grouped by sentence number (first argument S, s(S,..) or v(S,..))."""
+    groups: dict[int, list[str]] = {}
+    for sym in fact_symbols(facts):
+        arg = sym.arguments[0] if sym.arguments else None
+        if arg is None:
+            continue
+        if arg.type == clingo.SymbolType.Function and arg.arguments:
+            arg = arg.arguments[0]
+        if arg.type == clingo.SymbolType.Number:
+            groups.setdefault(arg.number, []).append(f"{sym}.")
     return {s: "\n".join(lines) + "\n" for s, lines in sorted(groups.items())}
 
 

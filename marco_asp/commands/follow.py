@@ -64,7 +64,7 @@ def run(args) -> int:
     sentences = {s.index: s.text for s in parsed.sentences}
     for line in plan_lines(plan, sentences):
         print(line)
-    outcome = follower.follow_text(planner, args.text, start)
+    outcome = follower.carry_out(planner, parsed, plan, start)
     print("actions: " + " ".join(
         a["action"] + (f"[{a['implicit']}]" if a["implicit"] else "") for a in outcome.actions))
     where = m.position_of(outcome.final.place)

@@ -83,8 +83,12 @@ class AspFollower(Follower):
 
     def follow_text(self, planner: Planner, text: str, start) -> Outcome:
         parsed = _parse(text)
+        return self.carry_out(planner, parsed, planner.solve(parsed.facts(), start, self.mode),
+                              start)
+
+    def carry_out(self, planner: Planner, parsed, plan: Plan, start) -> Outcome:
+        """Replay a solved ``plan`` of the ``parsed`` text from ``start`` as an Outcome."""
         facts = parsed.facts()
-        plan = planner.solve(facts, start, self.mode)
         sentences = {s.index: s.text for s in parsed.sentences}
         details = {
             "facts": facts,
