@@ -25,6 +25,7 @@ COMMANDS = {
     "view": "view",
     "render": "render",
     "import-map": "import_map",
+    "train-crf": "train_crf",
 }
 
 

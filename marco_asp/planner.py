@@ -166,9 +166,10 @@ class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
     def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
-                 time_limit: float = 10.0, ground_cache: int = 8):
+                 time_limit: float = 10.0, ground_cache: int = 8, extra_files=()):
         self.map = m
-        self.files = module_files(variant, tuple(without or ()), rules_dir)
+        # extra_files: modules a front end brings (the CRF's crf_decode.lp)
+        self.files = module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         self.time_limit = time_limit

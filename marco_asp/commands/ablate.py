@@ -30,6 +30,9 @@ def add_arguments(parser) -> None:
                         help="recompute every run (ignore and do not fill the result cache)")
     parser.add_argument("--follower", default="asp", metavar="NAME",
                         help="follower to ablate (default: asp; stay/gold ignore variants)")
+    from .evaluate import add_front_end_arguments
+
+    add_front_end_arguments(parser)
 
 
 def run(args) -> int:
@@ -68,6 +71,10 @@ def run(args) -> int:
         options["time_limit"] = args.time_limit
     if args.no_cache:
         options["cache"] = False
+    if args.front_end:
+        options["front_end"] = args.front_end
+    if args.crf_model:
+        options["crf_model"] = args.crf_model
     known = known_variants(args.rules) if args.follower == "asp" else None
     variants = parse_variants(args.variants, known)
 

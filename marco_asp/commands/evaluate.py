@@ -25,12 +25,22 @@ def add_arguments(parser) -> None:
     follower.add_argument("--mode", choices=("joint", "stepwise"), help="planning mode")
     follower.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
                           help="time limit per run")
+    add_front_end_arguments(follower)
+
+
+def add_front_end_arguments(parser) -> None:
+    """--front-end and --crf-model (shared by follow, evaluate and ablate)."""
+    parser.add_argument("--front-end", choices=("grammar", "crf", "baseline"), dest="front_end",
+                        help="how the text is read: the rule grammar (default), the CRF"
+                             " tagger or the tagging rule baseline (docs/crf.md)")
+    parser.add_argument("--crf-model", metavar="PATH", dest="crf_model",
+                        help="model file for --front-end crf (marco-asp train-crf)")
 
 
 def follower_options(args) -> dict:
     """The follower options given on the command line (absent ones left out)."""
     options = {}
-    for key in ("variant", "without", "rules", "mode", "time_limit"):
+    for key in ("variant", "without", "rules", "mode", "time_limit", "front_end", "crf_model"):
         value = getattr(args, key, None)
         if value not in (None, [], ""):
             options[key] = value

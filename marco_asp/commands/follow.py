@@ -22,20 +22,24 @@ def add_arguments(parser) -> None:
     parser.add_argument("--time-limit", type=float, default=10.0, dest="time_limit",
                         metavar="SECONDS", help="time limit per solve (default 10)")
     parser.add_argument("--facts", action="store_true", help="print the facts passed to clingo")
+    from .evaluate import add_front_end_arguments
+
+    add_front_end_arguments(parser)
     parser.add_argument("--render", metavar="OUT.svg", help="draw the walk on the map")
 
 
 def run(args) -> int:
-    from ..followers.asp import AspFollower, _parse, plan_lines
+    from ..followers.asp import AspFollower, plan_lines
     from ..maps import load_map
     from ..simulator import Pose
 
     m = load_map(args.map)
     place = m.resolve_place(args.start)
     follower = AspFollower(variant=args.variant, without=args.without, rules=args.rules,
-                           mode=args.mode, time_limit=args.time_limit, cache=False)
+                           mode=args.mode, time_limit=args.time_limit, cache=False,
+                           front_end=args.front_end, crf_model=args.crf_model)
     planner = follower.planner(m)
-    parsed = _parse(args.text)
+    parsed = follower.parse(args.text)
     for warning in parsed.warnings:
         print(f"note: {warning}")
     if args.facts:

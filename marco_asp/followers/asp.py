@@ -2,7 +2,9 @@
 
 Options (from the command line): ``variant`` (default full), ``without`` (modules to
 drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
-``time_limit`` (seconds per solve), ``cache`` (False to bypass the result cache).
+``time_limit`` (seconds per solve), ``cache`` (False to bypass the result cache),
+``front_end`` (``grammar``, the default, or the taggers ``crf`` / ``baseline`` of
+:mod:`marco_asp.crf`, which bring ``asp/crf_decode.lp``) and ``crf_model`` (a path).
 A planner is built once per map and reused; parses are cached by text.
 """
 
@@ -10,6 +12,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+from .. import ASP_DIR
 from ..cache import default_cache
 from ..executor import execute
 from ..planner import Plan, Planner
@@ -58,12 +61,19 @@ class AspFollower(Follower):
         self.time_limit = float(options.get("time_limit") or 10.0)
         self.cache = default_cache() if options.get("cache", True) else None
         self._planners: dict[str, Planner] = {}
+        self.front_end = None
+        if (options.get("front_end") or "grammar") != "grammar":
+            from ..crf.frontend import get_front_end
+
+            self.front_end = get_front_end(options["front_end"], options.get("crf_model"))
+            self.cache = None  # the cache key knows the grammar's code, not a model file
 
     def planner(self, m) -> Planner:
         key = m.source or m.name
         if key not in self._planners:
+            extra = [] if self.front_end is None else [ASP_DIR / "crf_decode.lp"]
             self._planners[key] = Planner(m, self.variant, self.without, self.rules,
-                                          self.time_limit)
+                                          self.time_limit, extra_files=extra)
         return self._planners[key]
 
     def follow(self, task: Task) -> Outcome:
@@ -81,8 +91,12 @@ class AspFollower(Follower):
             self.cache.put(key, outcome_to_dict(outcome))
         return outcome
 
+    def parse(self, text: str):
+        """The front end's model of ``text`` (``facts()``, ``sentences``, ``warnings``)."""
+        return _parse(text) if self.front_end is None else self.front_end.parse(text)
+
     def follow_text(self, planner: Planner, text: str, start) -> Outcome:
-        parsed = _parse(text)
+        parsed = self.parse(text)
         return self.carry_out(planner, parsed, planner.solve(parsed.facts(), start, self.mode),
                               start)
 

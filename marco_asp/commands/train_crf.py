@@ -1,0 +1,41 @@
+"""``marco-asp train-crf``: train the CRF action tagger on SingleSentence files."""
+
+from __future__ import annotations
+
+HELP = "train the CRF action tagger on SingleSentence files (labels derived from gold paths)"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("files", nargs="+", metavar="FILE", help="SingleSentence .xml files")
+    parser.add_argument("-o", "--output", required=True, metavar="MODEL",
+                        help="where to write the model (e.g. model.crfsuite)")
+    parser.add_argument("--maps", default=None, metavar="DIR",
+                        help="folder with the maps (default: sail/maps beside the files)")
+
+
+def run(args) -> int:
+    import time
+    from collections import Counter
+    from pathlib import Path
+
+    from ..crf.derive import labelled_corpus
+    from ..crf.inventory import chunks
+    from ..crf.model import train
+    from ..errors import MarcoError
+
+    maps = args.maps or str(Path(args.files[0]).resolve().parent / "maps")
+    if not Path(maps).is_dir():
+        raise MarcoError(f"--maps {maps}: no such folder")
+    out = Path(args.output)
+    if not out.resolve().parent.is_dir():
+        raise MarcoError(f"-o {out}: folder {out.parent} does not exist")
+    t0 = time.perf_counter()
+    data = labelled_corpus(args.files, maps)
+    t1 = time.perf_counter()
+    train(((d.tokens, d.labels) for d in data), out)
+    t2 = time.perf_counter()
+    counts = Counter(c.action for d in data for c in chunks(d.labels))
+    print(f"trained on {len(data)} sentences ({sum(counts.values())} action chunks: "
+          + ", ".join(f"{a} {n}" for a, n in counts.most_common()) + ")")
+    print(f"labels derived in {t1 - t0:.1f} s, CRF trained in {t2 - t1:.1f} s; wrote {out}")
+    return 0

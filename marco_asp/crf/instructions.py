@@ -1,0 +1,186 @@
+"""Labels -> instruction facts: what each action of the inventory asks the planner for.
+
+:func:`label_steps` is the one place where a labelled sentence becomes compound action
+specifications (docs/crf.md, "From labels to facts"); :func:`reading_symbols` turns
+them into the instruction facts of ``docs/facts.md`` as clingo symbols.  A chunk's
+arguments come from its own tokens:
+
+* a *count* is the first number, "twice"-like word or ordinal in the chunk;
+* a *landmark* is what the chunk names after its last until-like word ("until",
+  "to", "at", "reach", "see", ...) or, with none, anywhere in it: objects (seen where
+  the follower stands, or in front when facing), floors (on the side the chunk names,
+  else in any direction; in front when facing), pictures, and kinds of place
+  (intersection, corner, dead end, T, end); a bare hall ("the second alley") is a
+  place where a side path opens;
+* a *path* is a floor named before that word ("down the red brick hall until ...").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import clingo
+
+from .inventory import chunks
+from .tokens import Tok
+
+#: lexicon PLACE concepts that are kinds of place the views understand
+_STRUCTURES = ("intersection", "corner", "deadend", "tee", "end")
+#: words after which a chunk names where it ends or what it looks for
+_GOAL_WORDS = {("PREP", "until"), ("PREP", "to"), ("PREP", "into"), ("PREP", "at"),
+               ("PREP", "when"), ("PREP", "toward"), ("PREP", "onto"),
+               ("VERB", "reach"), ("VERB", "see"), ("VERB", "face")}
+
+
+@dataclass(frozen=True)
+class View:
+    """A conjunction of (what, where) expectations; what is a clingo symbol."""
+
+    atoms: tuple
+
+
+@dataclass
+class Step:
+    kind: str                                   # turn | travel | declare
+    args: dict = field(default_factory=dict)    # direction, count, until, path, goal
+
+
+def _fn(name: str, *args) -> clingo.Symbol:
+    return clingo.Function(name, [a if isinstance(a, clingo.Symbol) else
+                                  clingo.Number(a) if isinstance(a, int) else clingo.Function(a)
+                                  for a in args])
+
+
+def _count(toks: list[Tok]) -> int | None:
+    for t in toks:
+        if t.cat in ("NUM", "TIMES", "ORD") and t.concept.lstrip("-").isdigit():
+            n = int(t.concept)
+            if n >= 1:
+                return n
+    return None
+
+
+def _says_end(toks: list[Tok]) -> bool:
+    return any((t.cat == "PLACE" and t.concept == "end") or t.cat == "ENDPHRASE"
+               or (t.cat == "ORD" and t.concept == "-1") for t in toks)
+
+
+def _split_goal(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
+    """(tokens before the chunk's last until-like word, tokens after it)."""
+    cut = None
+    for i, t in enumerate(toks):
+        if (t.cat, t.concept) in _GOAL_WORDS:
+            cut = i
+    if cut is None:
+        return [], toks
+    return toks[:cut], toks[cut + 1:]
+
+
+def _landmark(toks: list[Tok], facing: bool) -> View | None:
+    atoms = []
+    for i, t in enumerate(toks):
+        side = next((u.concept for u in toks[i + 1:i + 4]
+                     if u.cat in ("SIDE", "DIR") and u.concept in ("left", "right")), None)
+        if t.cat == "OBJ":
+            atoms.append((_fn("obj", t.concept), _fn("front" if facing else "here")))
+        elif t.cat == "FLOOR":
+            atoms.append((_fn("floor", t.concept), _fn("front" if facing else side or "any")))
+        elif t.cat == "PIC":
+            atoms.append((_fn("pic", t.concept), _fn("front" if facing else "any")))
+        elif t.cat == "PLACE" and t.concept in _STRUCTURES and not facing:
+            atoms.append((_fn(t.concept), _fn("here")))
+    if not atoms and not facing and any(t.cat == "PATH" for t in toks):
+        # "to the second alley": a place where a side path opens
+        atoms.append((_fn("path"), _fn("side")))
+    unique = tuple(dict.fromkeys(atoms))
+    return View(unique) if unique else None
+
+
+def _path(toks: list[Tok]) -> View | None:
+    floors = tuple(dict.fromkeys((_fn("floor", t.concept), _fn("front"))
+                                 for t in toks if t.cat == "FLOOR"))
+    return View(floors) if floors else None
+
+
+def _travel(toks: list[Tok], action: str) -> Step:
+    before, after = _split_goal(toks)
+    step = Step("travel")
+    path = _path(before if before or action == "TRAVEL_UNTIL" else toks)
+    if path is not None:
+        step.args["path"] = path
+    if action == "TRAVEL_COUNT":
+        step.args["count"] = _count(toks) or 1
+    elif action == "TRAVEL_END":
+        step.args["until"] = View(((_fn("end"), _fn("here")),))
+    elif action == "TRAVEL_UNTIL":
+        view = _landmark(after, facing=False)
+        if view is not None:
+            step.args["until"] = view
+            # "the second intersection": an ordinal counts the places where the view
+            # holds (a number of segments, "two blocks to the lamp", does not)
+            n = _count([t for t in toks if t.cat == "ORD"])
+            if n and n > 1:
+                step.args["count"] = n
+    return step
+
+
+def chunk_steps(action: str, toks: list[Tok]) -> list[Step]:
+    """The steps of one labelled chunk (docs/crf.md)."""
+    if action in ("TURN_LEFT", "TURN_RIGHT", "TURN_AROUND"):
+        return [Step("turn", {"direction": action.split("_")[1].lower()})]
+    if action == "FACE":
+        view = _landmark(_split_goal(toks)[1], facing=True)
+        return [Step("turn", {"until": view} if view else {})]
+    if action in ("TAKE_LEFT", "TAKE_RIGHT"):
+        side = action.split("_")[1].lower()
+        if _says_end(toks):
+            travel = Step("travel", {"until": View(((_fn("end"), _fn("here")),))})
+        else:
+            travel = Step("travel", {"until": View(((_fn("path"), _fn(side)),))})
+            n = _count(toks)
+            if n and n > 1:
+                travel.args["count"] = n
+        return [travel, Step("turn", {"direction": side})]
+    if action.startswith("TRAVEL"):
+        return [_travel(toks, action)]
+    if action == "GOAL":
+        n = next((int(t.concept) for t in toks if t.cat == "NUM"), None)
+        return [Step("declare", {"goal": n} if n else {})]
+    raise ValueError(f"unknown action {action!r}")
+
+
+def label_steps(tokens: list[Tok], labels: list[str]) -> list[Step]:
+    """The compound action specifications of a labelled sentence, chunk by chunk."""
+    steps: list[Step] = []
+    for c in chunks(labels):
+        steps += chunk_steps(c.action, tokens[c.start:c.end])
+    return steps
+
+
+def reading_symbols(sentence: int, reading: int, cost: int, steps: list[Step]) -> list[clingo.Symbol]:
+    """The instruction facts of one reading (docs/facts.md) as clingo symbols."""
+    out = [_fn("reading", sentence, reading, cost)]
+    j = 0
+    for i, st in enumerate(steps, 1):
+        k = _fn("s", sentence, reading, i)
+        out.append(_fn("step", k, st.kind))
+        for key, value in st.args.items():
+            if isinstance(value, View):
+                j += 1
+                v = _fn("v", sentence, reading, j)
+                out += [_fn(key, k, v), _fn("view", v)]
+                out += [_fn("sees", v, what, where) for what, where in value.atoms]
+            elif isinstance(value, int):
+                out.append(_fn(key, k, value))
+            else:
+                out.append(_fn(key, k, str(value)))
+    return out
+
+
+def sentence_symbol(sentence: int) -> clingo.Symbol:
+    return _fn("sentence", sentence)
+
+
+def symbols_text(symbols) -> str:
+    """Facts text for the planner's current text interface (an edge, not a format)."""
+    return "".join(f"{s}.\n" for s in symbols)

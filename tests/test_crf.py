@@ -1,0 +1,167 @@
+"""The CRF front end (marco_asp/crf, asp/crf_decode.lp): labels derived from gold paths,
+the map-constrained decoding, the model file, the rule baseline.
+
+Every test uses invented sentences on COMB (tests/asp_maps.py):
+
+        x=0       x=1       x=2       x=3       x=4       x=5
+ y=0    A ------- B ------- L ------- Z ------- o ------- F
+          blue      blue      blue      brick     brick   (sofa)
+                  |       (lamp)     |(easel)
+                  | wood             | wood
+ y=1              G                  H (chair)
+
+Facing 90 (east) from A, the right side opens at B and at Z (south, heading 180).
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from asp_maps import MA, MB, MZ, comb
+from marco_asp.crf.baseline import baseline_labels
+from marco_asp.crf.derive import consistent, derive_spans, gold_actions
+from marco_asp.crf.frontend import TaggedSentence, TaggedText, distinct
+from marco_asp.crf.inventory import bio, chunks
+from marco_asp.crf.model import CrfModel, train
+from marco_asp.crf.tokens import sentence_tokens
+from marco_asp.errors import MarcoError
+from marco_asp.planner import Planner
+from marco_asp.simulator import Pose
+from marco_asp import ASP_DIR
+
+
+def _spans(text, path):
+    toks = sentence_tokens(text)
+    return [(a, " ".join(t.word for t in toks[s:e])) for a, s, e in derive_spans(toks, path, comb())]
+
+
+def test_gold_actions_compress_turns_and_travels():
+    path = [(0, 0, -1), (0, 0, 90), (1, 0, 90), (2, 0, 90), (2, 0, 180), (2, 0, 270)]
+    acts = gold_actions(path)
+    assert [(a.kind, a.arg) for a in acts] == [("orient", None), ("travel", 2), ("turn", "around")]
+
+
+def test_derived_labels_count_then_turn():
+    # A east one block to B, then right (south): two clauses, "and" outside both
+    path = [(0, 0, 90), (1, 0, 90), (1, 0, 180)]
+    assert _spans("walk forward one block and turn right", path) == [
+        ("TRAVEL_COUNT", "walk forward one block"), ("TURN_RIGHT", "turn right")]
+
+
+def test_derived_labels_take_the_second_right():
+    # past B's right to Z's, then turn onto it: one action, their GHR2
+    path = [(0, 0, 90), (1, 0, 90), (2, 0, 90), (3, 0, 90), (3, 0, 180)]
+    assert _spans("take the second right", path) == [("TAKE_RIGHT", "take the second right")]
+
+
+def test_derived_labels_leave_an_unsaid_turn_unlabelled():
+    # the follower faces the wall (180) and turns left before walking: the turn is
+    # implicit (no words for it), the travel ends at the lamp
+    path = [(0, 0, 180), (0, 0, 90), (1, 0, 90), (2, 0, 90)]
+    assert _spans("walk to the lamp", path) == [("TRAVEL_UNTIL", "walk to the lamp")]
+
+
+def test_derived_labels_check_against_the_gold_path():
+    planner = Planner(comb())
+    path = [(0, 0, 90), (1, 0, 90), (2, 0, 90), (3, 0, 90), (3, 0, 180)]
+    toks = sentence_tokens("take the second right")
+    labels = bio(len(toks), derive_spans(toks, path, comb()))
+    assert consistent(planner, toks, labels, path)
+    wrong = bio(len(toks), [("TURN_LEFT", 0, len(toks))])
+    assert not consistent(planner, toks, wrong, path)
+
+
+def test_chunks_read_bio_back():
+    labels = bio(6, [("TURN_LEFT", 0, 2), ("TRAVEL", 3, 6)])
+    assert labels[2] == "O" and labels[3] == "B-TRAVEL"
+    assert [(c.action, c.start, c.end) for c in chunks(labels)] == [("TURN_LEFT", 0, 2),
+                                                                   ("TRAVEL", 3, 6)]
+
+
+def test_illegal_best_labelling_loses_to_legal_second_best():
+    # "walk forward nine blocks to the easel" from A facing east: read as nine blocks
+    # (the best, cost 0) it cannot be carried out (five segments to the hall's end);
+    # read as travel to the easel (cost 20) it stops at Z.
+    toks = sentence_tokens("walk forward nine blocks to the easel")
+    n = len(toks)
+    nine = bio(n, [("TRAVEL_COUNT", 0, n)])
+    easel = bio(n, [("TRAVEL_UNTIL", 0, n)])
+    facts = TaggedText([TaggedSentence(1, "", toks, [(nine, 0), (easel, 20)])]).facts()
+    start = Pose(MA, 90)
+    decoding = Planner(comb(), extra_files=[ASP_DIR / "crf_decode.lp"]).solve(facts, start)
+    assert decoding.chosen == {1: 2} and decoding.final == Pose(MZ, 90)
+    # without the decoding module, recovery's relaxed travel (cost 6) beats the gap of 20
+    plain = Planner(comb()).solve(facts, start)
+    assert plain.chosen == {1: 1}
+
+
+def test_legality_does_not_override_the_score_when_both_are_legal():
+    toks = sentence_tokens("walk forward one block to the easel")
+    n = len(toks)
+    one = bio(n, [("TRAVEL_COUNT", 0, n)])
+    easel = bio(n, [("TRAVEL_UNTIL", 0, n)])
+    facts = TaggedText([TaggedSentence(1, "", toks, [(one, 0), (easel, 20)])]).facts()
+    plan = Planner(comb(), extra_files=[ASP_DIR / "crf_decode.lp"]).solve(facts, Pose(MA, 90))
+    assert plan.chosen == {1: 1} and plan.final == Pose(MB, 90)
+
+
+_TINY = [("turn left", [("TURN_LEFT", 0, 2)]),
+         ("turn right", [("TURN_RIGHT", 0, 2)]),
+         ("walk forward two blocks", [("TRAVEL_COUNT", 0, 4)]),
+         ("turn left and walk forward one block", [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 3, 7)]),
+         ("go to the lamp", [("TRAVEL_UNTIL", 0, 4)]),
+         ("walk to the end of the hall", [("TRAVEL_END", 0, 7)])]
+
+
+def _tiny_examples():
+    out = []
+    for text, spans in _TINY:
+        toks = sentence_tokens(text)
+        out.append((toks, bio(len(toks), spans)))
+    return out
+
+
+def test_model_saved_and_loaded_tags_alike(tmp_path):
+    path = tmp_path / "tiny.crfsuite"
+    trained = train(_tiny_examples(), path)
+    loaded = CrfModel.load(path)
+    toks = sentence_tokens("turn right and walk forward two blocks")
+    assert loaded.tag(toks) == trained.tag(toks)
+    best = loaded.nbest(toks, 5)
+    # the k-best Viterbi's first answer is crfsuite's own, the rest score no better
+    assert best[0][0] == loaded.tag(toks)
+    assert [s for _, s in best] == sorted((s for _, s in best), reverse=True)
+    assert len({tuple(lab) for lab, _ in best}) == len(best)
+    assert chunks(best[0][0])[0].action == "TURN_RIGHT"
+    cands = distinct(toks, best)
+    assert cands[0][1] == 0 and all(c >= 0 for _, c in cands)
+
+
+def test_missing_and_corrupt_model_files_are_clear_errors(tmp_path):
+    with pytest.raises(MarcoError, match="no such file"):
+        CrfModel.load(tmp_path / "absent.crfsuite")
+    bad = tmp_path / "bad.crfsuite"
+    bad.write_text("not a model\n")
+    with pytest.raises(MarcoError, match="not a crfsuite model"):
+        CrfModel.load(bad)
+    run = subprocess.run([sys.executable, "-m", "marco_asp.cli", "follow", "--map", "maps/demo.yaml",
+                          "--start", "1", "turn left", "--front-end", "crf", "--crf-model",
+                          str(bad)], capture_output=True, text=True)
+    assert run.returncode == 2
+    assert run.stderr.strip().count("\n") == 0 and "not a crfsuite model" in run.stderr
+
+
+def test_rule_baseline_reads_sides_ordinals_and_a_final_landmark():
+    def spans(text):
+        toks = sentence_tokens(text)
+        return [(c.action, " ".join(t.word for t in toks[c.start:c.end]))
+                for c in chunks(baseline_labels(toks))]
+
+    assert spans("take the second left") == [("TAKE_LEFT", "take the second left")]
+    assert spans("turn right, then walk to the lamp") == [("TURN_RIGHT", "turn right"),
+                                                          ("TRAVEL_UNTIL", "walk to the lamp")]
+    # "end" three tokens before "left": go to the end, then turn onto the left
+    assert spans("go to the end and turn left") == [("TAKE_LEFT", "turn left")]
