@@ -172,7 +172,6 @@ class Planner:
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         self.time_limit = time_limit
-        self.rules_hash = content_hash(self.files)
         self._static = static_facts(m, self.static_files)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache

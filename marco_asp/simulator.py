@@ -17,8 +17,6 @@ from dataclasses import dataclass, field
 from .errors import IllegalMove
 from .maps import HEADINGS, Map, Place
 
-ACTIONS = ("left", "right", "forward", "verify", "declare")
-
 
 @dataclass(frozen=True, order=True)
 class Pose:

@@ -1,9 +1,8 @@
-"""Map facts and start facts for the rules (schema: docs/facts.md)."""
+"""Map facts for the rules (schema: docs/facts.md)."""
 
 from __future__ import annotations
 
 from .maps import HEADINGS, Map, Place
-from .simulator import Pose
 
 ROTATIONS = {"none": 0, "right": 90, "around": 180, "left": 270}
 
@@ -30,7 +29,3 @@ def map_facts(m: Map) -> str:
             if seg.picture:
                 lines.append(f"picture({place_term(p)},{place_term(q)},{seg.picture}).")
     return "\n".join(lines) + "\n"
-
-
-def start_facts(pose: Pose) -> str:
-    return f"start({place_term(pose.place)},{pose.heading}).\n"

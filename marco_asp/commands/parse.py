@@ -10,8 +10,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--facts-only", action="store_true", help="print only the ASP facts")
 
 
-def _frame_text(frame: dict, indent: str = "    ") -> str:
-    keep = {k: v for k, v in frame.items() if v not in (None, [], False, "") and k not in ("words",)}
+def _frame_text(frame, indent: str = "    ") -> str:
+    keep = frame.as_dict()
     return indent + repr(keep)
 
 

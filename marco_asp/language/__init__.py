@@ -3,7 +3,7 @@
 ``parse_text(text)`` never raises on a string; it returns a :class:`ParseResult` whose
 ``facts()`` are the instruction facts of ``docs/facts.md``.  The submodules follow
 MARCO's linguistic stack: ``text`` (sentences, tokens, numbers), ``lexicon`` (concept
-tags), ``grammar`` (verb-argument chunks), ``frames`` (attribute-value frames) and
+tags), ``grammar`` (verb-argument chunks), ``frames`` (clause and phrase frames) and
 ``modeler`` (frames -> steps -> facts).  ``spelling`` and ``wordnet`` (repair and
 fallback for unknown words) are written separately and imported lazily.
 """

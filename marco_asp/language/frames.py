@@ -1,53 +1,194 @@
-"""Content frames: a sentence's chunk tree -> clauses as nested attribute-value dicts.
+"""Content frames: a sentence's chunk tree -> clause frames (:class:`ClauseFrame`).
 
 A clause frame keeps what matters for the route and drops word order, inflection and
-spelling: ``{"verb": "go", "dirs": [...], "times": 2, "args": [{"prep": "until",
-"np": {...}}], "be": False, ...}``.  A noun-phrase frame is ``{"head": "intersection",
-"headcat": "PLACE", "floors": ["brick"], "objs": [], "pics": [], "ord": 2, "num": None,
-"where": "left", "with": [np...], "neg": False}``.  Constituents that no slot takes are
-listed in ``frame["dropped"]``.
+spelling: the main verb, the direction phrases, a count of times, the arguments (each
+a condition word with its phrase: :class:`Arg`), and whether it says "is", "you",
+"this is" (a goal) or "position N".  A noun phrase (:class:`NounPhrase`) keeps its
+head concept and category, the floors, objects and pictures named in it, its ordinal
+or count, where it is said to be, and the phrases attached to it with "with/of".
+Constituents that no slot takes are listed in ``ClauseFrame.dropped``.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field, fields
+
 from .grammar import chunk
 from .lexicon import Token
 
-#: verbs that report arriving or seeing inside a condition ("until you reach X")
-_SUBORDINATE_VERBS = {"reach", "see", "go", "face", "turn", "take"}
 #: condition words that open a subordinate clause with its own (ignored) verb
 _CLAUSE_PREPS = {"until", "when", "at", "so", "after", "before", "past", "to"}
 _STARTERS = {"VERB", "BE", "DECL", "POSN"}
 
 
-def _np_frame(tokens: list[Token]) -> dict:
-    f = {"kind": "np", "head": None, "headcat": None, "floors": [], "objs": [], "pics": [],
-         "ord": None, "num": None, "where": None, "with": [], "neg": False, "pos": None,
-         "words": " ".join(t.word for t in tokens)}
+class Phrase:
+    """What every argument phrase answers, so that a check need not ask its kind first
+    (a pronoun or a direction is nowhere, has no head and no count)."""
+
+    kind = "phrase"
+    words = ""
+    where = None
+    headcat = None
+    head = None
+    ord = None
+    num = None
+    neg = False
+
+    def as_dict(self) -> dict:
+        """The phrase's fields that say something (for ``marco-asp parse``)."""
+        out = {"kind": self.kind}
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if v in (None, [], False, "") or f.name == "words":
+                continue
+            out[f.name] = [x.as_dict() if isinstance(x, Phrase) else x for x in v] \
+                if isinstance(v, list) else v
+        return out
+
+
+@dataclass(eq=False)
+class NounPhrase(Phrase):
+    """"the second red brick hall to your left": head ``path``/PATH, floors [brick], ord 2,
+    where left.  Compared by identity: two mentions of the same words are two phrases."""
+
+    kind = "np"
+    head: str | None = None
+    headcat: str | None = None           # FLOORN, PATH, PLACE, OBJ, PICN, UNIT, POSN, FLOOR, PIC
+    floors: list = field(default_factory=list)
+    objs: list = field(default_factory=list)
+    pics: list = field(default_factory=list)
+    ord: int | None = None
+    num: int | None = None
+    where: str | None = None             # front, left, right, back, side ("to your left")
+    #: phrases attached with "with/of/containing" or coordinated by "and"
+    attached: list = field(default_factory=list)
+    neg: bool = False                    # "no furniture"
+    pos: int | None = None               # "position 5": the number named
+    words: str = ""
+    also: list = field(default_factory=list)   # further sides ("on your right and back")
+
+
+@dataclass(eq=False)
+class Pronoun(Phrase):
+    """"it", "there", "that": resolved by the modeler to the last thing mentioned."""
+
+    kind = "pron"
+    words: str = ""
+
+
+@dataclass(eq=False)
+class DirPhrase(Phrase):
+    """A (counted) direction: "left", "the second right", "around", "back"."""
+
+    kind = "dirp"
+    dir: str = ""
+    ord: int | None = None
+    num: int | None = None
+    words: str = ""
+    side: bool = False    # said as a place ("to your left is ..."), not as a direction word
+
+
+@dataclass(eq=False)
+class Arg:
+    """One argument of a clause: the condition word (None, "until", "at", "past", ...)
+    and its phrase."""
+
+    prep: str | None
+    np: Phrase
+
+
+@dataclass(eq=False)
+class ClauseFrame:
+    verb: str | None = None
+    verb_word: str | None = None
+    dirs: list = field(default_factory=list)     # DirPhrase
+    times: int | None = None                     # "twice", "three times"
+    args: list = field(default_factory=list)     # Arg
+    be: bool = False                             # "is", "should be"
+    you: bool = False                            # "you" said (not a description of a place)
+    neg: bool = False
+    decl: bool = False                           # "this is ...", "you are at ..."
+    end: bool = False                            # "to the end", "as far as you can"
+    pos: int | None = None                       # the position number named
+    bare_num: int | None = None                  # a number with no noun ("the end of this hall is 5")
+    num_first: bool = False                      # ... said first ("3 is at ...")
+    pos_at: int | None = None                    # "you are at 6"
+    dropped: list = field(default_factory=list)  # words no slot took
+    words: str = ""
+
+    def as_dict(self) -> dict:
+        out = {}
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if v in (None, [], False, "") or f.name == "words":
+                continue
+            if f.name == "args":
+                v = [{"prep": a.prep, "np": a.np.as_dict()} for a in v]
+            elif f.name == "dirs":
+                v = [d.as_dict() for d in v]
+            out[f.name] = v
+        return out
+
+
+@dataclass(eq=False)
+class _Tok(Phrase):
+    """A single tagged token left at top level (a verb, "is", a comma, a number ...)."""
+
+    kind = "tok"
+    cat: str = ""
+    concept: str = ""
+    words: str = ""
+
+
+@dataclass(eq=False)
+class _Side(Phrase):
+    """"to your left", "behind you": a side said of the phrase before it."""
+
+    kind = "side"
+    where: str = ""
+    words: str = ""
+
+
+@dataclass(eq=False)
+class _PP:
+    """A condition word (or several: "up to") with its object phrase."""
+
+    kind = "pp"
+    preps: list
+    obj: Phrase | None
+    words: str = ""
+
+
+def _np_frame(tokens: list[Token]) -> NounPhrase:
+    f = NounPhrase(words=" ".join(t.word for t in tokens))
     for t in tokens:
         if t.cat == "FLOOR":
-            f["floors"].append(t.concept)
+            f.floors.append(t.concept)
         elif t.cat == "OBJ":
-            f["objs"].append(t.concept)
+            f.objs.append(t.concept)
         elif t.cat == "PIC":
-            f["pics"].append(t.concept)
+            f.pics.append(t.concept)
         elif t.cat == "ORD":
-            f["ord"] = int(t.concept)
+            f.ord = int(t.concept)
         elif t.cat == "NUM":
-            f["num"] = int(t.concept)
+            f.num = int(t.concept)
         elif t.cat == "NEG":
-            f["neg"] = True
+            f.neg = True
         if t.cat in ("FLOORN", "PATH", "PLACE", "OBJ", "PICN", "UNIT", "POSN", "FLOOR", "PIC"):
-            f["head"], f["headcat"] = t.concept, t.cat
-    if f["headcat"] == "POSN":
-        f["pos"] = f["num"] if f["num"] is not None else f["ord"]
+            f.head, f.headcat = t.concept, t.cat
+    if f.headcat == "POSN":
+        f.pos = f.num if f.num is not None else f.ord
     # "black easel": a colour word before an object describes the object, not a floor
-    if f["objs"] and f["headcat"] == "OBJ" and f["floors"]:
-        f["floors"] = []
+    if f.objs and f.headcat == "OBJ" and f.floors:
+        f.floors = []
     return f
 
 
-def _flatten(tree, tokens: list[Token]) -> list[dict]:
+def _tok(t: Token) -> _Tok:
+    return _Tok(cat=t.cat, concept=t.concept, words=t.word)
+
+
+def _flatten(tree, tokens: list[Token]) -> list:
     """Top-level constituents in order: NP / DIRP / PP nodes and single tags."""
     out = []
 
@@ -63,13 +204,12 @@ def _flatten(tree, tokens: list[Token]) -> list[dict]:
                 out.append(_np_frame(toks(node)))
             elif label == "DIRP":
                 ts = toks(node)
-                d = {"kind": "dirp", "dir": ts[-1].concept, "ord": None, "num": None,
-                     "words": " ".join(t.word for t in ts)}
+                d = DirPhrase(dir=ts[-1].concept, words=" ".join(t.word for t in ts))
                 for t in ts:
                     if t.cat == "ORD":
-                        d["ord"] = int(t.concept)
+                        d.ord = int(t.concept)
                     elif t.cat == "NUM":
-                        d["num"] = int(t.concept)
+                        d.num = int(t.concept)
                 out.append(d)
             elif label == "PP":
                 preps = [t.concept for t in toks(node) if t.cat == "PREP"]
@@ -81,70 +221,66 @@ def _flatten(tree, tokens: list[Token]) -> list[dict]:
                         t = tokens[int(child[0])]
                         if t.cat in ("PREP", "DET"):
                             continue
-                        obj = {"kind": "side", "where": t.concept, "words": t.word} if t.cat == "SIDE" \
-                            else {"kind": "tok", "cat": t.cat, "concept": t.concept, "words": t.word}
-                    out.append({"kind": "pp", "preps": preps, "obj": obj,
-                                "words": " ".join(t.word for t in toks(node))})
+                        obj = _Side(where=t.concept, words=t.word) if t.cat == "SIDE" else _tok(t)
+                    out.append(_PP(preps, obj, " ".join(t.word for t in toks(node))))
             else:
                 out.extend(_flatten(node, tokens))
         else:
-            t = tokens[int(node[0])]
-            out.append({"kind": "tok", "cat": t.cat, "concept": t.concept, "words": t.word})
+            out.append(_tok(tokens[int(node[0])]))
     return out
 
 
-def _is(c: dict, cat: str, concept: str | None = None) -> bool:
-    return c["kind"] == "tok" and c["cat"] == cat and (concept is None or c["concept"] == concept)
+def _is_tok(c, *cats: str) -> bool:
+    return c.kind == "tok" and c.cat in cats
 
 
-def _starts_clause(items: list[dict], j: int) -> bool:
+def _starts_clause(items: list, j: int) -> bool:
     if j >= len(items):
         return False
     c = items[j]
-    if c["kind"] == "tok" and c["cat"] in _STARTERS:
+    if _is_tok(c, *_STARTERS):
         return True
-    if c["kind"] == "tok" and c["cat"] == "PRON" and c["concept"] == "you":
+    if _is_tok(c, "PRON") and c.concept == "you":
         return True
-    if c["kind"] == "dirp" and c["dir"] != "back" and (j + 1 >= len(items) or not (items[j + 1]["kind"] == "tok" and items[j + 1]["cat"] == "CONJ")):
+    if c.kind == "dirp" and c.dir != "back" and (j + 1 >= len(items) or not _is_tok(items[j + 1], "CONJ")):
         return True
-    if c["kind"] == "tok" and c["cat"] in ("DET", "PRON") and j + 1 < len(items) and items[j + 1]["kind"] == "tok" and items[j + 1]["cat"] == "BE":
+    if _is_tok(c, "DET", "PRON") and j + 1 < len(items) and _is_tok(items[j + 1], "BE"):
         return True
-    if c["kind"] == "tok" and c["cat"] == "PREP" and c["concept"] in ("when", "at"):
+    if _is_tok(c, "PREP") and c.concept in ("when", "at"):
         return True
-    if c["kind"] == "pp" and c["preps"] and c["preps"][0] in ("at", "when", "backto"):
+    if c.kind == "pp" and c.preps and c.preps[0] in ("at", "when", "backto"):
         return True
-    if c["kind"] == "np" and c["headcat"] == "POSN":
+    if c.kind == "np" and c.headcat == "POSN":
         return True
     return False
 
 
-def _split(items: list[dict]) -> list[list[dict]]:
+def _split(items: list) -> list[list]:
     """Split constituents into clauses at separators that start a new clause, and at a
     second main verb."""
     clauses, cur = [], []
     has_verb = False
     subordinate = False
     for j, c in enumerate(items):
-        sep = c["kind"] == "tok" and c["cat"] in ("COMMA", "CONJ")
-        if sep:
-            side_pair = (c["concept"] != "then" and j > 0 and items[j - 1]["kind"] == "pp"
-                         and (items[j - 1].get("obj") or {}).get("kind") == "side"
-                         and j + 1 < len(items) and items[j + 1]["kind"] == "dirp")
+        if _is_tok(c, "COMMA", "CONJ"):
+            side_pair = (c.concept != "then" and j > 0 and items[j - 1].kind == "pp"
+                         and items[j - 1].obj is not None and items[j - 1].obj.kind == "side"
+                         and j + 1 < len(items) and items[j + 1].kind == "dirp")
             if side_pair:
                 cur.append(c)   # "to your left and right (should be ...)": one place, two sides
                 continue
-            if c["concept"] == "then" or _starts_clause(items, j + 1):
+            if c.concept == "then" or _starts_clause(items, j + 1):
                 if cur:
                     clauses.append(cur)
                 cur, has_verb, subordinate = [], False, False
                 continue
             cur.append(c)
             continue
-        if c["kind"] == "tok" and c["cat"] == "PREP" and c["concept"] in _CLAUSE_PREPS:
+        if _is_tok(c, "PREP") and c.concept in _CLAUSE_PREPS:
             subordinate = True
-        if c["kind"] == "pp" and c["preps"] and c["preps"][-1] in ("until", "when", "so"):
+        if c.kind == "pp" and c.preps and c.preps[-1] in ("until", "when", "so"):
             subordinate = True
-        if c["kind"] == "tok" and c["cat"] == "VERB":
+        if _is_tok(c, "VERB"):
             if has_verb and not subordinate and cur:
                 clauses.append(cur)
                 cur, subordinate = [], False
@@ -156,172 +292,165 @@ def _split(items: list[dict]) -> list[list[dict]]:
     return clauses
 
 
-def _clause_frame(items: list[dict]) -> dict:
-    f = {"verb": None, "verb_word": None, "dirs": [], "times": None, "args": [],
-         "be": False, "you": False, "neg": False, "decl": False, "tee": False,
-         "end": False, "pos": None, "dropped": [], "words": " ".join(c["words"] for c in items)}
+def _clause_frame(items: list) -> ClauseFrame:
+    f = ClauseFrame(words=" ".join(c.words for c in items))
     prep = None          # a condition word waiting for its object
     last_np = None
     last_with = None     # the noun phrase just attached with "with/containing/of", if any
     for c in items:
-        k = c["kind"]
+        k = c.kind
         prev_with, last_with = last_with, None
-        if k == "tok" and c["cat"] in ("DET", "FILL", "MOD"):
+        if _is_tok(c, "DET", "FILL", "MOD"):
             last_with = prev_with   # words that do not end the phrase
         if k == "tok":
-            cat, concept = c["cat"], c["concept"]
+            cat, concept = c.cat, c.concept
             if cat == "VERB":
-                if prep is not None or (f["verb"] is not None):
+                if prep is not None or (f.verb is not None):
                     # "until you reach X", "when you see X": the verb belongs to the condition
                     if prep is None:
-                        f["dropped"].append(c["words"])
+                        f.dropped.append(c.words)
                     continue
-                f["verb"], f["verb_word"] = concept, c["words"]
+                f.verb, f.verb_word = concept, c.words
             elif cat == "PREP":
                 prep = concept
             elif cat == "BE":
-                f["be"] = True
+                f.be = True
             elif cat == "PRON":
                 if concept == "you":
-                    f["you"] = True
+                    f.you = True
                 elif prep is not None:
-                    f["args"].append({"prep": prep, "np": {"kind": "pron", "words": c["words"]}})
+                    f.args.append(Arg(prep, Pronoun(words=c.words)))
                     prep = None
-                elif f["verb"] is not None and not f["args"] and not f["be"] and c["words"] != "here":
+                elif f.verb is not None and not f.args and not f.be and c.words != "here":
                     # "take it", "go there": the verb's object refers back (resolved by
                     # the modeler to the last thing mentioned)
-                    f["args"].append({"prep": None, "np": {"kind": "pron", "words": c["words"]}})
+                    f.args.append(Arg(None, Pronoun(words=c.words)))
             elif cat == "NEG":
-                f["neg"] = True
+                f.neg = True
             elif cat == "DECL":
-                f["decl"] = True
+                f.decl = True
             elif cat == "TEEPHRASE":
-                f["args"].append({"prep": prep, "np": _tee_np()})
+                f.args.append(Arg(prep, _tee_np()))
                 prep = None
             elif cat == "ENDPHRASE":
-                f["end"] = True
+                f.end = True
             elif cat == "TIMES":
-                f["times"] = int(concept)
+                f.times = int(concept)
             elif cat == "NUM":
-                if prep is None and f["pos"] is None and f["args"] and f["args"][-1]["np"].get("headcat") == "POSN":
-                    f["args"][-1]["np"]["pos"] = int(concept)
-                elif prep is None and f["verb"] is None:
-                    f["bare_num"] = int(concept)   # "the end of this hall is 5", "3 is at ..."
-                    f["num_first"] = c is items[0]
+                if prep is None and f.pos is None and f.args and f.args[-1].np.headcat == "POSN":
+                    f.args[-1].np.pos = int(concept)
+                elif prep is None and f.verb is None:
+                    f.bare_num = int(concept)   # "the end of this hall is 5", "3 is at ..."
+                    f.num_first = c is items[0]
                 else:
-                    f["dropped"].append(c["words"])
+                    f.dropped.append(c.words)
             elif cat in ("DET", "FILL", "MOD", "CONJ", "COMMA"):
                 pass
             else:
-                f["dropped"].append(c["words"])
+                f.dropped.append(c.words)
         elif k == "np":
-            if c["headcat"] == "POSN":
-                f["pos"] = c["pos"] if c["pos"] is not None else f["pos"]
-                f["decl"] = True
+            if c.headcat == "POSN":
+                f.pos = c.pos if c.pos is not None else f.pos
+                f.decl = True
                 continue
             if prep in ("with", "of") and last_np is not None:
-                last_np["with"].append(c)
+                last_np.attached.append(c)
                 prep, last_with = None, c
                 continue
-            if prep is None and last_np is not None and f["args"] and f["args"][-1]["np"] is last_np \
+            if prep is None and last_np is not None and f.args and f.args[-1].np is last_np \
                     and items and _coordinated(items, c):
-                last_np["with"].append(c)
+                last_np.attached.append(c)
                 continue
-            f["args"].append({"prep": prep, "np": c})
+            f.args.append(Arg(prep, c))
             last_np, prep = c, None
         elif k == "dirp":
-            if c["dir"] == "back" and last_np is not None and last_np.get("where"):
-                last_np.setdefault("also", []).append("back")  # "the wall on your right and back"
+            if c.dir == "back" and last_np is not None and last_np.where:
+                last_np.also.append("back")  # "the wall on your right and back"
                 continue
             if prep is not None and prep not in ("to", "toward", "onto", "into"):
-                f["args"].append({"prep": prep, "np": c})
+                f.args.append(Arg(prep, c))
                 prep = None
             else:
-                f["dirs"].append(c)
+                f.dirs.append(c)
                 prep = None
         elif k == "side":
             pass
         elif k == "pp":
-            obj = c["obj"]
-            p = c["preps"][-1] if c["preps"] else prep
+            obj = c.obj
+            p = c.preps[-1] if c.preps else prep
             if obj is None:
                 continue
-            if obj["kind"] == "side":
+            if obj.kind == "side":
                 target = last_np
-                if obj["where"] == "back" and prev_with is not None and prev_with.get("where") is None:
+                if obj.where == "back" and prev_with is not None and prev_with.where is None:
                     # "the hall with the end containing the easel at your back": what is
                     # behind is the thing just described, not the hall
                     target = prev_with
-                if target is not None and target.get("where") is None:
-                    target["where"] = obj["where"]
-                elif obj["where"] in ("left", "right"):
+                if target is not None and target.where is None:
+                    target.where = obj.where
+                elif obj.where in ("left", "right"):
                     # "side": said as a place ("to your left is ..."), not a direction word
-                    f["dirs"].append({"kind": "dirp", "dir": obj["where"], "ord": None, "num": None,
-                                      "words": c["words"], "side": True})
+                    f.dirs.append(DirPhrase(dir=obj.where, words=c.words, side=True))
                 else:
-                    f["dropped"].append(c["words"])
+                    f.dropped.append(c.words)
                 continue
-            if obj["kind"] == "np" and obj["headcat"] == "POSN":
-                f["decl"], f["pos"] = True, obj["pos"] if obj["pos"] is not None else f["pos"]
+            if obj.kind == "np" and obj.headcat == "POSN":
+                f.decl, f.pos = True, obj.pos if obj.pos is not None else f.pos
                 continue
-            if obj["kind"] == "tok" and obj["cat"] == "NUM" and p == "at":
-                f["pos_at"] = int(obj["concept"])   # "you are at 6": a named position
+            if _is_tok(obj, "NUM") and p == "at":
+                f.pos_at = int(obj.concept)   # "you are at 6": a named position
                 continue
-            if obj["kind"] == "np" and p in ("with", "of") and last_np is not None:
-                last_np["with"].append(obj)
+            if obj.kind == "np" and p in ("with", "of") and last_np is not None:
+                last_np.attached.append(obj)
                 last_with = obj
                 continue
-            if obj["kind"] == "np" and p == "at" and prev_with is not None \
-                    and obj["headcat"] == "PLACE" and obj["head"] == "end":
+            if obj.kind == "np" and p == "at" and prev_with is not None \
+                    and obj.headcat == "PLACE" and obj.head == "end":
                 # "the black hallway with the easel at the end of it": where the easel
                 # stands along the hall, not a place to go to first
-                prev_with["with"].append(obj)
+                prev_with.attached.append(obj)
                 last_with = prev_with
                 continue
-            if p == "when" and c["words"].split()[0] == "where" and obj["kind"] == "np" \
-                    and (f["end"] or any(a["prep"] in ("to", "until", "into") for a in f["args"])):
+            if p == "when" and c.words.split()[0] == "where" and obj.kind == "np" \
+                    and (f.end or any(a.prep in ("to", "until", "into") for a in f.args)):
                 # "all the way to the end of the hall where the green and yellow paths
                 # meet": the where-clause describes the goal just named
                 p = "to"
-            if obj["kind"] == "dirp" and p in ("to", "toward", "onto", "into"):
-                f["dirs"].append(obj)
+            if obj.kind == "dirp" and p in ("to", "toward", "onto", "into"):
+                f.dirs.append(obj)
                 continue
-            if obj["kind"] == "tok":
-                if obj["cat"] == "PRON" and obj["concept"] == "you":
+            if obj.kind == "tok":
+                if obj.cat == "PRON" and obj.concept == "you":
                     prep = p  # "until you ...": the condition's object follows
                     continue
-                obj = {"kind": "pron", "words": obj["words"]} if obj["cat"] == "PRON" else obj
-                if obj["kind"] == "tok":
-                    f["dropped"].append(c["words"])
+                if obj.cat != "PRON":
+                    f.dropped.append(c.words)
                     continue
-            f["args"].append({"prep": p, "np": obj})
-            if obj["kind"] == "np":
+                obj = Pronoun(words=obj.words)
+            f.args.append(Arg(p, obj))
+            if obj.kind == "np":
                 last_np = obj
             prep = None
-    if f.get("bare_num") is not None and (f["be"] or f.get("num_first")) and f["pos"] is None and not f["decl"]:
-        f["decl"], f["pos"] = True, f["bare_num"]   # a bare number beside "is": a position
-    if f.get("pos_at") is not None and f["verb"] is None:
-        f["decl"], f["pos"] = True, f["pos_at"]
-    if prep is not None and not f["args"]:
-        f["dangling"] = prep
+    if f.bare_num is not None and (f.be or f.num_first) and f.pos is None and not f.decl:
+        f.decl, f.pos = True, f.bare_num   # a bare number beside "is": a position
+    if f.pos_at is not None and f.verb is None:
+        f.decl, f.pos = True, f.pos_at
     return f
 
 
-def _coordinated(items: list[dict], c: dict) -> bool:
+def _coordinated(items: list, c) -> bool:
     """Whether NP ``c`` follows "and"/"or" directly (a coordinated noun phrase)."""
     for j, x in enumerate(items):
         if x is c:
-            return j > 0 and items[j - 1]["kind"] == "tok" and items[j - 1]["cat"] == "CONJ"
+            return j > 0 and _is_tok(items[j - 1], "CONJ")
     return False
 
 
-def _tee_np() -> dict:
-    f = _np_frame([])
-    f.update(head="tee", headcat="PLACE", words="only left or right")
-    return f
+def _tee_np() -> NounPhrase:
+    return NounPhrase(head="tee", headcat="PLACE", words="only left or right")
 
 
-def build_frames(tokens: list[Token]) -> list[dict]:
+def build_frames(tokens: list[Token]) -> list[ClauseFrame]:
     """Clause frames of one tagged sentence, in order."""
     items = _flatten(chunk(tokens), tokens)
     return [_clause_frame(cl) for cl in _split(items)]

@@ -11,20 +11,14 @@ the text says.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
-from .frames import build_frames
+from .frames import Arg, ClauseFrame, DirPhrase, Phrase, build_frames
 from .lexicon import tag
 from .text import split_sentences, tokenize
 
-MAX_READINGS = 3
-#: "go towards the coat rack", "take a right onto the blue path" (no distance): the
-#: preferred reading only turns to face it; the costlier one also travels (open-ended).
-#: Measured on both corpora.
-TOWARD_TURN_ONLY_FIRST = True
 _PRE = {"at", "when", "after"}
 _UNTIL = {"until", "to", "into", "onto", "before"}
-_PATH = {"along", "on"}
 #: noun phrases that "it" / "there" can refer back to
 _REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}
 #: "your back against the T / the dead end / the end of the hall": what that puts behind
@@ -54,6 +48,9 @@ class View:
 class Step:
     kind: str                       # turn | travel | verify | declare
     args: dict = field(default_factory=dict)
+    #: a travel whose end is only the place it goes towards ("take the path towards the
+    #: brick intersection"): a reading that only turns to face it remains
+    toward_goal: bool = field(default=False, compare=False)
 
     def describe(self) -> str:
         a = self.args
@@ -92,40 +89,39 @@ class SentenceModel:
 
 # -- views -----------------------------------------------------------------------------
 
-def _where(np: dict, default: str) -> str:
-    w = np.get("where")
-    return {"front": "front", "left": "left", "right": "right", "side": "side", "back": "back"}.get(w, default)
+def _where(np: Phrase, default: str) -> str:
+    return {"front": "front", "left": "left", "right": "right", "side": "side", "back": "back"}.get(np.where, default)
 
 
-def view_of(np: dict, role: str) -> View | None:
+def view_of(np: Phrase | None, role: str) -> View | None:
     """The view that noun phrase ``np`` describes in ``role`` (path, until, pre, past,
     toward, away, face, verify, post, back)."""
-    if np is None or np.get("kind") != "np":
+    if np is None or np.kind != "np":
         return None
     atoms = []
-    parts = [np] + [w for w in np.get("with", []) if w.get("kind") == "np"]
-    if np["headcat"] in ("PICN", "FLOORN") and np.get("where"):
+    parts = [np] + [w for w in np.attached if w.kind == "np"]
+    if np.headcat in ("PICN", "FLOORN") and np.where:
         # "the pics of towers are to your back": the pictures named in the of-phrase
         # are where the head noun is said to be
-        parts = [np] + [dict(w, where=np["where"]) if w is not np and not w.get("where") else w
+        parts = [np] + [replace(w, where=np.where) if w is not np and not w.where else w
                         for w in parts[1:]]
-    floors = [f for p in parts for f in p["floors"]]
+    floors = [f for p in parts for f in p.floors]
     several_floors = len(set(floors)) > 1
     for p in parts:
-        head, headcat = p["head"], p["headcat"]
-        if p.get("neg"):
+        head, headcat = p.head, p.headcat
+        if p.neg:
             continue  # "no furniture", "empty": not modelled (a wrong guess misleads)
-        if role == "verify" and p["objs"] and any(q.get("where") in ("left", "right", "back", "side") for q in parts):
+        if role == "verify" and p.objs and any(q.where in ("left", "right", "back", "side") for q in parts):
             continue  # "the bench ... should be to your left": an object off to the side is not a Where
-        if p["objs"] and p.get("where") in ("left", "right", "back", "side"):
+        if p.objs and p.where in ("left", "right", "back", "side"):
             continue  # "the easel is to your right", "the hatrack behind you": no Where says that
-        for o in p["objs"]:
+        for o in p.objs:
             where = {"toward": "ahead", "face": "ahead", "away": "ahead", "see": "ahead",
                      "far": "front"}.get(role, "here")
-            if p.get("where") == "front":
+            if p.where == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
             atoms.append(("sees", f"obj({o})", where))
-        if p["objs"]:
+        if p.objs:
             continue
         if role == "path" and headcat not in ("PATH", "FLOORN", "FLOOR", "PIC", "PICN"):
             continue  # only a corridor's floor or pictures describe a path to follow
@@ -138,35 +134,61 @@ def view_of(np: dict, role: str) -> View | None:
         elif headcat == "PLACE" and head == "wall":
             default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
             atoms.append(("sees", "wall", _where(p, default)))
-            for extra in p.get("also", []):
+            for extra in p.also:
                 atoms.append(("sees", "wall", extra))
         floor_default = {"path": "front", "face": "front", "post": "front", "until": "side",
                          "pre": "side", "past": "side", "toward": "ahead", "away": "ahead",
                          "verify": "any", "see": "any", "back": "back", "far": "ahead"}.get(role, "any")
         if several_floors and role in ("until", "pre", "verify", "see", "past"):
             floor_default = "any"
-        for fl in p["floors"]:
+        for fl in p.floors:
             atoms.append(("sees", f"floor({fl})", _where(p, floor_default)))
-        for pic in p["pics"]:
+        for pic in p.pics:
             atoms.append(("sees", f"pic({pic})", _where(p, "front" if role in ("path", "face", "post") else "ahead")))
-        if headcat == "PATH" and not p["floors"] and not p["pics"] and p is np and role in ("until", "pre", "verify", "see") \
-                and (p.get("ord") or p.get("num") or p.get("where") in ("left", "right", "side")):
+        if headcat == "PATH" and not p.floors and not p.pics and p is np and role in ("until", "pre", "verify", "see") \
+                and (p.ord or p.num or p.where in ("left", "right", "side")):
             atoms.append(("sees", "path", _where(p, "side")))
-    if not atoms:
-        return None
-    seen, out = set(), []
-    for a in atoms:
-        if a not in seen:
-            seen.add(a)
-            out.append(a)
-    return View(tuple(out))
+    return _view(atoms)
+
+
+def _view(atoms) -> View | None:
+    """The view of ``atoms`` (repeats dropped, order kept), None when there are none."""
+    return View(tuple(dict.fromkeys(atoms))) if atoms else None
 
 
 # -- clauses -> steps ------------------------------------------------------------------
 
-def _count_of(np: dict) -> int | None:
-    n = np.get("ord") or np.get("num")
+def _count_of(np: Phrase) -> int | None:
+    n = np.ord or np.num
     return n if n and n > 0 else None
+
+
+def _is_np(a: Arg) -> bool:
+    return a.np.kind == "np"
+
+
+#: which handler models a clause, by its (said or implied) verb.  "find", "locate" are
+#: words of ``reach`` in the lexicon (a travel until the place); a find class of its
+#: own (a described goal searched for) is not modelled yet.
+_VERB_CLASS = {"turn": "turn", "face": "turn", "go": "travel", "follow": "travel",
+               "take": "travel", "reach": "travel", "place": "travel", None: "travel",
+               "see": "verify", "stop": "declare"}
+
+
+@dataclass
+class _Clause:
+    """One clause being modelled: its frame and what the builder prepared from it."""
+
+    frame: ClauseFrame
+    verb: str | None
+    pre_args: list            # arguments of a verb-less clause before ("at the chair, ...")
+    rest: list                # the clause frames after this one in the sentence
+    args: list                # the arguments without back-to and pre-conditions
+    all_args: list            # ... with the pre-conditions
+    pre: View | None          # where the step begins ("at the corner, turn left")
+    dirs: list                # DirPhrase
+    turn_dirs: list           # the dirs that turn: left, right, around
+    steps: list               # steps already made (from "with your back to the wall")
 
 
 class _Builder:
@@ -178,26 +200,25 @@ class _Builder:
         #: sentence), what "it" / "there" / "that" stand for
         self.context = context if context is not None else {}
         self.turn_only_first = False   # set when reading 1 only turns, reading 2 travels
-        self.alternatives: list[tuple[int, list[Step]]] = []  # (insert position, alt steps)
 
     def drop(self, what: str) -> None:
         if what and what not in self.model.dropped:
             self.model.dropped.append(what)
 
-    def build(self, frames: list[dict]) -> list[Reading]:
+    def build(self, frames: list[ClauseFrame]) -> list[Reading]:
         steps: list[Step] = []
-        pending_pre: list[dict] = []
+        pending_pre: list[Arg] = []
         alt: list[Step] | None = None
         for i, f in enumerate(frames):
-            for d in f.get("dropped", []):
+            for d in f.dropped:
                 self.drop(d)
-            has_action = f["verb"] is not None or f["dirs"] or f["decl"] or f["pos"] is not None or f["end"]
-            if not has_action and f["args"] and all(a["prep"] in _PRE for a in f["args"]) and not f["be"]:
-                pending_pre.extend(f["args"])
+            has_action = f.verb is not None or f.dirs or f.decl or f.pos is not None or f.end
+            if not has_action and f.args and all(a.prep in _PRE for a in f.args) and not f.be:
+                pending_pre.extend(f.args)
                 self.remember(f)
                 continue
             self.resolve_references(f)
-            new, variant = self.clause(f, pending_pre, frames[i + 1:] if i + 1 < len(frames) else [])
+            new, variant = self.clause(f, pending_pre, frames[i + 1:])
             self.remember(f)
             pending_pre = []
             if variant is not None and alt is None:
@@ -208,267 +229,316 @@ class _Builder:
             self.turn_only_first = False
             steps += new
         for a in pending_pre:
-            self.drop(a["np"].get("words", ""))
+            self.drop(a.np.words)
         readings = [Reading(0, steps)] if steps else []
         if alt and steps and alt != steps:
             readings.append(Reading(1, alt))
-        return readings[:MAX_READINGS]
+        return readings
 
-    def remember(self, f: dict) -> None:
+    def remember(self, f: ClauseFrame) -> None:
         """Keep the clause's last object, path or place as the referent of a later
         "it" / "there" (also from clauses that gave no step: "an alley to your left.")."""
-        for a in f["args"]:
-            np = a["np"]
-            if np.get("kind") == "np" and not np.get("neg") and np["headcat"] in _REFERABLE \
-                    and not (np["headcat"] == "PLACE" and np["head"] in ("wall", "end", "place")):
+        for a in f.args:
+            np = a.np
+            if np.kind == "np" and not np.neg and np.headcat in _REFERABLE \
+                    and not (np.headcat == "PLACE" and np.head in ("wall", "end", "place")):
                 self.context["referent"] = np
 
-    def resolve_references(self, f: dict) -> None:
+    def resolve_references(self, f: ClauseFrame) -> None:
         """Replace a pronoun argument by (a copy of) the referent: "face the chair. move
         to it" travels until the chair; "an alley to your left. take it." turns left and
         travels; "go there" travels to the last place or object mentioned."""
         ref = self.context.get("referent")
-        if f["verb"] is None:
+        if f.verb is None:
             return  # "until they intersect", "it is on your left": a subject, not a goal
         if ref is None:
             # nothing to refer to: "take it" is as if it were not said
-            f["args"] = [a for a in f["args"] if not (a["np"].get("kind") == "pron" and a["prep"] is None)]
+            f.args = [a for a in f.args if not (a.np.kind == "pron" and a.prep is None)]
             return
-        for a in f["args"]:
-            if a["np"].get("kind") != "pron" or ref is None:
+        for a in f.args:
+            if a.np.kind != "pron":
                 continue
-            if a["prep"] not in (None, "to", "into", "onto", "toward", "along", "on"):
+            if a.prep not in (None, "to", "into", "onto", "toward", "along", "on"):
                 continue  # "until it ends", "where there is ...": the subject of a condition
-            np = dict(ref, words=a["np"]["words"])
-            np["with"] = list(ref.get("with", []))
-            if a["prep"] is None and f["verb"] == "go":
-                a["prep"] = "to"      # "go there"
-            if a["prep"] is None and np["headcat"] == "OBJ":
-                a["prep"] = "to"      # "take it" of an object: go to it
-            where = np.get("where")
-            if where in ("left", "right") and np["headcat"] in ("PATH", "FLOOR", "FLOORN") \
-                    and not any(d["dir"] in ("left", "right", "around") for d in f["dirs"]):
+            np = replace(ref, words=a.np.words, attached=list(ref.attached))
+            if a.prep is None and f.verb == "go":
+                a.prep = "to"      # "go there"
+            if a.prep is None and np.headcat == "OBJ":
+                a.prep = "to"      # "take it" of an object: go to it
+            where = np.where
+            if where in ("left", "right") and np.headcat in ("PATH", "FLOOR", "FLOORN") \
+                    and not any(d.dir in ("left", "right", "around") for d in f.dirs):
                 # the path was on one side: taking it is a turn that way first
-                f["dirs"].append({"kind": "dirp", "dir": where, "ord": None, "num": None, "words": np["words"]})
-                np["where"] = None
-            a["np"] = np
+                f.dirs.append(DirPhrase(dir=where, words=np.words))
+                np.where = None
+            a.np = np
 
-    # one clause -> steps (and maybe an alternative list for the whole clause)
-    def clause(self, f: dict, pre_args: list[dict], rest: list[dict]):
-        verb = f["verb"]
-        args = list(pre_args) + f["args"]
-        steps: list[Step] = []
-        variant = None
+    # -- one clause -> steps (and maybe an alternative list for the whole clause) -----
+    def clause(self, f: ClauseFrame, pre_args: list[Arg], rest: list[ClauseFrame]):
+        """The steps of clause ``f`` and, when it has a second reading, the steps of that
+        reading (None otherwise).  What every clause shares is prepared here (the
+        back-to turns, the pre-condition, the turning directions); then one handler per
+        verb class (turn, travel, verify, declare) models the rest."""
+        args = list(pre_args) + f.args
+        c = _Clause(frame=f, verb=f.verb, pre_args=pre_args, rest=rest, args=[], all_args=[],
+                    pre=None, dirs=list(f.dirs), turn_dirs=[], steps=[])
         # "with your back to the wall", "place your back against the wall"
-        back = [a for a in args if a["prep"] == "backto"]
-        args = [a for a in args if a["prep"] != "backto"]
-        for a in back:
-            v = view_of(a["np"], "back")
-            np = a["np"]
-            if np.get("kind") == "np" and np["objs"]:
-                steps.append(Step("turn", {"away": View(tuple(("sees", f"obj({o})", "ahead") for o in np["objs"]))}))
-            elif v is not None:
-                steps.append(Step("turn", {"until": v}))
-            elif np.get("kind") == "np" and np["headcat"] == "PLACE" and np["head"] in _BACK_TO_PLACE:
-                # "place your back against the T intersection": its wall is behind
-                steps.append(Step("turn", {"until": View(_BACK_TO_PLACE[np["head"]])}))
-            else:
-                self.drop(np.get("words", ""))
-        all_args = list(args)
-        pre = self.view_from(args, _PRE, "pre")
-        args = [a for a in args if a["prep"] not in _PRE]
-        dirs = [d for d in f["dirs"]]
-        turn_dirs = [d for d in dirs if d["dir"] in ("left", "right", "around")]
-        if verb is None and f["be"] and any(d.get("side") for d in turn_dirs) and f["args"]:
-            # "to your left is gray floor", "to your left and right should be blue carpet":
-            # a description of the side paths here, not a turn
-            sides = list(dict.fromkeys(d["dir"] for d in turn_dirs if d["dir"] in ("left", "right")))
-            placed = []
-            for a in args:
-                np = a["np"]
-                if np.get("kind") == "np" and np.get("where") is None and a["prep"] is None:
-                    placed += [{"prep": None, "np": dict(np, where=w)} for w in sides]
-                else:
-                    placed.append(a)
-            v = self.verify_view(placed, dict(f, dirs=[]))
-            if v is not None:
-                steps.append(Step("verify", {"expect": v}))
-            else:
-                self.drop(f["words"])
-            return steps, None
-        if verb is None and (turn_dirs and not f["be"]):
-            verb = "take"
-        if verb is None and self.fragment_travel(f, args):
-            verb = "go"   # "grassy hall to blue hall", "down the red hall till you hit ..."
-        if f["decl"] or f["pos"] is not None or verb == "stop":
-            if verb == "stop" and pre is not None and not f["be"]:
-                # "stop at the chair": travel until the chair, then declare
-                args = args + [{"prep": "until", "np": a["np"]} for a in list(pre_args) + f["args"] if a["prep"] in _PRE]
-                pre = None
-            travel = self.travel(f, args, dirs) if (verb == "stop" and self.has_goal(args)) or (verb in ("go", "follow") and args) else None
-            subject = self.place_ahead(args) if verb is None and travel is None else None
-            if subject is not None:
-                # "the next intersection is position 7", "the end of this hall is 5", "one
-                # intersection past the lamp is 7": the place named lies ahead: go there
-                np = subject["np"]
-                as_goal = [{"prep": None if np["headcat"] == "UNIT" else "to", "np": np}]
-                at_args = [a for a in all_args if a["prep"] == "at"]
-                if pre is not None and at_args and len(at_args) == len([a for a in all_args if a["prep"] in _PRE]):
-                    # "the first intersection at the black": the place is described, not a start
-                    as_goal += [{"prep": "to", "np": a["np"]} for a in at_args]
-                    pre = None
-                travel = self.travel(f, as_goal + [a for a in args if a is not subject and a["prep"] == "past"], [])
-                n = _count_of(np)
-                if n and "until" in travel.args and np["headcat"] != "UNIT":
-                    travel.args["count"] = n
-                for extra in self.split_past(travel):
-                    steps.append(extra)
-                args = [a for a in args if a is not subject and a["prep"] != "past"]
-            if travel is not None:
-                if pre is not None:
-                    travel.args["pre"] = pre
-                    pre = None
-                steps.append(travel)
-            d = Step("declare")
-            if f["pos"] is not None:
-                d.args["goal"] = f["pos"]
-            if pre is not None:
-                d.args["pre"] = pre
-            elif travel is None and args and not f["you"]:
-                v = self.view_from(args, {None, "at", "on", "in", "to"}, "pre")
-                if v is not None:
-                    d.args["pre"] = v
-            steps.append(d)
-            return steps, None
+        for a in args:
+            if a.prep == "backto":
+                self.back_to(a.np, c.steps)
+        args = [a for a in args if a.prep != "backto"]
+        c.all_args = list(args)
+        c.pre = self.view_from(args, _PRE, "pre")
+        c.args = [a for a in args if a.prep not in _PRE]
+        c.turn_dirs = [d for d in c.dirs if d.dir in ("left", "right", "around")]
+        if c.verb is None and f.be and any(d.side for d in c.turn_dirs) and f.args:
+            return self.verify_sides(c)
+        if c.verb is None and (c.turn_dirs and not f.be):
+            c.verb = "take"
+        if c.verb is None and self.fragment_travel(f, c.args):
+            c.verb = "go"   # "grassy hall to blue hall", "down the red hall till you hit ..."
+        if f.decl or f.pos is not None or c.verb == "stop":
+            return self.declare_clause(c)
         # "there is a bench two segments farther down the hall", "the lamp will be ahead":
         # a clause with "is/will be" and no verb describes a view, even with a distance
         # or "farther" in it; only a turn direction makes it an action ("then left")
-        seen = any(a["np"].get("kind") == "np" and a["np"]["headcat"] != "UNIT" for a in args)
-        descriptive = verb is None and not f["times"] and not f["end"] and \
-            (not dirs or (f["be"] and not turn_dirs and seen))
-        if verb in ("see",) or descriptive or (verb == "reach" and f["be"]):
-            v = self.verify_view(all_args, f)
-            if v is not None:
-                steps.append(Step("verify", {"expect": v}))
+        seen = any(_is_np(a) and a.np.headcat != "UNIT" for a in c.args)
+        descriptive = c.verb is None and not f.times and not f.end and \
+            (not c.dirs or (f.be and not c.turn_dirs and seen))
+        if descriptive or (c.verb == "reach" and f.be):
+            return self.verify_clause(c)
+        verb_class = _VERB_CLASS.get(c.verb)
+        if verb_class == "verify":
+            return self.verify_clause(c)
+        if verb_class == "turn":
+            return self.turn_clause(c)
+        if verb_class == "travel":
+            if c.verb == "take" and c.turn_dirs:
+                return self.take_turn_clause(c)   # "take the second left"
+            return self.travel_clause(c)
+        self.drop(f.words)
+        return c.steps, None
+
+    def back_to(self, np: Phrase, steps: list[Step]) -> None:
+        """"with your back to the wall / the easel / the T": a turn until that is behind."""
+        v = view_of(np, "back")
+        if np.kind == "np" and np.objs:
+            steps.append(Step("turn", {"away": View(tuple(("sees", f"obj({o})", "ahead") for o in np.objs))}))
+        elif v is not None:
+            steps.append(Step("turn", {"until": v}))
+        elif np.kind == "np" and np.headcat == "PLACE" and np.head in _BACK_TO_PLACE:
+            # "place your back against the T intersection": its wall is behind
+            steps.append(Step("turn", {"until": View(_BACK_TO_PLACE[np.head])}))
+        else:
+            self.drop(np.words)
+
+    # -- verify ----------------------------------------------------------------------
+    def verify_sides(self, c: _Clause):
+        """"to your left is gray floor", "to your left and right should be blue carpet":
+        a description of the side paths here, not a turn."""
+        sides = list(dict.fromkeys(d.dir for d in c.turn_dirs if d.dir in ("left", "right")))
+        placed = []
+        for a in c.args:
+            np = a.np
+            if np.kind == "np" and np.where is None and a.prep is None:
+                placed += [Arg(None, replace(np, where=w)) for w in sides]
             else:
-                self.drop(f["words"])
-            return steps, None
-        if verb == "face" or (verb == "turn" and not turn_dirs):
-            target = self.view_from(args, {None, "to", "toward", "so", "facing", "into", "onto", "along", "on"}, "face")
-            if verb == "turn" and target is None:
-                if any(d["dir"] == "back" for d in dirs):
-                    steps.append(Step("turn", {"direction": "around"}))
-                elif rest and rest[0]["verb"] in ("go", "follow", "take"):
-                    pass  # "turn and walk down the brick": the travel's path settles the turn
-                elif not steps:   # "turn so that your back is to the wall" gave its step
-                    self.drop(f["words"])
-                return steps, None
-            away = self.away_view(args)
-            if target is None and away is not None and any(
-                    a["prep"] == "away" and a["np"].get("kind") == "np" and a["np"]["headcat"] == "PLACE"
-                    and a["np"]["head"] in _BACK_TO_PLACE for a in args):
-                # "face away from the dead end": the way out, the end's wall behind
-                target = View((("sees", "path", "front"), ("sees", "wall", "back")))
-                away = None if not any(at[1].startswith(("obj(", "floor(")) for at in away.atoms) else away
-            if target is None and away is None:
-                self.drop(f["words"])
-                return steps, None
-            s = Step("turn", {"until": target} if target is not None else {})
-            if away is not None:
-                s.args["away"] = away
-            if turn_dirs:
-                s.args = {"direction": turn_dirs[0]["dir"], "post": target}
-            if pre is not None:
-                s.args["pre"] = pre
-            steps.append(s)
-            return steps, None
-        if verb == "turn":
-            d = turn_dirs[0]
-            s = Step("turn", {"direction": d["dir"]})
-            if pre is not None:
-                s.args["pre"] = pre
-                n = self.pre_count(pre_args + f["args"])
-                if n:
-                    s.args["count"] = n
-            post = self.view_from(args, {"to", "toward", "so", "facing", "into", "onto"}, "post")
-            if post is not None:
-                s.args["post"] = post
-            steps.append(s)
-            travel_args = [a for a in args if a["prep"] in ("into", "onto", "along", "down", "on")]
-            if post is not None and travel_args:
-                path = self.view_from(travel_args, {"into", "onto", "along", "on"}, "path")
-                if path is not None:
-                    variant = [Step("turn", {k: v for k, v in s.args.items() if k != "post"}),
-                               Step("travel", {"path": path})]
-            for extra in turn_dirs[1:]:
-                steps.append(Step("turn", {"direction": extra["dir"]}))
-            return steps, variant
-        if verb == "take" and turn_dirs:
-            d = turn_dirs[0]
-            n = d.get("ord") or d.get("num")
-            if n and n > 0:
-                steps.append(Step("travel", {"count": n, "until": View((("sees", "path", d["dir"]),))}))
-                if pre is not None:
-                    steps[-1].args["pre"] = pre
-                    pre = None
-            s = Step("turn", {"direction": d["dir"]})
-            if pre is not None:
-                s.args["pre"] = pre
-            steps.append(s)
-            travel = self.travel(f, args, [x for x in dirs if x is not d]) if args or f["times"] or f["end"] else None
-            if travel is not None:
-                steps.append(travel)
-                turn_only = self.turn_onto(s, travel, args)
-                if turn_only is not None:
-                    self.turn_only_first = TOWARD_TURN_ONLY_FIRST
-                    return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
-            elif not n:
-                variant = steps[:-1] + [Step("turn", dict(s.args)), Step("travel", {})]
-            return steps, variant
-        if verb == "place" and not args and not dirs:
-            if not steps:
-                self.drop(f["words"])
-            return steps, None
-        if verb in ("go", "follow", "take", "reach", "place") or verb is None:
-            if verb is None and not args and not f["times"] and not dirs and not f["end"]:
-                self.drop(f["words"])
-                return steps, None
-            if turn_dirs:
-                # "go left onto the red brick": turn that way, then travel
-                s = Step("turn", {"direction": turn_dirs[0]["dir"]})
-                if pre is not None:
-                    s.args["pre"] = pre
-                    pre = None
-                steps.append(s)
-            travel = self.travel(f, args, dirs)
+                placed.append(a)
+        return self.verify_step(c, self.verify_view(placed, [], c.frame.verb))
+
+    def verify_clause(self, c: _Clause):
+        """"you should see a chair", "there is a bench two segments farther", "the lamp
+        will be ahead": a description of the view, checked where the follower is."""
+        return self.verify_step(c, self.verify_view(c.all_args, c.dirs, c.verb))
+
+    def verify_step(self, c: _Clause, v: View | None):
+        if v is not None:
+            c.steps.append(Step("verify", {"expect": v}))
+        else:
+            self.drop(c.frame.words)
+        return c.steps, None
+
+    # -- declare ---------------------------------------------------------------------
+    def declare_clause(self, c: _Clause):
+        """"this is position 5", "stop at the chair", "the next intersection is 7": a
+        declare-goal, after the travel the clause implies."""
+        f, verb, steps, args, pre = c.frame, c.verb, c.steps, c.args, c.pre
+        if verb == "stop" and pre is not None and not f.be:
+            # "stop at the chair": travel until the chair, then declare
+            args = args + [Arg("until", a.np) for a in list(c.pre_args) + f.args if a.prep in _PRE]
+            pre = None
+        travel = self.travel(f, args, c.dirs) if (verb == "stop" and self.has_goal(args)) \
+            or (verb in ("go", "follow") and args) else None
+        subject = self.place_ahead(args) if verb is None and travel is None else None
+        if subject is not None:
+            # "the next intersection is position 7", "the end of this hall is 5", "one
+            # intersection past the lamp is 7": the place named lies ahead: go there
+            np = subject.np
+            as_goal = [Arg(None if np.headcat == "UNIT" else "to", np)]
+            at_args = [a for a in c.all_args if a.prep == "at"]
+            if pre is not None and at_args and len(at_args) == len([a for a in c.all_args if a.prep in _PRE]):
+                # "the first intersection at the black": the place is described, not a start
+                as_goal += [Arg("to", a.np) for a in at_args]
+                pre = None
+            travel = self.travel(f, as_goal + [a for a in args if a is not subject and a.prep == "past"], [])
+            n = _count_of(np)
+            if n and "until" in travel.args and np.headcat != "UNIT":
+                travel.args["count"] = n
+            steps += self.split_past(travel)
+            args = [a for a in args if a is not subject and a.prep != "past"]
+        if travel is not None:
             if pre is not None:
                 travel.args["pre"] = pre
-            steps += self.split_past(travel)
+                pre = None
             steps.append(travel)
-            if turn_dirs and len(steps) >= 2 and steps[-2].kind == "turn":
-                turn_only = self.turn_onto(steps[-2], travel, args)
-                if turn_only is not None:
-                    self.turn_only_first = TOWARD_TURN_ONLY_FIRST
-                    return (steps[:-2] + turn_only, steps) if TOWARD_TURN_ONLY_FIRST else (steps, steps[:-2] + turn_only)
-            if not turn_dirs and "toward" in travel.args \
-                    and not any(k in travel.args for k in ("count", "past", "direction")) \
-                    and ("until" not in travel.args or getattr(travel, "toward_goal", False)):
-                # "take the black path towards the brick intersection", "go towards the
-                # coat rack": often only the orientation, the distance comes next
-                atoms = travel.args["path"].atoms if "path" in travel.args else ()
-                face = Step("turn", {"until": View(tuple(dict.fromkeys(atoms + travel.args["toward"].atoms)))})
-                if pre is not None:
-                    face.args["pre"] = pre
-                if TOWARD_TURN_ONLY_FIRST:
-                    self.turn_only_first = True
-                    return [face], steps
-                return steps, [face]
+        d = Step("declare")
+        if f.pos is not None:
+            d.args["goal"] = f.pos
+        if pre is not None:
+            d.args["pre"] = pre
+        elif travel is None and args and not f.you:
+            v = self.view_from(args, {None, "at", "on", "in", "to"}, "pre")
+            if v is not None:
+                d.args["pre"] = v
+        steps.append(d)
+        return steps, None
+
+    # -- turn ------------------------------------------------------------------------
+    def turn_clause(self, c: _Clause):
+        if c.verb == "face" or not c.turn_dirs:
+            return self.face_clause(c)
+        return self.turn_direction_clause(c)
+
+    def face_clause(self, c: _Clause):
+        """"face the blue hall", "turn so that the wall is behind you", "face away from
+        the dead end": a turn until a view holds."""
+        f, steps, args = c.frame, c.steps, c.args
+        target = self.view_from(args, {None, "to", "toward", "so", "facing", "into", "onto", "along", "on"}, "face")
+        if c.verb == "turn" and target is None:
+            if any(d.dir == "back" for d in c.dirs):
+                steps.append(Step("turn", {"direction": "around"}))
+            elif c.rest and c.rest[0].verb in ("go", "follow", "take"):
+                pass  # "turn and walk down the brick": the travel's path settles the turn
+            elif not steps:   # "turn so that your back is to the wall" gave its step
+                self.drop(f.words)
             return steps, None
-        self.drop(f["words"])
+        away = self.away_view(args)
+        if target is None and away is not None and any(
+                a.prep == "away" and _is_np(a) and a.np.headcat == "PLACE"
+                and a.np.head in _BACK_TO_PLACE for a in args):
+            # "face away from the dead end": the way out, the end's wall behind
+            target = View((("sees", "path", "front"), ("sees", "wall", "back")))
+            away = None if not any(at[1].startswith(("obj(", "floor(")) for at in away.atoms) else away
+        if target is None and away is None:
+            self.drop(f.words)
+            return steps, None
+        s = Step("turn", {"until": target} if target is not None else {})
+        if away is not None:
+            s.args["away"] = away
+        if c.turn_dirs:
+            s.args = {"direction": c.turn_dirs[0].dir, "post": target}
+        if c.pre is not None:
+            s.args["pre"] = c.pre
+        steps.append(s)
+        return steps, None
+
+    def turn_direction_clause(self, c: _Clause):
+        """"turn left", "at the second intersection turn right", "turn left to face the
+        lamp" (a second reading also travels along what it faces: "turn left onto the
+        blue hall")."""
+        f, steps, args, pre = c.frame, c.steps, c.args, c.pre
+        variant = None
+        s = Step("turn", {"direction": c.turn_dirs[0].dir})
+        if pre is not None:
+            s.args["pre"] = pre
+            n = self.pre_count(c.pre_args + f.args)
+            if n:
+                s.args["count"] = n
+        post = self.view_from(args, {"to", "toward", "so", "facing", "into", "onto"}, "post")
+        if post is not None:
+            s.args["post"] = post
+        steps.append(s)
+        travel_args = [a for a in args if a.prep in ("into", "onto", "along", "down", "on")]
+        if post is not None and travel_args:
+            path = self.view_from(travel_args, {"into", "onto", "along", "on"}, "path")
+            if path is not None:
+                variant = [Step("turn", {k: v for k, v in s.args.items() if k != "post"}),
+                           Step("travel", {"path": path})]
+        for extra in c.turn_dirs[1:]:
+            steps.append(Step("turn", {"direction": extra.dir}))
+        return steps, variant
+
+    def take_turn_clause(self, c: _Clause):
+        """"take the second left", "take a right onto the blue path", "left": travel to
+        the N-th side path, turn, and travel on when the clause says how far."""
+        f, steps, args, pre = c.frame, c.steps, c.args, c.pre
+        variant = None
+        d = c.turn_dirs[0]
+        n = d.ord or d.num
+        if n and n > 0:
+            steps.append(Step("travel", {"count": n, "until": View((("sees", "path", d.dir),))}))
+            if pre is not None:
+                steps[-1].args["pre"] = pre
+                pre = None
+        s = Step("turn", {"direction": d.dir})
+        if pre is not None:
+            s.args["pre"] = pre
+        steps.append(s)
+        travel = self.travel(f, args, [x for x in c.dirs if x is not d]) if args or f.times or f.end else None
+        if travel is not None:
+            steps.append(travel)
+            turn_only = self.turn_onto(s, travel)
+            if turn_only is not None:
+                self.turn_only_first = True
+                return steps[:-2] + turn_only, steps
+        elif not n:
+            variant = steps[:-1] + [Step("turn", dict(s.args)), Step("travel", {})]
+        return steps, variant
+
+    # -- travel ----------------------------------------------------------------------
+    def travel_clause(self, c: _Clause):
+        """"go down the blue hall to the lamp", "go left onto the red brick", "take the
+        black path towards the brick intersection" (a first reading only faces it)."""
+        f, steps, args, pre, turn_dirs = c.frame, c.steps, c.args, c.pre, c.turn_dirs
+        if c.verb == "place" and not args and not c.dirs:
+            if not steps:
+                self.drop(f.words)
+            return steps, None
+        if c.verb is None and not args and not f.times and not c.dirs and not f.end:
+            self.drop(f.words)
+            return steps, None
+        if turn_dirs:
+            # "go left onto the red brick": turn that way, then travel
+            s = Step("turn", {"direction": turn_dirs[0].dir})
+            if pre is not None:
+                s.args["pre"] = pre
+                pre = None
+            steps.append(s)
+        travel = self.travel(f, args, c.dirs)
+        if pre is not None:
+            travel.args["pre"] = pre
+        steps += self.split_past(travel)
+        steps.append(travel)
+        if turn_dirs and len(steps) >= 2 and steps[-2].kind == "turn":
+            turn_only = self.turn_onto(steps[-2], travel)
+            if turn_only is not None:
+                self.turn_only_first = True
+                return steps[:-2] + turn_only, steps
+        if not turn_dirs and "toward" in travel.args \
+                and not any(k in travel.args for k in ("count", "past", "direction")) \
+                and ("until" not in travel.args or travel.toward_goal):
+            # "take the black path towards the brick intersection", "go towards the
+            # coat rack": often only the orientation, the distance comes next
+            atoms = travel.args["path"].atoms if "path" in travel.args else ()
+            face = Step("turn", {"until": View(tuple(dict.fromkeys(atoms + travel.args["toward"].atoms)))})
+            if pre is not None:
+                face.args["pre"] = pre
+            self.turn_only_first = True
+            return [face], steps
         return steps, None
 
     @staticmethod
-    def turn_onto(turn: Step, travel: Step, args: list[dict]) -> list[Step] | None:
+    def turn_onto(turn: Step, travel: Step) -> list[Step] | None:
         """"take a right onto the blue path", "go left onto the red brick" with no end
         given: the reading that only turns (so that the path is in front), the distance
         coming in the next sentence; None when the travel has an end of its own.  (Also
@@ -494,177 +564,174 @@ class _Builder:
         return [first]
 
     @staticmethod
-    def away_view(args: list[dict]) -> View | None:
+    def away_view(args: list[Arg]) -> View | None:
         """What should be behind after a turn: "away from the easel", and objects said
         to be at your back inside a description ("the hall with the end containing the
         easel at your back")."""
         atoms = []
         for a in args:
-            np = a["np"]
-            if np.get("kind") != "np":
+            np = a.np
+            if np.kind != "np":
                 continue
-            if a["prep"] == "away":
+            if a.prep == "away":
                 v = view_of(np, "away")
                 if v is not None:
                     atoms.extend(v.atoms)
-                elif np["headcat"] == "PLACE" and np["head"] in _BACK_TO_PLACE:
+                elif np.headcat == "PLACE" and np.head in _BACK_TO_PLACE:
                     atoms.append(("sees", "wall", "back"))
-            for w in [np] + np.get("with", []):
-                if w.get("kind") == "np" and w.get("where") == "back" and not w.get("neg"):
-                    atoms.extend(("sees", f"obj({o})", "ahead") for o in w["objs"])
-        return View(tuple(dict.fromkeys(atoms))) if atoms else None
+            for w in [np] + np.attached:
+                if w.kind == "np" and w.where == "back" and not w.neg:
+                    atoms.extend(("sees", f"obj({o})", "ahead") for o in w.objs)
+        return _view(atoms)
 
     @staticmethod
-    def fragment_travel(f: dict, args: list[dict]) -> bool:
+    def fragment_travel(f: ClauseFrame, args: list[Arg]) -> bool:
         """A verb-less, be-less clause that names a path and where it goes ("yellow hall
         to blue hall", "down the grassy hall till you hit the yellow hall", "till you get
         to a grey hall" continuing the last sentence): the travel's verb is left unsaid.
         A description needs "is/should be" ("the blue hall is to your left") or names no
         goal, so it stays a verify."""
-        if f["be"] or f["decl"] or f["pos"] is not None or f.get("bare_num") is not None:
+        if f.be or f.decl or f.pos is not None or f.bare_num is not None:
             return False
-        nps = [a for a in args if a["np"].get("kind") == "np"]
-        if not nps or not any(a["prep"] in _UNTIL | {"along"} for a in nps):
+        nps = [a for a in args if _is_np(a)]
+        if not nps or not any(a.prep in _UNTIL | {"along"} for a in nps):
             return False
         for a in nps:
-            np = a["np"]
-            if a["prep"] not in (None, "along", "on", "until", "to", "into", "onto", "toward", "past"):
+            np = a.np
+            if a.prep not in (None, "along", "on", "until", "to", "into", "onto", "toward", "past"):
                 return False
-            if a["prep"] is None and (np["headcat"] not in ("PATH", "FLOOR", "FLOORN")
-                                      or np["objs"] or np.get("where")):
+            if a.prep is None and (np.headcat not in ("PATH", "FLOOR", "FLOORN")
+                                   or np.objs or np.where):
                 return False   # "the chair to the left of the hall": a description
         return True
 
     @staticmethod
-    def place_ahead(args: list[dict]) -> dict | None:
+    def place_ahead(args: list[Arg]) -> Arg | None:
         """The subject of "X is position N" when X names a place further on: counted or
         ordered ("the next intersection", "one section down") or the hall's end."""
         for a in args:
-            np = a["np"]
-            if a["prep"] is not None or np.get("kind") != "np":
+            np = a.np
+            if a.prep is not None or np.kind != "np":
                 continue
-            if np["headcat"] == "PLACE" and np["head"] == "end":
+            if np.headcat == "PLACE" and np.head == "end":
                 return a
-            if np["headcat"] in ("PLACE", "UNIT") and np["head"] not in ("wall", "place") \
-                    and (np.get("ord") or np.get("num")) and (np.get("ord") or 0) >= 0:
+            if np.headcat in ("PLACE", "UNIT") and np.head not in ("wall", "place") \
+                    and (np.ord or np.num) and (np.ord or 0) >= 0:
                 return a
             return None
         return None
 
-    def has_goal(self, args: list[dict]) -> bool:
-        return any(a["prep"] in _UNTIL | {"at"} for a in args)
+    def has_goal(self, args: list[Arg]) -> bool:
+        return any(a.prep in _UNTIL | {"at"} for a in args)
 
-    def pre_count(self, args: list[dict]) -> int | None:
+    def pre_count(self, args: list[Arg]) -> int | None:
         for a in args:
-            if a["prep"] in _PRE and a["np"].get("kind") == "np":
-                n = a["np"].get("ord")
+            if a.prep in _PRE and _is_np(a):
+                n = a.np.ord
                 if n and n > 1:
                     return n
         return None
 
-    def view_from(self, args: list[dict], preps: set, role: str) -> View | None:
+    def view_from(self, args: list[Arg], preps: set, role: str) -> View | None:
         atoms = []
         for a in args:
-            if a["prep"] in preps:
-                v = view_of(a["np"], role)
+            if a.prep in preps:
+                v = view_of(a.np, role)
                 if v is not None:
                     atoms.extend(v.atoms)
-                elif a["np"].get("kind") == "np":
-                    self.drop(a["np"]["words"]) if a["np"]["headcat"] not in ("PATH", "UNIT") else None
-        return View(tuple(dict.fromkeys(atoms))) if atoms else None
+                elif _is_np(a) and a.np.headcat not in ("PATH", "UNIT"):
+                    self.drop(a.np.words)
+        return _view(atoms)
 
-    def verify_view(self, args: list[dict], f: dict) -> View | None:
+    def verify_view(self, args: list[Arg], dirs: list[DirPhrase], verb: str | None) -> View | None:
         atoms = []
-        def is_np(a):
-            return a["np"].get("kind") == "np"
         # "two segments farther down the hall", "straight ahead", "at the end of the hall":
         # the thing described is down the corridor, not here
-        far = any(is_np(a) and a["np"]["headcat"] == "UNIT" for a in args) \
-            or any(d["dir"] == "forward" for d in f["dirs"]) \
-            or any(a["prep"] == "along" and is_np(a) and a["np"]["headcat"] == "PATH" for a in args) \
-            or any(is_np(a) and a["np"].get("where") == "front" for a in args)
-        at_end = [a for a in args if a["prep"] in _PRE and is_np(a) and a["np"]["head"] == "end"
-                  and a["np"]["headcat"] == "PLACE"]
-        off = any(a["np"].get("where") in ("left", "right", "back", "side") for a in args)
+        far = any(_is_np(a) and a.np.headcat == "UNIT" for a in args) \
+            or any(d.dir == "forward" for d in dirs) \
+            or any(a.prep == "along" and _is_np(a) and a.np.headcat == "PATH" for a in args) \
+            or any(_is_np(a) and a.np.where == "front" for a in args)
+        at_end = [a for a in args if a.prep in _PRE and _is_np(a) and a.np.head == "end"
+                  and a.np.headcat == "PLACE"]
+        off = any(a.np.where in ("left", "right", "back", "side") for a in args)
         # "one block away from an easel", "one intersection past the lamp": the object is
         # elsewhere, a check here would mislead
-        off = off or any(a["prep"] in ("past", "after", "before", "away", "from") or
-                         (is_np(a) and a["np"].get("ord"))
+        off = off or any(a.prep in ("past", "after", "before", "away", "from") or
+                         (_is_np(a) and a.np.ord)
                          for a in args)
         for a in args:
-            if off and is_np(a) and a["np"]["objs"]:
+            if off and _is_np(a) and a.np.objs:
                 continue  # "the bench ... should be to your left": an object off to the side is not a Where
-            if is_np(a) and a["np"]["headcat"] == "UNIT":
+            if _is_np(a) and a.np.headcat == "UNIT":
                 continue
-            if (far or at_end) and is_np(a):
-                if a in at_end:
+            if (far or at_end) and _is_np(a):
+                if any(a is e for e in at_end):
                     continue  # "at the end of the hall there is a chair": seen ahead, from afar
-                v = view_of(a["np"], "far" if far else "toward")
+                v = view_of(a.np, "far" if far else "toward")
                 if v is not None:
                     atoms.extend(v.atoms)
                 continue
             # "you should see an easel": seen down the corridor; "there is an easel here": here
-            role = "face" if a["prep"] == "facing" else "see" if f["verb"] == "see" else "verify"
-            v = view_of(a["np"], role)
+            role = "face" if a.prep == "facing" else "see" if verb == "see" else "verify"
+            v = view_of(a.np, role)
             if v is not None:
                 atoms.extend(v.atoms)
-        return View(tuple(dict.fromkeys(atoms))) if atoms else None
+        return _view(atoms)
 
-    def travel(self, f: dict, args: list[dict], dirs: list[dict]) -> Step:
+    def travel(self, f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase]) -> Step:
         s = Step("travel")
-        if any(d["dir"] == "back" for d in dirs):
+        if any(d.dir == "back" for d in dirs):
             s.args["direction"] = "back"
-        distance = f["times"]
+        distance = f.times
         until_atoms, count = [], None
         toward_goal = []   # until atoms that come only from "towards the X intersection"
         for a in args:
-            np, prep = a["np"], a["prep"]
-            if np.get("kind") != "np":
+            np, prep = a.np, a.prep
+            if np.kind != "np":
                 continue
-            if np["headcat"] == "UNIT" and prep in (None, "for", "along"):
+            if np.headcat == "UNIT" and prep in (None, "for", "along"):
                 distance = _count_of(np) or 1
                 continue
-            if prep is None and np["headcat"] == "PATH" and (np.get("num") or np.get("ord")) and not np["floors"]:
+            if prep is None and np.headcat == "PATH" and (np.num or np.ord) and not np.floors:
                 # "move two alleys": the N-th side path
                 count = _count_of(np)
                 until_atoms.append(("sees", "path", _where(np, "side")))
                 continue
-            if prep in _UNTIL and np["headcat"] == "PLACE" and np["head"] == "end" and not np["floors"] \
-                    and not np["objs"] and np.get("with") \
-                    and all(w.get("kind") == "np" and w["headcat"] in ("PATH", "FLOORN", "FLOOR") for w in np["with"]):
+            if prep in _UNTIL and np.headcat == "PLACE" and np.head == "end" and not np.floors \
+                    and not np.objs and np.attached \
+                    and all(w.kind == "np" and w.headcat in ("PATH", "FLOORN", "FLOOR") for w in np.attached):
                 # "to the end of the blue hall": the hall named is the one travelled, to its end
-                hall = dict(np["with"][0], where=None)
-                hall["with"] = list(np["with"][1:])
+                hall = replace(np.attached[0], where=None, attached=list(np.attached[1:]))
                 v = view_of(hall, "path")
                 if v is not None and "path" not in s.args:
                     s.args["path"] = v
                 until_atoms.append(("sees", "end", "here"))
                 continue
-            if prep in _UNTIL or (prep is None and f["verb"] == "reach"):
-                if np["headcat"] == "PATH" and not np["floors"] and not np["pics"] and not np.get("with") \
-                        and not np.get("ord") and np.get("where") is None:
+            if prep in _UNTIL or (prep is None and f.verb == "reach"):
+                if np.headcat == "PATH" and not np.floors and not np.pics and not np.attached \
+                        and not np.ord and np.where is None:
                     if prep in ("into", "onto"):
                         continue
                     until_atoms.append(("sees", "end", "here"))  # "to the end of the hall" / "to the hall's end"
                     continue
-                role = "path" if prep in ("onto", "into") and np["headcat"] in ("PATH", "FLOORN", "FLOOR") else "until"
+                role = "path" if prep in ("onto", "into") and np.headcat in ("PATH", "FLOORN", "FLOOR") else "until"
                 v = view_of(np, role)
                 if v is None:
-                    self.drop(np["words"])
+                    self.drop(np.words)
                     continue
                 if role == "path":
                     s.args["path"] = v
                     continue
                 until_atoms.extend(v.atoms)
-                n = np.get("ord")
+                n = np.ord
                 if n and n > 0:
                     count = n
             elif prep in ("along", "on", None, "from"):
                 v = view_of(np, "path")
                 if v is not None and prep != "from":
                     s.args["path"] = v
-                elif v is None and np["headcat"] not in ("PATH",):
-                    self.drop(np["words"])
+                elif v is None and np.headcat not in ("PATH",):
+                    self.drop(np.words)
             elif prep == "past":
                 v = view_of(np, "past")
                 if v is not None:
@@ -673,8 +740,8 @@ class _Builder:
                 v = view_of(np, "toward")
                 if v is not None:
                     s.args["toward"] = v
-                if np["headcat"] == "PLACE" and np["head"] in ("intersection", "corner", "tee") \
-                        and (np["floors"] or np.get("with")) and f["verb"] in ("take", "follow", "go"):
+                if np.headcat == "PLACE" and np.head in ("intersection", "corner", "tee") \
+                        and (np.floors or np.attached) and f.verb in ("take", "follow", "go"):
                     # "take the wood path towards the red brick intersection": a place named
                     # by its crossing path is where the travel goes ("once here, ...")
                     u = view_of(np, "until")
@@ -690,13 +757,10 @@ class _Builder:
                 if v is not None:
                     s.args["post"] = v
             else:
-                self.drop(f"{prep} {np['words']}")
-        if f["end"] and not until_atoms:
+                self.drop(f"{prep} {np.words}")
+        if f.end and not until_atoms:
             until_atoms.append(("sees", "end", "here"))
-        if any(a["prep"] is not None and a["np"].get("kind") == "pron" and a["prep"] in _UNTIL for a in args) and not until_atoms:
-            pass  # "move to it": the referent is not resolved; the planner decides the distance
-        view = View(tuple(dict.fromkeys(until_atoms))) if until_atoms else None
-        #: the travel's end is only the place it goes towards: a turn-only reading remains
+        view = _view(until_atoms)
         s.toward_goal = bool(toward_goal) and len(toward_goal) == len(until_atoms)
         if distance and not count:
             s.args["count"] = distance
