@@ -32,17 +32,20 @@ import shutil
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
-from . import PROJECT_ROOT
+from . import LEXICON_DIR, PROJECT_ROOT
 from .atomic import write_bytes
 from .errors import MarcoError
 
 #: bump to invalidate every entry when the stored value's format changes
 CACHE_FORMAT = 1
 ENV_VAR = "MARCO_ASP_CACHE"
-DEFAULT_DIR = ".marco-cache"
+#: the cache's folder under the user's cache folder ($XDG_CACHE_HOME, else ~/.cache)
+CACHE_NAME = "marco-asp"
 
-#: files whose contents are the language front end's version (text -> facts)
-FRONT_END_GLOBS = ("lexicon/**/*.yaml", "marco_asp/language/**/*.py")
+#: files whose contents are the language front end's version (text -> facts): the code
+#: under the package root, the lexicon wherever it lives (checkout or installed wheel)
+FRONT_END_GLOBS = ("marco_asp/language/**/*.py",)
+LEXICON_GLOBS = ("**/*.yaml",)
 #: the Python side of a run after the facts: map facts, solving, executing, scoring
 ENGINE_GLOBS = ("marco_asp/world_facts.py", "marco_asp/planner.py", "marco_asp/executor.py",
                 "marco_asp/checker.py", "marco_asp/simulator.py", "marco_asp/maps.py",
@@ -71,7 +74,17 @@ def tree_digest(globs: Iterable[str], root: str | Path = PROJECT_ROOT) -> str:
 @functools.lru_cache(maxsize=None)
 def front_end_version() -> str:
     """Hash of lexicon/*.yaml and marco_asp/language/*.py (fixed for the life of a process)."""
-    return tree_digest(FRONT_END_GLOBS)
+    return front_end_digest(PROJECT_ROOT, LEXICON_DIR)
+
+
+def front_end_digest(root: str | Path, lexicon_dir: str | Path) -> str:
+    """One hash over the front end's code under ``root`` and the lexicon files in
+    ``lexicon_dir`` (a separate folder: inside the package in a wheel, beside it in a
+    checkout)."""
+    h = hashlib.sha256()
+    h.update(tree_digest(FRONT_END_GLOBS, root).encode())
+    h.update(tree_digest(LEXICON_GLOBS, lexicon_dir).encode())
+    return h.hexdigest()
 
 
 @functools.lru_cache(maxsize=None)
@@ -107,7 +120,7 @@ def _canonical(value):
 class ResultCache:
     """Results on disk, one JSON file per key."""
 
-    def __init__(self, directory: str | Path = DEFAULT_DIR):
+    def __init__(self, directory: str | Path):
         self.directory = Path(directory)
 
     def __repr__(self) -> str:
@@ -175,10 +188,19 @@ class ResultCache:
                 shutil.rmtree(sub, ignore_errors=True)
 
 
+def default_cache_dir() -> Path:
+    """The user's cache folder for marco-asp: ``$XDG_CACHE_HOME/marco-asp``, else
+    ``~/.cache/marco-asp`` (never the folder the command happens to run from)."""
+    base = os.environ.get("XDG_CACHE_HOME", "").strip()
+    # the XDG spec: a relative $XDG_CACHE_HOME is invalid and to be ignored
+    root = Path(base) if base and Path(base).is_absolute() else Path.home() / ".cache"
+    return root / CACHE_NAME
+
+
 def default_cache() -> ResultCache | None:
     """The cache the followers use: ``$MARCO_ASP_CACHE`` (a directory, or "off" for none),
-    else ``.marco-cache`` in the working directory."""
+    else :func:`default_cache_dir`."""
     value = os.environ.get(ENV_VAR, "").strip()
     if value.lower() in ("off", "0", "no", "none", "false"):
         return None
-    return ResultCache(value or DEFAULT_DIR)
+    return ResultCache(value or default_cache_dir())

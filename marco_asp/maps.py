@@ -254,13 +254,41 @@ def load_xml_map(path: str | Path) -> Map:
 
 
 def load_map(path: str | Path) -> Map:
-    """Read a map file by its suffix: .yaml/.yml (project format) or .xml (SAIL)."""
+    """Read a map file by its suffix: .yaml/.yml (project format) or .xml (SAIL).
+
+    A bare name that is no file here ("demo") is one of the maps shipped with the
+    package (``maps/``, inside the wheel too), so ``--map demo`` works from any folder.
+    """
+    path = shipped_map(path) or path
     suffix = Path(path).suffix.lower()
+    if not suffix and not Path(path).exists():
+        raise MapError(f"{path}: no such map file, nor a shipped map"
+                       f" (shipped: {', '.join(shipped_map_names())})")
     if suffix in (".yaml", ".yml"):
         return load_yaml_map(path)
     if suffix == ".xml":
         return load_xml_map(path)
     raise MapError(f"{path}: unknown map format (want .yaml, .yml or .xml)")
+
+
+def shipped_map(name: str | Path) -> Path | None:
+    """The shipped map file called ``name`` (no folder, no suffix), unless ``name`` is
+    an existing file of the working directory; else None."""
+    from . import MAPS_DIR
+
+    text = str(name)
+    if not text or Path(text).exists() or Path(text).suffix or "/" in text or "\\" in text:
+        return None
+    for cand in (f"{text}.yaml", f"{text.lower()}.yaml"):
+        if (MAPS_DIR / cand).is_file():
+            return MAPS_DIR / cand
+    return None
+
+
+def shipped_map_names() -> list[str]:
+    from . import MAPS_DIR
+
+    return sorted(p.stem for p in MAPS_DIR.glob("*.yaml"))
 
 
 def find_map(name: str, maps_dir: str | Path) -> Map:

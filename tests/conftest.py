@@ -7,12 +7,27 @@ being skipped silently, since every developer machine and CI has it.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 CORPUS_DIR = REPO_ROOT.parent / "shared" / "corpus"
+
+
+@pytest.fixture(scope="session", autouse=True)
+def private_cache(tmp_path_factory):
+    """Every test (and every command a test runs in a subprocess) caches results in a
+    temporary folder, never in the user's real cache folder."""
+    folder = tmp_path_factory.mktemp("marco-asp-cache")
+    saved = os.environ.get("MARCO_ASP_CACHE")
+    os.environ["MARCO_ASP_CACHE"] = str(folder)
+    yield folder
+    if saved is None:
+        os.environ.pop("MARCO_ASP_CACHE", None)
+    else:
+        os.environ["MARCO_ASP_CACHE"] = saved
 
 
 @pytest.fixture(scope="session")

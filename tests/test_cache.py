@@ -98,15 +98,21 @@ def test_front_end_version_follows_lexicon_and_language_files(tmp_path, monkeypa
     lex = tmp_path / "lexicon" / "floors.yaml"
     lex.write_text("blue: [blue, navy]\n")
     (tmp_path / "marco_asp" / "language" / "parse.py").write_text("X = 1\n")
-    v1 = cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path)
-    assert v1 == cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path)
+    def version():
+        return cache_mod.front_end_digest(tmp_path, tmp_path / "lexicon")
+
+    v1 = version()
+    assert v1 == version()
     lex.write_text("blue: [blue, navy, azure]\n")
-    assert cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path) != v1
+    assert version() != v1
+    (tmp_path / "marco_asp" / "language" / "parse.py").write_text("X = 2\n")
+    v2 = version()
+    assert v2 != v1
     # an unrelated file does not count
     (tmp_path / "notes.txt").write_text("hello")
-    v2 = cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path)
+    v3 = version()
     (tmp_path / "notes.txt").write_text("changed")
-    assert cache_mod.tree_digest(cache_mod.FRONT_END_GLOBS, tmp_path) == v2
+    assert version() == v3
 
 
 def test_get_put_clear_roundtrip(tmp_path):
@@ -169,7 +175,11 @@ def test_default_cache_honours_environment(tmp_path, monkeypatch):
     c = default_cache()
     assert c is not None and c.directory == tmp_path / "c"
     monkeypatch.delenv("MARCO_ASP_CACHE")
-    assert default_cache().directory == Path(".marco-cache")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert default_cache().directory == tmp_path / "xdg" / "marco-asp"
+    monkeypatch.delenv("XDG_CACHE_HOME")
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert default_cache().directory == tmp_path / "home" / ".cache" / "marco-asp"
 
 
 def test_editing_a_shipped_module_via_rules_dir_recomputes_only_variants_using_it(tmp_path):

@@ -16,10 +16,10 @@ from pathlib import Path
 
 import yaml
 
+from .. import LEXICON_DIR
 from ..errors import MarcoError
 from .text import digit_value, tokenize
 
-LEXICON_DIR = Path(__file__).resolve().parents[2] / "lexicon"
 #: files in lookup priority: when one phrase has senses in several files, the first wins
 #: unless a context rule in :func:`tag` says otherwise
 FILE_ORDER = ("conditions", "directions", "numbers", "verbs", "objects", "floors",
