@@ -37,6 +37,7 @@ COMMANDS = {
     "render": "render",
     "import-map": "import_map",
     "train-crf": "train_crf",
+    "compare-front-ends": "compare_front_ends",
 }
 
 

@@ -165,3 +165,28 @@ def test_rule_baseline_reads_sides_ordinals_and_a_final_landmark():
                                                           ("TRAVEL_UNTIL", "walk to the lamp")]
     # "end" three tokens before "left": go to the end, then turn onto the left
     assert spans("go to the end and turn left") == [("TAKE_LEFT", "turn left")]
+
+
+def test_exact_and_overlap_match():
+    from marco_asp.crf.measures import match_scores
+
+    ref = bio(8, [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 3, 8)])
+    pred = bio(8, [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 4, 8), ("FACE", 2, 3)])
+    s = match_scores([(ref, pred)])
+    assert s["exact"]["precision"] == pytest.approx(1 / 3) and s["exact"]["recall"] == 0.5
+    assert s["overlap"]["precision"] == pytest.approx(2 / 3) and s["overlap"]["recall"] == 1.0
+
+
+@pytest.mark.parametrize("text, action, end", [
+    ("walk past the lamp", "TRAVEL_UNTIL", MZ),            # just past L (2,0): Z
+    ("walk forward two alleys", "TRAVEL_UNTIL", MZ),       # side halls at B and Z
+    ("walk to the second intersection", "TRAVEL_UNTIL", MZ),
+    ("walk forward two blocks to the lamp", "TRAVEL_COUNT", (2, 0)),
+    ("walk to the end of the hall", "TRAVEL_END", (5, 0)),
+])
+def test_label_arguments_come_from_the_chunk(text, action, end):
+    toks = sentence_tokens(text)
+    labels = bio(len(toks), [(action, 0, len(toks))])
+    facts = TaggedText([TaggedSentence(1, "", toks, [(labels, 0)])]).facts()
+    plan = Planner(comb()).solve(facts, Pose(MA, 90))
+    assert plan.final == Pose(end, 90)

@@ -156,9 +156,11 @@ def _travel_label(toks, action: GoldAction, m: Map | None) -> str:
         x, y, h = action.end
         if m.neighbour((x, y), h) is None:
             return "TRAVEL_END"
-    from .instructions import _landmark, _split_goal
+    from .instructions import _landmark, _split_goal, _split_past
 
-    if _landmark(_split_goal(toks)[1], facing=False) is not None:
+    rest, passed = _split_past(toks)
+    if _landmark(_split_goal(rest)[1], facing=False) is not None or \
+            _landmark(passed, facing=False) is not None:
         return "TRAVEL_UNTIL"
     if n == action.arg:
         return "TRAVEL_COUNT"

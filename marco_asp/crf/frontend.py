@@ -22,7 +22,10 @@ from .tokens import Tok, sentence_tokens, text_sentences
 
 #: reading cost per nat of CRF score below the best labelling
 COST_PER_NAT = 2
-NBEST = 10
+#: at most this many labellings per sentence, none costing more than MAX_COST (15 nats
+#: below the best: e^-15 as likely); grounding grows with every reading kept
+NBEST = 5
+MAX_COST = 30
 FRONT_ENDS = ("grammar", "crf", "baseline")
 
 
@@ -77,7 +80,10 @@ def distinct(tokens: list[Tok], scored, n: int = NBEST) -> list[tuple[list[str],
         if key in seen:
             continue
         seen.add(key)
-        out.append((labels, int(round(COST_PER_NAT * (best - score)))))
+        cost = int(round(COST_PER_NAT * (best - score)))
+        if cost > MAX_COST:
+            break
+        out.append((labels, cost))
         if len(out) >= n:
             break
     return out

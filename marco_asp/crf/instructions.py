@@ -12,7 +12,8 @@ arguments come from its own tokens:
   else in any direction; in front when facing), pictures, and kinds of place
   (intersection, corner, dead end, T, end); a bare hall ("the second alley") is a
   place where a side path opens;
-* a *path* is a floor named before that word ("down the red brick hall until ...").
+* a *path* is a floor named before that word ("down the red brick hall until ...");
+* a landmark after "past" (up to the next until-like word) is passed on the way.
 """
 
 from __future__ import annotations
@@ -102,9 +103,37 @@ def _path(toks: list[Tok]) -> View | None:
     return View(floors) if floors else None
 
 
+def _split_past(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
+    """(the chunk without its "past X" phrase, the tokens of X): "past" up to the next
+    until-like word or the chunk's end."""
+    start = next((i for i, t in enumerate(toks) if (t.cat, t.concept) == ("PREP", "past")), None)
+    if start is None:
+        return toks, []
+    end = next((i for i in range(start + 1, len(toks)) if (toks[i].cat, toks[i].concept)
+                in _GOAL_WORDS), len(toks))
+    return toks[:start] + toks[end:], toks[start + 1:end]
+
+
+def _until_count(toks: list[Tok]) -> int | None:
+    """"the second intersection", "two alleys": an ordinal, or a number before a hall or
+    a kind of place, counts the places where the view holds (a number of segments,
+    "two blocks to the lamp", does not)."""
+    for i, t in enumerate(toks):
+        nxt = toks[i + 1] if i + 1 < len(toks) else None
+        if t.cat == "ORD" or (t.cat == "NUM" and nxt is not None and nxt.cat in ("PATH", "PLACE")):
+            n = _count([t])
+            if n:
+                return n
+    return None
+
+
 def _travel(toks: list[Tok], action: str) -> Step:
-    before, after = _split_goal(toks)
     step = Step("travel")
+    toks, passed = _split_past(toks)
+    past = _landmark(passed, facing=False)
+    if past is not None:
+        step.args["past"] = past
+    before, after = _split_goal(toks)
     path = _path(before if before or action == "TRAVEL_UNTIL" else toks)
     if path is not None:
         step.args["path"] = path
@@ -116,9 +145,7 @@ def _travel(toks: list[Tok], action: str) -> Step:
         view = _landmark(after, facing=False)
         if view is not None:
             step.args["until"] = view
-            # "the second intersection": an ordinal counts the places where the view
-            # holds (a number of segments, "two blocks to the lamp", does not)
-            n = _count([t for t in toks if t.cat == "ORD"])
+            n = _until_count(toks)
             if n and n > 1:
                 step.args["count"] = n
     return step

@@ -113,6 +113,8 @@ class AspFollower(Follower):
             "inferred": [f"{st.term}:{st.inferred}" for st in plan.steps if st.inferred],
             "warnings": list(parsed.warnings),
             "cost": plan.cost,
+            # sentence -> the reading chosen (a tagger's labelling: which of its n best)
+            "chosen": {str(k): v for k, v in sorted(plan.chosen.items())},
             "ground_ms": round(plan.ground_ms, 2),
             "solve_ms": round(plan.solve_ms, 2),
         }

@@ -1,0 +1,51 @@
+"""``marco-asp compare-front-ends``: the grammar, the CRF and the rule baseline in one table."""
+
+from __future__ import annotations
+
+HELP = ("train the CRF on one development map, test on the other (both ways), and table it"
+        " against the rule grammar and the rule baseline")
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("corpus", metavar="CORPUS", help="the corpus folder (with sail/)")
+    parser.add_argument("--jobs", type=int, default=None, metavar="N",
+                        help="parallel worker processes (default: number of cores)")
+    parser.add_argument("--limit", type=int, default=None, metavar="N",
+                        help="only the first N instructions of each file (quick runs)")
+    parser.add_argument("--store", metavar="DIR",
+                        help="keep the models and every evaluation report in DIR (and reuse"
+                             " reports already there with the same options)")
+    parser.add_argument("--without-ablation", action="store_true", dest="without_ablation",
+                        help="full rules only: leave out the explicit-only runs (the"
+                             " '+inference' figures)")
+    parser.add_argument("--json", metavar="PATH", help="write the table's figures as JSON")
+    parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
+
+
+def run(args) -> int:
+    import json
+    import sys
+    from pathlib import Path
+
+    from ..atomic import write_text
+    from ..crf.compare import compare, format_markdown, format_text
+    from ..errors import MarcoError
+
+    if args.jobs is not None and args.jobs < 1:
+        raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
+    for out in (args.json, args.markdown):
+        if out and not Path(out).resolve().parent.is_dir():
+            raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
+
+    def progress(msg: str) -> None:
+        print(f"compare-front-ends: {msg}", file=sys.stderr, flush=True)
+
+    variants = ("full",) if args.without_ablation else ("full", "explicit_only")
+    result = compare(args.corpus, jobs=args.jobs, limit=args.limit, store=args.store,
+                     progress=progress, variants=variants)
+    print(format_text(result), end="")
+    if args.json:
+        write_text(args.json, json.dumps(result, indent=1) + "\n")
+    if args.markdown:
+        write_text(args.markdown, format_markdown(result))
+    return 0

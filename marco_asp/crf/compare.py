@@ -1,0 +1,237 @@
+"""The three front ends in one table: the rule grammar, the CRF tagger, the rule baseline.
+
+For each development map as the test map, the CRF is trained on the *other* map
+(Grid -> L, L -> Grid: what it makes of a map it was not trained on is its real
+figure), and every front end is measured on the test map:
+
+* **exact / overlap match** (Shimizu & Haas's chunk F1) against the derived labels of
+  the test map's single sentences whose labels are consistent with their gold path
+  (the "annotated" set); for the CRF, the labelling the map-constrained decoding
+  chose (from the run starting at the segment's own heading); the baseline marks no
+  chunk starts of its own, so only its overlap is given (as in their Table 4); the
+  grammar does not label tokens;
+* **follow-through**: on the same sentences, the share reaching the gold segment's
+  final place, started from the segment's own pose;
+* **single-sentence and paragraph success** by the corpus README's protocol (all
+  sentences and paragraphs of the test map), each with the full rule set and with
+  explicit actions only: the difference is what implicit-action inference adds.
+
+The taggers solve paragraphs sentence by sentence (``stepwise``; a joint solve over n
+labellings of every sentence was too slow here); the grammar keeps its joint solve.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+from pathlib import Path
+
+from ..errors import MarcoError
+
+MAPS = ("grid", "l")
+FRONT_ENDS = ("grammar", "crf", "baseline")
+VARIANTS = ("full", "explicit_only")
+
+
+def _files(corpus: Path) -> tuple[dict, dict, Path]:
+    sail = corpus / "sail" if (corpus / "sail").is_dir() else corpus
+    maps = sail / "maps"
+    singles = {m: sail / f"SingleSentence.{m}.xml" for m in MAPS}
+    paragraphs = {m: sail / f"Paragraph.{m}.xml" for m in MAPS}
+    for f in [*singles.values(), *paragraphs.values(), maps]:
+        if not f.exists():
+            raise MarcoError(f"{f}: not found (want the corpus folder with sail/)")
+    return singles, paragraphs, maps
+
+
+def derived_sets(singles: dict, maps: Path, limit=None, progress=print) -> dict:
+    """Per map: the labelled sentences and the ids whose labels fit their gold path."""
+    from ..maps import find_map
+    from ..planner import Planner
+    from .derive import consistent, labelled_corpus
+
+    out = {}
+    for m in MAPS:
+        data = labelled_corpus([singles[m]], maps)
+        if limit is not None:
+            data = data[:limit]
+        planner = Planner(find_map(m, maps))
+        ok = {d.instruction.id for d in data
+              if consistent(planner, d.tokens, d.labels, d.instruction.path)}
+        progress(f"{m}: derived labels of {len(data)} sentences, {len(ok)} consistent "
+                 "with their gold path")
+        out[m] = {"data": data, "consistent": ok}
+    return out
+
+
+def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, progress):
+    from ..evaluation import evaluate_files, report_json
+
+    saved = store / f"{name}.json" if store else None
+    if saved and saved.exists():
+        report = json.loads(saved.read_text())
+        if report.get("options") == options:
+            progress(f"{name}: reusing {saved}")
+            return report
+    progress(f"{name}: evaluating")
+    report = evaluate_files([str(path)], str(maps), follower="asp", options=options,
+                            jobs=jobs, limit=limit, progress=False)
+    if saved:
+        from ..atomic import write_text
+
+        write_text(saved, report_json(report))
+    return report
+
+
+def _other(m: str) -> str:
+    return next(x for x in MAPS if x != m)
+
+
+def _success(report) -> float:
+    return next(r["success"] for r in report["summary"] if r["map"] == "all")
+
+
+def _own_start_runs(report, data) -> dict:
+    """id -> the run started from the segment's own pose (derive.start_pose)."""
+    from .derive import start_pose
+
+    paths = {d.instruction.id: d.instruction.path for d in data}
+    out = {}
+    for it in report["items"]:
+        if it["id"] not in paths:
+            continue
+        h = start_pose(paths[it["id"]]).heading
+        out[it["id"]] = next((r for r in it["runs"] if r["start"][2] == h), it["runs"][0])
+    return out
+
+
+def compare(corpus, jobs=None, limit=None, store=None, progress=print,
+            variants=VARIANTS) -> dict:
+    from .frontend import CrfFrontEnd
+    from .baseline import baseline_labels
+    from .measures import match_scores
+    from .model import train
+
+    corpus = Path(corpus)
+    singles, paragraphs, maps = _files(corpus)
+    store = Path(store) if store else None
+    if store:
+        store.mkdir(parents=True, exist_ok=True)
+    sets = derived_sets(singles, maps, limit, progress)
+    model_dir = store or Path(tempfile.mkdtemp(prefix="marco-crf-"))
+    models = {}
+    for m in MAPS:
+        models[m] = model_dir / f"crf-{m}.crfsuite"
+        train(((d.tokens, d.labels) for d in sets[m]["data"]), models[m])
+        progress(f"trained the CRF on {m}: {models[m]}")
+    def options(fe: str, test: str, variant: str, task: str) -> dict:
+        opts = {} if fe == "grammar" else {"front_end": fe}
+        if fe == "crf":
+            opts["crf_model"] = str(models[_other(test)])
+        opts["variant"] = variant
+        if task == "paragraph" and fe != "grammar":
+            opts["mode"] = "stepwise"
+        return opts
+
+    # every full-rules run first, so that the main figures come before the ablation's
+    reports = {}
+    for variant in variants:
+        for test in ("l", "grid"):
+            for fe in FRONT_ENDS:
+                for task, files in (("single", singles), ("paragraph", paragraphs)):
+                    name = f"{fe}-{test}-{task}-{variant}"
+                    reports[name] = _evaluate(files[test], maps, options(fe, test, variant, task),
+                                              jobs, limit, store, name, progress)
+    rows = []
+    for test in ("l", "grid"):
+        data = sets[test]["data"]
+        ok = sets[test]["consistent"]
+        annotated = [d for d in data if d.instruction.id in ok]
+        for fe in FRONT_ENDS:
+            row = {"test_map": test, "front_end": fe,
+                   "trained_on": _other(test) if fe == "crf" else None,
+                   "annotated": len(annotated), "sentences": len(data)}
+            for variant in VARIANTS:
+                for task in ("single", "paragraph"):
+                    rep = reports.get(f"{fe}-{test}-{task}-{variant}")
+                    row[f"{task}_{variant}"] = _success(rep) if rep else None
+            runs = _own_start_runs(reports[f"{fe}-{test}-single-full"], annotated)
+            reached = [tuple(runs[d.instruction.id]["final"][:2]) == tuple(d.instruction.path[-1][:2])
+                       for d in annotated]
+            row["follow_through"] = sum(reached) / len(reached) if reached else 0.0
+            if fe == "crf":
+                tagger = CrfFrontEnd(models[_other(test)])
+                viterbi, decoded = [], []
+                for d in annotated:
+                    best = tagger.model.tag(d.tokens)
+                    viterbi.append((d.labels, best))
+                    r = runs[d.instruction.id]["details"].get("chosen", {}).get("1")
+                    cands = tagger.label(d.tokens)
+                    one_sentence = len(tagger.parse(d.instruction.text).sentences) == 1
+                    pick = cands[r - 1][0] if one_sentence and r and r <= len(cands) else best
+                    decoded.append((d.labels, pick))
+                row["match"] = match_scores(decoded)
+                row["match_viterbi"] = match_scores(viterbi)
+            elif fe == "baseline":
+                row["match"] = match_scores((d.labels, baseline_labels(d.tokens))
+                                            for d in annotated)
+                row["match"]["exact"] = None
+            rows.append(row)
+    consistency = {m: {"sentences": len(sets[m]["data"]), "consistent": len(sets[m]["consistent"])}
+                   for m in MAPS}
+    return {"consistency": consistency, "rows": rows, "limit": limit,
+            "variants": list(variants)}
+
+
+def _pct(x) -> str:
+    return "-" if x is None else f"{100 * x:.1f}%"
+
+
+def _gain(full, explicit) -> str:
+    if explicit is None:
+        return _pct(full)
+    return f"{_pct(full)} ({100 * (full - explicit):+.1f})"
+
+
+def table_rows(result: dict) -> tuple[list[str], list[list[str]]]:
+    header = ["test map", "front end", "exact F1", "overlap F1", "follow-through",
+              "single (+inference)", "paragraph (+inference)"]
+    body = []
+    for r in result["rows"]:
+        match = r.get("match") or {}
+        exact = match.get("exact")
+        overlap = match.get("overlap")
+        name = r["front_end"] + (f" (trained on {r['trained_on']})" if r["trained_on"] else "")
+        body.append([r["test_map"], name, _pct(exact["f1"]) if exact else "-",
+                     _pct(overlap["f1"]) if overlap else "-", _pct(r["follow_through"]),
+                     _gain(r["single_full"], r["single_explicit_only"]),
+                     _gain(r["paragraph_full"], r["paragraph_explicit_only"])])
+    return header, body
+
+
+def _notes(result: dict) -> list[str]:
+    c = result["consistency"]
+    lines = ["derived labels consistent with their gold path: "
+             + ", ".join(f"{m} {c[m]['consistent']}/{c[m]['sentences']}" for m in MAPS)
+             + " (match and follow-through are measured on these)",
+             "(+inference): full rules minus explicit actions only (variant explicit_only)"]
+    for r in result["rows"]:
+        if r.get("match_viterbi"):
+            v = r["match_viterbi"]
+            lines.append(f"{r['test_map']} crf without the map (Viterbi best): exact F1 "
+                         f"{_pct(v['exact']['f1'])}, overlap F1 {_pct(v['overlap']['f1'])}")
+    return lines
+
+
+def format_text(result: dict) -> str:
+    header, body = table_rows(result)
+    widths = [max(len(x) for x in col) for col in zip(header, *body)]
+    out = ["  ".join(c.ljust(w) for c, w in zip(line, widths)).rstrip() for line in [header] + body]
+    return "\n".join(out + [""] + _notes(result)) + "\n"
+
+
+def format_markdown(result: dict) -> str:
+    header, body = table_rows(result)
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(line) + " |" for line in body]
+    return "\n".join(out + [""] + [f"- {n}" for n in _notes(result)]) + "\n"
