@@ -190,3 +190,59 @@ def test_label_arguments_come_from_the_chunk(text, action, end):
     facts = TaggedText([TaggedSentence(1, "", toks, [(labels, 0)])]).facts()
     plan = Planner(comb()).solve(facts, Pose(MA, 90))
     assert plan.final == Pose(end, 90)
+
+
+_MAP_XML = """<map name="Tiny" xplus="90" xminus="270" yminus="0" yplus="180">
+  <node x="0" y="0" item="" /> <node x="1" y="0" item="lamp" /> <node x="2" y="0" item="" />
+  <node x="1" y="1" item="" />
+  <edge node1="0,0" node2="1,0" wall="" floor="blue" />
+  <edge node1="1,0" node2="2,0" wall="" floor="blue" />
+  <edge node1="1,0" node2="1,1" wall="" floor="wood" />
+</map>
+"""
+#  (0,0) --blue-- (1,0) lamp --blue-- (2,0)
+#                   | wood
+#                 (1,1)
+_SENTENCES = [("walk forward one block", "[(0, 0, 90), (1, 0, 90)]"),
+              ("turn right", "[(1, 0, 90), (1, 0, 180)]"),
+              ("go to the lamp and turn right", "[(0, 0, 90), (1, 0, 90), (1, 0, 180)]"),
+              ("walk forward two blocks", "[(0, 0, 90), (1, 0, 90), (2, 0, 90)]"),
+              ("turn left", "[(1, 1, 0), (1, 1, 270)]")]
+
+
+def test_train_crf_command_on_invented_sentences(tmp_path):
+    (tmp_path / "maps").mkdir()
+    (tmp_path / "maps" / "map-tiny.xml").write_text(_MAP_XML)
+    body = "".join(f'<example id="1-{i}" map="Tiny"><instruction filename="Cleaned-ABC_Tiny0_1_2_Dirs_1.txt">'
+                   f"{text}</instruction><path>{path}</path></example>\n"
+                   for i, (text, path) in enumerate(_SENTENCES, 1))
+    corpus = tmp_path / "SingleSentence.tiny.xml"
+    corpus.write_text(f"<examples>\n{body}</examples>\n")
+    out = tmp_path / "tiny.crfsuite"
+    run = subprocess.run([sys.executable, "-m", "marco_asp.cli", "train-crf", str(corpus),
+                          "-o", str(out)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert "trained on 5 sentences" in run.stdout and out.is_file()
+    toks = sentence_tokens("turn right")
+    assert chunks(CrfModel.load(out).tag(toks))[0].action == "TURN_RIGHT"
+    missing = subprocess.run([sys.executable, "-m", "marco_asp.cli", "train-crf", str(corpus),
+                              "-o", str(tmp_path / "no" / "m.crfsuite")], capture_output=True, text=True)
+    assert missing.returncode == 2 and "does not exist" in missing.stderr
+
+
+def test_compare_table_shows_every_front_end_and_what_inference_adds():
+    from marco_asp.crf.compare import format_text
+
+    m = {"exact": {"f1": 0.5}, "overlap": {"f1": 0.75}}
+    row = {"test_map": "l", "annotated": 1, "sentences": 2, "follow_through": 0.5,
+           "single_full": 0.6, "single_explicit_only": 0.5,
+           "paragraph_full": 0.3, "paragraph_explicit_only": 0.2}
+    result = {"consistency": {"grid": {"sentences": 2, "consistent": 1},
+                              "l": {"sentences": 2, "consistent": 1}},
+              "rows": [dict(row, front_end="grammar", trained_on=None),
+                       dict(row, front_end="crf", trained_on="grid", match=m, match_viterbi=m),
+                       dict(row, front_end="baseline", trained_on=None,
+                            match={"exact": None, "overlap": {"f1": 0.25}})]}
+    text = format_text(result)
+    assert "crf (trained on grid)" in text and "60.0% (+10.0)" in text and "25.0%" in text
+    assert "grid 1/2, l 1/2" in text
