@@ -246,3 +246,15 @@ def test_compare_table_shows_every_front_end_and_what_inference_adds():
     text = format_text(result)
     assert "crf (trained on grid)" in text and "60.0% (+10.0)" in text and "25.0%" in text
     assert "grid 1/2, l 1/2" in text
+
+
+@pytest.mark.parametrize("variant, end", [("full", Pose(MB, 180)),            # implicit travel to B
+                                          ("explicit_only", Pose(MA, 180))])  # turns where it is
+def test_ablation_variants_apply_to_a_tagging_front_end(variant, end):
+    from marco_asp.followers.asp import AspFollower
+
+    follower = AspFollower(front_end="baseline", variant=variant, cache=False)
+    planner = follower.planner(comb())
+    assert any(f.name == "crf_decode.lp" for f in planner.files)
+    outcome = follower.follow_text(planner, "turn right", Pose(MA, 90))
+    assert outcome.error is None and outcome.final == end
