@@ -13,8 +13,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--limit", type=int, default=None, metavar="N",
                         help="only the first N instructions of each file (quick runs)")
     parser.add_argument("--store", metavar="DIR",
-                        help="keep the models and every evaluation report in DIR (and reuse"
-                             " reports already there with the same options)")
+                        help="keep the models, the consistent-label sets and every evaluation"
+                             " report in DIR, and reuse what is already there (a report when"
+                             " its options match; delete DIR after changing the code)")
     parser.add_argument("--without-ablation", action="store_true", dest="without_ablation",
                         help="full rules only: leave out the explicit-only runs (the"
                              " '+inference' figures)")

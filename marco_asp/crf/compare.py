@@ -44,23 +44,56 @@ def _files(corpus: Path) -> tuple[dict, dict, Path]:
     return singles, paragraphs, maps
 
 
-def derived_sets(singles: dict, maps: Path, limit=None, progress=print) -> dict:
-    """Per map: the labelled sentences and the ids whose labels fit their gold path."""
+def _derivation_digest(singles: dict) -> str:
+    """What the derived labels and their consistency depend on: the derivation's code,
+    the rule modules, the lexicon and the corpus files."""
+    import hashlib
+
+    from .. import ASP_DIR, LEXICON_DIR
+
+    h = hashlib.sha256()
+    here = Path(__file__).parent
+    files = [here / f"{n}.py" for n in ("derive", "instructions", "inventory", "tokens")] + \
+        sorted(ASP_DIR.glob("*.lp")) + \
+        sorted(LEXICON_DIR.glob("*.yaml")) + [Path(singles[m]) for m in MAPS]
+    for f in files:
+        h.update(f.name.encode() + b"\0" + f.read_bytes())
+    return h.hexdigest()
+
+
+def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=None) -> dict:
+    """Per map: the labelled sentences and the ids whose labels fit their gold path
+    (kept in ``store``/consistent.json, reused while nothing they depend on changed)."""
     from ..maps import find_map
     from ..planner import Planner
     from .derive import consistent, labelled_corpus
 
+    saved = Path(store) / "consistent.json" if store else None
+    digest = _derivation_digest(singles)
+    known = {}
+    if saved and saved.exists():
+        data = json.loads(saved.read_text())
+        if data.get("digest") == digest and data.get("limit") == limit:
+            known = data["consistent"]
     out = {}
     for m in MAPS:
         data = labelled_corpus([singles[m]], maps)
         if limit is not None:
             data = data[:limit]
-        planner = Planner(find_map(m, maps))
-        ok = {d.instruction.id for d in data
-              if consistent(planner, d.tokens, d.labels, d.instruction.path)}
+        if m in known:
+            ok = set(known[m])
+        else:
+            planner = Planner(find_map(m, maps))
+            ok = {d.instruction.id for d in data
+                  if consistent(planner, d.tokens, d.labels, d.instruction.path)}
         progress(f"{m}: derived labels of {len(data)} sentences, {len(ok)} consistent "
                  "with their gold path")
         out[m] = {"data": data, "consistent": ok}
+    if saved:
+        from ..atomic import write_text
+
+        write_text(saved, json.dumps({"digest": digest, "limit": limit, "consistent":
+                                      {m: sorted(out[m]["consistent"]) for m in MAPS}}) + "\n")
     return out
 
 
@@ -117,11 +150,15 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
     store = Path(store) if store else None
     if store:
         store.mkdir(parents=True, exist_ok=True)
-    sets = derived_sets(singles, maps, limit, progress)
+    sets = derived_sets(singles, maps, limit, progress, store)
     model_dir = store or Path(tempfile.mkdtemp(prefix="marco-crf-"))
     models = {}
     for m in MAPS:
         models[m] = model_dir / f"crf-{m}.crfsuite"
+        if store and models[m].exists():
+            # the stored runs were made with this very model file
+            progress(f"reusing the CRF trained on {m}: {models[m]}")
+            continue
         train(((d.tokens, d.labels) for d in sets[m]["data"]), models[m])
         progress(f"trained the CRF on {m}: {models[m]}")
     def options(fe: str, test: str, variant: str, task: str) -> dict:
