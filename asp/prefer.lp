@@ -7,6 +7,11 @@ Models:  first, the least cost of what the plan fails to honour plus what it had
          (fewest segments travelled), then the fewest turns.
 Reads:   penalty/3, chosen/2, reading/3, travel_dist/2, impl/6, fin/6.
 Defines: turned(K,Phase) (a phase of K changes heading); optimisation statements.
+
+The levels, as `follow` names the cost vector (highest priority first):
+level 2 penalty: what the plan fails to honour or had to infer, plus reading costs
+level 1 distance: segments travelled
+level 0 turns: phases that change heading
 *%
 
 #minimize { W@2,K,C : penalty(K,C,W) }.

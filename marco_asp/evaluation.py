@@ -156,29 +156,48 @@ def _load(paths, maps_dir, limit) -> tuple[list[Instruction], dict[str, Map]]:
     return instructions, maps
 
 
-class _Progress:
-    """A one-line progress counter on stderr (only when asked, i.e. on a terminal)."""
+#: seconds between two progress lines when stderr is not a terminal (a log, CI)
+PROGRESS_EVERY_S = 30.0
 
-    def __init__(self, total: int, enabled: bool):
-        self.total, self.done, self.enabled = total, 0, enabled
-        self.t0 = time.monotonic()
-        self.last = 0.0
+
+class _Progress:
+    """Progress on stderr: a tqdm bar (count, rate, ETA) on a terminal; elsewhere (a
+    log file, CI) one line every :data:`PROGRESS_EVERY_S` seconds and one at the end."""
+
+    def __init__(self, total: int, enabled: bool, label: str = "evaluate"):
+        self.total, self.done, self.enabled, self.label = total, 0, enabled, label
+        self.t0 = self.last = time.monotonic()
+        self.bar = None
+        if enabled and sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc=label, unit="run", file=sys.stderr,
+                            dynamic_ncols=True, smoothing=0.1)
 
     def tick(self) -> None:
         self.done += 1
-        now = time.monotonic()
-        if self.enabled and (now - self.last > 0.1 or self.done == self.total):
-            self.last = now
-            width = 30
-            fill = int(width * self.done / max(self.total, 1))
-            sys.stderr.write(f"\revaluate [{'#' * fill}{'.' * (width - fill)}] "
-                             f"{self.done}/{self.total} runs {now - self.t0:.0f}s")
-            sys.stderr.flush()
+        if self.bar is not None:
+            self.bar.update(1)
+        elif self.enabled:
+            now = time.monotonic()
+            if now - self.last >= PROGRESS_EVERY_S or self.done == self.total:
+                self.last = now
+                sys.stderr.write(self.line(now - self.t0) + "\n")
+                sys.stderr.flush()
+
+    def line(self, elapsed: float) -> str:
+        from tqdm import tqdm
+
+        rate = self.done / elapsed if elapsed > 0 else 0.0
+        left = (self.total - self.done) / rate if rate > 0 else None
+        eta = tqdm.format_interval(left) if left is not None else "?"
+        return (f"{self.label}: {self.done}/{self.total} runs"
+                f" ({100 * self.done / max(self.total, 1):.0f}%), {rate:.2f} runs/s,"
+                f" {tqdm.format_interval(elapsed)} elapsed, ETA {eta}")
 
     def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
+        if self.bar is not None:
+            self.bar.close()
 
 
 def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None = None,
@@ -199,7 +218,7 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
     runs = [(i, h) for i, ins in enumerate(instructions) for h in start_headings(ins)]
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     jobs = min(jobs, max(1, len(runs)))
-    bar = _Progress(len(runs), sys.stderr.isatty() if progress is None else progress)
+    bar = _Progress(len(runs), True if progress is None else progress)
     results: dict[int, list[dict]] = {i: [] for i in range(len(instructions))}
     init_args = (follower, options, instructions, maps)
     try:
@@ -234,7 +253,10 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
             "gold_path": [list(p) for p in ins.path],
             "runs": item_runs,
         })
-    report = {"follower": follower, "options": options, "files": paths}
+    from .provenance import run_record
+
+    report = {"follower": follower, "options": options, "files": paths,
+              "run": run_record(follower, options)}
     report.update(summary_rows(items))
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}
     for task in TASKS:

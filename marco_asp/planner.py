@@ -103,28 +103,35 @@ def _module_text(path: Path) -> str:
     return text
 
 
-def _ground_program(parts: list[tuple[str, str]]) -> clingo.Control:
+def _ground_program(parts: list[tuple[str, str]], clingo_args=()) -> clingo.Control:
     """A Control with each (name, text) part added and the base program grounded."""
+    from .clingo_messages import culprit, explain
+
     msgs = _Messages()
-    ctl = clingo.Control(CLINGO_ARGS, logger=msgs, message_limit=20)
+    try:
+        ctl = clingo.Control(CLINGO_ARGS + list(clingo_args), logger=msgs, message_limit=20)
+    except RuntimeError as exc:
+        raise MarcoError(f"--clingo-arg {' '.join(clingo_args)}: clingo refuses it: {exc}") from None
     try:
         for name, text in parts:
             try:
                 ctl.add("base", [], text)
             except RuntimeError:
-                raise MarcoError(f"{name}: {msgs.first_error()}") from None
+                raise MarcoError(explain(msgs.lines, name)) from None
         ctl.ground([("base", [])])
     except RuntimeError:
-        raise MarcoError(f"grounding failed: {msgs.first_error()}") from None
+        raise MarcoError("grounding failed: "
+                         + explain(msgs.lines, culprit(parts, list(clingo_args)))) from None
     return ctl
 
 
-def static_facts(m: Map, files: list[Path]) -> str:
+def static_facts(m: Map, files: list[Path], clingo_args=()) -> str:
     """The atoms of the static modules over the map, as facts (cached)."""
     facts = map_facts(m)
-    key = hashlib.sha256((facts + content_hash(files)).encode()).hexdigest()
+    key = hashlib.sha256("\0".join([facts, content_hash(files), *clingo_args]).encode()).hexdigest()
     if key not in _STATIC_CACHE:
-        ctl = _ground_program([("map facts", facts)] + [(str(f), _module_text(f)) for f in files])
+        ctl = _ground_program([("map facts", facts)] + [(str(f), _module_text(f)) for f in files],
+                              clingo_args)
         atoms: list[str] = []
         with ctl.solve(yield_=True) as handle:
             for model in handle:
@@ -166,14 +173,16 @@ class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
     def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
-                 time_limit: float = 10.0, ground_cache: int = 8):
+                 time_limit: float = 10.0, ground_cache: int = 8, clingo_args=()):
         self.map = m
+        #: options passed through to clingo (--clingo-arg), after the planner's own
+        self.clingo_args = tuple(clingo_args or ())
         self.files = module_files(variant, tuple(without or ()), rules_dir)
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         self.time_limit = time_limit
         self.rules_hash = content_hash(self.files)
-        self._static = static_facts(m, self.static_files)
+        self._static = static_facts(m, self.static_files, self.clingo_args)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache
 
@@ -187,7 +196,7 @@ class Planner:
         parts = [("static facts", self._static), ("instruction facts", facts),
                  ("start", f"#external start({place_term(place)},H) : heading(H).\n")]
         parts += [(str(f), _module_text(f)) for f in self.dynamic_files]
-        ctl = _ground_program(parts)
+        ctl = _ground_program(parts, self.clingo_args)
         ms = (time.perf_counter() - t0) * 1000
         self._grounded[key] = (ctl, ms)
         while len(self._grounded) > self._ground_cache:

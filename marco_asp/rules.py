@@ -2,14 +2,18 @@
 
 A *variant* is a named set of modules, listed in ``asp/variants.yaml`` (users edit it).
 ``--without MODULE`` drops modules from the chosen variant; ``--rules DIR`` points at a
-folder of edited modules: a file there named like a shipped module replaces it, any
-other ``.lp`` file there is added to every variant, and a ``variants.yaml`` there adds
-or replaces variants.
+folder of edited modules: a file there named like a shipped module replaces it, and a
+``variants.yaml`` there adds or replaces variants (an entry ``full: {base: full, add:
+[mine]}`` extends the shipped ``full``).  Any other ``.lp`` file there must be named by
+that ``variants.yaml``: a file matching nothing is most often a misspelt module
+(``fuzy.lp``), so it is an error naming the nearest module, not a silent new module.
 """
 
 from __future__ import annotations
 
+import difflib
 import hashlib
+import re
 from pathlib import Path
 
 import yaml
@@ -35,38 +39,46 @@ def _read_variants(path: Path) -> dict:
 
 def load_variants(rules_dir: str | Path | None = None) -> dict[str, list[str]]:
     """Variant name -> ordered module names (file stems)."""
-    raw = _read_variants(ASP_DIR / "variants.yaml")
-    source = {name: ASP_DIR / "variants.yaml" for name in raw}
+    shipped_file = ASP_DIR / "variants.yaml"
+    layers = [(shipped_file, _read_variants(shipped_file))]
     if rules_dir is not None and (Path(rules_dir) / "variants.yaml").exists():
-        extra = _read_variants(Path(rules_dir) / "variants.yaml")
-        raw.update(extra)
-        source.update({name: Path(rules_dir) / "variants.yaml" for name in extra})
-    resolved: dict[str, list[str]] = {}
+        user_file = Path(rules_dir) / "variants.yaml"
+        layers.append((user_file, _read_variants(user_file)))
+    names = [n for _, raw in layers for n in raw]
+    resolved: dict[tuple[str, int], list[str]] = {}
 
-    def resolve(name: str, seen: tuple = ()) -> list[str]:
-        if name in resolved:
-            return resolved[name]
-        if name not in raw:
-            raise MarcoError(f"unknown variant '{name}' (known: {', '.join(sorted(raw))})")
-        if name in seen:
-            raise MarcoError(f"{source[name]}: variant '{name}' derives from itself")
+    def lookup(name: str, below: int) -> int:
+        """The top layer under ``below`` defining ``name``."""
+        for i in range(min(below, len(layers)) - 1, -1, -1):
+            if name in layers[i][1]:
+                return i
+        raise MarcoError(f"unknown variant '{name}' (known: {', '.join(sorted(set(names)))})")
+
+    def resolve(name: str, layer: int, seen: tuple = ()) -> list[str]:
+        if (name, layer) in resolved:
+            return resolved[(name, layer)]
+        source, raw = layers[layer]
+        if (name, layer) in seen:
+            raise MarcoError(f"{source}: variant '{name}' derives from itself")
         entry = raw[name] or {}
         if not isinstance(entry, dict):
-            raise MarcoError(f"{source[name]}: variant '{name}': want modules: [...] or base: NAME")
+            raise MarcoError(f"{source}: variant '{name}': want modules: [...] or base: NAME")
         if "modules" in entry:
             modules = list(entry["modules"] or [])
         elif "base" in entry:
-            modules = list(resolve(str(entry["base"]), seen + (name,)))
+            base = str(entry["base"])
+            # a user's entry naming its own name as base extends the shipped variant;
+            # any other base is the top definition (the user's, where there is one)
+            below = layer if base == name else len(layers)
+            modules = list(resolve(base, lookup(base, below), seen + ((name, layer),)))
         else:
-            raise MarcoError(f"{source[name]}: variant '{name}' has neither modules nor base")
+            raise MarcoError(f"{source}: variant '{name}' has neither modules nor base")
         modules += [m for m in entry.get("add", []) or [] if m not in modules]
         dropped = set(entry.get("without", []) or [])
-        resolved[name] = [m for m in modules if m not in dropped]
-        return resolved[name]
+        resolved[(name, layer)] = [m for m in modules if m not in dropped]
+        return resolved[(name, layer)]
 
-    for name in raw:
-        resolve(name)
-    return resolved
+    return {name: resolve(name, lookup(name, len(layers))) for name in dict.fromkeys(names)}
 
 
 def shipped_modules() -> list[str]:
@@ -80,15 +92,15 @@ def module_files(variant: str = "full", without=(), rules_dir: str | Path | None
         raise MarcoError(f"unknown variant '{variant}' (known: {', '.join(sorted(variants))})")
     modules = list(variants[variant])
     known = set(shipped_modules())
-    extra_files: list[Path] = []
     if rules_dir is not None:
         rdir = Path(rules_dir)
         if not rdir.is_dir():
             raise MarcoError(f"--rules {rdir}: not a folder")
+        listed = _all_variant_modules(rules_dir)
         for p in sorted(rdir.glob("*.lp")):
+            if p.stem not in known and p.stem not in listed:
+                raise MarcoError(unlisted_module_error(p, sorted(known)))
             known.add(p.stem)
-            if p.stem not in modules and p.stem not in _all_variant_modules(rules_dir):
-                extra_files.append(p)
     for name in without:
         if name not in known:
             raise MarcoError(f"--without {name}: no such module (known: {', '.join(sorted(known))})")
@@ -103,7 +115,70 @@ def module_files(variant: str = "full", without=(), rules_dir: str | Path | None
         if path is None:
             raise MarcoError(f"variant '{variant}': module '{name}' not found (no {name}.lp)")
         files.append(path)
-    return files + [p for p in extra_files if p.stem not in set(without)]
+    return files
+
+
+def unlisted_module_error(path: Path, modules: list[str]) -> str:
+    """One line for a rules-folder file that replaces no module and no variant names."""
+    close = difflib.get_close_matches(path.stem, modules, n=1, cutoff=0.6)
+    nearest = difflib.get_close_matches(path.stem, modules, n=1, cutoff=0.0)
+    hint = (f"; did you mean {close[0]}.lp?" if close
+            else f"; the nearest module is {nearest[0]}.lp" if nearest else "")
+    return (f"{path}: matches no rule module and is not listed in "
+            f"{path.parent / 'variants.yaml'}{hint} (a new module must be named by a variant"
+            f" there, e.g. 'full: {{base: full, add: [{path.stem}]}}')")
+
+
+def user_modules(files, rules_dir: str | Path | None) -> list[tuple[Path, str]]:
+    """(file, what it does) for each loaded module that came from the user's
+    ``--rules`` folder: "replaces asp/NAME.lp" or "new module"."""
+    if rules_dir is None:
+        return []
+    rdir = Path(rules_dir).resolve()
+    shipped = set(shipped_modules())
+    return [(Path(f), "replaces the shipped module" if Path(f).stem in shipped else "new module")
+            for f in files if Path(f).resolve().parent == rdir]
+
+
+def module_records(files, rules_dir: str | Path | None = None) -> list[dict]:
+    """What a run's JSON says about its rule modules: name, file, sha256, origin."""
+    mine = {Path(f) for f, _ in user_modules(files, rules_dir)}
+    return [{"module": Path(f).stem, "file": str(f),
+             "sha256": hashlib.sha256(Path(f).read_bytes()).hexdigest(),
+             "from": "rules folder" if Path(f) in mine else "shipped"} for f in files]
+
+
+#: a line of prefer.lp naming an optimisation level: "% level 2 penalty: ..."
+_LEVEL_LINE = re.compile(r"^\s*(?:%\s*)?level\s+(-?\d+)\s+([A-Za-z_]\w*)\s*:", re.M)
+
+
+def cost_levels(files) -> dict[int, str]:
+    """Optimisation level -> its name, from the "level N NAME:" lines of the loaded
+    modules' comments (asp/prefer.lp names its levels so)."""
+    levels: dict[int, str] = {}
+    for f in files:
+        text = Path(f).read_text(encoding="utf-8")
+        if "#minimize" in text or "#maximize" in text:
+            for m in _LEVEL_LINE.finditer(text):
+                levels.setdefault(int(m.group(1)), m.group(2))
+    return levels
+
+
+def named_cost(cost, files) -> list[tuple[str, int]]:
+    """clingo's cost vector (highest priority first) as (level name, value) pairs; a
+    level no module names is called "level N"; None when the counts do not match."""
+    levels = cost_levels(files)
+    if not cost:
+        return []
+    order = sorted(levels, reverse=True)
+    if len(order) != len(cost):
+        return [(f"level {i}", c) for i, c in zip(range(len(cost) - 1, -1, -1), cost)]
+    return [(levels[lv], c) for lv, c in zip(order, cost)]
+
+
+def cost_text(cost, files) -> str:
+    """"penalty 0, distance 4, turns 1" for clingo's cost [0, 4, 1]."""
+    return ", ".join(f"{name} {value}" for name, value in named_cost(cost, files))
 
 
 def _all_variant_modules(rules_dir) -> set[str]:

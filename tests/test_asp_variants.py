@@ -97,11 +97,15 @@ def test_a_module_in_the_rules_folder_replaces_the_shipped_one(tmp_path):
     assert Planner(cross(), without=STRICT, rules_dir=tmp_path).solve(TURN_LEFT, start).final == Pose(CX, 90)
 
 
-def test_a_new_module_in_the_rules_folder_is_added(tmp_path):
+def test_a_new_module_in_the_rules_folder_is_added_where_its_variants_file_says(tmp_path):
     # a new module forbidding to end facing west: the left turn from 0 is then skipped
     (tmp_path / "never_west.lp").write_text(":- final(_,270).\n", encoding="utf-8")
+    # the user's full extends the shipped full (a base naming its own name)
+    (tmp_path / "variants.yaml").write_text("full:\n  base: full\n  add: [never_west]\n",
+                                            encoding="utf-8")
     files = module_files("full", rules_dir=tmp_path)
     assert stems(files) == FULL + ["never_west"]
+    # the shipped variants derived from full see the user's full
     assert stems(module_files("explicit_only", rules_dir=tmp_path))[-1] == "never_west"
     plan = Planner(cross(), without=STRICT, rules_dir=tmp_path).solve(TURN_LEFT, Pose(CX, 0))
     assert plan.final == Pose(CX, 0) and plan.steps[0].skipped
@@ -109,7 +113,49 @@ def test_a_new_module_in_the_rules_folder_is_added(tmp_path):
 
 def test_a_new_module_can_be_left_out_again(tmp_path):
     (tmp_path / "never_west.lp").write_text(":- final(_,270).\n", encoding="utf-8")
+    (tmp_path / "variants.yaml").write_text("full:\n  base: full\n  add: [never_west]\n",
+                                            encoding="utf-8")
     assert stems(module_files("full", ("never_west",), rules_dir=tmp_path)) == FULL
+
+
+def test_a_file_naming_no_module_is_one_error_naming_the_nearest(tmp_path):
+    # "fuzy.lp" is a misspelt fuzzy.lp, not a new module
+    (tmp_path / "fuzy.lp").write_text((ASP_DIR / "fuzzy.lp").read_text(), encoding="utf-8")
+    with pytest.raises(MarcoError) as err:
+        module_files("full", rules_dir=tmp_path)
+    message = str(err.value)
+    assert "\n" not in message
+    assert "fuzy.lp: matches no rule module" in message and "did you mean fuzzy.lp?" in message
+
+
+def test_user_modules_say_what_came_from_the_rules_folder(tmp_path):
+    from marco_asp.rules import module_records, user_modules
+
+    shutil.copy(ASP_DIR / "prefer.lp", tmp_path / "prefer.lp")
+    files = module_files("full", rules_dir=tmp_path)
+    assert [(f.name, what) for f, what in user_modules(files, tmp_path)] == [
+        ("prefer.lp", "replaces the shipped module")]
+    records = {r["module"]: r for r in module_records(files, tmp_path)}
+    assert records["prefer"]["from"] == "rules folder" and records["steps"]["from"] == "shipped"
+    assert len(records["steps"]["sha256"]) == 64
+
+
+def test_an_unsafe_variable_names_the_file_line_and_variable(tmp_path):
+    text = (ASP_DIR / "fuzzy.lp").read_text(encoding="utf-8")
+    line = text.count("\n") + 1
+    (tmp_path / "fuzzy.lp").write_text(text + "odd(X) :- not seat(X).\n", encoding="utf-8")
+    with pytest.raises(MarcoError) as err:
+        Planner(cross(), rules_dir=tmp_path).solve(TURN_LEFT, Pose(CX, 0))
+    message = str(err.value)
+    assert f"{tmp_path / 'fuzzy.lp'}:{line}:" in message
+    assert "unsafe variables" in message and "'X' is unsafe" in message
+    assert "<block>" not in message and "#inc_base" not in message
+
+
+def test_clingo_options_pass_through():
+    assert Planner(cross(), clingo_args=["--seed=3"]).solve(TURN_LEFT, Pose(CX, 0)).ok
+    with pytest.raises(MarcoError, match="clingo"):
+        Planner(cross(), clingo_args=["--no-such-option"]).solve(TURN_LEFT, Pose(CX, 0))
 
 
 def test_a_copied_static_module_is_used_too(tmp_path):

@@ -53,3 +53,97 @@ def test_help_documents_the_exit_codes(capsys):
         main(["follow", "--help"])
     out = capsys.readouterr().out
     assert "exit status:" in out and "  2  bad input" in out
+
+
+# -- follow, parse, view: streams, JSON, exit codes --------------------------------
+
+TEXT = "Go down the blue hall to the lamp and turn left. This is position 4."
+
+
+def run_cli(capsys, *args):
+    rc = main(list(args))
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def test_follow_json_on_stdout_records_the_run(capsys):
+    import json
+
+    rc, out, err = run_cli(capsys, "follow", "--map", "demo", "--start", "1", "--heading", "270",
+                           TEXT, "--json", "-")
+    assert rc == 0, err
+    record = json.loads(out)  # stdout holds the JSON alone
+    run = record["run"]
+    assert run["variant"] == "full" and run["mode"] == "joint" and run["time_limit"] == 10.0
+    assert run["version"] == marco_asp.__version__
+    assert {m["module"] for m in run["modules"]} >= {"steps", "prefer"}
+    assert all(len(m["sha256"]) == 64 for m in run["modules"])
+    assert record["outcome"]["final"] == [3, 0, 180] and record["outcome"]["declared"]
+    assert record["plan"]["cost_by_level"] == {"penalty": 0, "distance": 4, "turns": 1}
+    assert "plan (optimal, cost penalty 0, distance 4, turns 1)" in err
+
+
+def test_follow_names_the_cost_levels_and_sends_notes_to_stderr(capsys):
+    rc, out, err = run_cli(capsys, "follow", "--map", "demo", "--start", "1", TEXT)
+    assert rc == 0
+    assert out.startswith("plan (optimal, cost penalty 0, distance 4, turns 1):")
+    assert "start heading unknown" in err and "start heading unknown" not in out
+
+
+def test_follow_an_empty_text_exits_1_with_one_line(capsys, monkeypatch):
+    import io
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("\n"))
+    rc, out, err = run_cli(capsys, "follow", "--map", "demo", "--start", "1", "-")
+    assert rc == 1 and out == ""
+    assert err.strip().splitlines() == ["marco-asp: nothing to follow: the text is empty"]
+
+
+def test_follow_without_steps_is_nothing_to_follow(capsys):
+    rc, out, err = run_cli(capsys, "follow", "--map", "demo", "--start", "1", "--heading", "270",
+                           "--without", "steps", TEXT)
+    assert rc == 1 and "nothing to follow" in err
+
+
+def test_follow_a_bad_map_exits_2(capsys, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("just a string\n")
+    rc, out, err = run_cli(capsys, "follow", "--map", str(bad), "--start", "1", TEXT)
+    assert rc == 2 and out == "" and str(bad) in err and err.count("\n") == 1
+
+
+def test_follow_says_which_modules_came_from_the_rules_folder(capsys, tmp_path):
+    import shutil
+
+    shutil.copy(marco_asp.ASP_DIR / "prefer.lp", tmp_path / "prefer.lp")
+    rc, out, err = run_cli(capsys, "follow", "--map", "demo", "--start", "1", "--heading", "270",
+                           "--rules", str(tmp_path), TEXT)
+    assert rc == 0
+    assert "prefer.lp (replaces the shipped module)" in err
+
+
+def test_parse_json_on_stdout_and_stdin_text(capsys, monkeypatch):
+    import io
+    import json
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("go two blocks and turn left\n"))
+    rc, out, err = run_cli(capsys, "parse", "-", "--json", "-")
+    assert rc == 0
+    record = json.loads(out)
+    assert record["sentences"][0]["readings"][0]["steps"] == ["travel 2 segments", "turn left"]
+    assert "count(" in record["facts"]
+
+
+def test_parse_of_nothing_exits_1(capsys):
+    rc, out, err = run_cli(capsys, "parse", "")
+    assert rc == 1 and "nothing to follow" in err
+
+
+def test_view_json(capsys):
+    import json
+
+    rc, out, err = run_cli(capsys, "view", "--map", "demo", "--at", "1", "--heading", "270",
+                           "--json", "-")
+    assert rc == 0
+    record = json.loads(out)
+    assert record["position"] == 1 and record["places"][0]["place"] == [7, 0]

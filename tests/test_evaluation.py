@@ -131,7 +131,7 @@ def test_report_keys(small_files, maps_dir):
     singles, paragraphs = small_files
     report = evaluate_files([singles, paragraphs], maps_dir, follower="gold",
                             options={"mode": "joint"}, jobs=1)
-    assert list(report) == ["follower", "options", "files", "summary", "by_director",
+    assert list(report) == ["follower", "options", "files", "run", "summary", "by_director",
                             "by_rating", "timing", "items"]
     assert report["follower"] == "gold" and report["options"] == {"mode": "joint"}
     assert report["files"] == [str(singles), str(paragraphs)]
@@ -272,3 +272,24 @@ def test_cli_report_into_missing_folder(small_files, maps_dir, tmp_path, capsys)
                  "--json", str(tmp_path / "nowhere" / "r.json")])
     assert code == 2
     assert "nowhere" in capsys.readouterr().err
+
+
+def test_progress_off_a_terminal_is_a_periodic_line_with_rate_and_eta(small_files, maps_dir,
+                                                                      capsys, monkeypatch):
+    import marco_asp.evaluation as evaluation
+
+    monkeypatch.setattr(evaluation, "PROGRESS_EVERY_S", 0.0)
+    singles, _ = small_files
+    evaluate_files([singles], maps_dir, jobs=1)  # progress by default, stderr not a terminal
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == 9 and lines[0].startswith("evaluate: 1/9 runs (11%)")
+    assert all("runs/s" in line and "ETA" in line for line in lines)
+
+
+def test_evaluate_defaults_to_the_asp_follower_and_has_no_cache_option():
+    from marco_asp.cli import build_parser
+    from marco_asp.commands.evaluate import follower_options
+
+    args = build_parser().parse_args(["evaluate", "x.xml", "--maps", ".", "--no-cache"])
+    assert args.follower == "asp"
+    assert follower_options(args) == {"cache": False}

@@ -6,8 +6,10 @@ HELP = "run the language front end over corpus files and report its coverage"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("files", nargs="+", metavar="FILE", help="SAIL XML or Oracle corpus files")
-    parser.add_argument("--json", metavar="PATH", help="also write the figures as JSON to PATH")
+    parser.add_argument("files", nargs="+", metavar="FILE",
+                        help="SAIL XML or Oracle corpus files ('-' reads one from stdin)")
+    parser.add_argument("--json", metavar="PATH",
+                        help="also write the figures as JSON to PATH ('-' for stdout)")
     parser.add_argument("--top", type=int, default=15, help="how many unknown words and gaps to list")
 
 
@@ -46,37 +48,33 @@ def _shape(sm) -> str:
 
 
 def run(args) -> int:
-    import json
-    import os
-    import tempfile
+    import sys
 
+    from .. import __version__
     from ..corpus import load_corpus
+    from ._input import corpus_paths, scratch_folder
+    from ._output import check_output_folder, write_json_output
 
+    check_output_folder("--json", args.json)
     texts = []
-    for path in args.files:
-        for ins in load_corpus(path):
-            texts.append(ins.text)
+    with scratch_folder() as scratch:
+        for path in corpus_paths(args.files, scratch):
+            for ins in load_corpus(path):
+                texts.append(ins.text)
     figures = measure(texts, args.top)
-    print(f"sentences: {figures['sentences']}")
-    print(f"with at least one compound action specification: {figures['with_cas']}")
-    print(f"coverage: {figures['coverage']:.4f}")
-    print("unknown words: " + (", ".join(f"{w} ({n})" for w, n in figures["unknown_words"].items()) or "none"))
-    print("most frequent dropped constituents:")
+    out = sys.stderr if args.json == "-" else sys.stdout
+    print(f"sentences: {figures['sentences']}", file=out)
+    print(f"with at least one compound action specification: {figures['with_cas']}", file=out)
+    print(f"coverage: {figures['coverage']:.4f}", file=out)
+    print("unknown words: " + (", ".join(f"{w} ({n})" for w, n in figures["unknown_words"].items())
+                               or "none"), file=out)
+    print("most frequent dropped constituents:", file=out)
     for g, n in figures["gaps"].items():
-        print(f"  {n:4d}  {g}")
-    print("most frequent shapes of skipped sentences:")
+        print(f"  {n:4d}  {g}", file=out)
+    print("most frequent shapes of skipped sentences:", file=out)
     for g, n in figures["skipped_shapes"].items():
-        print(f"  {n:4d}  {g}")
+        print(f"  {n:4d}  {g}", file=out)
     if args.json:
-        # write to a temporary file beside the target, then rename: never half-written
-        target = os.path.abspath(args.json)
-        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(target), prefix=".coverage-", suffix=".json")
-        try:
-            with os.fdopen(fd, "w") as fh:
-                json.dump(figures, fh, indent=2)
-            os.replace(tmp, target)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        write_json_output(args.json, {"version": __version__, "files": list(args.files),
+                                      **figures})
     return 0

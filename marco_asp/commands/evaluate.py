@@ -6,14 +6,16 @@ HELP = "score a follower on corpus files (SAIL .xml, Oracle .ccgsettrc) by the s
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("files", nargs="+", metavar="FILE", help="corpus files (.xml, .ccgsettrc)")
+    parser.add_argument("files", nargs="+", metavar="FILE",
+                        help="corpus files (.xml, .ccgsettrc; '-' reads one from stdin)")
     parser.add_argument("--maps", required=True, metavar="DIR",
                         help="folder with the maps (map-grid.xml, map-l.xml, ...)")
-    parser.add_argument("--follower", default="stay", metavar="NAME",
-                        help="stay, gold or asp (default: stay)")
+    parser.add_argument("--follower", default="asp", metavar="NAME",
+                        help="asp, stay or gold (default: asp)")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="parallel worker processes (default: number of cores)")
-    parser.add_argument("--json", metavar="PATH", help="write the full report as JSON")
+    parser.add_argument("--json", metavar="PATH",
+                        help="write the full report as JSON ('-' for stdout)")
     parser.add_argument("--markdown", metavar="PATH", help="write the tables as Markdown")
     parser.add_argument("--limit", type=int, default=None, metavar="N",
                         help="only the first N instructions of each file (quick runs)")
@@ -25,24 +27,32 @@ def add_arguments(parser) -> None:
     follower.add_argument("--mode", choices=("joint", "stepwise"), help="planning mode")
     follower.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
                           help="time limit per run")
+    follower.add_argument("--clingo-arg", action="append", metavar="ARG", dest="clingo_args",
+                          help="an option passed to clingo (repeatable)")
+    follower.add_argument("--no-cache", action="store_true", dest="no_cache",
+                          help="recompute every run (ignore and do not fill the result cache)")
 
 
 def follower_options(args) -> dict:
     """The follower options given on the command line (absent ones left out)."""
     options = {}
-    for key in ("variant", "without", "rules", "mode", "time_limit"):
+    for key in ("variant", "without", "rules", "mode", "time_limit", "clingo_args"):
         value = getattr(args, key, None)
         if value not in (None, [], ""):
             options[key] = value
+    if getattr(args, "no_cache", False):
+        options["cache"] = False
     return options
 
 
 def run(args) -> int:
+    import sys
     from pathlib import Path
 
     from ..errors import MarcoError
-    from ..evaluation import (evaluate_files, format_markdown, format_tables, report_json,
-                              write_atomic)
+    from ..evaluation import evaluate_files, format_markdown, format_tables, report_json
+    from ._input import corpus_paths, scratch_folder
+    from ._output import check_output_folder, write_text_atomic
 
     if not Path(args.maps).is_dir():
         raise MarcoError(f"--maps {args.maps}: no such folder")
@@ -50,15 +60,25 @@ def run(args) -> int:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.time_limit is not None and args.time_limit <= 0:
         raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
-    for out in (args.json, args.markdown):
-        # checked before the (possibly long) run, not after it
-        if out and not Path(out).resolve().parent.is_dir():
-            raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
-    report = evaluate_files(args.files, args.maps, follower=args.follower,
-                            options=follower_options(args), jobs=args.jobs, limit=args.limit)
-    print(format_tables(report))
+    # checked before the (possibly long) run, not after it
+    check_output_folder("--json", args.json)
+    check_output_folder("--markdown", args.markdown)
+    options = follower_options(args)
+    if args.follower == "asp":
+        from ..rules import module_files
+        from .follow import announce_user_modules
+
+        announce_user_modules(module_files(options.get("variant") or "full",
+                                           tuple(options.get("without") or ()), args.rules),
+                              args.rules)
+    with scratch_folder() as scratch:
+        report = evaluate_files(corpus_paths(args.files, scratch), args.maps,
+                                follower=args.follower, options=options, jobs=args.jobs,
+                                limit=args.limit)
+    # the tables are the result, unless stdout carries the JSON
+    print(format_tables(report), file=sys.stderr if "-" in (args.json, args.markdown) else sys.stdout)
     if args.json:
-        write_atomic(args.json, report_json(report))
+        write_text_atomic(args.json, report_json(report))
     if args.markdown:
-        write_atomic(args.markdown, format_markdown(report))
+        write_text_atomic(args.markdown, format_markdown(report))
     return 0

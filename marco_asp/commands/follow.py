@@ -5,9 +5,33 @@ from __future__ import annotations
 HELP = "follow a route instruction on a map: print the plan, the final pose and the goal"
 
 
+def _epilog() -> str:
+    from ..explain import MARKERS
+
+    lines = ["reading the plan:",
+             "  plan (optimal, cost penalty 0, distance 4, turns 1): the cost clingo minimised,"
+             " most important first",
+             "  (the levels of asp/prefer.lp): penalty = points for what the plan fails to honour"
+             " or had to infer",
+             "  (unmet conditions, implicit actions, relaxed or skipped steps) plus the readings'"
+             " costs; distance =",
+             "  segments travelled; turns = phases that change heading.",
+             "  Marks on a plan line:"]
+    lines += [f"    {mark:17s} {text}" for mark, text in MARKERS.items()]
+    lines += ["",
+              "output: the plan on stdout, notes and warnings on stderr; with --json - only the"
+              " JSON goes",
+              "to stdout, with --facts only the facts (the plan then goes to stderr)."]
+    return "\n".join(lines)
+
+
+EPILOG = _epilog()
+
+
 def add_arguments(parser) -> None:
-    parser.add_argument("text", metavar="TEXT", help="the route instruction")
-    parser.add_argument("--map", required=True, metavar="MAP", help="map file (.yaml or SAIL .xml)")
+    parser.add_argument("text", metavar="TEXT", help="the route instruction ('-' reads stdin)")
+    parser.add_argument("--map", required=True, metavar="MAP",
+                        help="map file (.yaml or SAIL .xml) or a shipped map's name (demo)")
     parser.add_argument("--start", required=True, metavar="POS",
                         help="named position (4) or place (3,5)")
     parser.add_argument("--heading", type=int, choices=(0, 90, 180, 270),
@@ -21,31 +45,93 @@ def add_arguments(parser) -> None:
     parser.add_argument("--mode", choices=("joint", "stepwise"), default="joint")
     parser.add_argument("--time-limit", type=float, default=10.0, dest="time_limit",
                         metavar="SECONDS", help="time limit per solve (default 10)")
-    parser.add_argument("--facts", action="store_true", help="print the facts passed to clingo")
+    parser.add_argument("--clingo-arg", action="append", default=[], dest="clingo_args",
+                        metavar="ARG", help="an option passed to clingo, e.g."
+                        " --clingo-arg=--opt-strategy=bb (repeatable)")
+    parser.add_argument("--facts", action="store_true",
+                        help="print the facts passed to clingo (on stdout; the plan goes to"
+                             " stderr)")
+    parser.add_argument("--json", metavar="PATH",
+                        help="write the run as JSON to PATH ('-' for stdout)")
     parser.add_argument("--render", metavar="OUT.svg", help="draw the walk on the map")
 
 
+def note(text: str) -> None:
+    import sys
+
+    print(text, file=sys.stderr)
+
+
+def announce_user_modules(files, rules_dir) -> None:
+    """Say on stderr which loaded modules came from the user's --rules folder."""
+    from ..rules import user_modules
+
+    mine = user_modules(files, rules_dir)
+    if rules_dir is not None:
+        note(f"note: --rules {rules_dir}: " + (", ".join(f"{f.name} ({what})" for f, what in mine)
+                                              or "no module of this variant comes from there"))
+
+
 def run(args) -> int:
+    import sys
+
+    from ..errors import MarcoError
     from ..followers.asp import AspFollower, _parse, plan_lines
     from ..maps import load_map
+    from ..provenance import run_record
+    from ..rules import cost_text, named_cost
     from ..simulator import Pose
+    from ._input import text_argument
+    from ._output import check_output_folder, write_json_output, write_text_atomic
 
+    if args.time_limit <= 0:
+        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
+    check_output_folder("--json", args.json)
+    check_output_folder("--render", args.render)
+    text = text_argument(args.text)
     m = load_map(args.map)
     place = m.resolve_place(args.start)
-    follower = AspFollower(variant=args.variant, without=args.without, rules=args.rules,
-                           mode=args.mode, time_limit=args.time_limit, cache=False)
+    options = {"variant": args.variant, "without": args.without, "rules": args.rules,
+               "mode": args.mode, "time_limit": args.time_limit,
+               "clingo_args": args.clingo_args, "cache": False}
+    follower = AspFollower(**options)
     planner = follower.planner(m)
-    parsed = _parse(args.text)
+    announce_user_modules(planner.files, args.rules)
+    # stdout carries one thing: the JSON (--json -), else the facts (--facts), else the plan
+    out = sys.stderr if args.json == "-" or args.facts else sys.stdout
+
+    def say(line: str = "") -> None:
+        print(line, file=out)
+
+    record = {"run": run_record("asp", options), "map": m.name, "map_file": m.source,
+              "text": text, "start": {"place": list(place), "heading": args.heading}}
+
+    def finish(rc: int, **fields) -> int:
+        record.update(fields)
+        record["exit_status"] = rc
+        if args.json:
+            write_json_output(args.json, record)
+        return rc
+
+    parsed = _parse(text)
     for warning in parsed.warnings:
-        print(f"note: {warning}")
+        note(f"note: {warning}")
     if args.facts:
         from ..world_facts import map_facts
 
-        print("% facts passed to clingo: the instruction facts (docs/facts.md) ...")
-        print(parsed.facts().rstrip())
-        print("% ... the start pose, start(P,H), an external set per start heading, and the map")
-        print("% facts, from which world.lp and perception.lp are grounded once per map")
-        print(map_facts(m).rstrip())
+        facts_out = sys.stderr if args.json == "-" else sys.stdout
+        print("% facts passed to clingo: the instruction facts (docs/facts.md) ...", file=facts_out)
+        print(parsed.facts().rstrip(), file=facts_out)
+        print("% ... the start pose, start(P,H), an external set per start heading, and the map",
+              file=facts_out)
+        print("% facts, from which world.lp and perception.lp are grounded once per map",
+              file=facts_out)
+        print(map_facts(m).rstrip(), file=facts_out)
+    if not any(r.steps for sm in parsed.sentences for r in sm.readings):
+        note("marco-asp: nothing to follow: " + (
+            "the text is empty" if not text.strip()
+            else "no sentence of the text gives a step to carry out"))
+        return finish(1, plan=None, outcome=None)
     headings = [args.heading] if args.heading is not None else [0, 90, 180, 270]
     best = None
     for h in headings:
@@ -55,30 +141,51 @@ def run(args) -> int:
         if best is None or rank < best[0]:
             best = (rank, start, plan)
     _, start, plan = best
+    record["start"]["chosen_heading"] = start.heading
     if args.heading is None:
-        print(f"start heading unknown: starting at {start}, the heading that fits the text best")
+        note(f"note: start heading unknown: starting at {start}, the heading that fits the"
+             " text best")
     if not plan.ok:
-        print(f"no plan: {plan.reason}")
-        return 1
-    print(f"plan ({plan.status}, cost {plan.cost}):")
+        note(f"marco-asp: no plan: {plan.reason}")
+        return finish(1, plan={"status": plan.status, "reason": plan.reason}, outcome=None)
+    plan_record = {"status": plan.status, "cost": plan.cost,
+                   "cost_by_level": dict(named_cost(plan.cost, planner.files)),
+                   "steps": [_step_record(st) for st in plan.steps]}
+    if not plan.steps:
+        note("marco-asp: nothing to follow: the plan has no steps (is steps.lp left out?)")
+        return finish(1, plan=plan_record, outcome=None)
+    say(f"plan ({plan.status}, cost {cost_text(plan.cost, planner.files)}):")
     sentences = {s.index: s.text for s in parsed.sentences}
     for line in plan_lines(plan, sentences):
-        print(line)
+        say(line)
     outcome = follower.carry_out(planner, parsed, plan, start)
-    print("actions: " + " ".join(
+    say("actions: " + " ".join(
         a["action"] + (f"[{a['implicit']}]" if a["implicit"] else "") for a in outcome.actions))
     where = m.position_of(outcome.final.place)
-    print(f"final pose: {outcome.final}" + (f" (position {where})" if where else ""))
-    print("goal declared" if outcome.declared else "goal not declared")
+    say(f"final pose: {outcome.final}" + (f" (position {where})" if where else ""))
+    say("goal declared" if outcome.declared else "goal not declared")
     if outcome.error:
-        print(f"error: {outcome.error}")
+        note(f"marco-asp: error while carrying out the plan: {outcome.error}")
     if args.render:
         from ..render import Trace, render_svg
-        from ._output import write_text_atomic
 
         poses = [tuple(a["from"]) for a in outcome.actions] + \
             [(outcome.final.place[0], outcome.final.place[1], outcome.final.heading)]
         write_text_atomic(args.render, render_svg(m, [Trace(poses=poses, label="follower")],
-                                                  title=args.text[:80]))
-        print(f"wrote {args.render}")
-    return 0 if not outcome.error else 1
+                                                  title=text[:80]))
+        note(f"wrote {args.render}")
+    final = outcome.final
+    return finish(0 if not outcome.error else 1, plan=plan_record, outcome={
+        "actions": outcome.actions, "final": [final.place[0], final.place[1], final.heading],
+        "position": where, "declared": outcome.declared, "error": outcome.error,
+        "verified": outcome.details.get("verified")})
+
+
+def _step_record(st) -> dict:
+    def pose(p):
+        return [p.place[0], p.place[1], p.heading]
+
+    return {"step": st.term, "sentence": st.sentence, "reading": st.reading, "kind": st.kind,
+            "direction": st.direction, "begin": pose(st.begin), "after_implicit": pose(st.mid),
+            "end": pose(st.end), "inferred": st.inferred, "skipped": st.skipped,
+            "relaxed": st.relaxed, "unmet": list(st.unmet)}

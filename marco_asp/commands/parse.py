@@ -6,8 +6,11 @@ HELP = "show the tokens, frames, steps and facts the language front end makes of
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("text", nargs="+", help="instruction text (several words are joined)")
+    parser.add_argument("text", nargs="+", help="instruction text (several words are joined;"
+                                                " '-' reads stdin)")
     parser.add_argument("--facts-only", action="store_true", help="print only the ASP facts")
+    parser.add_argument("--json", metavar="PATH",
+                        help="write the parse as JSON to PATH ('-' for stdout)")
 
 
 def _frame_text(frame: dict, indent: str = "    ") -> str:
@@ -15,29 +18,63 @@ def _frame_text(frame: dict, indent: str = "    ") -> str:
     return indent + repr(keep)
 
 
-def run(args) -> int:
-    from ..language import parse_text
+def parse_record(result) -> dict:
+    """The JSON of a parse: per sentence its tokens, readings (steps) and what was left."""
+    return {
+        "sentences": [{
+            "index": sm.index, "text": sm.text,
+            "tokens": [{"word": t.word, "cat": t.cat, "concept": t.concept, "source": t.source}
+                       for t in sm.tokens],
+            "readings": [{"cost": r.cost, "steps": [s.describe() for s in r.steps]}
+                         for r in sm.readings],
+            "skipped": sm.error or None,
+            "dropped": list(sm.dropped),
+            "unknown": list(sm.unknown),
+        } for sm in result.sentences],
+        "facts": result.facts(),
+        "warnings": list(result.warnings),
+    }
 
-    result = parse_text(" ".join(args.text))
-    if args.facts_only:
-        print(result.facts(), end="")
-        return 0
-    for sm in result.sentences:
-        print(f"sentence {sm.index}: {sm.text}")
-        print("  tokens: " + " ".join(str(t) for t in sm.tokens))
-        print("  frames:")
-        for f in sm.frames:
-            print(_frame_text(f))
-        if sm.error:
-            print(f"  skipped: {sm.error}")
-        for r, reading in enumerate(sm.readings, 1):
-            print(f"  reading {r} (cost {reading.cost}):")
-            for i, step in enumerate(reading.steps, 1):
-                print(f"    {i}. {step.describe()}")
-        if sm.dropped:
-            print("  dropped: " + "; ".join(sm.dropped))
-    print("facts:")
-    print(result.facts(), end="")
+
+def run(args) -> int:
+    import sys
+
+    from .. import __version__
+    from ..language import parse_text
+    from ._input import text_argument
+    from ._output import check_output_folder, write_json_output
+
+    check_output_folder("--json", args.json)
+    text = text_argument(args.text[0]) if args.text == ["-"] else " ".join(args.text)
+    result = parse_text(text)
+    steps = any(r.steps for sm in result.sentences for r in sm.readings)
+    out = sys.stderr if args.json == "-" else sys.stdout
     for w in result.warnings:
-        print(f"warning: {w}")
+        print(f"warning: {w}", file=sys.stderr)
+    if args.facts_only:
+        print(result.facts(), end="", file=out)
+    else:
+        for sm in result.sentences:
+            print(f"sentence {sm.index}: {sm.text}", file=out)
+            print("  tokens: " + " ".join(str(t) for t in sm.tokens), file=out)
+            print("  frames:", file=out)
+            for f in sm.frames:
+                print(_frame_text(f), file=out)
+            if sm.error:
+                print(f"  skipped: {sm.error}", file=out)
+            for r, reading in enumerate(sm.readings, 1):
+                print(f"  reading {r} (cost {reading.cost}):", file=out)
+                for i, step in enumerate(reading.steps, 1):
+                    print(f"    {i}. {step.describe()}", file=out)
+            if sm.dropped:
+                print("  dropped: " + "; ".join(sm.dropped), file=out)
+        print("facts:", file=out)
+        print(result.facts(), end="", file=out)
+    if args.json:
+        write_json_output(args.json, {"version": __version__, "text": text,
+                                      **parse_record(result), "exit_status": 0 if steps else 1})
+    if not steps:
+        print("marco-asp: nothing to follow: " + ("the text is empty" if not text.strip() else
+              "no sentence of the text gives a step"), file=sys.stderr)
+        return 1
     return 0

@@ -12,6 +12,8 @@ def add_arguments(parser) -> None:
                         help="a named position (4) or a place x,y (3,5)")
     parser.add_argument("--heading", required=True, metavar="H",
                         help="0 (towards y-1), 90 (x+1), 180 (y+1) or 270 (x-1)")
+    parser.add_argument("--json", metavar="PATH",
+                        help="write the view as JSON to PATH ('-' for stdout)")
 
 
 def parse_heading(text: str) -> int:
@@ -29,13 +31,27 @@ def parse_heading(text: str) -> int:
 
 
 def run(args) -> int:
+    import dataclasses
+    import sys
+
+    from .. import __version__
     from ..maps import load_map
     from ..simulator import Pose, view
+    from ._output import check_output_folder, write_json_output
 
+    check_output_folder("--json", args.json)
     heading = parse_heading(args.heading)
     m = load_map(args.map)
     place = m.resolve_place(args.at)
     pid = m.position_of(place)
-    print(f"map {m.name}" + (f", named position {pid}" if pid is not None else ""))
-    print(view(m, Pose(place, heading)).text())
+    seen = view(m, Pose(place, heading))
+    out = sys.stderr if args.json == "-" else sys.stdout
+    print(f"map {m.name}" + (f", named position {pid}" if pid is not None else ""), file=out)
+    print(seen.text(), file=out)
+    if args.json:
+        write_json_output(args.json, {
+            "version": __version__, "map": m.name, "map_file": m.source,
+            "at": list(place), "heading": heading, "position": pid,
+            "places": [dataclasses.asdict(pv) for pv in seen.places],
+            "behind": seen.behind})
     return 0

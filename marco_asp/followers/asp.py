@@ -2,7 +2,8 @@
 
 Options (from the command line): ``variant`` (default full), ``without`` (modules to
 drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
-``time_limit`` (seconds per solve), ``cache`` (False to bypass the result cache).
+``time_limit`` (seconds per solve), ``clingo_args`` (options passed through to clingo),
+``cache`` (False to bypass the result cache).
 A planner is built once per map and reused; parses are cached by text.
 """
 
@@ -56,6 +57,7 @@ class AspFollower(Follower):
         self.rules = options.get("rules")
         self.mode = options.get("mode") or "joint"
         self.time_limit = float(options.get("time_limit") or 10.0)
+        self.clingo_args = tuple(options.get("clingo_args") or ())
         self.cache = default_cache() if options.get("cache", True) else None
         self._planners: dict[str, Planner] = {}
 
@@ -63,7 +65,7 @@ class AspFollower(Follower):
         key = m.source or m.name
         if key not in self._planners:
             self._planners[key] = Planner(m, self.variant, self.without, self.rules,
-                                          self.time_limit)
+                                          self.time_limit, clingo_args=self.clingo_args)
         return self._planners[key]
 
     def follow(self, task: Task) -> Outcome:
@@ -72,7 +74,9 @@ class AspFollower(Follower):
         key = None
         if self.cache is not None:
             key = self.cache.run_key(text=text, map=task.map, start=task.start, mode=self.mode,
-                                     rule_files=planner.files, time_limit=self.time_limit)
+                                     rule_files=planner.files, time_limit=self.time_limit,
+                                     **({"clingo_args": list(self.clingo_args)}
+                                        if self.clingo_args else {}))
             hit = self.cache.get(key)
             if hit is not None:
                 return outcome_from_dict(hit)

@@ -60,14 +60,26 @@ class Step:
         words = [self.kind]
         if "direction" in a:
             words.append(a["direction"])
-        if "count" in a:
-            words.append(f"x{a['count']}")
+        # the count says which place, or how many segments (docs/facts.md): written
+        # out, never "x2", which reads as "do it twice"
+        count = a.get("count")
+        counted = "until" if self.kind == "travel" else "pre"
+        if count is not None and counted not in a:
+            words.append(f"{count} segment{'s' if str(count) != '1' else ''}")
         for key in ("pre", "path", "toward", "past", "away", "until", "post", "expect"):
             if key in a:
-                words.append(f"{key} {a[key].describe()}")
+                nth = f" (the {_ordinal(count)} place where it holds)" \
+                    if count is not None and key == counted else ""
+                words.append(f"{key} {a[key].describe()}{nth}")
         if "goal" in a:
             words.append(f"goal {a['goal']}")
         return " ".join(words)
+
+
+def _ordinal(n) -> str:
+    n = int(n)
+    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
+    return f"{n}{suffix}"
 
 
 @dataclass
