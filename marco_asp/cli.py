@@ -3,7 +3,8 @@
 Each command module defines ``HELP`` (one line), ``add_arguments(parser)`` and
 ``run(args) -> int``.  Heavy imports (clingo, nltk) belong inside ``run`` so that
 ``--help`` stays instant.  A :class:`~marco_asp.errors.MarcoError` becomes one line on
-stderr and exit status 2; nothing else is caught, so real bugs still show a traceback.
+stderr and exit status 2; Ctrl-C is 130, ``kill`` 143, a closed standard output 141;
+nothing else is caught, so real bugs still show a traceback.
 """
 
 from __future__ import annotations
@@ -48,21 +49,70 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from .atomic import guard_stdout, stdout_lost
+
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "_run", None):
         parser.print_help()
         return 2
+    saved = sys.stdout
+    guard_stdout()  # a closed stdout (`| head`) must not cost the file outputs
+    previous = _terminate_as_interrupt()
     try:
-        return int(args._run(args) or 0)
+        status = int(args._run(args) or 0)
     except MarcoError as exc:
         print(f"marco-asp: error: {exc}", file=sys.stderr)
-        return 2
+        status = 2
+    except Terminated:
+        print("marco-asp: terminated", file=sys.stderr)
+        status = 143
     except KeyboardInterrupt:
         print("marco-asp: interrupted", file=sys.stderr)
-        return 130
-    except BrokenPipeError:
-        return 0
+        status = 130
+    except RecursionError:
+        print("marco-asp: error: input nested too deeply", file=sys.stderr)
+        status = 2
+    finally:
+        sys.stdout = saved
+        _restore(previous)
+    if stdout_lost():
+        print("marco-asp: standard output was closed: what was printed there is lost",
+              file=sys.stderr)
+        return 141  # what a shell reports for a writer ended by SIGPIPE
+    return status
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where Ctrl-C would be so that the same clean-up runs."""
+
+
+def _terminate_as_interrupt():
+    """SIGTERM (``kill``) ends the command the way Ctrl-C does, so that ``with Pool``
+    blocks terminate their workers instead of orphaning them."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def handler(signum, frame):
+        raise Terminated
+
+    try:
+        return signal.signal(signal.SIGTERM, handler)
+    except (ValueError, OSError):
+        return None
+
+
+def _restore(previous) -> None:
+    import signal
+
+    if previous is not None:
+        try:
+            signal.signal(signal.SIGTERM, previous)
+        except (ValueError, OSError):
+            pass
 
 
 if __name__ == "__main__":

@@ -16,7 +16,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import CorpusError, MarcoError
-from .maps import HEADINGS, Map, find_map
+from .limits import MAX_COORDINATE, read_bytes, read_text, trim
+from .maps import HEADINGS, MAP_NAME_RE, Map, find_map
 
 Place = tuple[int, int]
 GoldPose = tuple[int, int, int]
@@ -25,7 +26,7 @@ GoldPose = tuple[int, int, int]
 #: "Cleaned-WLH_Grid0_4_7_Dirs_1.txt" or "WLH_L0_5_4_Dirs_1"
 _NAME_RE = re.compile(r"^(?:Cleaned-)?(?P<director>[A-Za-z]+)_(?P<map>[A-Za-z]+)\d*"
                       r"_(?P<start>\d+)_(?P<end>\d+)_")
-_TUPLE_RE = re.compile(r"\(\s*(-?\d+)\s*,\s*(-?\d+)\s*(?:,\s*(-?\d+)\s*)?\)")
+_TUPLE_RE = re.compile(r"\(\s*(-?\d{1,12})\s*,\s*(-?\d{1,12})\s*(?:,\s*(-?\d{1,12})\s*)?\)")
 
 
 @dataclass
@@ -73,13 +74,25 @@ class _Entry:
         self.id = entry_id
 
     def fail(self, what: str) -> None:
-        raise CorpusError(f"{self.source}: entry {self.id}: {what}")
+        entry = self.id if len(self.id) <= 60 else self.id[:60] + "..."
+        raise CorpusError(f"{self.source}: entry {entry}: {what}")
+
+    def map_name(self, name: str) -> str:
+        # a map name is joined to --maps: a path here would read files outside it
+        if not MAP_NAME_RE.fullmatch(name):
+            self.fail(f"map {trim(name)} is not a plain map name (letters, digits, - and _)")
+        return name
+
+    def coordinate(self, v: int, what: str) -> int:
+        if not -MAX_COORDINATE < v < MAX_COORDINATE:
+            self.fail(f"{what}: coordinate {trim(v)} out of range")
+        return v
 
     def place(self, value: str | None, attr: str) -> Place:
         m = _TUPLE_RE.fullmatch((value or "").strip())
         if not m or m.group(3) is not None:
-            self.fail(f"bad {attr} {value!r} (want '(x, y)')")
-        return int(m.group(1)), int(m.group(2))
+            self.fail(f"bad {attr} {trim(value)} (want '(x, y)')")
+        return (self.coordinate(int(m.group(1)), attr), self.coordinate(int(m.group(2)), attr))
 
     def poses(self, text: str | None, what: str = "path") -> list[GoldPose]:
         body = (text or "").strip()
@@ -105,6 +118,7 @@ class _Entry:
         return poses
 
     def pose(self, x: int, y: int, h: int, index: int, what: str) -> GoldPose:
+        x, y = self.coordinate(x, what), self.coordinate(y, what)
         # -1 (unknown heading) is legal only where the follower has not looked yet
         if h not in HEADINGS and not (h == -1 and index == 0):
             self.fail(f"{what} pose {index} ({x}, {y}, {h}): heading must be one of "
@@ -147,6 +161,7 @@ def load_sail(path: str | Path) -> list[Instruction]:
         map_name = (ex.get("map") or "").strip().lower()
         if not map_name:
             e.fail("missing map")
+        e.map_name(map_name)
         ins = ex.find("instruction")
         if ins is None or not _norm(ins.text):
             e.fail("missing or empty <instruction>")
@@ -181,11 +196,11 @@ def load_sail(path: str | Path) -> list[Instruction]:
 
 def _parse_xml(path: Path) -> ET.Element:
     try:
-        return ET.parse(path).getroot()
-    except FileNotFoundError:
-        raise CorpusError(f"{path}: no such file") from None
-    except OSError as exc:
-        raise CorpusError(f"{path}: cannot read: {exc.strerror}") from None
+        return ET.fromstring(read_bytes(path, "corpus"))
+    except CorpusError:
+        raise
+    except MarcoError as exc:
+        raise CorpusError(str(exc)) from None
     except ET.ParseError as exc:
         raise CorpusError(f"{path}: not well-formed XML: {exc}") from None
 
@@ -202,7 +217,7 @@ def _mean(e: _Entry, fields: dict[str, str], key: str) -> float | None:
         return None
     m = re.fullmatch(r"\(\s*([-\d.eE]+)\s*,\s*[-\d.eE]+\s*\)", value)
     if not m:
-        e.fail(f"bad {key} {value!r} (want '(mean,sd)')")
+        e.fail(f"bad {key} {trim(value)} (want '(mean,sd)')")
     return float(m.group(1))
 
 
@@ -217,7 +232,7 @@ def _oracle_trace(e: _Entry, line: str, sentence: int) -> tuple[list[str], list[
     for part in parts[:-1]:
         m = _STEP_RE.match(part)
         if not m or m["act"] not in _ORACLE_ACTIONS:
-            e.fail(f"{what}: bad step {part!r} (want ACTION(x,y,heading))")
+            e.fail(f"{what}: bad step {trim(part)} (want ACTION(x,y,heading))")
         poses.extend(e.poses(f"[({m['pose']})]", what))
         actions.append(m["act"] + (m["imp"] or ""))
     poses.extend(e.poses(f"[{parts[-1]}]", what))
@@ -228,11 +243,9 @@ def load_oracle(path: str | Path, maps_dir: str | Path | None = None) -> list[In
     path = Path(path)
     source = str(path)
     try:
-        raw = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise CorpusError(f"{source}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise CorpusError(f"{source}: cannot read: {getattr(exc, 'strerror', None) or exc}") from None
+        raw = read_text(path, "corpus")
+    except MarcoError as exc:
+        raise CorpusError(str(exc)) from None
     if maps_dir is None:
         # the corpus keeps its maps in sail/maps beside oracle/
         maps_dir = path.resolve().parent.parent / "sail" / "maps"
@@ -258,12 +271,13 @@ def load_oracle(path: str | Path, maps_dir: str | Path | None = None) -> list[In
         map_name = fields.get("map", "").lower()
         if not map_name:
             e.fail("missing map=")
+        e.map_name(map_name)
         try:
             spos, epos = int(fields["y"]), int(fields["x"])
         except KeyError as exc:
             e.fail(f"missing {exc.args[0]}= (named position)")
         except ValueError:
-            e.fail(f"bad position y={fields.get('y')!r} x={fields.get('x')!r}")
+            e.fail(f"bad position y={trim(fields.get('y'))} x={trim(fields.get('x'))}")
         if map_name not in maps:
             try:
                 maps[map_name] = find_map(map_name, maps_dir)

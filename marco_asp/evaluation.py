@@ -149,11 +149,29 @@ def _load(paths, maps_dir, limit) -> tuple[list[Instruction], dict[str, Map]]:
     maps: dict[str, Map] = {}
     for ins in instructions:
         if ins.map not in maps:
-            maps[ins.map] = find_map(ins.map, maps_dir)
-        if ins.start not in maps[ins.map].places:
-            raise CorpusError(f"{ins.source}: entry {ins.id}: start {ins.start} is not a place "
-                              f"on map {ins.map}")
+            try:
+                maps[ins.map] = find_map(ins.map, maps_dir)
+            except MarcoError as exc:
+                raise CorpusError(f"{ins.source}: entry {ins.id}: {exc}") from None
+        check_on_map(ins, maps[ins.map])
     return instructions, maps
+
+
+def check_on_map(ins: Instruction, m: Map) -> None:
+    """An entry's start, end and gold path must lie on its map, and the gold path must
+    move only along segments: else scoring against it means nothing."""
+    def fail(what: str):
+        raise CorpusError(f"{ins.source}: entry {ins.id}: {what} (map {ins.map})")
+
+    if ins.start not in m.places:
+        fail(f"start {ins.start} is not a place on the map")
+    if ins.end not in m.places:
+        fail(f"end {ins.end} is not a place on the map")
+    for i, pose in enumerate(ins.path):
+        if pose[:2] not in m.places:
+            fail(f"gold path pose {i} {pose} is not on the map")
+        if i and pose[:2] != ins.path[i - 1][:2] and m.segment(ins.path[i - 1][:2], pose[:2]) is None:
+            fail(f"gold path step {i} {ins.path[i - 1]} -> {pose} does not follow a segment")
 
 
 class _Progress:

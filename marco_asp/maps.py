@@ -11,13 +11,15 @@ x-1.  A right turn adds 90, a left turn subtracts 90.
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
 
-from .errors import MapError
+from .errors import MapError, MarcoError
+from .limits import MAX_COORDINATE, MAX_PLACES, load_yaml, read_bytes, read_text, trim
 
 FLOORS = ("blue", "brick", "concrete", "flower", "grass", "gravel", "wood", "yellow")
 PICTURES = ("butterfly", "fish", "tower")
@@ -146,10 +148,14 @@ class _Builder:
         raise MapError(f"{self.source}: {where}: {what}")
 
     def add_place(self, where: str, place: Place, obj: str | None, position: int | None) -> None:
+        if len(self.map.places) >= MAX_PLACES:
+            self.fail(where, f"more than {MAX_PLACES} places (the largest map accepted)")
         if place in self.map.places:
             self.fail(where, f"duplicate place {place[0]},{place[1]}")
         if obj is not None and obj not in OBJECTS:
-            self.fail(where, f"unknown object '{obj}' (known: {', '.join(OBJECTS)})")
+            self.fail(where, f"unknown object {trim(obj)} (known: {', '.join(OBJECTS)})")
+        if position is not None and not 0 <= position < MAX_COORDINATE:
+            self.fail(where, f"named position {trim(position)} out of range (0 to {MAX_COORDINATE - 1})")
         self.map.places[place] = obj
         if position is not None:
             if position in self.map.positions:
@@ -163,42 +169,81 @@ class _Builder:
         if abs(a[0] - b[0]) + abs(a[1] - b[1]) != 1:
             self.fail(where, f"segment {a[0]},{a[1]} - {b[0]},{b[1]} is not one grid step")
         if floor not in FLOORS:
-            self.fail(where, f"unknown floor '{floor}' (known: {', '.join(FLOORS)})")
+            self.fail(where, f"unknown floor {trim(floor)} (known: {', '.join(FLOORS)})")
         if picture is not None and picture not in PICTURES:
-            self.fail(where, f"unknown picture '{picture}' (known: {', '.join(PICTURES)})")
+            self.fail(where, f"unknown picture {trim(picture)} (known: {', '.join(PICTURES)})")
         key = frozenset((a, b))
         if key in self.map.segments:
             self.fail(where, f"duplicate segment {a[0]},{a[1]} - {b[0]},{b[1]}")
         self.map.segments[key] = Segment(a, b, floor, picture)
 
 
+_INT_RE = re.compile(r"\s*[-+]?\d{1,12}\s*")
+
+
+def _coordinate(v) -> int:
+    """An integer coordinate: an int, or digits in a string; floats are refused (1.5
+    would be truncated silently), as are bools and numbers clingo cannot hold."""
+    if isinstance(v, bool):
+        raise ValueError
+    if isinstance(v, str):
+        if not _INT_RE.fullmatch(v):
+            raise ValueError
+        v = int(v)
+    if not isinstance(v, int):
+        raise ValueError
+    if not -MAX_COORDINATE < v < MAX_COORDINATE:
+        raise OverflowError
+    return v
+
+
 def _xy(value, where: str, b: _Builder) -> Place:
     try:
         if isinstance(value, str):
-            x, y = (int(v) for v in value.strip("()[] ").split(","))
+            x, y = (_coordinate(v) for v in value.strip("()[] ").split(","))
+        elif isinstance(value, (list, tuple)):
+            x, y = (_coordinate(v) for v in value)
         else:
-            x, y = (int(v) for v in value)
+            raise ValueError
         return (x, y)
+    except OverflowError:
+        b.fail(where, f"coordinates {trim(value)} out of range (want integers of magnitude"
+                      f" below {MAX_COORDINATE})")
     except (TypeError, ValueError):
-        b.fail(where, f"bad coordinates {value!r} (want x,y)")
-        raise  # unreachable
+        b.fail(where, f"bad coordinates {trim(value)} (want integers x,y)")
+    raise AssertionError("unreachable")
 
 
+def _map_errors(fn):
+    """Errors from the shared readers (limits.py) become MapErrors."""
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except MapError:
+            raise
+        except MarcoError as exc:
+            raise MapError(str(exc)) from None
+    wrapper.__name__, wrapper.__doc__ = fn.__name__, fn.__doc__
+    return wrapper
+
+
+@_map_errors
 def load_yaml_map(path: str | Path) -> Map:
+    return parse_yaml_map(read_text(path, "map"), path)
+
+
+@_map_errors
+def parse_yaml_map(text: str, path: str | Path) -> Map:
+    """A map from the text of a YAML map file (``path`` names it in errors)."""
     path = Path(path)
     source = str(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise MapError(f"{source}: cannot read: {exc.strerror}") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f"line {mark.line + 1}: " if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise MapError(f"{source}: {line}YAML syntax error: {problem}") from None
+    data = load_yaml(text, source)
     if not isinstance(data, dict):
         raise MapError(f"{source}: not a map (want a mapping with name, places, segments)")
-    b = _Builder(str(data.get("name") or path.stem), source)
+    name = data.get("name")
+    if name is not None and not isinstance(name, (str, int)):
+        raise MapError(f"{source}: name: want a plain name, not {trim(name)}")
+    b = _Builder(str(name or path.stem)[:200], source)
     places = data.get("places")
     segments = data.get("segments")
     if not isinstance(places, list) or not places:
@@ -211,27 +256,32 @@ def load_yaml_map(path: str | Path) -> Map:
             b.fail(where, "want {at: [x, y], object: ..., position: ...}")
         pos = entry.get("position")
         if pos is not None and (not isinstance(pos, int) or isinstance(pos, bool)):
-            b.fail(where, f"position must be an integer, not {pos!r}")
-        b.add_place(where, _xy(entry["at"], where, b), entry.get("object") or None, pos)
+            b.fail(where, f"position must be an integer, not {trim(pos)}")
+        obj = entry.get("object") or None
+        if obj is not None and not isinstance(obj, str):
+            b.fail(where, f"object must be a name, not {trim(obj)}")
+        b.add_place(where, _xy(entry["at"], where, b), obj, pos)
     for i, entry in enumerate(segments):
         where = f"segments[{i}]"
         if not isinstance(entry, dict) or "from" not in entry or "to" not in entry:
             b.fail(where, "want {from: [x, y], to: [x, y], floor: ..., picture: ...}")
         if "floor" not in entry:
             b.fail(where, "segment without floor")
+        picture = entry.get("picture") or None
+        if not isinstance(entry["floor"], str) or not (picture is None or isinstance(picture, str)):
+            b.fail(where, "floor and picture must be names")
         b.add_segment(where, _xy(entry["from"], where, b), _xy(entry["to"], where, b),
-                      str(entry["floor"]), entry.get("picture") or None)
+                      entry["floor"], picture)
     return b.map
 
 
+@_map_errors
 def load_xml_map(path: str | Path) -> Map:
     """Read a SAIL corpus map (``<map><node .../><edge .../></map>``)."""
     path = Path(path)
     source = str(path)
     try:
-        root = ET.parse(path).getroot()
-    except OSError as exc:
-        raise MapError(f"{source}: cannot read: {exc.strerror}") from None
+        root = ET.fromstring(read_bytes(path, "map"))
     except ET.ParseError as exc:
         raise MapError(f"{source}: XML syntax error: {exc}") from None
     if root.tag != "map":
@@ -242,14 +292,16 @@ def load_xml_map(path: str | Path) -> Map:
         place = _xy((node.get("x"), node.get("y")), where, b)
         pid = node.get("id")
         try:
-            position = int(pid) if pid not in (None, "") else None
-        except ValueError:
-            b.fail(where, f"bad id {pid!r}")
+            position = _coordinate(pid) if pid not in (None, "") else None
+        except (ValueError, OverflowError):
+            b.fail(where, f"bad id {trim(pid)}")
         b.add_place(where, place, node.get("item") or None, position)
     for edge in root.iter("edge"):
         where = f"<edge node1={edge.get('node1')!r} node2={edge.get('node2')!r}>"
         b.add_segment(where, _xy(edge.get("node1"), where, b), _xy(edge.get("node2"), where, b),
                       edge.get("floor") or "", edge.get("wall") or None)
+    if not b.map.places:
+        raise MapError(f"{source}: no <node> elements: a map without places")
     return b.map
 
 
@@ -263,10 +315,19 @@ def load_map(path: str | Path) -> Map:
     raise MapError(f"{path}: unknown map format (want .yaml, .yml or .xml)")
 
 
+#: what a map name from a corpus file may be: a plain name, never a path
+MAP_NAME_RE = re.compile(r"[a-z0-9][a-z0-9_-]{0,63}")
+
+
 def find_map(name: str, maps_dir: str | Path) -> Map:
-    """The map named ``name`` ("grid", "L", "demo") in ``maps_dir``: map-NAME.xml, NAME.yaml ..."""
+    """The map named ``name`` ("grid", "L", "demo") in ``maps_dir``: map-NAME.xml, NAME.yaml ...
+
+    ``name`` comes from corpus files, so it must be a plain name: a path such as
+    ``../../x`` or ``/etc/x`` would read maps from outside ``maps_dir``."""
     d = Path(maps_dir)
-    low = name.lower()
+    low = str(name).lower()
+    if not MAP_NAME_RE.fullmatch(low):
+        raise MapError(f"map name {trim(name)} is not a plain name (letters, digits, - and _)")
     for cand in (f"map-{low}.xml", f"{low}.yaml", f"{low}.yml", f"map-{low}.yaml", f"{low}.xml"):
         if (d / cand).exists():
             return load_map(d / cand)

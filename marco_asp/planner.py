@@ -23,7 +23,7 @@ import clingo
 
 from .errors import MarcoError
 from .maps import Map
-from .rules import STATIC_MODULES, content_hash, module_files
+from .rules import STATIC_MODULES, content_hash, module_files, rule_text
 from .simulator import Pose
 from .world_facts import map_facts, place_term
 
@@ -98,7 +98,7 @@ def _module_text(path: Path) -> str:
     hit = _TEXT_CACHE.get(path)
     if hit and hit[0] == mtime:
         return hit[1]
-    text = path.read_text(encoding="utf-8")
+    text = rule_text(path)
     _TEXT_CACHE[path] = (mtime, text)
     return text
 
@@ -125,11 +125,14 @@ def static_facts(m: Map, files: list[Path]) -> str:
     key = hashlib.sha256((facts + content_hash(files)).encode()).hexdigest()
     if key not in _STATIC_CACHE:
         ctl = _ground_program([("map facts", facts)] + [(str(f), _module_text(f)) for f in files])
-        atoms: list[str] = []
+        atoms: list[str] | None = None
         with ctl.solve(yield_=True) as handle:
             for model in handle:
                 atoms = [f"{s}." for s in model.symbols(atoms=True)]
                 break
+        if atoms is None:  # an empty world would give "optimal" empty plans: say so
+            raise MarcoError(f"the static modules ({', '.join(f.name for f in files)}) have no"
+                             f" answer set on map {m.name}: the world is unsatisfiable")
         _STATIC_CACHE[key] = "\n".join(atoms) + "\n"
     return _STATIC_CACHE[key]
 

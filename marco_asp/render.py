@@ -273,14 +273,15 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None) -
     out.append("</g>")
     out.extend(marks)
 
-    # axis labels: the grid coordinates along the top and the left
+    # axis labels: the grid coordinates along the top and the left, only those in use
+    # (a range over the span would be 10^8 labels for a map with two far-apart places)
     xs = sorted({p[0] for p in m.places})
     ys = sorted({p[1] for p in m.places})
     out.append('<g class="axes">')
-    for x in range(xs[0], xs[-1] + 1):
+    for x in xs:
         cx, _ = cv.px(x, ys[0])
         out.append(_text(cx, TOP + 14, f"x={x}", size=10, anchor="middle", fill="#888"))
-    for y in range(ys[0], ys[-1] + 1):
+    for y in ys:
         _, cy = cv.px(xs[0], y)
         out.append(_text(6, cy + 3.5, f"y={y}", size=10, fill="#888"))
     out.append("</g>")

@@ -58,13 +58,10 @@ DEFAULT_MAX_PICTURES = 500
 
 def load_run(path: str | Path) -> dict:
     """Read and check an evaluation JSON report; MarcoError naming file and item if not one."""
+    from .limits import load_json, read_text
+
     path = Path(path)
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
-    except ValueError as exc:
-        raise MarcoError(f"{path}: not JSON: {exc}") from None
+    data = load_json(read_text(path, "report"), path)
     if not isinstance(data, dict) or not isinstance(data.get("items"), list):
         raise MarcoError(f"{path}: not an evaluation report (no 'items' list; "
                          "an ablation's per-variant runs come from ablate --save-runs)")

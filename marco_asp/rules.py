@@ -10,26 +10,37 @@ or replaces variants.
 from __future__ import annotations
 
 import hashlib
+import re
 from pathlib import Path
-
-import yaml
 
 from . import ASP_DIR
 from .errors import MarcoError
+from .limits import load_yaml, read_text, trim
 
 #: Modules grounded once per map (their atoms become facts for every solve).
 STATIC_MODULES = ("world", "perception")
 
 
 def _read_variants(path: Path) -> dict:
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f"line {mark.line + 1}: " if mark else ""
-        raise MarcoError(f"{path}: {line}YAML syntax error") from None
+    data = load_yaml(read_text(path, "variants"), path) or {}
     if not isinstance(data, dict):
         raise MarcoError(f"{path}: want a mapping of variant names")
+    for name, entry in data.items():
+        where = f"{path}: variant {trim(name)}"
+        if not isinstance(name, str):
+            raise MarcoError(f"{where}: a variant name must be text")
+        if entry is None:
+            continue
+        if not isinstance(entry, dict):
+            raise MarcoError(f"{where}: want modules: [...] or base: NAME")
+        for key in ("modules", "add", "without"):
+            value = entry.get(key)
+            if value is not None and not (isinstance(value, list)
+                                          and all(isinstance(v, str) for v in value)):
+                raise MarcoError(f"{where}: {key} must be a list of module names,"
+                                 f" not {trim(value)}")
+        if "base" in entry and not isinstance(entry["base"], str):
+            raise MarcoError(f"{where}: base must be a variant name, not {trim(entry['base'])}")
     return data
 
 
@@ -122,3 +133,23 @@ def content_hash(files) -> str:
         h.update(Path(p).read_bytes())
         h.update(b"\0")
     return h.hexdigest()
+
+
+_SCRIPT_RE = re.compile(r"^[ \t]*#script\b", re.MULTILINE)
+
+
+def rule_text(path: str | Path) -> str:
+    """A rule module's text: UTF-8, within the size cap, and plain ASP: a ``#script``
+    block would run arbitrary Python or Lua inside the solver, so it is refused."""
+    text = read_text(path, "rules")
+    m = _SCRIPT_RE.search(_strip_comments(text))
+    if m:
+        line = text[:m.start()].count("\n") + 1
+        raise MarcoError(f"{path}: line {line}: #script blocks are not allowed in rule modules")
+    return text
+
+
+def _strip_comments(text: str) -> str:
+    """The text with %-comments blanked (same length and lines, so offsets still match)."""
+    out = re.sub(r"%\*.*?\*%", lambda m: re.sub(r"[^\n]", " ", m.group(0)), text, flags=re.DOTALL)
+    return re.sub(r"%[^\n]*", lambda m: " " * len(m.group(0)), out)

@@ -52,15 +52,14 @@ def run(args) -> int:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.plot and not args.plot.lower().endswith(".png"):
         raise MarcoError(f"--plot {args.plot}: want a .png path")
-    # check output folders before hours of solving, not after
+    from ..atomic import check_output
+    from ..limits import check_time_limit
+
+    # check outputs before hours of solving, not after
     for opt in ("json", "markdown", "plot"):
-        value = getattr(args, opt)
-        if value and not Path(value).resolve().parent.is_dir():
-            raise MarcoError(f"--{opt} {value}: folder {Path(value).parent} does not exist")
-    if args.save_runs and Path(args.save_runs).exists() and not Path(args.save_runs).is_dir():
-        raise MarcoError(f"--save-runs {args.save_runs}: exists and is not a folder")
-    if args.time_limit is not None and args.time_limit <= 0:
-        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
+        check_output(getattr(args, opt), f"--{opt}", inputs=args.files)
+    check_output(args.save_runs, "--save-runs", folder=True)
+    check_time_limit(args.time_limit)
     options: dict = {}
     if args.mode:
         options["mode"] = args.mode

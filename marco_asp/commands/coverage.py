@@ -46,12 +46,10 @@ def _shape(sm) -> str:
 
 
 def run(args) -> int:
-    import json
-    import os
-    import tempfile
-
+    from ..atomic import check_output, write_json
     from ..corpus import load_corpus
 
+    check_output(args.json, "--json", inputs=args.files)  # before the work, not after
     texts = []
     for path in args.files:
         for ins in load_corpus(path):
@@ -68,15 +66,5 @@ def run(args) -> int:
     for g, n in figures["skipped_shapes"].items():
         print(f"  {n:4d}  {g}")
     if args.json:
-        # write to a temporary file beside the target, then rename: never half-written
-        target = os.path.abspath(args.json)
-        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(target), prefix=".coverage-", suffix=".json")
-        try:
-            with os.fdopen(fd, "w") as fh:
-                json.dump(figures, fh, indent=2)
-            os.replace(tmp, target)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        write_json(args.json, figures, indent=2)
     return 0

@@ -48,12 +48,13 @@ def run(args) -> int:
         raise MarcoError(f"--maps {args.maps}: no such folder")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
-    if args.time_limit is not None and args.time_limit <= 0:
-        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
-    for out in (args.json, args.markdown):
-        # checked before the (possibly long) run, not after it
-        if out and not Path(out).resolve().parent.is_dir():
-            raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
+    from ..atomic import check_output
+    from ..limits import check_time_limit
+
+    check_time_limit(args.time_limit)
+    # outputs are checked before the (possibly long) run, not after it
+    check_output(args.json, "--json", inputs=args.files)
+    check_output(args.markdown, "--markdown", inputs=args.files)
     report = evaluate_files(args.files, args.maps, follower=args.follower,
                             options=follower_options(args), jobs=args.jobs, limit=args.limit)
     print(format_tables(report))

@@ -30,6 +30,11 @@ def run(args) -> int:
     from ..maps import load_map
     from ..simulator import Pose
 
+    from ..atomic import check_output
+    from ..limits import check_time_limit
+
+    check_time_limit(args.time_limit)
+    check_output(args.render, "--render", inputs=[args.map])
     m = load_map(args.map)
     place = m.resolve_place(args.start)
     follower = AspFollower(variant=args.variant, without=args.without, rules=args.rules,

@@ -12,19 +12,28 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from ..atomic import check_output
     from ..errors import MapError
-    from ..maps import load_map, load_xml_map
+    from ..maps import load_xml_map, parse_yaml_map
     from ._output import write_text_atomic
 
     if not str(args.source).lower().endswith(".xml"):
         raise MapError(f"{args.source}: import-map reads SAIL .xml maps")
+    check_output(args.output, "-o", inputs=[args.source])
     m = load_xml_map(args.source)
     text = m.to_yaml()
-    write_text_atomic(args.output, text)
-    # read the written file back: an import that does not round-trip is a bug, not output
-    back = load_map(args.output)
+    # read the text back before writing it: an import that does not round-trip is a bug,
+    # and must not replace what the output held before
+    back = parse_yaml_map(text, args.output)
     if (back.places, back.positions, back.segments) != (m.places, m.positions, m.segments):
-        raise MapError(f"{args.output}: written map does not read back the same as {args.source}")
+        raise MapError(f"{args.output}: converted map does not read back the same as {args.source}")
+    write_text_atomic(args.output, text)
+    import sys
+
+    from ..atomic import is_stdout
+
+    # with -o - the map itself is on stdout: the summary goes to stderr
     print(f"{args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"
-          f" {len(m.positions)} named positions")
+          f" {len(m.positions)} named positions",
+          file=sys.stderr if is_stdout(args.output) else sys.stdout)
     return 0

@@ -38,9 +38,12 @@ def read_trace_file(path: str) -> list[tuple[str, str]]:
 
 
 def run(args) -> int:
+    from ..atomic import check_output
     from ..maps import load_map
     from ..render import TRACE_PALETTE, parse_trace, render_svg
     from ._output import write_text_atomic
+
+    check_output(args.output, "-o", inputs=[args.map, *args.trace_file])
 
     sources = [(f"--trace {i}", text) for i, text in enumerate(args.trace, 1)]
     for path in args.trace_file:
@@ -53,5 +56,11 @@ def run(args) -> int:
     m = load_map(args.map)
     svg = render_svg(m, traces, title=args.title)  # raises before anything is written
     write_text_atomic(args.output, svg)
-    print(f"{args.output}: map {m.name}, {len(traces)} route(s)")
+    import sys
+
+    from ..atomic import is_stdout
+
+    # with -o - the picture itself is on stdout: the summary goes to stderr
+    print(f"{args.output}: map {m.name}, {len(traces)} route(s)",
+          file=sys.stderr if is_stdout(args.output) else sys.stdout)
     return 0

@@ -19,8 +19,11 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from ..atomic import check_output
     from ..errors import MarcoError
     from ..report import DEFAULT_MAX_PICTURES, write_report
+
+    check_output(args.output, "-o", folder=True)
 
     limit = DEFAULT_MAX_PICTURES if args.max_pictures is None else args.max_pictures
     if limit < 0:
