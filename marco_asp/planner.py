@@ -23,7 +23,7 @@ import clingo
 
 from .errors import MarcoError
 from .maps import Map
-from .rules import STATIC_MODULES, content_hash, module_files
+from .rules import STATIC_MODULES, content_hash, module_files, rule_text
 from .simulator import Pose
 from .world_facts import map_facts, place_term
 
@@ -98,7 +98,7 @@ def _module_text(path: Path) -> str:
     hit = _TEXT_CACHE.get(path)
     if hit and hit[0] == mtime:
         return hit[1]
-    text = path.read_text(encoding="utf-8")
+    text = rule_text(path)
     _TEXT_CACHE[path] = (mtime, text)
     return text
 
@@ -132,11 +132,14 @@ def static_facts(m: Map, files: list[Path], clingo_args=()) -> str:
     if key not in _STATIC_CACHE:
         ctl = _ground_program([("map facts", facts)] + [(str(f), _module_text(f)) for f in files],
                               clingo_args)
-        atoms: list[str] = []
+        atoms: list[str] | None = None
         with ctl.solve(yield_=True) as handle:
             for model in handle:
                 atoms = [f"{s}." for s in model.symbols(atoms=True)]
                 break
+        if atoms is None:  # an empty world would give "optimal" empty plans: say so
+            raise MarcoError(f"the static modules ({', '.join(f.name for f in files)}) have no"
+                             f" answer set on map {m.name}: the world is unsatisfiable")
         _STATIC_CACHE[key] = "\n".join(atoms) + "\n"
     return _STATIC_CACHE[key]
 
@@ -173,15 +176,16 @@ class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
     def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
-                 time_limit: float = 10.0, ground_cache: int = 8, clingo_args=()):
+                 time_limit: float = 10.0, ground_cache: int = 8, extra_files=(),
+                 clingo_args=()):
         self.map = m
         #: options passed through to clingo (--clingo-arg), after the planner's own
         self.clingo_args = tuple(clingo_args or ())
-        self.files = module_files(variant, tuple(without or ()), rules_dir)
+        # extra_files: modules a front end brings (the CRF's crf_decode.lp)
+        self.files = module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         self.time_limit = time_limit
-        self.rules_hash = content_hash(self.files)
         self._static = static_facts(m, self.static_files, self.clingo_args)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache

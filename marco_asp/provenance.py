@@ -44,6 +44,11 @@ def run_record(follower: str = "asp", options: dict | None = None) -> dict:
 
         variant = options.get("variant") or "full"
         files = module_files(variant, tuple(options.get("without") or ()), options.get("rules"))
+        front_end = options.get("front_end") or "grammar"
+        if front_end != "grammar":  # the taggers bring their decoding module
+            from . import ASP_DIR
+
+            files.append(ASP_DIR / "crf_decode.lp")
         record.update({
             "variant": variant,
             "without": list(options.get("without") or []),
@@ -53,5 +58,7 @@ def run_record(follower: str = "asp", options: dict | None = None) -> dict:
             "time_limit": float(options.get("time_limit") or 10.0),
             "clingo_args": list(options.get("clingo_args") or []),
             "cache": options.get("cache", True),
+            "front_end": front_end,
+            "crf_model": options.get("crf_model"),
         })
     return record

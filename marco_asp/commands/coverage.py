@@ -51,11 +51,12 @@ def run(args) -> int:
     import sys
 
     from .. import __version__
+    from ..atomic import check_output
     from ..corpus import load_corpus
     from ._input import corpus_paths, scratch_folder
-    from ._output import check_output_folder, write_json_output
+    from ._output import write_json_output
 
-    check_output_folder("--json", args.json)
+    check_output(args.json, "--json", inputs=args.files)  # before the work, not after
     texts = []
     with scratch_folder() as scratch:
         for path in corpus_paths(args.files, scratch):

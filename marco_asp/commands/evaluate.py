@@ -31,12 +31,23 @@ def add_arguments(parser) -> None:
                           help="an option passed to clingo (repeatable)")
     follower.add_argument("--no-cache", action="store_true", dest="no_cache",
                           help="recompute every run (ignore and do not fill the result cache)")
+    add_front_end_arguments(follower)
+
+
+def add_front_end_arguments(parser) -> None:
+    """--front-end and --crf-model (shared by follow, evaluate and ablate)."""
+    parser.add_argument("--front-end", choices=("grammar", "crf", "baseline"), dest="front_end",
+                        help="how the text is read: the rule grammar (default), the CRF"
+                             " tagger or the tagging rule baseline (docs/crf.md)")
+    parser.add_argument("--crf-model", metavar="PATH", dest="crf_model",
+                        help="model file for --front-end crf (marco-asp train-crf)")
 
 
 def follower_options(args) -> dict:
     """The follower options given on the command line (absent ones left out)."""
     options = {}
-    for key in ("variant", "without", "rules", "mode", "time_limit", "clingo_args"):
+    for key in ("variant", "without", "rules", "mode", "time_limit", "clingo_args",
+                "front_end", "crf_model"):
         value = getattr(args, key, None)
         if value not in (None, [], ""):
             options[key] = value
@@ -52,17 +63,19 @@ def run(args) -> int:
     from ..errors import MarcoError
     from ..evaluation import evaluate_files, format_markdown, format_tables, report_json
     from ._input import corpus_paths, scratch_folder
-    from ._output import check_output_folder, write_text_atomic
+    from ._output import write_text_atomic
 
     if not Path(args.maps).is_dir():
         raise MarcoError(f"--maps {args.maps}: no such folder")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
-    if args.time_limit is not None and args.time_limit <= 0:
-        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
-    # checked before the (possibly long) run, not after it
-    check_output_folder("--json", args.json)
-    check_output_folder("--markdown", args.markdown)
+    from ..atomic import check_output
+    from ..limits import check_time_limit
+
+    check_time_limit(args.time_limit)
+    # outputs are checked before the (possibly long) run, not after it
+    check_output(args.json, "--json", inputs=args.files)
+    check_output(args.markdown, "--markdown", inputs=args.files)
     options = follower_options(args)
     if args.follower == "asp":
         from ..rules import module_files

@@ -53,6 +53,9 @@ def add_arguments(parser) -> None:
                              " stderr)")
     parser.add_argument("--json", metavar="PATH",
                         help="write the run as JSON to PATH ('-' for stdout)")
+    from .evaluate import add_front_end_arguments
+
+    add_front_end_arguments(parser)
     parser.add_argument("--render", metavar="OUT.svg", help="draw the walk on the map")
 
 
@@ -75,28 +78,29 @@ def announce_user_modules(files, rules_dir) -> None:
 def run(args) -> int:
     import sys
 
-    from ..errors import MarcoError
-    from ..followers.asp import AspFollower, _parse, plan_lines
+    from ..followers.asp import AspFollower, plan_lines
     from ..maps import load_map
     from ..provenance import run_record
     from ..rules import cost_text, named_cost
     from ..simulator import Pose
     from ._input import text_argument
-    from ._output import check_output_folder, write_json_output, write_text_atomic
+    from ._output import write_json_output, write_text_atomic
 
-    if args.time_limit <= 0:
-        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
-    check_output_folder("--json", args.json)
-    check_output_folder("--render", args.render)
+    from ..atomic import check_output
+    from ..limits import check_time_limit
+
+    check_time_limit(args.time_limit)
+    check_output(args.json, "--json", inputs=[args.map])
+    check_output(args.render, "--render", inputs=[args.map])
     text = text_argument(args.text)
     m = load_map(args.map)
     place = m.resolve_place(args.start)
     options = {"variant": args.variant, "without": args.without, "rules": args.rules,
                "mode": args.mode, "time_limit": args.time_limit,
-               "clingo_args": args.clingo_args, "cache": False}
+               "clingo_args": args.clingo_args, "cache": False,
+               "front_end": args.front_end, "crf_model": args.crf_model}
     follower = AspFollower(**options)
     planner = follower.planner(m)
-    announce_user_modules(planner.files, args.rules)
     # stdout carries one thing: the JSON (--json -), else the facts (--facts), else the plan
     out = sys.stderr if args.json == "-" or args.facts else sys.stdout
 
@@ -113,7 +117,7 @@ def run(args) -> int:
             write_json_output(args.json, record)
         return rc
 
-    parsed = _parse(text)
+    parsed = follower.parse(text)
     for warning in parsed.warnings:
         note(f"note: {warning}")
     if args.facts:
@@ -141,6 +145,8 @@ def run(args) -> int:
         if best is None or rank < best[0]:
             best = (rank, start, plan)
     _, start, plan = best
+    # said once the modules have been read and grounded: a broken one is the only line
+    announce_user_modules(planner.files, args.rules)
     record["start"]["chosen_heading"] = start.heading
     if args.heading is None:
         note(f"note: start heading unknown: starting at {start}, the heading that fits the"

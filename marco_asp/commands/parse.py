@@ -13,8 +13,8 @@ def add_arguments(parser) -> None:
                         help="write the parse as JSON to PATH ('-' for stdout)")
 
 
-def _frame_text(frame: dict, indent: str = "    ") -> str:
-    keep = {k: v for k, v in frame.items() if v not in (None, [], False, "") and k not in ("words",)}
+def _frame_text(frame, indent: str = "    ") -> str:
+    keep = frame.as_dict()
     return indent + repr(keep)
 
 
@@ -42,9 +42,11 @@ def run(args) -> int:
     from .. import __version__
     from ..language import parse_text
     from ._input import text_argument
-    from ._output import check_output_folder, write_json_output
+    from ._output import write_json_output
 
-    check_output_folder("--json", args.json)
+    from ..atomic import check_output
+
+    check_output(args.json, "--json", inputs=())
     text = text_argument(args.text[0]) if args.text == ["-"] else " ".join(args.text)
     result = parse_text(text)
     steps = any(r.steps for sm in result.sentences for r in sm.readings)

@@ -37,9 +37,11 @@ def run(args) -> int:
     from .. import __version__
     from ..maps import load_map
     from ..simulator import Pose, view
-    from ._output import check_output_folder, write_json_output
+    from ._output import write_json_output
 
-    check_output_folder("--json", args.json)
+    from ..atomic import check_output
+
+    check_output(args.json, "--json", inputs=[args.map])
     heading = parse_heading(args.heading)
     m = load_map(args.map)
     place = m.resolve_place(args.at)
