@@ -5,8 +5,8 @@ Oracle files do); one column for all instructions and one per mean-rating bin (1
 2.5-3.5, 3.5-5, 5-6, x < rating <= y).  A cell is the success rate over the
 instructions in it (each instruction's success is already the mean over its start
 headings) with the number of instructions.  Each variant is tested against the baseline
-(``full``) with an exact McNemar test over the very same runs (instruction x start
-heading).
+(``full``) with the exact sign-flip test of :mod:`marco_asp.stats` over the very same
+instructions (the unit is the instruction, not the instruction x start heading run).
 
 :func:`ablation_table` is pure (reports in, rows out) so it can be tested on hand-made
 reports; :func:`run_ablation` runs the evaluations.
@@ -31,19 +31,6 @@ def rating_bin(rating: float | None) -> str | None:
     from .evaluation import rating_bin as _rating_bin
 
     return _rating_bin(rating)
-
-
-def _item_key(item: Mapping) -> tuple:
-    return (item.get("file"), item.get("id"))
-
-
-def _run_keys(item: Mapping) -> list[tuple]:
-    # must match stats.run_outcomes so that bins can restrict the pairing
-    keys = []
-    for i, run in enumerate(item.get("runs", ())):
-        start = run.get("start")
-        keys.append((item.get("file"), item.get("id"), tuple(start) if start else i))
-    return keys
 
 
 def _bins_present(items: Sequence[Mapping]) -> list[str]:
@@ -71,8 +58,8 @@ def ablation_table(reports: Mapping[str, Mapping], baseline: str | None = None) 
 
     Each row: ``{"variant", "bin" ("all" or a rating bin), "n" (instructions), "runs",
     "success" (0..1), "se" (standard error over instructions), "mean_rating", "p" (exact
-    McNemar against the baseline over the cell's runs; None for the baseline and the
-    human row), "significant" (p < 0.05)}``.  A "human" row comes first when any item
+    sign-flip test against the baseline over the cell's instructions; None for the
+    baseline and the human row), "significant" (p < 0.05)}``.  A "human" row comes first when any item
     has ``human_success``.  Bins appear only where some item has a rating in them.
     """
     if not reports:
@@ -84,7 +71,7 @@ def ablation_table(reports: Mapping[str, Mapping], baseline: str | None = None) 
         raise MarcoError(f"baseline variant '{baseline}' was not run (ran: {', '.join(names)})")
     ref_items = list(reports[baseline].get("items", ()))
     bins = _bins_present(ref_items)
-    base_outcomes = stats.run_outcomes(reports[baseline])
+    base_outcomes = stats.instruction_outcomes(reports[baseline])
 
     rows: list[dict] = []
     human_items = [it for it in ref_items if it.get("human_success") is not None]
@@ -96,13 +83,13 @@ def ablation_table(reports: Mapping[str, Mapping], baseline: str | None = None) 
                               0))
     for name in names:
         items = list(reports[name].get("items", ()))
-        outcomes = stats.run_outcomes(reports[name])
+        outcomes = stats.instruction_outcomes(reports[name])
         for b in [ALL, *bins]:
             sel = [it for it in items if b == ALL or rating_bin(it.get("rating")) == b]
-            keys = [k for it in sel for k in _run_keys(it)]
+            keys = [stats.item_key(it) for it in sel]
             row = _cell(name, b, [float(it.get("success") or 0.0) for it in sel],
                         [it["rating"] for it in sel if it.get("rating") is not None],
-                        len(keys))
+                        sum(len(it.get("runs", ())) for it in sel))
             if name != baseline:
                 test = stats.paired_test(outcomes, base_outcomes, keys)
                 row["p"] = test["p"]
@@ -112,17 +99,18 @@ def ablation_table(reports: Mapping[str, Mapping], baseline: str | None = None) 
 
 
 def significance(reports: Mapping[str, Mapping], baseline: str | None = None) -> dict:
-    """Per variant: McNemar's exact test against the baseline over all paired runs."""
+    """Per variant: the exact sign-flip test against the baseline over all paired
+    instructions (``"unit": "instruction"``, ``"n"`` instructions; see stats.paired_test)."""
     if not reports:
         return {}
     if baseline is None:
         baseline = "full" if "full" in reports else next(iter(reports))
-    base = stats.run_outcomes(reports[baseline])
+    base = stats.instruction_outcomes(reports[baseline])
     out = {}
     for name, report in reports.items():
         if name == baseline:
             continue
-        test = stats.paired_test(stats.run_outcomes(report), base)
+        test = stats.paired_test(stats.instruction_outcomes(report), base)
         out[name] = {"against": baseline, **test}
     return out
 
@@ -144,9 +132,7 @@ def _fmt_cell(row: Mapping | None) -> str:
 def _fmt_p(row: Mapping | None) -> str:
     if row is None or row["p"] is None:
         return ""
-    p = row["p"]
-    text = f"{p:.2g}" if p < 0.001 else f"{p:.3f}"
-    return text + stats.significance_marker(p)
+    return stats.format_p(row["p"]) + stats.significance_marker(row["p"])
 
 
 def table_cells(rows: Sequence[Mapping]) -> tuple[list[str], list[list[str]]]:
@@ -162,7 +148,8 @@ def table_cells(rows: Sequence[Mapping]) -> tuple[list[str], list[list[str]]]:
 
 
 NOTE = ("success over instructions (each the mean over its start headings), n in brackets; "
-        "p: exact McNemar test against the baseline over the same runs, * p < 0.05")
+        "p: exact sign-flip test of the per-instruction differences against the baseline, "
+        "* p < 0.05")
 
 
 def format_text(rows: Sequence[Mapping]) -> str:

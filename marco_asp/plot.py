@@ -1,8 +1,10 @@
 """The rating plot: success against mean human rating per variant (the paper's Figure 5).
 
 One line per variant (and the human followers), one point per rating bin at the mean
-rating of the instructions in that bin, with standard-error bars.  Files without ratings
-(SAIL) have no bins: then the plot is a bar chart of overall success with the same bars.
+rating of the instructions in that bin, with standard-error bars over instructions and a
+star where the table has one (the per-instruction paired test against the baseline).
+Files without ratings (SAIL) have no bins: then the plot is a bar chart of overall
+success with the same bars and stars.
 matplotlib runs headless (Agg); the PNG is written to a temporary file and renamed, so
 a failed plot never leaves half a file behind.
 """
@@ -33,6 +35,15 @@ def _series(rows: Sequence[Mapping]) -> dict[str, list[Mapping]]:
     return out
 
 
+def _stars(ax, xs, tops, flags, color) -> None:
+    """A '*' above each point whose paired test against the baseline is significant:
+    the same marker, from the same per-instruction test, as the table's cells."""
+    for x, top, flag in zip(xs, tops, flags):
+        if flag:
+            ax.annotate("*", (x, top), textcoords="offset points", xytext=(0, 1),
+                        ha="center", va="bottom", color=color, fontsize=13, fontweight="bold")
+
+
 def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None = None) -> Path:
     """Draw the ablation table ``rows`` (from :func:`ablation_table`) into a PNG at ``path``."""
     import matplotlib
@@ -52,14 +63,16 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
                 # a small sideways dodge per series keeps equal lines and bars apart
                 dodge = 0.04 * (k - (len(series) - 1) / 2)
                 pts = sorted(
-                    (_x(r) + dodge, 100 * r["success"], 100 * (r["se"] or 0.0))
+                    (_x(r) + dodge, 100 * r["success"], 100 * (r["se"] or 0.0),
+                     bool(r.get("significant")))
                     for r in rs if r["bin"] in BINS and r["n"])
                 if not pts:
                     continue
-                xs, ys, es = zip(*pts)
+                xs, ys, es, stars = zip(*pts)
                 style = dict(color="black", linestyle="--", marker="s") if name == HUMAN \
                     else dict(marker="o")
-                ax.errorbar(xs, ys, yerr=es, capsize=3, label=name, **style)
+                line = ax.errorbar(xs, ys, yerr=es, capsize=3, label=name, **style)
+                _stars(ax, xs, [y + e for y, e in zip(ys, es)], stars, line[0].get_color())
             ax.set_xlabel("mean human rating of the instructions (bin mean)")
             ax.set_xlim(1, 6)
             for edge in (2.5, 3.5, 5):
@@ -67,16 +80,20 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
         else:
             names = [n for n, rs in series.items() if any(r["bin"] == ALL for r in rs)]
             alls = [next(r for r in series[n] if r["bin"] == ALL) for n in names]
-            ax.bar(range(len(names)), [100 * (r["success"] or 0) for r in alls],
-                   yerr=[100 * (r["se"] or 0) for r in alls], capsize=4,
+            ys = [100 * (r["success"] or 0) for r in alls]
+            es = [100 * (r["se"] or 0) for r in alls]
+            ax.bar(range(len(names)), ys, yerr=es, capsize=4,
                    color=["0.4" if n == HUMAN else "C0" for n in names])
+            _stars(ax, range(len(names)), [y + e for y, e in zip(ys, es)],
+                   [bool(r.get("significant")) for r in alls], "black")
             ax.set_xticks(range(len(names)), names, rotation=20, ha="right")
             ax.set_xlabel("variant (no ratings in these files: overall success)")
         ax.set_ylabel("success (%)")
         ax.set_ylim(0, 104)
         ax.grid(axis="y", color="0.9")
         ax.set_title(title or ("Success by instruction rating" if rated else "Overall success")
-                     + " (error bars: standard error)")
+                     + "\nerror bars: standard error over instructions;"
+                     " * paired test against the baseline, p < 0.05", fontsize="medium")
         if rated:
             ax.legend(loc="best", fontsize="small", framealpha=0.9)
         fig.tight_layout()

@@ -55,15 +55,27 @@ def test_significance_against_full_over_the_same_runs():
     rows = ablation.ablation_table(_reports())
     by = _by(rows)
     assert by[("full", "all")]["p"] is None and by[("human", "all")]["p"] is None
-    # 7 runs succeed only with full, none only with explicit_only: p = 2 / 2**7
-    assert by[("explicit_only", "all")]["p"] == pytest.approx(2 / 128)
-    assert by[("explicit_only", "all")]["significant"] is True
+    # the unit is the instruction: a (-1) and b (-3/4) differ, c and d tie.  The four sign
+    # patterns of (1, 3/4) sum to +-7/4 and +-1/4, so p = 2/4 (7 runs would give 2/2**7)
+    assert by[("explicit_only", "all")]["p"] == pytest.approx(0.5)
+    assert by[("explicit_only", "all")]["significant"] is False
     # in the 3.5-5 bin the two agree on every run
     assert by[("explicit_only", "3.5-5")]["p"] == 1.0
     sig = ablation.significance(_reports())
-    assert sig["explicit_only"]["baseline_only"] == 7
-    assert sig["explicit_only"]["variant_only"] == 0
+    assert sig["explicit_only"]["unit"] == "instruction"
+    assert sig["explicit_only"]["n"] == 4
+    assert (sig["explicit_only"]["lost"], sig["explicit_only"]["won"]) == (2, 0)
     assert sig["explicit_only"]["against"] == "full"
+
+
+def test_significance_by_instruction_can_be_significant():
+    # 6 instructions all lost by a whole heading set each: p = 2 / 2**6 < 0.05
+    spec = [(str(i), 5.5, 1.0) for i in range(6)]
+    full = {"items": [_item(i, r, h, [1, 1, 1, 1]) for i, r, h in spec]}
+    worse = {"items": [_item(i, r, h, [0, 0, 0, 1]) for i, r, h in spec]}
+    by = _by(ablation.ablation_table({"full": full, "explicit_only": worse}))
+    assert by[("explicit_only", "all")]["p"] == pytest.approx(2 / 64)
+    assert by[("explicit_only", "5-6")]["significant"] is True
 
 
 def test_unrated_files_have_only_the_all_column_and_no_human_row():
@@ -82,7 +94,7 @@ def test_text_and_markdown_show_percent_n_and_marker():
     rows = ablation.ablation_table(_reports())
     text = ablation.format_text(rows)
     assert "56.2% (4)" in text  # full, all: 0.5625
-    assert "0.016*" in text  # explicit_only's p-value with the marker
+    assert "0.500" in text and "*" not in text.split("\n\n")[0]  # not significant
     md = ablation.format_markdown(rows)
     header = md.splitlines()[0]
     assert header == "| variant | All | 1-2.5 | 3.5-5 | 5-6 | p vs baseline |"
@@ -115,7 +127,8 @@ def test_run_ablation_on_the_corpus_with_a_baseline_follower(corpus_dir, maps_di
     assert rows[("human", "all")]["n"] == 12
     assert result["reports"]["full"]["options"] == {"variant": "full"}
     assert {"summary", "timing"} <= set(result["reports"]["explicit_only"])
-    assert result["significance"]["explicit_only"]["pairs"] == 48
+    assert result["significance"]["explicit_only"]["n"] == 12  # instructions, not 48 runs
+    assert result["significance"]["explicit_only"]["unit"] == "instruction"
 
 
 def test_ablate_command_writes_json_markdown_and_plot(tmp_path, corpus_dir, maps_dir, capsys):
@@ -132,6 +145,8 @@ def test_ablate_command_writes_json_markdown_and_plot(tmp_path, corpus_dir, maps
     assert {"table", "significance", "reports"} <= set(data)
     assert {(r["variant"], r["bin"]) for r in data["table"]} >= {("human", "all"), ("full", "all")}
     assert all(set(r) >= {"variant", "bin", "n", "success"} for r in data["table"])
+    sig = data["significance"]["no_implicit_turn"]
+    assert (sig["unit"], sig["n"], sig["against"]) == ("instruction", 10, "full")
     assert (tmp_path / "ab.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (tmp_path / "ab.md").read_text().startswith("| variant | All |")
     run = json.loads((tmp_path / "runs" / "full.json").read_text())

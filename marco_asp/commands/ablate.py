@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-HELP = "run rule-module variants over corpus files: success by rating bin, McNemar vs full"
+HELP = "run rule-module variants over corpus files: success by rating bin, paired test vs full"
 
 
 def add_arguments(parser) -> None:
