@@ -19,6 +19,7 @@ COMMANDS = {
     "follow": "follow",
     "evaluate": "evaluate",
     "ablate": "ablate",
+    "compare": "compare",
     "report": "report",
     "parse": "parse",
     "coverage": "coverage",

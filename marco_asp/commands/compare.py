@@ -1,0 +1,44 @@
+"""``marco-asp compare BASE.json NEW.json``: what a change won and lost, instruction by
+instruction, with the paired test that ``ablate`` uses."""
+
+from __future__ import annotations
+
+HELP = "compare two evaluation runs instruction by instruction: won/lost, paired exact test"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("base", metavar="BASE.json", help="evaluation report of the baseline"
+                        " (evaluate --json, or ablate --save-runs DIR/VARIANT.json)")
+    parser.add_argument("new", metavar="NEW.json", help="evaluation report of the change")
+    parser.add_argument("--markdown", metavar="PATH", help="write the comparison as Markdown")
+    parser.add_argument("--json", metavar="PATH", help="write the comparison as JSON")
+    parser.add_argument("--html", metavar="DIR", help="write DIR/index.html: the won and lost"
+                        " instructions, base and new plans side by side on the map")
+    parser.add_argument("--maps", metavar="DIR", help="maps for --html (default: beside the"
+                        " report's corpus files, else ../shared/corpus/sail/maps)")
+    parser.add_argument("--shown", type=int, default=20, metavar="N",
+                        help="won/lost instructions listed on the terminal (default 20)")
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from ..atomic import write_json, write_text
+    from ..compare import compare_reports, format_markdown, format_text, write_html
+    from ..errors import MarcoError
+    from ..report import load_run
+
+    for opt in ("json", "markdown"):
+        value = getattr(args, opt)
+        if value and not Path(value).resolve().parent.is_dir():
+            raise MarcoError(f"--{opt} {value}: folder {Path(value).parent} does not exist")
+    base, new = load_run(args.base), load_run(args.new)
+    result = compare_reports(base, new, args.base, args.new)
+    print(format_text(result, shown=max(0, args.shown)), end="")
+    if args.json:
+        write_json(args.json, result)
+    if args.markdown:
+        write_text(args.markdown, format_markdown(result))
+    if args.html:
+        print(f"wrote {write_html(result, base, new, args.html, args.maps)}")
+    return 0
