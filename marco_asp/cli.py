@@ -37,6 +37,7 @@ COMMANDS = {
     "view": "view",
     "render": "render",
     "import-map": "import_map",
+    "train-crf": "train_crf",
 }
 
 
