@@ -13,7 +13,9 @@ Defines: ahead(P,H,D,Q)    from (P,H) place Q is seen D segments down the corrid
          objsee(P,O)       object O stands where the follower is (at P);
          pk(P,H,K)         the place P, seen facing H, is of kind K: intersection
                            (three or four paths, or a corner), corner, deadend, tee
-                           (wall ahead, paths left and right), end (wall ahead).
+                           (wall ahead, paths left and right), end (wall ahead);
+         stretch(P,H,N)    the corridor ahead of (P,H) runs N segments to its end wall
+                           (0: a wall in front), how long that way looks.
 Static:  grounded once per map.  Every other module reads these atoms, never the map
          facts themselves ("views, not maps").
 *%
@@ -42,3 +44,5 @@ pk(P,H,corner)       :- pose(P,H), nopen(P,2), not straight(P).
 pk(P,H,deadend)      :- pose(P,H), nopen(P,1).
 pk(P,H,tee)          :- dirsee(P,H,front,wall), dirsee(P,H,left,path), dirsee(P,H,right,path).
 pk(P,H,end)          :- dirsee(P,H,front,wall).
+
+stretch(P,H,N) :- pose(P,H), N = #max { D : ahead(P,H,D,_) }.

@@ -45,7 +45,8 @@ sat(V,obj(O),front,P,H) :- cond(V,obj(O),front), ahead(P,H,D,Q), D >= 1, objsee(
 sat(V,obj(O),ahead,P,H) :- cond(V,obj(O),ahead), ahead(P,H,_,Q), objsee(Q,O).
 
 % kinds of place: here, or down the corridor
-sat(V,X,R,P,H) :- cond(V,X,R), structure(X), R != ahead, R != front, pk(P,H,X).
+% (seen to one side or behind: shapes.lp)
+sat(V,X,R,P,H) :- cond(V,X,R), structure(X), R = (here;any), pk(P,H,X).
 sat(V,X,front,P,H) :- cond(V,X,front), structure(X), ahead(P,H,D,Q), D >= 1, pk(Q,H,X).
 sat(V,X,ahead,P,H) :- cond(V,X,ahead), structure(X), ahead(P,H,_,Q), pk(Q,H,X).
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import clingo
 
 from . import ASP_DIR
-from .maps import Map
+from .maps import HEADINGS, Map
 from .simulator import Pose, View, left_of, right_of, view
 from .world_facts import place_term
 
@@ -28,6 +28,19 @@ def _dirsee(lines: list[str], place, heading: int, rel: str, floor: str | None,
     lines.append(f"dirsee({p},{heading},{rel},floor({floor})).")
     if picture:
         lines.append(f"dirsee({p},{heading},{rel},pic({picture})).")
+
+
+def place_facts(m: Map, pose: Pose) -> str:
+    """The perception atoms for a pose and what turning in place there shows: the views
+    of all four headings at the place (shapes.lp looks round: "a dead end to your
+    left", "between the lamp and the chair"), and the relative directions."""
+    lines = []
+    for h in HEADINGS:
+        for rel, h2 in (("front", h), ("left", left_of(h)), ("right", right_of(h)),
+                        ("back", (h + 180) % 360)):
+            lines.append(f"rel({h},{rel},{h2}).")
+    views = [view(m, Pose(pose.place, h)) for h in HEADINGS]
+    return "\n".join(lines) + "\n" + "".join(perception_facts(m, v) for v in views)
 
 
 def perception_facts(m: Map, v: View) -> str:
@@ -73,21 +86,24 @@ def perception_facts(m: Map, v: View) -> str:
                 kinds.append("tee")
         lines += [f"pk({q},{h},{k})." for k in kinds]
         previous = pv
+    # how far the corridor runs that way: the last place seen
+    lines.append(f"stretch({place_term(here)},{h},{v.places[-1].distance}).")
     return "\n".join(lines) + "\n"
 
 
 #: the modules that say when a view description holds (not how the follower plans)
-VIEW_MODULES = ("views", "fuzzy")
+VIEW_MODULES = ("views", "shapes", "fuzzy")
 
 
 def views_holding(m: Map, pose: Pose, view_facts: str, modules=None) -> set[str]:
     """The view descriptions (as strings, e.g. ``v(3,1,1)``) that hold at ``pose``.
 
     ``modules``: the rule files of the planner's variant; those among VIEW_MODULES
-    are used (default: the shipped views.lp alone)."""
+    are used (default: the shipped views.lp and shapes.lp)."""
     ctl = clingo.Control(["-Wnone"])
-    ctl.add("base", [], perception_facts(m, view(m, pose)) + view_facts)
-    files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or [ASP_DIR / "views.lp"]
+    ctl.add("base", [], place_facts(m, pose) + view_facts)
+    files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or \
+        [ASP_DIR / "views.lp", ASP_DIR / "shapes.lp"]
     for f in files:
         ctl.load(str(f))
     ctl.ground([("base", [])])

@@ -116,3 +116,27 @@ def hall() -> Map:
     places[(0, 0)] = places[(5, 0)] = "lamp"
     return make_map("hall", places,
                     [((x, 0), (x + 1, 0), "blue", None) for x in range(5)])
+
+
+# -- BRANCH: a long hall with a short dead-end branch (place shapes, shapes.lp) ------
+#
+#        x=0       x=1       x=2       x=3       x=4
+# y=0    W ------- M ------- N ------- X ------- Z
+#     (lamp)  blue  |  blue     blue   (chair) blue
+#                   | grass
+# y=1               S
+#
+# The blue hall runs W..Z (both ends walls); at M (1,0) a one-segment grass branch
+# leads south to the dead end S (1,1).  Facing 90 at M: 3 segments ahead, 1 behind,
+# the branch on the right; N (2,0) lies inside the hall between the lamp (W) and the
+# chair (X).
+BW, BM, BN, BX, BZ, BS = (0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (1, 1)
+
+
+def branch() -> Map:
+    return make_map(
+        "branch",
+        {BW: "lamp", BM: None, BN: None, BX: "chair", BZ: None, BS: None},
+        [(BW, BM, "blue", None), (BM, BN, "blue", None), (BN, BX, "blue", None),
+         (BX, BZ, "blue", None), (BM, BS, "grass", None)],
+    )

@@ -19,7 +19,8 @@ from marco_asp.world_facts import map_facts
 
 WHATS = ["obj(chair)", "obj(barstool)", "obj(lamp)", "floor(blue)", "floor(brick)", "floor(concrete)",
          "pic(fish)", "pic(tower)", "path", "wall", "intersection", "corner", "deadend",
-         "tee", "end"]
+         "tee", "end", "middle", "long", "short", "between(obj(lamp),obj(chair))",
+         "between(intersection,intersection)", "between(obj(sofa),end)"]
 WHERES = ["here", "front", "left", "right", "back", "side", "ahead", "any"]
 VIEWS = {f"v(1,1,{i})": f"sees(v(1,1,{i}),{what},{where})."
          for i, (what, where) in enumerate(itertools.product(WHATS, WHERES), 1)}
@@ -43,7 +44,7 @@ def planner_holds(m, view_modules) -> dict[tuple, set[str]]:
     return out
 
 
-@pytest.mark.parametrize("view_modules", [("views",), ("views", "fuzzy")])
+@pytest.mark.parametrize("view_modules", [("views",), ("views", "shapes", "fuzzy")])
 @pytest.mark.parametrize("which", ["grid_map", "l_map"])
 def test_simulator_and_planner_perception_agree_on_every_pose(which, view_modules, request):
     m = request.getfixturevalue(which)
