@@ -32,8 +32,18 @@ FLOOR_COLORS = {
     "yellow": "#f1cf2f",
 }
 PICTURE_LETTERS = {"butterfly": "B", "fish": "F", "tower": "T"}
-#: colours for traces that the caller did not colour (none is a floor colour)
-TRACE_PALETTE = ("#d62728", "#111111", "#8e44ad", "#ff7f0e", "#17becf", "#7f7f00")
+#: one colour per role in every picture (none is a floor colour)
+ROLE_COLORS = {
+    "gold": "#111111",      # the gold path (what the director meant)
+    "follower": "#d62728",  # the follower's walk
+    "start": "#1f9e89",     # the start pose and its heading(s)
+    "target": "#8e44ad",    # the place the route should reach
+    "error": "#ff1493",     # an illegal move (a leg no segment joins)
+}
+#: colours for further traces that the caller did not colour (no role, no floor colour)
+TRACE_PALETTE = ("#ff7f0e", "#1f3fbf", "#17becf", "#7f7f00", "#8c564b", "#bcbd22")
+#: dash patterns telling apart several traces of one role (the first is solid)
+DASHES = ("", "9 5", "3 4", "12 4 3 4")
 
 CELL = 80  # pixels per grid step
 MARGIN = 56  # around the map (room for axis labels and tags)
@@ -52,6 +62,34 @@ class Trace:
     poses: list[tuple[int, int, int]] = field(default_factory=list)
     label: str = ""
     color: str = "#d62728"
+    #: "gold", "follower" or "" (another route); the legend groups by it
+    role: str = ""
+    #: dash pattern, to tell apart several traces of one role ("6 4")
+    dash: str = ""
+
+
+def role_trace(poses, role: str, label: str = "", dash: str = "") -> Trace:
+    """A trace in its role's colour (gold or follower)."""
+    return Trace(poses=list(poses), label=label or role, color=ROLE_COLORS[role], role=role,
+                 dash=dash)
+
+
+def illegal_moves(m: Map, t: Trace) -> list[tuple[int, tuple[int, int], tuple[int, int]]]:
+    """(pose index, from place, to place) for each leg of ``t`` between two different
+    places that no segment joins: a walk through a wall, never a legal move."""
+    out = []
+    for i in range(1, len(t.poses)):
+        a, b = tuple(t.poses[i - 1][:2]), tuple(t.poses[i][:2])
+        if a != b and m.segment(a, b) is None:
+            out.append((i, a, b))
+    return out
+
+
+def illegal_move_lines(m: Map, traces: Sequence[Trace]) -> list[str]:
+    """One line per illegal move of ``traces``: what the picture lists as errors."""
+    return [f"illegal move in {t.label or f'trace {n}'}: pose {i}, {a[0]},{a[1]} -> {b[0]},{b[1]}"
+            f" (no segment joins them)"
+            for n, t in enumerate(traces, 1) for i, a, b in illegal_moves(m, t)]
 
 
 # -- parsing traces given on the command line ---------------------------------------
@@ -148,17 +186,11 @@ def _arrow(x: float, y: float, heading: int, color_attr: str) -> str:
     return f'<polygon class="end" points="{pts}" fill={color_attr} stroke="#fff" stroke-width="1.5"/>'
 
 
-def _marks(t: Trace, start: tuple[float, float], end: tuple[float, float]) -> str:
-    """A trace's start ring and its end arrow (final heading) or square ring (unknown).
-
-    Rings rather than discs, so that a named position under them stays readable."""
+def _end_mark(t: Trace, end: tuple[float, float]) -> str:
+    """A trace's end: an arrow (final heading) or a square ring (heading unknown)."""
     c = quoteattr(t.color)
-    (sx, sy), (ex, ey) = start, end
-    parts = ['<g class="trace-marks">',
-             f'<circle cx="{_f(sx)}" cy="{_f(sy)}" r="16" fill="none" stroke="#fff"'
-             ' stroke-width="5"/>',
-             f'<circle class="start" cx="{_f(sx)}" cy="{_f(sy)}" r="16" fill="none"'
-             f' stroke={c} stroke-width="3"/>']
+    ex, ey = end
+    parts = ['<g class="trace-marks">']
     h_end = t.poses[-1][2]
     if h_end in HEADINGS:
         parts.append(_arrow(ex, ey, h_end, c))
@@ -166,6 +198,50 @@ def _marks(t: Trace, start: tuple[float, float], end: tuple[float, float]) -> st
         box = f'x="{_f(ex - 15)}" y="{_f(ey - 15)}" width="30" height="30"'
         parts.append(f'<rect {box} fill="none" stroke="#fff" stroke-width="5"/>')
         parts.append(f'<rect class="end" {box} fill="none" stroke={c} stroke-width="3"/>')
+    return "".join(parts) + "</g>"
+
+
+def _start_mark(cx: float, cy: float, place, headings) -> str:
+    """The start pose: one ring at the place and an arrow per start heading drawn
+    (several runs from one place share the ring instead of piling rings up)."""
+    c = quoteattr(ROLE_COLORS["start"])
+    known = sorted({h for h in headings if h in HEADINGS})
+    what = ", ".join(map(str, known)) if known else "unknown"
+    parts = [f'<g class="start"><title>start at {place[0]},{place[1]}, heading {what}</title>',
+             f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="17" fill="none" stroke="#fff"'
+             ' stroke-width="6"/>',
+             f'<circle class="start-ring" cx="{_f(cx)}" cy="{_f(cy)}" r="17" fill="none"'
+             f' stroke={c} stroke-width="3.5"/>']
+    for h in known:
+        dx, dy = STEP[h]
+        px_, py_ = -dy, dx
+        # the arrow sits on the ring, pointing out along the heading
+        tip = (cx + dx * 30, cy + dy * 30)
+        b1 = (cx + dx * 17 + px_ * 7, cy + dy * 17 + py_ * 7)
+        b2 = (cx + dx * 17 - px_ * 7, cy + dy * 17 - py_ * 7)
+        pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (tip, b1, b2))
+        parts.append(f'<polygon class="start-heading" data-heading="{h}" points="{pts}"'
+                     f' fill={c} stroke="#fff" stroke-width="1.5"/>')
+    return "".join(parts) + "</g>"
+
+
+def _target_mark(cx: float, cy: float, target) -> str:
+    """The target place: a double ring (and an arrow where the heading counts)."""
+    c = quoteattr(ROLE_COLORS["target"])
+    h = target[2] if len(target) > 2 else UNKNOWN_HEADING
+    what = f", heading {h}" if h in HEADINGS else ""
+    parts = [f'<g class="target"><title>target {target[0]},{target[1]}{what}</title>']
+    for r in (21, 27):
+        parts.append(f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="{r}" fill="none" stroke={c}'
+                     ' stroke-width="2.5" stroke-dasharray="5 3"/>')
+    if h in HEADINGS:
+        dx, dy = STEP[h]
+        px_, py_ = -dy, dx
+        tip = (cx + dx * 38, cy + dy * 38)
+        b1 = (cx + dx * 27 + px_ * 6, cy + dy * 27 + py_ * 6)
+        b2 = (cx + dx * 27 - px_ * 6, cy + dy * 27 - py_ * 6)
+        pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (tip, b1, b2))
+        parts.append(f'<polygon class="target-heading" points="{pts}" fill={c}/>')
     return "".join(parts) + "</g>"
 
 
@@ -182,12 +258,19 @@ def _check_trace(m: Map, t: Trace, number: int) -> None:
                              f" {', '.join(map(str, HEADINGS))} (or -1)")
 
 
-def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None) -> str:
-    """The map ``m`` with ``traces`` drawn on it, as an SVG document (text)."""
+def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
+               target=None, show_start: bool = True) -> str:
+    """The map ``m`` with ``traces`` drawn on it, as an SVG document (text).
+
+    ``target`` (x, y) or (x, y, heading) marks the place the route should reach; the
+    traces' first poses are drawn as the start (``show_start``)."""
     if not m.places:
         raise MarcoError(f"{m.source or m.name}: map has no places to draw")
     for n, t in enumerate(traces, 1):
         _check_trace(m, t, n)
+    if target is not None and tuple(target[:2]) not in m.places:
+        raise MarcoError(f"target {tuple(target)}: no place {target[0]},{target[1]} on map {m.name}")
+    errors = illegal_move_lines(m, traces)
     cv = _Canvas(m)
     out: list[str] = []
 
@@ -239,9 +322,14 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None) -
                    + _text(cx + 23, cy + 19, obj, size=11, fill="#111") + "</g>")
     out.append("</g>")
 
+    # the target under the routes: they end inside its rings
+    if target is not None:
+        out.append(_target_mark(*cv.px(*target[:2]), tuple(target)))
+
     # traces, each shifted along the diagonal so that two routes in one hall stay apart
     n = len(traces)
     marks: list[str] = []
+    starts: dict[tuple[int, int], list[int]] = {}
     for i, t in enumerate(traces):
         off = (i - (n - 1) / 2) * 7
         pts = []
@@ -252,13 +340,26 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None) -
                 pts.append(p)
         name = t.label or f"trace {i + 1}"
         ptxt = " ".join(f"{_f(a)},{_f(b)}" for a, b in pts)
-        out.append(f'<g class="trace"><title>{escape(name)}</title>')
+        dash = f' stroke-dasharray="{t.dash}"' if t.dash else ""
+        role = f' data-role="{escape(t.role)}"' if t.role else ""
+        out.append(f'<g class="trace"{role}><title>{escape(name)}</title>')
         out.append(f'<polyline points="{ptxt}" fill="none" stroke="#fff" stroke-width="7"'
                    ' stroke-linejoin="round" stroke-linecap="round" opacity="0.85"/>')
         out.append(f'<polyline class="route" points="{ptxt}" fill="none" stroke={quoteattr(t.color)}'
-                   ' stroke-width="3.5" stroke-linejoin="round" stroke-linecap="round"/>')
+                   f' stroke-width="3.5" stroke-linejoin="round" stroke-linecap="round"{dash}/>')
+        for _k, a, b in illegal_moves(m, t):
+            (ax, ay), (bx, by) = cv.px(*a), cv.px(*b)
+            ax, ay, bx, by = ax + off, ay + off, bx + off, by + off
+            mx, my = (ax + bx) / 2, (ay + by) / 2
+            out.append(f'<g class="illegal"><title>illegal move: {a[0]},{a[1]} -> {b[0]},{b[1]}'
+                       f' (no segment)</title><line x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}"'
+                       f' y2="{_f(by)}" stroke="{ROLE_COLORS["error"]}" stroke-width="5"'
+                       ' stroke-dasharray="3 5" stroke-linecap="round"/>'
+                       + _text(mx, my + 6, "\u2715", size=18, anchor="middle", weight="bold",
+                               fill=ROLE_COLORS["error"]) + "</g>")
         out.append("</g>")
-        marks.append(_marks(t, pts[0], pts[-1]))
+        marks.append(_end_mark(t, pts[-1]))
+        starts.setdefault(tuple(t.poses[0][:2]), []).append(t.poses[0][2])
 
     # named positions go above the route lines (a route passing a position must not
     # hide it); the routes' start and end marks above everything
@@ -271,6 +372,9 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None) -
                    + _text(cx, cy + 4.5, str(pid), size=13, anchor="middle", weight="bold",
                            fill="#fff") + "</g>")
     out.append("</g>")
+    if show_start:
+        for place, headings in starts.items():
+            out.append(_start_mark(*cv.px(*place), place, headings))
     out.extend(marks)
 
     # axis labels: the grid coordinates along the top and the left, only those in use
@@ -286,11 +390,23 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None) -
         out.append(_text(6, cy + 3.5, f"y={y}", size=10, fill="#888"))
     out.append("</g>")
 
-    legend, legend_h = _legend(cv.map_w + 10, TOP + 10, traces)
+    legend, legend_h = _legend(cv.map_w + 10, TOP + 10, traces, target is not None,
+                               show_start and bool(traces), bool(errors))
     out.append(legend)
 
     width = cv.map_w + LEGEND_W
     height = max(TOP + cv.map_h, TOP + 20 + legend_h)
+    if errors:  # listed under the map, in the error colour
+        out.append('<g class="errors">')
+        row = height + 4
+        out.append(_text(12, row, f"Errors ({len(errors)})", size=13, weight="bold",
+                         fill=ROLE_COLORS["error"]))
+        for line in errors:
+            row += 17
+            out.append(f'<text class="error" x="12" y="{_f(row)}" font-size="12"'
+                       f' fill="{ROLE_COLORS["error"]}">{escape(line)}</text>')
+        out.append("</g>")
+        height = row + 12
     heading_title = title if title is not None else f"map {m.name}"
     head = [
         '<?xml version="1.0" encoding="UTF-8"?>',
@@ -303,7 +419,8 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None) -
     return "\n".join(head + out + ["</svg>"]) + "\n"
 
 
-def _legend(x: float, y: float, traces: Sequence[Trace]) -> tuple[str, float]:
+def _legend(x: float, y: float, traces: Sequence[Trace], has_target: bool = False,
+            has_start: bool = False, has_errors: bool = False) -> tuple[str, float]:
     """The legend block at (x, y) and its height."""
     out = ['<g class="legend">']
     row = y
@@ -334,6 +451,19 @@ def _legend(x: float, y: float, traces: Sequence[Trace]) -> tuple[str, float]:
                + _text(x + 40, row, "named position"))
     row += 19
     out.append(_diamond(x + 14, row - 4) + _text(x + 40, row, "object"))
+    if has_start:
+        row += 22
+        c = ROLE_COLORS["start"]
+        out.append(f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="8" fill="none" stroke="{c}"'
+                   f' stroke-width="3"/><polygon points="{_f(x + 28)},{_f(row - 4)}'
+                   f' {_f(x + 21)},{_f(row - 9)} {_f(x + 21)},{_f(row + 1)}" fill="{c}"/>'
+                   + _text(x + 40, row, "start, arrow = heading"))
+    if has_target:
+        row += 22
+        c = ROLE_COLORS["target"]
+        out.append(f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="9" fill="none" stroke="{c}"'
+                   f' stroke-width="2.5" stroke-dasharray="5 3"/>'
+                   + _text(x + 40, row, "target place"))
     row += 19
     out.append(_text(x, row, "up = heading 0, right = 90", size=10, fill="#555"))
     if traces:
@@ -342,13 +472,17 @@ def _legend(x: float, y: float, traces: Sequence[Trace]) -> tuple[str, float]:
             row += 19
             name = t.label or f"trace {i + 1}"
             c = quoteattr(t.color)
+            dash = f' stroke-dasharray="{t.dash}"' if t.dash else ""
             out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
-                       f' stroke={c} stroke-width="3.5"/>'
-                       f'<circle cx="{_f(x)}" cy="{_f(row - 4)}" r="5" fill="#fff" stroke={c}'
-                       ' stroke-width="2.5"/>')
+                       f' stroke={c} stroke-width="3.5"{dash}/>')
             out.append(_text(x + 40, row, _shorten(name, 22)))
         row += 19
-        out.append(_text(x, row, "ring = start, arrow = end heading", size=10, fill="#555"))
+        out.append(_text(x, row, "arrow/square: end, heading known/not", size=10, fill="#555"))
+        if has_errors:
+            row += 19
+            out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}"'
+                       f' y2="{_f(row - 4)}" stroke="{ROLE_COLORS["error"]}" stroke-width="5"'
+                       ' stroke-dasharray="3 5"/>' + _text(x + 40, row, "illegal move"))
     out.append("</g>")
     return "\n".join(out), row - y
 

@@ -10,7 +10,8 @@ import pytest
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
 from marco_asp.maps import FLOORS, load_map
-from marco_asp.render import CELL, Trace, parse_trace, render_svg
+from marco_asp.render import (CELL, ROLE_COLORS, Trace, illegal_moves, parse_trace, render_svg,
+                              role_trace)
 
 DEMO = Path(__file__).resolve().parents[1] / "maps" / "demo.yaml"
 NS = {"s": "http://www.w3.org/2000/svg"}
@@ -62,8 +63,8 @@ def test_trace_polyline_and_marks(demo):
     # one grid step west per point, in pixels
     assert all(b[0] - a[0] == -CELL and b[1] == a[1] for a, b in zip(pts, pts[1:]))
     marks = root.find(".//s:g[@class='trace-marks']", NS)
-    start = marks.find("s:circle[@class='start']", NS)
-    assert (float(start.get("cx")), float(start.get("cy"))) == pts[0]
+    ring = root.find(".//s:g[@class='start']/s:circle[@class='start-ring']", NS)
+    assert (float(ring.get("cx")), float(ring.get("cy"))) == pts[0]  # one trace: no offset
     arrow = marks.find("s:polygon[@class='end']", NS)
     tip = _points(arrow)[0]
     assert tip[0] == pts[-1][0] and tip[1] > pts[-1][1]  # final heading 180 points down
@@ -170,3 +171,68 @@ def test_render_command_trace_file_error_names_the_line(tmp_path, capsys):
                  "-o", str(tmp_path / "o.svg")]) == 2
     assert f"{routes}:3: pose 2" in capsys.readouterr().err
     assert not (tmp_path / "o.svg").exists()
+
+
+def test_the_start_pose_is_drawn_with_its_heading(demo):
+    root = ET.fromstring(render_svg(demo, [Trace(README_ROUTE)]))
+    (start,) = root.findall(".//s:g[@class='start']", NS)
+    (arrow,) = start.findall("s:polygon[@class='start-heading']", NS)
+    assert arrow.get("data-heading") == "270"
+    ring = start.find("s:circle[@class='start-ring']", NS)
+    tip = _points(arrow)[0]
+    assert tip[0] < float(ring.get("cx")) and tip[1] == float(ring.get("cy"))  # 270 = left
+    assert arrow.get("fill") == ROLE_COLORS["start"]
+
+
+def test_runs_from_one_place_share_one_start_ring_with_an_arrow_per_heading(demo):
+    runs = [Trace([(7, 0, h), (7, 0, 270)]) for h in (0, 90, 180, 270)]
+    root = ET.fromstring(render_svg(demo, runs))
+    (start,) = root.findall(".//s:g[@class='start']", NS)
+    heads = start.findall("s:polygon[@class='start-heading']", NS)
+    assert sorted(a.get("data-heading") for a in heads) == ["0", "180", "270", "90"]
+
+
+def test_the_target_is_marked(demo):
+    root = ET.fromstring(render_svg(demo, [Trace(README_ROUTE)], target=(3, 0, 180)))
+    target = root.find(".//s:g[@class='target']", NS)
+    assert target is not None and "target 3,0, heading 180" in target.find("s:title", NS).text
+    assert target.find("s:polygon[@class='target-heading']", NS) is not None
+    assert "target place" in [t.text for t in root.iter("{http://www.w3.org/2000/svg}text")]
+    with pytest.raises(MarcoError, match="no place 9,9"):
+        render_svg(demo, [], target=(9, 9))
+
+
+def test_an_illegal_move_is_drawn_and_listed_as_an_error(demo):
+    # (6,0) -> (6,3): two places no segment joins, a walk through the wall
+    jump = role_trace([(7, 0, 270), (6, 0, 270), (6, 3, 180)], "follower")
+    assert illegal_moves(demo, jump) == [(2, (6, 0), (6, 3))]
+    root = ET.fromstring(render_svg(demo, [jump]))
+    (illegal,) = root.findall(".//s:g[@class='illegal']", NS)
+    assert "6,0 -> 6,3" in illegal.find("s:title", NS).text
+    errors = [t.text for t in root.findall(".//s:g[@class='errors']/s:text[@class='error']", NS)]
+    assert errors == ["illegal move in follower: pose 2, 6,0 -> 6,3 (no segment joins them)"]
+    # a legal route has neither
+    legal = ET.fromstring(render_svg(demo, [Trace(README_ROUTE)]))
+    assert legal.find(".//s:g[@class='illegal']", NS) is None
+    assert legal.find(".//s:g[@class='errors']", NS) is None
+
+
+def test_roles_keep_their_colours(demo):
+    gold = role_trace(README_ROUTE, "gold")
+    follower = role_trace(README_ROUTE, "follower")
+    root = ET.fromstring(render_svg(demo, [gold, follower]))
+    routes = [t.find("s:polyline[@class='route']", NS) for t in _traces(root)]
+    assert [r.get("stroke") for r in routes] == [ROLE_COLORS["gold"], ROLE_COLORS["follower"]]
+
+
+def test_render_command_colours_by_label_and_reports_illegal_moves(tmp_path, capsys):
+    out = tmp_path / "r.svg"
+    rc = main(["render", "--map", str(DEMO), "--trace", "gold: 7,0,270;6,0,270",
+               "--trace", "follower: 7,0,270;6,0,270;6,3,180", "--target", "4", "-o", str(out)])
+    assert rc == 0
+    err = capsys.readouterr().err
+    assert "illegal move in follower" in err
+    root = ET.fromstring(out.read_text())
+    strokes = [t.find("s:polyline[@class='route']", NS).get("stroke") for t in _traces(root)]
+    assert strokes == [ROLE_COLORS["gold"], ROLE_COLORS["follower"]]
+    assert root.find(".//s:g[@class='target']", NS) is not None

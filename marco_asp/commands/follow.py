@@ -173,11 +173,11 @@ def run(args) -> int:
     if outcome.error:
         note(f"marco-asp: error while carrying out the plan: {outcome.error}")
     if args.render:
-        from ..render import Trace, render_svg
+        from ..render import render_svg, role_trace
 
         poses = [tuple(a["from"]) for a in outcome.actions] + \
             [(outcome.final.place[0], outcome.final.place[1], outcome.final.heading)]
-        write_text_atomic(args.render, render_svg(m, [Trace(poses=poses, label="follower")],
+        write_text_atomic(args.render, render_svg(m, [role_trace(poses, "follower")],
                                                   title=text[:80]))
         note(f"wrote {args.render}")
     final = outcome.final

@@ -10,10 +10,15 @@ def add_arguments(parser) -> None:
                         help="map file: project .yaml or SAIL .xml")
     parser.add_argument("--trace", action="append", default=[], metavar="POSES",
                         help="a route 'x,y,h;x,y,h;...' (heading optional, -1 = unknown),"
-                             " or SAIL's '[(x, y, h), ...]'; 'LABEL: ...' names it; repeatable")
+                             " or SAIL's '[(x, y, h), ...]'; 'LABEL: ...' names it (a label"
+                             " starting 'gold' or 'follower' takes that role's colour);"
+                             " repeatable")
     parser.add_argument("--trace-file", action="append", default=[], metavar="FILE",
                         help="a file with one route per line in the --trace syntax"
                              " (blank lines and # comments ignored); repeatable")
+    parser.add_argument("--target", metavar="X,Y[,H]", default=None,
+                        help="mark the place the route should reach (a place x,y or a named"
+                             " position; a heading after it where it counts)")
     parser.add_argument("--title", default=None, help="title above the map (default: map name)")
     parser.add_argument("-o", "--output", required=True, metavar="OUT.svg",
                         help="SVG file to write (replaced atomically)")
@@ -38,9 +43,12 @@ def read_trace_file(path: str) -> list[tuple[str, str]]:
 
 
 def run(args) -> int:
-    from ..atomic import check_output
+    import sys
+
+    from ..atomic import check_output, is_stdout
     from ..maps import load_map
-    from ..render import TRACE_PALETTE, parse_trace, render_svg
+    from ..render import (DASHES, ROLE_COLORS, TRACE_PALETTE, illegal_move_lines, parse_trace,
+                          render_svg)
     from ._output import write_text_atomic
 
     check_output(args.output, "-o", inputs=[args.map, *args.trace_file])
@@ -49,18 +57,35 @@ def run(args) -> int:
     for path in args.trace_file:
         sources += read_trace_file(path)
     traces = []
+    per_role: dict[str, int] = {}
+    others = 0
     for i, (where, text) in enumerate(sources):
-        t = parse_trace(text, where=where, color=TRACE_PALETTE[i % len(TRACE_PALETTE)])
+        t = parse_trace(text, where=where)
         t.label = t.label or (f"trace {i + 1}" if len(sources) > 1 else "route")
+        role = next((r for r in ("gold", "follower") if t.label.lower().startswith(r)), "")
+        if role:  # a role keeps its colour; several of one role differ by dashes
+            k = per_role.get(role, 0)
+            per_role[role] = k + 1
+            t.role, t.color, t.dash = role, ROLE_COLORS[role], DASHES[k % len(DASHES)]
+        else:
+            t.color = TRACE_PALETTE[others % len(TRACE_PALETTE)]
+            others += 1
         traces.append(t)
     m = load_map(args.map)
-    svg = render_svg(m, traces, title=args.title)  # raises before anything is written
+    target = None
+    if args.target:
+        head, _, h = args.target.rpartition(",") if args.target.count(",") == 2 else (
+            args.target, "", "")
+        target = tuple(m.resolve_place(head))
+        if h:
+            from .view import parse_heading
+
+            target += (parse_heading(h),)
+    svg = render_svg(m, traces, title=args.title, target=target)  # raises before writing
     write_text_atomic(args.output, svg)
-    import sys
-
-    from ..atomic import is_stdout
-
     # with -o - the picture itself is on stdout: the summary goes to stderr
     print(f"{args.output}: map {m.name}, {len(traces)} route(s)",
           file=sys.stderr if is_stdout(args.output) else sys.stdout)
+    for line in illegal_move_lines(m, traces):  # drawn in the picture, and said here
+        print(f"marco-asp: error: {line}", file=sys.stderr)
     return 0
