@@ -22,6 +22,7 @@ from pathlib import Path
 
 from . import PROJECT_ROOT
 from .errors import MarcoError
+from .render import DASHES, ROLE_COLORS  # one colour per role, as in every picture
 
 # outcome kinds (exactly one per failed run)
 NO_PLAN = "no plan"
@@ -47,8 +48,8 @@ KIND_HELP = {
     UNMET: "a condition of the instruction did not hold (details.unmet)",
 }
 
-GOLD_COLOR = "#111111"
-RUN_COLORS = ("#d62728", "#8e44ad", "#ff7f0e", "#17becf")
+GOLD_COLOR = ROLE_COLORS["gold"]
+FOLLOWER_COLOR = ROLE_COLORS["follower"]
 #: instructions whose map is drawn; the rest are listed without a picture (page size)
 DEFAULT_MAX_PICTURES = 500
 
@@ -218,9 +219,41 @@ def _svg_inline(svg: str) -> str:
     return svg
 
 
+def _walk(run: Mapping) -> tuple:
+    """The poses a run walked through (its actions' start poses and its final pose)."""
+    return tuple(tuple(a["from"]) for a in run.get("actions") or ()) + (tuple(run["final"]),)
+
+
+def _plan_without_start(plan: list, run: Mapping) -> list[str]:
+    """A plan's lines without a first implicit turn away from the start pose: runs from
+    the four headings of one place often differ by that alone."""
+    lines = [p if isinstance(p, str) else json.dumps(p) for p in plan]
+    start = run.get("start")
+    for i, text in enumerate(lines[:2]):
+        body = text.strip()
+        if start and body.startswith("[implicit_turn]") and \
+                body.split("]", 1)[1].strip().startswith(_pose(start)):
+            return lines[:i] + lines[i + 1:]
+    return lines
+
+
+def run_groups(failed) -> list[tuple[list, list]]:
+    """The failed runs of one instruction grouped where they tell the same story: the
+    same plan (but for a first turn away from the start heading), final pose, error and
+    kinds.  Returns (start headings, [(run, kinds)]) per group, first group first."""
+    groups: dict[tuple, list] = {}
+    for run, kinds in failed:
+        details = run.get("details") or {}
+        key = (json.dumps(_plan_without_start(details.get("plan") or [], run)),
+               tuple(run["final"]), run.get("error"), tuple(kinds))
+        groups.setdefault(key, []).append((run, kinds))
+    return [([(r.get("start") or [None, None, "?"])[2] for r, _k in members], members)
+            for members in groups.values()]
+
+
 def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
     from .maps import find_map
-    from .render import Trace, render_svg
+    from .render import render_svg, role_trace
 
     name = str(item["map"])
     if name not in maps:
@@ -228,14 +261,18 @@ def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
     traces = []
     gold = [tuple(p) for p in item.get("gold_path") or ()]
     if gold:
-        traces.append(Trace(poses=gold, label="gold path", color=GOLD_COLOR))
-    for n, (run, _kinds) in enumerate(failed):
-        poses = [tuple(a["from"]) for a in run.get("actions") or ()] + [tuple(run["final"])]
-        start = run.get("start") or [None, None, "?"]
+        traces.append(role_trace(gold, "gold", label="gold path"))
+    # one line per block of runs (run_groups), in that block's line style
+    for n, (headings, members) in enumerate(run_groups(failed)):
         # short: the legend keeps about 22 characters
-        traces.append(Trace(poses=poses, label=f"follower, heading {start[2]}",
-                            color=RUN_COLORS[n % len(RUN_COLORS)]))
-    return _svg_inline(render_svg(maps[name], traces, title=f"{item['id']} on {maps[name].name}"))
+        label = "follower, heading" + ("s " if len(headings) > 1 else " ") \
+            + ",".join(str(h) for h in headings)
+        traces.append(role_trace(_walk(members[0][0]), "follower", label=label,
+                                 dash=DASHES[n % len(DASHES)]))
+    target = item.get("target")
+    target = tuple(target) if target and tuple(target[:2]) in maps[name].places else None
+    return _svg_inline(render_svg(maps[name], traces, target=target,
+                                  title=f"{item['id']} on {maps[name].name}"))
 
 
 def _actions_table(run: Mapping) -> str:
@@ -258,28 +295,55 @@ def _actions_table(run: Mapping) -> str:
             + "</tbody></table>")
 
 
-def _plan(run: Mapping) -> str:
-    """The follower's plan listing (``details.plan``), implicit steps highlighted."""
-    plan = (run.get("details") or {}).get("plan")
-    if not plan:
-        return ""
-    lines = []
-    for step in plan:
-        text = step if isinstance(step, str) else json.dumps(step)
-        cls = "implicit" if "implicit" in text else ""
-        lines.append(f'<span class="{cls}">{_e(text)}</span>')
-    return '<div class="plan"><b>plan</b><pre>' + "\n".join(lines) + "</pre></div>"
+def _plan_lines(run: Mapping) -> list[str]:
+    return [p if isinstance(p, str) else json.dumps(p)
+            for p in (run.get("details") or {}).get("plan") or ()]
 
 
-def _list_block(title: str, values) -> str:
+def _plan_pre(lines: list[str]) -> str:
+    out = []
+    for text in lines:
+        cls = "implicit" if "implicit" in text or text.lstrip().startswith("[") else ""
+        out.append(f'<span class="{cls}">{_e(text)}</span>')
+    return "<pre>" + "\n".join(out) + "</pre>"
+
+
+def _plan_difference(base: list[str], other: list[str]) -> str:
+    """Only the lines where ``other`` differs from ``base`` (- base, + other)."""
+    import difflib
+
+    changed = [d for d in difflib.ndiff(base, other) if d[:2] in ("- ", "+ ")]
+    if not changed:
+        return '<p class="muted">same plan</p>'
+    return "<pre>" + "\n".join(
+        f'<span class="{"del" if d[0] == "-" else "ins"}">{_e(d)}</span>' for d in changed) \
+        + "</pre>"
+
+
+def _list_block(title: str, values, words=None) -> str:
     if not values:
         return ""
-    items = "".join(f"<li>{_e(v if isinstance(v, str) else json.dumps(v))}</li>" for v in values)
+
+    def text(v):
+        if not isinstance(v, str):
+            return json.dumps(v)
+        return words(v) if words else v
+
+    items = "".join(f"<li>{_e(text(v))}</li>" for v in values)
     return f'<div class="lst"><b>{_e(title)}</b><ul>{items}</ul></div>'
 
 
-def _run_block(n: int, item: Mapping, run: Mapping, kinds: list[str]) -> str:
-    color = RUN_COLORS[n % len(RUN_COLORS)]
+def _headings(headings) -> str:
+    return ("start heading " if len(headings) == 1 else "start headings ") + \
+        ", ".join(str(h) for h in headings)
+
+
+def _group_block(n: int, item: Mapping, headings, members, base_plan) -> str:
+    """One block for a group of runs: what they did, once; after the first block the
+    plan only where it differs from the first block's."""
+    from .explain import step_words, unmet_words
+
+    run, kinds = members[0]
     tags = "".join(f'<span class="tag k-{_e(_slug(k))}">{_e(k)}</span>' for k in kinds)
     off = off_route_sentence(item, run)
     off_txt = ""
@@ -289,19 +353,37 @@ def _run_block(n: int, item: Mapping, run: Mapping, kinds: list[str]) -> str:
         off_txt = f'<div class="muted">first move off the gold route: from {where}</div>'
     err = f'<div class="err">{_e(run.get("error"))}</div>' if run.get("error") else ""
     details = run.get("details") or {}
-    return (f'<div class="run"><div class="runhead"><span class="swatch" style="background:'
-            f'{color}"></span>start {_e(_pose(run.get("start")))} &rarr; final '
-            f'{_e(_pose(run.get("final")))} {tags}'
+    lines = _plan_lines(run)
+    if not lines:
+        plan = ""
+    elif n == 0:
+        plan = '<div class="plan"><b>plan</b>' + _plan_pre(lines) + "</div>"
+    else:
+        plan = ('<div class="plan"><b>plan, where it differs from the first block</b>'
+                + _plan_difference(base_plan or [], lines) + "</div>")
+    acts = "".join(
+        f"<details><summary>actions from heading {_e((r.get('start') or [0, 0, '?'])[2])}"
+        f" ({len(r.get('actions') or [])})</summary>{_actions_table(r)}</details>"
+        for r, _k in members)
+    # the line style of this block's walk in the picture (DASHES: solid, dashed, ...)
+    style = ("solid", "dashed", "dotted", "double")[n % len(DASHES)]
+    swatch = f'<span class="swatch" style="border-top:3px {style} {FOLLOWER_COLOR}"></span>'
+    start = run.get("start") or [None, None]
+    return (f'<div class="run"><div class="runhead">{swatch} {_e(_headings(headings))}'
+            f' at {_e(_pose(start[:2]))} &rarr; final {_e(_pose(run.get("final")))} {tags}'
             f'{" <span class=muted>(declared goal)</span>" if run.get("declared") else ""}'
             f"</div>{err}{off_txt}"
-            + '<div class="rundetail">' + _actions_table(run) + _plan(run) + "</div>"
-            + _list_block("skipped", details.get("skipped"))
-            + _list_block("unmet", details.get("unmet"))
+            + '<div class="rundetail">' + plan + "</div>" + acts
+            + _list_block("skipped steps", details.get("skipped"), step_words)
+            + _list_block("conditions that did not hold", details.get("unmet"), unmet_words)
             + _list_block("warnings", details.get("warnings")) + "</div>")
 
 
 def _item_block(item: Mapping, failed, picture: str | None) -> str:
     kinds = sorted({k for _r, ks in failed for k in ks})
+    # the start headings of one instruction in one block where their runs agree
+    groups = run_groups(failed)
+    base = _plan_lines(groups[0][1][0][0]) if groups else None
     facts = None
     for run, _k in failed:
         facts = (run.get("details") or {}).get("facts") or facts
@@ -317,15 +399,17 @@ def _item_block(item: Mapping, failed, picture: str | None) -> str:
     facts_html = (f'<details><summary>facts</summary><pre>{_e(facts)}</pre></details>'
                   if facts else '<p class="muted">no facts recorded</p>')
     if picture is not None:
-        pic = (f'<details class="map"><summary>map with gold (black) and follower paths'
-               f'</summary><template>{picture}</template></details>')
+        pic = ('<details class="map"><summary>map: gold path (black), follower (red; a line'
+               ' style per block), start (green ring, an arrow per heading), target (purple'
+               f' rings)</summary><template>{picture}</template></details>')
     else:
         pic = '<p class="muted">map not drawn (picture limit; see --max-pictures)</p>'
     return (f'<section class="item" data-director="{_e(item.get("director", ""))}"'
             f' data-map="{_e(item["map"])}" data-kinds="{_e("|".join(kinds))}">'
             f'<h3>{_e(item["id"])}</h3><div class="meta">{" &middot; ".join(meta)}</div>'
             f'<blockquote>{_e(item.get("text", ""))}</blockquote>{facts_html}'
-            + "".join(_run_block(n, item, r, k) for n, (r, k) in enumerate(failed))
+            + "".join(_group_block(n, item, hs, members, base)
+                      for n, (hs, members) in enumerate(groups))
             + pic + "</section>")
 
 
@@ -337,9 +421,12 @@ th{background:#f3f3f3} .num{text-align:right}
 .item{border:1px solid #ddd;border-radius:6px;padding:.6em 1em;margin:1em 0}
 .meta,.muted{color:#666;font-size:.9em}
 blockquote{background:#f8f8f0;border-left:4px solid #cc9;margin:.5em 0;padding:.4em .8em}
-pre{background:#f4f4f4;padding:.5em;overflow:auto;max-height:24em;font-size:.85em}
+pre{background:#f4f4f4;padding:.5em;font-size:.85em;white-space:pre-wrap;
+  overflow-wrap:anywhere}
+details pre{max-height:24em;overflow:auto}
+span.del{color:#a00} span.ins{color:#060}
 .run{border-top:1px dashed #ccc;margin-top:.5em;padding-top:.4em}
-.swatch{display:inline-block;width:.9em;height:.9em;border-radius:2px;vertical-align:middle}
+.swatch{display:inline-block;width:2.2em;vertical-align:middle}
 .tag{display:inline-block;background:#eee;border-radius:3px;padding:0 5px;margin-left:4px;
   font-size:.85em} .tag.imp{background:#fde8b0}
 tr.implicit td,span.implicit{background:#fff4d6}
