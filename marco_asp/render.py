@@ -49,7 +49,7 @@ CELL = 80  # pixels per grid step
 MARGIN = 56  # around the map (room for axis labels and tags)
 RIGHT = 90  # right of the map: room for object names at the east edge
 TOP = 44  # room for the title
-LEGEND_W = 200
+LEGEND_W = 215
 UNKNOWN_HEADING = -1
 
 assert set(FLOOR_COLORS) == set(FLOORS) and set(PICTURE_LETTERS) == set(PICTURES)
@@ -259,11 +259,12 @@ def _check_trace(m: Map, t: Trace, number: int) -> None:
 
 
 def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
-               target=None, show_start: bool = True) -> str:
+               target=None, show_start: bool = True, starts=None) -> str:
     """The map ``m`` with ``traces`` drawn on it, as an SVG document (text).
 
     ``target`` (x, y) or (x, y, heading) marks the place the route should reach; the
-    traces' first poses are drawn as the start (``show_start``)."""
+    start poses ``starts`` (default: the traces' first poses) are drawn as the start
+    (``show_start``)."""
     if not m.places:
         raise MarcoError(f"{m.source or m.name}: map has no places to draw")
     for n, t in enumerate(traces, 1):
@@ -271,6 +272,7 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     if target is not None and tuple(target[:2]) not in m.places:
         raise MarcoError(f"target {tuple(target)}: no place {target[0]},{target[1]} on map {m.name}")
     errors = illegal_move_lines(m, traces)
+    starts_given = starts
     cv = _Canvas(m)
     out: list[str] = []
 
@@ -372,6 +374,10 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
                    + _text(cx, cy + 4.5, str(pid), size=13, anchor="middle", weight="bold",
                            fill="#fff") + "</g>")
     out.append("</g>")
+    if starts_given is not None:
+        starts = {}
+        for x, y, h in starts_given:
+            starts.setdefault((x, y), []).append(h)
     if show_start:
         for place, headings in starts.items():
             out.append(_start_mark(*cv.px(*place), place, headings))
@@ -475,9 +481,9 @@ def _legend(x: float, y: float, traces: Sequence[Trace], has_target: bool = Fals
             dash = f' stroke-dasharray="{t.dash}"' if t.dash else ""
             out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
                        f' stroke={c} stroke-width="3.5"{dash}/>')
-            out.append(_text(x + 40, row, _shorten(name, 22)))
+            out.append(_text(x + 40, row, _shorten(name, 26)))
         row += 19
-        out.append(_text(x, row, "arrow/square: end, heading known/not", size=10, fill="#555"))
+        out.append(_text(x, row, "end: arrow = heading, square = ?", size=10, fill="#555"))
         if has_errors:
             row += 19
             out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}"'

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import html
 import json
+import re
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -224,16 +225,26 @@ def _walk(run: Mapping) -> tuple:
     return tuple(tuple(a["from"]) for a in run.get("actions") or ()) + (tuple(run["final"]),)
 
 
+#: the first pose of a plan line ("travel: (1, 6, 90) -> ...")
+_FIRST_POSE = re.compile(r"\((-?\d+), (-?\d+), -?\d+\)")
+
+
 def _plan_without_start(plan: list, run: Mapping) -> list[str]:
-    """A plan's lines without a first implicit turn away from the start pose: runs from
-    the four headings of one place often differ by that alone."""
+    """A plan's lines with the start heading left out: without a first implicit turn
+    away from the start pose, and the heading the first move begins with written "*".
+    Runs from the four headings of one place often differ by that alone."""
     lines = [p if isinstance(p, str) else json.dumps(p) for p in plan]
     start = run.get("start")
     for i, text in enumerate(lines[:2]):
         body = text.strip()
         if start and body.startswith("[implicit_turn]") and \
                 body.split("]", 1)[1].strip().startswith(_pose(start)):
-            return lines[:i] + lines[i + 1:]
+            lines = lines[:i] + lines[i + 1:]
+            break
+    for i, text in enumerate(lines):
+        if "->" in text:
+            lines[i] = _FIRST_POSE.sub(r"(\1, \2, *)", text, count=1)
+            break
     return lines
 
 
@@ -265,13 +276,14 @@ def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
     # one line per block of runs (run_groups), in that block's line style
     for n, (headings, members) in enumerate(run_groups(failed)):
         # short: the legend keeps about 22 characters
-        label = "follower, heading" + ("s " if len(headings) > 1 else " ") \
-            + ",".join(str(h) for h in headings)
+        label = "follower from " + ",".join(str(h) for h in headings)
         traces.append(role_trace(_walk(members[0][0]), "follower", label=label,
                                  dash=DASHES[n % len(DASHES)]))
     target = item.get("target")
     target = tuple(target) if target and tuple(target[:2]) in maps[name].places else None
-    return _svg_inline(render_svg(maps[name], traces, target=target,
+    # every failed run's start heading gets its arrow, not only the drawn walks'
+    starts = [tuple(r["start"]) for r, _k in failed if _is_pose(r.get("start"))]
+    return _svg_inline(render_svg(maps[name], traces, target=target, starts=starts or None,
                                   title=f"{item['id']} on {maps[name].name}"))
 
 
@@ -376,7 +388,7 @@ def _group_block(n: int, item: Mapping, headings, members, base_plan) -> str:
             + '<div class="rundetail">' + plan + "</div>" + acts
             + _list_block("skipped steps", details.get("skipped"), step_words)
             + _list_block("conditions that did not hold", details.get("unmet"), unmet_words)
-            + _list_block("warnings", details.get("warnings")) + "</div>")
+            + "</div>")
 
 
 def _item_block(item: Mapping, failed, picture: str | None) -> str:
@@ -384,6 +396,8 @@ def _item_block(item: Mapping, failed, picture: str | None) -> str:
     # the start headings of one instruction in one block where their runs agree
     groups = run_groups(failed)
     base = _plan_lines(groups[0][1][0][0]) if groups else None
+    warnings = list(dict.fromkeys(w for run, _k in failed
+                                  for w in (run.get("details") or {}).get("warnings") or ()))
     facts = None
     for run, _k in failed:
         facts = (run.get("details") or {}).get("facts") or facts
@@ -410,6 +424,7 @@ def _item_block(item: Mapping, failed, picture: str | None) -> str:
             f'<blockquote>{_e(item.get("text", ""))}</blockquote>{facts_html}'
             + "".join(_group_block(n, item, hs, members, base)
                       for n, (hs, members) in enumerate(groups))
+            + _list_block("warnings (the same text, so the same for every run)", warnings)
             + pic + "</section>")
 
 

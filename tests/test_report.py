@@ -94,7 +94,7 @@ def test_page_lists_failures_escaped_with_filters_and_maps(tmp_path, maps_dir):
     assert 'class="implicit"' in page
     # one map per failed instruction, gold and follower traces drawn, self-contained
     assert page.count("<svg") == 2 and "<?xml" not in page
-    assert "gold path" in page and "follower, heading 0" in page
+    assert "gold path" in page and "follower from 0" in page
     assert not re.search(r'(src|href)="https?://', page)
     # the passing instruction is not listed
     assert 'data-map="l" data-kinds=""' not in page and "<h3>C</h3>" not in page
