@@ -44,6 +44,19 @@ def _stars(ax, xs, tops, flags, color) -> None:
                         ha="center", va="bottom", color=color, fontsize=13, fontweight="bold")
 
 
+def _bin_counts(ax, rows: Sequence[Mapping]) -> None:
+    """n (instructions) per rating bin along the top of the plot; where the series differ
+    (the human row may have fewer instructions with a human figure) each n is given."""
+    for b in BINS:
+        cells = [r for r in rows if r["bin"] == b and r["n"]]
+        if not cells:
+            continue
+        ns = list(dict.fromkeys(r["n"] for r in cells))
+        x = sum(_x(r) for r in cells) / len(cells)
+        ax.annotate("n=" + "/".join(map(str, ns)), (x, 108), textcoords="offset points",
+                    xytext=(0, -2), ha="center", va="top", fontsize=8, color="0.3")
+
+
 def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None = None) -> Path:
     """Draw the ablation table ``rows`` (from :func:`ablation_table`) into a PNG at ``path``."""
     import matplotlib
@@ -71,9 +84,12 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
                 xs, ys, es, stars = zip(*pts)
                 style = dict(color="black", linestyle="--", marker="s") if name == HUMAN \
                     else dict(marker="o")
-                line = ax.errorbar(xs, ys, yerr=es, capsize=3, label=name, **style)
+                line = ax.errorbar(xs, ys, yerr=es, capsize=3, label=name, clip_on=False,
+                                   **style)
                 _stars(ax, xs, [y + e for y, e in zip(ys, es)], stars, line[0].get_color())
-            ax.set_xlabel("mean human rating of the instructions (bin mean)")
+            _bin_counts(ax, rows)
+            ax.set_xlabel("mean human rating of the instructions (bin mean);"
+                          " n = instructions in the bin")
             ax.set_xlim(1, 6)
             for edge in (2.5, 3.5, 5):
                 ax.axvline(edge, color="0.85", linewidth=0.8, zorder=0)
@@ -84,12 +100,18 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
             es = [100 * (r["se"] or 0) for r in alls]
             ax.bar(range(len(names)), ys, yerr=es, capsize=4,
                    color=["0.4" if n == HUMAN else "C0" for n in names])
+            for k, r in enumerate(alls):  # n on each bar, also on a bar of height 0
+                ax.annotate(f"n={r['n']}", (k, 0), textcoords="offset points", xytext=(0, 3),
+                            ha="center", va="bottom", fontsize=8, color="white" if ys[k] > 8
+                            else "black")
             _stars(ax, range(len(names)), [y + e for y, e in zip(ys, es)],
                    [bool(r.get("significant")) for r in alls], "black")
             ax.set_xticks(range(len(names)), names, rotation=20, ha="right")
             ax.set_xlabel("variant (no ratings in these files: overall success)")
         ax.set_ylabel("success (%)")
-        ax.set_ylim(0, 104)
+        # a little room below 0 and above 100: points at 0 (or 100) stay whole
+        ax.set_ylim(-6, 108)
+        ax.axhline(0, color="0.6", linewidth=0.8, zorder=0)
         ax.grid(axis="y", color="0.9")
         ax.set_title(title or ("Success by instruction rating" if rated else "Overall success")
                      + "\nerror bars: standard error over instructions;"
