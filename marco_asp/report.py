@@ -320,6 +320,12 @@ def _plan_pre(lines: list[str]) -> str:
     return "<pre>" + "\n".join(out) + "</pre>"
 
 
+def _plan(run: Mapping) -> str:
+    """The follower's plan listing (``details.plan``), implicit steps highlighted."""
+    lines = _plan_lines(run)
+    return ('<div class="plan"><b>plan</b>' + _plan_pre(lines) + "</div>") if lines else ""
+
+
 def _plan_difference(base: list[str], other: list[str]) -> str:
     """Only the lines where ``other`` differs from ``base`` (- base, + other)."""
     import difflib
@@ -366,10 +372,8 @@ def _group_block(n: int, item: Mapping, headings, members, base_plan) -> str:
     err = f'<div class="err">{_e(run.get("error"))}</div>' if run.get("error") else ""
     details = run.get("details") or {}
     lines = _plan_lines(run)
-    if not lines:
-        plan = ""
-    elif n == 0:
-        plan = '<div class="plan"><b>plan</b>' + _plan_pre(lines) + "</div>"
+    if n == 0 or not lines:
+        plan = _plan(run)
     else:
         plan = ('<div class="plan"><b>plan, where it differs from the first block</b>'
                 + _plan_difference(base_plan or [], lines) + "</div>")
