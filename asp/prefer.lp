@@ -10,7 +10,8 @@ Defines: turned(K,Phase) (a phase of K changes heading); optimisation statements
 
 The levels, as `follow` names the cost vector (highest priority first):
 level 2 penalty: what the plan fails to honour or had to infer, plus reading costs
-level 1 distance: segments travelled
+level 1 distance: segments travelled by the explicit travel steps (relaxed and implicit
+        moves are charged as penalty instead)
 level 0 turns: phases that change heading
 *%
 
@@ -20,3 +21,6 @@ level 0 turns: phases that change heading
 turned(K,main) :- fin(K,_,H,_,H2,_), H != H2.
 turned(K,implicit) :- impl(K,_,H,_,H2,_), H != H2.
 #minimize { 1@0,K,Phase : turned(K,Phase) }.
+% every level is in every cost vector, even where nothing is charged at it (clingo
+% drops a level with no element), so the vector can be read by the names above
+#minimize { 0@2,level; 0@1,level; 0@0,level }.

@@ -228,3 +228,43 @@ def test_setup_without_debian_files_warns_and_exits_zero(monkeypatch, tmp_path, 
     assert "warning" in captured.err and "stays off" in captured.err
     assert captured.err.count("\n") == 1 and captured.out == ""
     assert not (tmp_path / "data").exists()
+
+
+# --- the README's example: WordNet alone resolves it --------------------------------
+
+
+def _lexicon_without(tmp_path, word):
+    """A copy of the shipped lexicon with ``word`` removed from every phrase list."""
+    import yaml
+
+    from marco_asp import LEXICON_DIR
+    from marco_asp.language.lexicon import Lexicon
+
+    folder = tmp_path / "lexicon"
+    folder.mkdir()
+    for path in LEXICON_DIR.glob("*.yaml"):
+        docs = list(yaml.safe_load_all(path.read_text(encoding="utf-8")))
+        for doc in docs:
+            for concept, phrases in (doc or {}).get("concepts", {}).items():
+                doc["concepts"][concept] = [p for p in phrases if str(p).lower() != word]
+        (folder / path.name).write_text(yaml.safe_dump_all(docs), encoding="utf-8")
+    return Lexicon(folder)
+
+
+@pytest.mark.parametrize("word", ["divan"])
+def test_the_readme_wordnet_example_needs_no_lexicon_entry(word, installed, tmp_path):
+    # (the README's old example, "futon", reaches sofa only through its lexicon entry:
+    # with the entry removed the tagger leaves it unknown)
+    from marco_asp.language.lexicon import tag
+
+    lexicon = _lexicon_without(tmp_path, word)
+    assert (word,) not in lexicon.phrases
+    (_walk, _to, _the, token) = tag(["walk", "to", "the", word], lexicon)
+    assert (token.cat, token.concept, token.source) == ("OBJ", "sofa", "wordnet")
+
+
+def test_divan_is_in_no_lexicon_file():
+    from marco_asp import LEXICON_DIR
+
+    assert not any("divan" in p.read_text(encoding="utf-8").lower()
+                   for p in LEXICON_DIR.glob("*.yaml"))

@@ -6,22 +6,28 @@ HELP = "follow a route instruction on a map: print the plan, the final pose and 
 
 
 def _epilog() -> str:
+    import textwrap
+
     from ..explain import MARKERS
 
+    def para(text: str, indent: str = "  ", hang: str = "  ") -> str:
+        return textwrap.fill(text, 88, initial_indent=indent, subsequent_indent=indent + hang)
+
     lines = ["reading the plan:",
-             "  plan (optimal, cost penalty 0, distance 4, turns 1): the cost clingo minimised,"
-             " most important first",
-             "  (the levels of asp/prefer.lp): penalty = points for what the plan fails to honour"
-             " or had to infer",
-             "  (unmet conditions, implicit actions, relaxed or skipped steps) plus the readings'"
-             " costs; distance =",
-             "  segments travelled; turns = phases that change heading.",
-             "  Marks on a plan line:"]
-    lines += [f"    {mark:17s} {text}" for mark, text in MARKERS.items()]
-    lines += ["",
-              "output: the plan on stdout, notes and warnings on stderr; with --json - only the"
-              " JSON goes",
-              "to stdout, with --facts only the facts (the plan then goes to stderr)."]
+             para("plan (optimal, cost penalty 0, distance 4, turns 1): the cost clingo"
+                  " minimised, by the levels of asp/prefer.lp, most important first:"
+                  " penalty = points for what the plan fails to honour or had to infer"
+                  " (unmet conditions, implicit actions, relaxed or skipped steps) plus the"
+                  " readings' costs; distance = segments travelled by explicit travel steps;"
+                  " turns = phases that change heading."),
+             "  marks on a plan line:"]
+    for mark, text in MARKERS.items():
+        lines.append(textwrap.fill(text, 88, initial_indent=f"    {mark:17s} ",
+                                   subsequent_indent=" " * 22))
+    lines += ["", "output:",
+              para("the plan on stdout, notes and warnings on stderr; with --json - only the"
+                   " JSON goes to stdout, with --facts only the facts (the plan then goes to"
+                   " stderr).")]
     return "\n".join(lines)
 
 
