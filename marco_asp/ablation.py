@@ -204,7 +204,8 @@ def known_variants(rules: str | None = None) -> list[str] | None:
 
 
 def _summary_of(report: Mapping) -> dict:
-    return {k: report.get(k) for k in ("options", "summary", "by_director", "by_rating", "timing")}
+    return {k: report.get(k)
+            for k in ("options", "run", "summary", "by_director", "by_rating", "timing")}
 
 
 def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],

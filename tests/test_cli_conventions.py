@@ -147,3 +147,31 @@ def test_view_json(capsys):
     assert rc == 0
     record = json.loads(out)
     assert record["position"] == 1 and record["places"][0]["place"] == [7, 0]
+
+
+def test_coverage_json_on_stdout_from_a_corpus_on_stdin(capsys, monkeypatch, corpus_dir):
+    import io
+    import json
+
+    text = (corpus_dir / "sail" / "SingleSentence.grid.xml").read_text(encoding="utf-8")
+    head = text[:text.index("</example>", text.index("<example")) + len("</example>")]
+    monkeypatch.setattr("sys.stdin", io.StringIO(head + "\n</examples>\n"))
+    rc, out, err = run_cli(capsys, "coverage", "-", "--json", "-")
+    assert rc == 0
+    record = json.loads(out)
+    assert record["sentences"] == 1 and record["version"] == marco_asp.__version__
+
+
+def test_evaluate_json_records_the_run(capsys, tmp_path, corpus_dir):
+    import json
+
+    sail = corpus_dir / "sail"
+    out = tmp_path / "r.json"
+    rc = main(["evaluate", str(sail / "SingleSentence.grid.xml"), "--maps", str(sail / "maps"),
+               "--limit", "2", "--jobs", "1", "--no-cache", "--json", str(out)])
+    assert rc == 0
+    report = json.loads(out.read_text())
+    assert report["follower"] == "asp"  # the default
+    run = report["run"]
+    assert run["variant"] == "full" and run["cache"] is False and run["modules"]
+    assert run["version"] == marco_asp.__version__ and "git_commit" in run

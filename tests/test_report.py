@@ -161,3 +161,55 @@ def test_first_move_off_the_gold_route():
                             _act("forward", 1, 0, 90, sentence=2)])
     assert rp.off_route_sentence(item, off) == (2, [1, 0])
     assert rp.off_route_sentence({"gold_path": []}, off) is None
+
+
+def _four_headings_item(plans):
+    """A paragraph run from the four start headings at (0, 11); ``plans`` per heading."""
+    runs = []
+    for h, plan in zip((0, 90, 180, 270), plans):
+        actions = ([_act("left", 0, 11, h, implicit="implicit_turn")] if h != 0 else []) + \
+            [_act("forward", 0, 11, 0), _act("forward", 0, 10, 0)]
+        runs.append(_run([0, 9, 0], actions, start=(0, 11, h), plan=plan,
+                         unmet=["s(2,1,1):path"], skipped=["s(3,1,1)"],
+                         warnings=["sentence 3: dropped 'by the sofa'"]))
+    return {"id": "P", "task": "paragraph", "map": "grid", "director": "EDA", "file": "x",
+            "text": "go on. then go on.", "start": [0, 11, -1], "target": [0, 8],
+            "success": 0.0, "gold_path": [[0, 11, 0], [0, 10, 0], [0, 9, 0], [0, 8, 0]],
+            "runs": runs}
+
+
+def _plan_from(h):
+    turn = [] if h == 0 else [f"  [implicit_turn] (0, 11, {h}) -> (0, 11, 0)"]
+    return ["sentence 1 (reading 1): go on"] + turn + ["  travel: (0, 11, 0) -> (0, 9, 0)"]
+
+
+def test_the_start_headings_of_one_instruction_share_a_block(maps_dir):
+    item = _four_headings_item([_plan_from(h) for h in (0, 90, 180, 270)])
+    page = rp.build_html({"follower": "asp", "files": [], "items": [item]}, maps_dir)
+    # the four runs differ only by the turn away from the start heading: one block
+    assert page.count('<div class="run">') == 1
+    assert "start headings 0, 90, 180, 270 at (0, 11)" in page
+    # conditions and steps in words, warnings once
+    assert "sentence 2, step 1: the hall it travels" in page and "s(2,1,1):path" not in page
+    assert "<li>sentence 3, step 1</li>" in page
+    assert page.count("dropped &#x27;by the sofa&#x27;") == 1
+    # one start ring with an arrow per heading, the target marked
+    assert page.count('class="start-heading"') == 4 and page.count('<g class="start">') == 1
+    assert '<g class="target">' in page
+
+
+def test_a_heading_whose_plan_differs_shows_only_the_difference(maps_dir):
+    plans = [_plan_from(h) for h in (0, 90, 180)] + [
+        ["sentence 1 (reading 1): go on", "  travel: (0, 11, 270) -> (0, 10, 270)  (relaxed)"]]
+    item = _four_headings_item(plans)
+    page = rp.build_html({"follower": "asp", "files": [], "items": [item]}, maps_dir)
+    assert page.count('<div class="run">') == 2
+    assert "plan, where it differs from the first block" in page
+    # the differing block lists the changed lines, not the common first line again
+    second = page.split("plan, where it differs from the first block", 1)[1]
+    second = second.split('<div class="run">')[0]
+    assert "(relaxed)" in second and "sentence 1 (reading 1)" not in second
+
+
+def test_plan_text_wraps():
+    assert "white-space:pre-wrap" in rp.CSS

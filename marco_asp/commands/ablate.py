@@ -26,6 +26,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--mode", choices=("joint", "stepwise"), help="planning mode")
     parser.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
                         help="time limit per run")
+    parser.add_argument("--clingo-arg", action="append", metavar="ARG", dest="clingo_args",
+                        help="an option passed to clingo (repeatable)")
     parser.add_argument("--no-cache", action="store_true", dest="no_cache",
                         help="recompute every run (ignore and do not fill the result cache)")
     parser.add_argument("--follower", default="asp", metavar="NAME",
@@ -70,6 +72,8 @@ def run(args) -> int:
         options["time_limit"] = args.time_limit
     if args.no_cache:
         options["cache"] = False
+    if args.clingo_args:
+        options["clingo_args"] = args.clingo_args
     if args.front_end:
         options["front_end"] = args.front_end
     if args.crf_model:

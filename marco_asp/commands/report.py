@@ -29,5 +29,7 @@ def run(args) -> int:
     if limit < 0:
         raise MarcoError(f"--max-pictures must be >= 0, not {limit}")
     path = write_report(args.run, args.output, args.maps, max_pictures=limit)
-    print(f"wrote {path}")
+    import sys
+
+    print(f"wrote {path}", file=sys.stderr)  # a note: the page is the result
     return 0
