@@ -231,19 +231,25 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
     with ``keep_reports`` also ``"full_reports"`` (the complete evaluation reports).
     ``options`` go to the follower with every variant (e.g. mode, time_limit, cache).
     """
-    from .evaluation import evaluate_files
+    from .evaluation import check_followers, evaluate_files
 
     if not variants:
         raise MarcoError("no variant to run")
+
+    def options_of(name: str) -> dict:
+        opts: dict = {**(options or {}), "variant": name}
+        if rules:
+            opts["rules"] = str(rules)
+        return opts
+
+    # every variant's rules are checked before the first one runs
+    check_followers(paths, maps_dir, follower, [options_of(n) for n in variants], limit)
     reports: dict[str, dict] = {}
     for i, name in enumerate(variants, 1):
         if progress:
             progress(f"variant {name} ({i}/{len(variants)})")
-        opts: dict = {**(options or {}), "variant": name}
-        if rules:
-            opts["rules"] = str(rules)
         reports[name] = evaluate_files(list(paths), maps_dir, follower=follower,
-                                       options=opts, jobs=jobs, limit=limit)
+                                       options=options_of(name), jobs=jobs, limit=limit)
     baseline = "full" if "full" in reports else list(reports)[0]
     result = {
         "follower": follower,

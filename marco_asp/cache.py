@@ -161,10 +161,40 @@ class ResultCache:
         return data if isinstance(data, dict) else None
 
     def put(self, key: str, value: dict) -> None:
+        """Store ``value`` (replacing a bad entry: a repair).  A cache that cannot be
+        written (read-only, full, a regular file where the folder should be) is an
+        optimisation lost, not a failed run: one warning, and the cache is off."""
         if not isinstance(value, dict):
             raise TypeError("cache values are dicts")
+        if self.broken:
+            return
         data = json.dumps(value, ensure_ascii=False, separators=(",", ":")).encode("utf-8")
-        write_bytes(self._path(key), data)
+        try:
+            write_bytes(self._path(key), data)
+        except (MarcoError, OSError) as exc:
+            self.disable(str(exc))
+
+    #: set once the cache could not be written: later puts are skipped
+    broken = False
+
+    def disable(self, why: str) -> None:
+        self.broken = True
+        _warn_once(f"marco-asp: warning: result cache {self.directory} cannot be written"
+                   f" ({why}); running without it")
+
+    def writable(self) -> bool:
+        """Probe the cache folder once (for the main process, before workers start):
+        False, with the one warning, when entries could not be stored there."""
+        if self.broken:
+            return False
+        probe = self.directory / "probe"
+        try:
+            write_bytes(probe, b"")
+            probe.unlink()
+        except (MarcoError, OSError) as exc:
+            self.disable(str(exc))
+            return False
+        return True
 
     def __contains__(self, key: str) -> bool:
         return self._path(key).is_file()
@@ -186,6 +216,17 @@ class ResultCache:
         for sub in list(self.directory.iterdir()):
             if sub.is_dir() and len(sub.name) == 2 and all(c in "0123456789abcdef" for c in sub.name):
                 shutil.rmtree(sub, ignore_errors=True)
+
+
+_WARNED: set[str] = set()
+
+
+def _warn_once(message: str) -> None:
+    import sys
+
+    if message not in _WARNED:
+        _WARNED.add(message)
+        print(message, file=sys.stderr, flush=True)
 
 
 def default_cache_dir() -> Path:

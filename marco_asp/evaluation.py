@@ -94,12 +94,44 @@ _STATE: dict = {}
 
 
 def _init_worker(follower: str, options: dict, instructions: list[Instruction],
-                 maps: dict[str, Map]) -> None:
+                 maps: dict[str, Map], follower_object=None) -> None:
     from .followers import get_follower
 
-    _STATE["follower"] = get_follower(follower, **options)
+    if multiprocessing.parent_process() is not None:
+        end_with_parent()
+    _STATE["follower"] = follower_object or get_follower(follower, **options)
     _STATE["instructions"] = instructions
     _STATE["maps"] = maps
+
+
+def end_with_parent() -> None:
+    """In a pool worker: die with the parent (a ``kill -9`` of evaluate left workers
+    printing BrokenPipeError tracebacks), and leave Ctrl-C to the parent, which ends
+    the pool (a worker's own KeyboardInterrupt is a traceback per worker)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        PR_SET_PDEATHSIG = 1
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):  # not Linux: the watcher below still ends us
+        pass
+    parent = os.getppid()
+    if parent == 1:  # the parent is already gone
+        os._exit(1)
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    import threading
+
+    threading.Thread(target=watch, name="end-with-parent", daemon=True).start()
 
 
 def _one_line(exc: BaseException) -> str:
@@ -213,16 +245,23 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         raise MarcoError(f"--limit must be >= 0, not {limit}")
     t0 = time.perf_counter()
     instructions, maps = _load(paths, maps_dir, limit)
-    get_follower(follower, **options)  # fail early, in one line, on a bad name/option
+    # fail early, in one line, on a bad name or option, broken rule files or variants
+    # or an unsatisfiable world: before the first run, not as 0% after all of them
+    first = get_follower(follower, **options)
+    first.prepare(list(maps.values()))
+    run_options = options
+    cache = getattr(first, "cache", None)
+    if cache is not None and not cache.writable():  # one warning, here, not one per run
+        run_options = {**options, "cache": False}
     runs = [(i, h) for i, ins in enumerate(instructions) for h in start_headings(ins)]
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     jobs = min(jobs, max(1, len(runs)))
     bar = _Progress(len(runs), sys.stderr.isatty() if progress is None else progress)
     results: dict[int, list[dict]] = {i: [] for i in range(len(instructions))}
-    init_args = (follower, options, instructions, maps)
+    init_args = (follower, run_options, instructions, maps)
     try:
         if jobs == 1:
-            _init_worker(*init_args)
+            _init_worker(*init_args, follower_object=first if run_options is options else None)
             for job in runs:
                 index, run = _run_one(job)
                 results[index].append(run)
@@ -262,6 +301,16 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
                                       "p95_ms": round(_percentile(ms, 95), 3), "n": len(ms)}
     report["items"] = items
     return report
+
+
+def check_followers(paths, maps_dir, follower: str, option_sets, limit: int | None = None) -> None:
+    """Build and prepare the follower once per option set (e.g. per ablation variant) on
+    the maps of ``paths``: a broken variant stops the command before the first run."""
+    from .followers import get_follower
+
+    _, maps = _load([str(p) for p in paths], maps_dir, limit)
+    for options in option_sets:
+        get_follower(follower, **options).prepare(list(maps.values()))
 
 
 def _percentile(values: list[float], q: float) -> float:

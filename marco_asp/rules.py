@@ -153,3 +153,22 @@ def _strip_comments(text: str) -> str:
     """The text with %-comments blanked (same length and lines, so offsets still match)."""
     out = re.sub(r"%\*.*?\*%", lambda m: re.sub(r"[^\n]", " ", m.group(0)), text, flags=re.DOTALL)
     return re.sub(r"%[^\n]*", lambda m: " " * len(m.group(0)), out)
+
+
+def check_syntax(files) -> None:
+    """Each rule file parses (without grounding anything): MarcoError ``FILE: line N:
+    ...`` for the first error, so a broken ``--rules`` folder stops a command at once."""
+    import clingo
+
+    for path in files:
+        lines: list[str] = []
+        ctl = clingo.Control(["-Wnone"], logger=lambda code, msg: lines.append(msg.strip()),
+                             message_limit=5)
+        try:
+            ctl.add("base", [], rule_text(path))
+        except RuntimeError:
+            first = next((ln for ln in lines if "error" in ln), lines[0] if lines else "")
+            first = first.splitlines()[0] if first else "syntax error"
+            m = re.match(r"<block>:(\d+):\d+(?:-[\d:]+)?:\s*(.*)", first)
+            where = f"line {m.group(1)}: {m.group(2)}" if m else first
+            raise MarcoError(f"{path}: {where[:160]}") from None

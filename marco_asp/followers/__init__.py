@@ -57,6 +57,10 @@ class Follower:
     def follow(self, task: Task) -> Outcome:  # pragma: no cover - interface
         raise NotImplementedError
 
+    def prepare(self, maps) -> None:
+        """Check everything that would make every run fail (rules, options, the world on
+        each map) once, before the first run: MarcoError in one line if something does."""
+
 
 def action_record(action: str, pose: Pose, implicit: str | None = None,
                   sentence: int | None = None) -> dict:

@@ -58,6 +58,9 @@ class AspFollower(Follower):
         self.without = tuple(options.get("without") or ())
         self.rules = options.get("rules")
         self.mode = options.get("mode") or "joint"
+        from ..limits import check_time_limit
+
+        check_time_limit(options.get("time_limit"))
         self.time_limit = float(options.get("time_limit") or 10.0)
         self.cache = default_cache() if options.get("cache", True) else None
         self._planners: dict[str, Planner] = {}
@@ -76,6 +79,15 @@ class AspFollower(Follower):
                                           self.time_limit, extra_files=extra)
         return self._planners[key]
 
+    def prepare(self, maps) -> None:
+        """Rule files parse, the variant resolves, the static world has an answer set
+        on every map (all checked by building the planners), and the other modules
+        parse: one error now instead of a failed run per instruction."""
+        from ..rules import check_syntax
+
+        for m in maps:
+            check_syntax(self.planner(m).dynamic_files)
+
     def follow(self, task: Task) -> Outcome:
         planner = self.planner(task.map)
         text = instruction_text(task.instruction)
@@ -85,7 +97,10 @@ class AspFollower(Follower):
                                      rule_files=planner.files, time_limit=self.time_limit)
             hit = self.cache.get(key)
             if hit is not None:
-                return outcome_from_dict(hit)
+                try:
+                    return outcome_from_dict(hit)
+                except ValueError:
+                    pass  # a bad entry is a miss; the put below repairs it
         outcome = self.follow_text(planner, text, task.start)
         if key is not None and not outcome.error:
             self.cache.put(key, outcome_to_dict(outcome))
@@ -138,8 +153,21 @@ def outcome_to_dict(o: Outcome) -> dict:
 
 
 def outcome_from_dict(d: dict) -> Outcome:
+    """The Outcome stored by :func:`outcome_to_dict`; ValueError when ``d`` is not one
+    (a cache entry rewritten, truncated or from another version)."""
     from ..simulator import Pose
 
-    x, y, h = d["final"]
-    return Outcome(final=Pose((x, y), h), actions=d["actions"], declared=d["declared"],
-                   error=d["error"], details=d["details"])
+    try:
+        final, actions, declared = d["final"], d["actions"], d["declared"]
+        error, details = d["error"], d["details"]
+    except (KeyError, TypeError):
+        raise ValueError("not a stored outcome") from None
+    if not (isinstance(final, list) and len(final) == 3
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in final)
+            and isinstance(actions, list) and all(isinstance(a, dict) for a in actions)
+            and isinstance(declared, bool) and isinstance(details, dict)
+            and (error is None or isinstance(error, str))):
+        raise ValueError("not a stored outcome")
+    x, y, h = final
+    return Outcome(final=Pose((x, y), h), actions=actions, declared=declared,
+                   error=error, details=details)
