@@ -48,9 +48,11 @@ def _success(report: dict) -> float:
 
 
 def _one_error_line(capsys) -> str:
+    """The one error line on stderr (notes such as "--rules: X replaces ..." may precede it)."""
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("marco-asp: error: "), err
-    return err
+    lines = [ln for ln in err.splitlines() if not ln.startswith("note: ")]
+    assert len(lines) == 1 and lines[0].startswith("marco-asp: error: "), err
+    return lines[0]
 
 
 # -- 4: the cache is an optimisation ----------------------------------------------------
@@ -106,7 +108,7 @@ def test_item4_a_full_disk_is_a_warning_and_the_run_goes_on(tiny, monkeypatch, c
 
 
 @pytest.mark.parametrize("files, message", [
-    ({"broken.lp": "a :- b.\nfoo(X :- .\n"}, "broken.lp: line 2"),
+    ({"prefer.lp": "a :- b.\nfoo(X :- .\n"}, "prefer.lp: line 2"),
     ({"variants.yaml": "full:\n  modules: 5\n"}, "modules must be a list"),
     ({"world.lp": (ASP_DIR / "world.lp").read_text(encoding="utf-8") + "\n:- place(P).\n"},
      "unsatisfiable"),
