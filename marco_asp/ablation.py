@@ -14,6 +14,7 @@ reports; :func:`run_ablation` runs the evaluations.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable, Mapping, Sequence
 
 from . import stats
@@ -204,14 +205,17 @@ def known_variants(rules: str | None = None) -> list[str] | None:
 
 
 def _summary_of(report: Mapping) -> dict:
-    return {k: report.get(k) for k in ("options", "summary", "by_director", "by_rating", "timing")}
+    return {k: report[k] for k in ("options", "summary", "by_director", "by_rating", "timing",
+                                   "cluster") if k in report}
 
 
 def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
                  jobs: int | None = None, limit: int | None = None, rules: str | None = None,
                  follower: str = "asp", progress: Callable[[str], None] | None = None,
-                 keep_reports: bool = False, options: Mapping | None = None) -> dict:
-    """Evaluate each variant (one after the other, each with the whole process pool).
+                 keep_reports: bool = False, options: Mapping | None = None,
+                 cluster: str | None = None) -> dict:
+    """Evaluate each variant (one after the other, each with the whole process pool, or
+    with the whole Dask ``cluster``: one connection, or one LocalCluster, for them all).
 
     Returns ``{"follower", "files", "variants", "baseline", "table", "significance",
     "reports": {variant: {options, summary, by_director, by_rating, timing}}}``;
@@ -223,14 +227,19 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
     if not variants:
         raise MarcoError("no variant to run")
     reports: dict[str, dict] = {}
-    for i, name in enumerate(variants, 1):
-        if progress:
-            progress(f"variant {name} ({i}/{len(variants)})")
-        opts: dict = {**(options or {}), "variant": name}
-        if rules:
-            opts["rules"] = str(rules)
-        reports[name] = evaluate_files(list(paths), maps_dir, follower=follower,
-                                       options=opts, jobs=jobs, limit=limit)
+    with contextlib.ExitStack() as stack:
+        if cluster is not None:
+            from .cluster import Cluster
+
+            cluster = stack.enter_context(Cluster(cluster))
+        for i, name in enumerate(variants, 1):
+            if progress:
+                progress(f"variant {name} ({i}/{len(variants)})")
+            opts: dict = {**(options or {}), "variant": name}
+            if rules:
+                opts["rules"] = str(rules)
+            reports[name] = evaluate_files(list(paths), maps_dir, follower=follower,
+                                           options=opts, jobs=jobs, limit=limit, cluster=cluster)
     baseline = "full" if "full" in reports else list(reports)[0]
     result = {
         "follower": follower,

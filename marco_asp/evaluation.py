@@ -93,13 +93,18 @@ def is_success(ins: Instruction, start: Pose, final: Pose) -> bool:
 _STATE: dict = {}
 
 
-def _init_worker(follower: str, options: dict, instructions: list[Instruction],
-                 maps: dict[str, Map]) -> None:
+def _make_state(follower: str, options: dict, instructions: list[Instruction],
+                maps: dict[str, Map]) -> dict:
+    """What a worker keeps between runs: its follower (with its per-map groundings),
+    the instructions and the maps."""
     from .followers import get_follower
 
-    _STATE["follower"] = get_follower(follower, **options)
-    _STATE["instructions"] = instructions
-    _STATE["maps"] = maps
+    return {"follower": get_follower(follower, **options), "instructions": instructions,
+            "maps": maps}
+
+
+def _init_worker(*init_args) -> None:
+    _STATE.update(_make_state(*init_args))
 
 
 def _one_line(exc: BaseException) -> str:
@@ -111,18 +116,20 @@ def _pose_list(p: Pose) -> list[int]:
     return [p.place[0], p.place[1], p.heading]
 
 
-def _run_one(job: tuple[int, int]) -> tuple[int, dict]:
-    """Run instruction ``index`` from start heading ``heading``: (index, run record)."""
+def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict]:
+    """Run instruction ``index`` from start heading ``heading``: (index, run record).
+    ``state`` is this worker's (:func:`_make_state`), by default the process's own."""
     from .followers import Outcome, Task
 
+    state = _STATE if state is None else state
     index, heading = job
-    ins: Instruction = _STATE["instructions"][index]
+    ins: Instruction = state["instructions"][index]
     start = Pose(ins.start, heading)
-    task = Task(instruction=ins, map=_STATE["maps"][ins.map], start=start)
+    task = Task(instruction=ins, map=state["maps"][ins.map], start=start)
     t0 = time.perf_counter()
     crashed = False
     try:
-        outcome = _STATE["follower"].follow(task)
+        outcome = state["follower"].follow(task)
         if not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose):
             raise TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     except Exception as exc:  # one broken run must not end the evaluation
@@ -199,10 +206,43 @@ class _Progress:
             sys.stderr.flush()
 
 
+def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
+             record: dict):
+    """The one choice of executor: yield (index, run record) for every run, unordered.
+
+    ``cluster`` (an address or an open :class:`marco_asp.cluster.Cluster`): Dask;
+    else ``jobs`` == 1: this process; else a local process pool.  Either way each worker
+    builds its state (follower and groundings) once and keeps it between runs.
+    """
+    if cluster is not None:
+        from .cluster import Cluster
+
+        if isinstance(cluster, Cluster):
+            yield from cluster.run(init_args, runs, record)
+        else:
+            with Cluster(str(cluster)) as opened:
+                yield from opened.run(init_args, runs, record)
+    elif jobs == 1:
+        _init_worker(*init_args)
+        for job in runs:
+            yield _run_one(job)
+    else:
+        # each worker builds its follower and receives the maps once (initializer);
+        # jobs then carry only (instruction index, start heading)
+        chunk = max(1, min(16, len(runs) // (jobs * 8)))
+        with multiprocessing.get_context().Pool(jobs, _init_worker, init_args) as pool:
+            yield from pool.imap_unordered(_run_one, runs, chunksize=chunk)
+
+
 def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None = None,
                    jobs: int | None = None, limit: int | None = None,
-                   progress: bool | None = None) -> dict:
-    """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report."""
+                   progress: bool | None = None, cluster=None) -> dict:
+    """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report.
+
+    ``cluster``: run on Dask (an address, ``local:N``, or an open cluster.Cluster)
+    instead of ``jobs`` local processes; the report then has a ``cluster`` entry
+    (address, workers, lost workers, retried batches and runs).
+    """
     from .followers import get_follower
 
     options = dict(options or {})
@@ -220,21 +260,11 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
     bar = _Progress(len(runs), sys.stderr.isatty() if progress is None else progress)
     results: dict[int, list[dict]] = {i: [] for i in range(len(instructions))}
     init_args = (follower, options, instructions, maps)
+    cluster_record: dict = {}
     try:
-        if jobs == 1:
-            _init_worker(*init_args)
-            for job in runs:
-                index, run = _run_one(job)
-                results[index].append(run)
-                bar.tick()
-        else:
-            # each worker builds its follower and receives the maps once (initializer);
-            # jobs then carry only (instruction index, start heading)
-            chunk = max(1, min(16, len(runs) // (jobs * 8)))
-            with multiprocessing.get_context().Pool(jobs, _init_worker, init_args) as pool:
-                for index, run in pool.imap_unordered(_run_one, runs, chunksize=chunk):
-                    results[index].append(run)
-                    bar.tick()
+        for index, run in _execute(init_args, runs, jobs, cluster, cluster_record):
+            results[index].append(run)
+            bar.tick()
     finally:
         bar.close()
         _STATE.clear()
@@ -260,6 +290,8 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         if ms:
             report["timing"][task] = {"median_ms": round(statistics.median(ms), 3),
                                       "p95_ms": round(_percentile(ms, 95), 3), "n": len(ms)}
+    if cluster_record:
+        report["cluster"] = cluster_record
     report["items"] = items
     return report
 
@@ -362,8 +394,17 @@ def format_tables(report: dict) -> str:
         for line in [header] + rows:
             out.append("  " + "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
                                          for i, (c, w) in enumerate(zip(line, widths))))
+    if report.get("cluster"):
+        out += ["", cluster_line(report["cluster"])]
     out += _error_lines(report)
     return "\n".join(out)
+
+
+def cluster_line(c: dict) -> str:
+    """Where the runs ran and how many a lost worker made Dask run again."""
+    return (f"cluster {c['address']}: {c['workers']} workers, {c['batches']} batches; "
+            f"{c['lost_workers']} worker(s) lost, {c['retried_batches']} batches "
+            f"({c['retried_runs']} runs) retried")
 
 
 def _error_lines(report: dict, shown: int = 10) -> list[str]:

@@ -15,6 +15,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--rules", metavar="DIR", help="folder of (edited) rule modules")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="parallel worker processes per variant (default: number of cores)")
+    parser.add_argument("--cluster", metavar="ADDRESS",
+                        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+                             " local:N starts N workers on this machine (extra [cluster])")
     parser.add_argument("--limit", type=int, default=None, metavar="N",
                         help="only the first N instructions of each file (quick runs)")
     parser.add_argument("--json", metavar="PATH", help="write table, significance and summaries")
@@ -82,7 +85,7 @@ def run(args) -> int:
 
     result = run_ablation(args.files, args.maps, variants, jobs=args.jobs, limit=args.limit,
                           rules=args.rules, follower=args.follower, progress=progress,
-                          keep_reports=bool(args.save_runs), options=options)
+                          keep_reports=bool(args.save_runs), options=options, cluster=args.cluster)
     full_reports = result.pop("full_reports", None)
     print(format_text(result["table"]), end="")
     if full_reports:

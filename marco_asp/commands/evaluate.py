@@ -13,6 +13,9 @@ def add_arguments(parser) -> None:
                         help="stay, gold or asp (default: stay)")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="parallel worker processes (default: number of cores)")
+    parser.add_argument("--cluster", metavar="ADDRESS",
+                        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+                             " local:N starts N workers on this machine (extra [cluster])")
     parser.add_argument("--json", metavar="PATH", help="write the full report as JSON")
     parser.add_argument("--markdown", metavar="PATH", help="write the tables as Markdown")
     parser.add_argument("--limit", type=int, default=None, metavar="N",
@@ -66,7 +69,8 @@ def run(args) -> int:
     check_output(args.json, "--json", inputs=args.files)
     check_output(args.markdown, "--markdown", inputs=args.files)
     report = evaluate_files(args.files, args.maps, follower=args.follower,
-                            options=follower_options(args), jobs=args.jobs, limit=args.limit)
+                            options=follower_options(args), jobs=args.jobs, limit=args.limit,
+                            cluster=args.cluster)
     print(format_tables(report))
     if args.json:
         write_atomic(args.json, report_json(report))
