@@ -170,6 +170,7 @@ def test_item14_a_non_utf8_map_and_rule_file_are_one_line(tmp_path, capsys):
     rules = tmp_path / "rules"
     rules.mkdir()
     _write(rules, "extra.lp", b"% caf\xe9\n")
+    _write(rules, "variants.yaml", "full: {base: full, add: [extra]}\n")  # a new module
     good = _write(tmp_path, "good.yaml", TINY_YAML)
     err = _cli_error(capsys, ["follow", "--map", str(good), "--start", "1", "--heading", "90",
                               "--rules", str(rules), "turn left"])
@@ -198,6 +199,7 @@ def test_item14_a_script_block_is_refused_by_name(tmp_path, capsys):
     rules = tmp_path / "rules"
     rules.mkdir()
     _write(rules, "extra.lp", "% runs Python\n#script (python)\nimport os\n#end.\n")
+    _write(rules, "variants.yaml", "full: {base: full, add: [extra]}\n")  # a new module
     good = _write(tmp_path, "good.yaml", TINY_YAML)
     err = _cli_error(capsys, ["follow", "--map", str(good), "--start", "1", "--heading", "90",
                               "--rules", str(rules), "turn left"])

@@ -2,7 +2,8 @@
 
 Options (from the command line): ``variant`` (default full), ``without`` (modules to
 drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
-``time_limit`` (seconds per solve), ``cache`` (False to bypass the result cache),
+``time_limit`` (seconds per solve), ``clingo_args`` (options passed through to clingo),
+``cache`` (False to bypass the result cache),
 ``front_end`` (``grammar``, the default, or the taggers ``crf`` / ``baseline`` of
 :mod:`marco_asp.crf`, which bring ``asp/crf_decode.lp``) and ``crf_model`` (a path).
 A planner is built once per map and reused; parses are cached by text.
@@ -59,6 +60,7 @@ class AspFollower(Follower):
         self.rules = options.get("rules")
         self.mode = options.get("mode") or "joint"
         self.time_limit = float(options.get("time_limit") or 10.0)
+        self.clingo_args = tuple(options.get("clingo_args") or ())
         self.cache = default_cache() if options.get("cache", True) else None
         self._planners: dict[str, Planner] = {}
         self.front_end = None
@@ -73,7 +75,8 @@ class AspFollower(Follower):
         if key not in self._planners:
             extra = [] if self.front_end is None else [ASP_DIR / "crf_decode.lp"]
             self._planners[key] = Planner(m, self.variant, self.without, self.rules,
-                                          self.time_limit, extra_files=extra)
+                                          self.time_limit, extra_files=extra,
+                                          clingo_args=self.clingo_args)
         return self._planners[key]
 
     def follow(self, task: Task) -> Outcome:
@@ -82,7 +85,9 @@ class AspFollower(Follower):
         key = None
         if self.cache is not None:
             key = self.cache.run_key(text=text, map=task.map, start=task.start, mode=self.mode,
-                                     rule_files=planner.files, time_limit=self.time_limit)
+                                     rule_files=planner.files, time_limit=self.time_limit,
+                                     **({"clingo_args": list(self.clingo_args)}
+                                        if self.clingo_args else {}))
             hit = self.cache.get(key)
             if hit is not None:
                 return outcome_from_dict(hit)
