@@ -237,9 +237,6 @@ def format_markdown(result: Mapping) -> str:
 
 # -- the HTML page of the flipped instructions ------------------------------------------
 
-BASE_COLOR = "#d62728"
-NEW_COLOR = "#1f77b4"
-
 CSS_EXTRA = """
 .sides{display:flex;gap:1em;flex-wrap:wrap;align-items:flex-start}
 .side{flex:1;min-width:28em;border:1px solid #eee;border-radius:4px;padding:.4em}
@@ -248,26 +245,30 @@ CSS_EXTRA = """
 """
 
 
-def _side(label: str, report_item: Mapping, runs: Sequence[Mapping], color: str,
-          map_obj, title: str) -> str:
-    from .render import Trace, render_svg
-    from .report import GOLD_COLOR, _actions_table, _e, _plan, _pose, _svg_inline
+def _side(label: str, report_item: Mapping, runs: Sequence[Mapping], map_obj,
+          title: str) -> str:
+    """One side of a flipped instruction: its changed runs on the map (gold path, walks,
+    start and target drawn as the failure report draws them) and their plans."""
+    from .render import DASHES, render_svg, role_trace
+    from .report import _actions_table, _e, _plan_lines, _plan_pre, _pose, _svg_inline, _walk
 
     traces = []
     gold = [tuple(p) for p in report_item.get("gold_path") or ()]
     if gold:
-        traces.append(Trace(poses=gold, label="gold path", color=GOLD_COLOR))
+        traces.append(role_trace(gold, "gold", label="gold path"))
     blocks = []
-    for r in runs:
-        poses = [tuple(a["from"]) for a in r.get("actions") or ()] + [tuple(r["final"])]
-        traces.append(Trace(poses=poses, label=f"{label}, heading {r['start'][2]}", color=color))
+    for n, r in enumerate(runs):
+        traces.append(role_trace(_walk(r), "follower", label=f"{label} from {r['start'][2]}",
+                                 dash=DASHES[n % len(DASHES)]))
         err = f'<div class="err">{_e(r.get("error"))}</div>' if r.get("error") else ""
+        plan = _plan_lines(r)
         blocks.append(f'<div class="run"><b>start {_e(_pose(r.get("start")))} &rarr; final '
                       f'{_e(_pose(r.get("final")))}: {"success" if r.get("success") else "failure"}'
-                      f"</b>{err}{_actions_table(r)}{_plan(r)}</div>")
-    svg = _svg_inline(render_svg(map_obj, traces, title=title))
-    return (f'<div class="side"><h4><span class="swatch" style="background:{color}"></span> '
-            f"{_e(label)}</h4>{svg}" + "".join(blocks) + "</div>")
+                      f"</b>{err}" + (_plan_pre(plan) if plan else _actions_table(r)) + "</div>")
+    target = report_item.get("target")
+    target = tuple(target) if target and tuple(target[:2]) in map_obj.places else None
+    svg = _svg_inline(render_svg(map_obj, traces, title=title, target=target))
+    return f'<div class="side"><h4>{_e(label)}</h4>{svg}' + "".join(blocks) + "</div>"
 
 
 def build_html(result: Mapping, base: Mapping, new: Mapping, maps_dir: Path) -> str:
@@ -299,18 +300,18 @@ def build_html(result: Mapping, base: Mapping, new: Mapping, maps_dir: Path) -> 
             sections.append(
                 f'<section class="item {kind}"><h3>{_e(f["id"])}</h3><div class="meta">{meta}'
                 f'</div><blockquote>{_e(b_item.get("text", ""))}</blockquote><div class="sides">'
-                + _side(f"base ({result['base']['path']})", b_item, b_changed, BASE_COLOR,
-                        maps[name], title)
-                + _side(f"new ({result['new']['path']})", n_item, n_changed, NEW_COLOR,
-                        maps[name], title)
+                + _side("base", b_item, b_changed, maps[name], title)
+                + _side("new", n_item, n_changed, maps[name], title)
                 + "</div></section>")
     diffs = "".join(f"<li><code>{_e(d)}</code></li>" for d in result["option_differences"])
     head = (f"<h1>{_e(result['new']['path'])} against {_e(result['base']['path'])}</h1>"
             f"<p>{_e(_test_line(result))}</p>"
             + (f"<p>Options that differ:</p><ul>{diffs}</ul>" if diffs
                else "<p>The options are the same.</p>")
-            + f"<p>{len(result['won'])} instructions won, {len(result['lost'])} lost; each shows "
-            "the start headings whose outcome changed.</p>")
+            + f"<p>base: <code>{_e(result['base']['path'])}</code>, new: <code>"
+            f"{_e(result['new']['path'])}</code>. {len(result['won'])} instructions won, "
+            f"{len(result['lost'])} lost; each shows the start headings whose outcome changed,"
+            " the base run on the left, the new one on the right.</p>")
     return ("<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8><title>compare "
             f"{_e(result['new']['path'])}</title><style>{CSS}{CSS_EXTRA}</style></head><body>"
             + head + "\n".join(sections) + "</body></html>\n")
