@@ -93,13 +93,50 @@ def is_success(ins: Instruction, start: Pose, final: Pose) -> bool:
 _STATE: dict = {}
 
 
-def _init_worker(follower: str, options: dict, instructions: list[Instruction],
-                 maps: dict[str, Map]) -> None:
+def _make_state(follower: str, options: dict, instructions: list[Instruction],
+                maps: dict[str, Map], follower_object=None) -> dict:
+    """What a worker keeps between runs: its follower (with its per-map groundings),
+    the instructions and the maps."""
     from .followers import get_follower
 
-    _STATE["follower"] = get_follower(follower, **options)
-    _STATE["instructions"] = instructions
-    _STATE["maps"] = maps
+    return {"follower": follower_object or get_follower(follower, **options),
+            "instructions": instructions, "maps": maps}
+
+
+def _init_worker(*init_args, follower_object=None) -> None:
+    if multiprocessing.parent_process() is not None:
+        end_with_parent()
+    _STATE.update(_make_state(*init_args, follower_object=follower_object))
+
+
+def end_with_parent() -> None:
+    """In a pool worker: die with the parent (a ``kill -9`` of evaluate left workers
+    printing BrokenPipeError tracebacks), and leave Ctrl-C to the parent, which ends
+    the pool (a worker's own KeyboardInterrupt is a traceback per worker)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        PR_SET_PDEATHSIG = 1
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):  # not Linux: the watcher below still ends us
+        pass
+    parent = os.getppid()
+    if parent == 1:  # the parent is already gone
+        os._exit(1)
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    import threading
+
+    threading.Thread(target=watch, name="end-with-parent", daemon=True).start()
 
 
 def _one_line(exc: BaseException) -> str:
@@ -111,18 +148,20 @@ def _pose_list(p: Pose) -> list[int]:
     return [p.place[0], p.place[1], p.heading]
 
 
-def _run_one(job: tuple[int, int]) -> tuple[int, dict]:
-    """Run instruction ``index`` from start heading ``heading``: (index, run record)."""
+def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict]:
+    """Run instruction ``index`` from start heading ``heading``: (index, run record).
+    ``state`` is this worker's (:func:`_make_state`), by default the process's own."""
     from .followers import Outcome, Task
 
+    state = _STATE if state is None else state
     index, heading = job
-    ins: Instruction = _STATE["instructions"][index]
+    ins: Instruction = state["instructions"][index]
     start = Pose(ins.start, heading)
-    task = Task(instruction=ins, map=_STATE["maps"][ins.map], start=start)
+    task = Task(instruction=ins, map=state["maps"][ins.map], start=start)
     t0 = time.perf_counter()
     crashed = False
     try:
-        outcome = _STATE["follower"].follow(task)
+        outcome = state["follower"].follow(task)
         if not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose):
             raise TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     except Exception as exc:  # one broken run must not end the evaluation
@@ -149,42 +188,113 @@ def _load(paths, maps_dir, limit) -> tuple[list[Instruction], dict[str, Map]]:
     maps: dict[str, Map] = {}
     for ins in instructions:
         if ins.map not in maps:
-            maps[ins.map] = find_map(ins.map, maps_dir)
-        if ins.start not in maps[ins.map].places:
-            raise CorpusError(f"{ins.source}: entry {ins.id}: start {ins.start} is not a place "
-                              f"on map {ins.map}")
+            try:
+                maps[ins.map] = find_map(ins.map, maps_dir)
+            except MarcoError as exc:
+                raise CorpusError(f"{ins.source}: entry {ins.id}: {exc}") from None
+        check_on_map(ins, maps[ins.map])
     return instructions, maps
 
 
-class _Progress:
-    """A one-line progress counter on stderr (only when asked, i.e. on a terminal)."""
+def check_on_map(ins: Instruction, m: Map) -> None:
+    """An entry's start, end and gold path must lie on its map, and the gold path must
+    move only along segments: else scoring against it means nothing."""
+    def fail(what: str):
+        raise CorpusError(f"{ins.source}: entry {ins.id}: {what} (map {ins.map})")
 
-    def __init__(self, total: int, enabled: bool):
-        self.total, self.done, self.enabled = total, 0, enabled
-        self.t0 = time.monotonic()
-        self.last = 0.0
+    if ins.start not in m.places:
+        fail(f"start {ins.start} is not a place on the map")
+    if ins.end not in m.places:
+        fail(f"end {ins.end} is not a place on the map")
+    for i, pose in enumerate(ins.path):
+        if pose[:2] not in m.places:
+            fail(f"gold path pose {i} {pose} is not on the map")
+        if i and pose[:2] != ins.path[i - 1][:2] and m.segment(ins.path[i - 1][:2], pose[:2]) is None:
+            fail(f"gold path step {i} {ins.path[i - 1]} -> {pose} does not follow a segment")
+
+
+#: seconds between two progress lines when stderr is not a terminal (a log, CI)
+PROGRESS_EVERY_S = 30.0
+
+
+class _Progress:
+    """Progress on stderr: a tqdm bar (count, rate, ETA) on a terminal; elsewhere (a
+    log file, CI) one line every :data:`PROGRESS_EVERY_S` seconds and one at the end."""
+
+    def __init__(self, total: int, enabled: bool, label: str = "evaluate"):
+        self.total, self.done, self.enabled, self.label = total, 0, enabled, label
+        self.t0 = self.last = time.monotonic()
+        self.bar = None
+        if enabled and sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc=label, unit="run", file=sys.stderr,
+                            dynamic_ncols=True, smoothing=0.1)
 
     def tick(self) -> None:
         self.done += 1
-        now = time.monotonic()
-        if self.enabled and (now - self.last > 0.1 or self.done == self.total):
-            self.last = now
-            width = 30
-            fill = int(width * self.done / max(self.total, 1))
-            sys.stderr.write(f"\revaluate [{'#' * fill}{'.' * (width - fill)}] "
-                             f"{self.done}/{self.total} runs {now - self.t0:.0f}s")
-            sys.stderr.flush()
+        if self.bar is not None:
+            self.bar.update(1)
+        elif self.enabled:
+            now = time.monotonic()
+            if now - self.last >= PROGRESS_EVERY_S or self.done == self.total:
+                self.last = now
+                sys.stderr.write(self.line(now - self.t0) + "\n")
+                sys.stderr.flush()
+
+    def line(self, elapsed: float) -> str:
+        from tqdm import tqdm
+
+        rate = self.done / elapsed if elapsed > 0 else 0.0
+        left = (self.total - self.done) / rate if rate > 0 else None
+        eta = tqdm.format_interval(left) if left is not None else "?"
+        return (f"{self.label}: {self.done}/{self.total} runs"
+                f" ({100 * self.done / max(self.total, 1):.0f}%), {rate:.2f} runs/s,"
+                f" {tqdm.format_interval(elapsed)} elapsed, ETA {eta}")
 
     def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
+             record: dict, follower_object=None):
+    """The one choice of executor: yield (index, run record) for every run, unordered.
+
+    ``cluster`` (an address or an open :class:`marco_asp.cluster.Cluster`): Dask;
+    else ``jobs`` == 1: this process (with ``follower_object``, already prepared, if
+    given); else a local process pool.  Either way each worker builds its state
+    (follower and groundings) once and keeps it between runs.
+    """
+    if cluster is not None:
+        from .cluster import Cluster
+
+        if isinstance(cluster, Cluster):
+            yield from cluster.run(init_args, runs, record)
+        else:
+            with Cluster(str(cluster)) as opened:
+                yield from opened.run(init_args, runs, record)
+    elif jobs == 1:
+        _init_worker(*init_args, follower_object=follower_object)
+        for job in runs:
+            yield _run_one(job)
+    else:
+        # each worker builds its follower and receives the maps once (initializer);
+        # jobs then carry only (instruction index, start heading)
+        chunk = max(1, min(16, len(runs) // (jobs * 8)))
+        with multiprocessing.get_context().Pool(jobs, _init_worker, init_args) as pool:
+            yield from pool.imap_unordered(_run_one, runs, chunksize=chunk)
 
 
 def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None = None,
                    jobs: int | None = None, limit: int | None = None,
-                   progress: bool | None = None) -> dict:
-    """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report."""
+                   progress: bool | None = None, cluster=None) -> dict:
+    """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report.
+
+    ``cluster``: run on Dask (an address, ``local:N``, or an open cluster.Cluster)
+    instead of ``jobs`` local processes; the report then has a ``cluster`` entry
+    (address, workers, lost workers, retried batches and runs).
+    """
     from .followers import get_follower
 
     options = dict(options or {})
@@ -195,28 +305,26 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         raise MarcoError(f"--limit must be >= 0, not {limit}")
     t0 = time.perf_counter()
     instructions, maps = _load(paths, maps_dir, limit)
-    get_follower(follower, **options)  # fail early, in one line, on a bad name/option
+    # fail early, in one line, on a bad name or option, broken rule files or variants
+    # or an unsatisfiable world: before the first run, not as 0% after all of them
+    first = get_follower(follower, **options)
+    first.prepare(list(maps.values()))
+    run_options = options
+    cache = getattr(first, "cache", None)
+    if cache is not None and not cache.writable():  # one warning, here, not one per run
+        run_options = {**options, "cache": False}
     runs = [(i, h) for i, ins in enumerate(instructions) for h in start_headings(ins)]
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     jobs = min(jobs, max(1, len(runs)))
-    bar = _Progress(len(runs), sys.stderr.isatty() if progress is None else progress)
+    bar = _Progress(len(runs), True if progress is None else progress)
     results: dict[int, list[dict]] = {i: [] for i in range(len(instructions))}
-    init_args = (follower, options, instructions, maps)
+    init_args = (follower, run_options, instructions, maps)
+    cluster_record: dict = {}
     try:
-        if jobs == 1:
-            _init_worker(*init_args)
-            for job in runs:
-                index, run = _run_one(job)
-                results[index].append(run)
-                bar.tick()
-        else:
-            # each worker builds its follower and receives the maps once (initializer);
-            # jobs then carry only (instruction index, start heading)
-            chunk = max(1, min(16, len(runs) // (jobs * 8)))
-            with multiprocessing.get_context().Pool(jobs, _init_worker, init_args) as pool:
-                for index, run in pool.imap_unordered(_run_one, runs, chunksize=chunk):
-                    results[index].append(run)
-                    bar.tick()
+        for index, run in _execute(init_args, runs, jobs, cluster, cluster_record,
+                                   first if run_options is options else None):
+            results[index].append(run)
+            bar.tick()
     finally:
         bar.close()
         _STATE.clear()
@@ -234,7 +342,10 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
             "gold_path": [list(p) for p in ins.path],
             "runs": item_runs,
         })
-    report = {"follower": follower, "options": options, "files": paths}
+    from .provenance import run_record
+
+    report = {"follower": follower, "options": options, "files": paths,
+              "run": run_record(follower, options)}
     report.update(summary_rows(items))
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}
     for task in TASKS:
@@ -242,8 +353,20 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         if ms:
             report["timing"][task] = {"median_ms": round(statistics.median(ms), 3),
                                       "p95_ms": round(_percentile(ms, 95), 3), "n": len(ms)}
+    if cluster_record:
+        report["cluster"] = cluster_record
     report["items"] = items
     return report
+
+
+def check_followers(paths, maps_dir, follower: str, option_sets, limit: int | None = None) -> None:
+    """Build and prepare the follower once per option set (e.g. per ablation variant) on
+    the maps of ``paths``: a broken variant stops the command before the first run."""
+    from .followers import get_follower
+
+    _, maps = _load([str(p) for p in paths], maps_dir, limit)
+    for options in option_sets:
+        get_follower(follower, **options).prepare(list(maps.values()))
 
 
 def _percentile(values: list[float], q: float) -> float:
@@ -344,8 +467,17 @@ def format_tables(report: dict) -> str:
         for line in [header] + rows:
             out.append("  " + "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
                                          for i, (c, w) in enumerate(zip(line, widths))))
+    if report.get("cluster"):
+        out += ["", cluster_line(report["cluster"])]
     out += _error_lines(report)
     return "\n".join(out)
+
+
+def cluster_line(c: dict) -> str:
+    """Where the runs ran and how many a lost worker made Dask run again."""
+    return (f"cluster {c['address']}: {c['workers']} workers, {c['batches']} batches; "
+            f"{c['lost_workers']} worker(s) lost, {c['retried_batches']} batches "
+            f"({c['retried_runs']} runs) retried")
 
 
 def _error_lines(report: dict, shown: int = 10) -> list[str]:

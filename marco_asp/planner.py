@@ -23,7 +23,7 @@ import clingo
 
 from .errors import MarcoError
 from .maps import Map
-from .rules import STATIC_MODULES, content_hash, module_files
+from .rules import STATIC_MODULES, content_hash, module_files, rule_text
 from .simulator import Pose
 from .world_facts import map_facts, place_term
 
@@ -98,38 +98,48 @@ def _module_text(path: Path) -> str:
     hit = _TEXT_CACHE.get(path)
     if hit and hit[0] == mtime:
         return hit[1]
-    text = path.read_text(encoding="utf-8")
+    text = rule_text(path)
     _TEXT_CACHE[path] = (mtime, text)
     return text
 
 
-def _ground_program(parts: list[tuple[str, str]]) -> clingo.Control:
+def _ground_program(parts: list[tuple[str, str]], clingo_args=()) -> clingo.Control:
     """A Control with each (name, text) part added and the base program grounded."""
+    from .clingo_messages import culprit, explain
+
     msgs = _Messages()
-    ctl = clingo.Control(CLINGO_ARGS, logger=msgs, message_limit=20)
+    try:
+        ctl = clingo.Control(CLINGO_ARGS + list(clingo_args), logger=msgs, message_limit=20)
+    except RuntimeError as exc:
+        raise MarcoError(f"--clingo-arg {' '.join(clingo_args)}: clingo refuses it: {exc}") from None
     try:
         for name, text in parts:
             try:
                 ctl.add("base", [], text)
             except RuntimeError:
-                raise MarcoError(f"{name}: {msgs.first_error()}") from None
+                raise MarcoError(explain(msgs.lines, name)) from None
         ctl.ground([("base", [])])
     except RuntimeError:
-        raise MarcoError(f"grounding failed: {msgs.first_error()}") from None
+        raise MarcoError("grounding failed: "
+                         + explain(msgs.lines, culprit(parts, list(clingo_args)))) from None
     return ctl
 
 
-def static_facts(m: Map, files: list[Path]) -> str:
+def static_facts(m: Map, files: list[Path], clingo_args=()) -> str:
     """The atoms of the static modules over the map, as facts (cached)."""
     facts = map_facts(m)
-    key = hashlib.sha256((facts + content_hash(files)).encode()).hexdigest()
+    key = hashlib.sha256("\0".join([facts, content_hash(files), *clingo_args]).encode()).hexdigest()
     if key not in _STATIC_CACHE:
-        ctl = _ground_program([("map facts", facts)] + [(str(f), _module_text(f)) for f in files])
-        atoms: list[str] = []
+        ctl = _ground_program([("map facts", facts)] + [(str(f), _module_text(f)) for f in files],
+                              clingo_args)
+        atoms: list[str] | None = None
         with ctl.solve(yield_=True) as handle:
             for model in handle:
                 atoms = [f"{s}." for s in model.symbols(atoms=True)]
                 break
+        if atoms is None:  # an empty world would give "optimal" empty plans: say so
+            raise MarcoError(f"the static modules ({', '.join(f.name for f in files)}) have no"
+                             f" answer set on map {m.name}: the world is unsatisfiable")
         _STATIC_CACHE[key] = "\n".join(atoms) + "\n"
     return _STATIC_CACHE[key]
 
@@ -166,14 +176,17 @@ class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
     def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
-                 time_limit: float = 10.0, ground_cache: int = 8, extra_files=()):
+                 time_limit: float = 10.0, ground_cache: int = 8, extra_files=(),
+                 clingo_args=()):
         self.map = m
+        #: options passed through to clingo (--clingo-arg), after the planner's own
+        self.clingo_args = tuple(clingo_args or ())
         # extra_files: modules a front end brings (the CRF's crf_decode.lp)
         self.files = module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         self.time_limit = time_limit
-        self._static = static_facts(m, self.static_files)
+        self._static = static_facts(m, self.static_files, self.clingo_args)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache
 
@@ -187,7 +200,7 @@ class Planner:
         parts = [("static facts", self._static), ("instruction facts", facts),
                  ("start", f"#external start({place_term(place)},H) : heading(H).\n")]
         parts += [(str(f), _module_text(f)) for f in self.dynamic_files]
-        ctl = _ground_program(parts)
+        ctl = _ground_program(parts, self.clingo_args)
         ms = (time.perf_counter() - t0) * 1000
         self._grounded[key] = (ctl, ms)
         while len(self._grounded) > self._ground_cache:

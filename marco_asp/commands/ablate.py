@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-HELP = "run rule-module variants over corpus files: success by rating bin, McNemar vs full"
+HELP = "run rule-module variants over corpus files: success by rating bin, paired test vs full"
 
 
 def add_arguments(parser) -> None:
@@ -15,6 +15,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--rules", metavar="DIR", help="folder of (edited) rule modules")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="parallel worker processes per variant (default: number of cores)")
+    parser.add_argument("--cluster", metavar="ADDRESS",
+                        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+                             " local:N starts N workers on this machine (extra [cluster])")
     parser.add_argument("--limit", type=int, default=None, metavar="N",
                         help="only the first N instructions of each file (quick runs)")
     parser.add_argument("--json", metavar="PATH", help="write table, significance and summaries")
@@ -26,6 +29,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--mode", choices=("joint", "stepwise"), help="planning mode")
     parser.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
                         help="time limit per run")
+    parser.add_argument("--clingo-arg", action="append", metavar="ARG", dest="clingo_args",
+                        help="an option passed to clingo (repeatable)")
     parser.add_argument("--no-cache", action="store_true", dest="no_cache",
                         help="recompute every run (ignore and do not fill the result cache)")
     parser.add_argument("--follower", default="asp", metavar="NAME",
@@ -55,15 +60,14 @@ def run(args) -> int:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.plot and not args.plot.lower().endswith(".png"):
         raise MarcoError(f"--plot {args.plot}: want a .png path")
-    # check output folders before hours of solving, not after
+    from ..atomic import check_output
+    from ..limits import check_time_limit
+
+    # check outputs before hours of solving, not after
     for opt in ("json", "markdown", "plot"):
-        value = getattr(args, opt)
-        if value and not Path(value).resolve().parent.is_dir():
-            raise MarcoError(f"--{opt} {value}: folder {Path(value).parent} does not exist")
-    if args.save_runs and Path(args.save_runs).exists() and not Path(args.save_runs).is_dir():
-        raise MarcoError(f"--save-runs {args.save_runs}: exists and is not a folder")
-    if args.time_limit is not None and args.time_limit <= 0:
-        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
+        check_output(getattr(args, opt), f"--{opt}", inputs=args.files)
+    check_output(args.save_runs, "--save-runs", folder=True)
+    check_time_limit(args.time_limit)
     options: dict = {}
     if args.mode:
         options["mode"] = args.mode
@@ -71,6 +75,8 @@ def run(args) -> int:
         options["time_limit"] = args.time_limit
     if args.no_cache:
         options["cache"] = False
+    if args.clingo_args:
+        options["clingo_args"] = args.clingo_args
     if args.front_end:
         options["front_end"] = args.front_end
     if args.crf_model:
@@ -83,7 +89,7 @@ def run(args) -> int:
 
     result = run_ablation(args.files, args.maps, variants, jobs=args.jobs, limit=args.limit,
                           rules=args.rules, follower=args.follower, progress=progress,
-                          keep_reports=bool(args.save_runs), options=options)
+                          keep_reports=bool(args.save_runs), options=options, cluster=args.cluster)
     full_reports = result.pop("full_reports", None)
     print(format_text(result["table"]), end="")
     if full_reports:

@@ -19,12 +19,17 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from ..atomic import check_output
     from ..errors import MarcoError
     from ..report import DEFAULT_MAX_PICTURES, write_report
+
+    check_output(args.output, "-o", folder=True)
 
     limit = DEFAULT_MAX_PICTURES if args.max_pictures is None else args.max_pictures
     if limit < 0:
         raise MarcoError(f"--max-pictures must be >= 0, not {limit}")
     path = write_report(args.run, args.output, args.maps, max_pictures=limit)
-    print(f"wrote {path}")
+    import sys
+
+    print(f"wrote {path}", file=sys.stderr)  # a note: the page is the result
     return 0

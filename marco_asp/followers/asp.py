@@ -2,7 +2,8 @@
 
 Options (from the command line): ``variant`` (default full), ``without`` (modules to
 drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
-``time_limit`` (seconds per solve), ``cache`` (False to bypass the result cache),
+``time_limit`` (seconds per solve), ``clingo_args`` (options passed through to clingo),
+``cache`` (False to bypass the result cache),
 ``front_end`` (``grammar``, the default, or the taggers ``crf`` / ``baseline`` of
 :mod:`marco_asp.crf`, which bring ``asp/crf_decode.lp``) and ``crf_model`` (a path).
 A planner is built once per map and reused; parses are cached by text.
@@ -58,7 +59,11 @@ class AspFollower(Follower):
         self.without = tuple(options.get("without") or ())
         self.rules = options.get("rules")
         self.mode = options.get("mode") or "joint"
+        from ..limits import check_time_limit
+
+        check_time_limit(options.get("time_limit"))
         self.time_limit = float(options.get("time_limit") or 10.0)
+        self.clingo_args = tuple(options.get("clingo_args") or ())
         self.cache = default_cache() if options.get("cache", True) else None
         self._planners: dict[str, Planner] = {}
         self.front_end = None
@@ -73,8 +78,18 @@ class AspFollower(Follower):
         if key not in self._planners:
             extra = [] if self.front_end is None else [ASP_DIR / "crf_decode.lp"]
             self._planners[key] = Planner(m, self.variant, self.without, self.rules,
-                                          self.time_limit, extra_files=extra)
+                                          self.time_limit, extra_files=extra,
+                                          clingo_args=self.clingo_args)
         return self._planners[key]
+
+    def prepare(self, maps) -> None:
+        """Rule files parse, the variant resolves, the static world has an answer set
+        on every map (all checked by building the planners), and the other modules
+        parse: one error now instead of a failed run per instruction."""
+        from ..rules import check_syntax
+
+        for m in maps:
+            check_syntax(self.planner(m).dynamic_files)
 
     def follow(self, task: Task) -> Outcome:
         planner = self.planner(task.map)
@@ -82,10 +97,15 @@ class AspFollower(Follower):
         key = None
         if self.cache is not None:
             key = self.cache.run_key(text=text, map=task.map, start=task.start, mode=self.mode,
-                                     rule_files=planner.files, time_limit=self.time_limit)
+                                     rule_files=planner.files, time_limit=self.time_limit,
+                                     **({"clingo_args": list(self.clingo_args)}
+                                        if self.clingo_args else {}))
             hit = self.cache.get(key)
             if hit is not None:
-                return outcome_from_dict(hit)
+                try:
+                    return outcome_from_dict(hit)
+                except ValueError:
+                    pass  # a bad entry is a miss; the put below repairs it
         outcome = self.follow_text(planner, text, task.start)
         if key is not None and not outcome.error:
             self.cache.put(key, outcome_to_dict(outcome))
@@ -140,8 +160,21 @@ def outcome_to_dict(o: Outcome) -> dict:
 
 
 def outcome_from_dict(d: dict) -> Outcome:
+    """The Outcome stored by :func:`outcome_to_dict`; ValueError when ``d`` is not one
+    (a cache entry rewritten, truncated or from another version)."""
     from ..simulator import Pose
 
-    x, y, h = d["final"]
-    return Outcome(final=Pose((x, y), h), actions=d["actions"], declared=d["declared"],
-                   error=d["error"], details=d["details"])
+    try:
+        final, actions, declared = d["final"], d["actions"], d["declared"]
+        error, details = d["error"], d["details"]
+    except (KeyError, TypeError):
+        raise ValueError("not a stored outcome") from None
+    if not (isinstance(final, list) and len(final) == 3
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in final)
+            and isinstance(actions, list) and all(isinstance(a, dict) for a in actions)
+            and isinstance(declared, bool) and isinstance(details, dict)
+            and (error is None or isinstance(error, str))):
+        raise ValueError("not a stored outcome")
+    x, y, h = final
+    return Outcome(final=Pose((x, y), h), actions=actions, declared=declared,
+                   error=error, details=details)
