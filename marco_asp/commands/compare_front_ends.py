@@ -12,6 +12,9 @@ def add_arguments(parser) -> None:
                         help="parallel worker processes (default: number of cores)")
     parser.add_argument("--limit", type=int, default=None, metavar="N",
                         help="only the first N instructions of each file (quick runs)")
+    parser.add_argument("--paragraph-limit", type=int, default=None, metavar="N",
+                        dest="paragraph_limit",
+                        help="only the first N paragraphs of each map (for every front end)")
     parser.add_argument("--store", metavar="DIR",
                         help="keep the models, the consistent-label sets and every evaluation"
                              " report in DIR, and reuse what is already there (a report when"
@@ -43,7 +46,7 @@ def run(args) -> int:
 
     variants = ("full",) if args.without_ablation else ("full", "explicit_only")
     result = compare(args.corpus, jobs=args.jobs, limit=args.limit, store=args.store,
-                     progress=progress, variants=variants)
+                     progress=progress, variants=variants, paragraph_limit=args.paragraph_limit)
     print(format_text(result), end="")
     if args.json:
         write_text(args.json, json.dumps(result, indent=1) + "\n")

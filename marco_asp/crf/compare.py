@@ -138,8 +138,20 @@ def _own_start_runs(report, data) -> dict:
     return out
 
 
+def _first(report: dict, n: int) -> dict:
+    """The report restricted to its first ``n`` items (what ``--limit n`` would run)."""
+    from ..evaluation import summary_rows
+
+    items = report["items"][:n]
+    out = {k: v for k, v in report.items() if k not in ("items", "summary", "by_director",
+                                                            "by_rating")}
+    out.update(summary_rows(items))
+    out["items"] = items
+    return out
+
+
 def compare(corpus, jobs=None, limit=None, store=None, progress=print,
-            variants=VARIANTS) -> dict:
+            variants=VARIANTS, paragraph_limit=None) -> dict:
     from .frontend import CrfFrontEnd
     from .baseline import baseline_labels
     from .measures import match_scores
@@ -177,8 +189,20 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
             for fe in FRONT_ENDS:
                 for task, files in (("single", singles), ("paragraph", paragraphs)):
                     name = f"{fe}-{test}-{task}-{variant}"
-                    reports[name] = _evaluate(files[test], maps, options(fe, test, variant, task),
-                                              jobs, limit, store, name, progress)
+                    n = limit
+                    if task == "paragraph" and paragraph_limit is not None:
+                        n = paragraph_limit if limit is None else min(limit, paragraph_limit)
+                        whole = store / f"{name}.json" if store else None
+                        if whole and whole.exists() and \
+                                json.loads(whole.read_text()).get("options") == \
+                                options(fe, test, variant, task):
+                            # the first n paragraphs of a stored full run: the same runs
+                            reports[name] = _first(json.loads(whole.read_text()), n)
+                            continue
+                        name += f"-first{n}"
+                    reports[name.split("-first")[0]] = _evaluate(
+                        files[test], maps, options(fe, test, variant, task), jobs, n, store,
+                        name, progress)
     rows = []
     for test in ("l", "grid"):
         data = sets[test]["data"]
@@ -217,7 +241,7 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
     consistency = {m: {"sentences": len(sets[m]["data"]), "consistent": len(sets[m]["consistent"])}
                    for m in MAPS}
     return {"consistency": consistency, "rows": rows, "limit": limit,
-            "variants": list(variants)}
+            "paragraph_limit": paragraph_limit, "variants": list(variants)}
 
 
 def _pct(x) -> str:
@@ -252,6 +276,9 @@ def _notes(result: dict) -> list[str]:
              + ", ".join(f"{m} {c[m]['consistent']}/{c[m]['sentences']}" for m in MAPS)
              + " (match and follow-through are measured on these)",
              "(+inference): full rules minus explicit actions only (variant explicit_only)"]
+    if result.get("paragraph_limit") is not None:
+        lines.append(f"paragraphs: the first {result['paragraph_limit']} of each map's file, "
+                     "for every front end")
     for r in result["rows"]:
         if r.get("match_viterbi"):
             v = r["match_viterbi"]
