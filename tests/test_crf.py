@@ -235,8 +235,9 @@ def test_compare_table_shows_every_front_end_and_what_inference_adds():
 
     m = {"exact": {"f1": 0.5}, "overlap": {"f1": 0.75}}
     row = {"test_map": "l", "annotated": 1, "sentences": 2, "follow_through": 0.5,
-           "single_full": 0.6, "single_explicit_only": 0.5,
-           "paragraph_full": 0.3, "paragraph_explicit_only": 0.2}
+           "single_full": 0.6, "single_n": 10, "single_inference_gain": 0.1,
+           "single_ablation_n": 10, "paragraph_full": 0.3, "paragraph_n": 5,
+           "paragraph_inference_gain": -0.2, "paragraph_ablation_n": 2}
     result = {"consistency": {"grid": {"sentences": 2, "consistent": 1},
                               "l": {"sentences": 2, "consistent": 1}},
               "rows": [dict(row, front_end="grammar", trained_on=None),
@@ -244,7 +245,8 @@ def test_compare_table_shows_every_front_end_and_what_inference_adds():
                        dict(row, front_end="baseline", trained_on=None,
                             match={"exact": None, "overlap": {"f1": 0.25}})]}
     text = format_text(result)
-    assert "crf (trained on grid)" in text and "60.0% (+10.0)" in text and "25.0%" in text
+    assert "crf (trained on grid)" in text and "60.0% (10) +10.0" in text and "25.0%" in text
+    assert "30.0% (5) -20.0 [first 2]" in text
     assert "grid 1/2, l 1/2" in text
 
 

@@ -15,6 +15,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--paragraph-limit", type=int, default=None, metavar="N",
                         dest="paragraph_limit",
                         help="only the first N paragraphs of each map (for every front end)")
+    parser.add_argument("--ablation-limit", type=int, default=None, metavar="N",
+                        dest="ablation_limit",
+                        help="the explicit-only runs take only the first N items of each"
+                             " file (inference's gain is measured on those items)")
     parser.add_argument("--store", metavar="DIR",
                         help="keep the models, the consistent-label sets and every evaluation"
                              " report in DIR, and reuse what is already there (a report when"
@@ -46,7 +50,8 @@ def run(args) -> int:
 
     variants = ("full",) if args.without_ablation else ("full", "explicit_only")
     result = compare(args.corpus, jobs=args.jobs, limit=args.limit, store=args.store,
-                     progress=progress, variants=variants, paragraph_limit=args.paragraph_limit)
+                     progress=progress, variants=variants, paragraph_limit=args.paragraph_limit,
+                     ablation_limit=args.ablation_limit)
     print(format_text(result), end="")
     if args.json:
         write_text(args.json, json.dumps(result, indent=1) + "\n")

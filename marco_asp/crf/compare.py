@@ -151,7 +151,7 @@ def _first(report: dict, n: int) -> dict:
 
 
 def compare(corpus, jobs=None, limit=None, store=None, progress=print,
-            variants=VARIANTS, paragraph_limit=None) -> dict:
+            variants=VARIANTS, paragraph_limit=None, ablation_limit=None) -> dict:
     from .frontend import CrfFrontEnd
     from .baseline import baseline_labels
     from .measures import match_scores
@@ -182,6 +182,12 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
             opts["mode"] = "stepwise"
         return opts
 
+    def how_many(task: str, variant: str) -> int | None:
+        """The first how many items a run takes (None: all)."""
+        caps = [c for c in (limit, paragraph_limit if task == "paragraph" else None,
+                            ablation_limit if variant != "full" else None) if c is not None]
+        return min(caps) if caps else None
+
     # every full-rules run first, so that the main figures come before the ablation's
     reports = {}
     for variant in variants:
@@ -189,20 +195,20 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
             for fe in FRONT_ENDS:
                 for task, files in (("single", singles), ("paragraph", paragraphs)):
                     name = f"{fe}-{test}-{task}-{variant}"
-                    n = limit
-                    if task == "paragraph" and paragraph_limit is not None:
-                        n = paragraph_limit if limit is None else min(limit, paragraph_limit)
+                    opts = options(fe, test, variant, task)
+                    n = how_many(task, variant)
+                    if n is not None and n != limit:
                         whole = store / f"{name}.json" if store else None
                         if whole and whole.exists() and \
-                                json.loads(whole.read_text()).get("options") == \
-                                options(fe, test, variant, task):
-                            # the first n paragraphs of a stored full run: the same runs
+                                json.loads(whole.read_text()).get("options") == opts:
+                            # the first n items of a stored whole run: the same runs
                             reports[name] = _first(json.loads(whole.read_text()), n)
                             continue
-                        name += f"-first{n}"
-                    reports[name.split("-first")[0]] = _evaluate(
-                        files[test], maps, options(fe, test, variant, task), jobs, n, store,
-                        name, progress)
+                        reports[name] = _evaluate(files[test], maps, opts, jobs, n, store,
+                                                  f"{name}-first{n}", progress)
+                    else:
+                        reports[name] = _evaluate(files[test], maps, opts, jobs, n, store,
+                                                  name, progress)
     rows = []
     for test in ("l", "grid"):
         data = sets[test]["data"]
@@ -212,10 +218,17 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
             row = {"test_map": test, "front_end": fe,
                    "trained_on": _other(test) if fe == "crf" else None,
                    "annotated": len(annotated), "sentences": len(data)}
-            for variant in VARIANTS:
-                for task in ("single", "paragraph"):
-                    rep = reports.get(f"{fe}-{test}-{task}-{variant}")
-                    row[f"{task}_{variant}"] = _success(rep) if rep else None
+            for task in ("single", "paragraph"):
+                full = reports[f"{fe}-{test}-{task}-full"]
+                row[f"{task}_full"] = _success(full)
+                row[f"{task}_n"] = len(full["items"])
+                ablated = reports.get(f"{fe}-{test}-{task}-explicit_only")
+                if ablated:
+                    # inference's gain over the very items the explicit-only run took
+                    same = _first(full, len(ablated["items"]))
+                    row[f"{task}_explicit_only"] = _success(ablated)
+                    row[f"{task}_inference_gain"] = _success(same) - _success(ablated)
+                    row[f"{task}_ablation_n"] = len(ablated["items"])
             runs = _own_start_runs(reports[f"{fe}-{test}-single-full"], annotated)
             reached = [tuple(runs[d.instruction.id]["final"][:2]) == tuple(d.instruction.path[-1][:2])
                        for d in annotated]
@@ -241,22 +254,26 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
     consistency = {m: {"sentences": len(sets[m]["data"]), "consistent": len(sets[m]["consistent"])}
                    for m in MAPS}
     return {"consistency": consistency, "rows": rows, "limit": limit,
-            "paragraph_limit": paragraph_limit, "variants": list(variants)}
+            "paragraph_limit": paragraph_limit, "ablation_limit": ablation_limit,
+            "variants": list(variants)}
 
 
 def _pct(x) -> str:
     return "-" if x is None else f"{100 * x:.1f}%"
 
 
-def _gain(full, explicit) -> str:
-    if explicit is None:
-        return _pct(full)
-    return f"{_pct(full)} ({100 * (full - explicit):+.1f})"
+def _gain(row: dict, task: str) -> str:
+    gain = row.get(f"{task}_inference_gain")
+    text = f"{_pct(row[f'{task}_full'])} ({row[f'{task}_n']})"
+    if gain is None:
+        return text
+    n = row[f"{task}_ablation_n"]
+    return text + f" {100 * gain:+.1f}" + ("" if n == row[f"{task}_n"] else f" [first {n}]")
 
 
 def table_rows(result: dict) -> tuple[list[str], list[list[str]]]:
     header = ["test map", "front end", "exact F1", "overlap F1", "follow-through",
-              "single (+inference)", "paragraph (+inference)"]
+              "single (n) +inference", "paragraph (n) +inference"]
     body = []
     for r in result["rows"]:
         match = r.get("match") or {}
@@ -265,8 +282,7 @@ def table_rows(result: dict) -> tuple[list[str], list[list[str]]]:
         name = r["front_end"] + (f" (trained on {r['trained_on']})" if r["trained_on"] else "")
         body.append([r["test_map"], name, _pct(exact["f1"]) if exact else "-",
                      _pct(overlap["f1"]) if overlap else "-", _pct(r["follow_through"]),
-                     _gain(r["single_full"], r["single_explicit_only"]),
-                     _gain(r["paragraph_full"], r["paragraph_explicit_only"])])
+                     _gain(r, "single"), _gain(r, "paragraph")])
     return header, body
 
 
@@ -275,7 +291,8 @@ def _notes(result: dict) -> list[str]:
     lines = ["derived labels consistent with their gold path: "
              + ", ".join(f"{m} {c[m]['consistent']}/{c[m]['sentences']}" for m in MAPS)
              + " (match and follow-through are measured on these)",
-             "(+inference): full rules minus explicit actions only (variant explicit_only)"]
+             "+inference: success with the full rules minus with explicit actions only"
+             " (variant explicit_only), in points, on the items the explicit-only run took"]
     if result.get("paragraph_limit") is not None:
         lines.append(f"paragraphs: the first {result['paragraph_limit']} of each map's file, "
                      "for every front end")
