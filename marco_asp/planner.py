@@ -62,6 +62,9 @@ class Plan:
     cost: list[int] = field(default_factory=list)
     ground_ms: float = 0.0
     solve_ms: float = 0.0
+    #: ended by a bound (time limit over grounding, ground-size guard): the same text
+    #: from another start heading would end the same way
+    stopped: bool = False
 
     @property
     def ok(self) -> bool:
@@ -172,6 +175,31 @@ def split_by_sentence(facts: str) -> dict[int, str]:
     return {s: "\n".join(lines) + "\n" for s, lines in sorted(groups.items())}
 
 
+#: a window of a long text: at most this many steps (over all readings) and sentences.
+#: The corpus's longest paragraph has 29 steps and 16 sentences, so every paragraph is
+#: one window (solved jointly, as before); a 10,000-word text is a chain of windows.
+WINDOW_STEPS = 32
+WINDOW_SENTENCES = 16
+
+
+def sentence_windows(by_sentence: dict[int, str], max_steps: int = WINDOW_STEPS,
+                     max_sentences: int = WINDOW_SENTENCES) -> list[tuple[int, str]]:
+    """Consecutive sentences grouped into windows: (first sentence, facts) each."""
+    windows: list[tuple[int, str]] = []
+    first, parts, steps = None, [], 0
+    for s, part in by_sentence.items():
+        n = sum(1 for line in part.splitlines() if line.startswith("step("))
+        if parts and (steps + n > max_steps or len(parts) >= max_sentences):
+            windows.append((first, "".join(parts)))
+            first, parts, steps = None, [], 0
+        first = s if first is None else first
+        parts.append(part)
+        steps += n
+    if parts:
+        windows.append((first, "".join(parts)))
+    return windows
+
+
 class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
@@ -209,15 +237,31 @@ class Planner:
 
     # -- solving -------------------------------------------------------------------
     def solve(self, facts: str, start: Pose, mode: str = "joint") -> Plan:
-        if mode == "joint":
-            return self._solve_one(facts, start)
-        if mode != "stepwise":
+        """Plan ``facts`` from ``start``; the time limit covers the whole text.
+
+        ``joint`` solves a window of sentences at once (the whole text when it fits one
+        window, as every corpus paragraph does) and chains the windows, each starting
+        where the previous one ended: ground size and solving time grow with the
+        window, not with the text.  ``stepwise`` chains single sentences.
+        """
+        if mode not in ("joint", "stepwise"):
             raise MarcoError(f"unknown mode '{mode}' (want joint or stepwise)")
+        deadline = time.perf_counter() + self.time_limit
         by_sentence = split_by_sentence(facts)
+        if mode == "joint":
+            parts = sentence_windows(by_sentence)
+            if len(parts) <= 1:
+                return self._solve_one(facts, start, deadline)
+        else:
+            parts = [(s, part) for s, part in by_sentence.items()]
         plan = Plan(status="optimal", final=start)
         pose = start
-        for s, part in by_sentence.items():
-            sub = self._solve_one(part, pose)
+        for s, part in parts:
+            if time.perf_counter() >= deadline:
+                plan.status = "no plan"
+                plan.reason = f"sentence {s}: time limit of {self.time_limit:g} s reached"
+                break
+            sub = self._solve_one(part, pose, deadline)
             plan.ground_ms += sub.ground_ms
             plan.solve_ms += sub.solve_ms
             if not sub.ok:
@@ -233,9 +277,11 @@ class Planner:
         plan.final = pose
         return plan
 
-    def _solve_one(self, facts: str, start: Pose) -> Plan:
+    def _solve_one(self, facts: str, start: Pose, deadline: float | None = None) -> Plan:
         if start.place not in self.map.places:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
+        if deadline is None:
+            deadline = time.perf_counter() + self.time_limit
         ctl, ground_ms = self._control(facts, start.place)
         for h in (0, 90, 180, 270):
             ctl.assign_external(clingo.parse_term(f"start({place_term(start.place)},{h})"),
@@ -247,7 +293,8 @@ class Planner:
 
         t0 = time.perf_counter()
         with ctl.solve(on_model=on_model, async_=True) as handle:
-            finished = handle.wait(self.time_limit)
+            # what grounding left of the time limit (at least a moment to find a model)
+            finished = handle.wait(max(0.05, deadline - time.perf_counter()))
             if not finished:
                 handle.cancel()
             result = handle.get()

@@ -140,10 +140,12 @@ def run(args) -> int:
     best = None
     for h in headings:
         start = Pose(place, h)
-        plan = planner.solve(parsed.facts(), start, args.mode)
+        plan = follower.solve(planner, parsed.facts(), start, args.mode)
         rank = (not plan.ok, plan.cost)
         if best is None or rank < best[0]:
             best = (rank, start, plan)
+        if plan.stopped:  # grounding is the same for every heading: it would stop again
+            break
     _, start, plan = best
     # said once the modules have been read and grounded: a broken one is the only line
     announce_user_modules(planner.files, args.rules)

@@ -14,6 +14,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from .. import ASP_DIR
+from ..bounded import SolverProcess
 from ..cache import default_cache
 from ..executor import execute
 from ..planner import Plan, Planner
@@ -66,6 +67,7 @@ class AspFollower(Follower):
         self.clingo_args = tuple(options.get("clingo_args") or ())
         self.cache = default_cache() if options.get("cache", True) else None
         self._planners: dict[str, Planner] = {}
+        self._solvers: dict[int, SolverProcess] = {}
         self.front_end = None
         if (options.get("front_end") or "grammar") != "grammar":
             from ..crf.frontend import get_front_end
@@ -117,8 +119,16 @@ class AspFollower(Follower):
 
     def follow_text(self, planner: Planner, text: str, start) -> Outcome:
         parsed = self.parse(text)
-        return self.carry_out(planner, parsed, planner.solve(parsed.facts(), start, self.mode),
-                              start)
+        return self.carry_out(planner, parsed,
+                              self.solve(planner, parsed.facts(), start, self.mode), start)
+
+    def solve(self, planner: Planner, facts, start, mode: str | None = None) -> Plan:
+        """``planner.solve`` in the planner's solver process (bounded.py): the time limit
+        covers grounding, memory is bounded, Ctrl-C ends it at once."""
+        solver = self._solvers.get(id(planner))
+        if solver is None or solver.planner is not planner:
+            solver = self._solvers[id(planner)] = SolverProcess(planner)
+        return solver.solve(facts, start, mode or self.mode)
 
     def carry_out(self, planner: Planner, parsed, plan: Plan, start) -> Outcome:
         """Replay a solved ``plan`` of the ``parsed`` text from ``start`` as an Outcome."""

@@ -1,0 +1,169 @@
+"""Bounded solving: grounding and solving in a child process that can be stopped.
+
+clingo cannot interrupt its grounder, and while it grounds Python sees no Ctrl-C; a
+rule such as ``inf(X+1) :- inf(X).`` grounds until memory runs out.  So a
+:class:`SolverProcess` forks a child that holds the :class:`~marco_asp.planner.Planner`
+(its static facts and ground cache come along, copied on write) and answers solve
+requests over a pipe, while the parent waits in short polls:
+
+* **one time limit** for grounding and solving: the planner's own limit bounds the
+  search (keeping the best plan found); a child still busy a moment after the limit is
+  killed, and the text gets "no plan" with the reason;
+* **a ground-size guard**: the child's address space may grow by at most
+  :data:`MEMORY_BUDGET` bytes; beyond that clingo fails to allocate, the child reports
+  it and is replaced;
+* **Ctrl-C within a second**: the parent polls every 0.1 s, kills the child and lets
+  the KeyboardInterrupt go on; the child itself ignores SIGINT and dies with its
+  parent (PR_SET_PDEATHSIG).
+
+A new child is forked for the next request after one was killed.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import time
+from multiprocessing.connection import Pipe
+
+from .errors import MarcoError
+
+#: how much the child's address space may grow beyond its size at fork (bytes)
+MEMORY_BUDGET = 1536 << 20
+#: how long past the time limit a child may take to answer before it is killed (s);
+#: the limit itself is kept by the planner, this covers a grounder that never returns
+GRACE = 1.0
+POLL = 0.1
+
+
+def _die_with_parent() -> None:
+    try:
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def _address_space() -> int:
+    try:
+        with open("/proc/self/statm") as fh:
+            return int(fh.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError):
+        return 0
+
+
+def _limit_memory() -> None:
+    try:
+        import resource
+
+        size = _address_space()
+        if size:
+            resource.setrlimit(resource.RLIMIT_AS, (size + MEMORY_BUDGET, resource.RLIM_INFINITY))
+    except (ImportError, ValueError, OSError):
+        pass
+
+
+def _serve(planner, conn) -> None:
+    """The child's loop: (facts, start, mode) in, ("plan", Plan) or an error out."""
+    from .evaluation import _one_line
+
+    while True:
+        try:
+            facts, start, mode = conn.recv()
+        except (EOFError, OSError):
+            return
+        try:
+            reply = ("plan", planner.solve(facts, start, mode))
+        except MemoryError:
+            conn.send(("memory", None))
+            return  # the heap is in an unknown state: a fresh child takes over
+        except MarcoError as exc:
+            reply = ("error", str(exc))
+        except Exception as exc:  # noqa: BLE001 - sent to the parent as one line
+            reply = ("crash", _one_line(exc))
+        conn.send(reply)
+
+
+class SolverProcess:
+    """``solve(facts, start, mode)`` like the planner's, run in a child process."""
+
+    def __init__(self, planner):
+        self.planner = planner
+        self.pid: int | None = None
+        self.conn = None
+
+    # -- the child ----------------------------------------------------------------
+    def _start(self) -> None:
+        parent_end, child_end = Pipe()
+        pid = os.fork()
+        if pid == 0:  # the child
+            status = 0
+            try:
+                parent_end.close()
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+                signal.signal(signal.SIGTERM, signal.SIG_DFL)
+                _die_with_parent()
+                _limit_memory()
+                _serve(self.planner, child_end)
+            except BaseException:  # noqa: BLE001 - nothing may escape into the parent's code
+                status = 1
+            finally:
+                os._exit(status)
+        child_end.close()
+        self.pid, self.conn = pid, parent_end
+
+    def stop(self) -> None:
+        """Kill the child (if any) and reap it."""
+        if self.pid is None:
+            return
+        try:
+            os.kill(self.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        try:
+            os.waitpid(self.pid, 0)
+        except ChildProcessError:
+            pass
+        self.conn.close()
+        self.pid, self.conn = None, None
+
+    def __del__(self):
+        try:
+            self.stop()
+        except Exception:  # noqa: BLE001 - interpreter shutdown
+            pass
+
+    # -- solving --------------------------------------------------------------------
+    def solve(self, facts, start, mode: str = "joint"):
+        from .planner import Plan
+
+        if self.pid is None:
+            self._start()
+        limit = self.planner.time_limit
+        deadline = time.monotonic() + limit + GRACE
+        try:
+            self.conn.send((facts, start, mode))
+            while not self.conn.poll(POLL):
+                if time.monotonic() > deadline:
+                    self.stop()
+                    return Plan(status="no plan", final=start, stopped=True,
+                                reason=f"grounding and solving did not end within the time"
+                                       f" limit of {limit:g} s")
+            kind, value = self.conn.recv()
+        except (EOFError, OSError, BrokenPipeError):
+            self.stop()
+            return Plan(status="no plan", final=start, reason="the solver process died")
+        except BaseException:  # Ctrl-C, kill: the child goes too
+            self.stop()
+            raise
+        if kind == "plan":
+            return value
+        if kind == "memory":
+            self.stop()
+            return Plan(status="no plan", final=start, stopped=True,
+                        reason=f"grounding exceeded the ground-size guard"
+                               f" ({MEMORY_BUDGET >> 20} MB)")
+        if kind == "error":
+            raise MarcoError(value)
+        raise RuntimeError(value)
