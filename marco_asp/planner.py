@@ -175,11 +175,16 @@ def split_by_sentence(facts: str) -> dict[int, str]:
     return {s: "\n".join(lines) + "\n" for s, lines in sorted(groups.items())}
 
 
-#: a window of a long text: at most this many steps (over all readings) and sentences.
-#: The corpus's longest paragraph has 29 steps and 16 sentences, so every paragraph is
-#: one window (solved jointly, as before); a 10,000-word text is a chain of windows.
-WINDOW_STEPS = 32
-WINDOW_SENTENCES = 16
+#: a text of at most this many steps (over all readings) and sentences is solved
+#: jointly, whole.  The corpus's longest paragraph has 29 steps and 16 sentences, so
+#: every paragraph is (as before windows existed).
+JOINT_STEPS = 32
+JOINT_SENTENCES = 16
+#: a longer text is a chain of windows this large: solving time grows faster than
+#: linearly with the window (a 32-step window of text that fits its map badly takes
+#: seconds, an 8-step one tens of milliseconds), so long texts get small windows
+WINDOW_STEPS = 8
+WINDOW_SENTENCES = 4
 
 
 def sentence_windows(by_sentence: dict[int, str], max_steps: int = WINDOW_STEPS,
@@ -249,9 +254,9 @@ class Planner:
         deadline = time.perf_counter() + self.time_limit
         by_sentence = split_by_sentence(facts)
         if mode == "joint":
-            parts = sentence_windows(by_sentence)
-            if len(parts) <= 1:
+            if len(sentence_windows(by_sentence, JOINT_STEPS, JOINT_SENTENCES)) <= 1:
                 return self._solve_one(facts, start, deadline)
+            parts = sentence_windows(by_sentence)
         else:
             parts = [(s, part) for s, part in by_sentence.items()]
         plan = Plan(status="optimal", final=start)

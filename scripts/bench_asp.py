@@ -2,8 +2,11 @@
 """Benchmark of the ASP core: how ground size and time grow with instruction length.
 
 Takes real corpus paragraphs on one map, joins them into one long text, and plans its
-first k sentences for growing k, printing ground atoms and rules, ground and solve
-time.  The figure to read is rules per sentence: it should stay flat (linear growth).
+first k sentences for growing k, printing the windows it is solved in (one while the
+text fits a joint solve, see planner.JOINT_STEPS), the rules of the largest ground
+program (the whole text, or one window), ground and solve time, time per sentence and
+the process's peak memory.  Figures to read: time per sentence and peak memory should
+stay flat once the text is solved in windows.
 
     python3 scripts/bench_asp.py [--map l] [--max-sentences 40]
 """
@@ -11,6 +14,7 @@ time.  The figure to read is rules per sentence: it should stay flat (linear gro
 from __future__ import annotations
 
 import argparse
+import resource
 import sys
 import time
 from pathlib import Path
@@ -21,7 +25,8 @@ sys.path.insert(0, str(ROOT))
 from marco_asp.corpus import load_corpus  # noqa: E402
 from marco_asp.language import parse_text  # noqa: E402
 from marco_asp.maps import find_map  # noqa: E402
-from marco_asp.planner import Planner, split_by_sentence  # noqa: E402
+from marco_asp.planner import (JOINT_SENTENCES, JOINT_STEPS, Planner,  # noqa: E402
+                               sentence_windows, split_by_sentence)
 from marco_asp.simulator import Pose  # noqa: E402
 
 
@@ -31,6 +36,8 @@ def main() -> int:
     ap.add_argument("--map", default="l")
     ap.add_argument("--max-sentences", type=int, default=40)
     ap.add_argument("--step", type=int, default=5)
+    ap.add_argument("--time-limit", type=float, default=600.0, dest="time_limit",
+                    help="for each text (default 600 s: the bench measures, it does not cut)")
     args = ap.parse_args()
     corpus = Path(args.corpus)
     m = find_map(args.map, corpus / "maps")
@@ -39,19 +46,26 @@ def main() -> int:
     facts = split_by_sentence(parse_text(text).facts())
     start = Pose(items[0].start, 0)
     t0 = time.perf_counter()
-    planner = Planner(m, time_limit=60)
+    planner = Planner(m, time_limit=args.time_limit)
     print(f"static facts (world, perception) grounded once: {1000 * (time.perf_counter() - t0):.0f} ms")
-    print(f"{'sentences':>9} {'steps':>6} {'atoms':>8} {'rules':>8} {'rules/sent':>10}"
-          f" {'ground ms':>9} {'solve ms':>9}  status")
+    print(f"{'sentences':>9} {'steps':>6} {'windows':>7} {'rules':>8} {'rules/sent':>10}"
+          f" {'ground ms':>9} {'solve ms':>9} {'ms/sent':>7} {'peak MB':>7}  status")
     sentences = sorted(facts)
     for k in list(range(args.step, min(args.max_sentences, len(sentences)) + 1, args.step)):
         part = "".join(facts[s] for s in sentences[:k])
+        planner._grounded.clear()
         plan = planner.solve(part, start)
-        ctl = planner._grounded[(part, start.place)][0]
-        lp = ctl.statistics["problem"]["lp"]
+        windows = (1 if len(sentence_windows(dict((s, facts[s]) for s in sentences[:k]),
+                                             JOINT_STEPS, JOINT_SENTENCES)) <= 1
+                   else len(sentence_windows(dict((s, facts[s]) for s in sentences[:k]))))
+        # rules of the grounded programs still cached (the whole text, or its last windows)
+        rules = max(int(ctl.statistics["problem"]["lp"]["rules"])
+                    for ctl, _ in planner._grounded.values())
         steps = part.count("step(")
-        print(f"{k:>9} {steps:>6} {int(lp['atoms']):>8} {int(lp['rules']):>8}"
-              f" {lp['rules'] / k:>10.0f} {plan.ground_ms:>9.0f} {plan.solve_ms:>9.0f}  {plan.status}")
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        total = plan.ground_ms + plan.solve_ms
+        print(f"{k:>9} {steps:>6} {windows:>7} {rules:>8} {rules / k:>10.0f} {plan.ground_ms:>9.0f}"
+              f" {plan.solve_ms:>9.0f} {total / k:>7.0f} {peak:>7.0f}  {plan.status}")
     return 0
 
 

@@ -23,7 +23,7 @@ import pytest
 
 from marco_asp.followers.asp import AspFollower
 from marco_asp.maps import parse_yaml_map
-from marco_asp.planner import sentence_windows, split_by_sentence
+from marco_asp.planner import JOINT_SENTENCES, JOINT_STEPS, sentence_windows, split_by_sentence
 from marco_asp.simulator import Pose
 
 MAP_YAML = ("name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
@@ -138,7 +138,7 @@ def test_item3_a_long_text_is_solved_in_windows_with_the_pose_carried_across(cor
     # 41 sentences: more than one window; 41 left turns end facing 90 - 41*90 = 0 (mod 360)
     text = "Turn left. " * 41
     by_sentence = split_by_sentence(_facts(text))
-    assert len(sentence_windows(by_sentence)) > 1
+    assert len(sentence_windows(by_sentence, JOINT_STEPS, JOINT_SENTENCES)) > 1
     follower = AspFollower(time_limit=30.0, cache=False)
     planner = follower.planner(corridor)
     plan = follower.solve(planner, _facts(text), Pose((1, 0), 90))
@@ -151,7 +151,7 @@ def test_item3_windows_chain_travel_across_their_boundary(corridor):
     # the window boundary falls inside a walk: each window starts where the last ended
     text = "Turn left. " * 20 + "Go forward one block. Turn around. Go forward one block."
     by_sentence = split_by_sentence(_facts(text))
-    windows = sentence_windows(by_sentence, max_steps=8, max_sentences=8)
+    windows = sentence_windows(by_sentence)
     assert len(windows) >= 3
     follower = AspFollower(time_limit=30.0, cache=False)
     planner = follower.planner(corridor)
@@ -169,4 +169,5 @@ def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
     for name in ("Paragraph.grid.xml", "Paragraph.l.xml"):
         for ins in load_corpus(corpus_dir / "sail" / name):
             facts = parse_text(ins.text).facts()
-            assert len(sentence_windows(split_by_sentence(facts))) == 1, ins.id
+            windows = sentence_windows(split_by_sentence(facts), JOINT_STEPS, JOINT_SENTENCES)
+            assert len(windows) == 1, ins.id
