@@ -313,6 +313,10 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
     cache = getattr(first, "cache", None)
     if cache is not None and not cache.writable():  # one warning, here, not one per run
         run_options = {**options, "cache": False}
+    from .provenance import run_record
+
+    # what the runs are made with, taken before them (the checkout may move meanwhile)
+    record = run_record(follower, run_options)
     runs = [(i, h) for i, ins in enumerate(instructions) for h in start_headings(ins)]
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     jobs = min(jobs, max(1, len(runs)))
@@ -342,10 +346,7 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
             "gold_path": [list(p) for p in ins.path],
             "runs": item_runs,
         })
-    from .provenance import run_record
-
-    report = {"follower": follower, "options": options, "files": paths,
-              "run": run_record(follower, options)}
+    report = {"follower": follower, "options": options, "files": paths, "run": record}
     report.update(summary_rows(items))
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}
     for task in TASKS:

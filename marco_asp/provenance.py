@@ -30,6 +30,16 @@ def git_commit() -> dict | None:
     return {"commit": sha.stdout.strip(), "dirty": bool(status.stdout.strip())}
 
 
+def _cache_in_use(options: dict) -> str:
+    """Where results were cached: a folder, or why not at all."""
+    if options.get("cache", True) is False:
+        return "off (--no-cache)"
+    from .cache import default_cache
+
+    cache = default_cache()
+    return str(cache.directory) if cache is not None else "off (MARCO_ASP_CACHE)"
+
+
 def run_record(follower: str = "asp", options: dict | None = None) -> dict:
     """The provenance of a run of ``follower`` with its command-line ``options``
     (variant, without, rules, mode, time_limit, clingo_args)."""
@@ -57,7 +67,7 @@ def run_record(follower: str = "asp", options: dict | None = None) -> dict:
             "mode": options.get("mode") or "joint",
             "time_limit": float(options.get("time_limit") or 10.0),
             "clingo_args": list(options.get("clingo_args") or []),
-            "cache": options.get("cache", True),
+            "cache": _cache_in_use(options),
             "front_end": front_end,
             "crf_model": options.get("crf_model"),
         })

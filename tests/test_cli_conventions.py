@@ -173,5 +173,5 @@ def test_evaluate_json_records_the_run(capsys, tmp_path, corpus_dir):
     report = json.loads(out.read_text())
     assert report["follower"] == "asp"  # the default
     run = report["run"]
-    assert run["variant"] == "full" and run["cache"] is False and run["modules"]
+    assert run["variant"] == "full" and run["cache"] == "off (--no-cache)" and run["modules"]
     assert run["version"] == marco_asp.__version__ and "git_commit" in run
