@@ -174,15 +174,21 @@ def _diamond(x: float, y: float, r: float = 5) -> str:
     return f'<polygon points="{pts}" fill="#fff" stroke="#222" stroke-width="1.5"/>'
 
 
+def _triangle(x: float, y: float, heading: int, base: float, tip: float, half: float) -> str:
+    """The points of a triangle pointing along ``heading`` from (x, y): its base
+    ``base`` pixels out, ``half`` wide each side, its tip ``tip`` pixels out."""
+    dx, dy = STEP[heading]
+    px_, py_ = -dy, dx  # perpendicular
+    corners = ((x + dx * tip, y + dy * tip),
+               (x + dx * base + px_ * half, y + dy * base + py_ * half),
+               (x + dx * base - px_ * half, y + dy * base - py_ * half))
+    return " ".join(f"{_f(a)},{_f(b)}" for a, b in corners)
+
+
 def _arrow(x: float, y: float, heading: int, color_attr: str) -> str:
     """A triangle just ahead of (x, y) pointing along ``heading``, leaving the place's
     position disc visible (colour: a quoted attribute)."""
-    dx, dy = STEP[heading]
-    px_, py_ = -dy, dx  # perpendicular
-    tip = (x + dx * 24, y + dy * 24)
-    b1 = (x + dx * 11 + px_ * 7, y + dy * 11 + py_ * 7)
-    b2 = (x + dx * 11 - px_ * 7, y + dy * 11 - py_ * 7)
-    pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (tip, b1, b2))
+    pts = _triangle(x, y, heading, 11, 24, 7)
     return f'<polygon class="end" points="{pts}" fill={color_attr} stroke="#fff" stroke-width="1.5"/>'
 
 
@@ -213,13 +219,8 @@ def _start_mark(cx: float, cy: float, place, headings) -> str:
              f'<circle class="start-ring" cx="{_f(cx)}" cy="{_f(cy)}" r="17" fill="none"'
              f' stroke={c} stroke-width="3.5"/>']
     for h in known:
-        dx, dy = STEP[h]
-        px_, py_ = -dy, dx
         # the arrow sits on the ring, pointing out along the heading
-        tip = (cx + dx * 30, cy + dy * 30)
-        b1 = (cx + dx * 17 + px_ * 7, cy + dy * 17 + py_ * 7)
-        b2 = (cx + dx * 17 - px_ * 7, cy + dy * 17 - py_ * 7)
-        pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (tip, b1, b2))
+        pts = _triangle(cx, cy, h, 17, 30, 7)
         parts.append(f'<polygon class="start-heading" data-heading="{h}" points="{pts}"'
                      f' fill={c} stroke="#fff" stroke-width="1.5"/>')
     return "".join(parts) + "</g>"
@@ -235,13 +236,8 @@ def _target_mark(cx: float, cy: float, target) -> str:
         parts.append(f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="{r}" fill="none" stroke={c}'
                      ' stroke-width="2.5" stroke-dasharray="5 3"/>')
     if h in HEADINGS:
-        dx, dy = STEP[h]
-        px_, py_ = -dy, dx
-        tip = (cx + dx * 38, cy + dy * 38)
-        b1 = (cx + dx * 27 + px_ * 6, cy + dy * 27 + py_ * 6)
-        b2 = (cx + dx * 27 - px_ * 6, cy + dy * 27 - py_ * 6)
-        pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (tip, b1, b2))
-        parts.append(f'<polygon class="target-heading" points="{pts}" fill={c}/>')
+        parts.append(f'<polygon class="target-heading" points="{_triangle(cx, cy, h, 27, 38, 6)}"'
+                     f' fill={c}/>')
     return "".join(parts) + "</g>"
 
 
