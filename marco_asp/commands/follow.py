@@ -84,16 +84,15 @@ def announce_user_modules(files, rules_dir) -> None:
 def run(args) -> int:
     import sys
 
+    from ..atomic import check_output
     from ..followers.asp import AspFollower, plan_lines
+    from ..limits import check_time_limit
     from ..maps import load_map
     from ..provenance import run_record
     from ..rules import cost_text, named_cost
     from ..simulator import Pose
     from ._input import text_argument
     from ._output import write_json_output, write_text_atomic
-
-    from ..atomic import check_output
-    from ..limits import check_time_limit
 
     check_time_limit(args.time_limit)
     check_output(args.json, "--json", inputs=[args.map])
