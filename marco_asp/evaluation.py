@@ -93,15 +93,20 @@ def is_success(ins: Instruction, start: Pose, final: Pose) -> bool:
 _STATE: dict = {}
 
 
-def _init_worker(follower: str, options: dict, instructions: list[Instruction],
-                 maps: dict[str, Map], follower_object=None) -> None:
+def _make_state(follower: str, options: dict, instructions: list[Instruction],
+                maps: dict[str, Map], follower_object=None) -> dict:
+    """What a worker keeps between runs: its follower (with its per-map groundings),
+    the instructions and the maps."""
     from .followers import get_follower
 
+    return {"follower": follower_object or get_follower(follower, **options),
+            "instructions": instructions, "maps": maps}
+
+
+def _init_worker(*init_args, follower_object=None) -> None:
     if multiprocessing.parent_process() is not None:
         end_with_parent()
-    _STATE["follower"] = follower_object or get_follower(follower, **options)
-    _STATE["instructions"] = instructions
-    _STATE["maps"] = maps
+    _STATE.update(_make_state(*init_args, follower_object=follower_object))
 
 
 def end_with_parent() -> None:
@@ -143,18 +148,20 @@ def _pose_list(p: Pose) -> list[int]:
     return [p.place[0], p.place[1], p.heading]
 
 
-def _run_one(job: tuple[int, int]) -> tuple[int, dict]:
-    """Run instruction ``index`` from start heading ``heading``: (index, run record)."""
+def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict]:
+    """Run instruction ``index`` from start heading ``heading``: (index, run record).
+    ``state`` is this worker's (:func:`_make_state`), by default the process's own."""
     from .followers import Outcome, Task
 
+    state = _STATE if state is None else state
     index, heading = job
-    ins: Instruction = _STATE["instructions"][index]
+    ins: Instruction = state["instructions"][index]
     start = Pose(ins.start, heading)
-    task = Task(instruction=ins, map=_STATE["maps"][ins.map], start=start)
+    task = Task(instruction=ins, map=state["maps"][ins.map], start=start)
     t0 = time.perf_counter()
     crashed = False
     try:
-        outcome = _STATE["follower"].follow(task)
+        outcome = state["follower"].follow(task)
         if not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose):
             raise TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     except Exception as exc:  # one broken run must not end the evaluation
@@ -250,10 +257,44 @@ class _Progress:
             self.bar.close()
 
 
+def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
+             record: dict, follower_object=None):
+    """The one choice of executor: yield (index, run record) for every run, unordered.
+
+    ``cluster`` (an address or an open :class:`marco_asp.cluster.Cluster`): Dask;
+    else ``jobs`` == 1: this process (with ``follower_object``, already prepared, if
+    given); else a local process pool.  Either way each worker builds its state
+    (follower and groundings) once and keeps it between runs.
+    """
+    if cluster is not None:
+        from .cluster import Cluster
+
+        if isinstance(cluster, Cluster):
+            yield from cluster.run(init_args, runs, record)
+        else:
+            with Cluster(str(cluster)) as opened:
+                yield from opened.run(init_args, runs, record)
+    elif jobs == 1:
+        _init_worker(*init_args, follower_object=follower_object)
+        for job in runs:
+            yield _run_one(job)
+    else:
+        # each worker builds its follower and receives the maps once (initializer);
+        # jobs then carry only (instruction index, start heading)
+        chunk = max(1, min(16, len(runs) // (jobs * 8)))
+        with multiprocessing.get_context().Pool(jobs, _init_worker, init_args) as pool:
+            yield from pool.imap_unordered(_run_one, runs, chunksize=chunk)
+
+
 def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None = None,
                    jobs: int | None = None, limit: int | None = None,
-                   progress: bool | None = None) -> dict:
-    """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report."""
+                   progress: bool | None = None, cluster=None) -> dict:
+    """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report.
+
+    ``cluster``: run on Dask (an address, ``local:N``, or an open cluster.Cluster)
+    instead of ``jobs`` local processes; the report then has a ``cluster`` entry
+    (address, workers, lost workers, retried batches and runs).
+    """
     from .followers import get_follower
 
     options = dict(options or {})
@@ -272,27 +313,22 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
     cache = getattr(first, "cache", None)
     if cache is not None and not cache.writable():  # one warning, here, not one per run
         run_options = {**options, "cache": False}
+    from .provenance import run_record
+
+    # what the runs are made with, taken before them (the checkout may move meanwhile)
+    record = run_record(follower, run_options)
     runs = [(i, h) for i, ins in enumerate(instructions) for h in start_headings(ins)]
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     jobs = min(jobs, max(1, len(runs)))
     bar = _Progress(len(runs), True if progress is None else progress)
     results: dict[int, list[dict]] = {i: [] for i in range(len(instructions))}
     init_args = (follower, run_options, instructions, maps)
+    cluster_record: dict = {}
     try:
-        if jobs == 1:
-            _init_worker(*init_args, follower_object=first if run_options is options else None)
-            for job in runs:
-                index, run = _run_one(job)
-                results[index].append(run)
-                bar.tick()
-        else:
-            # each worker builds its follower and receives the maps once (initializer);
-            # jobs then carry only (instruction index, start heading)
-            chunk = max(1, min(16, len(runs) // (jobs * 8)))
-            with multiprocessing.get_context().Pool(jobs, _init_worker, init_args) as pool:
-                for index, run in pool.imap_unordered(_run_one, runs, chunksize=chunk):
-                    results[index].append(run)
-                    bar.tick()
+        for index, run in _execute(init_args, runs, jobs, cluster, cluster_record,
+                                   first if run_options is options else None):
+            results[index].append(run)
+            bar.tick()
     finally:
         bar.close()
         _STATE.clear()
@@ -310,10 +346,7 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
             "gold_path": [list(p) for p in ins.path],
             "runs": item_runs,
         })
-    from .provenance import run_record
-
-    report = {"follower": follower, "options": options, "files": paths,
-              "run": run_record(follower, options)}
+    report = {"follower": follower, "options": options, "files": paths, "run": record}
     report.update(summary_rows(items))
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}
     for task in TASKS:
@@ -321,6 +354,8 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         if ms:
             report["timing"][task] = {"median_ms": round(statistics.median(ms), 3),
                                       "p95_ms": round(_percentile(ms, 95), 3), "n": len(ms)}
+    if cluster_record:
+        report["cluster"] = cluster_record
     report["items"] = items
     return report
 
@@ -433,8 +468,17 @@ def format_tables(report: dict) -> str:
         for line in [header] + rows:
             out.append("  " + "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
                                          for i, (c, w) in enumerate(zip(line, widths))))
+    if report.get("cluster"):
+        out += ["", cluster_line(report["cluster"])]
     out += _error_lines(report)
     return "\n".join(out)
+
+
+def cluster_line(c: dict) -> str:
+    """Where the runs ran and how many a lost worker made Dask run again."""
+    return (f"cluster {c['address']}: {c['workers']} workers, {c['batches']} batches; "
+            f"{c['lost_workers']} worker(s) lost, {c['retried_batches']} batches "
+            f"({c['retried_runs']} runs) retried")
 
 
 def _error_lines(report: dict, shown: int = 10) -> list[str]:

@@ -15,6 +15,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--rules", metavar="DIR", help="folder of (edited) rule modules")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="parallel worker processes per variant (default: number of cores)")
+    parser.add_argument("--cluster", metavar="ADDRESS",
+                        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+                             " local:N starts N workers on this machine (extra [cluster])")
     parser.add_argument("--limit", type=int, default=None, metavar="N",
                         help="only the first N instructions of each file (quick runs)")
     parser.add_argument("--json", metavar="PATH", help="write table, significance and summaries")
@@ -26,6 +29,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--mode", choices=("joint", "stepwise"), help="planning mode")
     parser.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
                         help="time limit per run")
+    parser.add_argument("--clingo-arg", action="append", metavar="ARG", dest="clingo_args",
+                        help="an option passed to clingo (repeatable)")
     parser.add_argument("--no-cache", action="store_true", dest="no_cache",
                         help="recompute every run (ignore and do not fill the result cache)")
     parser.add_argument("--follower", default="asp", metavar="NAME",
@@ -70,6 +75,8 @@ def run(args) -> int:
         options["time_limit"] = args.time_limit
     if args.no_cache:
         options["cache"] = False
+    if args.clingo_args:
+        options["clingo_args"] = args.clingo_args
     if args.front_end:
         options["front_end"] = args.front_end
     if args.crf_model:
@@ -82,7 +89,7 @@ def run(args) -> int:
 
     result = run_ablation(args.files, args.maps, variants, jobs=args.jobs, limit=args.limit,
                           rules=args.rules, follower=args.follower, progress=progress,
-                          keep_reports=bool(args.save_runs), options=options)
+                          keep_reports=bool(args.save_runs), options=options, cluster=args.cluster)
     full_reports = result.pop("full_reports", None)
     print(format_text(result["table"]), end="")
     if full_reports:
