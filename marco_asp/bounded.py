@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import os
 import signal
+import threading
 import time
 from multiprocessing.connection import Pipe
 
@@ -34,6 +35,27 @@ MEMORY_BUDGET = 1536 << 20
 #: the limit itself is kept by the planner, this covers a grounder that never returns
 GRACE = 1.0
 POLL = 0.1
+
+
+def interruptible(fn, *args):
+    """``fn(*args)`` in a thread while this one waits in short joins: clingo releases the
+    GIL while it grounds, so Ctrl-C reaches the main thread at once (the abandoned
+    thread is a daemon and ends with the process)."""
+    result: dict = {}
+
+    def run():
+        try:
+            result["value"] = fn(*args)
+        except BaseException as exc:  # noqa: BLE001 - re-raised in the caller
+            result["error"] = exc
+
+    worker = threading.Thread(target=run, name="interruptible", daemon=True)
+    worker.start()
+    while worker.is_alive():
+        worker.join(POLL)
+    if "error" in result:
+        raise result["error"]
+    return result.get("value")
 
 
 def _die_with_parent() -> None:

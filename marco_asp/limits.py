@@ -34,8 +34,9 @@ MAX_BYTES = {
 }
 #: how deep YAML / JSON may nest (maps nest 3 deep, reports about 6)
 MAX_DEPTH = 64
-#: largest map accepted (places); the SAIL maps have about 80
-MAX_PLACES = 5000
+#: largest map accepted (places); the SAIL maps have about 80.  The static world of a
+#: 4900-place grid took 30 s to ground (perception grows faster than the map)
+MAX_PLACES = 1000
 #: coordinates must stay well inside clingo's 32-bit integers, so that x+1 and the
 #: like never wrap around (clingo computes modulo 2^32)
 MAX_COORDINATE = 2**30

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import clingo
 
+from .bounded import interruptible
 from .errors import MarcoError
 from .maps import Map
 from .rules import STATIC_MODULES, content_hash, module_files, rule_text
@@ -133,13 +134,16 @@ def static_facts(m: Map, files: list[Path], clingo_args=()) -> str:
     facts = map_facts(m)
     key = hashlib.sha256("\0".join([facts, content_hash(files), *clingo_args]).encode()).hexdigest()
     if key not in _STATIC_CACHE:
-        ctl = _ground_program([("map facts", facts)] + [(str(f), _module_text(f)) for f in files],
-                              clingo_args)
-        atoms: list[str] | None = None
-        with ctl.solve(yield_=True) as handle:
-            for model in handle:
-                atoms = [f"{s}." for s in model.symbols(atoms=True)]
-                break
+        def ground_and_solve() -> list[str] | None:
+            ctl = _ground_program([("map facts", facts)]
+                                  + [(str(f), _module_text(f)) for f in files], clingo_args)
+            with ctl.solve(yield_=True) as handle:
+                for model in handle:
+                    return [f"{s}." for s in model.symbols(atoms=True)]
+            return None
+
+        # in a thread, so that Ctrl-C is honoured while clingo grounds a large map
+        atoms = interruptible(ground_and_solve)
         if atoms is None:  # an empty world would give "optimal" empty plans: say so
             raise MarcoError(f"the static modules ({', '.join(f.name for f in files)}) have no"
                              f" answer set on map {m.name}: the world is unsatisfiable")

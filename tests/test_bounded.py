@@ -171,3 +171,25 @@ def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
             facts = parse_text(ins.text).facts()
             windows = sentence_windows(split_by_sentence(facts), JOINT_STEPS, JOINT_SENTENCES)
             assert len(windows) == 1, ins.id
+
+
+def test_item3_ctrl_c_reaches_python_while_clingo_grounds_in_process():
+    """The static world is grounded in the follower's own process (once per map); a
+    long grounding there is waited on in short joins, so Ctrl-C ends it at once."""
+    import threading
+
+    import clingo
+
+    from marco_asp.bounded import interruptible
+
+    def ground():
+        ctl = clingo.Control(["-Wnone"])
+        ctl.add("base", [], "n(1..3000). p(X,Y,Z) :- n(X), n(Y), Y < 30, n(Z), Z < 12.")
+        ctl.ground([("base", [])])
+        return "grounded"
+
+    threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    t0 = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        interruptible(ground)
+    assert time.perf_counter() - t0 < 1.5
