@@ -64,7 +64,8 @@ def main() -> int:
         steps = part.count("step(")
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         total = plan.ground_ms + plan.solve_ms
-        print(f"{k:>9} {steps:>6} {windows:>7} {rules:>8} {rules / k:>10.0f} {plan.ground_ms:>9.0f}"
+        per_sentence = f"{rules / k:.0f}" if windows == 1 else "-"  # a window's share is not k's
+        print(f"{k:>9} {steps:>6} {windows:>7} {rules:>8} {per_sentence:>10} {plan.ground_ms:>9.0f}"
               f" {plan.solve_ms:>9.0f} {total / k:>7.0f} {peak:>7.0f}  {plan.status}")
     return 0
 

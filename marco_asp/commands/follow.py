@@ -50,7 +50,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--rules", metavar="DIR", help="folder of edited rule modules")
     parser.add_argument("--mode", choices=("joint", "stepwise"), default="joint")
     parser.add_argument("--time-limit", type=float, default=10.0, dest="time_limit",
-                        metavar="SECONDS", help="time limit per solve (default 10)")
+                        metavar="SECONDS", help="time limit for grounding and solving the text, per start heading"
+                             " (default 10)")
     parser.add_argument("--clingo-arg", action="append", default=[], dest="clingo_args",
                         metavar="ARG", help="an option passed to clingo, e.g."
                         " --clingo-arg=--opt-strategy=bb (repeatable)")
