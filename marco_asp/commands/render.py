@@ -17,8 +17,8 @@ def add_arguments(parser) -> None:
                         help="a file with one route per line in the --trace syntax"
                              " (blank lines and # comments ignored); repeatable")
     parser.add_argument("--target", metavar="X,Y[,H]", default=None,
-                        help="mark the place the route should reach (a place x,y or a named"
-                             " position; a heading after it where it counts)")
+                        help="mark the place the route should reach: a named position (4)"
+                             " or a place x,y, with x,y,h where the heading counts")
     parser.add_argument("--title", default=None, help="title above the map (default: map name)")
     parser.add_argument("-o", "--output", required=True, metavar="OUT.svg",
                         help="SVG file to write (replaced atomically)")
