@@ -11,9 +11,9 @@ Models:  MARCO's places and paths as the follower sees them by looking round fro
                        branch ending in a dead end, the hall it opens from is here;
          long, short   that way the corridor runs further (less far) than the other
                        way along the same hall ("the longer end of the hall", "the
-                       short red hallway"); for a side hall, than the hall the
-                       follower stands in ("a short alley to the right", a branch off a
-                       longer hall);
+                       short red hallway"), or than the ways across where a wall is
+                       opposite; for a side hall, than the hall the follower stands in
+                       ("a short alley to the right", a branch off a longer hall);
          between(X,Y)  X down the corridor one way and Y the opposite way (X, Y an
                        object obj(O) or a kind of place): "between the bench and the
                        lamp", "between two intersections".
@@ -40,10 +40,15 @@ sizing :- cond(_,long,_).
 sizing :- cond(_,short,_).
 way_len(P,H,R,N) :- sizing, rel(H,R,H2), stretch(P,H2,N).
 % what a way is measured against: the other end of the same hall, or (for a side
-% hall) the longer stretch of the hall the follower stands in
+% hall) the longer stretch of the hall the follower stands in; with a wall opposite
+% (at the hall's end, or facing a side hall), the ways across
 against(front,back). against(back,front).
 against(left,front). against(left,back). against(right,front). against(right,back).
-other_len(P,H,R,M) :- way_len(P,H,R,_), reld(R), M = #max { N : against(R,R2), way_len(P,H,R2,N) }.
+across(front,left). across(front,right). across(back,left). across(back,right).
+measured(P,H,R,R2) :- against(R,R2), way_len(P,H,R,_).
+measured(P,H,R,R2) :- across(R,R2), against(R,R3), way_len(P,H,R3,0).
+other_len(P,H,R,M) :- way_len(P,H,R,_), reld(R),
+                      M = #max { N : measured(P,H,R,R2), way_len(P,H,R2,N) }.
 longer_way(P,H,R)  :- way_len(P,H,R,N), other_len(P,H,R,M), N > M.
 shorter_way(P,H,R) :- way_len(P,H,R,N), N >= 1, other_len(P,H,R,M), N < M.
 % "ahead", "here" or "any" of a length mean the way in front; "side" either side

@@ -32,8 +32,11 @@ concepts:
 ---
 category: MOD
 concepts:
-  long: [long, longer, longest, longetr, short, shorter, shortest, big, small, large, wide,
-         narrow, winding, curving, twisting, perpendicular, intersecting, side, main, whole,
+  # how far a hall runs: the long or the short way ("the longer end of the hall")
+  long: [long, longer, longest, longetr]
+  short: [short, shorter, shortest]
+  other: [big, small, large, wide, narrow, winding, curving, twisting, perpendicular,
+          intersecting, side, main, whole,
          entire, only, new, previous, same, far, very, lovely,
          dark, bright, solid, pretty, colored, coloured, patterned, painted, hexagon,
          dotted, normal, regular, tall, open, visible, sure, certain,
@@ -48,7 +51,7 @@ concepts:
            for, as, like, kind, sort, either, even, just, which, whose, who, what,
            many, more, much, most, less, total, click, series, together, brings, leads, lead,
            intersect, intersects, intersected, intersecting, crosses, form, forms, located,
-           standing, sitting, hanging, hang, visible, distance, middle, top, bottom, stem,
+           standing, sitting, hanging, hang, visible, distance, top, bottom, stem,
            is at, off of, out, up, let, lets, let s, "yes",
            # "right" meaning correct, not a side: "if you are in the right place"
            the right place, the right spot, the right position, the right track,

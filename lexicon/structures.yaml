@@ -21,6 +21,8 @@ concepts:
   deadend: [dead end, deadend, dead-end, dead ends, cul de sac]
   tee: [t, t intersection, tee, t junction, t shaped intersection]
   end: [end, ends, ending, far end, very end]
+  # a place inside a hall, not at its end
+  middle: [middle, midway, halfway, half way, partway, part way, center, centre]
   wall: [wall, walls]
   place: [place, area, areas, spot, point, location, region, room, zone, expanse, patch]
 ---

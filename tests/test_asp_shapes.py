@@ -49,7 +49,10 @@ CASES = [
     ("sees(V,short,right).", BM, 90, True),        # the branch: 1 against the hall's 3
     ("sees(V,long,right).", BM, 90, False),
     ("sees(V,short,side).", BM, 270, True),
-    ("sees(V,short,front).", BM, 180, False),      # facing the branch: behind is a wall
+    ("sees(V,long,front).", BM, 180, False),       # facing the branch, a wall behind: it is
+    ("sees(V,short,front).", BM, 180, True),       # ... measured against the hall across
+    ("sees(V,long,back).", BS, 0, False),          # at the dead end: the one way out is
+    ("sees(V,long,front).", BS, 0, True),          # ... the longer (walls every other way)
     ("sees(V,long,ahead).", BM, 90, True),         # "ahead" of a length: the way in front
     # between two things, one each way along the hall
     ("sees(V,between(obj(lamp),obj(chair)),here).", BN, 0, True),   # any heading at N

@@ -19,6 +19,7 @@ from .lexicon import Token
 #: condition words that open a subordinate clause with its own (ignored) verb
 _CLAUSE_PREPS = {"until", "when", "at", "so", "after", "before", "past", "to"}
 _STARTERS = {"VERB", "BE", "DECL", "POSN"}
+_DEMONSTRATIVES = {"this", "that", "these", "those"}
 
 
 class Phrase:
@@ -66,6 +67,10 @@ class NounPhrase(Phrase):
     pos: int | None = None               # "position 5": the number named
     words: str = ""
     also: list = field(default_factory=list)   # further sides ("on your right and back")
+    size: str | None = None              # "long" / "short": "the longer end", "a short alley"
+    kinds: list = field(default_factory=list)  # kinds of place said of another head ("a dead end branch")
+    this: bool = False                   # said with "this/that": "this hall", "that intersection"
+    options: bool = False                # the ways one can go: "you can only go left or right"
 
 
 @dataclass(eq=False)
@@ -113,6 +118,7 @@ class ClauseFrame:
     bare_num: int | None = None                  # a number with no noun ("the end of this hall is 5")
     num_first: bool = False                      # ... said first ("3 is at ...")
     pos_at: int | None = None                    # "you are at 6"
+    after_then: bool = False                     # said after "then" ("..., then the lamp")
     dropped: list = field(default_factory=list)  # words no slot took
     words: str = ""
 
@@ -174,8 +180,16 @@ def _np_frame(tokens: list[Token]) -> NounPhrase:
             f.num = int(t.concept)
         elif t.cat == "NEG":
             f.neg = True
+        elif t.cat == "MOD" and t.concept in ("long", "short"):
+            f.size = t.concept
+        elif t.cat == "DET" and t.word in _DEMONSTRATIVES:
+            f.this = True
         if t.cat in ("FLOORN", "PATH", "PLACE", "OBJ", "PICN", "UNIT", "POSN", "FLOOR", "PIC"):
+            if f.headcat == "PLACE":
+                f.kinds.append(f.head)
             f.head, f.headcat = t.concept, t.cat
+    if f.headcat == "PLACE":
+        f.kinds = []    # only kinds said of a hall ("dead end branch") are kept
     if f.headcat == "POSN":
         f.pos = f.num if f.num is not None else f.ord
     # "black easel": a colour word before an object describes the object, not a floor
@@ -257,7 +271,8 @@ def _starts_clause(items: list, j: int) -> bool:
 
 def _split(items: list) -> list[list]:
     """Split constituents into clauses at separators that start a new clause, and at a
-    second main verb."""
+    second main verb.  A clause that follows "then" keeps it as its first item (a
+    verb-less "then the lamp" continues the verb before)."""
     clauses, cur = [], []
     has_verb = False
     subordinate = False
@@ -270,9 +285,9 @@ def _split(items: list) -> list[list]:
                 cur.append(c)   # "to your left and right (should be ...)": one place, two sides
                 continue
             if c.concept == "then" or _starts_clause(items, j + 1):
-                if cur:
+                if cur and not (len(cur) == 1 and _is_tok(cur[0], "CONJ")):
                     clauses.append(cur)
-                cur, has_verb, subordinate = [], False, False
+                cur, has_verb, subordinate = ([c] if c.concept == "then" else []), False, False
                 continue
             cur.append(c)
             continue
@@ -287,13 +302,17 @@ def _split(items: list) -> list[list]:
             if not subordinate:
                 has_verb = True
         cur.append(c)
-    if cur:
+    if cur and not (len(cur) == 1 and _is_tok(cur[0], "CONJ")):
         clauses.append(cur)
     return clauses
 
 
 def _clause_frame(items: list) -> ClauseFrame:
     f = ClauseFrame(words=" ".join(c.words for c in items))
+    if items and _is_tok(items[0], "CONJ") and items[0].concept == "then":
+        f.after_then = True
+        items = items[1:]
+        f.words = " ".join(c.words for c in items)
     prep = None          # a condition word waiting for its object
     last_np = None
     last_with = None     # the noun phrase just attached with "with/containing/of", if any
@@ -420,8 +439,10 @@ def _clause_frame(items: list) -> ClauseFrame:
                 f.dirs.append(obj)
                 continue
             if obj.kind == "tok":
-                if obj.cat == "PRON" and obj.concept == "you":
-                    prep = p  # "until you ...": the condition's object follows
+                if obj.cat == "PRON" and (obj.concept == "you" or
+                                          (obj.words == "there" and p == "until")):
+                    # "until you ...", "until there is a dead end": the condition's object follows
+                    prep = p
                     continue
                 if obj.cat != "PRON":
                     f.dropped.append(c.words)
@@ -447,7 +468,7 @@ def _coordinated(items: list, c) -> bool:
 
 
 def _tee_np() -> NounPhrase:
-    return NounPhrase(head="tee", headcat="PLACE", words="only left or right")
+    return NounPhrase(head="tee", headcat="PLACE", words="only left or right", options=True)
 
 
 def build_frames(tokens: list[Token]) -> list[ClauseFrame]:

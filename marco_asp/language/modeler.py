@@ -27,7 +27,10 @@ _BACK_TO_PLACE = {"tee": (("sees", "wall", "back"), ("sees", "path", "left"), ("
                   "end": (("sees", "wall", "back"),),
                   "wall": (("sees", "wall", "back"),)}
 _STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
-                   "tee": "tee", "end": "end"}
+                   "tee": "tee", "end": "end", "middle": "middle"}
+#: where a hall's length ("the longer end", "a short alley") is judged, by role: the way
+#: faced, unless the phrase names a side (asp/shapes.lp)
+_SIZE_WHERE = {"back": "back", "until": "side", "pre": "side", "verify": "any", "see": "any"}
 
 
 @dataclass(frozen=True)
@@ -39,7 +42,8 @@ class View:
     def describe(self) -> str:
         parts = []
         for pol, what, where in self.atoms:
-            w = what.replace("obj(", "").replace("floor(", "floor ").replace("pic(", "picture ").rstrip(")")
+            w = what if what.startswith("between(") else \
+                what.replace("obj(", "").replace("floor(", "floor ").replace("pic(", "picture ").rstrip(")")
             parts.append(("not " if pol == "unsees" else "") + f"{w} {'at ' if where in ('here',) else 'on ' if where in ('left', 'right', 'side', 'back') else ''}{where}")
         return "[" + ", ".join(parts) + "]"
 
@@ -123,6 +127,13 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             atoms.append(("sees", f"obj({o})", where))
         if p.objs:
             continue
+        if p.size and role != "path":
+            # "face the longer end of the hall", "a short alley to your right"; a travel
+            # takes the way it goes as a start condition (see travel())
+            atoms.append(("sees", p.size, _where(p, _SIZE_WHERE.get(role, "front"))))
+        if headcat == "PATH" and "deadend" in p.kinds:
+            # "a dead end branch to the left": the side hall ends in a dead end
+            atoms.append(("sees", "deadend", _where(p, "front" if role in ("path", "face", "post") else "side")))
         if role == "path" and headcat not in ("PATH", "FLOORN", "FLOOR", "PIC", "PICN"):
             continue  # only a corridor's floor or pictures describe a path to follow
         if role in ("toward", "away", "far") and headcat == "PLACE":
@@ -130,7 +141,9 @@ def view_of(np: Phrase | None, role: str) -> View | None:
         elif role in ("back", "face") and headcat == "PLACE" and head in _STRUCT_AT_HERE:
             pass  # "the wall of the T", "facing the end of the hall": seen behind or far off, not here
         elif headcat == "PLACE" and head in _STRUCT_AT_HERE:
-            atoms.append(("sees", _STRUCT_AT_HERE[head], "here"))
+            # "the intersection", or seen down a side corridor: "a dead end to your left"
+            side = p.where if p.where in ("left", "right", "back", "side") else "here"
+            atoms.append(("sees", _STRUCT_AT_HERE[head], side))
         elif headcat == "PLACE" and head == "wall":
             default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
             atoms.append(("sees", "wall", _where(p, default)))
@@ -149,6 +162,29 @@ def view_of(np: Phrase | None, role: str) -> View | None:
                 and (p.ord or p.num or p.where in ("left", "right", "side")):
             atoms.append(("sees", "path", _where(p, "side")))
     return _view(atoms)
+
+
+def between_view(np: Phrase) -> View | None:
+    """"between the bench and the lamp", "between two intersections": one each way along
+    the hall from here (asp/shapes.lp); None unless two objects or kinds of place are
+    named."""
+    if np.kind != "np":
+        return None
+    terms = []
+    for p in [np] + [w for w in np.attached if w.kind == "np"]:
+        if p.objs:
+            terms.append(f"obj({p.objs[0]})")
+        elif p.headcat == "PLACE" and p.head in _STRUCT_AT_HERE:
+            terms += [_STRUCT_AT_HERE[p.head]] * (2 if p.num == 2 else 1)
+    if len(terms) < 2:
+        return None
+    return View((("sees", f"between({terms[0]},{terms[1]})", "here"),))
+
+
+def arg_view(a: Arg, role: str) -> View | None:
+    """The view of one argument: its phrase in ``role``, or the two things it lies
+    between."""
+    return between_view(a.np) if a.prep == "between" else view_of(a.np, role)
 
 
 def _view(atoms) -> View | None:
@@ -217,9 +253,11 @@ class _Builder:
                 pending_pre.extend(f.args)
                 self.remember(f)
                 continue
+            self.continue_travel(f, same_sentence=i > 0)
             self.resolve_references(f)
             new, variant = self.clause(f, pending_pre, frames[i + 1:])
             self.remember(f)
+            self.remember_travel(f)
             pending_pre = []
             if variant is not None and alt is None:
                 alt = steps + variant
@@ -235,13 +273,40 @@ class _Builder:
             readings.append(Reading(1, alt))
         return readings
 
+    def remember_travel(self, f: ClauseFrame) -> None:
+        """Keep a travel's verb and the condition word of its goal or path ("walk to the
+        sofa": go, to), for a verb-less phrase that continues it."""
+        if _VERB_CLASS.get(f.verb) != "travel" or f.verb is None:
+            return
+        nps = [a for a in f.args if _is_np(a) and a.prep in _UNTIL | {"along", "on", None}]
+        if nps:
+            self.context["travel"] = (f.verb, nps[-1].prep)
+
+    def continue_travel(self, f: ClauseFrame, same_sentence: bool) -> None:
+        """Ellipsis: a verb-less phrase after "then" (or listed after a travel in the same
+        sentence) that only names a place, an object or a hall continues the travel
+        before: "walk to the sofa, then the lamp" walks on to the lamp; "go down the
+        grey hall. then the rose hall." goes down the rose hall.  A phrase that says
+        "is", "you", a side or a direction is a description or a turn, not this."""
+        last = self.context.get("travel")
+        if last is None or f.verb is not None or f.be or f.decl or f.you or f.pos is not None \
+                or f.dirs or f.end or f.times or f.bare_num is not None or not f.args:
+            return
+        if not (f.after_then or same_sentence):
+            return
+        if not all(a.prep is None and _is_np(a) and not a.np.where and not a.np.neg
+                   and a.np.headcat in ("OBJ", "PATH", "FLOOR", "FLOORN", "PLACE") for a in f.args):
+            return
+        f.verb, f.args[0].prep = last
+
     def remember(self, f: ClauseFrame) -> None:
         """Keep the clause's last object, path or place as the referent of a later
         "it" / "there" (also from clauses that gave no step: "an alley to your left.")."""
         for a in f.args:
             np = a.np
             if np.kind == "np" and not np.neg and np.headcat in _REFERABLE \
-                    and not (np.headcat == "PLACE" and np.head in ("wall", "end", "place")):
+                    and not (np.headcat == "PLACE" and np.head in ("wall", "end", "place")) \
+                    and not (np.headcat == "FLOORN" and not np.floors and not np.attached):
                 self.context["referent"] = np
 
     def resolve_references(self, f: ClauseFrame) -> None:
@@ -256,11 +321,16 @@ class _Builder:
             f.args = [a for a in f.args if not (a.np.kind == "pron" and a.prep is None)]
             return
         for a in f.args:
-            if a.np.kind != "pron":
+            if self.names_described_hall(a.np, ref):
+                # "this hall" / "that hallway" right after a hall was described ("... to
+                # the hall with pink carpet. turn left into this hall"): the hall described
+                np = replace(ref, words=a.np.words, attached=list(ref.attached), this=False)
+            elif a.np.kind != "pron":
                 continue
-            if a.prep not in (None, "to", "into", "onto", "toward", "along", "on"):
+            elif a.prep not in (None, "to", "into", "onto", "toward", "along", "on"):
                 continue  # "until it ends", "where there is ...": the subject of a condition
-            np = replace(ref, words=a.np.words, attached=list(ref.attached))
+            else:
+                np = replace(ref, words=a.np.words, attached=list(ref.attached))
             if a.prep is None and f.verb == "go":
                 a.prep = "to"      # "go there"
             if a.prep is None and np.headcat == "OBJ":
@@ -272,6 +342,17 @@ class _Builder:
                 f.dirs.append(DirPhrase(dir=where, words=np.words))
                 np.where = None
             a.np = np
+
+    @staticmethod
+    def names_described_hall(np: Phrase, ref: Phrase) -> bool:
+        """Whether ``np`` is a bare "this/that hall" and the referent a hall described by
+        its floor or pictures (what else would "this" point at)."""
+        if np.kind != "np" or not np.this or np.headcat != "PATH" or np.floors or np.pics \
+                or np.objs or np.attached or np.size or np.ord or np.num:
+            return False
+        parts = [ref] + [w for w in ref.attached if w.kind == "np"]
+        return ref.kind == "np" and ref.headcat in ("PATH", "FLOOR", "FLOORN") \
+            and not ref.objs and any(p.floors or p.pics for p in parts)
 
     # -- one clause -> steps (and maybe an alternative list for the whole clause) -----
     def clause(self, f: ClauseFrame, pre_args: list[Arg], rest: list[ClauseFrame]):
@@ -348,7 +429,13 @@ class _Builder:
 
     def verify_clause(self, c: _Clause):
         """"you should see a chair", "there is a bench two segments farther", "the lamp
-        will be ahead": a description of the view, checked where the follower is."""
+        will be ahead": a description of the view, checked where the follower is.  The
+        ways one can go ("at the end of the hall you can only go left or right") are
+        those of the place named: the check is made there."""
+        if c.pre is not None and any(_is_np(a) and a.np.options for a in c.args):
+            v = self.verify_view([a for a in c.args if _is_np(a) and a.np.options], [], c.verb)
+            c.steps.append(Step("verify", {"expect": v, "pre": c.pre}))
+            return c.steps, None
         return self.verify_step(c, self.verify_view(c.all_args, c.dirs, c.verb))
 
     def verify_step(self, c: _Clause, v: View | None):
@@ -397,7 +484,7 @@ class _Builder:
         if pre is not None:
             d.args["pre"] = pre
         elif travel is None and args and not f.you:
-            v = self.view_from(args, {None, "at", "on", "in", "to"}, "pre")
+            v = self.view_from(args, {None, "at", "on", "in", "to", "between"}, "pre")
             if v is not None:
                 d.args["pre"] = v
         steps.append(d)
@@ -418,14 +505,18 @@ class _Builder:
             if any(d.dir == "back" for d in c.dirs):
                 steps.append(Step("turn", {"direction": "around"}))
             elif c.rest and c.rest[0].verb in ("go", "follow", "take"):
-                pass  # "turn and walk down the brick": the travel's path settles the turn
+                # "turn and walk to the lamp", "turn and walk down the brick": the two
+                # verbs share one goal: turn to face it, then travel (the next clause)
+                face = self.shared_goal(c.rest[0])
+                if face is not None:
+                    steps.append(Step("turn", {"until": face}))
             elif not steps:   # "turn so that your back is to the wall" gave its step
                 self.drop(f.words)
             return steps, None
         away = self.away_view(args)
         if target is None and away is not None and any(
                 a.prep == "away" and _is_np(a) and a.np.headcat == "PLACE"
-                and a.np.head in _BACK_TO_PLACE for a in args):
+                and a.np.head in _BACK_TO_PLACE and not a.np.size for a in args):
             # "face away from the dead end": the way out, the end's wall behind
             target = View((("sees", "path", "front"), ("sees", "wall", "back")))
             away = None if not any(at[1].startswith(("obj(", "floor(")) for at in away.atoms) else away
@@ -441,6 +532,21 @@ class _Builder:
             s.args["pre"] = c.pre
         steps.append(s)
         return steps, None
+
+    @staticmethod
+    def shared_goal(travel: ClauseFrame) -> View | None:
+        """What a bare "turn" coordinated with a travel should face: the travel's path
+        ("turn and walk down the brick hall"), else its goal ("... to the lamp")."""
+        path = [(a, "face") for a in travel.args
+                if _is_np(a) and a.prep in ("along", "on", None, "into", "onto")]
+        # a goal or a landmark on the way is seen somewhere down the corridor faced
+        goal = [(a, "toward") for a in travel.args
+                if _is_np(a) and a.prep in ("to", "until", "toward", "past")]
+        for a, role in path + goal:
+            v = view_of(a.np, role)
+            if v is not None:
+                return v
+        return None
 
     def turn_direction_clause(self, c: _Clause):
         """"turn left", "at the second intersection turn right", "turn left to face the
@@ -636,7 +742,7 @@ class _Builder:
         atoms = []
         for a in args:
             if a.prep in preps:
-                v = view_of(a.np, role)
+                v = arg_view(a, role)
                 if v is not None:
                     atoms.extend(v.atoms)
                 elif _is_np(a) and a.np.headcat not in ("PATH", "UNIT"):
@@ -664,7 +770,11 @@ class _Builder:
                 continue  # "the bench ... should be to your left": an object off to the side is not a Where
             if _is_np(a) and a.np.headcat == "UNIT":
                 continue
-            if (far or at_end) and _is_np(a):
+            if a.prep == "between":
+                v = between_view(a.np)
+                atoms.extend(v.atoms if v is not None else ())
+                continue
+            if (far or at_end) and _is_np(a) and not a.np.options:
                 if any(a is e for e in at_end):
                     continue  # "at the end of the hall there is a chair": seen ahead, from afar
                 v = view_of(a.np, "far" if far else "toward")
@@ -685,9 +795,24 @@ class _Builder:
         distance = f.times
         until_atoms, count = [], None
         toward_goal = []   # until atoms that come only from "towards the X intersection"
+        # "until you can (either) go left or towards a dead end": the ways one can go
+        # where the travel ends
+        options = [a.np.dir for a in args if a.prep in ("until", "when") and a.np.kind == "dirp"
+                   and a.np.dir in ("left", "right")]
+        until_atoms += [("sees", "path", d) for d in options]
         for a in args:
             np, prep = a.np, a.prep
             if np.kind != "np":
+                continue
+            if prep == "between":
+                v = between_view(np)
+                if v is not None:
+                    until_atoms.extend(v.atoms)
+                else:
+                    self.drop(f"{prep} {np.words}")
+                continue
+            if options and prep == "toward" and np.headcat == "PLACE" and np.head in _STRUCT_AT_HERE:
+                until_atoms.append(("sees", _STRUCT_AT_HERE[np.head], "front"))
                 continue
             if np.headcat == "UNIT" and prep in (None, "for", "along"):
                 distance = _count_of(np) or 1
@@ -728,9 +853,13 @@ class _Builder:
                     count = n
             elif prep in ("along", "on", None, "from"):
                 v = view_of(np, "path")
+                if np.size and prep != "from":
+                    # "go down the longer end of the hall": the travel starts facing that way
+                    toward = s.args.get("toward")
+                    s.args["toward"] = _view((toward.atoms if toward else ()) + (("sees", np.size, "front"),))
                 if v is not None and prep != "from":
                     s.args["path"] = v
-                elif v is None and np.headcat not in ("PATH",):
+                elif v is None and np.headcat not in ("PATH",) and not np.size:
                     self.drop(np.words)
             elif prep == "past":
                 v = view_of(np, "past")

@@ -1,0 +1,89 @@
+"""Ellipsis, coordination and reference in the front end, followed on the HOOK map
+(tests/asp_maps.py), each where the reading applies and where it must not:
+
+        A ------- B ------- C ------- D         blue A..C, brick C..D
+        |       (lamp)      |       (chair)
+        E (wood)            F (sofa, grass)
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from asp_facts import STRICT
+from asp_maps import A, B, C, D, F, hook
+from language_steps import steps_of
+from marco_asp.language import parse_text
+from marco_asp.planner import Planner
+from marco_asp.simulator import Pose
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return Planner(hook(), without=STRICT)
+
+
+def follow(planner, text, start):
+    return planner.solve(parse_text(text).facts(), start)
+
+
+def kinds(text):
+    return [[kind for kind, _ in sentence or []] for sentence in steps_of(text)]
+
+
+# -- ellipsis: a verb-less phrase continues the verb before -----------------------------
+
+def test_then_a_bare_place_continues_the_travel(planner):
+    assert kinds("walk to the lamp, then the chair") == [["travel", "travel"]]
+    assert follow(planner, "walk to the lamp, then the chair", Pose(A, 90)).final == Pose(D, 90)
+    # across sentences, after "then": "go down the blue hall. then the brick hall."
+    assert kinds("go down the blue hall. then the brick hall.") == [["travel"], ["travel"]]
+
+
+def test_a_description_after_then_is_not_a_travel():
+    # "is", a side or a direction make it a check or a turn
+    assert kinds("walk to the lamp, then the chair should be ahead") == [["travel", "verify"]]
+    assert kinds("walk to the lamp. the chair is on your left.")[1] != ["travel"]
+    # no travel before: nothing to continue
+    assert kinds("turn left. then the blue hall.")[1] == ["verify"]
+
+
+# -- coordination: two verbs, one goal -------------------------------------------------------
+
+def test_turn_and_walk_to_the_chair_turns_to_face_it_first(planner):
+    steps = steps_of("turn and walk to the chair")[0]
+    assert steps[0] == ("turn", {"until": (("sees", "obj(chair)", "ahead"),)})
+    assert steps[1][0] == "travel"
+    plan = follow(planner, "turn and walk to the chair", Pose(B, 270))
+    assert plan.final == Pose(D, 90)
+    assert plan.steps[0].kind == "turn" and plan.steps[0].inferred is None   # said, not inferred
+
+
+def test_turn_and_walk_without_a_goal_makes_no_turn_of_its_own():
+    assert kinds("turn and walk forward twice") == [["travel"]]
+
+
+# -- reference: "this hall" is the hall just described ---------------------------------------
+
+def test_this_hall_is_the_hall_described_before(planner):
+    text = "go down the blue hall to the grass hall. turn right into this hall."
+    facts = parse_text(text).facts()
+    assert "sees(v(2,1,1),floor(grass),front)." in facts
+    assert follow(planner, text, Pose(A, 90)).final == Pose(C, 180)
+
+
+def test_this_hall_off_to_one_side_needs_the_turn(planner):
+    text = "there is a grass hall to your right. take this hall."
+    turn = steps_of(text)[1][0]
+    assert turn[0] == "turn" and turn[1]["direction"] == "right"
+    # taking it is first a turn onto it (the distance would come next)
+    assert follow(planner, text, Pose(C, 90)).final == Pose(C, 180)
+    # said of a hall straight ahead, "take this hall" needs no turn
+    assert kinds("there is a grass hall in front of you. take this hall.")[1] == ["travel"]
+
+
+def test_this_hall_after_an_object_stays_the_hall_one_is_in():
+    # the last thing mentioned is the chair: "this hall" names no floor
+    facts = parse_text("go down the blue hall to the chair. follow this hall to the end.").facts()
+    second = [line for line in facts.splitlines() if line.startswith("sees(v(2,")]
+    assert second == ["sees(v(2,1,1),end,here)."]
