@@ -4,7 +4,7 @@
 # The static modules (world, perception) are grounded once per map.
 full:
   modules: [defined, world, perception, views, shapes, fuzzy, steps, cas_turn, cas_travel,
-            cas_conditions, verify, infer_turn, infer_travel, explore, find, recover,
+            cas_conditions, verify, infer_turn, infer_travel, explore, find, winding, recover,
             prefer, show]
 no_implicit_travel:
   base: full

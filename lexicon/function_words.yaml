@@ -35,7 +35,9 @@ concepts:
   # how far a hall runs: the long or the short way ("the longer end of the hall")
   long: [long, longer, longest, longetr]
   short: [short, shorter, shortest]
-  other: [big, small, large, wide, narrow, winding, curving, twisting, perpendicular,
+  # a hall that turns corner after corner
+  winding: [winding, curving, twisting, twisty, curvy, windy, zigzag, zig zag, meandering]
+  other: [big, small, large, wide, narrow, perpendicular,
           intersecting, side, main, whole,
          entire, only, new, previous, same, far, very, lovely,
          dark, bright, solid, pretty, colored, coloured, patterned, painted, hexagon,

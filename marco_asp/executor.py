@@ -126,8 +126,9 @@ def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None,
         for step in plan.steps:
             if sim.pose != step.begin:
                 raise IllegalMove(f"step {step.term} begins at {step.begin}, follower is at {sim.pose}")
-            # a search (find) walks a route; every other phase is a turn or a straight travel
-            walk = m if step.inferred == "find" else None
+            # a search (find) and a winding hall followed walk a route; every other phase
+            # is a turn or a straight travel
+            walk = m if step.inferred in ("find", "winding") else None
             run(moves(step.begin, step.mid, m=walk), step, step.inferred)
             direction = step.direction if step.kind == "turn" else None
             run(moves(step.mid, step.end, direction), step, None)

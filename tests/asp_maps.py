@@ -140,3 +140,28 @@ def branch() -> Map:
         [(BW, BM, "blue", None), (BM, BN, "blue", None), (BN, BX, "blue", None),
          (BX, BZ, "blue", None), (BM, BS, "grass", None)],
     )
+
+
+# -- WIND: a hall that turns corner after corner (winding.lp) -----------------------
+#
+#        x=0       x=1       x=2
+# y=0    A ------- B
+#        dead end  |  (corner)
+# y=1    G ------- C ------- D  (corner)
+#                 (T: paths   |
+#                  N, W, E)   |
+# y=2                         E (chair, dead end)
+#
+# All floors wood.  From A facing 90 the hall turns at B (south), then reaches C,
+# where a third path (west, to the dead end G) makes a T, not a corner; from C the
+# hall turns again at D (south) and ends at E.
+WA, WB, WC, WD, WE, WG = (0, 0), (1, 0), (1, 1), (2, 1), (2, 2), (0, 1)
+
+
+def wind() -> Map:
+    return make_map(
+        "wind",
+        {WA: None, WB: None, WC: None, WD: None, WE: "chair", WG: None},
+        [(WA, WB, "wood", None), (WB, WC, "wood", None), (WC, WD, "wood", None),
+         (WD, WE, "wood", None), (WG, WC, "wood", None)],
+    )

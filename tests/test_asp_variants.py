@@ -24,7 +24,7 @@ from marco_asp.rules import load_variants, module_files
 from marco_asp.simulator import Pose
 
 FULL = ["defined", "world", "perception", "views", "shapes", "fuzzy", "steps", "cas_turn", "cas_travel",
-        "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "find", "recover",
+        "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "find", "winding", "recover",
         "prefer", "show"]
 
 

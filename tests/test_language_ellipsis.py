@@ -87,3 +87,23 @@ def test_this_hall_after_an_object_stays_the_hall_one_is_in():
     facts = parse_text("go down the blue hall to the chair. follow this hall to the end.").facts()
     second = [line for line in facts.splitlines() if line.startswith("sees(v(2,")]
     assert second == ["sees(v(2,1,1),end,here)."]
+
+
+# -- "that intersection": the one just reached, or where the path turned onto opens -----------
+
+def test_at_that_intersection_turn_onto_a_path_is_where_that_path_opens(planner):
+    steps = steps_of("take a left onto the grass hall at that intersection")[0]
+    assert ("sees", "floor(grass)", "left") in steps[0][1]["pre"]
+    # from the chair (D) facing west: C is where the grass hall opens on the left
+    plan = follow(planner, "take a left onto the grass hall at that intersection", Pose(D, 270))
+    assert plan.final == Pose(C, 180)
+    # "the intersection" (no reference back) names no floor
+    steps = steps_of("at the intersection, take a left onto the grass hall")[0]
+    assert steps[0][1]["pre"] == (("sees", "intersection", "here"),)
+
+
+def test_at_that_intersection_stop_stops_where_one_is(planner):
+    assert kinds("at that intersection stop") == [["declare"]]
+    assert follow(planner, "at that intersection stop", Pose(C, 90)).final == Pose(C, 90)
+    # "stop at the next intersection" still travels to it
+    assert kinds("stop at the intersection") == [["travel", "declare"]]

@@ -68,6 +68,7 @@ class NounPhrase(Phrase):
     words: str = ""
     also: list = field(default_factory=list)   # further sides ("on your right and back")
     size: str | None = None              # "long" / "short": "the longer end", "a short alley"
+    winding: bool = False                # "the winding hall": it turns corner after corner
     kinds: list = field(default_factory=list)  # kinds of place said of another head ("a dead end branch")
     this: bool = False                   # said with "this/that": "this hall", "that intersection"
     options: bool = False                # the ways one can go: "you can only go left or right"
@@ -182,6 +183,8 @@ def _np_frame(tokens: list[Token]) -> NounPhrase:
             f.neg = True
         elif t.cat == "MOD" and t.concept in ("long", "short"):
             f.size = t.concept
+        elif t.cat == "MOD" and t.concept == "winding":
+            f.winding = True
         elif t.cat == "DET" and t.word in _DEMONSTRATIVES:
             f.this = True
         if t.cat in ("FLOORN", "PATH", "PLACE", "OBJ", "PICN", "UNIT", "POSN", "FLOOR", "PIC"):

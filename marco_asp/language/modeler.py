@@ -63,6 +63,8 @@ class Step:
             words.append(a["direction"])
         if "count" in a:
             words.append(f"x{a['count']}")
+        if a.get("winding"):
+            words.append("round the corners")
         for key in ("pre", "path", "toward", "past", "away", "until", "post", "expect"):
             if key in a:
                 words.append(f"{key} {a[key].describe()}")
@@ -344,6 +346,19 @@ class _Builder:
             a.np = np
 
     @staticmethod
+    def where_that_path_opens(args: list[Arg], pre: View | None, turn_dirs: list) -> View | None:
+        """"take a left onto the red brick at that intersection": the intersection meant
+        is the one where the path turned onto opens on that side."""
+        if pre is None or not turn_dirs or turn_dirs[0].dir not in ("left", "right") or not any(
+                a.prep in _PRE and _is_np(a) and a.np.this and a.np.headcat == "PLACE"
+                and not (a.np.floors or a.np.objs or a.np.attached) for a in args):
+            return pre
+        floors = [fl for a in args if a.prep in ("onto", "into", "on") and _is_np(a)
+                  for p in [a.np] + a.np.attached if p.kind == "np" for fl in p.floors]
+        side = turn_dirs[0].dir
+        return _view(pre.atoms + tuple(("sees", f"floor({fl})", side) for fl in floors))
+
+    @staticmethod
     def names_described_hall(np: Phrase, ref: Phrase) -> bool:
         """Whether ``np`` is a bare "this/that hall" and the referent a hall described by
         its floor or pictures (what else would "this" point at)."""
@@ -370,8 +385,9 @@ class _Builder:
         args = [a for a in args if a.prep != "backto"]
         c.all_args = list(args)
         c.pre = self.view_from(args, _PRE, "pre")
-        c.args = [a for a in args if a.prep not in _PRE]
         c.turn_dirs = [d for d in c.dirs if d.dir in ("left", "right", "around")]
+        c.pre = self.where_that_path_opens(args, c.pre, c.turn_dirs)
+        c.args = [a for a in args if a.prep not in _PRE]
         if c.verb is None and f.be and any(d.side for d in c.turn_dirs) and f.args:
             return self.verify_sides(c)
         if c.verb is None and (c.turn_dirs and not f.be):
@@ -450,7 +466,8 @@ class _Builder:
         """"this is position 5", "stop at the chair", "the next intersection is 7": a
         declare-goal, after the travel the clause implies."""
         f, verb, steps, args, pre = c.frame, c.verb, c.steps, c.args, c.pre
-        if verb == "stop" and pre is not None and not f.be:
+        already_there = all(_is_np(a) and a.np.this for a in list(c.pre_args) + f.args if a.prep in _PRE)
+        if verb == "stop" and pre is not None and not f.be and not already_there:
             # "stop at the chair": travel until the chair, then declare
             args = args + [Arg("until", a.np) for a in list(c.pre_args) + f.args if a.prep in _PRE]
             pre = None
@@ -853,6 +870,8 @@ class _Builder:
                     count = n
             elif prep in ("along", "on", None, "from"):
                 v = view_of(np, "path")
+                if np.winding and prep != "from":
+                    s.args["winding"] = True   # "down the winding hall": round its corners
                 if np.size and prep != "from":
                     # "go down the longer end of the hall": the travel starts facing that way
                     toward = s.args.get("toward")
@@ -927,6 +946,8 @@ class ParseResult:
                             lines.append(f"{key}({K},{V}). view({V}).")
                             for pol, what, where in value.atoms:
                                 lines.append(f"{pol}({V},{what},{where}).")
+                        elif value is True:
+                            lines.append(f"{key}({K}).")     # a flag: winding(K)
                         else:
                             lines.append(f"{key}({K},{value}).")
         return "\n".join(lines) + ("\n" if lines else "")
