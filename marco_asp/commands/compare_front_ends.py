@@ -15,10 +15,12 @@ def add_arguments(parser) -> None:
     parser.add_argument("--paragraph-limit", type=int, default=None, metavar="N",
                         dest="paragraph_limit",
                         help="only the first N paragraphs of each map (for every front end)")
-    parser.add_argument("--ablation-limit", type=int, default=None, metavar="N",
-                        dest="ablation_limit",
-                        help="the explicit-only runs take only the first N items of each"
-                             " file (inference's gain is measured on those items)")
+    parser.add_argument("--ablation-limit", default=None, metavar="N[,M]", dest="ablation_limit",
+                        help="the explicit-only runs take only the first N single sentences"
+                             " (and M paragraphs, default N) of each file; inference's gain"
+                             " is measured on those items")
+    parser.add_argument("--reuse-only", action="store_true", dest="reuse_only",
+                        help="table only what --store already holds; run nothing new")
     parser.add_argument("--store", metavar="DIR",
                         help="keep the models, the consistent-label sets and every evaluation"
                              " report in DIR, and reuse what is already there (a report when"
@@ -49,9 +51,20 @@ def run(args) -> int:
         print(f"compare-front-ends: {msg}", file=sys.stderr, flush=True)
 
     variants = ("full",) if args.without_ablation else ("full", "explicit_only")
+    ablation = None
+    if args.ablation_limit:
+        try:
+            parts = [int(x) for x in args.ablation_limit.split(",")]
+        except ValueError:
+            raise MarcoError(f"--ablation-limit {args.ablation_limit}: want N or N,M") from None
+        if len(parts) > 2 or min(parts) < 0:
+            raise MarcoError(f"--ablation-limit {args.ablation_limit}: want N or N,M (>= 0)")
+        ablation = {"single": parts[0], "paragraph": parts[-1]}
+    if args.reuse_only and not args.store:
+        raise MarcoError("--reuse-only needs --store DIR")
     result = compare(args.corpus, jobs=args.jobs, limit=args.limit, store=args.store,
                      progress=progress, variants=variants, paragraph_limit=args.paragraph_limit,
-                     ablation_limit=args.ablation_limit)
+                     ablation_limit=ablation, reuse_only=args.reuse_only)
     print(format_text(result), end="")
     if args.json:
         write_text(args.json, json.dumps(result, indent=1) + "\n")

@@ -97,7 +97,8 @@ def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=No
     return out
 
 
-def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, progress):
+def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, progress,
+              reuse_only: bool = False):
     from ..evaluation import evaluate_files, report_json
 
     saved = store / f"{name}.json" if store else None
@@ -106,6 +107,9 @@ def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, p
         if report.get("options") == options:
             progress(f"{name}: reusing {saved}")
             return report
+    if reuse_only:
+        progress(f"{name}: not in the store, left out")
+        return None
     progress(f"{name}: evaluating")
     report = evaluate_files([str(path)], str(maps), follower="asp", options=options,
                             jobs=jobs, limit=limit, progress=False)
@@ -151,7 +155,8 @@ def _first(report: dict, n: int) -> dict:
 
 
 def compare(corpus, jobs=None, limit=None, store=None, progress=print,
-            variants=VARIANTS, paragraph_limit=None, ablation_limit=None) -> dict:
+            variants=VARIANTS, paragraph_limit=None, ablation_limit=None,
+            reuse_only=False) -> dict:
     from .frontend import CrfFrontEnd
     from .baseline import baseline_labels
     from .measures import match_scores
@@ -184,8 +189,9 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
 
     def how_many(task: str, variant: str) -> int | None:
         """The first how many items a run takes (None: all)."""
+        ablation = ablation_limit.get(task) if isinstance(ablation_limit, dict) else ablation_limit
         caps = [c for c in (limit, paragraph_limit if task == "paragraph" else None,
-                            ablation_limit if variant != "full" else None) if c is not None]
+                            ablation if variant != "full" else None) if c is not None]
         return min(caps) if caps else None
 
     # every full-rules run first, so that the main figures come before the ablation's
@@ -204,11 +210,13 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                             # the first n items of a stored whole run: the same runs
                             reports[name] = _first(json.loads(whole.read_text()), n)
                             continue
-                        reports[name] = _evaluate(files[test], maps, opts, jobs, n, store,
-                                                  f"{name}-first{n}", progress)
+                        report = _evaluate(files[test], maps, opts, jobs, n, store,
+                                           f"{name}-first{n}", progress, reuse_only)
                     else:
-                        reports[name] = _evaluate(files[test], maps, opts, jobs, n, store,
-                                                  name, progress)
+                        report = _evaluate(files[test], maps, opts, jobs, n, store, name,
+                                           progress, reuse_only)
+                    if report is not None:
+                        reports[name] = report
     rows = []
     for test in ("l", "grid"):
         data = sets[test]["data"]
@@ -219,9 +227,11 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                    "trained_on": _other(test) if fe == "crf" else None,
                    "annotated": len(annotated), "sentences": len(data)}
             for task in ("single", "paragraph"):
-                full = reports[f"{fe}-{test}-{task}-full"]
-                row[f"{task}_full"] = _success(full)
-                row[f"{task}_n"] = len(full["items"])
+                full = reports.get(f"{fe}-{test}-{task}-full")
+                row[f"{task}_full"] = _success(full) if full else None
+                row[f"{task}_n"] = len(full["items"]) if full else 0
+                if full is None:
+                    continue
                 ablated = reports.get(f"{fe}-{test}-{task}-explicit_only")
                 if ablated:
                     # inference's gain over the very items the explicit-only run took
@@ -229,6 +239,10 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                     row[f"{task}_explicit_only"] = _success(ablated)
                     row[f"{task}_inference_gain"] = _success(same) - _success(ablated)
                     row[f"{task}_ablation_n"] = len(ablated["items"])
+            if f"{fe}-{test}-single-full" not in reports:
+                row["follow_through"] = None
+                rows.append(row)
+                continue
             runs = _own_start_runs(reports[f"{fe}-{test}-single-full"], annotated)
             reached = [tuple(runs[d.instruction.id]["final"][:2]) == tuple(d.instruction.path[-1][:2])
                        for d in annotated]
@@ -240,9 +254,10 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                     best = tagger.model.tag(d.tokens)
                     viterbi.append((d.labels, best))
                     r = runs[d.instruction.id]["details"].get("chosen", {}).get("1")
-                    cands = tagger.label(d.tokens)
-                    one_sentence = len(tagger.parse(d.instruction.text).sentences) == 1
-                    pick = cands[r - 1][0] if one_sentence and r and r <= len(cands) else best
+                    pick = best  # reading 1 is the best labelling
+                    if r and r > 1 and len(tagger.parse(d.instruction.text).sentences) == 1:
+                        cands = tagger.label(d.tokens)
+                        pick = cands[r - 1][0] if r <= len(cands) else best
                     decoded.append((d.labels, pick))
                 row["match"] = match_scores(decoded)
                 row["match_viterbi"] = match_scores(viterbi)
@@ -264,6 +279,8 @@ def _pct(x) -> str:
 
 def _gain(row: dict, task: str) -> str:
     gain = row.get(f"{task}_inference_gain")
+    if row.get(f"{task}_full") is None:
+        return "-"
     text = f"{_pct(row[f'{task}_full'])} ({row[f'{task}_n']})"
     if gain is None:
         return text
