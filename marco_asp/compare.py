@@ -239,6 +239,7 @@ def format_markdown(result: Mapping) -> str:
 
 CSS_EXTRA = """
 .sides{display:flex;gap:1em;flex-wrap:wrap;align-items:flex-start}
+body{max-width:1500px}
 .side{flex:1;min-width:28em;border:1px solid #eee;border-radius:4px;padding:.4em}
 .side svg{max-width:100%;height:auto}
 .won h3::before{content:"won  ";color:#1a7f37} .lost h3::before{content:"lost  ";color:#b00}
