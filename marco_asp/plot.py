@@ -117,7 +117,8 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
                      + "\nerror bars: standard error over instructions;"
                      " * paired test against the baseline, p < 0.05", fontsize="medium")
         if rated:
-            ax.legend(loc="best", fontsize="small", framealpha=0.9)
+            # lower right: success grows with the rating, so that corner stays empty
+            ax.legend(loc="lower right", fontsize="small", framealpha=0.9)
         fig.tight_layout()
         buf = io.BytesIO()
         fig.savefig(buf, format="png")
