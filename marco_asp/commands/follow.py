@@ -6,22 +6,28 @@ HELP = "follow a route instruction on a map: print the plan, the final pose and 
 
 
 def _epilog() -> str:
+    import textwrap
+
     from ..explain import MARKERS
 
+    def para(text: str, indent: str = "  ", hang: str = "  ") -> str:
+        return textwrap.fill(text, 88, initial_indent=indent, subsequent_indent=indent + hang)
+
     lines = ["reading the plan:",
-             "  plan (optimal, cost penalty 0, distance 4, turns 1): the cost clingo minimised,"
-             " most important first",
-             "  (the levels of asp/prefer.lp): penalty = points for what the plan fails to honour"
-             " or had to infer",
-             "  (unmet conditions, implicit actions, relaxed or skipped steps) plus the readings'"
-             " costs; distance =",
-             "  segments travelled; turns = phases that change heading.",
-             "  Marks on a plan line:"]
-    lines += [f"    {mark:17s} {text}" for mark, text in MARKERS.items()]
-    lines += ["",
-              "output: the plan on stdout, notes and warnings on stderr; with --json - only the"
-              " JSON goes",
-              "to stdout, with --facts only the facts (the plan then goes to stderr)."]
+             para("plan (optimal, cost penalty 0, distance 4, turns 1): the cost clingo"
+                  " minimised, by the levels of asp/prefer.lp, most important first:"
+                  " penalty = points for what the plan fails to honour or had to infer"
+                  " (unmet conditions, implicit actions, relaxed or skipped steps) plus the"
+                  " readings' costs; distance = segments travelled by explicit travel steps;"
+                  " turns = phases that change heading."),
+             "  marks on a plan line:"]
+    for mark, text in MARKERS.items():
+        lines.append(textwrap.fill(text, 88, initial_indent=f"    {mark:17s} ",
+                                   subsequent_indent=" " * 22))
+    lines += ["", "output:",
+              para("the plan on stdout, notes and warnings on stderr; with --json - only the"
+                   " JSON goes to stdout, with --facts only the facts (the plan then goes to"
+                   " stderr).")]
     return "\n".join(lines)
 
 
@@ -44,7 +50,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--rules", metavar="DIR", help="folder of edited rule modules")
     parser.add_argument("--mode", choices=("joint", "stepwise"), default="joint")
     parser.add_argument("--time-limit", type=float, default=10.0, dest="time_limit",
-                        metavar="SECONDS", help="time limit per solve (default 10)")
+                        metavar="SECONDS", help="time limit for grounding and solving the text, per start heading"
+                             " (default 10)")
     parser.add_argument("--clingo-arg", action="append", default=[], dest="clingo_args",
                         metavar="ARG", help="an option passed to clingo, e.g."
                         " --clingo-arg=--opt-strategy=bb (repeatable)")
@@ -78,16 +85,15 @@ def announce_user_modules(files, rules_dir) -> None:
 def run(args) -> int:
     import sys
 
+    from ..atomic import check_output
     from ..followers.asp import AspFollower, plan_lines
+    from ..limits import check_time_limit
     from ..maps import load_map
     from ..provenance import run_record
     from ..rules import cost_text, named_cost
     from ..simulator import Pose
     from ._input import text_argument
     from ._output import write_json_output, write_text_atomic
-
-    from ..atomic import check_output
-    from ..limits import check_time_limit
 
     check_time_limit(args.time_limit)
     check_output(args.json, "--json", inputs=[args.map])
@@ -140,10 +146,12 @@ def run(args) -> int:
     best = None
     for h in headings:
         start = Pose(place, h)
-        plan = planner.solve(parsed.facts(), start, args.mode)
+        plan = follower.solve(planner, parsed.facts(), start, args.mode)
         rank = (not plan.ok, plan.cost)
         if best is None or rank < best[0]:
             best = (rank, start, plan)
+        if plan.stopped:  # grounding is the same for every heading: it would stop again
+            break
     _, start, plan = best
     # said once the modules have been read and grounded: a broken one is the only line
     announce_user_modules(planner.files, args.rules)
