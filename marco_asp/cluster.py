@@ -117,7 +117,8 @@ class Cluster:
             if self.local_workers is not None:
                 self._local = distributed.LocalCluster(
                     n_workers=self.local_workers, threads_per_worker=1, processes=True,
-                    host="127.0.0.1", dashboard_address=None, silence_logs=logging.CRITICAL)
+                    host="127.0.0.1", dashboard_address="127.0.0.1:0",  # no fixed port
+                    silence_logs=logging.CRITICAL)
                 self.client = distributed.Client(self._local)
             else:
                 self.client = distributed.Client(self.address, timeout="20s")

@@ -46,7 +46,7 @@ def local_items(corpus_file, maps_dir):
 @pytest.fixture(scope="module")
 def cluster():
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  host="127.0.0.1", dashboard_address=None,
+                                  host="127.0.0.1", dashboard_address="127.0.0.1:0",
                                   silence_logs=50) as lc, distributed.Client(lc) as client:
         yield lc, client
 
