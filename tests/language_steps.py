@@ -13,3 +13,8 @@ def steps_of(text, reading=0):
         out.append([(s.kind, {k: (v.atoms if hasattr(v, "atoms") else v) for k, v in s.args.items()})
                     for s in sm.readings[reading].steps])
     return out
+
+
+def follow(planner, text, start):
+    """The plan ``planner`` makes for ``text`` (front end and rules) from pose ``start``."""
+    return planner.solve(parse_text(text).facts(), start)

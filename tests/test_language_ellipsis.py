@@ -12,7 +12,7 @@ import pytest
 
 from asp_facts import STRICT
 from asp_maps import A, B, C, D, F, hook
-from language_steps import steps_of
+from language_steps import follow, steps_of
 from marco_asp.language import parse_text
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -21,10 +21,6 @@ from marco_asp.simulator import Pose
 @pytest.fixture(scope="module")
 def planner():
     return Planner(hook(), without=STRICT)
-
-
-def follow(planner, text, start):
-    return planner.solve(parse_text(text).facts(), start)
 
 
 def kinds(text):
@@ -107,3 +103,14 @@ def test_at_that_intersection_stop_stops_where_one_is(planner):
     assert follow(planner, "at that intersection stop", Pose(C, 90)).final == Pose(C, 90)
     # "stop at the next intersection" still travels to it
     assert kinds("stop at the intersection") == [["travel", "declare"]]
+
+
+# -- a colour or material alone names the hall with that floor ---------------------------------
+
+def test_a_colour_alone_is_the_hall_of_that_floor(planner):
+    assert steps_of("take the blue to the grass")[0] == [
+        ("travel", {"path": (("sees", "floor(blue)", "front"),),
+                    "until": (("sees", "floor(grass)", "side"),)})]
+    assert follow(planner, "take the blue to the grass", Pose(A, 90)).final == Pose(C, 90)
+    # before an object the colour describes the object, not a hall
+    assert steps_of("go to the blue lamp")[0] == [("travel", {"until": (("sees", "obj(lamp)", "here"),)})]

@@ -18,7 +18,7 @@ import pytest
 
 from asp_facts import STRICT
 from asp_maps import BM, BN, BW, BX, BZ, C, F, branch, hook
-from language_steps import steps_of
+from language_steps import follow, steps_of
 from marco_asp.language import parse_text
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -32,10 +32,6 @@ def on_branch():
 @pytest.fixture(scope="module")
 def on_hook():
     return Planner(hook(), without=STRICT)
-
-
-def follow(planner, text, start):
-    return planner.solve(parse_text(text).facts(), start)
 
 
 # -- the long and the short way of a hall --------------------------------------------

@@ -404,9 +404,11 @@ def _clause_frame(items: list) -> ClauseFrame:
                 continue
             if obj.kind == "side":
                 target = last_np
-                if obj.where == "back" and prev_with is not None and prev_with.where is None:
-                    # "the hall with the end containing the easel at your back": what is
-                    # behind is the thing just described, not the hall
+                if prev_with is not None and prev_with.where is None \
+                        and (obj.where == "back" or prev_with.headcat == "PATH"):
+                    # "the hall with the end containing the easel at your back", "in the
+                    # middle, with a dead end branch to the left": the side is said of the
+                    # thing just described (behind, or a hall off to one side)
                     target = prev_with
                 if target is not None and target.where is None:
                     target.where = obj.where
