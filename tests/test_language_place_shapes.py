@@ -108,3 +108,12 @@ def test_until_you_get_between_the_lamp_and_the_chair(on_branch):
     assert on_branch.solve(facts, Pose(BN, 0)).final == Pose(BN, 0)
     # one object named twice is no "between": nothing is modelled as one
     assert "between" not in parse_text("position 4 is between the lamp").facts()
+
+
+def test_an_intersection_with_a_dead_end_has_a_dead_end_branch(on_branch):
+    # M is the intersection where the branch to the dead end S opens
+    text = "walk until you reach an intersection with a dead end"
+    assert ("sees", "deadend", "side") in steps_of(text)[0][0][1]["until"]
+    assert follow(on_branch, text, Pose(BZ, 270)).final == Pose(BM, 270)
+    # "a dead end" said alone is the place itself: walking west from N, W
+    assert follow(on_branch, "walk until you reach a dead end", Pose(BN, 270)).final == Pose(BW, 270)

@@ -155,8 +155,12 @@ def view_of(np: Phrase | None, role: str) -> View | None:
         elif role in ("back", "face") and headcat == "PLACE" and head in _STRUCT_AT_HERE:
             pass  # "the wall of the T", "facing the end of the hall": seen behind or far off, not here
         elif headcat == "PLACE" and head in _STRUCT_AT_HERE:
-            # "the intersection", or seen down a side corridor: "a dead end to your left"
-            side = p.where if p.where in ("left", "right", "back", "side") else "here"
+            # "the intersection", or seen down a side corridor: "a dead end to your left";
+            # a kind of place said of another ("an intersection with a dead end") is one
+            # of its side halls
+            side = p.where if p.where in ("left", "right", "back", "side") else \
+                "side" if p is not np and np.headcat == "PLACE" and np.head in _STRUCT_AT_HERE \
+                and p.head != np.head else "here"
             atoms.append(("sees", _STRUCT_AT_HERE[head], side))
         elif headcat == "PLACE" and head == "wall":
             default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
