@@ -9,4 +9,4 @@ or facts; declaring them keeps clingo from warning when a module is switched off
 #defined expect/2. #defined goal/2. #defined view/1. #defined sees/3. #defined unsees/3.
 #defined imp/6. #defined main/6. #defined penalty/3. #defined unmet/2.
 #defined travel_dist/2. #defined theading/3. #defined has_face/1.
-#defined turn_face_fails/3. #defined declared/0. #defined object/2. #defined picture/3.
+#defined turn_face_fails/3. #defined described/1. #defined declared/0. #defined object/2. #defined picture/3.

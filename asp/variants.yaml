@@ -4,14 +4,19 @@
 # The static modules (world, perception) are grounded once per map.
 full:
   modules: [defined, world, perception, views, fuzzy, steps, cas_turn, cas_travel,
-            cas_conditions, verify, infer_turn, infer_travel, explore, find, recover,
-            prefer, show]
+            cas_conditions, verify, infer_turn, infer_travel, explore, find, find_goal,
+            recover, prefer, show]
+# a search walks where the text gave no route: an implicit travel too
 no_implicit_travel:
   base: full
-  without: [infer_travel, find]
+  without: [infer_travel, find, find_goal]
 no_implicit_turn:
   base: full
   without: [infer_turn]
 explicit_only:
   base: full
-  without: [infer_travel, infer_turn, explore, find]
+  without: [infer_travel, infer_turn, explore, find, find_goal]
+# the goal search alone (asp/find_goal.lp) switched off
+no_find_goal:
+  base: full
+  without: [find_goal]

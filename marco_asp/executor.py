@@ -30,7 +30,8 @@ def turns(frm: int, to: int, direction: str | None = None) -> list[str]:
 
 def route(m: Map, a: Pose, b: Pose) -> list[str]:
     """A shortest sequence of simple actions leading from pose a to pose b (breadth
-    first over poses): how the executor walks a search (find.lp) between two poses."""
+    first over poses): how the executor walks a search (find.lp, find_goal.lp)
+    between two poses."""
     from collections import deque
 
     from .simulator import step as take
@@ -130,7 +131,8 @@ def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None,
             walk = m if step.inferred == "find" else None
             run(moves(step.begin, step.mid, m=walk), step, step.inferred)
             direction = step.direction if step.kind == "turn" else None
-            run(moves(step.mid, step.end, direction), step, None)
+            # a find step's own move is a search too (asp/find_goal.lp)
+            run(moves(step.mid, step.end, direction, m if step.kind == "find" else None), step, None)
             if step.kind == "verify":
                 run(["verify"], step, None)
             elif step.kind == "declare":

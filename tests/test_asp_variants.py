@@ -24,8 +24,8 @@ from marco_asp.rules import load_variants, module_files
 from marco_asp.simulator import Pose
 
 FULL = ["defined", "world", "perception", "views", "fuzzy", "steps", "cas_turn", "cas_travel",
-        "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "find", "recover",
-        "prefer", "show"]
+        "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "find", "find_goal",
+        "recover", "prefer", "show"]
 
 
 def stems(files) -> list[str]:
@@ -36,9 +36,10 @@ def stems(files) -> list[str]:
 
 @pytest.mark.parametrize("variant, dropped", [
     ("full", []),
-    ("no_implicit_travel", ["infer_travel", "find"]),
+    ("no_implicit_travel", ["infer_travel", "find", "find_goal"]),
     ("no_implicit_turn", ["infer_turn"]),
-    ("explicit_only", ["infer_travel", "infer_turn", "explore", "find"]),
+    ("explicit_only", ["infer_travel", "infer_turn", "explore", "find", "find_goal"]),
+    ("no_find_goal", ["find_goal"]),
 ])
 def test_module_files_of_each_shipped_variant(variant, dropped):
     files = module_files(variant)
@@ -48,7 +49,7 @@ def test_module_files_of_each_shipped_variant(variant, dropped):
 
 def test_the_shipped_variants_are_exactly_these():
     assert set(load_variants()) == {"full", "no_implicit_travel", "no_implicit_turn",
-                                    "explicit_only"}
+                                    "explicit_only", "no_find_goal"}
 
 
 def test_without_drops_a_module():
@@ -200,5 +201,6 @@ def test_implicit_actions_by_variant(variant, turn_case, travel_case):
 
 def test_without_flags_match_the_named_variants():
     for without, variant in ((("infer_turn",), "no_implicit_turn"),
-                             (("infer_travel", "find"), "no_implicit_travel")):
+                             (("infer_travel", "find", "find_goal"), "no_implicit_travel"),
+                             (("find_goal",), "no_find_goal")):
         assert module_files("full", without) == module_files(variant)
