@@ -1,7 +1,8 @@
 # Verbs by the simple action they ask for.  go: travel; turn: turn in place; face: turn
 # until a view holds; take: "take/make/hang a left" (a turn) or "take the blue path" (a
 # travel); follow: travel along; reach: arriving verbs that end a travel ("until you
-# reach"); see: perception (verify); stop: declare the goal; place: "place your back".
+# reach"); search: look for a described place (find); see: perception (verify); stop:
+# declare the goal; place: "place your back".
 category: VERB
 concepts:
   go: [go, goes, going, went, goin, goi, walk, walks, walking, walked, move, moves, moving,
@@ -15,8 +16,10 @@ concepts:
   take: [take, taek, tke, make, makes, hook]
   follow: [follow, follows, following, followed, trace]
   reach: [reach, reaches, reached, rech, hit, hits, arrive, arrives, arrived, get to, gets to,
-          come to, comes to, run into, meet, meets, bump into, find, finds, locate, encounter,
+          come to, comes to, run into, meet, meets, bump into, encounter,
           get, gets, end up]
+  search: [find, finds, locate, look for, looking for, search for, searching for, seek,
+           hunt for]
   see: [see, sees, seeing, notice, view, observe, find yourself]
   stop: [stop, stops, halt, wait, stay, rest]
   place: [place, put, stand, set, keep your back]

@@ -14,7 +14,7 @@ from .grammar import chunk
 from .lexicon import Token
 
 #: verbs that report arriving or seeing inside a condition ("until you reach X")
-_SUBORDINATE_VERBS = {"reach", "see", "go", "face", "turn", "take"}
+_SUBORDINATE_VERBS = {"reach", "search", "see", "go", "face", "turn", "take"}
 #: condition words that open a subordinate clause with its own (ignored) verb
 _CLAUSE_PREPS = {"until", "when", "at", "so", "after", "before", "past", "to"}
 _STARTERS = {"VERB", "BE", "DECL", "POSN"}

@@ -25,6 +25,9 @@ TOWARD_TURN_ONLY_FIRST = True
 _PRE = {"at", "when", "after"}
 _UNTIL = {"until", "to", "into", "onto", "before"}
 _PATH = {"along", "on"}
+#: the phrases that say where a place is or what it has ("at the corner", "in the
+#: pink area", "where the halls meet", "with an easel", "between the sofa and the lamp")
+_LOCATIVE = {None, "at", "on", "when", "with", "between", "near", "to"}
 #: noun phrases that "it" / "there" can refer back to
 _REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}
 #: "your back against the T / the dead end / the end of the hall": what that puts behind
@@ -52,7 +55,7 @@ class View:
 
 @dataclass
 class Step:
-    kind: str                       # turn | travel | verify | declare
+    kind: str                       # turn | travel | verify | declare | find
     args: dict = field(default_factory=dict)
 
     def describe(self) -> str:
@@ -67,6 +70,8 @@ class Step:
                 words.append(f"{key} {a[key].describe()}")
         if "goal" in a:
             words.append(f"goal {a['goal']}")
+        if a.get("described"):
+            words.append("(described goal)")
         return " ".join(words)
 
 
@@ -145,10 +150,18 @@ def view_of(np: dict, role: str) -> View | None:
                          "verify": "any", "see": "any", "back": "back", "far": "ahead"}.get(role, "any")
         if several_floors and role in ("until", "pre", "verify", "see", "past"):
             floor_default = "any"
+        # a hall looked for is found when the follower faces down it ("look for the
+        # blue hall"); a place looked for has its floors on any side ("the corner of the
+        # yellow and the grass floors")
+        looked_down = role == "find" and np["headcat"] in ("PATH", "FLOOR", "FLOORN") and not several_floors
+        if looked_down:
+            floor_default = "front"
         for fl in p["floors"]:
             atoms.append(("sees", f"floor({fl})", _where(p, floor_default)))
         for pic in p["pics"]:
-            atoms.append(("sees", f"pic({pic})", _where(p, "front" if role in ("path", "face", "post") else "ahead")))
+            pic_default = "front" if role in ("path", "face", "post") or looked_down \
+                else "any" if role == "find" else "ahead"
+            atoms.append(("sees", f"pic({pic})", _where(p, pic_default)))
         if headcat == "PATH" and not p["floors"] and not p["pics"] and p is np and role in ("until", "pre", "verify", "see") \
                 and (p.get("ord") or p.get("num") or p.get("where") in ("left", "right", "side")):
             atoms.append(("sees", "path", _where(p, "side")))
@@ -207,6 +220,9 @@ class _Builder:
                 alt = alt + new
             self.turn_only_first = False
             steps += new
+        if pending_pre and not steps:
+            steps = self.fragment_goal(pending_pre)
+            pending_pre = [] if steps else pending_pre
         for a in pending_pre:
             self.drop(a["np"].get("words", ""))
         readings = [Reading(0, steps)] if steps else []
@@ -296,6 +312,13 @@ class _Builder:
             else:
                 self.drop(f["words"])
             return steps, None
+        if verb == "search" and not turn_dirs:
+            # "at the corner, look for the lamp": the phrase before the verb is where to
+            # start; every phrase of the clause itself describes the place looked for
+            return self.find_command(f, f["args"], self.view_from(pre_args, _PRE, "pre")), None
+        goal = self.described_goal(f, all_args)
+        if goal is not None:
+            return steps + goal, None
         if verb is None and (turn_dirs and not f["be"]):
             verb = "take"
         if verb is None and self.fragment_travel(f, args):
@@ -466,6 +489,60 @@ class _Builder:
             return steps, None
         self.drop(f["words"])
         return steps, None
+
+    # -- goals described, not routed (asp/find_goal.lp) ---------------------------
+    def find_view(self, args: list[dict]) -> View | None:
+        """What a place looked for looks like: the objects there, the floors and
+        pictures of its paths, its kind ("the corner of the yellow and the grass
+        floors"); a direction or a count belongs to a route, not to a place."""
+        return self.view_from([a for a in args if a["np"].get("kind") == "np"
+                               and not (a["np"]["headcat"] == "PLACE" and a["np"]["head"] == "wall")],
+                              _LOCATIVE, "find")   # "fish on the walls": the walls are no place
+
+    def find_command(self, f: dict, args: list[dict], pre: View | None) -> list[Step]:
+        """"find the hall with fish on the walls", "look for the grassy hall": walk to
+        where the description holds (or stay where it already does)."""
+        v = self.find_view(args)
+        if v is None:
+            self.drop(f["words"])
+            return []
+        s = Step("find", {"until": v})
+        if pre is not None:
+            s.args["pre"] = pre
+        return [s]
+
+    def described_goal(self, f: dict, args: list[dict]) -> list[Step] | None:
+        """"it is at the corner of the yellow and the grass floors", "it's where the
+        grassy hall meets a hall with a lamp", "position 1 has a bench": where the goal
+        is, said instead of a route: a described find (searched for when nothing
+        moves after it), and the goal declared there.  Only the goal ("it" opening
+        the sentence, or a named position) is the subject; "you are at ..." is a check."""
+        if f["verb"] not in (None, "reach") or f["you"] or any(d["dir"] in ("left", "right", "around") for d in f["dirs"]):
+            return None
+        tokens = self.model.tokens
+        # "it" itself ("there is a bench ..." describes a view, not the goal)
+        it_first = bool(tokens) and tokens[0].cat == "PRON" and tokens[0].word == "it"
+        position = f["decl"] or f["pos"] is not None
+        if not it_first and not (position and any(a["prep"] == "with" for a in args)):
+            return None
+        if position and self.place_ahead(args) is not None:
+            return None   # "the next intersection is 7": a place ahead, a travel
+        v = self.find_view(args)
+        if v is None:
+            return None
+        steps = [Step("find", {"until": v, "described": True})]
+        if position:
+            d = Step("declare")
+            if f["pos"] is not None:
+                d.args["goal"] = f["pos"]
+            steps.append(d)
+        return steps
+
+    def fragment_goal(self, pending: list[dict]) -> list[Step]:
+        """A sentence that is only a place ("at the intersection of the blue and the
+        rose floored halls."): the goal described."""
+        v = self.find_view(pending)
+        return [Step("find", {"until": v, "described": True})] if v is not None else []
 
     @staticmethod
     def turn_onto(turn: Step, travel: Step, args: list[dict]) -> list[Step] | None:
@@ -734,6 +811,8 @@ class ParseResult:
                             lines.append(f"{key}({K},{V}). view({V}).")
                             for pol, what, where in value.atoms:
                                 lines.append(f"{pol}({V},{what},{where}).")
+                        elif value is True:
+                            lines.append(f"{key}({K}).")       # a flag: described(K)
                         else:
                             lines.append(f"{key}({K},{value}).")
         return "\n".join(lines) + ("\n" if lines else "")
