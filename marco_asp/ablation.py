@@ -205,8 +205,8 @@ def known_variants(rules: str | None = None) -> list[str] | None:
 
 
 def _summary_of(report: Mapping) -> dict:
-    return {k: report[k] for k in ("options", "summary", "by_director", "by_rating", "timing",
-                                   "cluster") if k in report}
+    return {k: report[k] for k in ("options", "run", "summary", "by_director", "by_rating",
+                                   "timing", "cluster") if k in report}
 
 
 def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
