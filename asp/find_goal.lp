@@ -61,9 +61,10 @@ find_search(K) :- step(K,find), described(K), not find_moves_after(K).
 find_here(K,P,H) :- mid(K,P,H), step(K,find), find_best(K,B), find_met(K,P,H,B).
 find_goes(K,P,H) :- mid(K,P,H), find_search(K), find_best(K,_), not find_here(K,P,H).
 main(K,P,H,P,H,explicit) :- step(K,find), mid(K,P,H), not find_goes(K,P,H).
-main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_target(K,Q,T).
+main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_target(K,Q,T), find_near(K,Q,P,_).
 
-% how far: segments walked from a best place back to each place (the shortest walk)
+% how far: segments walked from a best place back to each place (the shortest walk);
+% a place further than find_reach segments is not searched for
 find_dist(K,Q,Q,0) :- find_target(K,Q,_).
 find_dist(K,Q,R,D+1) :- find_dist(K,Q,S,D), D < find_reach, ahead(R,_,1,S).
 find_near(K,Q,R,D) :- find_dist(K,Q,R,_), D = #min { D2 : find_dist(K,Q,R,D2) }.

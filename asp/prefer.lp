@@ -10,7 +10,7 @@ Defines: turned(K,Phase) (a phase of K changes heading); optimisation statements
 
 The levels, as `follow` names the cost vector (highest priority first):
 level 2 penalty: what the plan fails to honour or had to infer, plus reading costs
-level 1 distance: segments travelled by the explicit travel steps (relaxed and implicit
+level 1 distance: segments travelled by the explicit travel and find steps (relaxed and implicit
         moves are charged as penalty instead)
 level 0 turns: phases that change heading
 *%
