@@ -5,7 +5,7 @@
 full:
   modules: [defined, world, perception, views, shapes, fuzzy, steps, cas_turn, cas_travel,
             cas_conditions, verify, infer_turn, infer_travel, explore, find, find_goal,
-            recover, prefer, show]
+            winding, recover, prefer, show]
 # a search walks where the text gave no route: an implicit travel too
 no_implicit_travel:
   base: full

@@ -25,7 +25,7 @@ from marco_asp.simulator import Pose
 
 FULL = ["defined", "world", "perception", "views", "shapes", "fuzzy", "steps", "cas_turn", "cas_travel",
         "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "find", "find_goal",
-        "recover", "prefer", "show"]
+        "winding", "recover", "prefer", "show"]
 
 
 def stems(files) -> list[str]:
