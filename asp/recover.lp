@@ -4,8 +4,9 @@ recover.lp -- recovery: a plan that meets most of what was said beats no plan.
 Models:  a travel whose until-view or count cannot be met stops elsewhere
          (relaxed): preferably at the end of the hall, else wherever later
          sentences fit best; a turn or travel that cannot be carried out at all,
-         or a find (asp/find_goal.lp) when that module is off, is skipped.  Both are costly, so they are chosen only when nothing better
-         exists.  Without this module an impossible step yields "no plan".
+         or a find (asp/find_goal.lp) when that module is off, is skipped.  Both
+         are costly, so they are chosen only when nothing better exists.  Without
+         this module an impossible step yields "no plan".
 Reads:   step/2, pose/2, mid/3, fin/6, theading/3, ahead/4, pk/3.
 Defines: main(K,P,H,Q,T,relaxed), main(K,P,H,P,H,skip), penalty(K,relaxed,6|7),
          penalty(K,skip,10).

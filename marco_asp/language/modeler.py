@@ -230,9 +230,9 @@ def _is_np(a: Arg) -> bool:
     return a.np.kind == "np"
 
 
-#: which handler models a clause, by its (said or implied) verb.  "find", "locate" are
-#: words of ``reach`` in the lexicon (a travel until the place); a find class of its
-#: own (a described goal searched for) is not modelled yet.
+#: which handler models a clause, by its (said or implied) verb.  "find", "locate",
+#: "look for" are words of ``search`` in the lexicon: a find step (asp/find_goal.lp)
+#: walks to where the place described is.
 _VERB_CLASS = {"turn": "turn", "face": "turn", "go": "travel", "follow": "travel",
                "take": "travel", "reach": "travel", "place": "travel", None: "travel",
                "see": "verify", "stop": "declare", "search": "find"}
