@@ -8,7 +8,7 @@ the reports record them: corpus loading to the last run), their ratio, and wheth
 two runs' items agree but for their timings.  On a shared machine the figures are
 noisy: run it more than once.
 
-    python3 scripts/bench_cluster.py [--workers 2] [--limit N] [FILE ...]
+    python3 scripts/bench_cluster.py [--workers 2] [--limit N] [--cluster-first] [FILE ...]
 """
 
 from __future__ import annotations
@@ -40,11 +40,21 @@ def main() -> int:
     ap.add_argument("--maps", default=str(sail / "maps"))
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--limit", type=int, default=None)
+    ap.add_argument("--cluster-first", action="store_true", dest="cluster_first",
+                    help="run the cluster first (load on a shared machine drifts: try both orders)")
     args = ap.parse_args()
     os.environ["MARCO_ASP_CACHE"] = "off"
     common = dict(follower="asp", options={"cache": False}, limit=args.limit, progress=False)
-    local = evaluate_files(args.files, args.maps, jobs=args.workers, **common)
-    dask = evaluate_files(args.files, args.maps, cluster=f"local:{args.workers}", **common)
+    def run_local():
+        return evaluate_files(args.files, args.maps, jobs=args.workers, **common)
+
+    def run_dask():
+        return evaluate_files(args.files, args.maps, cluster=f"local:{args.workers}", **common)
+
+    if args.cluster_first:
+        dask, local = run_dask(), run_local()
+    else:
+        local, dask = run_local(), run_dask()
     runs = sum(len(it["runs"]) for it in local["items"])
     a, b = local["timing"]["wall_s"], dask["timing"]["wall_s"]
     print(f"{len(local['items'])} instructions, {runs} runs, {args.workers} workers")
