@@ -3,8 +3,9 @@ follower actually stands, judged from the *simulator's* perception?
 
 The planner derives what is seen from map facts with ``asp/perception.lp``; this
 checker derives the same perception atoms from :func:`marco_asp.simulator.view`
-(the Python perception model, written separately) and evaluates the instruction's
-view descriptions with ``asp/views.lp``.  A Verify that the plan believes met but the
+(the Python perception model, written separately) -- the views of all four headings at
+the follower's place, as turning in place shows them -- and evaluates the instruction's
+view descriptions with ``asp/views.lp`` and ``asp/shapes.lp``.  A Verify that the plan believes met but the
 simulator's view contradicts points at a perception bug on one side or the other.
 """
 
