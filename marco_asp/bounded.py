@@ -161,7 +161,10 @@ class SolverProcess:
         from .planner import Plan
 
         if self.pid is None:
-            self._start()
+            try:
+                self._start()
+            except OSError:  # no process to spare: solve here, without the bounds
+                return self.planner.solve(facts, start, mode)
         limit = self.planner.time_limit
         deadline = time.monotonic() + limit + GRACE
         try:
