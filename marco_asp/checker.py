@@ -10,50 +10,48 @@ simulator's view contradicts points at a perception bug on one side or the other
 
 from __future__ import annotations
 
-import clingo
-
 from . import ASP_DIR
+from . import facts as F
 from .maps import Map
 from .simulator import Pose, View, left_of, right_of, view
-from .world_facts import place_term
 
 
-def _dirsee(lines: list[str], place, heading: int, rel: str, floor: str | None,
+def _dirsee(out: list, place, heading: int, rel: str, floor: str | None,
             picture: str | None) -> None:
-    p = place_term(place)
+    p = F.Place.of(place)
     if floor is None:
-        lines.append(f"dirsee({p},{heading},{rel},wall).")
+        out.append(F.DirSee(p, heading, rel, F.Thing("wall")))
         return
-    lines.append(f"dirsee({p},{heading},{rel},path).")
-    lines.append(f"dirsee({p},{heading},{rel},floor({floor})).")
+    out.append(F.DirSee(p, heading, rel, F.Thing("path")))
+    out.append(F.DirSee(p, heading, rel, F.Floor(floor)))
     if picture:
-        lines.append(f"dirsee({p},{heading},{rel},pic({picture})).")
+        out.append(F.DirSee(p, heading, rel, F.Pic(picture)))
 
 
-def perception_facts(m: Map, v: View) -> str:
+def perception_facts(m: Map, v: View) -> list[F.Term]:
     """The perception atoms views.lp reads, for one pose, from the simulator's view."""
     h = v.pose.heading
-    here = v.pose.place
-    lines = [f"pose({place_term(here)},{h}).", f"heading({h})."]
+    here = F.Place.of(v.pose.place)
+    out: list[F.Term] = [F.PoseAt(here, h), F.Heading(h)]
     previous = None
     for pv in v.places:
-        q = place_term(pv.place)
-        lines.append(f"ahead({place_term(here)},{h},{pv.distance},{q}).")
+        q = F.Place.of(pv.place)
+        out.append(F.Ahead(here, h, pv.distance, q))
         if pv.object:
-            lines.append(f"objsee({q},{pv.object}).")
+            out.append(F.ObjSee(q, pv.object))
         # pictures of side paths are seen only from the place itself (distance 0)
         side = (lambda d: m.segment_towards(pv.place, d)) if pv.distance == 0 else (lambda d: None)
         seg_l, seg_r = side(left_of(h)), side(right_of(h))
-        _dirsee(lines, pv.place, h, "front", pv.floor_ahead, pv.picture_ahead)
-        _dirsee(lines, pv.place, h, "left", pv.left, seg_l.picture if seg_l else None)
-        _dirsee(lines, pv.place, h, "right", pv.right, seg_r.picture if seg_r else None)
+        _dirsee(out, pv.place, h, "front", pv.floor_ahead, pv.picture_ahead)
+        _dirsee(out, pv.place, h, "left", pv.left, seg_l.picture if seg_l else None)
+        _dirsee(out, pv.place, h, "right", pv.right, seg_r.picture if seg_r else None)
         if pv.distance == 0:
-            behind = m.segment_towards(here, (h + 180) % 360)
-            _dirsee(lines, here, h, "back", v.behind, behind.picture if behind else None)
+            behind = m.segment_towards(v.pose.place, (h + 180) % 360)
+            _dirsee(out, v.pose.place, h, "back", v.behind, behind.picture if behind else None)
             back_open = v.behind is not None
         else:
             # the segment the view came along
-            _dirsee(lines, pv.place, h, "back", previous.floor_ahead, previous.picture_ahead)
+            _dirsee(out, pv.place, h, "back", previous.floor_ahead, previous.picture_ahead)
             back_open = True
         open_dirs = {d for d, x in (("front", pv.floor_ahead), ("left", pv.left),
                                     ("right", pv.right)) if x is not None}
@@ -71,32 +69,32 @@ def perception_facts(m: Map, v: View) -> str:
             kinds.append("end")
             if pv.left is not None and pv.right is not None:
                 kinds.append("tee")
-        lines += [f"pk({q},{h},{k})." for k in kinds]
+        out += [F.PlaceKind(q, h, k) for k in kinds]
         previous = pv
-    return "\n".join(lines) + "\n"
+    return out
 
 
 #: the modules that say when a view description holds (not how the follower plans)
 VIEW_MODULES = ("views", "fuzzy")
 
 
-def views_holding(m: Map, pose: Pose, view_facts: str, modules=None) -> set[str]:
-    """The view descriptions (as strings, e.g. ``v(3,1,1)``) that hold at ``pose``.
+def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]:
+    """The view descriptions that hold at ``pose``.
 
+    ``view_facts``: the instruction's view/sees/unsees facts (typed, symbols, or text);
     ``modules``: the rule files of the planner's variant; those among VIEW_MODULES
     are used (default: the shipped views.lp alone)."""
-    ctl = clingo.Control(["-Wnone"])
-    ctl.add("base", [], perception_facts(m, view(m, pose)) + view_facts)
+    from .planner import _ground, rule_file
+
     files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or [ASP_DIR / "views.lp"]
-    for f in files:
-        ctl.load(str(f))
-    ctl.ground([("base", [])])
-    held: set[str] = set()
-    p = place_term(pose.place)
+    ctl = _ground(F.symbols(perception_facts(m, view(m, pose))) + F.symbols(F.as_facts(view_facts)),
+                  [rule_file(f) for f in files])
+    held: set[F.ViewId] = set()
+    p = F.Place.of(pose.place).symbol()
     with ctl.solve(yield_=True) as handle:
         for model in handle:
             for sym in model.symbols(atoms=True):
-                if sym.name == "holds" and str(sym.arguments[1]) == p \
+                if sym.name == "holds" and len(sym.arguments) == 3 and sym.arguments[1] == p \
                         and sym.arguments[2].number == pose.heading:
-                    held.add(str(sym.arguments[0]))
+                    held.add(F.ViewId.from_symbol(sym.arguments[0]))
     return held

@@ -14,7 +14,8 @@ from dataclasses import dataclass, field
 
 from .errors import IllegalMove
 from .maps import Map
-from .planner import Plan, StepPlan, fact_symbols
+from . import facts as F
+from .planner import Plan, StepPlan
 from .simulator import Pose, Simulator
 
 #: heading change (degrees clockwise) -> simple turns, per the step's stated direction
@@ -80,47 +81,42 @@ class Execution:
     verified: list[dict] = field(default_factory=list)
 
 
-def _expectations(facts: str) -> dict[str, list[str]]:
-    """step term -> the view terms it expects (from ``expect(K,V)`` facts)."""
-    out: dict[str, list[str]] = {}
-    for sym in fact_symbols(facts):
-        if sym.name == "expect" and len(sym.arguments) == 2:
-            out.setdefault(str(sym.arguments[0]), []).append(str(sym.arguments[1]))
-    return out
-
-
-def check_verifies(m: Map, plan: Plan, facts: str, modules=None) -> list[dict]:
+def check_verifies(m: Map, plan: Plan, facts, modules=None) -> list[dict]:
     """Judge each Verify step of the plan with the simulator's perception (checker.py),
-    by the view semantics among the planner's ``modules``."""
+    by the view semantics among the planner's ``modules``; ``facts`` are the
+    instruction facts (typed, symbols, a ParseResult or text)."""
     from .checker import views_holding
 
-    expected = _expectations(facts)
-    view_facts = "\n".join(f"{s}." for s in fact_symbols(facts)
-                           if s.name in ("view", "sees", "unsees"))
+    facts = F.as_facts(facts)
+    expected: dict[F.StepId, list[F.ViewId]] = {}
+    for fact in facts:
+        if isinstance(fact, F.Expect):
+            expected.setdefault(fact.k, []).append(fact.v)
+    view_facts = [f for f in facts if isinstance(f, (F.View, F.Sees, F.Unsees))]
     results = []
     for st in plan.steps:
-        if st.kind != "verify" or st.term not in expected:
+        if st.kind != "verify" or st.step not in expected:
             continue
         held = views_holding(m, st.end, view_facts, modules)
         results.append({"step": st.term, "pose": str(st.end),
-                        "holds": all(v in held for v in expected[st.term])})
+                        "holds": all(v in held for v in expected[st.step])})
     return results
 
 
-def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None,
-            modules=None) -> Execution:
+def execute(m: Map, plan: Plan, start: Pose, facts=None, modules=None) -> Execution:
     """Replay ``plan`` from ``start``; with the instruction ``facts``, also check each
     Verify against the simulator's view and against what the planner believed."""
     sim = Simulator(m, start)
     out = Execution(final=start)
 
     def run(actions, step: StepPlan, implicit: str | None):
+        term = step.term
         for act in actions:
             frm = sim.pose
             sim.do(act)
             out.actions.append({"action": act, "from": [frm.place[0], frm.place[1], frm.heading],
                                 "implicit": implicit, "sentence": step.sentence,
-                                "step": step.term})
+                                "step": term})
 
     try:
         for step in plan.steps:

@@ -1,7 +1,12 @@
 """Solving: instruction facts + map facts + rule modules -> a plan, with clingo.
 
+Facts cross to clingo as symbols (:mod:`marco_asp.facts`), added through the backend;
+nothing is formatted as text and parsed again on the way.
+
+* Each rule file is parsed once per process (into clingo's AST, by content digest)
+  and its statements are handed to every new grounding.
 * The static modules (world, perception) are grounded once per map and rule content;
-  their atoms become plain facts for every later solve ("static facts grounded once").
+  their atoms become facts for every later solve ("static facts grounded once").
 * The start pose is an external atom, so one grounding of an instruction serves the
   four start headings of the evaluation protocol.
 * ``joint`` mode solves a whole paragraph at once, so later sentences can settle the
@@ -9,6 +14,9 @@
   each from where the previous one ended.
 * A time limit per solve keeps the best plan found so far; an unsatisfiable program or
   no model within the limit is a clear "no plan" with its reason, never a hang.
+
+Where the time of a solve goes is kept in :class:`Plan`: ``ground_ms`` (adding the
+facts and rules and grounding) and ``solve_ms`` (search and optimisation).
 """
 
 from __future__ import annotations
@@ -20,12 +28,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import clingo
+from clingo import ast
 
+from . import facts as F
 from .errors import MarcoError
-from .maps import Map
-from .rules import STATIC_MODULES, content_hash, module_files
+from .maps import HEADINGS, Map
+from .rules import STATIC_MODULES, module_files
 from .simulator import Pose
-from .world_facts import map_facts, place_term
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
 # the default model-guided search (measured on the slowest corpus paragraphs)
@@ -36,10 +45,7 @@ CLINGO_ARGS = ["--opt-mode=opt", "--opt-strategy=usc,oll", "-Wnone", "--models=0
 class StepPlan:
     """What the plan does for one step (compound action specification)."""
 
-    term: str  # s(S,R,I)
-    sentence: int
-    reading: int
-    index: int
+    step: F.StepId
     kind: str
     direction: str | None
     begin: Pose
@@ -49,6 +55,23 @@ class StepPlan:
     skipped: bool = False
     relaxed: bool = False
     unmet: list[str] = field(default_factory=list)
+
+    @property
+    def sentence(self) -> int:
+        return self.step.s
+
+    @property
+    def reading(self) -> int:
+        return self.step.r
+
+    @property
+    def index(self) -> int:
+        return self.step.i
+
+    @property
+    def term(self) -> str:
+        """The step's term as written in the facts, ``s(S,R,I)`` (for reports)."""
+        return str(self.step)
 
 
 @dataclass
@@ -68,9 +91,8 @@ class Plan:
         return self.status != "no plan"
 
 
-def _pose(place_sym: clingo.Symbol, heading_sym: clingo.Symbol) -> Pose:
-    x, y = (a.number for a in place_sym.arguments)
-    return Pose((x, y), heading_sym.number)
+def _pose(place: F.Place, heading: int) -> Pose:
+    return Pose(place.xy, heading)
 
 
 class _Messages:
@@ -89,77 +111,110 @@ class _Messages:
         return self.lines[0].splitlines()[0] if self.lines else "unknown clingo error"
 
 
-_STATIC_CACHE: dict[str, str] = {}
-_TEXT_CACHE: dict[Path, tuple[float, str]] = {}
+# -- rule files, parsed once --------------------------------------------------------------
+
+@dataclass(frozen=True)
+class RuleFile:
+    """A rule module parsed into clingo's AST: its path, content digest and statements."""
+
+    path: Path
+    digest: str
+    statements: tuple
 
 
-def _module_text(path: Path) -> str:
-    mtime = path.stat().st_mtime
-    hit = _TEXT_CACHE.get(path)
-    if hit and hit[0] == mtime:
-        return hit[1]
-    text = path.read_text(encoding="utf-8")
-    _TEXT_CACHE[path] = (mtime, text)
-    return text
+_PARSED: dict[tuple[str, str], RuleFile] = {}
 
 
-def _ground_program(parts: list[tuple[str, str]]) -> clingo.Control:
-    """A Control with each (name, text) part added and the base program grounded."""
+def rule_file(path: Path) -> RuleFile:
+    """The parsed rule file (parsed once per process for each content)."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
+    digest = hashlib.sha256(data).hexdigest()
+    key = (str(path), digest)
+    if key not in _PARSED:
+        msgs = _Messages()
+        statements: list = []
+        try:
+            ast.parse_string(data.decode("utf-8"), statements.append, logger=msgs, message_limit=20)
+        except RuntimeError:
+            raise MarcoError(f"{path}: {msgs.first_error()}") from None
+        _PARSED[key] = RuleFile(path, digest, tuple(statements))
+    return _PARSED[key]
+
+
+def rules_digest(files) -> str:
+    """One digest of rule files' names and contents (for caching)."""
+    h = hashlib.sha256()
+    for rf in files:
+        h.update(rf.path.name.encode() + b"\0" + rf.digest.encode() + b"\n")
+    return h.hexdigest()
+
+
+def _ground(facts, rules, externals=()) -> clingo.Control:
+    """A Control with ``facts`` (symbols) and ``externals`` (symbols, false) added
+    through the backend, the ``rules`` (RuleFiles) through the AST, and the base program
+    grounded."""
     msgs = _Messages()
     ctl = clingo.Control(CLINGO_ARGS, logger=msgs, message_limit=20)
+    with ctl.backend() as backend:
+        add_atom, add_rule = backend.add_atom, backend.add_rule
+        for sym in facts:
+            add_rule([add_atom(sym)])
+        for sym in externals:
+            backend.add_external(add_atom(sym), clingo.TruthValue.False_)
+    for rf in rules:
+        try:
+            with ast.ProgramBuilder(ctl) as builder:
+                for stm in rf.statements:
+                    builder.add(stm)
+        except RuntimeError:
+            raise MarcoError(f"{rf.path}: {msgs.first_error()}") from None
     try:
-        for name, text in parts:
-            try:
-                ctl.add("base", [], text)
-            except RuntimeError:
-                raise MarcoError(f"{name}: {msgs.first_error()}") from None
         ctl.ground([("base", [])])
     except RuntimeError:
         raise MarcoError(f"grounding failed: {msgs.first_error()}") from None
     return ctl
 
 
-def static_facts(m: Map, files: list[Path]) -> str:
-    """The atoms of the static modules over the map, as facts (cached)."""
-    facts = map_facts(m)
-    key = hashlib.sha256((facts + content_hash(files)).encode()).hexdigest()
+# -- the map, once -------------------------------------------------------------------------
+
+_STATIC_CACHE: dict[tuple[str, str], tuple[clingo.Symbol, ...]] = {}
+
+
+def map_digest(map_symbols) -> str:
+    """Content digest of a map as the rules see it (its facts)."""
+    h = hashlib.sha256()
+    for sym in map_symbols:
+        h.update(str(sym).encode() + b"\n")
+    return h.hexdigest()
+
+
+def static_atoms(map_symbols, digest: str, files) -> tuple[clingo.Symbol, ...]:
+    """The atoms of the static modules over the map (the map facts included), grounded
+    once per map and rule content."""
+    key = (digest, rules_digest(files))
     if key not in _STATIC_CACHE:
-        ctl = _ground_program([("map facts", facts)] + [(str(f), _module_text(f)) for f in files])
-        atoms: list[str] = []
+        ctl = _ground(map_symbols, files)
+        atoms: tuple = ()
         with ctl.solve(yield_=True) as handle:
             for model in handle:
-                atoms = [f"{s}." for s in model.symbols(atoms=True)]
+                atoms = tuple(model.symbols(atoms=True))
                 break
-        _STATIC_CACHE[key] = "\n".join(atoms) + "\n"
+        _STATIC_CACHE[key] = atoms
     return _STATIC_CACHE[key]
 
 
-def fact_symbols(facts: str) -> list[clingo.Symbol]:
-    """The ground facts of an instruction-facts text (docs/facts.md) as symbols;
-    comment lines are skipped."""
-    symbols = []
-    for line in facts.splitlines():
-        line = line.strip()
-        if not line or line.startswith("%"):
-            continue
-        for fact in line.split("."):
-            if fact.strip():
-                symbols.append(clingo.parse_term(fact.strip()))
-    return symbols
-
-
-def split_by_sentence(facts: str) -> dict[int, str]:
-    """Instruction facts grouped by sentence number (first argument S, s(S,..) or v(S,..))."""
-    groups: dict[int, list[str]] = {}
-    for sym in fact_symbols(facts):
-        arg = sym.arguments[0] if sym.arguments else None
-        if arg is None:
-            continue
-        if arg.type == clingo.SymbolType.Function and arg.arguments:
-            arg = arg.arguments[0]
-        if arg.type == clingo.SymbolType.Number:
-            groups.setdefault(arg.number, []).append(f"{sym}.")
-    return {s: "\n".join(lines) + "\n" for s, lines in sorted(groups.items())}
+def split_by_sentence(facts) -> dict[int, list[F.Term]]:
+    """Instruction facts grouped by sentence number, in sentence order."""
+    groups: dict[int, list[F.Term]] = {}
+    for fact in F.as_facts(facts):
+        s = F.sentence_of(fact)
+        if s is not None:
+            groups.setdefault(s, []).append(fact)
+    return dict(sorted(groups.items()))
 
 
 class Planner:
@@ -169,24 +224,29 @@ class Planner:
                  time_limit: float = 10.0, ground_cache: int = 8):
         self.map = m
         self.files = module_files(variant, tuple(without or ()), rules_dir)
-        self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
-        self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
+        rules = [rule_file(f) for f in self.files]
+        self.static_rules = [r for r in rules if r.path.stem in STATIC_MODULES]
+        self.dynamic_rules = [r for r in rules if r.path.stem not in STATIC_MODULES]
+        #: digest of the variant's rule files (names and contents), for cache keys
+        self.rules_digest = rules_digest(rules)
         self.time_limit = time_limit
-        self._static = static_facts(m, self.static_files)
+        map_symbols = F.symbols(F.map_facts(m))
+        #: digest of the map's facts, for cache keys
+        self.map_digest = map_digest(map_symbols)
+        self._static = static_atoms(map_symbols, self.map_digest, self.static_rules)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache
 
     # -- grounding ---------------------------------------------------------------
-    def _control(self, facts: str, place) -> tuple[clingo.Control, float]:
-        key = (facts, place)
+    def _control(self, fact_symbols: tuple, place) -> tuple[clingo.Control, float]:
+        key = (fact_symbols, place)
         if key in self._grounded:
             self._grounded.move_to_end(key)
             return self._grounded[key][0], 0.0
         t0 = time.perf_counter()
-        parts = [("static facts", self._static), ("instruction facts", facts),
-                 ("start", f"#external start({place_term(place)},H) : heading(H).\n")]
-        parts += [(str(f), _module_text(f)) for f in self.dynamic_files]
-        ctl = _ground_program(parts)
+        p = F.Place.of(place)
+        ctl = _ground(self._static + fact_symbols, self.dynamic_rules,
+                      [F.Start(p, h).symbol() for h in HEADINGS])
         ms = (time.perf_counter() - t0) * 1000
         self._grounded[key] = (ctl, ms)
         while len(self._grounded) > self._ground_cache:
@@ -194,9 +254,11 @@ class Planner:
         return ctl, ms
 
     # -- solving -------------------------------------------------------------------
-    def solve(self, facts: str, start: Pose, mode: str = "joint") -> Plan:
+    def solve(self, facts, start: Pose, mode: str = "joint") -> Plan:
+        """Plan the instruction ``facts`` (a ParseResult, typed facts, symbols, or ASP
+        text written by hand) from ``start``."""
         if mode == "joint":
-            return self._solve_one(facts, start)
+            return self._solve_one(F.as_facts(facts), start)
         if mode != "stepwise":
             raise MarcoError(f"unknown mode '{mode}' (want joint or stepwise)")
         by_sentence = split_by_sentence(facts)
@@ -219,13 +281,13 @@ class Planner:
         plan.final = pose
         return plan
 
-    def _solve_one(self, facts: str, start: Pose) -> Plan:
+    def _solve_one(self, facts: list[F.Term], start: Pose) -> Plan:
         if start.place not in self.map.places:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
-        ctl, ground_ms = self._control(facts, start.place)
-        for h in (0, 90, 180, 270):
-            ctl.assign_external(clingo.parse_term(f"start({place_term(start.place)},{h})"),
-                                h == start.heading)
+        ctl, ground_ms = self._control(tuple(F.symbols(facts)), start.place)
+        p = F.Place.of(start.place)
+        for h in HEADINGS:
+            ctl.assign_external(F.Start(p, h).symbol(), h == start.heading)
         best: list = []
 
         def on_model(model: clingo.Model):
@@ -255,40 +317,42 @@ def _read_plan(symbols, start: Pose) -> Plan:
     kinds, dirs, begins, mids, ends = {}, {}, {}, {}, {}
     inferred, skipped, relaxed, unmet = {}, set(), set(), {}
     declared, final = False, None
-    for s in symbols:
-        name, args = s.name, s.arguments
-        if name == "chosen":
-            chosen[args[0].number] = args[1].number
-        elif name == "step":
-            kinds[str(args[0])] = (args[0], args[1].name)
-        elif name == "direction":
-            dirs[str(args[0])] = args[1].name
-        elif name == "begin":
-            begins[str(args[0])] = _pose(args[1], args[2])
-        elif name == "do":
-            target = mids if args[1].name == "implicit" else ends
-            target[str(args[0])] = _pose(args[2], args[3])
-        elif name == "inferred":
-            inferred[str(args[0])] = args[1].name
-        elif name == "skipped":
-            skipped.add(str(args[0]))
-        elif name == "relaxed":
-            relaxed.add(str(args[0]))
-        elif name == "unmet":
-            unmet.setdefault(str(args[0]), []).append(args[1].name)
-        elif name == "declared":
+    for sym in symbols:
+        cls = F.PREDICATES.get((sym.name, len(sym.arguments)))
+        if cls is None:
+            continue   # an atom an added module shows for its own reasons
+        fact = cls.from_symbol(sym)
+        if isinstance(fact, F.Chosen):
+            chosen[fact.s] = fact.r
+        elif isinstance(fact, F.Step):
+            kinds[fact.k] = fact.kind
+        elif isinstance(fact, F.Direction):
+            dirs[fact.k] = fact.d
+        elif isinstance(fact, F.Begin):
+            begins[fact.k] = _pose(fact.p, fact.h)
+        elif isinstance(fact, F.Do):
+            target = mids if fact.phase == "implicit" else ends
+            target[fact.k] = _pose(fact.p, fact.h)
+        elif isinstance(fact, F.Inferred):
+            inferred[fact.k] = fact.module
+        elif isinstance(fact, F.Skipped):
+            skipped.add(fact.k)
+        elif isinstance(fact, F.Relaxed):
+            relaxed.add(fact.k)
+        elif isinstance(fact, F.Unmet):
+            unmet.setdefault(fact.k, []).append(fact.what)
+        elif isinstance(fact, F.Declared):
             declared = True
-        elif name == "final":
-            final = _pose(args[0], args[1])
+        elif isinstance(fact, F.Final):
+            final = _pose(fact.p, fact.h)
     steps = []
-    for key, (term, kind) in kinds.items():
-        s_, r_, i_ = (a.number for a in term.arguments)
-        begin = begins.get(key, start)
+    for k, kind in kinds.items():
+        begin = begins.get(k, start)
         steps.append(StepPlan(
-            term=key, sentence=s_, reading=r_, index=i_, kind=kind, direction=dirs.get(key),
-            begin=begin, mid=mids.get(key, begin), end=ends.get(key, begin),
-            inferred=inferred.get(key), skipped=key in skipped, relaxed=key in relaxed,
-            unmet=sorted(unmet.get(key, [])),
+            step=k, kind=kind, direction=dirs.get(k),
+            begin=begin, mid=mids.get(k, begin), end=ends.get(k, begin),
+            inferred=inferred.get(k), skipped=k in skipped, relaxed=k in relaxed,
+            unmet=sorted(unmet.get(k, [])),
         ))
     steps.sort(key=lambda st: (st.sentence, st.index))
     return Plan(status="optimal", steps=steps, chosen=chosen, declared=declared,

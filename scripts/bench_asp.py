@@ -36,7 +36,7 @@ def main() -> int:
     m = find_map(args.map, corpus / "maps")
     items = load_corpus(corpus / f"Paragraph.{args.map}.xml")
     text = " ".join(ins.text.rstrip(" .") + "." for ins in items[:20])
-    facts = split_by_sentence(parse_text(text).facts())
+    facts = split_by_sentence(parse_text(text))
     start = Pose(items[0].start, 0)
     t0 = time.perf_counter()
     planner = Planner(m, time_limit=60)
@@ -45,7 +45,7 @@ def main() -> int:
           f" {'ground ms':>9} {'solve ms':>9}  status")
     sentences = sorted(facts)
     for k in list(range(args.step, min(args.max_sentences, len(sentences)) + 1, args.step)):
-        part = "".join(facts[s] for s in sentences[:k])
+        part = [f for s in sentences[:k] for f in facts[s]]
         plan = planner.solve(part, start)
         ctl = planner._grounded[(part, start.place)][0]
         lp = ctl.statistics["problem"]["lp"]

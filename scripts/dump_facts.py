@@ -47,7 +47,7 @@ def main(argv=None) -> int:
     for text in texts(args.corpus):
         result = parse_text(text)
         out.write(f"### {text}\n")
-        out.write(result.facts())
+        out.write(result.facts_text())
         for w in result.warnings:
             out.write(f"% warning: {w}\n")
     return 0

@@ -12,7 +12,7 @@ from __future__ import annotations
 import clingo
 
 from marco_asp import ASP_DIR
-from marco_asp.world_facts import map_facts
+from marco_asp.facts import facts_text, map_facts
 
 
 #: Module tests read objects strictly (a chair is only a chair); asp/fuzzy.lp, which lets
@@ -22,7 +22,7 @@ STRICT = ("fuzzy",)
 
 def atoms(m, modules=("world", "perception"), extra: str = "") -> set[str]:
     ctl = clingo.Control(["--models=0", "-Wnone"])
-    ctl.add("base", [], map_facts(m))
+    ctl.add("base", [], facts_text(map_facts(m)))
     ctl.add("base", [], extra)
     for name in modules:
         ctl.add("base", [], (ASP_DIR / f"{name}.lp").read_text(encoding="utf-8"))

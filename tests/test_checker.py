@@ -15,7 +15,7 @@ import pytest
 from marco_asp import ASP_DIR
 from marco_asp.checker import views_holding
 from marco_asp.simulator import Pose
-from marco_asp.world_facts import map_facts
+from marco_asp.facts import ViewId, facts_text, map_facts
 
 WHATS = ["obj(chair)", "obj(barstool)", "obj(lamp)", "floor(blue)", "floor(brick)", "floor(concrete)",
          "pic(fish)", "pic(tower)", "path", "wall", "intersection", "corner", "deadend",
@@ -28,7 +28,7 @@ VIEW_FACTS = "\n".join(f"view({v}). {fact}" for v, fact in VIEWS.items())
 
 def planner_holds(m, view_modules) -> dict[tuple, set[str]]:
     ctl = clingo.Control(["-Wnone"])
-    ctl.add("base", [], map_facts(m) + VIEW_FACTS)
+    ctl.add("base", [], facts_text(map_facts(m)) + VIEW_FACTS)
     for name in ("world", "perception") + view_modules:
         ctl.load(str(ASP_DIR / f"{name}.lp"))
     ctl.ground([("base", [])])
@@ -52,10 +52,10 @@ def test_simulator_and_planner_perception_agree_on_every_pose(which, view_module
     for place in m.places:
         for h in (0, 90, 180, 270):
             held = views_holding(m, Pose(place, h), VIEW_FACTS, files)
-            assert held == expected.get((place, h), set()), (place, h)
+            assert {str(v) for v in held} == expected.get((place, h), set()), (place, h)
 
 
 def test_a_view_that_fails_is_reported_as_failing(grid_map):
     # (3,5) facing 180 looks down the yellow hall: yellow ahead, no blue in front
-    facts = "view(a). sees(a,floor(yellow),front). view(b). sees(b,floor(blue),front)."
-    assert views_holding(grid_map, Pose((3, 5), 180), facts) == {"a"}
+    facts = "view(v(1,1,1)). sees(v(1,1,1),floor(yellow),front). view(v(1,1,2)). sees(v(1,1,2),floor(blue),front)."
+    assert views_holding(grid_map, Pose((3, 5), 180), facts) == {ViewId(1, 1, 1)}

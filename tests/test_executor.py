@@ -9,11 +9,13 @@ The comb map (tests/asp_maps.py):
 
 from __future__ import annotations
 
+import clingo
 import pytest
 
 from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MG, ML, MZ, comb
 from marco_asp.executor import execute, moves, turns
+from marco_asp.facts import StepId
 from marco_asp.planner import Plan, Planner, StepPlan
 from marco_asp.simulator import Pose, step
 
@@ -131,8 +133,7 @@ def test_moves_between_poses():
 # -- inconsistent plans give an error, never an exception ------------------------------------
 
 def _step(term, kind, begin, mid, end, direction=None, inferred=None) -> StepPlan:
-    s, r, i = (int(x) for x in term[2:-1].split(","))
-    return StepPlan(term=term, sentence=s, reading=r, index=i, kind=kind, direction=direction,
+    return StepPlan(step=StepId.from_symbol(clingo.parse_term(term)), kind=kind, direction=direction,
                     begin=begin, mid=mid, end=end, inferred=inferred)
 
 

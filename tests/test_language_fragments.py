@@ -3,6 +3,7 @@ behind after a turn, descriptions attached to the noun they describe, and "right
 means correct, not a side."""
 
 from language_steps import steps_of
+from marco_asp.facts import Floor, Thing
 from marco_asp.language import parse_text
 
 
@@ -86,11 +87,11 @@ def test_towards_an_intersection_named_by_its_path_can_travel_to_it():
     turn, travel = sm.readings
     assert [s.kind for s in turn.steps] == ["turn"]          # alone: only the orientation
     [step] = travel.steps
-    assert step.kind == "travel" and ("sees", "intersection", "here") in step.args["until"].atoms
+    assert step.kind == "travel" and ("sees", Thing("intersection"), "here") in step.args["until"].atoms
     # followed by a sentence that does not travel ("this will be position 3"): it goes there
     first = parse_text("follow the plain cement towards the blue path intersection. "
                        "this will be position 3.").sentences[0]
-    assert ("sees", "floor(blue)", "side") in first.readings[0].steps[0].args["until"].atoms
+    assert ("sees", Floor("blue"), "side") in first.readings[0].steps[0].args["until"].atoms
 
 
 def test_digits_with_times_repeat():

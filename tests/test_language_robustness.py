@@ -19,7 +19,7 @@ from marco_asp.language import lexicon, parse_text
 ])
 def test_any_text_gives_a_result(text):
     result = parse_text(text)
-    facts = result.facts()
+    facts = result.facts_text()
     assert isinstance(facts, str)
     for sm in result.sentences:
         assert f"sentence({sm.index})." in facts
@@ -33,19 +33,19 @@ def test_ten_thousand_words_quickly():
     result = parse_text(text)
     assert time.perf_counter() - start < 10
     assert len(result.sentences) > 1  # cut into bounded sentences
-    assert "step(s(1,1,1),travel)." in result.facts()
+    assert "step(s(1,1,1),travel)." in result.facts_text()
 
 
 def test_non_string_input_does_not_raise():
     assert parse_text(None).sentences[0].error
-    assert "turn" in parse_text(b"turn left".decode()).facts()
+    assert "turn" in parse_text(b"turn left".decode()).facts_text()
 
 
 def test_skipped_sentence_still_gets_sentence_fact_and_warning():
     result = parse_text("Turn left. Blorp zzzt quux. Walk forward once.")
     assert result.sentences[1].readings == [] and result.sentences[1].error
-    assert "sentence(2)." in result.facts()
-    assert "step(s(3,1,1),travel)." in result.facts()
+    assert "sentence(2)." in result.facts_text()
+    assert "step(s(3,1,1),travel)." in result.facts_text()
     assert any("sentence 2 skipped" in w for w in result.warnings)
     assert any("unknown word 'blorp'" in w for w in result.warnings)
 
@@ -53,7 +53,7 @@ def test_skipped_sentence_still_gets_sentence_fact_and_warning():
 def test_unmodelled_constituent_is_dropped_and_rest_kept():
     result = parse_text("go toward the lamp, looking down each of the streets on the right")
     sm = result.sentences[0]
-    facts = result.facts()
+    facts = result.facts_text()
     # the travel reading keeps "toward the lamp" (the preferred reading only faces it)
     assert "toward(s(1,2,1),v(1,2,1))." in facts and "sees(v(1,2,1),obj(lamp),ahead)." in facts
     assert "until(s(1,1,1),v(1,1,1))." in facts and "sees(v(1,1,1),obj(lamp),ahead)." in facts
@@ -72,11 +72,11 @@ def test_spelling_repair_in_context(monkeypatch):
     monkeypatch.setattr(lexicon, "_helpers", lambda: (repair, None))
     lexicon._resolve_unknown.cache_clear()
     try:
-        facts = parse_text("walk to the second intesection and face the aesal").facts()
+        facts = parse_text("walk to the second intesection and face the aesal").facts_text()
         assert "count(s(1,1,1),2)." in facts
         assert "sees(v(1,1,1),intersection,here)." in facts
         assert "sees(v(1,1,2),obj(easel),ahead)." in facts   # "aesal" is in the lexicon
-        facts = parse_text("move to the easle conataining lampl").facts()
+        facts = parse_text("move to the easle conataining lampl").facts_text()
         assert "sees(v(1,1,1),obj(easel),here)." in facts
     finally:
         lexicon._resolve_unknown.cache_clear()
@@ -88,14 +88,14 @@ def test_without_helpers_unknown_words_are_reported(monkeypatch):
     try:
         result = parse_text("turn lfet and walk forward once")
         assert "lfet" in result.sentences[0].unknown
-        assert "step(s(1,1,1),travel)." in result.facts() or "step(s(1,1,2),travel)." in result.facts()
+        assert "step(s(1,1,1),travel)." in result.facts_text() or "step(s(1,1,2),travel)." in result.facts_text()
     finally:
         lexicon._resolve_unknown.cache_clear()
 
 
 def test_inflections_are_normalised():
-    assert parse_text("walking forward twice").facts() == parse_text("walk forward twice").facts()
-    assert "obj(sofa)" in parse_text("go to the sofas").facts()
+    assert parse_text("walking forward twice").facts_text() == parse_text("walk forward twice").facts_text()
+    assert "obj(sofa)" in parse_text("go to the sofas").facts_text()
 
 
 def test_bad_lexicon_file_is_one_clear_error(tmp_path):

@@ -8,8 +8,7 @@ from marco_asp.language import parse_text
 
 
 def facts_of(text):
-    return {f.strip() + "." for line in parse_text(text).facts().splitlines()
-            for f in line.split(".") if f.strip()}
+    return {f"{fact}." for fact in parse_text(text).facts()}
 
 
 CASES = {
@@ -381,7 +380,7 @@ def test_run_on_clauses_become_steps_in_order():
 def test_several_sentences_are_numbered():
     result = parse_text("Turn left. Walk forward once. This is position 3.")
     assert [sm.index for sm in result.sentences] == [1, 2, 3]
-    facts = result.facts()
+    facts = result.facts_text()
     assert "step(s(2,1,1),travel)." in facts and "goal(s(3,1,1),3)." in facts
 
 

@@ -39,18 +39,18 @@ def run(args) -> int:
     for warning in parsed.warnings:
         print(f"note: {warning}")
     if args.facts:
-        from ..world_facts import map_facts
+        from ..facts import facts_text, map_facts
 
         print("% facts passed to clingo: the instruction facts (docs/facts.md) ...")
-        print(parsed.facts().rstrip())
+        print(parsed.facts_text().rstrip())
         print("% ... the start pose, start(P,H), an external set per start heading, and the map")
         print("% facts, from which world.lp and perception.lp are grounded once per map")
-        print(map_facts(m).rstrip())
+        print(facts_text(map_facts(m)).rstrip())
     headings = [args.heading] if args.heading is not None else [0, 90, 180, 270]
     best = None
     for h in headings:
         start = Pose(place, h)
-        plan = planner.solve(parsed.facts(), start, args.mode)
+        plan = planner.solve(parsed, start, args.mode)
         rank = (not plan.ok, plan.cost)
         if best is None or rank < best[0]:
             best = (rank, start, plan)

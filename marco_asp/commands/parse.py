@@ -20,7 +20,7 @@ def run(args) -> int:
 
     result = parse_text(" ".join(args.text))
     if args.facts_only:
-        print(result.facts(), end="")
+        print(result.facts_text(), end="")
         return 0
     for sm in result.sentences:
         print(f"sentence {sm.index}: {sm.text}")
@@ -37,7 +37,7 @@ def run(args) -> int:
         if sm.dropped:
             print("  dropped: " + "; ".join(sm.dropped))
     print("facts:")
-    print(result.facts(), end="")
+    print(result.facts_text(), end="")
     for w in result.warnings:
         print(f"warning: {w}")
     return 0

@@ -83,15 +83,13 @@ class AspFollower(Follower):
 
     def follow_text(self, planner: Planner, text: str, start) -> Outcome:
         parsed = _parse(text)
-        return self.carry_out(planner, parsed, planner.solve(parsed.facts(), start, self.mode),
-                              start)
+        return self.carry_out(planner, parsed, planner.solve(parsed, start, self.mode), start)
 
     def carry_out(self, planner: Planner, parsed, plan: Plan, start) -> Outcome:
         """Replay a solved ``plan`` of the ``parsed`` text from ``start`` as an Outcome."""
-        facts = parsed.facts()
         sentences = {s.index: s.text for s in parsed.sentences}
         details = {
-            "facts": facts,
+            "facts": parsed.facts_text(),
             "status": plan.status,
             "plan": plan_lines(plan, sentences),
             "skipped": [st.term for st in plan.steps if st.skipped],
@@ -104,7 +102,7 @@ class AspFollower(Follower):
         }
         if not plan.ok:
             return Outcome(final=start, error=f"no plan: {plan.reason}", details=details)
-        ex = execute(planner.map, plan, start, facts, planner.files)
+        ex = execute(planner.map, plan, start, parsed, planner.files)
         details["verified"] = ex.verified
         return Outcome(final=ex.final, actions=ex.actions, declared=ex.declared,
                        error=ex.error, details=details)

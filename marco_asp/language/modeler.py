@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+from .. import facts as F
+from ..facts import Floor, Obj, Pic, Thing
 from .frames import Arg, ClauseFrame, DirPhrase, Phrase, build_frames
 from .lexicon import tag
 from .text import split_sentences, tokenize
@@ -22,24 +24,27 @@ _UNTIL = {"until", "to", "into", "onto", "before"}
 #: noun phrases that "it" / "there" can refer back to
 _REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}
 #: "your back against the T / the dead end / the end of the hall": what that puts behind
-_BACK_TO_PLACE = {"tee": (("sees", "wall", "back"), ("sees", "path", "left"), ("sees", "path", "right")),
-                  "deadend": (("sees", "wall", "back"), ("sees", "path", "front")),
-                  "end": (("sees", "wall", "back"),),
-                  "wall": (("sees", "wall", "back"),)}
+_BACK_TO_PLACE = {"tee": (("sees", Thing("wall"), "back"), ("sees", Thing("path"), "left"), ("sees", Thing("path"), "right")),
+                  "deadend": (("sees", Thing("wall"), "back"), ("sees", Thing("path"), "front")),
+                  "end": (("sees", Thing("wall"), "back"),),
+                  "wall": (("sees", Thing("wall"), "back"),)}
 _STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
                    "tee": "tee", "end": "end"}
 
 
 @dataclass(frozen=True)
 class View:
-    """A conjunction of (polarity, what, where) atoms: ("sees", "floor(brick)", "right")."""
+    """A conjunction of (polarity, what, where) atoms: ("sees", Floor("brick"), "right");
+    polarity is "sees" or "unsees", what a :class:`marco_asp.facts.What`, where one of
+    :data:`marco_asp.facts.WHERES`."""
 
     atoms: tuple
 
     def describe(self) -> str:
         parts = []
         for pol, what, where in self.atoms:
-            w = what.replace("obj(", "").replace("floor(", "floor ").replace("pic(", "picture ").rstrip(")")
+            w = {Obj: lambda: what.o, Floor: lambda: f"floor {what.f}", Pic: lambda: f"picture {what.w}",
+                 Thing: lambda: what.thing}[type(what)]()
             parts.append(("not " if pol == "unsees" else "") + f"{w} {'at ' if where in ('here',) else 'on ' if where in ('left', 'right', 'side', 'back') else ''}{where}")
         return "[" + ", ".join(parts) + "]"
 
@@ -120,7 +125,7 @@ def view_of(np: Phrase | None, role: str) -> View | None:
                      "far": "front"}.get(role, "here")
             if p.where == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
-            atoms.append(("sees", f"obj({o})", where))
+            atoms.append(("sees", Obj(o), where))
         if p.objs:
             continue
         if role == "path" and headcat not in ("PATH", "FLOORN", "FLOOR", "PIC", "PICN"):
@@ -130,24 +135,24 @@ def view_of(np: Phrase | None, role: str) -> View | None:
         elif role in ("back", "face") and headcat == "PLACE" and head in _STRUCT_AT_HERE:
             pass  # "the wall of the T", "facing the end of the hall": seen behind or far off, not here
         elif headcat == "PLACE" and head in _STRUCT_AT_HERE:
-            atoms.append(("sees", _STRUCT_AT_HERE[head], "here"))
+            atoms.append(("sees", Thing(_STRUCT_AT_HERE[head]), "here"))
         elif headcat == "PLACE" and head == "wall":
             default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
-            atoms.append(("sees", "wall", _where(p, default)))
+            atoms.append(("sees", Thing("wall"), _where(p, default)))
             for extra in p.also:
-                atoms.append(("sees", "wall", extra))
+                atoms.append(("sees", Thing("wall"), extra))
         floor_default = {"path": "front", "face": "front", "post": "front", "until": "side",
                          "pre": "side", "past": "side", "toward": "ahead", "away": "ahead",
                          "verify": "any", "see": "any", "back": "back", "far": "ahead"}.get(role, "any")
         if several_floors and role in ("until", "pre", "verify", "see", "past"):
             floor_default = "any"
         for fl in p.floors:
-            atoms.append(("sees", f"floor({fl})", _where(p, floor_default)))
+            atoms.append(("sees", Floor(fl), _where(p, floor_default)))
         for pic in p.pics:
-            atoms.append(("sees", f"pic({pic})", _where(p, "front" if role in ("path", "face", "post") else "ahead")))
+            atoms.append(("sees", Pic(pic), _where(p, "front" if role in ("path", "face", "post") else "ahead")))
         if headcat == "PATH" and not p.floors and not p.pics and p is np and role in ("until", "pre", "verify", "see") \
                 and (p.ord or p.num or p.where in ("left", "right", "side")):
-            atoms.append(("sees", "path", _where(p, "side")))
+            atoms.append(("sees", Thing("path"), _where(p, "side")))
     return _view(atoms)
 
 
@@ -323,7 +328,7 @@ class _Builder:
         """"with your back to the wall / the easel / the T": a turn until that is behind."""
         v = view_of(np, "back")
         if np.kind == "np" and np.objs:
-            steps.append(Step("turn", {"away": View(tuple(("sees", f"obj({o})", "ahead") for o in np.objs))}))
+            steps.append(Step("turn", {"away": View(tuple(("sees", Obj(o), "ahead") for o in np.objs))}))
         elif v is not None:
             steps.append(Step("turn", {"until": v}))
         elif np.kind == "np" and np.headcat == "PLACE" and np.head in _BACK_TO_PLACE:
@@ -427,8 +432,8 @@ class _Builder:
                 a.prep == "away" and _is_np(a) and a.np.headcat == "PLACE"
                 and a.np.head in _BACK_TO_PLACE for a in args):
             # "face away from the dead end": the way out, the end's wall behind
-            target = View((("sees", "path", "front"), ("sees", "wall", "back")))
-            away = None if not any(at[1].startswith(("obj(", "floor(")) for at in away.atoms) else away
+            target = View((("sees", Thing("path"), "front"), ("sees", Thing("wall"), "back")))
+            away = None if not any(isinstance(at[1], (Obj, Floor)) for at in away.atoms) else away
         if target is None and away is None:
             self.drop(f.words)
             return steps, None
@@ -436,7 +441,8 @@ class _Builder:
         if away is not None:
             s.args["away"] = away
         if c.turn_dirs:
-            s.args = {"direction": c.turn_dirs[0].dir, "post": target}
+            # "face left to the wall": a turn by direction, the view a check after it
+            s.args = {"direction": c.turn_dirs[0].dir} | ({"post": target} if target is not None else {})
         if c.pre is not None:
             s.args["pre"] = c.pre
         steps.append(s)
@@ -476,7 +482,7 @@ class _Builder:
         d = c.turn_dirs[0]
         n = d.ord or d.num
         if n and n > 0:
-            steps.append(Step("travel", {"count": n, "until": View((("sees", "path", d.dir),))}))
+            steps.append(Step("travel", {"count": n, "until": View((("sees", Thing("path"), d.dir),))}))
             if pre is not None:
                 steps[-1].args["pre"] = pre
                 pre = None
@@ -578,10 +584,10 @@ class _Builder:
                 if v is not None:
                     atoms.extend(v.atoms)
                 elif np.headcat == "PLACE" and np.head in _BACK_TO_PLACE:
-                    atoms.append(("sees", "wall", "back"))
+                    atoms.append(("sees", Thing("wall"), "back"))
             for w in [np] + np.attached:
                 if w.kind == "np" and w.where == "back" and not w.neg:
-                    atoms.extend(("sees", f"obj({o})", "ahead") for o in w.objs)
+                    atoms.extend(("sees", Obj(o), "ahead") for o in w.objs)
         return _view(atoms)
 
     @staticmethod
@@ -695,7 +701,7 @@ class _Builder:
             if prep is None and np.headcat == "PATH" and (np.num or np.ord) and not np.floors:
                 # "move two alleys": the N-th side path
                 count = _count_of(np)
-                until_atoms.append(("sees", "path", _where(np, "side")))
+                until_atoms.append(("sees", Thing("path"), _where(np, "side")))
                 continue
             if prep in _UNTIL and np.headcat == "PLACE" and np.head == "end" and not np.floors \
                     and not np.objs and np.attached \
@@ -705,14 +711,14 @@ class _Builder:
                 v = view_of(hall, "path")
                 if v is not None and "path" not in s.args:
                     s.args["path"] = v
-                until_atoms.append(("sees", "end", "here"))
+                until_atoms.append(("sees", Thing("end"), "here"))
                 continue
             if prep in _UNTIL or (prep is None and f.verb == "reach"):
                 if np.headcat == "PATH" and not np.floors and not np.pics and not np.attached \
                         and not np.ord and np.where is None:
                     if prep in ("into", "onto"):
                         continue
-                    until_atoms.append(("sees", "end", "here"))  # "to the end of the hall" / "to the hall's end"
+                    until_atoms.append(("sees", Thing("end"), "here"))  # "to the end of the hall" / "to the hall's end"
                     continue
                 role = "path" if prep in ("onto", "into") and np.headcat in ("PATH", "FLOORN", "FLOOR") else "until"
                 v = view_of(np, role)
@@ -759,7 +765,7 @@ class _Builder:
             else:
                 self.drop(f"{prep} {np.words}")
         if f.end and not until_atoms:
-            until_atoms.append(("sees", "end", "here"))
+            until_atoms.append(("sees", Thing("end"), "here"))
         view = _view(until_atoms)
         s.toward_goal = bool(toward_goal) and len(toward_goal) == len(until_atoms)
         if distance and not count:
@@ -775,31 +781,55 @@ class _Builder:
 
 # -- the whole text ----------------------------------------------------------------------
 
+#: the step arguments that are not views: name -> fact class
+_VALUE_ARGS = {"direction": F.Direction, "count": F.Count, "goal": F.Goal}
+_POLARITY = {"sees": F.Sees, "unsees": F.Unsees}
+
+
 class ParseResult:
+    """What the front end makes of a text: the sentence models, the warnings, and the
+    instruction facts (``docs/facts.md``) as typed facts of :mod:`marco_asp.facts`.
+
+    Another front end can build one from its own ``SentenceModel``/``Reading``/``Step``/
+    ``View`` objects; :meth:`marco_asp.planner.Planner.solve` takes it as it is."""
+
     def __init__(self, sentences: list[SentenceModel], warnings: list[str]):
         self.sentences = sentences
         self.warnings = warnings
+        self._lines: list[list[F.Term]] | None = None
 
-    def facts(self) -> str:
-        lines = []
-        for sm in self.sentences:
-            S = sm.index
-            lines.append(f"sentence({S}).")
-            for r, reading in enumerate(sm.readings, 1):
-                lines.append(f"reading({S},{r},{reading.cost}).")
-                j = 0
-                for i, step in enumerate(reading.steps, 1):
-                    K = f"s({S},{r},{i})"
-                    lines.append(f"step({K},{step.kind}).")
-                    for key, value in step.args.items():
-                        if isinstance(value, View):
-                            j += 1
-                            V = f"v({S},{r},{j})"
-                            lines.append(f"{key}({K},{V}). view({V}).")
-                            for pol, what, where in value.atoms:
-                                lines.append(f"{pol}({V},{what},{where}).")
-                        else:
-                            lines.append(f"{key}({K},{value}).")
+    def fact_lines(self) -> list[list[F.Term]]:
+        """The facts grouped as ``facts_text`` prints them (a view argument with its
+        ``view`` fact on one line)."""
+        if self._lines is None:
+            self._lines = []
+            for sm in self.sentences:
+                S = sm.index
+                self._lines.append([F.Sentence(S)])
+                for r, reading in enumerate(sm.readings, 1):
+                    self._lines.append([F.Reading(S, r, reading.cost)])
+                    j = 0
+                    for i, step in enumerate(reading.steps, 1):
+                        K = F.StepId(S, r, i)
+                        self._lines.append([F.Step(K, step.kind)])
+                        for key, value in step.args.items():
+                            if isinstance(value, View):
+                                j += 1
+                                V = F.ViewId(S, r, j)
+                                self._lines.append([F.VIEW_ARGS[key](K, V), F.View(V)])
+                                self._lines += [[_POLARITY[pol](V, what, where)]
+                                                for pol, what, where in value.atoms]
+                            else:
+                                self._lines.append([_VALUE_ARGS[key](K, value)])
+        return self._lines
+
+    def facts(self) -> list[F.Term]:
+        """The instruction facts, in order."""
+        return [fact for line in self.fact_lines() for fact in line]
+
+    def facts_text(self) -> str:
+        """The instruction facts as ASP text (for people: ``--facts``, ``parse``)."""
+        lines = [" ".join(f"{fact}." for fact in line) for line in self.fact_lines()]
         return "\n".join(lines) + ("\n" if lines else "")
 
 
