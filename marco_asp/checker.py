@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from . import ASP_DIR
 from . import facts as F
-from .maps import Map
+from .maps import HEADINGS, Map
 from .simulator import Pose, View, left_of, right_of, view
 
 
@@ -26,6 +26,20 @@ def _dirsee(out: list, place, heading: int, rel: str, floor: str | None,
     out.append(F.DirSee(p, heading, rel, F.Floor(floor)))
     if picture:
         out.append(F.DirSee(p, heading, rel, F.Pic(picture)))
+
+
+def place_facts(m: Map, pose: Pose) -> list[F.Term]:
+    """The perception atoms for a pose and what turning in place there shows: the views
+    of all four headings at the place (shapes.lp looks round: "a dead end to your
+    left", "between the lamp and the chair"), and the relative directions."""
+    out: list[F.Term] = []
+    for h in HEADINGS:
+        for rel, h2 in (("front", h), ("left", left_of(h)), ("right", right_of(h)),
+                        ("back", (h + 180) % 360)):
+            out.append(F.Rel(h, rel, h2))
+    for h in HEADINGS:
+        out += perception_facts(m, view(m, Pose(pose.place, h)))
+    return out
 
 
 def perception_facts(m: Map, v: View) -> list[F.Term]:
@@ -71,11 +85,13 @@ def perception_facts(m: Map, v: View) -> list[F.Term]:
                 kinds.append("tee")
         out += [F.PlaceKind(q, h, k) for k in kinds]
         previous = pv
+    # how far the corridor runs that way: the last place seen
+    out.append(F.Stretch(here, h, v.places[-1].distance))
     return out
 
 
 #: the modules that say when a view description holds (not how the follower plans)
-VIEW_MODULES = ("views", "fuzzy")
+VIEW_MODULES = ("views", "shapes", "fuzzy")
 
 
 def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]:
@@ -83,12 +99,13 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
 
     ``view_facts``: the instruction's view/sees/unsees facts (typed, symbols, or text);
     ``modules``: the rule files of the planner's variant; those among VIEW_MODULES
-    are used (default: the shipped views.lp alone)."""
-    from .planner import _ground, rule_file
+    are used (default: the shipped views.lp and shapes.lp)."""
+    from .planner import ground_program, rule_file
 
-    files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or [ASP_DIR / "views.lp"]
-    ctl = _ground(F.symbols(perception_facts(m, view(m, pose))) + F.symbols(F.as_facts(view_facts)),
-                  [rule_file(f) for f in files])
+    files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or \
+        [ASP_DIR / "views.lp", ASP_DIR / "shapes.lp"]
+    ctl = ground_program(F.symbols(place_facts(m, pose)) + F.symbols(F.as_facts(view_facts)),
+                         [rule_file(f) for f in files])
     held: set[F.ViewId] = set()
     p = F.Place.of(pose.place).symbol()
     with ctl.solve(yield_=True) as handle:

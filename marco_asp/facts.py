@@ -167,8 +167,9 @@ class ViewId(Term):
 
 
 class What(Term):
-    """What a view expects: an object, a floor, a picture, or a kind of thing (path,
-    wall, intersection, corner, deadend, tee, end)."""
+    """What a view expects: an object, a floor, a picture, a kind of thing (path, wall,
+    intersection, corner, deadend, tee, end, middle, long, short), or something between
+    two things."""
 
     @classmethod
     def from_symbol(cls, sym: clingo.Symbol) -> What:
@@ -197,10 +198,18 @@ class Pic(What):
     w: str
 
 
+@term("between")
+class Between(What):
+    """X down the corridor one way and Y the opposite way (asp/shapes.lp)."""
+
+    x: What
+    y: What
+
+
 @dataclass(frozen=True)
 class Thing(What):
     """A constant What: ``path``, ``wall``, ``intersection``, ``corner``, ``deadend``,
-    ``tee``, ``end``."""
+    ``tee``, ``end``, ``middle``, ``long``, ``short``."""
 
     thing: str
 
@@ -212,8 +221,8 @@ class Thing(What):
         return cls(_const_value(sym))
 
 
-_WHAT = {"obj": Obj, "floor": Floor, "pic": Pic}
-THINGS = ("path", "wall", "intersection", "corner", "deadend", "tee", "end")
+_WHAT = {"obj": Obj, "floor": Floor, "pic": Pic, "between": Between}
+THINGS = ("path", "wall", "intersection", "corner", "deadend", "tee", "end", "middle", "long", "short")
 
 
 # -- map facts -------------------------------------------------------------------------------
@@ -528,6 +537,24 @@ class PlaceKind(Term):
     t: str
 
 
+@term("stretch", "perception")
+class Stretch(Term):
+    """the corridor ahead of (P,H) runs N segments to its end wall"""
+
+    p: Place
+    h: int
+    n: int
+
+
+@term("rel", "perception")
+class Rel(Term):
+    """facing H, the relative direction R (front, left, right, back) is heading H2"""
+
+    h: int
+    r: str
+    h2: int
+
+
 # -- plan atoms ------------------------------------------------------------------------------------
 
 @term("chosen", "plan")
@@ -635,8 +662,12 @@ def as_facts(facts) -> list[Term]:
     ``facts()`` method), typed facts, clingo symbols, or ASP text written by hand."""
     if isinstance(facts, str):
         return from_text(facts)
-    if hasattr(facts, "facts") and callable(facts.facts):
+    if callable(getattr(facts, "symbols", None)):
+        facts = facts.symbols()
+    elif callable(getattr(facts, "facts", None)):
         facts = facts.facts()
+        if isinstance(facts, str):
+            return from_text(facts)
     return [decode(f) if isinstance(f, clingo.Symbol) else f for f in facts]
 
 

@@ -33,7 +33,7 @@ from clingo import ast
 from . import facts as F
 from .errors import MarcoError
 from .maps import HEADINGS, Map
-from .rules import STATIC_MODULES, module_files
+from .rules import STATIC_MODULES, module_files, rule_text
 from .simulator import Pose
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
@@ -123,25 +123,33 @@ class RuleFile:
 
 
 _PARSED: dict[tuple[str, str], RuleFile] = {}
+_BY_STAT: dict[str, tuple[tuple[int, int], RuleFile]] = {}
 
 
-def rule_file(path: Path) -> RuleFile:
-    """The parsed rule file (parsed once per process for each content)."""
+def rule_file(path) -> RuleFile:
+    """The rule file at ``path``, parsed (once per process for each content; the file
+    is read again only when its size or modification time changes)."""
     path = Path(path)
     try:
-        data = path.read_bytes()
+        st = path.stat()
     except OSError as exc:
         raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
-    digest = hashlib.sha256(data).hexdigest()
+    stamp = (st.st_mtime_ns, st.st_size)
+    hit = _BY_STAT.get(str(path))
+    if hit is not None and hit[0] == stamp:
+        return hit[1]
+    text = rule_text(path)
+    digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
     key = (str(path), digest)
     if key not in _PARSED:
         msgs = _Messages()
         statements: list = []
         try:
-            ast.parse_string(data.decode("utf-8"), statements.append, logger=msgs, message_limit=20)
+            ast.parse_string(text, statements.append, logger=msgs, message_limit=20)
         except RuntimeError:
             raise MarcoError(f"{path}: {msgs.first_error()}") from None
         _PARSED[key] = RuleFile(path, digest, tuple(statements))
+    _BY_STAT[str(path)] = (stamp, _PARSED[key])
     return _PARSED[key]
 
 
@@ -153,7 +161,7 @@ def rules_digest(files) -> str:
     return h.hexdigest()
 
 
-def _ground(facts, rules, externals=()) -> clingo.Control:
+def ground_program(facts, rules, externals=()) -> clingo.Control:
     """A Control with ``facts`` (symbols) and ``externals`` (symbols, false) added
     through the backend, the ``rules`` (RuleFiles) through the AST, and the base program
     grounded."""
@@ -192,17 +200,20 @@ def map_digest(map_symbols) -> str:
     return h.hexdigest()
 
 
-def static_atoms(map_symbols, digest: str, files) -> tuple[clingo.Symbol, ...]:
+def static_atoms(map_symbols, digest: str, files, map_name: str = "") -> tuple[clingo.Symbol, ...]:
     """The atoms of the static modules over the map (the map facts included), grounded
     once per map and rule content."""
     key = (digest, rules_digest(files))
     if key not in _STATIC_CACHE:
-        ctl = _ground(map_symbols, files)
-        atoms: tuple = ()
+        ctl = ground_program(map_symbols, files)
+        atoms: tuple | None = None
         with ctl.solve(yield_=True) as handle:
             for model in handle:
                 atoms = tuple(model.symbols(atoms=True))
                 break
+        if atoms is None:  # an empty world would give "optimal" empty plans: say so
+            raise MarcoError(f"the static modules ({', '.join(f.path.name for f in files)}) have no"
+                             f" answer set on map {map_name}: the world is unsatisfiable")
         _STATIC_CACHE[key] = atoms
     return _STATIC_CACHE[key]
 
@@ -221,9 +232,10 @@ class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
     def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
-                 time_limit: float = 10.0, ground_cache: int = 8):
+                 time_limit: float = 10.0, ground_cache: int = 8, extra_files=()):
         self.map = m
-        self.files = module_files(variant, tuple(without or ()), rules_dir)
+        # extra_files: modules a front end brings (the CRF's crf_decode.lp)
+        self.files = module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
         rules = [rule_file(f) for f in self.files]
         self.static_rules = [r for r in rules if r.path.stem in STATIC_MODULES]
         self.dynamic_rules = [r for r in rules if r.path.stem not in STATIC_MODULES]
@@ -233,7 +245,7 @@ class Planner:
         map_symbols = F.symbols(F.map_facts(m))
         #: digest of the map's facts, for cache keys
         self.map_digest = map_digest(map_symbols)
-        self._static = static_atoms(map_symbols, self.map_digest, self.static_rules)
+        self._static = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache
 
@@ -245,7 +257,7 @@ class Planner:
             return self._grounded[key][0], 0.0
         t0 = time.perf_counter()
         p = F.Place.of(place)
-        ctl = _ground(self._static + fact_symbols, self.dynamic_rules,
+        ctl = ground_program(self._static + fact_symbols, self.dynamic_rules,
                       [F.Start(p, h).symbol() for h in HEADINGS])
         ms = (time.perf_counter() - t0) * 1000
         self._grounded[key] = (ctl, ms)

@@ -25,12 +25,22 @@ def add_arguments(parser) -> None:
     follower.add_argument("--mode", choices=("joint", "stepwise"), help="planning mode")
     follower.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
                           help="time limit per run")
+    add_front_end_arguments(follower)
+
+
+def add_front_end_arguments(parser) -> None:
+    """--front-end and --crf-model (shared by follow, evaluate and ablate)."""
+    parser.add_argument("--front-end", choices=("grammar", "crf", "baseline"), dest="front_end",
+                        help="how the text is read: the rule grammar (default), the CRF"
+                             " tagger or the tagging rule baseline (docs/crf.md)")
+    parser.add_argument("--crf-model", metavar="PATH", dest="crf_model",
+                        help="model file for --front-end crf (marco-asp train-crf)")
 
 
 def follower_options(args) -> dict:
     """The follower options given on the command line (absent ones left out)."""
     options = {}
-    for key in ("variant", "without", "rules", "mode", "time_limit"):
+    for key in ("variant", "without", "rules", "mode", "time_limit", "front_end", "crf_model"):
         value = getattr(args, key, None)
         if value not in (None, [], ""):
             options[key] = value
@@ -48,12 +58,13 @@ def run(args) -> int:
         raise MarcoError(f"--maps {args.maps}: no such folder")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
-    if args.time_limit is not None and args.time_limit <= 0:
-        raise MarcoError(f"--time-limit must be positive, not {args.time_limit}")
-    for out in (args.json, args.markdown):
-        # checked before the (possibly long) run, not after it
-        if out and not Path(out).resolve().parent.is_dir():
-            raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
+    from ..atomic import check_output
+    from ..limits import check_time_limit
+
+    check_time_limit(args.time_limit)
+    # outputs are checked before the (possibly long) run, not after it
+    check_output(args.json, "--json", inputs=args.files)
+    check_output(args.markdown, "--markdown", inputs=args.files)
     report = evaluate_files(args.files, args.maps, follower=args.follower,
                             options=follower_options(args), jobs=args.jobs, limit=args.limit)
     print(format_tables(report))
