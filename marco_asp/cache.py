@@ -52,12 +52,32 @@ ENGINE_GLOBS = ("marco_asp/facts.py", "marco_asp/planner.py", "marco_asp/executo
                 "marco_asp/rules.py", "marco_asp/followers/**/*.py")
 
 
+_DIGESTS: dict[str, tuple[tuple[int, int], str]] = {}
+
+
 def file_digest(path: str | Path) -> str:
-    """sha256 of a file's contents; a missing file is a clear error, not a silent miss."""
+    """sha256 of a file's contents; a missing file is a clear error, not a silent miss.
+    The file is read again only when its size or modification time changed (a key is
+    made for every run, over every rule file of the variant)."""
     try:
-        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+        st = os.stat(path)
+        stamp = (st.st_mtime_ns, st.st_size)
+        hit = _DIGESTS.get(str(path))
+        if hit is not None and hit[0] == stamp:
+            return hit[1]
+        digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()
     except OSError as exc:
         raise MarcoError(f"{path}: cannot read for the cache key: {exc.strerror}") from None
+    _DIGESTS[str(path)] = (stamp, digest)
+    return digest
+
+
+def wordnet_available() -> bool:
+    """Whether the front end has its WordNet fallback: a text parsed without it can
+    model an unknown word differently, so it is part of every key."""
+    from .language import wordnet
+
+    return wordnet.available()
 
 
 def tree_digest(globs: Iterable[str], root: str | Path = PROJECT_ROOT) -> str:
@@ -139,11 +159,14 @@ class ResultCache:
                 **extra) -> str:
         """The key of one follower run: everything that can change its result.
 
-        ``rule_files`` are the variant's module files in load order; ``extra`` holds any
-        further option that changes results (e.g. solver limits).
+        ``map`` is a Map or its digest (``Planner.map_digest``, computed once per map);
+        ``rule_files`` are the variant's module files in load order (their contents'
+        digests are read again only when a file changes); whether WordNet is available
+        is part of the key; ``extra`` holds any further option that changes results
+        (e.g. solver limits).
         """
         return self.key(text=text, map=map, start=start, mode=mode,
-                        rules=[Path(f) for f in rule_files],
+                        rules=[Path(f) for f in rule_files], wordnet=wordnet_available(),
                         front_end=front_end_version(), engine=engine_version(), **extra)
 
     # -- storage ---------------------------------------------------------------------

@@ -100,11 +100,11 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
     ``view_facts``: the instruction's view/sees/unsees facts (typed, symbols, or text);
     ``modules``: the rule files of the planner's variant; those among VIEW_MODULES
     are used (default: the shipped views.lp and shapes.lp)."""
-    from .planner import ground_program, rule_file
+    from .planner import Facts, ground_program, rule_file
 
     files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or \
         [ASP_DIR / "views.lp", ASP_DIR / "shapes.lp"]
-    ctl = ground_program(F.symbols(place_facts(m, pose)) + F.symbols(F.as_facts(view_facts)),
+    ctl = ground_program([Facts(F.symbols(place_facts(m, pose)) + F.symbols(F.as_facts(view_facts)))],
                          [rule_file(f) for f in files])
     held: set[F.ViewId] = set()
     p = F.Place.of(pose.place).symbol()

@@ -14,7 +14,9 @@ Protocol (``../shared/corpus/README.md``):
      "summary":     [{"task", "map", "n", "success"}, ...],        map "grid" | "l" | "all"
      "by_director": [{"task", "map", "director", "n", "success"}, ...],
      "by_rating":   [{"task", "map", "bin", "n", "success", "human_success"}, ...],
-     "timing": {"wall_s", "single": {"median_ms", "p95_ms", "n"}, "paragraph": {...}},
+     "timing": {"wall_s", "single": {"median_ms", "p95_ms", "n",
+                                     "stages": {STAGE: {"total_s", "median_ms", "p95_ms"}}},
+                "paragraph": {...}},          STAGE: parse, ground, solve, replay
      "items": [{"id", "task", "map", "director", "file", "text", "rating",
                 "human_success", "start": [x, y, h|-1], "target": [x, y] | [x, y, h],
                 "success": mean over runs, "gold_path": [[x, y, h], ...],
@@ -260,8 +262,29 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         if ms:
             report["timing"][task] = {"median_ms": round(statistics.median(ms), 3),
                                       "p95_ms": round(_percentile(ms, 95), 3), "n": len(ms)}
+            stages = stage_times([r for it in items if it["task"] == task for r in it["runs"]])
+            if stages:
+                report["timing"][task]["stages"] = stages
     report["items"] = items
     return report
+
+
+#: the stages of a run whose times a follower reports in its details (``STAGE_ms``)
+STAGES = ("parse", "ground", "solve", "replay")
+
+
+def stage_times(runs: list[dict]) -> dict:
+    """Per stage: the total over the runs (seconds) and the median and 95th percentile
+    per run (ms), from the runs' ``details`` (followers that report them)."""
+    out = {}
+    for stage in STAGES:
+        values = [r["details"][f"{stage}_ms"] for r in runs
+                  if isinstance((r.get("details") or {}).get(f"{stage}_ms"), (int, float))]
+        if values:
+            out[stage] = {"total_s": round(sum(values) / 1000, 3),
+                          "median_ms": round(statistics.median(values), 3),
+                          "p95_ms": round(_percentile(values, 95), 3)}
+    return out
 
 
 def _percentile(values: list[float], q: float) -> float:

@@ -161,18 +161,40 @@ def rules_digest(files) -> str:
     return h.hexdigest()
 
 
+_FACTS_AT = ast.Location(ast.Position("<facts>", 1, 1), ast.Position("<facts>", 1, 1))
+
+
+class Facts:
+    """Ground facts ready for a grounding: one statement that states them all (a pool
+    of their symbols, which the grounder unpools).  Measured on the Grid map's 2171
+    static atoms, a pool is added and grounded in about 3 ms, the same atoms through
+    the backend (two Python calls per atom) in about 25 ms, as program text in 75 ms."""
+
+    def __init__(self, symbols):
+        self.symbols = tuple(symbols)
+        self.statement = None if not self.symbols else ast.Rule(
+            _FACTS_AT, ast.Literal(_FACTS_AT, ast.Sign.NoSign, ast.SymbolicAtom(
+                ast.Pool(_FACTS_AT, [ast.SymbolicTerm(_FACTS_AT, sym) for sym in self.symbols]))), [])
+
+
+def external(sym: clingo.Symbol):
+    """The statement ``#external sym.`` (initially false)."""
+    return ast.External(_FACTS_AT, ast.SymbolicAtom(ast.SymbolicTerm(_FACTS_AT, sym)), [],
+                        ast.SymbolicTerm(_FACTS_AT, clingo.Function("false")))
+
+
 def ground_program(facts, rules, externals=()) -> clingo.Control:
-    """A Control with ``facts`` (symbols) and ``externals`` (symbols, false) added
-    through the backend, the ``rules`` (RuleFiles) through the AST, and the base program
-    grounded."""
+    """A Control with ``facts`` (:class:`Facts`), ``externals`` (symbols, initially
+    false) and the ``rules`` (RuleFiles, as parsed) added in this order, and the base
+    program grounded."""
     msgs = _Messages()
     ctl = clingo.Control(CLINGO_ARGS, logger=msgs, message_limit=20)
-    with ctl.backend() as backend:
-        add_atom, add_rule = backend.add_atom, backend.add_rule
-        for sym in facts:
-            add_rule([add_atom(sym)])
+    with ast.ProgramBuilder(ctl) as builder:
+        for part in facts:
+            if part.statement is not None:
+                builder.add(part.statement)
         for sym in externals:
-            backend.add_external(add_atom(sym), clingo.TruthValue.False_)
+            builder.add(external(sym))
     for rf in rules:
         try:
             with ast.ProgramBuilder(ctl) as builder:
@@ -189,7 +211,7 @@ def ground_program(facts, rules, externals=()) -> clingo.Control:
 
 # -- the map, once -------------------------------------------------------------------------
 
-_STATIC_CACHE: dict[tuple[str, str], tuple[clingo.Symbol, ...]] = {}
+_STATIC_CACHE: dict[tuple[str, str], Facts] = {}
 
 
 def map_digest(map_symbols) -> str:
@@ -200,12 +222,12 @@ def map_digest(map_symbols) -> str:
     return h.hexdigest()
 
 
-def static_atoms(map_symbols, digest: str, files, map_name: str = "") -> tuple[clingo.Symbol, ...]:
+def static_atoms(map_symbols, digest: str, files, map_name: str = "") -> Facts:
     """The atoms of the static modules over the map (the map facts included), grounded
     once per map and rule content."""
     key = (digest, rules_digest(files))
     if key not in _STATIC_CACHE:
-        ctl = ground_program(map_symbols, files)
+        ctl = ground_program([Facts(map_symbols)], files)
         atoms: tuple | None = None
         with ctl.solve(yield_=True) as handle:
             for model in handle:
@@ -214,7 +236,7 @@ def static_atoms(map_symbols, digest: str, files, map_name: str = "") -> tuple[c
         if atoms is None:  # an empty world would give "optimal" empty plans: say so
             raise MarcoError(f"the static modules ({', '.join(f.path.name for f in files)}) have no"
                              f" answer set on map {map_name}: the world is unsatisfiable")
-        _STATIC_CACHE[key] = atoms
+        _STATIC_CACHE[key] = Facts(atoms)
     return _STATIC_CACHE[key]
 
 
@@ -257,8 +279,8 @@ class Planner:
             return self._grounded[key][0], 0.0
         t0 = time.perf_counter()
         p = F.Place.of(place)
-        ctl = ground_program(self._static + fact_symbols, self.dynamic_rules,
-                      [F.Start(p, h).symbol() for h in HEADINGS])
+        ctl = ground_program([self._static, Facts(fact_symbols)], self.dynamic_rules,
+                             [F.Start(p, h).symbol() for h in HEADINGS])
         ms = (time.perf_counter() - t0) * 1000
         self._grounded[key] = (ctl, ms)
         while len(self._grounded) > self._ground_cache:

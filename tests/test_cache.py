@@ -206,3 +206,39 @@ def test_editing_a_shipped_module_via_rules_dir_recomputes_only_variants_using_i
     assert changed == {v for v in ("full", "no_implicit_travel", "no_implicit_turn",
                                    "explicit_only") if "infer_travel" in variants[v]}
     assert changed == {"full", "no_implicit_turn"}
+
+
+def test_wordnet_on_and_off_give_different_keys(tmp_path, monkeypatch):
+    # a text parsed without the WordNet fallback can model an unknown word differently,
+    # so its result must not be reused when WordNet is there (and the other way round)
+    from marco_asp.language import wordnet
+
+    c = ResultCache(tmp_path / "cache")
+    m = _tiny_map()
+    files = _variants(tmp_path)["with_travel"]
+
+    def key():
+        return c.run_key(text="walk to the futon", map=m, start=(1, 1, 0), mode=None,
+                         rule_files=files)
+
+    monkeypatch.setattr(wordnet, "available", lambda: True)
+    on = key()
+    monkeypatch.setattr(wordnet, "available", lambda: False)
+    off = key()
+    assert on != off
+    monkeypatch.setattr(wordnet, "available", lambda: True)
+    assert key() == on
+
+
+def test_an_edited_rule_file_is_read_again_for_the_key(tmp_path):
+    # rule-file digests are remembered between runs; an edit (new size or time) is seen
+    files = _variants(tmp_path)["with_travel"]
+    c = ResultCache(tmp_path / "cache")
+    m = _tiny_map()
+    before = c.run_key(text="turn left", map=m, start=(1, 1, 0), mode=None, rule_files=files)
+    files[1].write_text("implicit(travel) :- step(U).\n")   # same size, other content
+    import os
+    st = os.stat(files[1])
+    os.utime(files[1], ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000))
+    after = c.run_key(text="turn left", map=m, start=(1, 1, 0), mode=None, rule_files=files)
+    assert before != after

@@ -10,9 +10,11 @@ A planner is built once per map and reused; parses are cached by text.
 
 from __future__ import annotations
 
+import time
 from functools import lru_cache
 
 from .. import ASP_DIR
+from .. import facts as F
 from ..cache import default_cache
 from ..executor import execute
 from ..planner import Plan, Planner
@@ -81,8 +83,10 @@ class AspFollower(Follower):
         text = instruction_text(task.instruction)
         key = None
         if self.cache is not None:
-            key = self.cache.run_key(text=text, map=task.map, start=task.start, mode=self.mode,
-                                     rule_files=planner.files, time_limit=self.time_limit)
+            # the map's digest is the planner's, made once per map (not once per run)
+            key = self.cache.run_key(text=text, map=planner.map_digest, start=task.start,
+                                     mode=self.mode, rule_files=planner.files,
+                                     time_limit=self.time_limit)
             hit = self.cache.get(key)
             if hit is not None:
                 return outcome_from_dict(hit)
@@ -96,14 +100,24 @@ class AspFollower(Follower):
         return _parse(text) if self.front_end is None else self.front_end.parse(text)
 
     def follow_text(self, planner: Planner, text: str, start) -> Outcome:
+        t0 = time.perf_counter()
         parsed = self.parse(text)
-        return self.carry_out(planner, parsed, planner.solve(parsed, start, self.mode), start)
+        parse_ms = (time.perf_counter() - t0) * 1000
+        outcome = self.carry_out(planner, parsed, planner.solve(parsed, start, self.mode), start)
+        outcome.details["parse_ms"] = round(parse_ms, 2)
+        return outcome
 
     def carry_out(self, planner: Planner, parsed, plan: Plan, start) -> Outcome:
-        """Replay a solved ``plan`` of the ``parsed`` text from ``start`` as an Outcome."""
+        """Replay a solved ``plan`` of the ``parsed`` text from ``start`` as an Outcome.
+
+        ``details`` keeps where the time went: ``ground_ms`` and ``solve_ms`` (the
+        planner), ``replay_ms`` (the executor, with the Verify checks); ``follow_text``
+        adds ``parse_ms`` (the front end; a text parsed before costs nothing)."""
         sentences = {s.index: s.text for s in parsed.sentences}
+        facts_text = parsed.facts_text() if hasattr(parsed, "facts_text") else \
+            F.facts_text(F.as_facts(parsed))
         details = {
-            "facts": parsed.facts_text(),
+            "facts": facts_text,
             "status": plan.status,
             "plan": plan_lines(plan, sentences),
             "skipped": [st.term for st in plan.steps if st.skipped],
@@ -116,7 +130,9 @@ class AspFollower(Follower):
         }
         if not plan.ok:
             return Outcome(final=start, error=f"no plan: {plan.reason}", details=details)
+        t0 = time.perf_counter()
         ex = execute(planner.map, plan, start, parsed, planner.files)
+        details["replay_ms"] = round((time.perf_counter() - t0) * 1000, 2)
         details["verified"] = ex.verified
         return Outcome(final=ex.final, actions=ex.actions, declared=ex.declared,
                        error=ex.error, details=details)
