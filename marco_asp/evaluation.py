@@ -96,12 +96,44 @@ _STATE: dict = {}
 
 
 def _init_worker(follower: str, options: dict, instructions: list[Instruction],
-                 maps: dict[str, Map]) -> None:
+                 maps: dict[str, Map], follower_object=None) -> None:
     from .followers import get_follower
 
-    _STATE["follower"] = get_follower(follower, **options)
+    if multiprocessing.parent_process() is not None:
+        end_with_parent()
+    _STATE["follower"] = follower_object or get_follower(follower, **options)
     _STATE["instructions"] = instructions
     _STATE["maps"] = maps
+
+
+def end_with_parent() -> None:
+    """In a pool worker: die with the parent (a ``kill -9`` of evaluate left workers
+    printing BrokenPipeError tracebacks), and leave Ctrl-C to the parent, which ends
+    the pool (a worker's own KeyboardInterrupt is a traceback per worker)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        PR_SET_PDEATHSIG = 1
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):  # not Linux: the watcher below still ends us
+        pass
+    parent = os.getppid()
+    if parent == 1:  # the parent is already gone
+        os._exit(1)
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    import threading
+
+    threading.Thread(target=watch, name="end-with-parent", daemon=True).start()
 
 
 def _one_line(exc: BaseException) -> str:
@@ -176,29 +208,48 @@ def check_on_map(ins: Instruction, m: Map) -> None:
             fail(f"gold path step {i} {ins.path[i - 1]} -> {pose} does not follow a segment")
 
 
-class _Progress:
-    """A one-line progress counter on stderr (only when asked, i.e. on a terminal)."""
+#: seconds between two progress lines when stderr is not a terminal (a log, CI)
+PROGRESS_EVERY_S = 30.0
 
-    def __init__(self, total: int, enabled: bool):
-        self.total, self.done, self.enabled = total, 0, enabled
-        self.t0 = time.monotonic()
-        self.last = 0.0
+
+class _Progress:
+    """Progress on stderr: a tqdm bar (count, rate, ETA) on a terminal; elsewhere (a
+    log file, CI) one line every :data:`PROGRESS_EVERY_S` seconds and one at the end."""
+
+    def __init__(self, total: int, enabled: bool, label: str = "evaluate"):
+        self.total, self.done, self.enabled, self.label = total, 0, enabled, label
+        self.t0 = self.last = time.monotonic()
+        self.bar = None
+        if enabled and sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc=label, unit="run", file=sys.stderr,
+                            dynamic_ncols=True, smoothing=0.1)
 
     def tick(self) -> None:
         self.done += 1
-        now = time.monotonic()
-        if self.enabled and (now - self.last > 0.1 or self.done == self.total):
-            self.last = now
-            width = 30
-            fill = int(width * self.done / max(self.total, 1))
-            sys.stderr.write(f"\revaluate [{'#' * fill}{'.' * (width - fill)}] "
-                             f"{self.done}/{self.total} runs {now - self.t0:.0f}s")
-            sys.stderr.flush()
+        if self.bar is not None:
+            self.bar.update(1)
+        elif self.enabled:
+            now = time.monotonic()
+            if now - self.last >= PROGRESS_EVERY_S or self.done == self.total:
+                self.last = now
+                sys.stderr.write(self.line(now - self.t0) + "\n")
+                sys.stderr.flush()
+
+    def line(self, elapsed: float) -> str:
+        from tqdm import tqdm
+
+        rate = self.done / elapsed if elapsed > 0 else 0.0
+        left = (self.total - self.done) / rate if rate > 0 else None
+        eta = tqdm.format_interval(left) if left is not None else "?"
+        return (f"{self.label}: {self.done}/{self.total} runs"
+                f" ({100 * self.done / max(self.total, 1):.0f}%), {rate:.2f} runs/s,"
+                f" {tqdm.format_interval(elapsed)} elapsed, ETA {eta}")
 
     def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
+        if self.bar is not None:
+            self.bar.close()
 
 
 def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None = None,
@@ -215,16 +266,23 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         raise MarcoError(f"--limit must be >= 0, not {limit}")
     t0 = time.perf_counter()
     instructions, maps = _load(paths, maps_dir, limit)
-    get_follower(follower, **options)  # fail early, in one line, on a bad name/option
+    # fail early, in one line, on a bad name or option, broken rule files or variants
+    # or an unsatisfiable world: before the first run, not as 0% after all of them
+    first = get_follower(follower, **options)
+    first.prepare(list(maps.values()))
+    run_options = options
+    cache = getattr(first, "cache", None)
+    if cache is not None and not cache.writable():  # one warning, here, not one per run
+        run_options = {**options, "cache": False}
     runs = [(i, h) for i, ins in enumerate(instructions) for h in start_headings(ins)]
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     jobs = min(jobs, max(1, len(runs)))
-    bar = _Progress(len(runs), sys.stderr.isatty() if progress is None else progress)
+    bar = _Progress(len(runs), True if progress is None else progress)
     results: dict[int, list[dict]] = {i: [] for i in range(len(instructions))}
-    init_args = (follower, options, instructions, maps)
+    init_args = (follower, run_options, instructions, maps)
     try:
         if jobs == 1:
-            _init_worker(*init_args)
+            _init_worker(*init_args, follower_object=first if run_options is options else None)
             for job in runs:
                 index, run = _run_one(job)
                 results[index].append(run)
@@ -254,7 +312,10 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
             "gold_path": [list(p) for p in ins.path],
             "runs": item_runs,
         })
-    report = {"follower": follower, "options": options, "files": paths}
+    from .provenance import run_record
+
+    report = {"follower": follower, "options": options, "files": paths,
+              "run": run_record(follower, options)}
     report.update(summary_rows(items))
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}
     for task in TASKS:
@@ -285,6 +346,16 @@ def stage_times(runs: list[dict]) -> dict:
                           "median_ms": round(statistics.median(values), 3),
                           "p95_ms": round(_percentile(values, 95), 3)}
     return out
+
+
+def check_followers(paths, maps_dir, follower: str, option_sets, limit: int | None = None) -> None:
+    """Build and prepare the follower once per option set (e.g. per ablation variant) on
+    the maps of ``paths``: a broken variant stops the command before the first run."""
+    from .followers import get_follower
+
+    _, maps = _load([str(p) for p in paths], maps_dir, limit)
+    for options in option_sets:
+        get_follower(follower, **options).prepare(list(maps.values()))
 
 
 def _percentile(values: list[float], q: float) -> float:

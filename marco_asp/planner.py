@@ -33,7 +33,7 @@ from clingo import ast
 from . import facts as F
 from .errors import MarcoError
 from .maps import HEADINGS, Map
-from .rules import STATIC_MODULES, module_files, rule_text
+from .rules import STATIC_MODULES, check_syntax, module_files, rule_text
 from .simulator import Pose
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
@@ -145,8 +145,11 @@ def rule_file(path) -> RuleFile:
         msgs = _Messages()
         statements: list = []
         try:
-            ast.parse_string(text, statements.append, logger=msgs, message_limit=20)
+            # parsed from the file (not the text read above) so that clingo's messages
+            # name the file and its lines
+            ast.parse_files([str(path)], statements.append, logger=msgs, message_limit=20)
         except RuntimeError:
+            check_syntax([path])   # the one-line "FILE: line N: ..." of a syntax error
             raise MarcoError(f"{path}: {msgs.first_error()}") from None
         _PARSED[key] = RuleFile(path, digest, tuple(statements))
     _BY_STAT[str(path)] = (stamp, _PARSED[key])
@@ -183,12 +186,17 @@ def external(sym: clingo.Symbol):
                         ast.SymbolicTerm(_FACTS_AT, clingo.Function("false")))
 
 
-def ground_program(facts, rules, externals=()) -> clingo.Control:
-    """A Control with ``facts`` (:class:`Facts`), ``externals`` (symbols, initially
-    false) and the ``rules`` (RuleFiles, as parsed) added in this order, and the base
-    program grounded."""
+def ground_program(facts, rules, externals=(), clingo_args=()) -> clingo.Control:
+    """A Control (with the planner's options and ``clingo_args``) with ``facts``
+    (:class:`Facts`), ``externals`` (symbols, initially false) and the ``rules``
+    (RuleFiles, as parsed) added in this order, and the base program grounded."""
+    from .clingo_messages import explain
+
     msgs = _Messages()
-    ctl = clingo.Control(CLINGO_ARGS, logger=msgs, message_limit=20)
+    try:
+        ctl = clingo.Control(CLINGO_ARGS + list(clingo_args), logger=msgs, message_limit=20)
+    except RuntimeError as exc:
+        raise MarcoError(f"--clingo-arg {' '.join(clingo_args)}: clingo refuses it: {exc}") from None
     with ast.ProgramBuilder(ctl) as builder:
         for part in facts:
             if part.statement is not None:
@@ -201,17 +209,17 @@ def ground_program(facts, rules, externals=()) -> clingo.Control:
                 for stm in rf.statements:
                     builder.add(stm)
         except RuntimeError:
-            raise MarcoError(f"{rf.path}: {msgs.first_error()}") from None
+            raise MarcoError(explain(msgs.lines, None)) from None
     try:
         ctl.ground([("base", [])])
     except RuntimeError:
-        raise MarcoError(f"grounding failed: {msgs.first_error()}") from None
+        raise MarcoError("grounding failed: " + explain(msgs.lines, None)) from None
     return ctl
 
 
 # -- the map, once -------------------------------------------------------------------------
 
-_STATIC_CACHE: dict[tuple[str, str], Facts] = {}
+_STATIC_CACHE: dict[tuple, Facts] = {}
 
 
 def map_digest(map_symbols) -> str:
@@ -222,12 +230,12 @@ def map_digest(map_symbols) -> str:
     return h.hexdigest()
 
 
-def static_atoms(map_symbols, digest: str, files, map_name: str = "") -> Facts:
+def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_args=()) -> Facts:
     """The atoms of the static modules over the map (the map facts included), grounded
-    once per map and rule content."""
-    key = (digest, rules_digest(files))
+    once per map, rule content and clingo options."""
+    key = (digest, rules_digest(files), tuple(clingo_args))
     if key not in _STATIC_CACHE:
-        ctl = ground_program([Facts(map_symbols)], files)
+        ctl = ground_program([Facts(map_symbols)], files, clingo_args=clingo_args)
         atoms: tuple | None = None
         with ctl.solve(yield_=True) as handle:
             for model in handle:
@@ -254,10 +262,15 @@ class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
     def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
-                 time_limit: float = 10.0, ground_cache: int = 8, extra_files=()):
+                 time_limit: float = 10.0, ground_cache: int = 8, extra_files=(),
+                 clingo_args=()):
         self.map = m
+        #: options passed through to clingo (--clingo-arg), after the planner's own
+        self.clingo_args = tuple(clingo_args or ())
         # extra_files: modules a front end brings (the CRF's crf_decode.lp)
         self.files = module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
+        self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
+        self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         rules = [rule_file(f) for f in self.files]
         self.static_rules = [r for r in rules if r.path.stem in STATIC_MODULES]
         self.dynamic_rules = [r for r in rules if r.path.stem not in STATIC_MODULES]
@@ -267,7 +280,8 @@ class Planner:
         map_symbols = F.symbols(F.map_facts(m))
         #: digest of the map's facts, for cache keys
         self.map_digest = map_digest(map_symbols)
-        self._static = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name)
+        self._static = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name,
+                                    self.clingo_args)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache
 
@@ -280,7 +294,7 @@ class Planner:
         t0 = time.perf_counter()
         p = F.Place.of(place)
         ctl = ground_program([self._static, Facts(fact_symbols)], self.dynamic_rules,
-                             [F.Start(p, h).symbol() for h in HEADINGS])
+                             [F.Start(p, h).symbol() for h in HEADINGS], self.clingo_args)
         ms = (time.perf_counter() - t0) * 1000
         self._grounded[key] = (ctl, ms)
         while len(self._grounded) > self._ground_cache:

@@ -1,17 +1,20 @@
-"""Writing a command's output file atomically, so a failure never leaves half a file.
-
-The text goes to a temporary file beside the target (same directory, so the rename
-stays on one file system) and replaces the target only once it is complete.
-"""
+"""Writing a command's output through :mod:`marco_asp.atomic` (whole files or nothing;
+``-`` is standard output; devices and FIFOs are written straight through)."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from ..atomic import write_text
 
 
 def write_text_atomic(path: str | Path, text: str) -> None:
-    """Write ``text`` to ``path`` (UTF-8) via temp file + rename; MarcoError on failure
-    (a missing folder included: output paths are typed by the user)."""
+    """Write ``text`` to ``path`` (UTF-8); MarcoError on failure (a missing folder
+    included: output paths are typed by the user)."""
     write_text(path, text, parents=False)
+
+
+def write_json_output(path: str | Path, data) -> None:
+    """``--json PATH``: the JSON of a run, indented, to PATH or (``-``) stdout."""
+    write_text_atomic(path, json.dumps(data, indent=1, ensure_ascii=False, default=str) + "\n")
