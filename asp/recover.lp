@@ -6,7 +6,7 @@ Models:  a travel whose until-view or count cannot be met stops elsewhere
          sentences fit best; a turn or travel that cannot be carried out at all
          is skipped.  Both are costly, so they are chosen only when nothing better
          exists.  Without this module an impossible step yields "no plan".
-Reads:   step/2, pose/2, theading/3, ahead/4, pk/3.
+Reads:   step/2, theading/3, ahead/4, pk/3.
 Defines: main(K,P,H,Q,T,relaxed), main(K,P,H,P,H,skip), penalty(K,relaxed,6|7),
          penalty(K,skip,10).
 *%

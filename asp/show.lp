@@ -1,6 +1,6 @@
 %*
 show.lp -- the plan atoms (docs/facts.md), and nothing else.
-Reads:   chosen/2, begin/3, mid/3, done/3, impl/6, fin/6, unmet/2, penalty/3, declared/0.
+Reads:   chosen/2, begin/3, done/3, impl/6, fin/6, unmet/2, penalty/3, declared/0.
 *%
 
 #show.

@@ -10,7 +10,7 @@ Models:  the planner picks one reading per sentence; the chosen readings' steps 
          place or a straight travel down a seen corridor, which the executor expands
          into simple actions.  Ground size is linear in the number of steps.
 Reads:   sentence/1, reading/3, step/2, start/2 (instruction and start facts);
-         pose/2; imp/6, main/6 (other modules).
+         imp/6, main/6 (other modules).
 Defines: chosen(S,R), active(K), begin(K,P,H) (pose before K), mid(K,P,H) (after the
          implicit phase), done(K,P,H) (after the step), impl(K,P,H,P2,H2,M) and
          fin(K,P,H,P2,H2,T) (the moves chosen for the two phases),

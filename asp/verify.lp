@@ -5,7 +5,7 @@ Models:  a Verify step checks its expected view where the follower stands (a sof
          check: in a joint solve it steers earlier choices towards plans whose
          views match what was said); Declare-goal stops and declares the goal.
          Neither moves the follower.
-Reads:   step/2, expect/2, pose/2, mid/3, holds/3, active/1.
+Reads:   step/2, expect/2, mid/3, holds/3, active/1.
 Defines: main(K,P,H,P,H,explicit) for verify and declare steps; unmet(K,expect);
          penalty(K,expect,3); declared.
 *%

@@ -18,10 +18,12 @@ from collections.abc import Callable, Mapping, Sequence
 
 from . import stats
 from .errors import MarcoError
+from .evaluation import RATING_BINS
 
 DEFAULT_VARIANTS = ("full", "no_implicit_travel", "no_implicit_turn", "explicit_only")
-#: the mean-rating bins of the MARCO paper's Table 1, in column order
-BINS = ("1-2.5", "2.5-3.5", "3.5-5", "5-6")
+#: the mean-rating bins of the MARCO paper's Table 1, in column order (the one
+#: definition is evaluation.RATING_BINS)
+BINS = tuple(name for name, _, _ in RATING_BINS)
 HUMAN = "human"
 ALL = "all"
 

@@ -12,21 +12,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .errors import IllegalMove
-from .maps import Map
 from . import facts as F
+from .errors import IllegalMove
+from .maps import HEADING_OF, TURNS, Map
 from .planner import Plan, StepPlan
 from .simulator import Pose, Simulator
 
-#: heading change (degrees clockwise) -> simple turns, per the step's stated direction
-_TURNS = {0: [], 90: ["right"], 180: ["right", "right"], 270: ["left"]}
-
-
 def turns(frm: int, to: int, direction: str | None = None) -> list[str]:
+    """The simple turns from heading ``frm`` to ``to``; turning around goes the way the
+    step says (``left``: two left turns)."""
     diff = (to - frm) % 360
     if diff == 180 and direction == "left":
         return ["left", "left"]
-    return list(_TURNS[diff])
+    return list(TURNS[diff])
 
 
 def route(m: Map, a: Pose, b: Pose) -> list[str]:
@@ -67,7 +65,7 @@ def moves(a: Pose, b: Pose, direction: str | None = None, m: Map | None = None) 
     dx, dy = b.place[0] - a.place[0], b.place[1] - a.place[1]
     if dx and dy:
         raise IllegalMove(f"plan moves diagonally from {a} to {b}")
-    travel = {(0, -1): 0, (1, 0): 90, (0, 1): 180, (-1, 0): 270}[(dx // abs(dx or 1), dy // abs(dy or 1))]
+    travel = HEADING_OF[(dx // abs(dx or 1), dy // abs(dy or 1))]
     return turns(a.heading, travel) + ["forward"] * (abs(dx) + abs(dy)) + turns(travel, b.heading)
 
 

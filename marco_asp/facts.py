@@ -37,7 +37,7 @@ import clingo
 from clingo import Function, Number, SymbolType
 
 from .errors import MarcoError
-from .maps import HEADINGS, Map
+from .maps import HEADINGS, ROTATIONS, Map
 
 #: the groups of predicates, in the order docs/facts.md lists them
 GROUPS = {
@@ -108,10 +108,15 @@ class Term:
         """``link(P,H,Q)``: the name with the fields as variables."""
         if not cls._codecs:
             return cls.name
-        return f"{cls.name}({','.join(f.upper() for f, _, _ in cls._codecs)})"
+        return f"{cls.name}({','.join(_variable(f) for f, _, _ in cls._codecs)})"
 
     def __str__(self) -> str:
         return str(self.symbol())
+
+
+def _variable(field_name: str) -> str:
+    """How docs/facts.md writes a field: K, H2, Kind, Phase."""
+    return field_name.upper() if len(field_name) <= 2 else field_name.capitalize()
 
 
 def term(name: str, group: str | None = None):
@@ -283,10 +288,6 @@ class Rotate(Term):
     h: int
     d: str
     h2: int
-
-
-#: degrees clockwise of each rotation
-ROTATIONS = {"none": 0, "right": 90, "around": 180, "left": 270}
 
 
 def map_facts(m: Map) -> list[Term]:

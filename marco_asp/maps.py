@@ -24,9 +24,18 @@ from .limits import MAX_COORDINATE, MAX_PLACES, load_yaml, read_bytes, read_text
 FLOORS = ("blue", "brick", "concrete", "flower", "grass", "gravel", "wood", "yellow")
 PICTURES = ("butterfly", "fish", "tower")
 OBJECTS = ("barstool", "chair", "easel", "hatrack", "lamp", "sofa")
+# -- the heading table: every other module's headings, moves and turns come from here --
 HEADINGS = (0, 90, 180, 270)
 #: heading -> (dx, dy) of one travel step
 STEP = {0: (0, -1), 90: (1, 0), 180: (0, 1), 270: (-1, 0)}
+#: (dx, dy) of one travel step -> its heading
+HEADING_OF = {d: h for h, d in STEP.items()}
+#: heading -> the grid direction it moves in (for readable output)
+DIRECTION_NAMES = {0: "towards y-1", 90: "towards x+1", 180: "towards y+1", 270: "towards x-1"}
+#: a turn named in the facts -> degrees clockwise (rotate/3 of the map facts)
+ROTATIONS = {"none": 0, "right": 90, "around": 180, "left": 270}
+#: a heading change (degrees clockwise) -> the simple turns that make it
+TURNS = {0: (), 90: ("right",), 180: ("right", "right"), 270: ("left",)}
 
 Place = tuple[int, int]
 

@@ -22,6 +22,7 @@ facts and rules and grounding) and ``solve_ms`` (search and optimisation).
 from __future__ import annotations
 
 import hashlib
+import sys
 import time
 from collections import OrderedDict
 from dataclasses import dataclass, field
@@ -37,8 +38,13 @@ from .rules import STATIC_MODULES, check_syntax, module_files, rule_text
 from .simulator import Pose
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
-# the default model-guided search (measured on the slowest corpus paragraphs)
-CLINGO_ARGS = ["--opt-mode=opt", "--opt-strategy=usc,oll", "-Wnone", "--models=0"]
+# the default model-guided search (measured on the slowest corpus paragraphs).  clingo's
+# warnings stay on (an atom no rule defines is a typo or a missing module; the planner
+# shows each once), except "operation undefined": cas_travel.lp's best_stop takes the
+# #min of a set the grounder cannot yet know to be non-empty, so a ground instance with
+# #sup exists that no model can make true, and clingo says so for every travel.
+CLINGO_ARGS = ["--opt-mode=opt", "--opt-strategy=usc,oll", "-Wno-operation-undefined",
+               "--models=0"]
 
 
 @dataclass
@@ -95,14 +101,23 @@ def _pose(place: F.Place, heading: int) -> Pose:
     return Pose(place.xy, heading)
 
 
+#: clingo's warnings already shown in this process
+_SHOWN: set[str] = set()
+
+
 class _Messages:
-    """Collects clingo's messages so that a rule-file error becomes one clear line."""
+    """Collects clingo's messages so that a rule-file error becomes one clear line; a
+    warning (not an error) is shown on stderr, once per process."""
 
     def __init__(self):
         self.lines: list[str] = []
 
     def __call__(self, code, message):
-        self.lines.append(message.strip())
+        message = message.strip()
+        self.lines.append(message)
+        if "error" not in message and message not in _SHOWN:
+            _SHOWN.add(message)
+            print(f"marco-asp: clingo: {message}", file=sys.stderr, flush=True)
 
     def first_error(self) -> str:
         for line in self.lines:

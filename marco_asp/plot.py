@@ -18,9 +18,10 @@ from pathlib import Path
 from .ablation import ALL, BINS, HUMAN
 from .atomic import write_bytes
 from .errors import MarcoError
+from .evaluation import RATING_BINS
 
 #: bin -> its centre, used when a bin has no mean rating recorded
-BIN_CENTRES = {"1-2.5": 1.75, "2.5-3.5": 3.0, "3.5-5": 4.25, "5-6": 5.5}
+BIN_CENTRES = {name: (low + high) / 2 for name, low, high in RATING_BINS}
 
 
 def _x(row: Mapping) -> float:
@@ -91,7 +92,7 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
             ax.set_xlabel("mean human rating of the instructions (bin mean);"
                           " n = instructions in the bin")
             ax.set_xlim(1, 6)
-            for edge in (2.5, 3.5, 5):
+            for edge in [high for _, _, high in RATING_BINS][:-1]:
                 ax.axvline(edge, color="0.85", linewidth=0.8, zorder=0)
         else:
             names = [n for n, rs in series.items() if any(r["bin"] == ALL for r in rs)]

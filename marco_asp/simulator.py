@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from .errors import IllegalMove
-from .maps import HEADINGS, Map, Place
+from .maps import DIRECTION_NAMES, HEADINGS, TURNS, Map, Place
 
 
 @dataclass(frozen=True, order=True)
@@ -67,7 +67,7 @@ def actions_between(m: Map, a: Pose, b: Pose) -> list[str] | None:
     """
     if a.place == b.place:
         diff = (b.heading - a.heading) % 360
-        return {0: [], 90: ["right"], 180: ["right", "right"], 270: ["left"]}[diff]
+        return list(TURNS[diff])
     if m.neighbour(a.place, a.heading) == b.place and a.heading == b.heading:
         return ["forward"]
     return None
@@ -100,7 +100,7 @@ class View:
         """A readable rendering for ``marco-asp view``: one aligned row per place."""
         h = self.pose.heading
         lines = [f"view from {self.pose.place[0]},{self.pose.place[1]} facing {h}"
-                 f" ({_DIRECTION[h]}); left is {left_of(h)}, right is {right_of(h)}"]
+                 f" ({DIRECTION_NAMES[h]}); left is {left_of(h)}, right is {right_of(h)}"]
         rows = [("", "place", "object", "left", "right", "ahead")]
         for pv in self.places:
             if pv.floor_ahead:
@@ -115,10 +115,6 @@ class View:
             lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(r, widths)) + "  " + r[-1])
         lines.append(f"behind: {self.behind + ' floor' if self.behind else 'wall'}")
         return "\n".join(line.rstrip() for line in lines)
-
-
-#: heading -> the grid direction it moves in (for readable output)
-_DIRECTION = {0: "towards y-1", 90: "towards x+1", 180: "towards y+1", 270: "towards x-1"}
 
 
 def _floor(m: Map, place: Place, heading: int) -> str | None:

@@ -15,9 +15,7 @@ stays off.
 from __future__ import annotations
 
 import os
-import shutil
 import sys
-import tempfile
 import warnings
 from pathlib import Path
 
@@ -100,28 +98,26 @@ def populate(source: Path, target: Path) -> list[str]:
     return written
 
 
-def _atomic_copy(src: Path, dst: Path) -> None:
-    fd, tmp = tempfile.mkstemp(dir=dst.parent, prefix=f".{dst.name}.")
-    os.close(fd)
+def _atomic_write_bytes(dst: Path, data: bytes) -> None:
+    """Through the project's one atomic writer (temp file + rename); the database is
+    public data, readable by all.  An unwritable folder is an OSError here, which the
+    callers treat as "no WordNet"."""
+    from ..atomic import write_bytes
+    from ..errors import MarcoError
+
     try:
-        shutil.copyfile(src, tmp)
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; the database is public data
-        os.replace(tmp, dst)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        write_bytes(dst, data)
+        os.chmod(dst, 0o644)
+    except MarcoError as exc:
+        raise OSError(str(exc)) from None
+
+
+def _atomic_copy(src: Path, dst: Path) -> None:
+    _atomic_write_bytes(dst, src.read_bytes())
 
 
 def _atomic_write(dst: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=dst.parent, prefix=f".{dst.name}.")
-    try:
-        with os.fdopen(fd, "w") as fp:
-            fp.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, dst)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    _atomic_write_bytes(dst, text.encode("utf-8"))
 
 
 def load_reader(root: Path):
