@@ -14,6 +14,9 @@ def add_arguments(parser) -> None:
                         help="asp, stay or gold (default: asp)")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="parallel worker processes (default: number of cores)")
+    parser.add_argument("--cluster", metavar="ADDRESS",
+                        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+                             " local:N starts N workers on this machine (extra [cluster])")
     parser.add_argument("--json", metavar="PATH",
                         help="write the full report as JSON ('-' for stdout)")
     parser.add_argument("--markdown", metavar="PATH", help="write the tables as Markdown")
@@ -87,7 +90,7 @@ def run(args) -> int:
     with scratch_folder() as scratch:
         report = evaluate_files(corpus_paths(args.files, scratch), args.maps,
                                 follower=args.follower, options=options, jobs=args.jobs,
-                                limit=args.limit)
+                                limit=args.limit, cluster=args.cluster)
     # the tables are the result, unless stdout carries the JSON
     print(format_tables(report), file=sys.stderr if "-" in (args.json, args.markdown) else sys.stdout)
     if args.json:
