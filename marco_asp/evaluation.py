@@ -21,7 +21,8 @@ Protocol (``../shared/corpus/README.md``):
                 "human_success", "start": [x, y, h|-1], "target": [x, y] | [x, y, h],
                 "success": mean over runs, "gold_path": [[x, y, h], ...],
                 "runs": [{"start", "final", "success", "declared", "error",
-                          "actions", "details", "ms"}, ...]}, ...]}
+                          "error_kind" (followers.ERROR_KINDS), "actions", "details",
+                          "ms"}, ...]}, ...]}
 
 :func:`summary_rows` recomputes the three tables from any subset of ``items`` (the
 ablation study uses that); :func:`format_tables` and :func:`format_markdown` print them.
@@ -168,7 +169,7 @@ def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict
             raise TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     except Exception as exc:  # one broken run must not end the evaluation
         # a crash is a failure even where the start happens to be the target
-        outcome, crashed = Outcome(final=start, error=_one_line(exc)), True
+        outcome, crashed = Outcome(final=start, error=_one_line(exc), error_kind="crash"), True
     ms = (time.perf_counter() - t0) * 1000.0
     return index, {
         "start": _pose_list(start),
@@ -176,6 +177,7 @@ def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict
         "success": not crashed and is_success(ins, start, outcome.final),
         "declared": bool(outcome.declared),
         "error": outcome.error,
+        "error_kind": (outcome.error_kind or "crash") if outcome.error else None,
         "actions": list(outcome.actions),
         "details": dict(outcome.details),
         "ms": round(ms, 3),

@@ -75,6 +75,8 @@ class Execution:
     actions: list[dict] = field(default_factory=list)
     declared: bool = False
     error: str | None = None
+    #: "illegal" (a move the simulator refused) or "mismatch" (a Verify judged otherwise)
+    error_kind: str | None = None
     #: per Verify step: {"step", "pose", "holds"} as judged from the simulator's view
     verified: list[dict] = field(default_factory=list)
 
@@ -132,7 +134,7 @@ def execute(m: Map, plan: Plan, start: Pose, facts=None, modules=None) -> Execut
             if sim.pose != step.end:
                 raise IllegalMove(f"step {step.term} should end at {step.end}, ended at {sim.pose}")
     except IllegalMove as exc:
-        out.error = f"illegal plan: {exc}"
+        out.error, out.error_kind = f"illegal plan: {exc}", "illegal"
     out.final = sim.pose
     out.declared = sim.declared
     if facts is not None and out.error is None:
@@ -142,4 +144,5 @@ def execute(m: Map, plan: Plan, start: Pose, facts=None, modules=None) -> Execut
         if wrong:
             out.error = ("perception mismatch: planner and simulator disagree on "
                          f"verify {', '.join(wrong)}")
+            out.error_kind = "mismatch"
     return out

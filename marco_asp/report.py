@@ -109,13 +109,8 @@ def failure_kinds(item: Mapping, run: Mapping) -> list[str]:
     target = item.get("target") or []
     moved = any(a.get("action") == "forward" for a in run.get("actions") or ())
     if error:
-        low = str(error).lower()
-        if low.startswith("no plan") or "unsatisfiable" in low:
-            kinds.append(NO_PLAN)
-        elif "illegal" in low or "into a wall" in low:
-            kinds.append(ILLEGAL)
-        else:
-            kinds.append(ERROR)
+        # the kind the run carries (followers.ERROR_KINDS), never the message's words
+        kinds.append({"no_plan": NO_PLAN, "illegal": ILLEGAL}.get(run.get("error_kind"), ERROR))
     elif (item.get("task") == "single" and len(target) == 3
           and final[:2] == tuple(target[:2]) and final[2] != target[2]):
         kinds.append(WRONG_HEADING)

@@ -143,7 +143,7 @@ def test_report_keys(small_files, maps_dir):
                          "human_success", "start", "target", "success", "gold_path", "runs"}
     assert item["start"] == [3, 5, -1] and item["gold_path"] == [[3, 5, -1], [3, 5, 180]]
     assert set(item["runs"][0]) == {"start", "final", "success", "declared", "error",
-                                    "actions", "details", "ms"}
+                                    "error_kind", "actions", "details", "ms"}
     assert set(item["runs"][0]["actions"][0]) == {"action", "from", "implicit", "sentence"}
     assert set(report["summary"][0]) == {"task", "map", "n", "success"}
     assert set(report["by_director"][0]) == {"task", "map", "director", "n", "success"}
@@ -293,3 +293,16 @@ def test_evaluate_defaults_to_the_asp_follower_and_has_no_cache_option():
     args = build_parser().parse_args(["evaluate", "x.xml", "--maps", ".", "--no-cache"])
     assert args.follower == "asp"
     assert follower_options(args) == {"cache": False}
+
+
+def test_the_timing_has_a_stage_breakdown_per_task(small_files, maps_dir):
+    # the ASP follower reports where a run's time went; evaluate sums it per task
+    singles, _ = small_files
+    report = evaluate_files([singles], maps_dir, follower="asp", jobs=1, limit=2)
+    stages = report["timing"]["single"]["stages"]
+    assert set(stages) == {"parse", "ground", "solve", "replay"}
+    for figures in stages.values():
+        assert set(figures) == {"total_s", "median_ms", "p95_ms"}
+        assert figures["total_s"] >= 0 and figures["p95_ms"] >= figures["median_ms"] >= 0
+    run = report["items"][0]["runs"][0]
+    assert {"parse_ms", "ground_ms", "solve_ms", "replay_ms"} <= set(run["details"])

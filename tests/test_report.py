@@ -15,9 +15,13 @@ def _act(action, x, y, h, implicit=None, sentence=None):
     return {"action": action, "from": [x, y, h], "implicit": implicit, "sentence": sentence}
 
 
-def _run(final, actions=(), success=False, error=None, start=(0, 0, 90), **details):
+def _run(final, actions=(), success=False, error=None, start=(0, 0, 90), error_kind=None,
+         **details):
+    if error and error_kind is None:
+        error_kind = "no_plan" if error.startswith("no plan") else "crash"
     return {"start": list(start), "final": list(final), "success": success, "declared": False,
-            "error": error, "actions": list(actions), "details": details, "ms": 1.0}
+            "error": error, "error_kind": error_kind, "actions": list(actions),
+            "details": details, "ms": 1.0}
 
 
 def test_outcome_kinds():
@@ -25,8 +29,11 @@ def test_outcome_kinds():
     single = {"task": "single", "target": [1, 0, 90], "start": [0, 0, 90]}
     moved = [_act("forward", 0, 0, 90)]
     assert rp.failure_kinds(para, _run([0, 0, 90], error="no plan: unsatisfiable")) == ["no plan"]
-    assert rp.failure_kinds(para, _run([0, 0, 90], error="travel into a wall at (0, 0, 0)")) \
-        == ["illegal move"]
+    assert rp.failure_kinds(para, _run([0, 0, 90], error="travel into a wall at (0, 0, 0)",
+                                       error_kind="illegal")) == ["illegal move"]
+    # the kind is the run's data, not its words
+    assert rp.failure_kinds(para, _run([0, 0, 90], error="no plan, says the text",
+                                       error_kind="crash")) == ["error"]
     assert rp.failure_kinds(para, _run([0, 0, 90], error="KeyError: 'x'")) == ["error"]
     assert rp.failure_kinds(single, _run([1, 0, 0], moved + [_act("left", 1, 0, 90)])) \
         == ["right place, wrong heading"]

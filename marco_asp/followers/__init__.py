@@ -35,6 +35,16 @@ class Task:
     start: Pose
 
 
+#: the kinds of error a run can end with, carried with it as data (``Outcome.error_kind``,
+#: a run's ``error_kind`` in evaluate's JSON), so that no report reads message text
+ERROR_KINDS = {
+    "no_plan": "the solver found no plan (unsatisfiable or timed out)",
+    "illegal": "the plan tried a move the simulator refused (e.g. into a wall)",
+    "mismatch": "planner and simulator disagree on what a Verify step sees",
+    "crash": "the follower failed with an error",
+}
+
+
 @dataclass
 class Outcome:
     final: Pose
@@ -45,6 +55,8 @@ class Outcome:
     error: str | None = None
     #: JSON-serialisable extras kept in the JSON report
     details: dict = field(default_factory=dict)
+    #: with an error: which of ERROR_KINDS it is
+    error_kind: str | None = None
 
 
 class Follower:

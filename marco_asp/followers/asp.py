@@ -149,13 +149,14 @@ class AspFollower(Follower):
             "solve_ms": round(plan.solve_ms, 2),
         }
         if not plan.ok:
-            return Outcome(final=start, error=f"no plan: {plan.reason}", details=details)
+            return Outcome(final=start, error=f"no plan: {plan.reason}", details=details,
+                           error_kind="no_plan")
         t0 = time.perf_counter()
         ex = execute(planner.map, plan, start, parsed, planner.files)
         details["replay_ms"] = round((time.perf_counter() - t0) * 1000, 2)
         details["verified"] = ex.verified
         return Outcome(final=ex.final, actions=ex.actions, declared=ex.declared,
-                       error=ex.error, details=details)
+                       error=ex.error, details=details, error_kind=ex.error_kind)
 
 
 def instruction_text(ins) -> str:

@@ -34,7 +34,8 @@ class GoldFollower(Follower):
         first = path[0]
         if (first[0], first[1]) != task.start.place:
             return Outcome(final=sim.pose, error=f"gold path starts at {first[:2]}, "
-                                                 f"not at the run's start {task.start.place}")
+                                                 f"not at the run's start {task.start.place}",
+                           error_kind="illegal")
         begin = 1 if first[2] == -1 else 0
         for i, (x, y, h) in enumerate(path[begin:], begin):
             nxt = Pose((x, y), h)
@@ -46,13 +47,15 @@ class GoldFollower(Follower):
                 prev = path[i - 1] if i else _pose_tuple(task.start)
                 return Outcome(final=sim.pose, actions=actions,
                                error=f"gold path step {i}: {tuple(prev)} -> {(x, y, h)} "
-                                     f"is not a legal action from {sim.pose}")
+                                     f"is not a legal action from {sim.pose}",
+                               error_kind="illegal")
             for move in moves:
                 actions.append(action_record(move, sim.pose))
                 try:
                     sim.do(move)
                 except IllegalMove as exc:  # pragma: no cover - actions_between checks
-                    return Outcome(final=sim.pose, actions=actions, error=str(exc))
+                    return Outcome(final=sim.pose, actions=actions, error=str(exc),
+                                   error_kind="illegal")
         return Outcome(final=sim.pose, actions=actions)
 
 
