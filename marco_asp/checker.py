@@ -90,8 +90,9 @@ def perception_facts(m: Map, v: View) -> list[F.Term]:
     return out
 
 
-#: the modules that say when a view description holds (not how the follower plans)
-VIEW_MODULES = ("views", "shapes", "fuzzy")
+#: the modules that say when a view description holds (not how the follower plans),
+#: with defined.lp, which declares the inputs a text may leave without facts (unsees/3)
+VIEW_MODULES = ("defined", "views", "shapes", "fuzzy")
 
 
 def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]:
@@ -104,6 +105,8 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
 
     files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or \
         [ASP_DIR / "views.lp", ASP_DIR / "shapes.lp"]
+    if not any(f.stem == "defined" for f in files):
+        files = [ASP_DIR / "defined.lp"] + files
     ctl = ground_program([Facts(F.symbols(place_facts(m, pose)) + F.symbols(F.as_facts(view_facts)))],
                          [rule_file(f) for f in files])
     held: set[F.ViewId] = set()
