@@ -287,7 +287,9 @@ class Planner:
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         rules = [rule_file(f) for f in self.files]
-        self.static_rules = [r for r in rules if r.path.stem in STATIC_MODULES]
+        # defined.lp declares the map's optional inputs (object/2, picture/3) for the
+        # static modules too
+        self.static_rules = [r for r in rules if r.path.stem in STATIC_MODULES + ("defined",)]
         self.dynamic_rules = [r for r in rules if r.path.stem not in STATIC_MODULES]
         #: digest of the variant's rule files (names and contents), for cache keys
         self.rules_digest = rules_digest(rules)
