@@ -10,5 +10,5 @@ Defines: nothing (#defined declarations only).
 #defined sentence/1. #defined reading/3. #defined step/2. #defined start/2.
 #defined direction/2. #defined count/2. #defined until/2. #defined path/2.
 #defined past/2. #defined toward/2. #defined away/2. #defined pre/2. #defined post/2.
-#defined expect/2. #defined goal/2. #defined view/1. #defined sees/3. #defined unsees/3.
-#defined object/2. #defined picture/3.
+#defined expect/2. #defined winding/1. #defined goal/2. #defined view/1. #defined sees/3.
+#defined unsees/3. #defined object/2. #defined picture/3.

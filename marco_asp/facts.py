@@ -375,6 +375,14 @@ class Goal(Term):
     n: int
 
 
+@term("winding", "instruction")
+class Winding(Term):
+    """travel: the hall travelled winds ("all the way down the winding hall"): follow it
+    round its corners (`asp/winding.lp`)"""
+
+    k: StepId
+
+
 class ViewArg(Term):
     """A step argument that is a view description: ``until(K,V)``, ``pre(K,V)`` ..."""
 
@@ -589,7 +597,7 @@ class Do(Term):
 @term("inferred", "plan")
 class Inferred(Term):
     """the implicit phase of K was inferred by Module (`implicit_turn`, `implicit_travel`,
-    `explore`, `find`)"""
+    `explore`, `find`, `winding`)"""
 
     k: StepId
     module: str

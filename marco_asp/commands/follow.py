@@ -50,7 +50,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--rules", metavar="DIR", help="folder of edited rule modules")
     parser.add_argument("--mode", choices=("joint", "stepwise"), default="joint")
     parser.add_argument("--time-limit", type=float, default=10.0, dest="time_limit",
-                        metavar="SECONDS", help="time limit per solve (default 10)")
+                        metavar="SECONDS", help="time limit for grounding and solving the text, per start heading"
+                             " (default 10)")
     parser.add_argument("--clingo-arg", action="append", default=[], dest="clingo_args",
                         metavar="ARG", help="an option passed to clingo, e.g."
                         " --clingo-arg=--opt-strategy=bb (repeatable)")
@@ -84,16 +85,16 @@ def announce_user_modules(files, rules_dir) -> None:
 def run(args) -> int:
     import sys
 
+    from .. import facts as F
+    from ..atomic import check_output
     from ..followers.asp import AspFollower, plan_lines
+    from ..limits import check_time_limit
     from ..maps import load_map
     from ..provenance import run_record
     from ..rules import cost_text, named_cost
     from ..simulator import Pose
     from ._input import text_argument
     from ._output import write_json_output, write_text_atomic
-
-    from ..atomic import check_output
-    from ..limits import check_time_limit
 
     check_time_limit(args.time_limit)
     check_output(args.json, "--json", inputs=[args.map])
@@ -146,10 +147,12 @@ def run(args) -> int:
     best = None
     for h in headings:
         start = Pose(place, h)
-        plan = planner.solve(parsed, start, args.mode)
+        plan = follower.solve(planner, F.as_facts(parsed), start, args.mode)
         rank = (not plan.ok, plan.cost)
         if best is None or rank < best[0]:
             best = (rank, start, plan)
+        if plan.stopped:  # grounding is the same for every heading: it would stop again
+            break
     _, start, plan = best
     # said once the modules have been read and grounded: a broken one is the only line
     announce_user_modules(planner.files, args.rules)

@@ -16,6 +16,7 @@ from functools import lru_cache
 
 from .. import ASP_DIR
 from .. import facts as F
+from ..bounded import SolverProcess
 from ..cache import default_cache
 from ..executor import execute
 from ..planner import Plan, Planner
@@ -68,6 +69,7 @@ class AspFollower(Follower):
         self.clingo_args = tuple(options.get("clingo_args") or ())
         self.cache = default_cache() if options.get("cache", True) else None
         self._planners: dict[str, Planner] = {}
+        self._solvers: dict[int, SolverProcess] = {}
         self.front_end = None
         if (options.get("front_end") or "grammar") != "grammar":
             from ..crf.frontend import get_front_end
@@ -123,9 +125,19 @@ class AspFollower(Follower):
         t0 = time.perf_counter()
         parsed = self.parse(text)
         parse_ms = (time.perf_counter() - t0) * 1000
-        outcome = self.carry_out(planner, parsed, planner.solve(parsed, start, self.mode), start)
+        # the solver process gets the typed facts (pickled), not the whole parse
+        plan = self.solve(planner, F.as_facts(parsed), start, self.mode)
+        outcome = self.carry_out(planner, parsed, plan, start)
         outcome.details["parse_ms"] = round(parse_ms, 2)
         return outcome
+
+    def solve(self, planner: Planner, facts, start, mode: str | None = None) -> Plan:
+        """``planner.solve`` in the planner's solver process (bounded.py): the time limit
+        covers grounding, memory is bounded, Ctrl-C ends it at once."""
+        solver = self._solvers.get(id(planner))
+        if solver is None or solver.planner is not planner:
+            solver = self._solvers[id(planner)] = SolverProcess(planner)
+        return solver.solve(facts, start, mode or self.mode)
 
     def carry_out(self, planner: Planner, parsed, plan: Plan, start) -> Outcome:
         """Replay a solved ``plan`` of the ``parsed`` text from ``start`` as an Outcome.
