@@ -18,3 +18,8 @@ def steps_of(text, reading=0):
 
 def _atoms(view):
     return tuple((pol, str(what), where) for pol, what, where in view.atoms)
+
+
+def follow(planner, text, start):
+    """The plan ``planner`` makes for ``text`` (front end and rules) from pose ``start``."""
+    return planner.solve(parse_text(text), start)
