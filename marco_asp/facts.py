@@ -383,6 +383,14 @@ class Winding(Term):
     k: StepId
 
 
+@term("described", "instruction")
+class Described(Term):
+    """find: the find is a goal described, not commanded ("it is at the corner of the
+    yellow and the grass floors"): searched for only when no later step moves"""
+
+    k: StepId
+
+
 class ViewArg(Term):
     """A step argument that is a view description: ``until(K,V)``, ``pre(K,V)`` ..."""
 

@@ -21,6 +21,9 @@ from .text import split_sentences, tokenize
 
 _PRE = {"at", "when", "after"}
 _UNTIL = {"until", "to", "into", "onto", "before"}
+#: the phrases that say where a place is or what it has ("at the corner", "in the
+#: pink area", "where the halls meet", "with an easel", "between the sofa and the lamp")
+_LOCATIVE = {None, "at", "on", "when", "with", "between", "near", "to"}
 #: noun phrases that "it" / "there" can refer back to
 _REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}
 #: "your back against the T / the dead end / the end of the hall": what that puts behind
@@ -60,7 +63,7 @@ class View:
 
 @dataclass
 class Step:
-    kind: str                       # turn | travel | verify | declare
+    kind: str                       # turn | travel | verify | declare | find
     args: dict = field(default_factory=dict)
     #: a travel whose end is only the place it goes towards ("take the path towards the
     #: brick intersection"): a reading that only turns to face it remains
@@ -86,6 +89,8 @@ class Step:
                 words.append(f"{key} {a[key].describe()}{nth}")
         if "goal" in a:
             words.append(f"goal {a['goal']}")
+        if a.get("described"):
+            words.append("(described goal)")
         return " ".join(words)
 
 
@@ -182,10 +187,18 @@ def view_of(np: Phrase | None, role: str) -> View | None:
                          "verify": "any", "see": "any", "back": "back", "far": "ahead"}.get(role, "any")
         if several_floors and role in ("until", "pre", "verify", "see", "past"):
             floor_default = "any"
+        # a hall looked for is found when the follower faces down it ("look for the
+        # blue hall"); a place looked for has its floors on any side ("the corner of the
+        # yellow and the grass floors")
+        looked_down = role == "find" and np.headcat in ("PATH", "FLOOR", "FLOORN") and not several_floors
+        if looked_down:
+            floor_default = "front"
         for fl in p.floors:
             atoms.append(("sees", Floor(fl), _where(p, floor_default)))
+        pic_default = "front" if role in ("path", "face", "post") or looked_down \
+            else "any" if role == "find" else "ahead"
         for pic in p.pics:
-            atoms.append(("sees", Pic(pic), _where(p, "front" if role in ("path", "face", "post") else "ahead")))
+            atoms.append(("sees", Pic(pic), _where(p, pic_default)))
         if headcat == "PATH" and not p.floors and not p.pics and p is np and role in ("until", "pre", "verify", "see") \
                 and (p.ord or p.num or p.where in ("left", "right", "side")):
             atoms.append(("sees", Thing("path"), _where(p, "side")))
@@ -231,12 +244,12 @@ def _is_np(a: Arg) -> bool:
     return a.np.kind == "np"
 
 
-#: which handler models a clause, by its (said or implied) verb.  "find", "locate" are
-#: words of ``reach`` in the lexicon (a travel until the place); a find class of its
-#: own (a described goal searched for) is not modelled yet.
+#: which handler models a clause, by its (said or implied) verb.  "find", "locate",
+#: "look for" are words of ``search`` in the lexicon: a find step (asp/find_goal.lp)
+#: walks to where the place described is.
 _VERB_CLASS = {"turn": "turn", "face": "turn", "go": "travel", "follow": "travel",
                "take": "travel", "reach": "travel", "place": "travel", None: "travel",
-               "see": "verify", "stop": "declare"}
+               "see": "verify", "stop": "declare", "search": "find"}
 
 
 @dataclass
@@ -294,6 +307,9 @@ class _Builder:
                 alt = alt + new
             self.turn_only_first = False
             steps += new
+        if pending_pre and not steps:
+            steps = self.fragment_goal(pending_pre)
+            pending_pre = [] if steps else pending_pre
         for a in pending_pre:
             self.drop(a.np.words)
         readings = [Reading(0, steps)] if steps else []
@@ -416,6 +432,11 @@ class _Builder:
         c.args = [a for a in args if a.prep not in _PRE]
         if c.verb is None and f.be and any(d.side for d in c.turn_dirs) and f.args:
             return self.verify_sides(c)
+        if _VERB_CLASS.get(c.verb) == "find" and not c.turn_dirs:
+            return self.find_clause(c)
+        goal = self.described_goal(c)
+        if goal is not None:
+            return goal
         if c.verb is None and (c.turn_dirs and not f.be):
             c.verb = "take"
         if c.verb is None and self.fragment_travel(f, c.args):
@@ -532,6 +553,62 @@ class _Builder:
                 d.args["pre"] = v
         steps.append(d)
         return steps, None
+
+    # -- find: goals described, not routed (asp/find_goal.lp) ---------------------------
+    def find_view(self, args: list[Arg]) -> View | None:
+        """What a place looked for looks like: the objects there, the floors and
+        pictures of its paths, its kind ("the corner of the yellow and the grass
+        floors"); the walls that pictures are on are no place of their own."""
+        return self.view_from([a for a in args if _is_np(a)
+                               and not (a.np.headcat == "PLACE" and a.np.head == "wall")],
+                              _LOCATIVE, "find")
+
+    def find_clause(self, c: _Clause):
+        """"find the hall with fish on the walls", "look for the grassy hall": walk to
+        where the description holds (or stay where it already does).  A phrase before
+        the verb ("at the corner, look for the lamp") says where to start; every phrase
+        of the clause itself describes the place looked for."""
+        v = self.find_view(c.frame.args)
+        if v is None:
+            self.drop(c.frame.words)
+            return c.steps, None
+        s = Step("find", {"until": v})
+        pre = self.view_from(c.pre_args, _PRE, "pre")
+        if pre is not None:
+            s.args["pre"] = pre
+        return c.steps + [s], None
+
+    def described_goal(self, c: _Clause):
+        """"it is at the corner of the yellow and the grass floors", "it's where the
+        grassy hall meets a hall with a lamp", "position 1 has a bench": where the goal
+        is, said instead of a route: a described find (searched for when nothing moves
+        after it), and the goal declared there.  Only the goal ("it" opening the
+        sentence, or a named position with what it has) is the subject: "you are at
+        ...", "there is ..." are checks, "the next intersection is 7" a travel.  None
+        when the clause is not such a description."""
+        f = c.frame
+        if c.verb not in (None, "reach") or f.you or c.turn_dirs:
+            return None
+        tokens = self.model.tokens
+        it_first = bool(tokens) and tokens[0].cat == "PRON" and tokens[0].word == "it"
+        position = f.decl or f.pos is not None
+        if not it_first and not (position and any(a.prep == "with" for a in c.all_args)):
+            return None
+        if position and self.place_ahead(c.args) is not None:
+            return None
+        v = self.find_view(c.all_args)
+        if v is None:
+            return None
+        steps = c.steps + [Step("find", {"until": v, "described": True})]
+        if position:
+            steps.append(Step("declare", {"goal": f.pos} if f.pos is not None else {}))
+        return steps, None
+
+    def fragment_goal(self, pending: list[Arg]) -> list[Step]:
+        """A sentence that is only a place ("at the intersection of the blue and the
+        rose floored halls."): the goal described."""
+        v = self.find_view(pending)
+        return [Step("find", {"until": v, "described": True})] if v is not None else []
 
     # -- turn ------------------------------------------------------------------------
     def turn_clause(self, c: _Clause):
@@ -953,7 +1030,7 @@ class _Builder:
 #: the step arguments that are not views: name -> fact class
 _VALUE_ARGS = {"direction": F.Direction, "count": F.Count, "goal": F.Goal}
 #: the step arguments that are flags (True): name -> fact class
-_FLAG_ARGS = {"winding": F.Winding}
+_FLAG_ARGS = {"winding": F.Winding, "described": F.Described}
 _POLARITY = {"sees": F.Sees, "unsees": F.Unsees}
 
 
