@@ -165,3 +165,98 @@ def test_rule_baseline_reads_sides_ordinals_and_a_final_landmark():
                                                           ("TRAVEL_UNTIL", "walk to the lamp")]
     # "end" three tokens before "left": go to the end, then turn onto the left
     assert spans("go to the end and turn left") == [("TAKE_LEFT", "turn left")]
+
+
+def test_exact_and_overlap_match():
+    from marco_asp.crf.measures import match_scores
+
+    ref = bio(8, [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 3, 8)])
+    pred = bio(8, [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 4, 8), ("FACE", 2, 3)])
+    s = match_scores([(ref, pred)])
+    assert s["exact"]["precision"] == pytest.approx(1 / 3) and s["exact"]["recall"] == 0.5
+    assert s["overlap"]["precision"] == pytest.approx(2 / 3) and s["overlap"]["recall"] == 1.0
+
+
+@pytest.mark.parametrize("text, action, end", [
+    ("walk past the lamp", "TRAVEL_UNTIL", MZ),            # just past L (2,0): Z
+    ("walk forward two alleys", "TRAVEL_UNTIL", MZ),       # side halls at B and Z
+    ("walk to the second intersection", "TRAVEL_UNTIL", MZ),
+    ("walk forward two blocks to the lamp", "TRAVEL_COUNT", (2, 0)),
+    ("walk to the end of the hall", "TRAVEL_END", (5, 0)),
+])
+def test_label_arguments_come_from_the_chunk(text, action, end):
+    toks = sentence_tokens(text)
+    labels = bio(len(toks), [(action, 0, len(toks))])
+    facts = TaggedText([TaggedSentence(1, "", toks, [(labels, 0)])]).facts()
+    plan = Planner(comb()).solve(facts, Pose(MA, 90))
+    assert plan.final == Pose(end, 90)
+
+
+_MAP_XML = """<map name="Tiny" xplus="90" xminus="270" yminus="0" yplus="180">
+  <node x="0" y="0" item="" /> <node x="1" y="0" item="lamp" /> <node x="2" y="0" item="" />
+  <node x="1" y="1" item="" />
+  <edge node1="0,0" node2="1,0" wall="" floor="blue" />
+  <edge node1="1,0" node2="2,0" wall="" floor="blue" />
+  <edge node1="1,0" node2="1,1" wall="" floor="wood" />
+</map>
+"""
+#  (0,0) --blue-- (1,0) lamp --blue-- (2,0)
+#                   | wood
+#                 (1,1)
+_SENTENCES = [("walk forward one block", "[(0, 0, 90), (1, 0, 90)]"),
+              ("turn right", "[(1, 0, 90), (1, 0, 180)]"),
+              ("go to the lamp and turn right", "[(0, 0, 90), (1, 0, 90), (1, 0, 180)]"),
+              ("walk forward two blocks", "[(0, 0, 90), (1, 0, 90), (2, 0, 90)]"),
+              ("turn left", "[(1, 1, 0), (1, 1, 270)]")]
+
+
+def test_train_crf_command_on_invented_sentences(tmp_path):
+    (tmp_path / "maps").mkdir()
+    (tmp_path / "maps" / "map-tiny.xml").write_text(_MAP_XML)
+    body = "".join(f'<example id="1-{i}" map="Tiny"><instruction filename="Cleaned-ABC_Tiny0_1_2_Dirs_1.txt">'
+                   f"{text}</instruction><path>{path}</path></example>\n"
+                   for i, (text, path) in enumerate(_SENTENCES, 1))
+    corpus = tmp_path / "SingleSentence.tiny.xml"
+    corpus.write_text(f"<examples>\n{body}</examples>\n")
+    out = tmp_path / "tiny.crfsuite"
+    run = subprocess.run([sys.executable, "-m", "marco_asp.cli", "train-crf", str(corpus),
+                          "-o", str(out)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert "trained on 5 sentences" in run.stdout and out.is_file()
+    toks = sentence_tokens("turn right")
+    assert chunks(CrfModel.load(out).tag(toks))[0].action == "TURN_RIGHT"
+    missing = subprocess.run([sys.executable, "-m", "marco_asp.cli", "train-crf", str(corpus),
+                              "-o", str(tmp_path / "no" / "m.crfsuite")], capture_output=True, text=True)
+    assert missing.returncode == 2 and "does not exist" in missing.stderr
+
+
+def test_compare_table_shows_every_front_end_and_what_inference_adds():
+    from marco_asp.crf.compare import format_text
+
+    m = {"exact": {"f1": 0.5}, "overlap": {"f1": 0.75}}
+    row = {"test_map": "l", "annotated": 1, "sentences": 2, "follow_through": 0.5,
+           "single_full": 0.6, "single_n": 10, "single_inference_gain": 0.1,
+           "single_ablation_n": 10, "paragraph_full": 0.3, "paragraph_n": 5,
+           "paragraph_inference_gain": -0.2, "paragraph_ablation_n": 2}
+    result = {"consistency": {"grid": {"sentences": 2, "consistent": 1},
+                              "l": {"sentences": 2, "consistent": 1}},
+              "rows": [dict(row, front_end="grammar", trained_on=None),
+                       dict(row, front_end="crf", trained_on="grid", match=m, match_viterbi=m),
+                       dict(row, front_end="baseline", trained_on=None,
+                            match={"exact": None, "overlap": {"f1": 0.25}})]}
+    text = format_text(result)
+    assert "crf (trained on grid)" in text and "60.0% (10) +10.0" in text and "25.0%" in text
+    assert "30.0% (5) -20.0 [first 2]" in text
+    assert "grid 1/2, l 1/2" in text
+
+
+@pytest.mark.parametrize("variant, end", [("full", Pose(MB, 180)),            # implicit travel to B
+                                          ("explicit_only", Pose(MA, 180))])  # turns where it is
+def test_ablation_variants_apply_to_a_tagging_front_end(variant, end):
+    from marco_asp.followers.asp import AspFollower
+
+    follower = AspFollower(front_end="baseline", variant=variant, cache=False)
+    planner = follower.planner(comb())
+    assert any(f.name == "crf_decode.lp" for f in planner.files)
+    outcome = follower.follow_text(planner, "turn right", Pose(MA, 90))
+    assert outcome.error is None and outcome.final == end
