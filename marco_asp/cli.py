@@ -40,6 +40,7 @@ COMMANDS = {
     "render": "render",
     "import-map": "import_map",
     "train-crf": "train_crf",
+    "compare-front-ends": "compare_front_ends",
 }
 
 

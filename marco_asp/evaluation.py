@@ -14,12 +14,15 @@ Protocol (``../shared/corpus/README.md``):
      "summary":     [{"task", "map", "n", "success"}, ...],        map "grid" | "l" | "all"
      "by_director": [{"task", "map", "director", "n", "success"}, ...],
      "by_rating":   [{"task", "map", "bin", "n", "success", "human_success"}, ...],
-     "timing": {"wall_s", "single": {"median_ms", "p95_ms", "n"}, "paragraph": {...}},
+     "timing": {"wall_s", "single": {"median_ms", "p95_ms", "n",
+                                     "stages": {STAGE: {"total_s", "median_ms", "p95_ms"}}},
+                "paragraph": {...}},          STAGE: parse, ground, solve, replay
      "items": [{"id", "task", "map", "director", "file", "text", "rating",
                 "human_success", "start": [x, y, h|-1], "target": [x, y] | [x, y, h],
                 "success": mean over runs, "gold_path": [[x, y, h], ...],
                 "runs": [{"start", "final", "success", "declared", "error",
-                          "actions", "details", "ms"}, ...]}, ...]}
+                          "error_kind" (followers.ERROR_KINDS), "actions", "details",
+                          "ms"}, ...]}, ...]}
 
 :func:`summary_rows` recomputes the three tables from any subset of ``items`` (the
 ablation study uses that); :func:`format_tables` and :func:`format_markdown` print them.
@@ -166,7 +169,7 @@ def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict
             raise TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     except Exception as exc:  # one broken run must not end the evaluation
         # a crash is a failure even where the start happens to be the target
-        outcome, crashed = Outcome(final=start, error=_one_line(exc)), True
+        outcome, crashed = Outcome(final=start, error=_one_line(exc), error_kind="crash"), True
     ms = (time.perf_counter() - t0) * 1000.0
     return index, {
         "start": _pose_list(start),
@@ -174,6 +177,7 @@ def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict
         "success": not crashed and is_success(ins, start, outcome.final),
         "declared": bool(outcome.declared),
         "error": outcome.error,
+        "error_kind": (outcome.error_kind or "crash") if outcome.error else None,
         "actions": list(outcome.actions),
         "details": dict(outcome.details),
         "ms": round(ms, 3),
@@ -354,10 +358,31 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         if ms:
             report["timing"][task] = {"median_ms": round(statistics.median(ms), 3),
                                       "p95_ms": round(_percentile(ms, 95), 3), "n": len(ms)}
+            stages = stage_times([r for it in items if it["task"] == task for r in it["runs"]])
+            if stages:
+                report["timing"][task]["stages"] = stages
     if cluster_record:
         report["cluster"] = cluster_record
     report["items"] = items
     return report
+
+
+#: the stages of a run whose times a follower reports in its details (``STAGE_ms``)
+STAGES = ("parse", "ground", "solve", "replay")
+
+
+def stage_times(runs: list[dict]) -> dict:
+    """Per stage: the total over the runs (seconds) and the median and 95th percentile
+    per run (ms), from the runs' ``details`` (followers that report them)."""
+    out = {}
+    for stage in STAGES:
+        values = [r["details"][f"{stage}_ms"] for r in runs
+                  if isinstance((r.get("details") or {}).get(f"{stage}_ms"), (int, float))]
+        if values:
+            out[stage] = {"total_s": round(sum(values) / 1000, 3),
+                          "median_ms": round(statistics.median(values), 3),
+                          "p95_ms": round(_percentile(values, 95), 3)}
+    return out
 
 
 def check_followers(paths, maps_dir, follower: str, option_sets, limit: int | None = None) -> None:

@@ -67,5 +67,5 @@ def test_the_next_place_named_as_a_position_is_still_a_travel():
 
 
 def test_described_flag_becomes_a_unary_fact():
-    facts = parse_text("it is at the lamp").facts()
+    facts = parse_text("it is at the lamp").facts_text()
     assert "step(s(1,1,1),find)." in facts and "described(s(1,1,1))." in facts

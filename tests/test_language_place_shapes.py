@@ -53,7 +53,7 @@ def test_going_down_the_longer_end_starts_facing_it(on_branch):
 
 
 def test_a_short_alley_to_the_right_is_the_branch(on_branch):
-    facts = parse_text("to your right is a short alley").facts()
+    facts = parse_text("to your right is a short alley").facts_text()
     assert "sees(v(1,1,1),short,right)." in facts
     at_m = on_branch.solve(facts, Pose(BM, 90))        # the branch is on the right
     assert at_m.steps[0].unmet == []
@@ -103,11 +103,11 @@ def test_position_in_the_middle_of_the_hall(on_branch):
 def test_until_you_get_between_the_lamp_and_the_chair(on_branch):
     text = "go forward until you get between the lamp and the chair"
     assert follow(on_branch, text, Pose(BZ, 270)).final == Pose(BN, 270)  # X holds the chair
-    facts = parse_text("position 4 is between the lamp and the chair").facts()
+    facts = parse_text("position 4 is between the lamp and the chair").facts_text()
     assert "sees(v(1,1,1),between(obj(lamp),obj(chair)),here)." in facts
     assert on_branch.solve(facts, Pose(BN, 0)).final == Pose(BN, 0)
     # one object named twice is no "between": nothing is modelled as one
-    assert "between" not in parse_text("position 4 is between the lamp").facts()
+    assert "between" not in parse_text("position 4 is between the lamp").facts_text()
 
 
 def test_an_intersection_with_a_dead_end_has_a_dead_end_branch(on_branch):

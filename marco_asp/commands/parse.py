@@ -31,7 +31,7 @@ def parse_record(result) -> dict:
             "dropped": list(sm.dropped),
             "unknown": list(sm.unknown),
         } for sm in result.sentences],
-        "facts": result.facts(),
+        "facts": result.facts_text(),
         "warnings": list(result.warnings),
     }
 
@@ -54,7 +54,7 @@ def run(args) -> int:
     for w in result.warnings:
         print(f"warning: {w}", file=sys.stderr)
     if args.facts_only:
-        print(result.facts(), end="", file=out)
+        print(result.facts_text(), end="", file=out)
     else:
         for sm in result.sentences:
             print(f"sentence {sm.index}: {sm.text}", file=out)
@@ -71,7 +71,7 @@ def run(args) -> int:
             if sm.dropped:
                 print("  dropped: " + "; ".join(sm.dropped), file=out)
         print("facts:", file=out)
-        print(result.facts(), end="", file=out)
+        print(result.facts_text(), end="", file=out)
     if args.json:
         write_json_output(args.json, {"version": __version__, "text": text,
                                       **parse_record(result), "exit_status": 0 if steps else 1})

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+from .. import facts as F
+from ..facts import Between, Floor, Obj, Pic, Thing, What
 from .frames import Arg, ClauseFrame, DirPhrase, Phrase, build_frames
 from .lexicon import tag
 from .text import split_sentences, tokenize
@@ -25,10 +27,10 @@ _LOCATIVE = {None, "at", "on", "when", "with", "between", "near", "to"}
 #: noun phrases that "it" / "there" can refer back to
 _REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}
 #: "your back against the T / the dead end / the end of the hall": what that puts behind
-_BACK_TO_PLACE = {"tee": (("sees", "wall", "back"), ("sees", "path", "left"), ("sees", "path", "right")),
-                  "deadend": (("sees", "wall", "back"), ("sees", "path", "front")),
-                  "end": (("sees", "wall", "back"),),
-                  "wall": (("sees", "wall", "back"),)}
+_BACK_TO_PLACE = {"tee": (("sees", Thing("wall"), "back"), ("sees", Thing("path"), "left"), ("sees", Thing("path"), "right")),
+                  "deadend": (("sees", Thing("wall"), "back"), ("sees", Thing("path"), "front")),
+                  "end": (("sees", Thing("wall"), "back"),),
+                  "wall": (("sees", Thing("wall"), "back"),)}
 _STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
                    "tee": "tee", "end": "end", "middle": "middle"}
 #: where a hall's length ("the longer end", "a short alley") is judged, by role: the way
@@ -38,15 +40,23 @@ _SIZE_WHERE = {"back": "back", "until": "side", "pre": "side", "verify": "any", 
 
 @dataclass(frozen=True)
 class View:
-    """A conjunction of (polarity, what, where) atoms: ("sees", "floor(brick)", "right")."""
+    """A conjunction of (polarity, what, where) atoms: ("sees", Floor("brick"), "right");
+    polarity is "sees" or "unsees", what a :class:`marco_asp.facts.What`, where one of
+    :data:`marco_asp.facts.WHERES`."""
 
     atoms: tuple
+
+    def __post_init__(self):
+        for atom in self.atoms:
+            if not isinstance(atom[1], What):
+                raise TypeError(f"a view's What is a marco_asp.facts.What (Thing, Obj, Floor, ...),"
+                                f" not {atom[1]!r}")
 
     def describe(self) -> str:
         parts = []
         for pol, what, where in self.atoms:
-            w = what if what.startswith("between(") else \
-                what.replace("obj(", "").replace("floor(", "floor ").replace("pic(", "picture ").rstrip(")")
+            w = {Obj: lambda: what.o, Floor: lambda: f"floor {what.f}", Pic: lambda: f"picture {what.w}",
+                 Thing: lambda: what.thing, Between: lambda: str(what)}[type(what)]()
             parts.append(("not " if pol == "unsees" else "") + f"{w} {'at ' if where in ('here',) else 'on ' if where in ('left', 'right', 'side', 'back') else ''}{where}")
         return "[" + ", ".join(parts) + "]"
 
@@ -143,16 +153,16 @@ def view_of(np: Phrase | None, role: str) -> View | None:
                      "far": "front"}.get(role, "here")
             if p.where == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
-            atoms.append(("sees", f"obj({o})", where))
+            atoms.append(("sees", Obj(o), where))
         if p.objs:
             continue
         if p.size and role != "path":
             # "face the longer end of the hall", "a short alley to your right"; a travel
             # takes the way it goes as a start condition (see travel())
-            atoms.append(("sees", p.size, _where(p, _SIZE_WHERE.get(role, "front"))))
+            atoms.append(("sees", Thing(p.size), _where(p, _SIZE_WHERE.get(role, "front"))))
         if headcat == "PATH" and "deadend" in p.kinds:
             # "a dead end branch to the left": the side hall ends in a dead end
-            atoms.append(("sees", "deadend", _where(p, "front" if role in ("path", "face", "post") else "side")))
+            atoms.append(("sees", Thing("deadend"), _where(p, "front" if role in ("path", "face", "post") else "side")))
         if role == "path" and headcat not in ("PATH", "FLOORN", "FLOOR", "PIC", "PICN"):
             continue  # only a corridor's floor or pictures describe a path to follow
         if role in ("toward", "away", "far") and headcat == "PLACE":
@@ -166,12 +176,12 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             side = p.where if p.where in ("left", "right", "back", "side") else \
                 "side" if p is not np and np.headcat == "PLACE" and np.head in _STRUCT_AT_HERE \
                 and p.head != np.head else "here"
-            atoms.append(("sees", _STRUCT_AT_HERE[head], side))
+            atoms.append(("sees", Thing(_STRUCT_AT_HERE[head]), side))
         elif headcat == "PLACE" and head == "wall":
             default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
-            atoms.append(("sees", "wall", _where(p, default)))
+            atoms.append(("sees", Thing("wall"), _where(p, default)))
             for extra in p.also:
-                atoms.append(("sees", "wall", extra))
+                atoms.append(("sees", Thing("wall"), extra))
         floor_default = {"path": "front", "face": "front", "post": "front", "until": "side",
                          "pre": "side", "past": "side", "toward": "ahead", "away": "ahead",
                          "verify": "any", "see": "any", "back": "back", "far": "ahead"}.get(role, "any")
@@ -184,14 +194,14 @@ def view_of(np: Phrase | None, role: str) -> View | None:
         if looked_down:
             floor_default = "front"
         for fl in p.floors:
-            atoms.append(("sees", f"floor({fl})", _where(p, floor_default)))
+            atoms.append(("sees", Floor(fl), _where(p, floor_default)))
         pic_default = "front" if role in ("path", "face", "post") or looked_down \
             else "any" if role == "find" else "ahead"
         for pic in p.pics:
-            atoms.append(("sees", f"pic({pic})", _where(p, pic_default)))
+            atoms.append(("sees", Pic(pic), _where(p, pic_default)))
         if headcat == "PATH" and not p.floors and not p.pics and p is np and role in ("until", "pre", "verify", "see") \
                 and (p.ord or p.num or p.where in ("left", "right", "side")):
-            atoms.append(("sees", "path", _where(p, "side")))
+            atoms.append(("sees", Thing("path"), _where(p, "side")))
     return _view(atoms)
 
 
@@ -204,12 +214,12 @@ def between_view(np: Phrase) -> View | None:
     terms = []
     for p in [np] + [w for w in np.attached if w.kind == "np"]:
         if p.objs:
-            terms.append(f"obj({p.objs[0]})")
+            terms.append(Obj(p.objs[0]))
         elif p.headcat == "PLACE" and p.head in _STRUCT_AT_HERE:
-            terms += [_STRUCT_AT_HERE[p.head]] * (2 if p.num == 2 else 1)
+            terms += [Thing(_STRUCT_AT_HERE[p.head])] * (2 if p.num == 2 else 1)
     if len(terms) < 2:
         return None
-    return View((("sees", f"between({terms[0]},{terms[1]})", "here"),))
+    return View((("sees", Between(terms[0], terms[1]), "here"),))
 
 
 def arg_view(a: Arg, role: str) -> View | None:
@@ -388,7 +398,7 @@ class _Builder:
         floors = [fl for a in args if a.prep in ("onto", "into", "on") and _is_np(a)
                   for p in [a.np] + a.np.attached if p.kind == "np" for fl in p.floors]
         side = turn_dirs[0].dir
-        return _view(pre.atoms + tuple(("sees", f"floor({fl})", side) for fl in floors))
+        return _view(pre.atoms + tuple(("sees", Floor(fl), side) for fl in floors))
 
     @staticmethod
     def names_described_hall(np: Phrase, ref: Phrase) -> bool:
@@ -457,7 +467,7 @@ class _Builder:
         """"with your back to the wall / the easel / the T": a turn until that is behind."""
         v = view_of(np, "back")
         if np.kind == "np" and np.objs:
-            steps.append(Step("turn", {"away": View(tuple(("sees", f"obj({o})", "ahead") for o in np.objs))}))
+            steps.append(Step("turn", {"away": View(tuple(("sees", Obj(o), "ahead") for o in np.objs))}))
         elif v is not None:
             steps.append(Step("turn", {"until": v}))
         elif np.kind == "np" and np.headcat == "PLACE" and np.head in _BACK_TO_PLACE:
@@ -628,8 +638,8 @@ class _Builder:
                 a.prep == "away" and _is_np(a) and a.np.headcat == "PLACE"
                 and a.np.head in _BACK_TO_PLACE and not a.np.size for a in args):
             # "face away from the dead end": the way out, the end's wall behind
-            target = View((("sees", "path", "front"), ("sees", "wall", "back")))
-            away = None if not any(at[1].startswith(("obj(", "floor(")) for at in away.atoms) else away
+            target = View((("sees", Thing("path"), "front"), ("sees", Thing("wall"), "back")))
+            away = None if not any(isinstance(at[1], (Obj, Floor)) for at in away.atoms) else away
         if target is None and away is None:
             self.drop(f.words)
             return steps, None
@@ -637,7 +647,8 @@ class _Builder:
         if away is not None:
             s.args["away"] = away
         if c.turn_dirs:
-            s.args = {"direction": c.turn_dirs[0].dir, "post": target}
+            # "face left to the wall": a turn by direction, the view a check after it
+            s.args = {"direction": c.turn_dirs[0].dir} | ({"post": target} if target is not None else {})
         if c.pre is not None:
             s.args["pre"] = c.pre
         steps.append(s)
@@ -692,7 +703,7 @@ class _Builder:
         d = c.turn_dirs[0]
         n = d.ord or d.num
         if n and n > 0:
-            steps.append(Step("travel", {"count": n, "until": View((("sees", "path", d.dir),))}))
+            steps.append(Step("travel", {"count": n, "until": View((("sees", Thing("path"), d.dir),))}))
             if pre is not None:
                 steps[-1].args["pre"] = pre
                 pre = None
@@ -794,10 +805,10 @@ class _Builder:
                 if v is not None:
                     atoms.extend(v.atoms)
                 elif np.headcat == "PLACE" and np.head in _BACK_TO_PLACE:
-                    atoms.append(("sees", "wall", "back"))
+                    atoms.append(("sees", Thing("wall"), "back"))
             for w in [np] + np.attached:
                 if w.kind == "np" and w.where == "back" and not w.neg:
-                    atoms.extend(("sees", f"obj({o})", "ahead") for o in w.objs)
+                    atoms.extend(("sees", Obj(o), "ahead") for o in w.objs)
         return _view(atoms)
 
     @staticmethod
@@ -909,7 +920,7 @@ class _Builder:
         # where the travel ends
         options = [a.np.dir for a in args if a.prep in ("until", "when") and a.np.kind == "dirp"
                    and a.np.dir in ("left", "right")]
-        until_atoms += [("sees", "path", d) for d in options]
+        until_atoms += [("sees", Thing("path"), d) for d in options]
         for a in args:
             np, prep = a.np, a.prep
             if np.kind != "np":
@@ -922,7 +933,7 @@ class _Builder:
                     self.drop(f"{prep} {np.words}")
                 continue
             if options and prep == "toward" and np.headcat == "PLACE" and np.head in _STRUCT_AT_HERE:
-                until_atoms.append(("sees", _STRUCT_AT_HERE[np.head], "front"))
+                until_atoms.append(("sees", Thing(_STRUCT_AT_HERE[np.head]), "front"))
                 continue
             if np.headcat == "UNIT" and prep in (None, "for", "along"):
                 distance = _count_of(np) or 1
@@ -930,7 +941,7 @@ class _Builder:
             if prep is None and np.headcat == "PATH" and (np.num or np.ord) and not np.floors:
                 # "move two alleys": the N-th side path
                 count = _count_of(np)
-                until_atoms.append(("sees", "path", _where(np, "side")))
+                until_atoms.append(("sees", Thing("path"), _where(np, "side")))
                 continue
             if prep in _UNTIL and np.headcat == "PLACE" and np.head == "end" and not np.floors \
                     and not np.objs and np.attached \
@@ -940,14 +951,14 @@ class _Builder:
                 v = view_of(hall, "path")
                 if v is not None and "path" not in s.args:
                     s.args["path"] = v
-                until_atoms.append(("sees", "end", "here"))
+                until_atoms.append(("sees", Thing("end"), "here"))
                 continue
             if prep in _UNTIL or (prep is None and f.verb == "reach"):
                 if np.headcat == "PATH" and not np.floors and not np.pics and not np.attached \
                         and not np.ord and np.where is None:
                     if prep in ("into", "onto"):
                         continue
-                    until_atoms.append(("sees", "end", "here"))  # "to the end of the hall" / "to the hall's end"
+                    until_atoms.append(("sees", Thing("end"), "here"))  # "to the end of the hall" / "to the hall's end"
                     continue
                 role = "path" if prep in ("onto", "into") and np.headcat in ("PATH", "FLOORN", "FLOOR") else "until"
                 v = view_of(np, role)
@@ -968,7 +979,7 @@ class _Builder:
                 if np.size and prep != "from":
                     # "go down the longer end of the hall": the travel starts facing that way
                     toward = s.args.get("toward")
-                    s.args["toward"] = _view((toward.atoms if toward else ()) + (("sees", np.size, "front"),))
+                    s.args["toward"] = _view((toward.atoms if toward else ()) + (("sees", Thing(np.size), "front"),))
                 if v is not None and prep != "from":
                     s.args["path"] = v
                 elif v is None and np.headcat not in ("PATH",) and not np.size:
@@ -1000,7 +1011,7 @@ class _Builder:
             else:
                 self.drop(f"{prep} {np.words}")
         if f.end and not until_atoms:
-            until_atoms.append(("sees", "end", "here"))
+            until_atoms.append(("sees", Thing("end"), "here"))
         view = _view(until_atoms)
         s.toward_goal = bool(toward_goal) and len(toward_goal) == len(until_atoms)
         if distance and not count:
@@ -1016,33 +1027,59 @@ class _Builder:
 
 # -- the whole text ----------------------------------------------------------------------
 
+#: the step arguments that are not views: name -> fact class
+_VALUE_ARGS = {"direction": F.Direction, "count": F.Count, "goal": F.Goal}
+#: the step arguments that are flags (True): name -> fact class
+_FLAG_ARGS = {"winding": F.Winding, "described": F.Described}
+_POLARITY = {"sees": F.Sees, "unsees": F.Unsees}
+
+
 class ParseResult:
+    """What the front end makes of a text: the sentence models, the warnings, and the
+    instruction facts (``docs/facts.md``) as typed facts of :mod:`marco_asp.facts`.
+
+    Another front end can build one from its own ``SentenceModel``/``Reading``/``Step``/
+    ``View`` objects; :meth:`marco_asp.planner.Planner.solve` takes it as it is."""
+
     def __init__(self, sentences: list[SentenceModel], warnings: list[str]):
         self.sentences = sentences
         self.warnings = warnings
+        self._lines: list[list[F.Term]] | None = None
 
-    def facts(self) -> str:
-        lines = []
-        for sm in self.sentences:
-            S = sm.index
-            lines.append(f"sentence({S}).")
-            for r, reading in enumerate(sm.readings, 1):
-                lines.append(f"reading({S},{r},{reading.cost}).")
-                j = 0
-                for i, step in enumerate(reading.steps, 1):
-                    K = f"s({S},{r},{i})"
-                    lines.append(f"step({K},{step.kind}).")
-                    for key, value in step.args.items():
-                        if isinstance(value, View):
-                            j += 1
-                            V = f"v({S},{r},{j})"
-                            lines.append(f"{key}({K},{V}). view({V}).")
-                            for pol, what, where in value.atoms:
-                                lines.append(f"{pol}({V},{what},{where}).")
-                        elif value is True:
-                            lines.append(f"{key}({K}).")       # a flag: described(K), winding(K)
-                        else:
-                            lines.append(f"{key}({K},{value}).")
+    def fact_lines(self) -> list[list[F.Term]]:
+        """The facts grouped as ``facts_text`` prints them (a view argument with its
+        ``view`` fact on one line)."""
+        if self._lines is None:
+            self._lines = []
+            for sm in self.sentences:
+                S = sm.index
+                self._lines.append([F.Sentence(S)])
+                for r, reading in enumerate(sm.readings, 1):
+                    self._lines.append([F.Reading(S, r, reading.cost)])
+                    j = 0
+                    for i, step in enumerate(reading.steps, 1):
+                        K = F.StepId(S, r, i)
+                        self._lines.append([F.Step(K, step.kind)])
+                        for key, value in step.args.items():
+                            if isinstance(value, View):
+                                j += 1
+                                V = F.ViewId(S, r, j)
+                                self._lines.append([F.VIEW_ARGS[key](K, V), F.View(V)])
+                                self._lines += [[_POLARITY[pol](V, what, where)]
+                                                for pol, what, where in value.atoms]
+                            elif value is True:
+                                self._lines.append([_FLAG_ARGS[key](K)])   # winding(K)
+                            else:
+                                self._lines.append([_VALUE_ARGS[key](K, value)])
+        return self._lines
+
+    def facts(self) -> list[F.Term]:
+        """The instruction facts, in order."""
+        return [fact for line in self.fact_lines() for fact in line]
+
+    def facts_text(self) -> str:
+        """The instruction facts as ASP text (for people: ``--facts``, ``parse``)."""
+        lines = [" ".join(f"{fact}." for fact in line) for line in self.fact_lines()]
         return "\n".join(lines) + ("\n" if lines else "")
 
 

@@ -1,0 +1,73 @@
+"""``marco-asp compare-front-ends``: the grammar, the CRF and the rule baseline in one table."""
+
+from __future__ import annotations
+
+HELP = ("train the CRF on one development map, test on the other (both ways), and table it"
+        " against the rule grammar and the rule baseline")
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("corpus", metavar="CORPUS", help="the corpus folder (with sail/)")
+    parser.add_argument("--jobs", type=int, default=None, metavar="N",
+                        help="parallel worker processes (default: number of cores)")
+    parser.add_argument("--limit", type=int, default=None, metavar="N",
+                        help="only the first N instructions of each file (quick runs)")
+    parser.add_argument("--paragraph-limit", type=int, default=None, metavar="N",
+                        dest="paragraph_limit",
+                        help="only the first N paragraphs of each map (for every front end)")
+    parser.add_argument("--ablation-limit", default=None, metavar="N[,M]", dest="ablation_limit",
+                        help="the explicit-only runs take only the first N single sentences"
+                             " (and M paragraphs, default N) of each file; inference's gain"
+                             " is measured on those items")
+    parser.add_argument("--reuse-only", action="store_true", dest="reuse_only",
+                        help="table only what --store already holds; run nothing new")
+    parser.add_argument("--store", metavar="DIR",
+                        help="keep the models, the consistent-label sets and every evaluation"
+                             " report in DIR, and reuse what is already there (a report when"
+                             " its options match; delete DIR after changing the code)")
+    parser.add_argument("--without-ablation", action="store_true", dest="without_ablation",
+                        help="full rules only: leave out the explicit-only runs (the"
+                             " '+inference' figures)")
+    parser.add_argument("--json", metavar="PATH", help="write the table's figures as JSON")
+    parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
+
+
+def run(args) -> int:
+    import json
+    import sys
+    from pathlib import Path
+
+    from ..atomic import write_text
+    from ..crf.compare import compare, format_markdown, format_text
+    from ..errors import MarcoError
+
+    if args.jobs is not None and args.jobs < 1:
+        raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
+    for out in (args.json, args.markdown):
+        if out and not Path(out).resolve().parent.is_dir():
+            raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
+
+    def progress(msg: str) -> None:
+        print(f"compare-front-ends: {msg}", file=sys.stderr, flush=True)
+
+    variants = ("full",) if args.without_ablation else ("full", "explicit_only")
+    ablation = None
+    if args.ablation_limit:
+        try:
+            parts = [int(x) for x in args.ablation_limit.split(",")]
+        except ValueError:
+            raise MarcoError(f"--ablation-limit {args.ablation_limit}: want N or N,M") from None
+        if len(parts) > 2 or min(parts) < 0:
+            raise MarcoError(f"--ablation-limit {args.ablation_limit}: want N or N,M (>= 0)")
+        ablation = {"single": parts[0], "paragraph": parts[-1]}
+    if args.reuse_only and not args.store:
+        raise MarcoError("--reuse-only needs --store DIR")
+    result = compare(args.corpus, jobs=args.jobs, limit=args.limit, store=args.store,
+                     progress=progress, variants=variants, paragraph_limit=args.paragraph_limit,
+                     ablation_limit=ablation, reuse_only=args.reuse_only)
+    print(format_text(result), end="")
+    if args.json:
+        write_text(args.json, json.dumps(result, indent=1) + "\n")
+    if args.markdown:
+        write_text(args.markdown, format_markdown(result))
+    return 0
