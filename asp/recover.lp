@@ -7,7 +7,7 @@ Models:  a travel whose until-view or count cannot be met stops elsewhere
          or a find (asp/find_goal.lp) when that module is off, is skipped.  Both
          are costly, so they are chosen only when nothing better exists.  Without
          this module an impossible step yields "no plan".
-Reads:   step/2, pose/2, mid/3, fin/6, theading/3, ahead/4, pk/3.
+Reads:   step/2, mid/3, fin/6, theading/3, ahead/4, pk/3.
 Defines: main(K,P,H,Q,T,relaxed), main(K,P,H,P,H,skip), penalty(K,relaxed,6|7),
          penalty(K,skip,10).
 *%

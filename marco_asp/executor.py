@@ -12,20 +12,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from . import facts as F
 from .errors import IllegalMove
-from .maps import Map
-from .planner import Plan, StepPlan, fact_symbols
+from .maps import HEADING_OF, TURNS, Map
+from .planner import Plan, StepPlan
 from .simulator import Pose, Simulator
 
-#: heading change (degrees clockwise) -> simple turns, per the step's stated direction
-_TURNS = {0: [], 90: ["right"], 180: ["right", "right"], 270: ["left"]}
-
-
 def turns(frm: int, to: int, direction: str | None = None) -> list[str]:
+    """The simple turns from heading ``frm`` to ``to``; turning around goes the way the
+    step says (``left``: two left turns)."""
     diff = (to - frm) % 360
     if diff == 180 and direction == "left":
         return ["left", "left"]
-    return list(_TURNS[diff])
+    return list(TURNS[diff])
 
 
 def route(m: Map, a: Pose, b: Pose) -> list[str]:
@@ -67,7 +66,7 @@ def moves(a: Pose, b: Pose, direction: str | None = None, m: Map | None = None) 
     dx, dy = b.place[0] - a.place[0], b.place[1] - a.place[1]
     if dx and dy:
         raise IllegalMove(f"plan moves diagonally from {a} to {b}")
-    travel = {(0, -1): 0, (1, 0): 90, (0, 1): 180, (-1, 0): 270}[(dx // abs(dx or 1), dy // abs(dy or 1))]
+    travel = HEADING_OF[(dx // abs(dx or 1), dy // abs(dy or 1))]
     return turns(a.heading, travel) + ["forward"] * (abs(dx) + abs(dy)) + turns(travel, b.heading)
 
 
@@ -77,51 +76,48 @@ class Execution:
     actions: list[dict] = field(default_factory=list)
     declared: bool = False
     error: str | None = None
+    #: "illegal" (a move the simulator refused) or "mismatch" (a Verify judged otherwise)
+    error_kind: str | None = None
     #: per Verify step: {"step", "pose", "holds"} as judged from the simulator's view
     verified: list[dict] = field(default_factory=list)
 
 
-def _expectations(facts: str) -> dict[str, list[str]]:
-    """step term -> the view terms it expects (from ``expect(K,V)`` facts)."""
-    out: dict[str, list[str]] = {}
-    for sym in fact_symbols(facts):
-        if sym.name == "expect" and len(sym.arguments) == 2:
-            out.setdefault(str(sym.arguments[0]), []).append(str(sym.arguments[1]))
-    return out
-
-
-def check_verifies(m: Map, plan: Plan, facts: str, modules=None) -> list[dict]:
+def check_verifies(m: Map, plan: Plan, facts, modules=None) -> list[dict]:
     """Judge each Verify step of the plan with the simulator's perception (checker.py),
-    by the view semantics among the planner's ``modules``."""
+    by the view semantics among the planner's ``modules``; ``facts`` are the
+    instruction facts (typed, symbols, a ParseResult or text)."""
     from .checker import views_holding
 
-    expected = _expectations(facts)
-    view_facts = "\n".join(f"{s}." for s in fact_symbols(facts)
-                           if s.name in ("view", "sees", "unsees"))
+    facts = F.as_facts(facts)
+    expected: dict[F.StepId, list[F.ViewId]] = {}
+    for fact in facts:
+        if isinstance(fact, F.Expect):
+            expected.setdefault(fact.k, []).append(fact.v)
+    view_facts = [f for f in facts if isinstance(f, (F.View, F.Sees, F.Unsees))]
     results = []
     for st in plan.steps:
-        if st.kind != "verify" or st.term not in expected:
+        if st.kind != "verify" or st.step not in expected:
             continue
         held = views_holding(m, st.end, view_facts, modules)
         results.append({"step": st.term, "pose": str(st.end),
-                        "holds": all(v in held for v in expected[st.term])})
+                        "holds": all(v in held for v in expected[st.step])})
     return results
 
 
-def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None,
-            modules=None) -> Execution:
+def execute(m: Map, plan: Plan, start: Pose, facts=None, modules=None) -> Execution:
     """Replay ``plan`` from ``start``; with the instruction ``facts``, also check each
     Verify against the simulator's view and against what the planner believed."""
     sim = Simulator(m, start)
     out = Execution(final=start)
 
     def run(actions, step: StepPlan, implicit: str | None):
+        term = step.term
         for act in actions:
             frm = sim.pose
             sim.do(act)
             out.actions.append({"action": act, "from": [frm.place[0], frm.place[1], frm.heading],
                                 "implicit": implicit, "sentence": step.sentence,
-                                "step": step.term})
+                                "step": term})
 
     try:
         for step in plan.steps:
@@ -141,7 +137,7 @@ def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None,
             if sim.pose != step.end:
                 raise IllegalMove(f"step {step.term} should end at {step.end}, ended at {sim.pose}")
     except IllegalMove as exc:
-        out.error = f"illegal plan: {exc}"
+        out.error, out.error_kind = f"illegal plan: {exc}", "illegal"
     out.final = sim.pose
     out.declared = sim.declared
     if facts is not None and out.error is None:
@@ -151,4 +147,5 @@ def execute(m: Map, plan: Plan, start: Pose, facts: str | None = None,
         if wrong:
             out.error = ("perception mismatch: planner and simulator disagree on "
                          f"verify {', '.join(wrong)}")
+            out.error_kind = "mismatch"
     return out

@@ -1,7 +1,12 @@
 """Solving: instruction facts + map facts + rule modules -> a plan, with clingo.
 
+Facts cross to clingo as symbols (:mod:`marco_asp.facts`), added through the backend;
+nothing is formatted as text and parsed again on the way.
+
+* Each rule file is parsed once per process (into clingo's AST, by content digest)
+  and its statements are handed to every new grounding.
 * The static modules (world, perception) are grounded once per map and rule content;
-  their atoms become plain facts for every later solve ("static facts grounded once").
+  their atoms become facts for every later solve ("static facts grounded once").
 * The start pose is an external atom, so one grounding of an instruction serves the
   four start headings of the evaluation protocol.
 * ``joint`` mode solves a whole paragraph at once, so later sentences can settle the
@@ -9,38 +14,45 @@
   each from where the previous one ended.
 * A time limit per solve keeps the best plan found so far; an unsatisfiable program or
   no model within the limit is a clear "no plan" with its reason, never a hang.
+
+Where the time of a solve goes is kept in :class:`Plan`: ``ground_ms`` (adding the
+facts and rules and grounding) and ``solve_ms`` (search and optimisation).
 """
 
 from __future__ import annotations
 
 import hashlib
+import sys
 import time
 from collections import OrderedDict
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import clingo
+from clingo import ast
 
+from . import facts as F
 from .bounded import interruptible
 from .errors import MarcoError
-from .maps import Map
-from .rules import STATIC_MODULES, content_hash, module_files, rule_text
+from .maps import HEADINGS, Map
+from .rules import STATIC_MODULES, check_syntax, module_files, rule_text
 from .simulator import Pose
-from .world_facts import map_facts, place_term
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
-# the default model-guided search (measured on the slowest corpus paragraphs)
-CLINGO_ARGS = ["--opt-mode=opt", "--opt-strategy=usc,oll", "-Wnone", "--models=0"]
+# the default model-guided search (measured on the slowest corpus paragraphs).  clingo's
+# warnings stay on (an atom no rule defines is a typo or a missing module; the planner
+# shows each once), except "operation undefined": cas_travel.lp's best_stop takes the
+# #min of a set the grounder cannot yet know to be non-empty, so a ground instance with
+# #sup exists that no model can make true, and clingo says so for every travel.
+CLINGO_ARGS = ["--opt-mode=opt", "--opt-strategy=usc,oll", "-Wno-operation-undefined",
+               "--models=0"]
 
 
 @dataclass
 class StepPlan:
     """What the plan does for one step (compound action specification)."""
 
-    term: str  # s(S,R,I)
-    sentence: int
-    reading: int
-    index: int
+    step: F.StepId
     kind: str
     direction: str | None
     begin: Pose
@@ -50,6 +62,23 @@ class StepPlan:
     skipped: bool = False
     relaxed: bool = False
     unmet: list[str] = field(default_factory=list)
+
+    @property
+    def sentence(self) -> int:
+        return self.step.s
+
+    @property
+    def reading(self) -> int:
+        return self.step.r
+
+    @property
+    def index(self) -> int:
+        return self.step.i
+
+    @property
+    def term(self) -> str:
+        """The step's term as written in the facts, ``s(S,R,I)`` (for reports)."""
+        return str(self.step)
 
 
 @dataclass
@@ -72,19 +101,27 @@ class Plan:
         return self.status != "no plan"
 
 
-def _pose(place_sym: clingo.Symbol, heading_sym: clingo.Symbol) -> Pose:
-    x, y = (a.number for a in place_sym.arguments)
-    return Pose((x, y), heading_sym.number)
+def _pose(place: F.Place, heading: int) -> Pose:
+    return Pose(place.xy, heading)
+
+
+#: clingo's warnings already shown in this process
+_SHOWN: set[str] = set()
 
 
 class _Messages:
-    """Collects clingo's messages so that a rule-file error becomes one clear line."""
+    """Collects clingo's messages so that a rule-file error becomes one clear line; a
+    warning (not an error) is shown on stderr, once per process."""
 
     def __init__(self):
         self.lines: list[str] = []
 
     def __call__(self, code, message):
-        self.lines.append(message.strip())
+        message = message.strip()
+        self.lines.append(message)
+        if "error" not in message and message not in _SHOWN:
+            _SHOWN.add(message)
+            print(f"marco-asp: clingo: {message}", file=sys.stderr, flush=True)
 
     def first_error(self) -> str:
         for line in self.lines:
@@ -93,90 +130,154 @@ class _Messages:
         return self.lines[0].splitlines()[0] if self.lines else "unknown clingo error"
 
 
-_STATIC_CACHE: dict[str, str] = {}
-_TEXT_CACHE: dict[Path, tuple[float, str]] = {}
+# -- rule files, parsed once --------------------------------------------------------------
+
+@dataclass(frozen=True)
+class RuleFile:
+    """A rule module parsed into clingo's AST: its path, content digest and statements."""
+
+    path: Path
+    digest: str
+    statements: tuple
 
 
-def _module_text(path: Path) -> str:
-    mtime = path.stat().st_mtime
-    hit = _TEXT_CACHE.get(path)
-    if hit and hit[0] == mtime:
+_PARSED: dict[tuple[str, str], RuleFile] = {}
+_BY_STAT: dict[str, tuple[tuple[int, int], RuleFile]] = {}
+
+
+def rule_file(path) -> RuleFile:
+    """The rule file at ``path``, parsed (once per process for each content; the file
+    is read again only when its size or modification time changes)."""
+    path = Path(path)
+    try:
+        st = path.stat()
+    except OSError as exc:
+        raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
+    stamp = (st.st_mtime_ns, st.st_size)
+    hit = _BY_STAT.get(str(path))
+    if hit is not None and hit[0] == stamp:
         return hit[1]
     text = rule_text(path)
-    _TEXT_CACHE[path] = (mtime, text)
-    return text
+    digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    key = (str(path), digest)
+    if key not in _PARSED:
+        msgs = _Messages()
+        statements: list = []
+        try:
+            # parsed from the file (not the text read above) so that clingo's messages
+            # name the file and its lines
+            ast.parse_files([str(path)], statements.append, logger=msgs, message_limit=20)
+        except RuntimeError:
+            check_syntax([path])   # the one-line "FILE: line N: ..." of a syntax error
+            raise MarcoError(f"{path}: {msgs.first_error()}") from None
+        _PARSED[key] = RuleFile(path, digest, tuple(statements))
+    _BY_STAT[str(path)] = (stamp, _PARSED[key])
+    return _PARSED[key]
 
 
-def _ground_program(parts: list[tuple[str, str]], clingo_args=()) -> clingo.Control:
-    """A Control with each (name, text) part added and the base program grounded."""
-    from .clingo_messages import culprit, explain
+def rules_digest(files) -> str:
+    """One digest of rule files' names and contents (for caching)."""
+    h = hashlib.sha256()
+    for rf in files:
+        h.update(rf.path.name.encode() + b"\0" + rf.digest.encode() + b"\n")
+    return h.hexdigest()
+
+
+_FACTS_AT = ast.Location(ast.Position("<facts>", 1, 1), ast.Position("<facts>", 1, 1))
+
+
+class Facts:
+    """Ground facts ready for a grounding: one statement that states them all (a pool
+    of their symbols, which the grounder unpools).  Measured on the Grid map's 2171
+    static atoms, a pool is added and grounded in about 3 ms, the same atoms through
+    the backend (two Python calls per atom) in about 25 ms, as program text in 75 ms."""
+
+    def __init__(self, symbols):
+        self.symbols = tuple(symbols)
+        self.statement = None if not self.symbols else ast.Rule(
+            _FACTS_AT, ast.Literal(_FACTS_AT, ast.Sign.NoSign, ast.SymbolicAtom(
+                ast.Pool(_FACTS_AT, [ast.SymbolicTerm(_FACTS_AT, sym) for sym in self.symbols]))), [])
+
+
+def external(sym: clingo.Symbol):
+    """The statement ``#external sym.`` (initially false)."""
+    return ast.External(_FACTS_AT, ast.SymbolicAtom(ast.SymbolicTerm(_FACTS_AT, sym)), [],
+                        ast.SymbolicTerm(_FACTS_AT, clingo.Function("false")))
+
+
+def ground_program(facts, rules, externals=(), clingo_args=()) -> clingo.Control:
+    """A Control (with the planner's options and ``clingo_args``) with ``facts``
+    (:class:`Facts`), ``externals`` (symbols, initially false) and the ``rules``
+    (RuleFiles, as parsed) added in this order, and the base program grounded."""
+    from .clingo_messages import explain
 
     msgs = _Messages()
     try:
         ctl = clingo.Control(CLINGO_ARGS + list(clingo_args), logger=msgs, message_limit=20)
     except RuntimeError as exc:
         raise MarcoError(f"--clingo-arg {' '.join(clingo_args)}: clingo refuses it: {exc}") from None
+    with ast.ProgramBuilder(ctl) as builder:
+        for part in facts:
+            if part.statement is not None:
+                builder.add(part.statement)
+        for sym in externals:
+            builder.add(external(sym))
+    for rf in rules:
+        try:
+            with ast.ProgramBuilder(ctl) as builder:
+                for stm in rf.statements:
+                    builder.add(stm)
+        except RuntimeError:
+            raise MarcoError(explain(msgs.lines, None)) from None
     try:
-        for name, text in parts:
-            try:
-                ctl.add("base", [], text)
-            except RuntimeError:
-                raise MarcoError(explain(msgs.lines, name)) from None
         ctl.ground([("base", [])])
     except RuntimeError:
-        raise MarcoError("grounding failed: "
-                         + explain(msgs.lines, culprit(parts, list(clingo_args)))) from None
+        raise MarcoError("grounding failed: " + explain(msgs.lines, None)) from None
     return ctl
 
 
-def static_facts(m: Map, files: list[Path], clingo_args=()) -> str:
-    """The atoms of the static modules over the map, as facts (cached)."""
-    facts = map_facts(m)
-    key = hashlib.sha256("\0".join([facts, content_hash(files), *clingo_args]).encode()).hexdigest()
+# -- the map, once -------------------------------------------------------------------------
+
+_STATIC_CACHE: dict[tuple, Facts] = {}
+
+
+def map_digest(map_symbols) -> str:
+    """Content digest of a map as the rules see it (its facts)."""
+    h = hashlib.sha256()
+    for sym in map_symbols:
+        h.update(str(sym).encode() + b"\n")
+    return h.hexdigest()
+
+
+def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_args=()) -> Facts:
+    """The atoms of the static modules over the map (the map facts included), grounded
+    once per map, rule content and clingo options."""
+    key = (digest, rules_digest(files), tuple(clingo_args))
     if key not in _STATIC_CACHE:
-        def ground_and_solve() -> list[str] | None:
-            ctl = _ground_program([("map facts", facts)]
-                                  + [(str(f), _module_text(f)) for f in files], clingo_args)
+        def ground_and_solve() -> tuple | None:
+            ctl = ground_program([Facts(map_symbols)], files, clingo_args=clingo_args)
             with ctl.solve(yield_=True) as handle:
                 for model in handle:
-                    return [f"{s}." for s in model.symbols(atoms=True)]
+                    return tuple(model.symbols(atoms=True))
             return None
 
         # in a thread, so that Ctrl-C is honoured while clingo grounds a large map
         atoms = interruptible(ground_and_solve)
         if atoms is None:  # an empty world would give "optimal" empty plans: say so
-            raise MarcoError(f"the static modules ({', '.join(f.name for f in files)}) have no"
-                             f" answer set on map {m.name}: the world is unsatisfiable")
-        _STATIC_CACHE[key] = "\n".join(atoms) + "\n"
+            raise MarcoError(f"the static modules ({', '.join(f.path.name for f in files)}) have no"
+                             f" answer set on map {map_name}: the world is unsatisfiable")
+        _STATIC_CACHE[key] = Facts(atoms)
     return _STATIC_CACHE[key]
 
 
-def fact_symbols(facts: str) -> list[clingo.Symbol]:
-    """The ground facts of an instruction-facts text (docs/facts.md) as symbols;
-    comment lines are skipped."""
-    symbols = []
-    for line in facts.splitlines():
-        line = line.strip()
-        if not line or line.startswith("%"):
-            continue
-        for fact in line.split("."):
-            if fact.strip():
-                symbols.append(clingo.parse_term(fact.strip()))
-    return symbols
-
-
-def split_by_sentence(facts: str) -> dict[int, str]:
-    """Instruction facts grouped by sentence number (first argument S, s(S,..) or v(S,..))."""
-    groups: dict[int, list[str]] = {}
-    for sym in fact_symbols(facts):
-        arg = sym.arguments[0] if sym.arguments else None
-        if arg is None:
-            continue
-        if arg.type == clingo.SymbolType.Function and arg.arguments:
-            arg = arg.arguments[0]
-        if arg.type == clingo.SymbolType.Number:
-            groups.setdefault(arg.number, []).append(f"{sym}.")
-    return {s: "\n".join(lines) + "\n" for s, lines in sorted(groups.items())}
+def split_by_sentence(facts) -> dict[int, list[F.Term]]:
+    """Instruction facts grouped by sentence number, in sentence order."""
+    groups: dict[int, list[F.Term]] = {}
+    for fact in F.as_facts(facts):
+        s = F.sentence_of(fact)
+        if s is not None:
+            groups.setdefault(s, []).append(fact)
+    return dict(sorted(groups.items()))
 
 
 #: a text of at most this many steps (over all readings) and sentences is solved
@@ -191,21 +292,21 @@ WINDOW_STEPS = 8
 WINDOW_SENTENCES = 4
 
 
-def sentence_windows(by_sentence: dict[int, str], max_steps: int = WINDOW_STEPS,
-                     max_sentences: int = WINDOW_SENTENCES) -> list[tuple[int, str]]:
+def sentence_windows(by_sentence: dict[int, list[F.Term]], max_steps: int = WINDOW_STEPS,
+                     max_sentences: int = WINDOW_SENTENCES) -> list[tuple[int, list[F.Term]]]:
     """Consecutive sentences grouped into windows: (first sentence, facts) each."""
-    windows: list[tuple[int, str]] = []
+    windows: list[tuple[int, list[F.Term]]] = []
     first, parts, steps = None, [], 0
     for s, part in by_sentence.items():
-        n = sum(1 for line in part.splitlines() if line.startswith("step("))
+        n = sum(1 for fact in part if isinstance(fact, F.Step))
         if parts and (steps + n > max_steps or len(parts) >= max_sentences):
-            windows.append((first, "".join(parts)))
+            windows.append((first, [f for p in parts for f in p]))
             first, parts, steps = None, [], 0
         first = s if first is None else first
         parts.append(part)
         steps += n
     if parts:
-        windows.append((first, "".join(parts)))
+        windows.append((first, [f for p in parts for f in p]))
     return windows
 
 
@@ -222,22 +323,32 @@ class Planner:
         self.files = module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
+        rules = [rule_file(f) for f in self.files]
+        # defined.lp declares the map's optional inputs (object/2, picture/3) for the
+        # static modules too
+        self.static_rules = [r for r in rules if r.path.stem in STATIC_MODULES + ("defined",)]
+        self.dynamic_rules = [r for r in rules if r.path.stem not in STATIC_MODULES]
+        #: digest of the variant's rule files (names and contents), for cache keys
+        self.rules_digest = rules_digest(rules)
         self.time_limit = time_limit
-        self._static = static_facts(m, self.static_files, self.clingo_args)
+        map_symbols = F.symbols(F.map_facts(m))
+        #: digest of the map's facts, for cache keys
+        self.map_digest = map_digest(map_symbols)
+        self._static = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name,
+                                    self.clingo_args)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache
 
     # -- grounding ---------------------------------------------------------------
-    def _control(self, facts: str, place) -> tuple[clingo.Control, float]:
-        key = (facts, place)
+    def _control(self, fact_symbols: tuple, place) -> tuple[clingo.Control, float]:
+        key = (fact_symbols, place)
         if key in self._grounded:
             self._grounded.move_to_end(key)
             return self._grounded[key][0], 0.0
         t0 = time.perf_counter()
-        parts = [("static facts", self._static), ("instruction facts", facts),
-                 ("start", f"#external start({place_term(place)},H) : heading(H).\n")]
-        parts += [(str(f), _module_text(f)) for f in self.dynamic_files]
-        ctl = _ground_program(parts, self.clingo_args)
+        p = F.Place.of(place)
+        ctl = ground_program([self._static, Facts(fact_symbols)], self.dynamic_rules,
+                             [F.Start(p, h).symbol() for h in HEADINGS], self.clingo_args)
         ms = (time.perf_counter() - t0) * 1000
         self._grounded[key] = (ctl, ms)
         while len(self._grounded) > self._ground_cache:
@@ -245,8 +356,9 @@ class Planner:
         return ctl, ms
 
     # -- solving -------------------------------------------------------------------
-    def solve(self, facts: str, start: Pose, mode: str = "joint") -> Plan:
-        """Plan ``facts`` from ``start``; the time limit covers the whole text.
+    def solve(self, facts, start: Pose, mode: str = "joint") -> Plan:
+        """Plan the instruction ``facts`` (a ParseResult, typed facts, symbols, or ASP
+        text written by hand) from ``start``; the time limit covers the whole text.
 
         ``joint`` solves a window of sentences at once (the whole text when it fits one
         window, as every corpus paragraph does) and chains the windows, each starting
@@ -256,13 +368,14 @@ class Planner:
         if mode not in ("joint", "stepwise"):
             raise MarcoError(f"unknown mode '{mode}' (want joint or stepwise)")
         deadline = time.perf_counter() + self.time_limit
+        facts = F.as_facts(facts)
         by_sentence = split_by_sentence(facts)
         if mode == "joint":
             if len(sentence_windows(by_sentence, JOINT_STEPS, JOINT_SENTENCES)) <= 1:
                 return self._solve_one(facts, start, deadline)
             parts = sentence_windows(by_sentence)
         else:
-            parts = [(s, part) for s, part in by_sentence.items()]
+            parts = list(by_sentence.items())
         plan = Plan(status="optimal", final=start)
         pose = start
         for s, part in parts:
@@ -286,15 +399,15 @@ class Planner:
         plan.final = pose
         return plan
 
-    def _solve_one(self, facts: str, start: Pose, deadline: float | None = None) -> Plan:
+    def _solve_one(self, facts: list[F.Term], start: Pose, deadline: float | None = None) -> Plan:
         if start.place not in self.map.places:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
         if deadline is None:
             deadline = time.perf_counter() + self.time_limit
-        ctl, ground_ms = self._control(facts, start.place)
-        for h in (0, 90, 180, 270):
-            ctl.assign_external(clingo.parse_term(f"start({place_term(start.place)},{h})"),
-                                h == start.heading)
+        ctl, ground_ms = self._control(tuple(F.symbols(facts)), start.place)
+        p = F.Place.of(start.place)
+        for h in HEADINGS:
+            ctl.assign_external(F.Start(p, h).symbol(), h == start.heading)
         best: list = []
 
         def on_model(model: clingo.Model):
@@ -325,40 +438,42 @@ def _read_plan(symbols, start: Pose) -> Plan:
     kinds, dirs, begins, mids, ends = {}, {}, {}, {}, {}
     inferred, skipped, relaxed, unmet = {}, set(), set(), {}
     declared, final = False, None
-    for s in symbols:
-        name, args = s.name, s.arguments
-        if name == "chosen":
-            chosen[args[0].number] = args[1].number
-        elif name == "step":
-            kinds[str(args[0])] = (args[0], args[1].name)
-        elif name == "direction":
-            dirs[str(args[0])] = args[1].name
-        elif name == "begin":
-            begins[str(args[0])] = _pose(args[1], args[2])
-        elif name == "do":
-            target = mids if args[1].name == "implicit" else ends
-            target[str(args[0])] = _pose(args[2], args[3])
-        elif name == "inferred":
-            inferred[str(args[0])] = args[1].name
-        elif name == "skipped":
-            skipped.add(str(args[0]))
-        elif name == "relaxed":
-            relaxed.add(str(args[0]))
-        elif name == "unmet":
-            unmet.setdefault(str(args[0]), []).append(args[1].name)
-        elif name == "declared":
+    for sym in symbols:
+        cls = F.PREDICATES.get((sym.name, len(sym.arguments)))
+        if cls is None:
+            continue   # an atom an added module shows for its own reasons
+        fact = cls.from_symbol(sym)
+        if isinstance(fact, F.Chosen):
+            chosen[fact.s] = fact.r
+        elif isinstance(fact, F.Step):
+            kinds[fact.k] = fact.kind
+        elif isinstance(fact, F.Direction):
+            dirs[fact.k] = fact.d
+        elif isinstance(fact, F.Begin):
+            begins[fact.k] = _pose(fact.p, fact.h)
+        elif isinstance(fact, F.Do):
+            target = mids if fact.phase == "implicit" else ends
+            target[fact.k] = _pose(fact.p, fact.h)
+        elif isinstance(fact, F.Inferred):
+            inferred[fact.k] = fact.module
+        elif isinstance(fact, F.Skipped):
+            skipped.add(fact.k)
+        elif isinstance(fact, F.Relaxed):
+            relaxed.add(fact.k)
+        elif isinstance(fact, F.Unmet):
+            unmet.setdefault(fact.k, []).append(fact.what)
+        elif isinstance(fact, F.Declared):
             declared = True
-        elif name == "final":
-            final = _pose(args[0], args[1])
+        elif isinstance(fact, F.Final):
+            final = _pose(fact.p, fact.h)
     steps = []
-    for key, (term, kind) in kinds.items():
-        s_, r_, i_ = (a.number for a in term.arguments)
-        begin = begins.get(key, start)
+    for k, kind in kinds.items():
+        begin = begins.get(k, start)
         steps.append(StepPlan(
-            term=key, sentence=s_, reading=r_, index=i_, kind=kind, direction=dirs.get(key),
-            begin=begin, mid=mids.get(key, begin), end=ends.get(key, begin),
-            inferred=inferred.get(key), skipped=key in skipped, relaxed=key in relaxed,
-            unmet=sorted(unmet.get(key, [])),
+            step=k, kind=kind, direction=dirs.get(k),
+            begin=begin, mid=mids.get(k, begin), end=ends.get(k, begin),
+            inferred=inferred.get(k), skipped=k in skipped, relaxed=k in relaxed,
+            unmet=sorted(unmet.get(k, [])),
         ))
     steps.sort(key=lambda st: (st.sentence, st.index))
     return Plan(status="optimal", steps=steps, chosen=chosen, declared=declared,

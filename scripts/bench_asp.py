@@ -23,6 +23,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from marco_asp.corpus import load_corpus  # noqa: E402
+from marco_asp.facts import Step  # noqa: E402
 from marco_asp.language import parse_text  # noqa: E402
 from marco_asp.maps import find_map  # noqa: E402
 from marco_asp.planner import (JOINT_SENTENCES, JOINT_STEPS, Planner,  # noqa: E402
@@ -43,7 +44,7 @@ def main() -> int:
     m = find_map(args.map, corpus / "maps")
     items = load_corpus(corpus / f"Paragraph.{args.map}.xml")
     text = " ".join(ins.text.rstrip(" .") + "." for ins in items[:20])
-    facts = split_by_sentence(parse_text(text).facts())
+    facts = split_by_sentence(parse_text(text))
     start = Pose(items[0].start, 0)
     t0 = time.perf_counter()
     planner = Planner(m, time_limit=args.time_limit)
@@ -52,7 +53,7 @@ def main() -> int:
           f" {'ground ms':>9} {'solve ms':>9} {'ms/sent':>7} {'peak MB':>7}  status")
     sentences = sorted(facts)
     for k in list(range(args.step, min(args.max_sentences, len(sentences)) + 1, args.step)):
-        part = "".join(facts[s] for s in sentences[:k])
+        part = [f for s in sentences[:k] for f in facts[s]]
         planner._grounded.clear()
         plan = planner.solve(part, start)
         windows = (1 if len(sentence_windows(dict((s, facts[s]) for s in sentences[:k]),
@@ -61,7 +62,7 @@ def main() -> int:
         # rules of the grounded programs still cached (the whole text, or its last windows)
         rules = max(int(ctl.statistics["problem"]["lp"]["rules"])
                     for ctl, _ in planner._grounded.values())
-        steps = part.count("step(")
+        steps = sum(1 for f in part if isinstance(f, Step))
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         total = plan.ground_ms + plan.solve_ms
         per_sentence = f"{rules / k:.0f}" if windows == 1 else "-"  # a window's share is not k's

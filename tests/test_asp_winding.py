@@ -26,7 +26,7 @@ def planner():
 
 
 def follow(planner, text, start):
-    facts = parse_text(text).facts()
+    facts = parse_text(text).facts_text()
     plan = planner.solve(facts, start)
     run = execute(planner.map, plan, start, facts)
     assert run.error is None and run.final == plan.final
@@ -55,5 +55,5 @@ def test_a_hall_not_said_to_wind_stops_at_the_first_corner(planner):
 
 def test_without_the_module_a_winding_hall_is_a_straight_travel():
     plain = Planner(wind(), without=STRICT + ("winding",))
-    plan = plain.solve(parse_text("go all the way down the winding hall").facts(), Pose(WA, 90))
+    plan = plain.solve(parse_text("go all the way down the winding hall").facts_text(), Pose(WA, 90))
     assert plan.final == Pose(WB, 90)

@@ -131,7 +131,7 @@ def test_item3_ctrl_c_while_grounding_ends_follow_within_a_second(tmp_path, runa
 def _facts(text: str) -> str:
     from marco_asp.language import parse_text
 
-    return parse_text(text).facts()
+    return parse_text(text).facts_text()
 
 
 def test_item3_a_long_text_is_solved_in_windows_with_the_pose_carried_across(corridor):
@@ -168,7 +168,7 @@ def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
 
     for name in ("Paragraph.grid.xml", "Paragraph.l.xml"):
         for ins in load_corpus(corpus_dir / "sail" / name):
-            facts = parse_text(ins.text).facts()
+            facts = parse_text(ins.text).facts_text()
             windows = sentence_windows(split_by_sentence(facts), JOINT_STEPS, JOINT_SENTENCES)
             assert len(windows) == 1, ins.id
 

@@ -63,7 +63,7 @@ def test_turn_and_walk_without_a_goal_makes_no_turn_of_its_own():
 
 def test_this_hall_is_the_hall_described_before(planner):
     text = "go down the blue hall to the grass hall. turn right into this hall."
-    facts = parse_text(text).facts()
+    facts = parse_text(text).facts_text()
     assert "sees(v(2,1,1),floor(grass),front)." in facts
     assert follow(planner, text, Pose(A, 90)).final == Pose(C, 180)
 
@@ -80,7 +80,7 @@ def test_this_hall_off_to_one_side_needs_the_turn(planner):
 
 def test_this_hall_after_an_object_stays_the_hall_one_is_in():
     # the last thing mentioned is the chair: "this hall" names no floor
-    facts = parse_text("go down the blue hall to the chair. follow this hall to the end.").facts()
+    facts = parse_text("go down the blue hall to the chair. follow this hall to the end.").facts_text()
     second = [line for line in facts.splitlines() if line.startswith("sees(v(2,")]
     assert second == ["sees(v(2,1,1),end,here)."]
 

@@ -85,6 +85,7 @@ def announce_user_modules(files, rules_dir) -> None:
 def run(args) -> int:
     import sys
 
+    from .. import facts as F
     from ..atomic import check_output
     from ..followers.asp import AspFollower, plan_lines
     from ..limits import check_time_limit
@@ -127,16 +128,16 @@ def run(args) -> int:
     for warning in parsed.warnings:
         note(f"note: {warning}")
     if args.facts:
-        from ..world_facts import map_facts
+        from ..facts import facts_text, map_facts
 
         facts_out = sys.stderr if args.json == "-" else sys.stdout
         print("% facts passed to clingo: the instruction facts (docs/facts.md) ...", file=facts_out)
-        print(parsed.facts().rstrip(), file=facts_out)
+        print(parsed.facts_text().rstrip(), file=facts_out)
         print("% ... the start pose, start(P,H), an external set per start heading, and the map",
               file=facts_out)
         print("% facts, from which world.lp and perception.lp are grounded once per map",
               file=facts_out)
-        print(map_facts(m).rstrip(), file=facts_out)
+        print(facts_text(map_facts(m)).rstrip(), file=facts_out)
     if not any(r.steps for sm in parsed.sentences for r in sm.readings):
         note("marco-asp: nothing to follow: " + (
             "the text is empty" if not text.strip()
@@ -146,7 +147,7 @@ def run(args) -> int:
     best = None
     for h in headings:
         start = Pose(place, h)
-        plan = follower.solve(planner, parsed.facts(), start, args.mode)
+        plan = follower.solve(planner, F.as_facts(parsed), start, args.mode)
         rank = (not plan.ok, plan.cost)
         if best is None or rank < best[0]:
             best = (rank, start, plan)
