@@ -16,8 +16,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .instructions import (Step, label_steps, reading_symbols, sentence_symbol,
-                           symbols_text)
+from .. import facts as F
+from .instructions import Step, label_steps, reading_facts, sentence_fact
 from .tokens import Tok, sentence_tokens, text_sentences
 
 #: reading cost per nat of CRF score below the best labelling
@@ -53,16 +53,21 @@ class TaggedText:
         self.sentences = sentences
         self.warnings = list(warnings or [])
 
-    def symbols(self) -> list:
+    def typed_facts(self) -> list:
+        """The instruction facts (marco_asp.facts classes)."""
         out = []
         for ts in self.sentences:
-            out.append(sentence_symbol(ts.index))
+            out.append(sentence_fact(ts.index))
             for r, (labels, cost) in enumerate(ts.candidates, 1):
-                out += reading_symbols(ts.index, r, cost, _steps_or_noop(ts.tokens, labels))
+                out += reading_facts(ts.index, r, cost, _steps_or_noop(ts.tokens, labels))
         return out
 
+    def symbols(self) -> list:
+        return F.symbols(self.typed_facts())
+
     def facts(self) -> str:
-        return symbols_text(self.symbols())
+        """As text: the edge (--facts, the planner's text interface)."""
+        return F.facts_text(self.typed_facts())
 
 
 def labelled_facts(sentences) -> str:

@@ -1,8 +1,8 @@
 """Labels -> instruction facts: what each action of the inventory asks the planner for.
 
 :func:`label_steps` is the one place where a labelled sentence becomes compound action
-specifications (docs/crf.md, "From labels to facts"); :func:`reading_symbols` turns
-them into the instruction facts of ``docs/facts.md`` as clingo symbols.  A chunk's
+specifications (docs/crf.md, "The action inventory"); :func:`reading_facts` turns them
+into the typed instruction facts of :mod:`marco_asp.facts` (``docs/facts.md``).  A chunk's
 arguments come from its own tokens:
 
 * a *count* is the first number, "twice"-like word or ordinal in the chunk;
@@ -20,8 +20,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import clingo
-
+from .. import facts as F
 from .inventory import chunks
 from .tokens import Tok
 
@@ -35,7 +34,8 @@ _GOAL_WORDS = {("PREP", "until"), ("PREP", "to"), ("PREP", "into"), ("PREP", "at
 
 @dataclass(frozen=True)
 class View:
-    """A conjunction of (what, where) expectations; what is a clingo symbol."""
+    """A conjunction of (what, where) expectations: a :class:`marco_asp.facts.What` and
+    a place word (``here``, ``front``, ``any`` ...)."""
 
     atoms: tuple
 
@@ -44,12 +44,6 @@ class View:
 class Step:
     kind: str                                   # turn | travel | declare
     args: dict = field(default_factory=dict)    # direction, count, until, path, goal
-
-
-def _fn(name: str, *args) -> clingo.Symbol:
-    return clingo.Function(name, [a if isinstance(a, clingo.Symbol) else
-                                  clingo.Number(a) if isinstance(a, int) else clingo.Function(a)
-                                  for a in args])
 
 
 def _count(toks: list[Tok]) -> int | None:
@@ -83,22 +77,22 @@ def _landmark(toks: list[Tok], facing: bool) -> View | None:
         side = next((u.concept for u in toks[i + 1:i + 4]
                      if u.cat in ("SIDE", "DIR") and u.concept in ("left", "right")), None)
         if t.cat == "OBJ":
-            atoms.append((_fn("obj", t.concept), _fn("front" if facing else "here")))
+            atoms.append((F.Obj(t.concept), "front" if facing else "here"))
         elif t.cat == "FLOOR":
-            atoms.append((_fn("floor", t.concept), _fn("front" if facing else side or "any")))
+            atoms.append((F.Floor(t.concept), "front" if facing else side or "any"))
         elif t.cat == "PIC":
-            atoms.append((_fn("pic", t.concept), _fn("front" if facing else "any")))
+            atoms.append((F.Pic(t.concept), "front" if facing else "any"))
         elif t.cat == "PLACE" and t.concept in _STRUCTURES and not facing:
-            atoms.append((_fn(t.concept), _fn("here")))
+            atoms.append((F.Thing(t.concept), "here"))
     if not atoms and not facing and any(t.cat == "PATH" for t in toks):
         # "to the second alley": a place where a side path opens
-        atoms.append((_fn("path"), _fn("side")))
+        atoms.append((F.Thing("path"), "side"))
     unique = tuple(dict.fromkeys(atoms))
     return View(unique) if unique else None
 
 
 def _path(toks: list[Tok]) -> View | None:
-    floors = tuple(dict.fromkeys((_fn("floor", t.concept), _fn("front"))
+    floors = tuple(dict.fromkeys((F.Floor(t.concept), "front")
                                  for t in toks if t.cat == "FLOOR"))
     return View(floors) if floors else None
 
@@ -140,7 +134,7 @@ def _travel(toks: list[Tok], action: str) -> Step:
     if action == "TRAVEL_COUNT":
         step.args["count"] = _count(toks) or 1
     elif action == "TRAVEL_END":
-        step.args["until"] = View(((_fn("end"), _fn("here")),))
+        step.args["until"] = View(((F.Thing("end"), "here"),))
     elif action == "TRAVEL_UNTIL":
         view = _landmark(after, facing=False)
         if view is not None:
@@ -161,9 +155,9 @@ def chunk_steps(action: str, toks: list[Tok]) -> list[Step]:
     if action in ("TAKE_LEFT", "TAKE_RIGHT"):
         side = action.split("_")[1].lower()
         if _says_end(toks):
-            travel = Step("travel", {"until": View(((_fn("end"), _fn("here")),))})
+            travel = Step("travel", {"until": View(((F.Thing("end"), "here"),))})
         else:
-            travel = Step("travel", {"until": View(((_fn("path"), _fn(side)),))})
+            travel = Step("travel", {"until": View(((F.Thing("path"), side),))})
             n = _count(toks)
             if n and n > 1:
                 travel.args["count"] = n
@@ -184,30 +178,29 @@ def label_steps(tokens: list[Tok], labels: list[str]) -> list[Step]:
     return steps
 
 
-def reading_symbols(sentence: int, reading: int, cost: int, steps: list[Step]) -> list[clingo.Symbol]:
-    """The instruction facts of one reading (docs/facts.md) as clingo symbols."""
-    out = [_fn("reading", sentence, reading, cost)]
+def reading_facts(sentence: int, reading: int, cost: int, steps: list[Step]) -> list:
+    """The instruction facts of one reading (docs/facts.md), typed."""
+    out = [F.Reading(sentence, reading, cost)]
     j = 0
     for i, st in enumerate(steps, 1):
-        k = _fn("s", sentence, reading, i)
-        out.append(_fn("step", k, st.kind))
+        k = F.StepId(sentence, reading, i)
+        out.append(F.Step(k, st.kind))
         for key, value in st.args.items():
             if isinstance(value, View):
                 j += 1
-                v = _fn("v", sentence, reading, j)
-                out += [_fn(key, k, v), _fn("view", v)]
-                out += [_fn("sees", v, what, where) for what, where in value.atoms]
-            elif isinstance(value, int):
-                out.append(_fn(key, k, value))
-            else:
-                out.append(_fn(key, k, str(value)))
+                v = F.ViewId(sentence, reading, j)
+                out += [F.VIEW_ARGS[key](k, v), F.View(v)]
+                out += [F.Sees(v, what, where) for what, where in value.atoms]
+            elif key == "direction":
+                out.append(F.Direction(k, value))
+            elif key == "count":
+                out.append(F.Count(k, value))
+            elif key == "goal":
+                out.append(F.Goal(k, value))
+            else:  # pragma: no cover - label_steps makes no other argument
+                raise ValueError(f"unknown step argument {key!r}")
     return out
 
 
-def sentence_symbol(sentence: int) -> clingo.Symbol:
-    return _fn("sentence", sentence)
-
-
-def symbols_text(symbols) -> str:
-    """Facts text for the planner's current text interface (an edge, not a format)."""
-    return "".join(f"{s}.\n" for s in symbols)
+def sentence_fact(sentence: int):
+    return F.Sentence(sentence)
