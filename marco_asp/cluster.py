@@ -150,6 +150,13 @@ class Cluster:
         token = uuid.uuid4().hex
         since = time.time()
         shared = client.submit(_shared, init_args, key=f"marco-{token}-inputs", pure=False)
+        # every batch depends on the shared inputs, and the scheduler places a task where
+        # its inputs are: held by one worker, they drew every batch to it (measured: the
+        # other worker idle, wall time = the sum of the batches). A copy on each worker
+        # makes all workers equally near; the task can still be recomputed if all die.
+        distributed.wait(shared)
+        if workers > 1:
+            client.replicate([shared], n=workers)
         futures = [client.submit(_run_batch, token, shared, b, key=f"marco-{token}-{n}",
                                  pure=False) for n, b in enumerate(batches)]
         keys = [f.key for f in futures]
