@@ -76,13 +76,8 @@ def option_differences(base: Mapping, new: Mapping) -> list[str]:
     out = []
     for k in sorted(set(a) | set(b)):
         if a.get(k) != b.get(k):
-            out.append(f"{k}: {_short(a.get(k, '(unset)'))} -> {_short(b.get(k, '(unset)'))}")
+            out.append(f"{k}: {trim(str(a.get(k, '(unset)')), 40)} -> {trim(str(b.get(k, '(unset)')), 40)}")
     return out
-
-
-def _short(value, width: int = 40) -> str:
-    text = str(value)
-    return text if len(text) <= width else text[: width - 1] + "…"
 
 
 def trim(text: str | None, width: int = TEXT_WIDTH) -> str:

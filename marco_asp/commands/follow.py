@@ -35,12 +35,14 @@ EPILOG = _epilog()
 
 
 def add_arguments(parser) -> None:
+    from ..maps import HEADINGS  # the one heading table
+
     parser.add_argument("text", metavar="TEXT", help="the route instruction ('-' reads stdin)")
     parser.add_argument("--map", required=True, metavar="MAP",
                         help="map file (.yaml or SAIL .xml) or a shipped map's name (demo)")
     parser.add_argument("--start", required=True, metavar="POS",
                         help="named position (4) or place (3,5)")
-    parser.add_argument("--heading", type=int, choices=(0, 90, 180, 270),
+    parser.add_argument("--heading", type=int, choices=HEADINGS,
                         help="start heading; unknown when left out: the follower looks"
                              " around and starts facing the way that fits the text best")
     parser.add_argument("--variant", default="full", metavar="NAME",
@@ -89,7 +91,7 @@ def run(args) -> int:
     from ..atomic import check_output
     from ..followers.asp import AspFollower, plan_lines
     from ..limits import check_time_limit
-    from ..maps import load_map
+    from ..maps import HEADINGS, load_map
     from ..provenance import run_record
     from ..rules import cost_text, named_cost
     from ..simulator import Pose
@@ -143,7 +145,7 @@ def run(args) -> int:
             "the text is empty" if not text.strip()
             else "no sentence of the text gives a step to carry out"))
         return finish(1, plan=None, outcome=None)
-    headings = [args.heading] if args.heading is not None else [0, 90, 180, 270]
+    headings = [args.heading] if args.heading is not None else list(HEADINGS)
     best = None
     for h in headings:
         start = Pose(place, h)
