@@ -12,7 +12,6 @@ that ``variants.yaml``: a file matching nothing is most often a misspelt module
 from __future__ import annotations
 
 import difflib
-import hashlib
 import re
 from pathlib import Path
 
@@ -152,9 +151,11 @@ def user_modules(files, rules_dir: str | Path | None) -> list[tuple[Path, str]]:
 
 def module_records(files, rules_dir: str | Path | None = None) -> list[dict]:
     """What a run's JSON says about its rule modules: name, file, sha256, origin."""
+    from .cache import file_digest  # the cache key's digest: each file read once
+
     mine = {Path(f) for f, _ in user_modules(files, rules_dir)}
     return [{"module": Path(f).stem, "file": str(f),
-             "sha256": hashlib.sha256(Path(f).read_bytes()).hexdigest(),
+             "sha256": file_digest(f),
              "from": "rules folder" if Path(f) in mine else "shipped"} for f in files]
 
 
@@ -196,17 +197,6 @@ def _all_variant_modules(rules_dir) -> set[str]:
     for mods in load_variants(rules_dir).values():
         names.update(mods)
     return names
-
-
-def content_hash(files) -> str:
-    """A digest of the rule files' names and contents (for caching results)."""
-    h = hashlib.sha256()
-    for p in files:
-        h.update(Path(p).name.encode())
-        h.update(b"\0")
-        h.update(Path(p).read_bytes())
-        h.update(b"\0")
-    return h.hexdigest()
 
 
 _SCRIPT_RE = re.compile(r"^[ \t]*#script\b", re.MULTILINE)
