@@ -17,18 +17,28 @@ extra ``pip install 'marco-asp[cluster]'``.
   finished ones whose results were only there) to other workers: Dask does the rerun.
   The count comes from the scheduler's own ``remove-worker`` events, so it is exact.
 
-Workers must import the same ``marco_asp`` (same version, rules and lexicon) and see
-any ``--rules`` folder at the same path; the corpus and maps are read by the client
-and shipped to the workers.
+What the workers need: the same ``marco_asp`` (shipped rule modules, front end and
+lexicon, engine code), WordNet data if the client has it, and the same clingo.  Each
+worker compares a digest of these with the client's before its first run and refuses,
+in one line, when they differ.  The client reads the corpus and the maps and sends them
+with the evaluation, and it sends the files of a ``--rules`` folder or a ``--crf-model``
+too (:func:`pack_files`), so those paths may be relative or local to the client.
 """
 
 from __future__ import annotations
 
+import functools
+import hashlib
+import os
 import re
+import shutil
+import socket
+import tempfile
 import threading
 import time
 import uuid
 from collections.abc import Iterator, Sequence
+from pathlib import Path
 
 from .errors import MarcoError
 
@@ -48,7 +58,85 @@ def _import_distributed():
     return distributed
 
 
-def _run_batch(token: str, init_args: tuple, batch: Sequence[tuple[int, int]]) -> list:
+# -- what the client sends besides the runs -----------------------------------------------
+
+#: follower options that name files a worker reads (a --rules folder, a CRF model): the
+#: client sends their contents, so a relative path, or a folder only the client's
+#: machine has, works on any worker
+PATH_OPTIONS = ("rules", "crf_model")
+
+
+def pack_files(options: dict) -> dict:
+    """``{option: (is a folder, [(file name, bytes), ...])}`` for the path options set:
+    a folder's rule modules (``*.lp``) and ``variants.yaml``, or the one file."""
+    packed = {}
+    for key in PATH_OPTIONS:
+        value = options.get(key)
+        if not value:
+            continue
+        path = Path(value)
+        if path.is_dir():
+            files = sorted(p for p in path.iterdir()
+                           if p.is_file() and (p.suffix == ".lp" or p.name == "variants.yaml"))
+        else:
+            files = [path]
+        try:
+            packed[key] = (path.is_dir(), [(p.name, p.read_bytes()) for p in files])
+        except OSError as exc:
+            raise MarcoError(f"--{key.replace('_', '-')} {value}: cannot read "
+                             f"{exc.filename}: {exc.strerror}") from None
+    return packed
+
+
+def unpack_files(options: dict, packed: dict) -> dict:
+    """Worker side: ``options`` with each packed path option pointing at a copy of the
+    client's files, in a folder of the temporary directory named by their digest (made
+    once per worker machine and contents; written aside and renamed, so that workers
+    starting together never see half a folder)."""
+    out = dict(options)
+    for key, (is_dir, files) in packed.items():
+        digest = hashlib.sha256()
+        for name, data in files:
+            digest.update(name.encode() + b"\0" + hashlib.sha256(data).digest())
+        root = Path(tempfile.gettempdir()) / f"marco-asp-{key}-{digest.hexdigest()[:20]}"
+        if not root.is_dir():
+            aside = Path(tempfile.mkdtemp(prefix=root.name + ".", dir=root.parent))
+            for name, data in files:
+                (aside / name).write_bytes(data)
+            try:
+                os.rename(aside, root)
+            except OSError:  # another worker made it first
+                shutil.rmtree(aside, ignore_errors=True)
+        out[key] = str(root) if is_dir else str(root / files[0][0])
+    return out
+
+
+@functools.lru_cache(maxsize=1)
+def fingerprint() -> dict:
+    """What makes this machine's runs what they are, besides the options: the shipped
+    rule modules, the front end's code and lexicon, the engine's code, whether WordNet
+    is there, clingo's version.  A worker whose fingerprint differs from the client's
+    would give other results, so it refuses to run."""
+    import clingo
+
+    from . import ASP_DIR
+    from .cache import engine_version, front_end_version, tree_digest, wordnet_available
+
+    return {"rule modules": tree_digest(["*.lp", "variants.yaml"], ASP_DIR),
+            "front end": front_end_version(), "engine": engine_version(),
+            "WordNet": wordnet_available(), "clingo": clingo.__version__}
+
+
+def check_fingerprint(client_side: dict) -> None:
+    mine = fingerprint()
+    differ = [k for k in client_side if mine.get(k) != client_side[k]]
+    if differ:
+        raise MarcoError(f"--cluster: worker on {socket.gethostname()} has another "
+                         f"marco_asp than the client (differs: {', '.join(differ)}): "
+                         "install the same version, lexicon and WordNet data on every worker")
+
+
+def _run_batch(token: str, shared: tuple, batch: Sequence[tuple[int, int]]) -> list:
     """Worker side: run ``batch`` with this thread's follower for evaluation ``token``."""
     from .evaluation import _make_state, _run_one
 
@@ -60,16 +148,18 @@ def _run_batch(token: str, init_args: tuple, batch: Sequence[tuple[int, int]]) -
             for old in [k for k in _WORKER_STATE if k[0] != token]:
                 del _WORKER_STATE[old]
     if state is None:
-        state = _make_state(*init_args)
+        follower, options, instructions, maps, packed, client_side = shared
+        check_fingerprint(client_side)
+        state = _make_state(follower, unpack_files(options, packed), instructions, maps)
         with _WORKER_LOCK:
             _WORKER_STATE[key] = state
     return [_run_one(job, state) for job in batch]
 
 
-def _shared(init_args: tuple) -> tuple:
+def _shared(inputs: tuple) -> tuple:
     """The evaluation's shared inputs as a task result: workers fetch it once from a peer,
     and the scheduler can recompute it (unlike scattered data) if its holders die."""
-    return init_args
+    return inputs
 
 
 def _lost_keys_on_scheduler():
@@ -95,6 +185,45 @@ def _lost_keys_on_scheduler():
     return lost
 
 
+#: Dask settings for ``local:N``, each measured (2-core machine, an idle LocalCluster of 2
+#: workers for 20 s): the defaults cost 0.92 s CPU in this process (scheduler, nannies,
+#: client) and 0.7 s in each worker, taken from the runs on a small machine; these cost
+#: 0.17 s and 0.06 s.  Nothing reads what they turn down: there is no dashboard, and the
+#: runs need no statistical profile of the workers' threads (sampled every 10 ms by
+#: default), no event-loop tick every 20 ms (it only warns of a blocked loop) and no
+#: psutil system monitor twice a second; memory is still watched once a second.
+LOCAL_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "10s",
+    "distributed.worker.memory.monitor-interval": "1s",
+    # workers forked from a clean server process that has imported distributed and
+    # marco_asp once, instead of spawned afresh to import them each (measured: cluster
+    # start 2.97 s -> 1.74 s, close 1.0 s -> 0.08 s); not forked from this process,
+    # which has threads (the client's event loop) by then
+    "distributed.worker.multiprocessing-method": "forkserver",
+}
+
+#: modules the forkserver imports once, so that its forked workers start with them
+PRELOAD = ["distributed", "marco_asp.cluster", "marco_asp.evaluation", "marco_asp.followers.asp"]
+
+
+def _local_cluster(distributed, workers: int):
+    """A LocalCluster of ``workers`` single-threaded processes on 127.0.0.1 (no dashboard),
+    with :data:`LOCAL_CONFIG` (passed on to the workers by their nannies)."""
+    import logging
+
+    import dask
+
+    with dask.config.set(LOCAL_CONFIG):
+        context = distributed.utils.get_mp_context()  # sets Dask's own forkserver preload
+        if context.get_start_method() == "forkserver":
+            context.set_forkserver_preload(PRELOAD)  # no effect once the server runs
+        return distributed.LocalCluster(
+            n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+            dashboard_address=None, silence_logs=logging.CRITICAL)
+
+
 class Cluster:
     """A connection to a Dask scheduler (or a LocalCluster it started), as a context."""
 
@@ -111,14 +240,10 @@ class Cluster:
 
     def __enter__(self) -> Cluster:
         distributed = _import_distributed()
-        import logging
 
         try:
             if self.local_workers is not None:
-                self._local = distributed.LocalCluster(
-                    n_workers=self.local_workers, threads_per_worker=1, processes=True,
-                    host="127.0.0.1", dashboard_address="127.0.0.1:0",  # no fixed port
-                    silence_logs=logging.CRITICAL)
+                self._local = _local_cluster(distributed, self.local_workers)
                 self.client = distributed.Client(self._local)
             else:
                 self.client = distributed.Client(self.address, timeout="20s")
@@ -149,7 +274,15 @@ class Cluster:
         batches = [list(runs[i:i + size]) for i in range(0, len(runs), size)]
         token = uuid.uuid4().hex
         since = time.time()
-        shared = client.submit(_shared, init_args, key=f"marco-{token}-inputs", pure=False)
+        # distinct key prefixes put the inputs and the batches in separate task groups:
+        # the batches are then "root-ish" (many tasks on one small input), which the
+        # scheduler queues and hands to a worker as it frees a thread, so the last
+        # batches go to whoever is idle; in one group with the inputs they were all
+        # assigned up front and left to work stealing (measured: one worker finished
+        # 11 s before the other)
+        follower, options, instructions, maps = init_args
+        inputs = (follower, options, instructions, maps, pack_files(options), fingerprint())
+        shared = client.submit(_shared, inputs, key=f"marco-inputs-{token}", pure=False)
         # every batch depends on the shared inputs, and the scheduler places a task where
         # its inputs are: held by one worker, they drew every batch to it (measured: the
         # other worker idle, wall time = the sum of the batches). A copy on each worker
@@ -157,8 +290,11 @@ class Cluster:
         distributed.wait(shared)
         if workers > 1:
             client.replicate([shared], n=workers)
-        futures = [client.submit(_run_batch, token, shared, b, key=f"marco-{token}-{n}",
-                                 pure=False) for n, b in enumerate(batches)]
+        # one graph for all the batches (client.map), so that the scheduler sees the
+        # whole group at once
+        futures = client.map(_run_batch, [token] * len(batches), [shared] * len(batches),
+                             batches, key=[f"marco-runs-{token}-{n}" for n in range(len(batches))],
+                             pure=False)
         keys = [f.key for f in futures]
         sizes = {f.key: len(b) for f, b in zip(futures, batches)}
         try:
