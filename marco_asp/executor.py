@@ -93,12 +93,19 @@ def check_verifies(m: Map, plan: Plan, facts, modules=None) -> list[dict]:
     for fact in facts:
         if isinstance(fact, F.Expect):
             expected.setdefault(fact.k, []).append(fact.v)
-    view_facts = [f for f in facts if isinstance(f, (F.View, F.Sees, F.Unsees))]
+    # each view description holds or not by its own sees/unsees atoms (views.lp), so a
+    # check grounds only the views its step expects: handing every check all the text's
+    # views made replay quadratic in the text (a 10,000-word text: 129 checks x 1400 views)
+    view_facts: dict[F.ViewId, list[F.Term]] = {}
+    for fact in facts:
+        if isinstance(fact, (F.View, F.Sees, F.Unsees)):
+            view_facts.setdefault(fact.v, []).append(fact)
     results = []
     for st in plan.steps:
         if st.kind != "verify" or st.step not in expected:
             continue
-        held = views_holding(m, st.end, view_facts, modules)
+        mine = [f for v in dict.fromkeys(expected[st.step]) for f in view_facts.get(v, [])]
+        held = views_holding(m, st.end, mine, modules)
         results.append({"step": st.term, "pose": str(st.end),
                         "holds": all(v in held for v in expected[st.step])})
     return results

@@ -112,6 +112,31 @@ def test_verify_and_declare_are_actions(planner):
     assert ex.declared and ex.final == Pose(MA, 90)
 
 
+def test_each_verify_is_checked_with_its_own_views_only(planner, monkeypatch):
+    """A check grounds the views its step expects, not every view of the text (which
+    made replaying a long text quadratic), and judges them as before: a path ahead of
+    A facing east holds, an easel at A does not."""
+    from marco_asp import checker
+
+    facts = (one_step("verify", "expect(K,v(1,1,1)).", {1: "sees(V,path,front)."})
+             + "sentence(2). reading(2,1,0). step(s(2,1,1),verify). expect(s(2,1,1),v(2,1,1)).\n"
+               "view(v(2,1,1)). sees(v(2,1,1),obj(easel),here).\n"
+             + "sentence(3). reading(3,1,0). step(s(3,1,1),travel). path(s(3,1,1),v(3,1,1)).\n"
+               "view(v(3,1,1)). sees(v(3,1,1),floor(wood),front).\n")
+    handed = []
+    real = checker.views_holding
+
+    def spy(m, pose, view_facts, modules=None):
+        handed.append(sorted({str(f.v) for f in view_facts}))
+        return real(m, pose, view_facts, modules)
+
+    monkeypatch.setattr(checker, "views_holding", spy)
+    start = Pose(MA, 90)
+    ex = execute(MAP, planner.solve(facts, start), start, facts)
+    assert handed == [["v(1,1,1)"], ["v(2,1,1)"]]
+    assert [v["holds"] for v in ex.verified] == [True, False]
+
+
 def test_no_declare_no_goal(planner):
     ex = execute(MAP, planner.solve(one_step("travel", "count(K,1)."), Pose(MA, 90)), Pose(MA, 90))
     assert not ex.declared and ex.error is None

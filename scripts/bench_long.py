@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""Benchmark of long texts (issue 12): two texts followed on the demo map, each in a
+fresh ``marco-asp follow`` process under ``/usr/bin/time -v``, with wall time, CPU time
+(user + sys, children included) and peak memory (the largest resident set of the
+process and its solver child), and what the follower did.
+
+* ``10k``: the first 10,000 words of the development paragraphs (Paragraph.grid.xml,
+  then Paragraph.l.xml), each paragraph ending in a full stop;
+* ``turn-left``: "turn left and " x 2000 (one sentence of 2000 clauses, 28 KB).
+
+Target: each followed (a plan carried out, not a stop with an error) in under 10 s and
+500 MB.  ``--profile DIR`` also writes a cProfile of each run (of the parent process).
+
+    python3 scripts/bench_long.py [--time-limit 600] [--text 10k] [--profile /tmp/prof]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+CORPUS = ROOT.parent / "shared" / "corpus" / "sail"
+WORDS = 10_000
+TARGET_S, TARGET_MB = 10.0, 500.0
+
+
+def text_10k(corpus: Path, words: int = WORDS) -> str:
+    """The first ``words`` words of the development paragraphs, Grid then L."""
+    sys.path.insert(0, str(ROOT))
+    from marco_asp.corpus import load_corpus
+    from marco_asp.followers.asp import instruction_text
+
+    out: list[str] = []
+    for name in ("Paragraph.grid.xml", "Paragraph.l.xml"):
+        for ins in load_corpus(corpus / name):
+            out += instruction_text(ins).split()
+            if len(out) >= words:
+                return " ".join(out[:words])
+    raise SystemExit(f"bench_long: the corpus has fewer than {words} words of paragraphs")
+
+
+def text_turn_left() -> str:
+    return "turn left and " * 2000
+
+
+TEXTS = {"10k": lambda corpus: text_10k(corpus), "turn-left": lambda corpus: text_turn_left()}
+
+
+def time_v(stderr: str) -> dict:
+    """The figures of ``/usr/bin/time -v`` (the last lines of stderr)."""
+    def field(name: str) -> str:
+        m = re.search(rf"^\s*{re.escape(name)}: (.*)$", stderr, re.M)
+        return m.group(1).strip() if m else ""
+
+    wall = field("Elapsed (wall clock) time (h:mm:ss or m:ss)")
+    parts = [float(p) for p in wall.split(":")] if wall else [0.0]
+    seconds = 0.0
+    for p in parts:
+        seconds = seconds * 60 + p
+    return {"wall_s": seconds,
+            "cpu_s": float(field("User time (seconds)") or 0) + float(field("System time (seconds)") or 0),
+            "peak_mb": int(field("Maximum resident set size (kbytes)") or 0) / 1024}
+
+
+def run(name: str, text: str, args, scratch: Path) -> dict:
+    text_file = scratch / f"{name}.txt"
+    text_file.write_text(text, encoding="utf-8")
+    out = scratch / f"{name}.json"
+    follow = ["follow", "--map", args.map, "--start", args.start, "--heading", str(args.heading),
+              "--time-limit", str(args.time_limit), "--json", str(out), "-"]
+    if args.profile:
+        Path(args.profile).mkdir(parents=True, exist_ok=True)
+        py = [sys.executable, "-m", "cProfile", "-o", str(Path(args.profile) / f"{name}.prof"),
+              "-m", "marco_asp"]
+    else:
+        py = [sys.executable, "-m", "marco_asp"]
+    env = dict(os.environ, PYTHONPATH=str(ROOT), MARCO_ASP_CACHE="off")
+    with open(text_file, encoding="utf-8") as stdin:
+        proc = subprocess.run(["/usr/bin/time", "-v"] + py + follow, stdin=stdin, cwd=ROOT,
+                              env=env, capture_output=True, text=True)
+    figures = time_v(proc.stderr)
+    figures["exit"] = proc.returncode
+    record = json.loads(out.read_text(encoding="utf-8")) if out.exists() else {}
+    outcome = record.get("outcome") or {}
+    plan = record.get("plan") or {}
+    figures["status"] = plan.get("status", "-")
+    figures["reason"] = plan.get("reason", "")
+    figures["steps"] = len(plan.get("steps") or [])
+    figures["actions"] = len(outcome.get("actions") or [])
+    figures["final"] = outcome.get("final")
+    figures["error"] = outcome.get("error")
+    figures["words"] = len(text.split())
+    figures["followed"] = (proc.returncode == 0 and bool(outcome) and not outcome.get("error"))
+    if proc.returncode not in (0, 1):
+        tail = [line for line in proc.stderr.splitlines() if line.strip()
+                and not line.startswith("\t")][-3:]
+        figures["stderr"] = " | ".join(tail)
+    return figures
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--corpus", type=Path, default=CORPUS)
+    ap.add_argument("--map", default="demo")
+    ap.add_argument("--start", default="1")
+    ap.add_argument("--heading", type=int, default=0)
+    ap.add_argument("--time-limit", type=float, default=600.0, dest="time_limit",
+                    help="follow's --time-limit (default 600 s: the bench measures, it does not cut)")
+    ap.add_argument("--text", action="append", choices=sorted(TEXTS),
+                    help="which text (repeatable; default both)")
+    ap.add_argument("--profile", metavar="DIR", help="write a cProfile of each run to DIR")
+    ap.add_argument("--json", metavar="PATH", help="write the figures as JSON")
+    args = ap.parse_args(argv)
+    if not Path("/usr/bin/time").exists():
+        raise SystemExit("bench_long: /usr/bin/time is needed (Debian package 'time')")
+    try:
+        load = os.getloadavg()[0]
+    except OSError:
+        load = float("nan")
+    print(f"load average at start: {load:.2f} ({os.cpu_count()} cores)")
+    results = {}
+    ok = True
+    with tempfile.TemporaryDirectory(prefix="bench-long-") as scratch:
+        for name in args.text or ["10k", "turn-left"]:
+            r = results[name] = run(name, TEXTS[name](args.corpus), args, Path(scratch))
+            met = r["followed"] and r["wall_s"] < TARGET_S and r["peak_mb"] < TARGET_MB
+            ok = ok and met
+            print(f"{name:>9}: {r['words']} words, wall {r['wall_s']:.1f} s, cpu {r['cpu_s']:.1f} s,"
+                  f" peak {r['peak_mb']:.0f} MB, exit {r['exit']}, plan {r['status']}"
+                  f" ({r['steps']} steps), {r['actions']} actions, final {r['final']}"
+                  + (f", reason: {r['reason']}" if r["reason"] else "")
+                  + (f", error: {r['error']}" if r["error"] else "")
+                  + (f", stderr: {r['stderr']}" if r.get("stderr") else "")
+                  + f"  [{'met' if met else 'NOT met'}: followed, < {TARGET_S:g} s, < {TARGET_MB:g} MB]",
+                  flush=True)
+    try:
+        load_end = os.getloadavg()[0]
+    except OSError:
+        load_end = float("nan")
+    print(f"load average at end: {load_end:.2f}")
+    if args.json:
+        Path(args.json).write_text(json.dumps({"load": [load, load_end], "runs": results},
+                                              indent=1), encoding="utf-8")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
