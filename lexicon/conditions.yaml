@@ -34,7 +34,8 @@ concepts:
   right: [to your right, on your right, to the right, on the right, at your right, your right,
           the right, right side, on your right side, to your right side, right of you]
   side: [to either side, on either side, on both sides, either side, to the side,
-         on the side, both sides, one side]
+         on the side, both sides, one side, either sides, on either sides, to either sides,
+         both side, on both side, to the sides, on the sides, the sides, sides]
   back: [behind, behind you, at your back, to your back, on your back, at your rear,
          in back of you, your back]
   front: [in front of you, in front, ahead of you, before you, directly ahead,

@@ -52,9 +52,15 @@ concepts:
            direction, directions, choice, choices, option, options, thing, things, something,
            for, as, like, kind, sort, either, even, just, which, whose, who, what,
            many, more, much, most, less, total, click, series, together, brings, leads, lead,
-           intersect, intersects, intersected, intersecting, crosses, form, forms, located,
+           form, forms, located,
            standing, sitting, hanging, hang, visible, distance, top, bottom, stem,
            is at, off of, out, up, let, lets, let s, "yes",
            # "right" meaning correct, not a side: "if you are in the right place"
            the right place, the right spot, the right position, the right track,
            the right way, right place, right spot, the correct place, the correct spot]
+---
+# Verbs that say where two halls meet ("until it intersects with the grey hall", "until it
+# crosses the black"): read with the hall that is met (frames.py)
+category: MEET
+concepts:
+  meet: [intersect, intersects, intersected, intersecting, crosses, meets, joins]

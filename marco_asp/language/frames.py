@@ -319,11 +319,15 @@ def _clause_frame(items: list) -> ClauseFrame:
     prep = None          # a condition word waiting for its object
     last_np = None
     last_with = None     # the noun phrase just attached with "with/containing/of", if any
+    coord = None         # an object or pictures just coordinated ("... and the towers")
     for c in items:
         k = c.kind
         prev_with, last_with = last_with, None
+        prev_coord, coord = coord, None
         if _is_tok(c, "DET", "FILL", "MOD"):
             last_with = prev_with   # words that do not end the phrase
+        if _is_tok(c, "DET", "FILL", "MOD", "BE"):
+            coord = prev_coord      # "... and the towers are (behind you)"
         if k == "tok":
             cat, concept = c.cat, c.concept
             if cat == "VERB":
@@ -366,7 +370,7 @@ def _clause_frame(items: list) -> ClauseFrame:
                     f.num_first = c is items[0]
                 else:
                     f.dropped.append(c.words)
-            elif cat in ("DET", "FILL", "MOD", "CONJ", "COMMA"):
+            elif cat in ("DET", "FILL", "MOD", "CONJ", "COMMA", "MEET"):
                 pass
             else:
                 f.dropped.append(c.words)
@@ -382,6 +386,10 @@ def _clause_frame(items: list) -> ClauseFrame:
             if prep is None and last_np is not None and f.args and f.args[-1].np is last_np \
                     and items and _coordinated(items, c):
                 last_np.attached.append(c)
+                if c.objs or _pictures(c):
+                    # where it is, said next, is said of it ("the hall with fish and an
+                    # easel at the end", "... and the towers are behind you")
+                    coord = c
                 continue
             f.args.append(Arg(prep, c))
             last_np, prep = c, None
@@ -401,6 +409,16 @@ def _clause_frame(items: list) -> ClauseFrame:
             obj = c.obj
             p = c.preps[-1] if c.preps else prep
             if obj is None:
+                continue
+            if obj.kind == "side" and obj.where == "side" and any(
+                    _pictures(x) for x in (prev_with, prev_coord, last_np)):
+                # "the hall with towers on both sides", "fish on either side": pictures
+                # line both walls of the corridor; the side says nothing more
+                last_with = prev_with
+                continue
+            if obj.kind == "side" and prev_coord is not None and prev_coord.where is None \
+                    and obj.where != "side":
+                prev_coord.where = obj.where   # "the fish ahead and the towers behind you"
                 continue
             if obj.kind == "side":
                 target = last_np
@@ -424,12 +442,20 @@ def _clause_frame(items: list) -> ClauseFrame:
             if _is_tok(obj, "NUM") and p == "at":
                 f.pos_at = int(obj.concept)   # "you are at 6": a named position
                 continue
+            if obj.kind == "np" and p in ("on", "of") and obj.headcat == "PLACE" \
+                    and obj.head == "wall" and not obj.floors and any(
+                        _pictures(x) for x in [prev_with, last_np] + (last_np.attached if last_np else [])):
+                # "the pictures of towers on the walls", "fish on either side of the
+                # walls": the walls the pictures hang on, not a wall to face
+                last_with, coord = prev_with, prev_coord
+                continue
             if obj.kind == "np" and p in ("with", "of") and last_np is not None:
                 last_np.attached.append(obj)
                 last_with = obj
                 continue
-            if obj.kind == "np" and p == "at" and prev_with is not None \
+            if obj.kind == "np" and p == "at" and (prev_with or prev_coord) is not None \
                     and obj.headcat == "PLACE" and obj.head == "end":
+                prev_with = prev_with or prev_coord
                 # "the black hallway with the easel at the end of it": where the easel
                 # stands along the hall, not a place to go to first
                 prev_with.attached.append(obj)
@@ -464,6 +490,11 @@ def _clause_frame(items: list) -> ClauseFrame:
     return f
 
 
+def _pictures(np) -> bool:
+    """Whether ``np`` names wall pictures ("the towers", "fish pictures")."""
+    return np is not None and np.kind == "np" and bool(np.pics or np.headcat == "PICN")
+
+
 def _coordinated(items: list, c) -> bool:
     """Whether NP ``c`` follows "and"/"or" directly (a coordinated noun phrase)."""
     for j, x in enumerate(items):
@@ -476,7 +507,81 @@ def _tee_np() -> NounPhrase:
     return NounPhrase(head="tee", headcat="PLACE", words="only left or right", options=True)
 
 
+#: the words of a noun phrase (what is seen after "see")
+_NP_CATS = {"DET", "ORD", "NUM", "MOD", "NEG", "FLOOR", "FLOORN", "PATH", "PLACE", "OBJ",
+            "PIC", "PICN", "UNIT"}
+#: condition words that a meeting of halls or a look to one side can follow
+_MEET_PREPS = {"until", "when", "to"}
+#: the categories that end a noun phrase (what a relative clause can describe)
+_HEADS = {"FLOOR", "FLOORN", "PATH", "PLACE", "OBJ", "PIC", "PICN"}
+
+
+def _is_sense(t: Token, cat: str) -> bool:
+    return t.cat == cat or any(s.cat == cat for s in t.senses)
+
+
+def _condition_idioms(tokens: list[Token]) -> list[Token]:
+    """Two ways of saying what ends a travel, rewritten to the plain condition they mean:
+
+    - "until it intersects with the grey hall", "until it crosses the black", "(the end)
+      where it meets the yellow hall": the hall followed ("it") meets another; the
+      condition is the hall met ("until the grey hall": seen to one side);
+    - "until you (can) look to the right and see a blue corridor", "when you look left
+      and see ...": what is seen that way ("until you see a blue corridor to the right").
+    """
+    out = list(tokens)
+    i = 0
+    while i < len(out):
+        t = out[i]
+        if t.cat != "PREP" or t.concept not in _MEET_PREPS or i + 1 >= len(out):
+            i += 1
+            continue
+        nxt = out[i + 1]
+        # "until it intersects (with) X" -> "until X"
+        if nxt.cat == "PRON" and nxt.concept == "it" and nxt.word == "it" \
+                and i + 2 < len(out) and _is_sense(out[i + 2], "MEET"):
+            j = i + 3
+            if j < len(out) and out[j].cat == "PREP" and out[j].concept == "with":
+                j += 1
+            del out[i + 1:j]
+            i += 1
+            continue
+        # "the corridor where you (can) see an easel" -> "the corridor with an easel": a
+        # relative clause describing the noun before it
+        if nxt.cat == "PRON" and nxt.concept == "you" and t.concept == "when" and t.word == "where" \
+                and i > 0 and out[i - 1].cat in _HEADS:
+            j = i + 2
+            while j < len(out) and out[j].cat == "BE":
+                j += 1
+            if j < len(out) and out[j].cat == "VERB" and out[j].concept == "see":
+                out[i:j + 1] = [Token(t.word, "PREP", "with", t.source)]
+                i += 1
+                continue
+        # "until you (can) look <side> and see X" -> "until you see X <side>"
+        if nxt.cat == "PRON" and nxt.concept == "you":
+            j = i + 2
+            while j < len(out) and out[j].cat == "BE":
+                j += 1
+            if j + 3 < len(out) and out[j].cat == "VERB" and out[j].concept == "face" \
+                    and out[j + 1].cat in ("SIDE", "DIR") and out[j + 1].concept in ("left", "right") \
+                    and out[j + 2].cat == "CONJ" and out[j + 2].concept == "and" \
+                    and out[j + 3].cat == "VERB" and out[j + 3].concept == "see":
+                side = out[j + 1]
+                k = j + 4
+                while k < len(out) and out[k].cat in _NP_CATS:
+                    k += 1
+                if k > j + 4:
+                    seen = out[j + 4:k]
+                    where = Token(side.word, "SIDE", side.concept, side.source)
+                    out[i + 2:k] = [out[j + 3]] + seen + [where]
+                    i += 1
+                    continue
+        i += 1
+    return out
+
+
 def build_frames(tokens: list[Token]) -> list[ClauseFrame]:
     """Clause frames of one tagged sentence, in order."""
+    tokens = _condition_idioms(tokens)
     items = _flatten(chunk(tokens), tokens)
     return [_clause_frame(cl) for cl in _split(items)]

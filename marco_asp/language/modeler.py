@@ -177,6 +177,9 @@ def view_of(np: Phrase | None, role: str) -> View | None:
                 "side" if p is not np and np.headcat == "PLACE" and np.head in _STRUCT_AT_HERE \
                 and p.head != np.head else "here"
             atoms.append(("sees", Thing(_STRUCT_AT_HERE[head]), side))
+        elif headcat == "PLACE" and head == "wall" and role != "back" \
+                and any(q.pics or q.headcat == "PICN" for q in parts):
+            pass  # "face the walls with the tower pictures": the corridor they line
         elif headcat == "PLACE" and head == "wall":
             default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
             atoms.append(("sees", Thing("wall"), _where(p, default)))
@@ -195,7 +198,12 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             floor_default = "front"
         for fl in p.floors:
             atoms.append(("sees", Floor(fl), _where(p, floor_default)))
-        pic_default = "front" if role in ("path", "face", "post") or looked_down \
+        # the pictures of a hall faced line it somewhere down the corridor ("face the
+        # hall with the towers"); pictures faced themselves ("face the butterflies") or
+        # the nearest ("the immediate tower pictures") are in front; a path followed
+        # has them on its first segment
+        pic_default = "front" if role in ("path", "post") or looked_down \
+            or (role == "face" and (p.ord == 1 or np.ord == 1 or np.headcat in ("PIC", "PICN"))) \
             else "any" if role == "find" else "ahead"
         for pic in p.pics:
             atoms.append(("sees", Pic(pic), _where(p, pic_default)))

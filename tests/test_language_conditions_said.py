@@ -1,0 +1,133 @@
+"""Conditions said in other words (frames.py, ``_condition_idioms``) and pictures said
+of a hall's walls, followed on two maps of tests/asp_maps.py, each where the reading
+applies and where it must not.
+
+COMB (travels and what ends them)::
+
+        A ------- B ------- L ------- Z ------- o ------- F
+          blue      blue      blue      brick     brick   (sofa)
+                  |       (lamp)     |(easel)
+                  | wood             | wood
+                  G                  H (chair)
+
+HOOK (pictures along the halls)::
+
+        A --------------- B --------------- C --------------- D
+        |   blue, fish     (lamp) blue,      |     brick        (chair)
+        |                         tower      |
+        | wood                               | grass, butterfly
+        E                                    F (sofa)
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from asp_facts import STRICT
+from asp_maps import MA, MB, MZ, A, B, comb, hook
+from language_steps import follow, steps_of
+from marco_asp.planner import Planner
+from marco_asp.simulator import Pose
+
+
+@pytest.fixture(scope="module")
+def on_comb():
+    return Planner(comb(), without=STRICT)
+
+
+@pytest.fixture(scope="module")
+def on_hook():
+    return Planner(hook(), without=STRICT)
+
+
+def until_of(text):
+    return steps_of(text)[0][-1][1].get("until")
+
+
+# -- "until it intersects with X": the hall met ends the travel -----------------------
+
+def test_until_it_intersects_with_a_hall_stops_where_that_hall_opens(on_comb):
+    text = "go down the blue hall until it intersects with the wood hall"
+    assert until_of(text) == (("sees", "floor(wood)", "side"),)
+    assert follow(on_comb, text, Pose(MA, 90)).final == Pose(MB, 90)
+    # "crosses" without "with" says the same
+    assert until_of("follow the blue hall until it crosses the wood") == (("sees", "floor(wood)", "side"),)
+
+
+def test_what_the_meeting_place_has_is_part_of_the_condition(on_comb):
+    # the first wood hall (at B) has no easel: the travel goes on to Z
+    text = "go down the blue hall until it intersects with the wood hall and has an easel"
+    assert until_of(text) == (("sees", "floor(wood)", "side"), ("sees", "obj(easel)", "here"))
+    assert follow(on_comb, text, Pose(MA, 90)).final == Pose(MZ, 90)
+
+
+def test_a_meeting_said_of_you_is_not_a_hall_met(on_comb):
+    # "until you meet the easel": the follower arrives at the easel (no hall met)
+    assert until_of("go down the blue hall until you meet the easel") == (("sees", "obj(easel)", "here"),)
+    assert follow(on_comb, "go down the blue hall until you meet the easel", Pose(MA, 90)).final == Pose(MZ, 90)
+
+
+# -- "until you look to the right and see X": X on that side --------------------------
+
+def test_look_to_a_side_and_see_names_that_side(on_comb):
+    text = "go down the blue hall until you can look to the right and see a wood hall"
+    assert until_of(text) == (("sees", "floor(wood)", "right"),)
+    assert follow(on_comb, text, Pose(MA, 90)).final == Pose(MB, 90)
+    # "stop when you look right and see ..." travels there and stops
+    steps = steps_of("walk forward. stop when you look to the right and see a wood hall")[1]
+    assert [k for k, _ in steps] == ["travel", "declare"]
+    assert steps[0][1]["until"] == (("sees", "floor(wood)", "right"),)
+
+
+def test_a_look_and_see_without_a_condition_word_is_no_travel_condition():
+    # nothing is travelled until: it stays a description of the view
+    assert [k for k, _ in steps_of("look to the right and see a wood hall")[0]] == ["verify"]
+
+
+# -- "the hall where you can see X" is the hall with X ----------------------------------
+
+def test_where_you_see_describes_the_hall_named(on_comb):
+    text = "face the blue hall where you can see an easel"
+    turn = steps_of(text)[0][0]
+    assert turn[0] == "turn" and ("sees", "obj(easel)", "ahead") in turn[1]["until"]
+    # both ways at B are blue; only the east one leads to the easel
+    assert follow(on_comb, text, Pose(MB, 0)).final == Pose(MB, 90)
+
+
+def test_where_you_see_after_a_turn_stays_a_condition():
+    # no noun before "where": it says when to turn, not what a hall has
+    turn = steps_of("turn left where you see the lamp")[0][-1]
+    assert turn[0] == "turn" and turn[1]["direction"] == "left"
+    assert "with" not in str(turn)
+
+
+# -- pictures on the walls of a hall ----------------------------------------------------
+
+def test_the_walls_pictures_hang_on_are_not_a_wall_to_face(on_hook):
+    text = "turn to face the blue hall with the towers on both sides of the walls"
+    view = steps_of(text)[0][0][1]["until"]
+    assert ("sees", "wall", "front") not in view
+    assert ("sees", "floor(blue)", "front") in view and ("sees", "pic(tower)", "ahead") in view
+    # at B the east hall has the towers; at A they are further down the same hall
+    assert follow(on_hook, text, Pose(B, 0)).final == Pose(B, 90)
+    assert follow(on_hook, text, Pose(A, 180)).final == Pose(A, 90)
+
+
+def test_the_nearest_pictures_are_those_in_front(on_hook):
+    view = steps_of("turn to face the walls with the immediate tower pictures")[0][0][1]["until"]
+    assert view == (("sees", "pic(tower)", "front"),)
+    # at A the towers are only further down: the immediate pictures are fish
+    plan = follow(on_hook, "turn to face the walls with the immediate fish pictures", Pose(A, 180))
+    assert plan.final == Pose(A, 90)
+
+
+def test_a_wall_is_still_a_wall_without_pictures():
+    assert steps_of("face the wall")[0][0][1]["until"] == (("sees", "wall", "front"),)
+    assert ("sees", "wall", "back") in steps_of("turn so that the wall is behind you")[0][0][1]["until"]
+
+
+def test_what_is_said_after_a_coordinated_phrase_is_said_of_it(on_hook):
+    text = "turn so that you are facing the fish, and the towers are on the walls behind you"
+    view = steps_of(text)[0][0][1]["until"]
+    assert ("sees", "pic(tower)", "back") in view and ("sees", "pic(fish)", "back") not in view
+    assert follow(on_hook, text, Pose(B, 90)).final == Pose(B, 270)
