@@ -140,6 +140,31 @@ def test_model_saved_and_loaded_tags_alike(tmp_path):
     assert cands[0][1] == 0 and all(c >= 0 for _, c in cands)
 
 
+def test_nbest_is_the_exact_k_best_of_every_labelling(tmp_path):
+    """The lazy-merge k-best Viterbi against scoring every labelling of a short
+    sentence by the model's own weights."""
+    from itertools import product
+
+    model = train(_tiny_examples(), tmp_path / "tiny.crfsuite")
+    toks = sentence_tokens("turn right twice")
+    nodes = model._node_scores(toks)
+    index = {y: i for i, y in enumerate(model.labels)}
+
+    def score(seq):
+        total = nodes[0][index[seq[0]]]
+        for t in range(1, len(seq)):
+            # added in the decoder's order, so equal labellings compare equal
+            step = model.transitions.get((seq[t - 1], seq[t]), 0.0)
+            total = total + step + nodes[t][index[seq[t]]]
+        return total
+
+    every = sorted(((score(seq), seq) for seq in product(model.labels, repeat=len(toks))),
+                   reverse=True)
+    best = model.nbest(toks, 12)
+    assert [tuple(lab) for lab, _ in best] == [seq for _, seq in every[:12]]
+    assert [s for _, s in best] == pytest.approx([s for s, _ in every[:12]])
+
+
 def test_missing_and_corrupt_model_files_are_clear_errors(tmp_path):
     with pytest.raises(MarcoError, match="no such file"):
         CrfModel.load(tmp_path / "absent.crfsuite")

@@ -14,6 +14,7 @@ one step is a Verify with no expectation -- it does nothing, but it can be chose
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 from .. import facts as F
@@ -26,6 +27,8 @@ COST_PER_NAT = 2
 #: below the best: e^-15 as likely); grounding grows with every reading kept
 NBEST = 5
 MAX_COST = 30
+#: labelled texts kept per front end
+PARSE_CACHE = 256
 FRONT_ENDS = ("grammar", "crf", "baseline")
 
 
@@ -103,6 +106,18 @@ class TaggingFrontEnd:
         raise NotImplementedError
 
     def parse(self, text: str) -> TaggedText:
+        """The labelled text (kept by text: a paragraph is followed from several start
+        headings, and the tagging does not depend on the start)."""
+        cache = self.__dict__.setdefault("_parsed", OrderedDict())
+        if text in cache:
+            cache.move_to_end(text)
+            return cache[text]
+        cache[text] = parsed = self._parse(text)
+        while len(cache) > PARSE_CACHE:
+            cache.popitem(last=False)
+        return parsed
+
+    def _parse(self, text: str) -> TaggedText:
         sentences = []
         for i, s in enumerate(text_sentences(text), 1):
             toks = sentence_tokens(s)

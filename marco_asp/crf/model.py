@@ -12,6 +12,7 @@ import heapq
 import os
 import tempfile
 from collections import defaultdict
+from itertools import islice
 from pathlib import Path
 
 from ..errors import MarcoError
@@ -60,6 +61,10 @@ class CrfModel:
         self.state = defaultdict(dict)                    # attribute -> {label: weight}
         for (attr, label), w in info.state_features.items():
             self.state[attr][label] = w
+        self._label_index = {y: i for i, y in enumerate(self.labels)}
+        #: _trans[j][i]: the weight of the transition labels[j] -> labels[i]
+        self._trans = [[self.transitions.get((a, b), 0.0) for b in self.labels]
+                       for a in self.labels]
 
     @classmethod
     def load(cls, path: str | Path) -> "CrfModel":
@@ -82,33 +87,45 @@ class CrfModel:
         """crfsuite's own best labelling."""
         return list(self.tagger.tag(sentence_features(tokens))) if tokens else []
 
-    def _node_scores(self, tokens: list[Tok]) -> list[dict[str, float]]:
+    def _node_scores(self, tokens: list[Tok]) -> list[list[float]]:
+        """Per token, the state score of every label (in ``self.labels``' order)."""
+        index = self._label_index
         rows = []
         for feats in sentence_features(tokens):
-            row = dict.fromkeys(self.labels, 0.0)
+            row = [0.0] * len(index)
             for attr in feats:
                 for label, w in self.state.get(attr, {}).items():
-                    row[label] += w
+                    row[index[label]] += w
             rows.append(row)
         return rows
 
     def nbest(self, tokens: list[Tok], n: int = 10) -> list[tuple[list[str], float]]:
-        """The ``n`` best (labels, score) by the model's score, best first (k-best Viterbi)."""
+        """The ``n`` best (labels, score) by the model's score, best first (k-best Viterbi).
+
+        ``beams[y]`` holds the n best (score, sequence) ending in label y, best first.
+        A sequence's extension by y adds the same amount to every item of one
+        predecessor's beam, so each beam stays sorted and the n best ending in y are
+        a lazy merge of the predecessors' beams (n + labels steps, not n x labels)."""
         if not tokens:
             return [([], 0.0)]
         nodes = self._node_scores(tokens)
         labels = self.labels
-        # beams[y] = the n best (score, sequence) ending in label y
-        beams = {y: [(nodes[0][y], (y,))] for y in labels}
+        trans = self._trans
+        beams = [[(nodes[0][i], (y,))] for i, y in enumerate(labels)]
         for t in range(1, len(tokens)):
-            new = {}
-            for y in labels:
-                cands = []
-                for yp, items in beams.items():
-                    tr = self.transitions.get((yp, y), 0.0)
-                    for score, seq in items:
-                        cands.append((score + tr + nodes[t][y], seq + (y,)))
-                new[y] = heapq.nlargest(n, cands)
+            row = nodes[t]
+            new = []
+            for i, y in enumerate(labels):
+                node = row[i]
+                moved = [_extended(beam, trans[j][i], node) for j, beam in enumerate(beams)]
+                best = islice(heapq.merge(*moved, reverse=True), n)
+                new.append([(score, seq + (y,)) for score, seq in best])
             beams = new
-        final = heapq.nlargest(n, (item for items in beams.values() for item in items))
+        final = islice(heapq.merge(*beams, reverse=True), n)
         return [(list(seq), score) for score, seq in final]
+
+
+def _extended(beam, transition: float, node: float):
+    """A beam's items extended by one label, lazily (their order is the beam's)."""
+    for score, seq in beam:
+        yield score + transition + node, seq

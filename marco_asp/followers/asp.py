@@ -23,6 +23,13 @@ from ..planner import Plan, Planner
 from . import Follower, Outcome, Task
 
 
+#: grounded sentences a stepwise planner keeps: a paragraph's later sentences are
+#: grounded once per place they start from, and the runs from the other start headings
+#: mostly reach the same places (on 30 L paragraphs with the CRF, 8 kept: 277 of 564
+#: groundings reused, 64 kept: 380; plans identical)
+STEPWISE_GROUND_CACHE = 64
+
+
 @lru_cache(maxsize=512)
 def _parse(text: str):
     from ..language import parse_text
@@ -83,7 +90,9 @@ class AspFollower(Follower):
             extra = [] if self.front_end is None else [ASP_DIR / "crf_decode.lp"]
             self._planners[key] = Planner(m, self.variant, self.without, self.rules,
                                           self.time_limit, extra_files=extra,
-                                          clingo_args=self.clingo_args)
+                                          clingo_args=self.clingo_args,
+                                          **({"ground_cache": STEPWISE_GROUND_CACHE}
+                                             if self.mode == "stepwise" else {}))
         return self._planners[key]
 
     def prepare(self, maps) -> None:
