@@ -17,7 +17,7 @@ Models:  MARCO's places and paths as the follower sees them by looking round fro
          between(X,Y)  X down the corridor one way and Y the opposite way (X, Y an
                        object obj(O) or a kind of place): "between the bench and the
                        lamp", "between two intersections".
-Reads:   cond/3, reld/1, structure/1 (views.lp); pose/2, ahead/4, dirsee/4, objsee/2,
+Reads:   cond/3, reld/1, structure/1, lookway/2 (views.lp); pose/2, ahead/4, dirsee/4, objsee/2,
          pk/3, stretch/3, rel/3 (perception.lp).
 Defines: more sat/5 atoms for views.lp; inside(P,H); way_len(P,H,R,N) (the corridor in
          relative direction R is N segments long); longer_way/3, shorter_way/3.
@@ -30,8 +30,6 @@ sat(V,middle,front,P,H) :- cond(V,middle,front), ahead(P,H,D,Q), D >= 1, inside(
 sat(V,middle,ahead,P,H) :- cond(V,middle,ahead), ahead(P,H,_,Q), inside(Q,H).
 
 % -- a kind of place seen down the corridor to one side or behind -------------------
-lookway(left,left). lookway(right,right). lookway(back,back).
-lookway(side,left). lookway(side,right).
 sat(V,X,R,P,H) :- cond(V,X,R), structure(X), lookway(R,R2), rel(H,R2,H2),
                   ahead(P,H2,D,Q), D >= 1, pk(Q,H2,X).
 

@@ -4,11 +4,15 @@ views.lp -- when a view description holds (the conditions of every CAS).
 Models:  a view description V (docs/facts.md) is the conjunction of what it expects
          (sees/3) and does not expect (unsees/3); it holds at a pose when every
          expectation is met by what the follower perceives there.  Objects stand at
-         places, so an object "to the left" is one at the follower's place; "front"
-         means down the corridor (one segment or more), "ahead" also includes here.
+         places: an object at the follower's place is beside it, so it is "here" and to
+         every side; "front" means down the corridor (one segment or more), "ahead"
+         also includes here; an object to the left, right or behind may also be seen
+         down the corridor that way, looking round from here ("until the easel is on
+         your right").
 Reads:   view/1, sees/3, unsees/3 (instruction facts); pose/2, ahead/4, dirsee/4,
-         objsee/2, pk/3 (perception.lp).
-Defines: holds(V,P,H)  view V holds at pose (P,H).
+         objsee/2, pk/3, rel/3 (perception.lp).
+Defines: holds(V,P,H)  view V holds at pose (P,H); lookway(R,R2): a side or behind
+         (R) is looked at in the relative direction R2.
 *%
 
 cond(V,X,R) :- sees(V,X,R).
@@ -39,8 +43,13 @@ sat(V,X,ahead,P,H) :- cond(V,X,ahead), ispic(X), dirsee(P,H,left,X).
 sat(V,X,ahead,P,H) :- cond(V,X,ahead), ispic(X), dirsee(P,H,right,X).
 sat(V,wall,ahead,P,H) :- cond(V,wall,ahead), dirsee(P,H,front,wall).
 
-% objects: at this place, or down the corridor
+% objects: at this place, down the corridor, or down the corridor to one side
 sat(V,obj(O),R,P,H) :- cond(V,obj(O),R), R != front, R != ahead, objsee(P,O), pose(P,H).
+% the way looked down for a side or behind (objects here, kinds of place in shapes.lp)
+lookway(left,left). lookway(right,right). lookway(back,back).
+lookway(side,left). lookway(side,right).
+sat(V,obj(O),R,P,H) :- cond(V,obj(O),R), lookway(R,R2), rel(H,R2,H2),
+                       ahead(P,H2,D,Q), D >= 1, objsee(Q,O).
 sat(V,obj(O),front,P,H) :- cond(V,obj(O),front), ahead(P,H,D,Q), D >= 1, objsee(Q,O).
 sat(V,obj(O),ahead,P,H) :- cond(V,obj(O),ahead), ahead(P,H,_,Q), objsee(Q,O).
 

@@ -34,14 +34,24 @@ CASES = [
     ("cross", "sees(V,obj(lamp),ahead).", CX, 270, False),
     ("hook", "sees(V,obj(chair),ahead).", A, 90, True),         # three segments down
     ("hook", "sees(V,obj(sofa),ahead).", A, 90, False),         # down a side hall: unseen
-    # objects stand at places: "to the left" / "on a side" / "any" mean here
+    # objects stand at places: one here is beside the follower, "to the left" / "on a
+    # side" / "any"; to a side or behind it may also be seen down the corridor that
+    # way (the chair stands at W, west of X)
     ("cross", "sees(V,obj(chair),left).", CW, 0, True),
     ("cross", "sees(V,obj(chair),right).", CW, 0, True),
     ("cross", "sees(V,obj(chair),back).", CW, 0, True),
     ("cross", "sees(V,obj(chair),side).", CW, 0, True),
     ("cross", "sees(V,obj(chair),any).", CW, 0, True),
-    ("cross", "sees(V,obj(chair),left).", CX, 0, False),
     ("cross", "sees(V,obj(chair),any).", CX, 0, False),
+    ("cross", "sees(V,obj(chair),left).", CX, 0, True),
+    ("cross", "sees(V,obj(chair),side).", CX, 0, True),
+    ("cross", "sees(V,obj(chair),side).", CX, 180, True),
+    ("cross", "sees(V,obj(chair),right).", CX, 180, True),
+    ("cross", "sees(V,obj(chair),back).", CX, 90, True),
+    ("cross", "sees(V,obj(chair),right).", CX, 0, False),
+    ("cross", "sees(V,obj(chair),side).", CX, 90, False),      # ahead, not to a side
+    ("hook", "sees(V,obj(sofa),right).", C, 90, True),         # down the side hall to F
+    ("hook", "sees(V,obj(sofa),right).", B, 90, False),
     # -- floors in each direction (facing 0 at X: wood front, blue left, brick right,
     #    grass back) ------------------------------------------------------------------
     ("cross", "sees(V,floor(wood),front).", CX, 0, True),

@@ -131,3 +131,19 @@ def test_what_is_said_after_a_coordinated_phrase_is_said_of_it(on_hook):
     view = steps_of(text)[0][0][1]["until"]
     assert ("sees", "pic(tower)", "back") in view and ("sees", "pic(fish)", "back") not in view
     assert follow(on_hook, text, Pose(B, 90)).final == Pose(B, 270)
+
+
+# -- an object to one side: seen down the corridor that way -------------------------------
+
+def test_until_an_object_is_on_your_right_looks_down_the_side_hall(on_comb):
+    text = "walk down the blue hall until the chair is on your right"
+    assert until_of(text) == (("sees", "obj(chair)", "right"),)
+    # the chair stands at H, down the side hall south of Z: facing east it is on the right
+    assert follow(on_comb, text, Pose(MA, 90)).final == Pose(MZ, 90)
+    # "you see a chair on the left" names the other side: walking west it is on the left
+    assert until_of("keep going until you see a chair on the left") == (("sees", "obj(chair)", "left"),)
+
+
+def test_an_object_said_aside_in_a_description_is_not_checked():
+    # "the chair is on your right" said in passing is no check (as before)
+    assert steps_of("the chair is on your right")[0] is None

@@ -33,6 +33,9 @@ _BACK_TO_PLACE = {"tee": (("sees", Thing("wall"), "back"), ("sees", Thing("path"
                   "wall": (("sees", Thing("wall"), "back"),)}
 _STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
                    "tee": "tee", "end": "end", "middle": "middle"}
+#: the roles in which an object said to one side or behind is looked for there (what
+#: ends a travel or a turn, or where a step starts); a description in passing is not
+_ASIDE_ROLES = {"until", "pre", "face", "post"}
 #: where a hall's length ("the longer end", "a short alley") is judged, by role: the way
 #: faced, unless the phrase names a side (asp/shapes.lp)
 _SIZE_WHERE = {"back": "back", "until": "side", "pre": "side", "verify": "any", "see": "any"}
@@ -146,13 +149,18 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             continue  # "no furniture", "empty": not modelled (a wrong guess misleads)
         if role == "verify" and p.objs and any(q.where in ("left", "right", "back", "side") for q in parts):
             continue  # "the bench ... should be to your left": an object off to the side is not a Where
-        if p.objs and p.where in ("left", "right", "back", "side"):
-            continue  # "the easel is to your right", "the hatrack behind you": no Where says that
+        aside = p.where in ("left", "right", "back", "side")
+        if p.objs and aside and role not in _ASIDE_ROLES:
+            continue  # "the hatrack behind you" said in passing: not checked
         for o in p.objs:
             where = {"toward": "ahead", "face": "ahead", "away": "ahead", "see": "ahead",
                      "far": "front"}.get(role, "here")
             if p.where == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
+            elif aside:
+                # "until the easel is on your right", "turn so that the lamp is behind
+                # you": seen down the corridor that way
+                where = p.where
             atoms.append(("sees", Obj(o), where))
         if p.objs:
             continue
