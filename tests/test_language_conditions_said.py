@@ -24,7 +24,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT
-from asp_maps import MA, MB, MZ, A, B, comb, hook
+from asp_maps import MA, MB, MZ, A, B, C, F, comb, hook
 from language_steps import follow, steps_of
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -147,3 +147,31 @@ def test_until_an_object_is_on_your_right_looks_down_the_side_hall(on_comb):
 def test_an_object_said_aside_in_a_description_is_not_checked():
     # "the chair is on your right" said in passing is no check (as before)
     assert steps_of("the chair is on your right")[0] is None
+
+
+# -- the ways one can go, said in a when-clause ------------------------------------------
+#
+# On HOOK, facing 0 at C the hall ends (wall ahead) and one can only go left (the blue
+# hall to B) or right (the brick hall to D): a T.
+
+def test_the_ways_one_can_go_onto_a_hall_are_that_hall_to_a_side(on_hook):
+    text = "go all the way until the end where you can only turn right or left onto a blue path"
+    assert until_of(text) == (("sees", "tee", "here"), ("sees", "floor(blue)", "side"))
+    assert follow(on_hook, text, Pose(F, 0)).final == Pose(C, 0)
+
+
+def test_when_you_can_only_go_left_or_right_you_are_there(on_hook):
+    text = "when you can either turn only right or left onto a brick path, you are at position 4"
+    steps = steps_of(text)[0]
+    assert steps == [("declare", {"pre": (("sees", "tee", "here"), ("sees", "floor(brick)", "side")),
+                                  "goal": 4})]
+    plan = follow(on_hook, text, Pose(F, 0))
+    assert plan.final == Pose(C, 0) and plan.declared
+
+
+def test_the_verb_inside_a_when_clause_is_the_conditions_own():
+    # "when you are at the lamp, turn left": where to turn, not a check made first
+    assert steps_of("when you are at the lamp, turn left")[0] == \
+        [("turn", {"direction": "left", "pre": (("sees", "obj(lamp)", "here"),)})]
+    # said as a statement it stays a check
+    assert [k for k, _ in steps_of("you are at the lamp. turn left.")[0]] == ["verify"]

@@ -317,6 +317,8 @@ def _clause_frame(items: list) -> ClauseFrame:
         items = items[1:]
         f.words = " ".join(c.words for c in items)
     prep = None          # a condition word waiting for its object
+    cond_you = None      # the condition word of "until/when/where you ...", while it waits
+    tee = None           # the ways one can go, just said ("... left or right onto X")
     last_np = None
     last_with = None     # the noun phrase just attached with "with/containing/of", if any
     coord = None         # an object or pictures just coordinated ("... and the towers")
@@ -324,6 +326,7 @@ def _clause_frame(items: list) -> ClauseFrame:
         k = c.kind
         prev_with, last_with = last_with, None
         prev_coord, coord = coord, None
+        prev_tee, tee = tee, None
         if _is_tok(c, "DET", "FILL", "MOD"):
             last_with = prev_with   # words that do not end the phrase
         if _is_tok(c, "DET", "FILL", "MOD", "BE"):
@@ -340,7 +343,8 @@ def _clause_frame(items: list) -> ClauseFrame:
             elif cat == "PREP":
                 prep = concept
             elif cat == "BE":
-                f.be = True
+                if cond_you is None or prep is None:
+                    f.be = True   # ("when you are at the lamp": the condition's own verb)
             elif cat == "PRON":
                 if concept == "you":
                     f.you = True
@@ -356,8 +360,13 @@ def _clause_frame(items: list) -> ClauseFrame:
             elif cat == "DECL":
                 f.decl = True
             elif cat == "TEEPHRASE":
-                f.args.append(Arg(prep, _tee_np()))
+                if prep == "when" and cond_you == "where" and (
+                        f.end or any(a.prep in ("to", "until", "into") for a in f.args)):
+                    prep = "to"   # "all the way to the end where you can only go left or right"
+                tee = _tee_np()
+                f.args.append(Arg(prep, tee))
                 prep = None
+                continue
             elif cat == "ENDPHRASE":
                 f.end = True
             elif cat == "TIMES":
@@ -415,6 +424,10 @@ def _clause_frame(items: list) -> ClauseFrame:
                 # "the hall with towers on both sides", "fish on either side": pictures
                 # line both walls of the corridor; the side says nothing more
                 last_with = prev_with
+                continue
+            if obj.kind == "np" and prev_tee is not None and p in ("onto", "into", "to", "toward") \
+                    and obj.headcat in ("PATH", "FLOOR", "FLOORN"):
+                prev_tee.attached.append(obj)   # "... only go left or right onto a blue path"
                 continue
             if obj.kind == "side" and prev_coord is not None and prev_coord.where is None \
                     and obj.where != "side":
@@ -474,6 +487,7 @@ def _clause_frame(items: list) -> ClauseFrame:
                                           (obj.words == "there" and p == "until")):
                     # "until you ...", "until there is a dead end": the condition's object follows
                     prep = p
+                    cond_you = c.words.split()[0] if obj.concept == "you" else None
                     continue
                 if obj.cat != "PRON":
                     f.dropped.append(c.words)
