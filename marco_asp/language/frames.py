@@ -317,7 +317,7 @@ def _clause_frame(items: list) -> ClauseFrame:
         items = items[1:]
         f.words = " ".join(c.words for c in items)
     prep = None          # a condition word waiting for its object
-    cond_you = None      # the condition word of "until/when/where you ...", while it waits
+    cond_you = None      # the word opening "until/when/where you ...", up to its object
     tee = None           # the ways one can go, just said ("... left or right onto X")
     last_np = None
     last_with = None     # the noun phrase just attached with "with/containing/of", if any
@@ -327,6 +327,9 @@ def _clause_frame(items: list) -> ClauseFrame:
         prev_with, last_with = last_with, None
         prev_coord, coord = coord, None
         prev_tee, tee = tee, None
+        prev_cond, cond_you = cond_you, None
+        if _is_tok(c, "BE", "FILL", "MOD", "VERB"):
+            cond_you = prev_cond   # "when you can either turn only ...": still the condition
         if _is_tok(c, "DET", "FILL", "MOD"):
             last_with = prev_with   # words that do not end the phrase
         if _is_tok(c, "DET", "FILL", "MOD", "BE"):
@@ -343,7 +346,7 @@ def _clause_frame(items: list) -> ClauseFrame:
             elif cat == "PREP":
                 prep = concept
             elif cat == "BE":
-                if cond_you is None or prep is None:
+                if prev_cond is None or prep is None:
                     f.be = True   # ("when you are at the lamp": the condition's own verb)
             elif cat == "PRON":
                 if concept == "you":
@@ -360,7 +363,7 @@ def _clause_frame(items: list) -> ClauseFrame:
             elif cat == "DECL":
                 f.decl = True
             elif cat == "TEEPHRASE":
-                if prep == "when" and cond_you == "where" and (
+                if prep == "when" and prev_cond == "where" and (
                         f.end or any(a.prep in ("to", "until", "into") for a in f.args)):
                     prep = "to"   # "all the way to the end where you can only go left or right"
                 tee = _tee_np()

@@ -150,8 +150,10 @@ def view_of(np: Phrase | None, role: str) -> View | None:
         if role == "verify" and p.objs and any(q.where in ("left", "right", "back", "side") for q in parts):
             continue  # "the bench ... should be to your left": an object off to the side is not a Where
         aside = p.where in ("left", "right", "back", "side")
-        if p.objs and aside and role not in _ASIDE_ROLES:
-            continue  # "the hatrack behind you" said in passing: not checked
+        if p.objs and aside and (role not in _ASIDE_ROLES or (p.where == "back" and role in ("face", "post"))):
+            # "the hatrack behind you" said in passing is not checked; behind after a
+            # turn is the turn's away view (away_view)
+            continue
         for o in p.objs:
             where = {"toward": "ahead", "face": "ahead", "away": "ahead", "see": "ahead",
                      "far": "front"}.get(role, "here")
