@@ -33,6 +33,9 @@ _BACK_TO_PLACE = {"tee": (("sees", Thing("wall"), "back"), ("sees", Thing("path"
                   "wall": (("sees", Thing("wall"), "back"),)}
 _STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
                    "tee": "tee", "end": "end", "middle": "middle"}
+#: the roles in which an object said to one side or behind is looked for there (what
+#: ends a travel or a turn, or where a step starts); a description in passing is not
+_ASIDE_ROLES = {"until", "pre", "face", "post"}
 #: where a hall's length ("the longer end", "a short alley") is judged, by role: the way
 #: faced, unless the phrase names a side (asp/shapes.lp)
 _SIZE_WHERE = {"back": "back", "until": "side", "pre": "side", "verify": "any", "see": "any"}
@@ -146,13 +149,20 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             continue  # "no furniture", "empty": not modelled (a wrong guess misleads)
         if role == "verify" and p.objs and any(q.where in ("left", "right", "back", "side") for q in parts):
             continue  # "the bench ... should be to your left": an object off to the side is not a Where
-        if p.objs and p.where in ("left", "right", "back", "side"):
-            continue  # "the easel is to your right", "the hatrack behind you": no Where says that
+        aside = p.where in ("left", "right", "back", "side")
+        if p.objs and aside and (role not in _ASIDE_ROLES or (p.where == "back" and role in ("face", "post"))):
+            # "the hatrack behind you" said in passing is not checked; behind after a
+            # turn is the turn's away view (away_view)
+            continue
         for o in p.objs:
             where = {"toward": "ahead", "face": "ahead", "away": "ahead", "see": "ahead",
                      "far": "front"}.get(role, "here")
             if p.where == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
+            elif aside:
+                # "until the easel is on your right", "turn so that the lamp is behind
+                # you": seen down the corridor that way
+                where = p.where
             atoms.append(("sees", Obj(o), where))
         if p.objs:
             continue
@@ -177,6 +187,9 @@ def view_of(np: Phrase | None, role: str) -> View | None:
                 "side" if p is not np and np.headcat == "PLACE" and np.head in _STRUCT_AT_HERE \
                 and p.head != np.head else "here"
             atoms.append(("sees", Thing(_STRUCT_AT_HERE[head]), side))
+        elif headcat == "PLACE" and head == "wall" and role != "back" \
+                and any(q.pics or q.headcat == "PICN" for q in parts):
+            pass  # "face the walls with the tower pictures": the corridor they line
         elif headcat == "PLACE" and head == "wall":
             default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
             atoms.append(("sees", Thing("wall"), _where(p, default)))
@@ -195,7 +208,12 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             floor_default = "front"
         for fl in p.floors:
             atoms.append(("sees", Floor(fl), _where(p, floor_default)))
-        pic_default = "front" if role in ("path", "face", "post") or looked_down \
+        # the pictures of a hall faced line it somewhere down the corridor ("face the
+        # hall with the towers"); pictures faced themselves ("face the butterflies") or
+        # the nearest ("the immediate tower pictures") are in front; a path followed
+        # has them on its first segment
+        pic_default = "front" if role in ("path", "post") or looked_down \
+            or (role == "face" and (p.ord == 1 or np.ord == 1 or np.headcat in ("PIC", "PICN"))) \
             else "any" if role == "find" else "ahead"
         for pic in p.pics:
             atoms.append(("sees", Pic(pic), _where(p, pic_default)))
