@@ -24,7 +24,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT
-from asp_maps import MA, MB, MZ, A, B, C, F, comb, hook
+from asp_maps import MA, MB, ML, MZ, A, B, C, F, comb, hook
 from language_steps import follow, steps_of
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -175,3 +175,24 @@ def test_the_verb_inside_a_when_clause_is_the_conditions_own():
         [("turn", {"direction": "left", "pre": (("sees", "obj(lamp)", "here"),)})]
     # said as a statement it stays a check
     assert [k for k, _ in steps_of("you are at the lamp. turn left.")[0]] == ["verify"]
+
+
+# -- away from an object; the longer end of a hall ----------------------------------------
+
+def test_away_from_an_object_leaves_it_behind(on_comb):
+    text = "go one space away from the easel"
+    assert steps_of(text)[0][0][1]["away"] == (("sees", "obj(easel)", "front"),)
+    # facing the easel (at Z) from L, the step away is back west, not onto the easel
+    assert follow(on_comb, text, Pose(ML, 90)).final == Pose(MB, 270)
+
+
+def test_to_the_longer_end_of_the_hall_starts_facing_that_way():
+    from asp_maps import BM, BW, BZ, branch
+    planner = Planner(branch(), without=STRICT)
+    steps = steps_of("go to the longer end of the hallway")[0]
+    assert steps == [("travel", {"toward": (("sees", "long", "front"),), "until": (("sees", "end", "here"),)})]
+    # at M the hall runs 3 segments east and 1 west
+    assert follow(planner, "go to the longer end of the hallway", Pose(BM, 270)).final == Pose(BZ, 90)
+    assert follow(planner, "go to the shorter end of the hallway", Pose(BM, 90)).final == Pose(BW, 270)
+    # "the end of the hall" with no length said has no way of its own
+    assert "toward" not in steps_of("go to the end of the hallway")[0][0][1]

@@ -62,8 +62,8 @@ def test_where_after_a_goal_describes_the_goal():
 def test_face_away_and_back_against_structures():
     [steps] = steps_of("Face away from the dead end")
     assert steps == [("turn", {"until": (("sees", "path", "front"), ("sees", "wall", "back"))})]
-    [steps] = steps_of("face away from the easel")
-    assert steps == [("turn", {"away": (("sees", "obj(easel)", "ahead"),)})]
+    [steps] = steps_of("face away from the easel")   # behind, down the corridor
+    assert steps == [("turn", {"away": (("sees", "obj(easel)", "front"),)})]
     [steps] = steps_of("Place your back against the 'T' intersection")
     assert steps == [("turn", {"until": (("sees", "wall", "back"), ("sees", "path", "left"),
                                          ("sees", "path", "right"))})]

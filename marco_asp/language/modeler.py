@@ -155,7 +155,8 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             # turn is the turn's away view (away_view)
             continue
         for o in p.objs:
-            where = {"toward": "ahead", "face": "ahead", "away": "ahead", "see": "ahead",
+            # away from an object: it is behind, down the corridor (not where one stands)
+            where = {"toward": "ahead", "face": "ahead", "away": "front", "see": "ahead",
                      "far": "front"}.get(role, "here")
             if p.where == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
@@ -962,13 +963,18 @@ class _Builder:
                 until_atoms.append(("sees", Thing("path"), _where(np, "side")))
                 continue
             if prep in _UNTIL and np.headcat == "PLACE" and np.head == "end" and not np.floors \
-                    and not np.objs and np.attached \
+                    and not np.objs and (np.attached or np.size) \
                     and all(w.kind == "np" and w.headcat in ("PATH", "FLOORN", "FLOOR") for w in np.attached):
-                # "to the end of the blue hall": the hall named is the one travelled, to its end
-                hall = replace(np.attached[0], where=None, attached=list(np.attached[1:]))
-                v = view_of(hall, "path")
-                if v is not None and "path" not in s.args:
-                    s.args["path"] = v
+                # "to the end of the blue hall": the hall named is the one travelled, to its
+                # end; "to the longer end (of the hall)": the travel starts facing that way
+                if np.attached:
+                    hall = replace(np.attached[0], where=None, attached=list(np.attached[1:]))
+                    v = view_of(hall, "path")
+                    if v is not None and "path" not in s.args:
+                        s.args["path"] = v
+                if np.size:
+                    toward = s.args.get("toward")
+                    s.args["toward"] = _view((toward.atoms if toward else ()) + (("sees", Thing(np.size), "front"),))
                 until_atoms.append(("sees", Thing("end"), "here"))
                 continue
             if prep in _UNTIL or (prep is None and f.verb == "reach"):
