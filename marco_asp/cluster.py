@@ -209,7 +209,7 @@ PRELOAD = ["distributed", "marco_asp.cluster", "marco_asp.evaluation", "marco_as
 
 
 def _local_cluster(distributed, workers: int):
-    """A LocalCluster of ``workers`` single-threaded processes on 127.0.0.1 (no dashboard),
+    """A LocalCluster of ``workers`` single-threaded processes on 127.0.0.1,
     with :data:`LOCAL_CONFIG` (passed on to the workers by their nannies)."""
     import logging
 
@@ -221,7 +221,9 @@ def _local_cluster(distributed, workers: int):
             context.set_forkserver_preload(PRELOAD)  # no effect once the server runs
         return distributed.LocalCluster(
             n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-            dashboard_address=None, silence_logs=logging.CRITICAL)
+            # the scheduler's HTTP server (no dashboard: bokeh is not a dependency) on a
+            # free loopback port, not on 8787 of every interface
+            dashboard_address="127.0.0.1:0", silence_logs=logging.CRITICAL)
 
 
 class Cluster:
