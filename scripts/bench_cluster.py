@@ -3,12 +3,14 @@
 
 Evaluates the same corpus files twice with the asp follower and the result cache off:
 first with N local worker processes (the default executor), then with ``--cluster
-local:N`` (N single-threaded Dask workers on 127.0.0.1).  Prints both wall times (as
-the reports record them: corpus loading to the last run), their ratio, and whether the
-two runs' items agree but for their timings, with the CPU seconds of each run's whole
-process tree (workers and their solver processes).  On a shared machine the wall times
-are noisy: ``--rounds R`` runs both R times, alternating which goes first, and prints the
-load average around each run; the CPU figures are less disturbed by other jobs.
+local:N`` (N single-threaded Dask workers on 127.0.0.1).  Prints both wall times (the
+whole call, as the command takes it: for the cluster from starting it to closing it, and
+those three parts), their ratio, the CPU seconds of each run's whole process tree
+(workers and their solver processes), and whether the two runs' items agree but for
+their timings.  On a shared machine the wall times are noisy: ``--rounds R`` runs both R
+times, alternating which goes first, and prints the load average around each run; the
+CPU figures are less disturbed by other jobs.  Run it from a fixed checkout (``git
+archive``), not a worktree that may change under it.
 
     python3 scripts/bench_cluster.py [--workers 2] [--limit N] [--rounds R] [--cluster-first] [FILE ...]
 """
@@ -20,11 +22,13 @@ import json
 import os
 import sys
 import threading
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from marco_asp.cluster import Cluster  # noqa: E402
 from marco_asp.evaluation import evaluate_files  # noqa: E402
 
 
@@ -43,11 +47,11 @@ class TreeCpu:
 
     def __init__(self):
         self.seen: dict[int, float] = {}
+        self.parent: dict[int, int] = {}
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._watch, daemon=True)
 
-    @staticmethod
-    def _tree() -> dict[int, float]:
+    def _tree(self) -> dict[int, float]:
         tick = os.sysconf("SC_CLK_TCK")
         parents, cpu = {}, {}
         for entry in os.listdir("/proc"):
@@ -66,6 +70,7 @@ class TreeCpu:
             kids = [c for c, pp in parents.items() if pp == p and c not in mine]
             mine.update(kids)
             frontier.extend(kids)
+        self.parent.update({p: parents[p] for p in mine if p in parents})
         return {p: cpu[p] for p in mine if p in cpu}
 
     def _watch(self):
@@ -85,6 +90,23 @@ class TreeCpu:
             self._thread.join()
             for pid, t in self._tree().items():
                 self.seen[pid] = max(t, self.seen.get(pid, 0.0))
+
+    def roles(self) -> str:
+        """The CPU seconds by role: this process (with the scheduler and nannies of a
+        LocalCluster), the workers (the parents of solver processes), their solver
+        processes (the follower's forked clingo servers: the leaves), the rest (the
+        forkserver, multiprocessing's resource tracker)."""
+        me = os.getpid()
+        parents = set(self.parent.values())
+        used = {p: t - self.before.get(p, 0.0) for p, t in self.seen.items()}
+        solvers = {p for p in used if p not in parents and self.parent.get(p) != me
+                   and self.parent.get(p) in used}
+        workers = {self.parent[p] for p in solvers}
+        rest = set(used) - solvers - workers - {me}
+        part = lambda ps: sum(used[p] for p in ps)  # noqa: E731
+        return (f"this process {used.get(me, 0.0):.1f}, {len(workers)} workers "
+                f"{part(workers):.1f}, {len(solvers)} solver processes {part(solvers):.1f}, "
+                f"other {part(rest):.1f}")
 
     def seconds(self) -> float:
         if not hasattr(self, "before"):
@@ -108,10 +130,20 @@ def main() -> int:
     os.environ["MARCO_ASP_CACHE"] = "off"
     common = dict(follower="asp", options={"cache": False}, limit=args.limit, progress=False)
     def run_local():
-        return evaluate_files(args.files, args.maps, jobs=args.workers, **common)
+        t0 = time.perf_counter()
+        report = evaluate_files(args.files, args.maps, jobs=args.workers, **common)
+        return report, time.perf_counter() - t0, ""
 
     def run_dask():
-        return evaluate_files(args.files, args.maps, cluster=f"local:{args.workers}", **common)
+        # what `evaluate --cluster local:N` does, with its three parts timed apart
+        t0 = time.perf_counter()
+        with Cluster(f"local:{args.workers}") as cluster:
+            t1 = time.perf_counter()
+            report = evaluate_files(args.files, args.maps, cluster=cluster, **common)
+            t2 = time.perf_counter()
+        t3 = time.perf_counter()
+        return report, t3 - t0, (f" (start {t1 - t0:.1f} s, runs {t2 - t1:.1f} s, close "
+                                 f"{t3 - t2:.1f} s; {report['cluster']['batches']} batches)")
 
     same = True
     walls: dict[str, list[float]] = {"local": [], "cluster": []}
@@ -124,20 +156,20 @@ def main() -> int:
         for which in order:
             load = os.getloadavg()[0]
             with TreeCpu() as cpu:
-                reports[which] = run_dask() if which == "cluster" else run_local()
-            wall = reports[which]["timing"]["wall_s"]
+                reports[which], wall, extra = run_dask() if which == "cluster" else run_local()
             walls[which].append(wall)
             cpus[which].append(cpu.seconds())
-            extra = (f" ({reports[which]['cluster']['batches']} batches)"
-                     if which == "cluster" else "")
+            roles = cpu.roles() if hasattr(cpu, "before") else ""
             label = "local process pool" if which == "local" else f"--cluster local:{args.workers}"
             print(f"round {n + 1}: {label}: {wall:.1f} s wall, {cpus[which][-1]:.1f} s CPU"
                   f"{extra}, load average "
                   f"{load:.1f} -> {os.getloadavg()[0]:.1f}", flush=True)
+            if roles:
+                print(f"  CPU s: {roles}", flush=True)
         local, dask = reports["local"], reports["cluster"]
         same = same and _without_timings(local["items"]) == _without_timings(dask["items"])
         print(f"round {n + 1}: ratio cluster / local: "
-              f"{dask['timing']['wall_s'] / local['timing']['wall_s']:.2f}", flush=True)
+              f"{walls['cluster'][-1] / walls['local'][-1]:.2f}", flush=True)
     runs = sum(len(it["runs"]) for it in local["items"])
     a, b = sum(walls["local"]), sum(walls["cluster"])
     print(f"{len(local['items'])} instructions, {runs} runs, {args.workers} workers, "
