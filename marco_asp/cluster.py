@@ -66,39 +66,60 @@ def _import_distributed():
 PATH_OPTIONS = ("rules", "crf_model")
 
 
+def _files_of(path: Path) -> list[Path]:
+    """The files of a path option that a follower reads: a folder's rule modules
+    (``*.lp``) and ``variants.yaml``, or the one file."""
+    if path.is_dir():
+        return sorted(p for p in path.iterdir()
+                      if p.is_file() and (p.suffix == ".lp" or p.name == "variants.yaml"))
+    return [path]
+
+
+def _digest(files: list[tuple[str, bytes]]) -> str:
+    h = hashlib.sha256()
+    for name, data in files:
+        h.update(name.encode() + b"\0" + hashlib.sha256(data).digest())
+    return h.hexdigest()
+
+
 def pack_files(options: dict) -> dict:
-    """``{option: (is a folder, [(file name, bytes), ...])}`` for the path options set:
-    a folder's rule modules (``*.lp``) and ``variants.yaml``, or the one file."""
+    """``{option: (is a folder, absolute path, [(file name, bytes), ...])}`` for the path
+    options set (:func:`_files_of`)."""
     packed = {}
     for key in PATH_OPTIONS:
         value = options.get(key)
         if not value:
             continue
-        path = Path(value)
-        if path.is_dir():
-            files = sorted(p for p in path.iterdir()
-                           if p.is_file() and (p.suffix == ".lp" or p.name == "variants.yaml"))
-        else:
-            files = [path]
+        path = Path(value).resolve()
         try:
-            packed[key] = (path.is_dir(), [(p.name, p.read_bytes()) for p in files])
+            packed[key] = (path.is_dir(), str(path),
+                           [(p.name, p.read_bytes()) for p in _files_of(path)])
         except OSError as exc:
             raise MarcoError(f"--{key.replace('_', '-')} {value}: cannot read "
                              f"{exc.filename}: {exc.strerror}") from None
     return packed
 
 
+def _same_files_at(path: Path, digest: str) -> bool:
+    try:
+        return _digest([(p.name, p.read_bytes()) for p in _files_of(path)]) == digest
+    except OSError:
+        return False
+
+
 def unpack_files(options: dict, packed: dict) -> dict:
-    """Worker side: ``options`` with each packed path option pointing at a copy of the
-    client's files, in a folder of the temporary directory named by their digest (made
-    once per worker machine and contents; written aside and renamed, so that workers
-    starting together never see half a folder)."""
+    """Worker side: ``options`` with each packed path option pointing at the client's
+    files: at the client's own absolute path when this machine sees the same files there
+    (a LocalCluster, a shared file system), else at a copy in a folder of the temporary
+    directory named by their digest (made once per machine and contents; written aside
+    and renamed, so that workers starting together never see half a folder)."""
     out = dict(options)
-    for key, (is_dir, files) in packed.items():
-        digest = hashlib.sha256()
-        for name, data in files:
-            digest.update(name.encode() + b"\0" + hashlib.sha256(data).digest())
-        root = Path(tempfile.gettempdir()) / f"marco-asp-{key}-{digest.hexdigest()[:20]}"
+    for key, (is_dir, client_path, files) in packed.items():
+        digest = _digest(files)
+        if Path(client_path).exists() and _same_files_at(Path(client_path), digest):
+            out[key] = client_path
+            continue
+        root = Path(tempfile.gettempdir()) / f"marco-asp-{key}-{digest[:20]}"
         if not root.is_dir():
             aside = Path(tempfile.mkdtemp(prefix=root.name + ".", dir=root.parent))
             for name, data in files:

@@ -201,6 +201,12 @@ def test_the_files_of_path_options_are_sent_and_rebuilt(tmp_path, monkeypatch):
     model.write_bytes(b"\x00model")
     packed = pack_files({"rules": str(rules), "crf_model": str(model), "mode": "joint"})
     assert set(packed) == {"rules", "crf_model"}
+    # a worker that sees the client's files at the client's paths uses them there
+    here = unpack_files({"rules": "rules", "crf_model": "m", "mode": "joint"}, packed)
+    assert here == {"rules": str(rules), "crf_model": str(model), "mode": "joint"}
+    # one that does not (the client's folder is gone, or holds other files) rebuilds them
+    (rules / "prefer.lp").write_text("b.\n")
+    model.unlink()
     options = unpack_files({"rules": "rules", "crf_model": "m", "mode": "joint"}, packed)
     assert options["mode"] == "joint"
     rebuilt = Path(options["rules"])
