@@ -48,6 +48,7 @@ class TreeCpu:
     def __init__(self):
         self.seen: dict[int, float] = {}
         self.parent: dict[int, int] = {}
+        self.own = 0.0  # CPU seconds of the watching thread
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._watch, daemon=True)
 
@@ -77,6 +78,8 @@ class TreeCpu:
         while not self._stop.wait(0.2):
             for pid, t in self._tree().items():
                 self.seen[pid] = max(t, self.seen.get(pid, 0.0))
+            # its own reading of /proc is no part of the run: taken off this process
+            self.own = time.thread_time()
 
     def __enter__(self):
         if os.path.isdir("/proc"):
@@ -98,7 +101,7 @@ class TreeCpu:
         forkserver, multiprocessing's resource tracker)."""
         me = os.getpid()
         parents = set(self.parent.values())
-        used = {p: t - self.before.get(p, 0.0) for p, t in self.seen.items()}
+        used = self._used()
         solvers = {p for p in used if p not in parents and self.parent.get(p) != me
                    and self.parent.get(p) in used}
         workers = {self.parent[p] for p in solvers}
@@ -108,10 +111,13 @@ class TreeCpu:
                 f"{part(workers):.1f}, {len(solvers)} solver processes {part(solvers):.1f}, "
                 f"other {part(rest):.1f}")
 
+    def _used(self) -> dict[int, float]:
+        used = {p: t - self.before.get(p, 0.0) for p, t in self.seen.items()}
+        used[os.getpid()] = max(0.0, used.get(os.getpid(), 0.0) - self.own)
+        return used
+
     def seconds(self) -> float:
-        if not hasattr(self, "before"):
-            return 0.0
-        return sum(t - self.before.get(pid, 0.0) for pid, t in self.seen.items())
+        return sum(self._used().values()) if hasattr(self, "before") else 0.0
 
 
 def main() -> int:
