@@ -43,6 +43,10 @@ COMMANDS = {
     "compare-front-ends": "compare_front_ends",
 }
 
+#: commands that solve many texts in one run: started from the command line, they
+#: re-execute themselves once with a faster allocator (marco_asp/allocator.py)
+BATCH_COMMANDS = ("evaluate", "ablate", "compare-front-ends")
+
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
@@ -76,6 +80,10 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "_run", None):
         parser.print_help()
         return 2
+    if argv is None and args.command in BATCH_COMMANDS:
+        from .allocator import use_fast_allocator
+
+        use_fast_allocator()  # returns only where it does nothing
     saved = sys.stdout
     guard_stdout()  # a closed stdout (`| head`) must not cost the file outputs
     previous = _terminate_as_interrupt()

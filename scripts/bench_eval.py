@@ -34,7 +34,7 @@ EVALS = {"single": "SingleSentence", "paragraph": "Paragraph"}
 def run_eval(tree: Path, kind: str, out: Path, jobs: int | None, corpus: Path) -> dict:
     stem = EVALS[kind]
     # through cli.main, not "-m marco_asp": older checkouts have no __main__
-    cmd = [sys.executable, "-c", "import sys; from marco_asp.cli import main; sys.exit(main(sys.argv[1:]))",
+    cmd = [sys.executable, "-c", "import sys; from marco_asp.cli import main; sys.exit(main())",
            "evaluate", str(corpus / f"{stem}.grid.xml"),
            str(corpus / f"{stem}.l.xml"), "--maps", str(corpus / "maps"), "--follower", "asp",
            "--json", str(out)]

@@ -16,6 +16,18 @@ if ! [ -f /usr/share/wordnet/data.noun ] || ! [ -f /usr/share/wordnet/index.sens
     fi
 fi
 
+# jemalloc: the faster allocator the batch commands preload (marco_asp/allocator.py);
+# optional, so a failure here only leaves them on the system allocator
+if ! ls /usr/lib/*/libjemalloc.so.2 /usr/lib64/libjemalloc.so.2 >/dev/null 2>&1; then
+    if command -v apt-get >/dev/null 2>&1; then
+        SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+        echo "setup: installing Debian package libjemalloc2"
+        { $SUDO apt-get update -qq >/dev/null &&
+          DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libjemalloc2 >/dev/null; } ||
+            echo "setup: libjemalloc2 not installed: batch commands use the system allocator" >&2
+    fi
+fi
+
 echo "setup: installing the marco-asp package (editable, with the test extra)"
 python3 -m pip install -q --disable-pip-version-check -e '.[test]'
 command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
