@@ -26,14 +26,28 @@ def test_any_text_gives_a_result(text):
         assert sm.readings or sm.error
 
 
-def test_ten_thousand_words_quickly():
-    import time
-    text = " ".join(["walk forward twice and turn left"] * 1700)  # ~10,000 words, no full stops
-    start = time.perf_counter()
+def test_ten_thousand_words_are_cut_between_clauses():
+    """A runaway text without full stops is cut into bounded sentences (which keeps the
+    front end linear in the text: its speed is scripts/bench_long.py's), and each cut
+    falls between two clauses, so every clause keeps its steps: 1700 x (a travel and a
+    turn), no clause split in two and read twice or dropped."""
+    from marco_asp.language.text import MAX_SENTENCE_TOKENS
+
+    text = " ".join(["walk forward twice and turn left"] * 1700)  # ~10,000 words
     result = parse_text(text)
-    assert time.perf_counter() - start < 10
-    assert len(result.sentences) > 1  # cut into bounded sentences
+    assert len(result.sentences) > 1
+    assert all(len(sm.text.split()) <= MAX_SENTENCE_TOKENS for sm in result.sentences)
+    assert all(len(sm.readings) == 1 for sm in result.sentences)
+    kinds = [st.kind for sm in result.sentences for st in sm.readings[0].steps]
+    assert kinds == ["travel", "turn"] * 1700
     assert "step(s(1,1,1),travel)." in result.facts_text()
+
+
+def test_a_runaway_sentence_without_clause_boundaries_is_still_cut():
+    from marco_asp.language.text import MAX_SENTENCE_TOKENS, split_sentences
+
+    pieces = split_sentences("left " * (3 * MAX_SENTENCE_TOKENS + 5))
+    assert [len(p.split()) for p in pieces] == [MAX_SENTENCE_TOKENS] * 3 + [5]
 
 
 def test_non_string_input_does_not_raise():

@@ -53,11 +53,32 @@ def split_sentences(text: str) -> list[str]:
     for piece in pieces:
         if not piece or not re.search(r"[A-Za-z0-9]", piece):
             continue
-        words = piece.split()
-        # a runaway "sentence" (no punctuation in a huge text) is cut into bounded pieces
-        for start in range(0, len(words), MAX_SENTENCE_TOKENS):
-            out.append(" ".join(words[start:start + MAX_SENTENCE_TOKENS]))
+        out += [" ".join(words) for words in _bounded(piece.split())]
     return out
+
+
+#: words a clause begins with, where a runaway sentence is best cut ("... turn left |
+#: and turn left ...")
+_CLAUSE_OPENERS = frozenset(("and", "then", "or", "but"))
+
+
+def _bounded(words: list[str]) -> list[list[str]]:
+    """A runaway "sentence" (no punctuation in a huge text) cut into pieces of at most
+    MAX_SENTENCE_TOKENS words, each cut between clauses where the second half of the
+    piece has a clause boundary (before "and"/"then"/..., after a comma), so that no
+    clause is split in two ("turn | left" would lose its direction)."""
+    pieces = []
+    start = 0
+    while len(words) - start > MAX_SENTENCE_TOKENS:
+        end = start + MAX_SENTENCE_TOKENS
+        for cut in range(end, start + MAX_SENTENCE_TOKENS // 2, -1):
+            if words[cut].lower() in _CLAUSE_OPENERS or words[cut - 1].endswith(","):
+                end = cut
+                break
+        pieces.append(words[start:end])
+        start = end
+    pieces.append(words[start:])
+    return pieces
 
 
 def tokenize(sentence: str) -> list[str]:
