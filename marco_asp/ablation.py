@@ -220,7 +220,8 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
     with the whole Dask ``cluster``: one connection, or one LocalCluster, for them all).
 
     Returns ``{"follower", "files", "variants", "baseline", "table", "significance",
-    "reports": {variant: {options, summary, by_director, by_rating, timing}}}``;
+    "reports": {variant: {options, summary, by_director, by_rating, timing}},
+    "crashed": {variant: runs that crashed, for variants with any}}``;
     with ``keep_reports`` also ``"full_reports"`` (the complete evaluation reports).
     ``options`` go to the follower with every variant (e.g. mode, time_limit, cache).
     """
@@ -258,6 +259,8 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
         "table": ablation_table(reports, baseline),
         "significance": significance(reports, baseline),
         "reports": {name: _summary_of(r) for name, r in reports.items()},
+        # runs on which a variant's follower failed with an error (evaluation.crashed_runs)
+        "crashed": {name: r["crashed"] for name, r in reports.items() if r.get("crashed")},
     }
     if keep_reports:
         result["full_reports"] = reports

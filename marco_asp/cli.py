@@ -3,7 +3,7 @@
 Each command module defines ``HELP`` (one line), ``add_arguments(parser)`` and
 ``run(args) -> int``.  Heavy imports (clingo, nltk) belong inside ``run`` so that
 ``--help`` stays instant.  A :class:`~marco_asp.errors.MarcoError` becomes one line on
-stderr and exit status 2; Ctrl-C is 130, ``kill`` 143, a closed standard output 141;
+stderr and exit status 2; runs that crashed in evaluate or ablate 3; Ctrl-C is 130, ``kill`` 143, a closed standard output 141;
 nothing else is caught, so real bugs still show a traceback.
 
 Conventions every command keeps: results on stdout, notes, warnings and progress on
@@ -25,6 +25,8 @@ EXIT_CODES = """exit status:
   0  done: a plan was found and carried out (follow), the command's output is written
   1  nothing to follow (an empty text, no steps), or no plan
   2  bad input: an unreadable or malformed file, option or value (one line on stderr)
+  3  some runs crashed (evaluate, ablate): the follower failed with an error; the
+     results are written and count them as failures
   130 interrupted (Ctrl-C); 143 terminated (kill); 141 standard output was closed"""
 
 #: Subcommand name -> module under marco_asp.commands (kept in the order of --help).

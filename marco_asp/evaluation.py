@@ -14,6 +14,8 @@ Protocol (``../shared/corpus/README.md``):
      "summary":     [{"task", "map", "n", "success"}, ...],        map "grid" | "l" | "all"
      "by_director": [{"task", "map", "director", "n", "success"}, ...],
      "by_rating":   [{"task", "map", "bin", "n", "success", "human_success"}, ...],
+     "crashed": N,  runs on which the follower itself failed (error_kind "crash"): not an
+                    instruction it could not follow, and evaluate exits 3
      "timing": {"wall_s", "single": {"median_ms", "p95_ms", "n",
                                      "stages": {STAGE: {"total_s", "median_ms", "p95_ms"}}},
                 "paragraph": {...}},          STAGE: parse, ground, solve, replay
@@ -352,6 +354,7 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
         })
     report = {"follower": follower, "options": options, "files": paths, "run": record}
     report.update(summary_rows(items))
+    report["crashed"] = crashed_runs(items)
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}
     for task in TASKS:
         ms = [r["ms"] for it in items if it["task"] == task for r in it["runs"]]
@@ -506,12 +509,26 @@ def cluster_line(c: dict) -> str:
             f"({c['retried_runs']} runs) retried")
 
 
+def crashed_runs(items) -> int:
+    """How many runs crashed: the follower failed with an error (followers.ERROR_KINDS
+    "crash") rather than carrying out the instruction or finding no plan for it."""
+    return sum(1 for it in items for r in it["runs"] if r.get("error_kind") == "crash")
+
+
+def crash_note(crashed: int, command: str = "evaluate") -> str:
+    """The line a command prints on stderr (and exits 3 with) when runs crashed."""
+    return (f"marco-asp {command}: {crashed} run(s) crashed (the follower failed with an error;"
+            " they count as failures in the tables, and the report lists them)")
+
+
 def _error_lines(report: dict, shown: int = 10) -> list[str]:
     """A count of runs that ended with an error and the first few, one item a line."""
     errors = sum(1 for it in report["items"] for r in it["runs"] if r["error"])
     if not errors:
         return []
-    lines = ["", f"{errors} run(s) ended with an error (all are in the JSON report's runs):"]
+    crashed = crashed_runs(report["items"])
+    lines = ["", f"{errors} run(s) ended with an error" + (f", {crashed} of them a crash" if crashed else "")
+             + " (all are in the JSON report's runs):"]
     failed = [it for it in report["items"] if any(r["error"] for r in it["runs"])]
     for it in failed[:shown]:
         runs = [r for r in it["runs"] if r["error"]]

@@ -132,7 +132,7 @@ def test_report_keys(small_files, maps_dir):
     report = evaluate_files([singles, paragraphs], maps_dir, follower="gold",
                             options={"mode": "joint"}, jobs=1)
     assert list(report) == ["follower", "options", "files", "run", "summary", "by_director",
-                            "by_rating", "timing", "items"]
+                            "by_rating", "crashed", "timing", "items"]
     assert report["follower"] == "gold" and report["options"] == {"mode": "joint"}
     assert report["files"] == [str(singles), str(paragraphs)]
     assert set(report["timing"]) == {"wall_s", "single", "paragraph"}
@@ -208,6 +208,37 @@ def test_follower_exception_is_recorded_not_fatal(small_files, maps_dir, monkeyp
     assert runs[0]["error"] is None and runs[0]["success"] is True
     assert runs[0]["details"] == {"seen": "stepwise"}
     assert _items(report)["1"]["success"] == 0.5
+
+
+def test_crashed_runs_are_counted_and_evaluate_exits_3(small_files, maps_dir, monkeypatch,
+                                                       tmp_path, capsys):
+    """A run on which the follower crashed is a failure in the tables (not an
+    instruction followed badly) and is counted apart; the report is still written, and
+    the exit status says something went wrong."""
+    monkeypatch.setitem(followers._REGISTRY, "crashy", f"{__name__}:CrashyFollower")
+    singles, paragraphs = small_files
+    out_json = tmp_path / "r.json"
+    code = main(["evaluate", str(singles), str(paragraphs), "--maps", str(maps_dir),
+                 "--follower", "crashy", "--jobs", "1", "--json", str(out_json)])
+    captured = capsys.readouterr()
+    report = json.loads(out_json.read_text())
+    crashes = [r for it in report["items"] for r in it["runs"] if r["error_kind"] == "crash"]
+    assert report["crashed"] == len(crashes) > 0
+    assert code == 3
+    assert f"{len(crashes)} run(s) crashed" in captured.err
+    assert f"{len(crashes)} of them a crash" in captured.out
+    assert [line for line in captured.err.splitlines() if "crash" in line] == \
+        [f"marco-asp evaluate: {len(crashes)} run(s) crashed (the follower failed with an error;"
+         " they count as failures in the tables, and the report lists them)"]
+    assert "Traceback" not in captured.err
+
+
+def test_runs_that_find_no_plan_are_not_crashes(small_files, maps_dir, tmp_path):
+    singles, paragraphs = small_files
+    code = main(["evaluate", str(singles), str(paragraphs), "--maps", str(maps_dir),
+                 "--follower", "stay", "--jobs", "1", "--json", str(tmp_path / "r.json")])
+    assert code == 0
+    assert json.loads((tmp_path / "r.json").read_text())["crashed"] == 0
 
 
 def test_follower_registry(monkeypatch):

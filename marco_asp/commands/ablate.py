@@ -103,4 +103,10 @@ def run(args) -> int:
         from ..plot import plot_ablation
 
         plot_ablation(result["table"], args.plot)
+    if result["crashed"]:  # the results are written, but something went wrong
+        from ..evaluation import crash_note
+
+        print(crash_note(sum(result["crashed"].values()), "ablate") + ": "
+              + ", ".join(f"{name} {n}" for name, n in result["crashed"].items()), file=sys.stderr)
+        return 3
     return 0

@@ -97,4 +97,9 @@ def run(args) -> int:
         write_text_atomic(args.json, report_json(report))
     if args.markdown:
         write_text_atomic(args.markdown, format_markdown(report))
+    if report["crashed"]:  # the results are written, but something went wrong
+        from ..evaluation import crash_note
+
+        print(crash_note(report["crashed"]), file=sys.stderr)
+        return 3
     return 0
