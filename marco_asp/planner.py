@@ -37,6 +37,7 @@ from .errors import MarcoError
 from .maps import HEADINGS, Map
 from .rules import STATIC_MODULES, check_syntax, module_files, rule_text
 from .simulator import Pose
+from .windows import fits_jointly, long_text_windows, solve_chain, solve_window, split_by_sentence
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
 # the default model-guided search (measured on the slowest corpus paragraphs).  clingo's
@@ -270,46 +271,6 @@ def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_arg
     return _STATIC_CACHE[key]
 
 
-def split_by_sentence(facts) -> dict[int, list[F.Term]]:
-    """Instruction facts grouped by sentence number, in sentence order."""
-    groups: dict[int, list[F.Term]] = {}
-    for fact in F.as_facts(facts):
-        s = F.sentence_of(fact)
-        if s is not None:
-            groups.setdefault(s, []).append(fact)
-    return dict(sorted(groups.items()))
-
-
-#: a text of at most this many steps (over all readings) and sentences is solved
-#: jointly, whole.  The corpus's longest paragraph has 29 steps and 16 sentences, so
-#: every paragraph is (as before windows existed).
-JOINT_STEPS = 32
-JOINT_SENTENCES = 16
-#: a longer text is a chain of windows this large: solving time grows faster than
-#: linearly with the window (a 32-step window of text that fits its map badly takes
-#: seconds, an 8-step one tens of milliseconds), so long texts get small windows
-WINDOW_STEPS = 8
-WINDOW_SENTENCES = 4
-
-
-def sentence_windows(by_sentence: dict[int, list[F.Term]], max_steps: int = WINDOW_STEPS,
-                     max_sentences: int = WINDOW_SENTENCES) -> list[tuple[int, list[F.Term]]]:
-    """Consecutive sentences grouped into windows: (first sentence, facts) each."""
-    windows: list[tuple[int, list[F.Term]]] = []
-    first, parts, steps = None, [], 0
-    for s, part in by_sentence.items():
-        n = sum(1 for fact in part if isinstance(fact, F.Step))
-        if parts and (steps + n > max_steps or len(parts) >= max_sentences):
-            windows.append((first, [f for p in parts for f in p]))
-            first, parts, steps = None, [], 0
-        first = s if first is None else first
-        parts.append(part)
-        steps += n
-    if parts:
-        windows.append((first, [f for p in parts for f in p]))
-    return windows
-
-
 class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
@@ -338,6 +299,8 @@ class Planner:
                                     self.clingo_args)
         self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
         self._ground_cache = ground_cache
+        #: optimal plans of long texts' windows (windows.solve_window)
+        self.window_memo: OrderedDict = OrderedDict()
 
     # -- grounding ---------------------------------------------------------------
     def _control(self, fact_symbols: tuple, place) -> tuple[clingo.Control, float]:
@@ -360,44 +323,35 @@ class Planner:
         """Plan the instruction ``facts`` (a ParseResult, typed facts, symbols, or ASP
         text written by hand) from ``start``; the time limit covers the whole text.
 
-        ``joint`` solves a window of sentences at once (the whole text when it fits one
-        window, as every corpus paragraph does) and chains the windows, each starting
-        where the previous one ended: ground size and solving time grow with the
-        window, not with the text.  ``stepwise`` chains single sentences.
+        ``joint`` solves the whole text at once when it fits the joint bound (as every
+        corpus paragraph does), else a chain of windows of sentences, each starting
+        where the previous one ended (:mod:`marco_asp.windows`): ground size and
+        solving time grow with the window, not with the text.  ``stepwise`` chains
+        single sentences.
         """
         if mode not in ("joint", "stepwise"):
             raise MarcoError(f"unknown mode '{mode}' (want joint or stepwise)")
         deadline = time.perf_counter() + self.time_limit
         facts = F.as_facts(facts)
         by_sentence = split_by_sentence(facts)
-        if mode == "joint":
-            if len(sentence_windows(by_sentence, JOINT_STEPS, JOINT_SENTENCES)) <= 1:
-                return self._solve_one(facts, start, deadline)
-            parts = sentence_windows(by_sentence)
-        else:
-            parts = list(by_sentence.items())
-        plan = Plan(status="optimal", final=start)
-        pose = start
-        for s, part in parts:
-            if time.perf_counter() >= deadline:
-                plan.status = "no plan"
-                plan.reason = f"sentence {s}: time limit of {self.time_limit:g} s reached"
-                break
-            sub = self._solve_one(part, pose, deadline)
-            plan.ground_ms += sub.ground_ms
-            plan.solve_ms += sub.solve_ms
-            if not sub.ok:
-                plan.status, plan.reason = "no plan", f"sentence {s}: {sub.reason}"
-                break
-            if sub.status != "optimal":
-                plan.status = sub.status
-            plan.steps += sub.steps
-            plan.chosen.update(sub.chosen)
-            plan.declared = plan.declared or sub.declared
-            plan.cost = [a + b for a, b in zip(plan.cost, sub.cost)] if plan.cost else list(sub.cost)
-            pose = sub.final
-        plan.final = pose
-        return plan
+        if mode == "stepwise":
+            return solve_chain(self, list(by_sentence.items()), start, deadline, self.time_limit,
+                               lambda s, part, pose, dl: self._solve_one(part, pose, dl))
+        if fits_jointly(by_sentence):
+            return self._solve_one(facts, start, deadline)
+        if start.place not in self.map.places:
+            raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
+        return solve_chain(self, long_text_windows(by_sentence), start, deadline, self.time_limit,
+                           lambda s, part, pose, dl: solve_window(self, s, part, pose, dl))
+
+    def solve_from(self, facts: list[F.Term], start: Pose, deadline: float) -> Plan:
+        """One solve of ``facts`` from the one pose ``start``, a fact: grounded for this
+        solve only (a long text's window; :func:`marco_asp.windows.solve_window`)."""
+        t0 = time.perf_counter()
+        ctl = ground_program([self._static, Facts(F.symbols(facts) + [F.Start(F.Place.of(start.place),
+                                                                          start.heading).symbol()])],
+                             self.dynamic_rules, (), self.clingo_args)
+        return self._search(ctl, start, deadline, (time.perf_counter() - t0) * 1000)
 
     def _solve_one(self, facts: list[F.Term], start: Pose, deadline: float | None = None) -> Plan:
         if start.place not in self.map.places:
@@ -408,6 +362,10 @@ class Planner:
         p = F.Place.of(start.place)
         for h in HEADINGS:
             ctl.assign_external(F.Start(p, h).symbol(), h == start.heading)
+        return self._search(ctl, start, deadline, ground_ms)
+
+    def _search(self, ctl: clingo.Control, start: Pose, deadline: float, ground_ms: float) -> Plan:
+        """Solve a grounded program within what is left of ``deadline``."""
         best: list = []
 
         def on_model(model: clingo.Model):

@@ -3,7 +3,7 @@
 
 Takes real corpus paragraphs on one map, joins them into one long text, and plans its
 first k sentences for growing k, printing the windows it is solved in (one while the
-text fits a joint solve, see planner.JOINT_STEPS), the rules of the largest ground
+text fits a joint solve, see windows.JOINT_STEPS), the rules of the largest ground
 program (the whole text, or one window), ground and solve time, time per sentence and
 the process's peak memory.  Figures to read: time per sentence and peak memory should
 stay flat once the text is solved in windows.
@@ -26,8 +26,8 @@ from marco_asp.corpus import load_corpus  # noqa: E402
 from marco_asp.facts import Step  # noqa: E402
 from marco_asp.language import parse_text  # noqa: E402
 from marco_asp.maps import find_map  # noqa: E402
-from marco_asp.planner import (JOINT_SENTENCES, JOINT_STEPS, Planner,  # noqa: E402
-                               sentence_windows, split_by_sentence)
+from marco_asp.planner import Planner  # noqa: E402
+from marco_asp.windows import fits_jointly, long_text_windows, split_by_sentence  # noqa: E402
 from marco_asp.simulator import Pose  # noqa: E402
 
 
@@ -48,6 +48,15 @@ def main() -> int:
     start = Pose(items[0].start, 0)
     t0 = time.perf_counter()
     planner = Planner(m, time_limit=args.time_limit)
+    window_rules: list[int] = []
+    search = planner._search
+
+    def counted(ctl, *rest):  # the size of each window's ground program, once solved
+        plan = search(ctl, *rest)
+        window_rules.append(int(ctl.statistics["problem"]["lp"]["rules"]))
+        return plan
+
+    planner._search = counted
     print(f"static facts (world, perception) grounded once: {1000 * (time.perf_counter() - t0):.0f} ms")
     print(f"{'sentences':>9} {'steps':>6} {'windows':>7} {'rules':>8} {'rules/sent':>10}"
           f" {'ground ms':>9} {'solve ms':>9} {'ms/sent':>7} {'peak MB':>7}  status")
@@ -55,13 +64,15 @@ def main() -> int:
     for k in list(range(args.step, min(args.max_sentences, len(sentences)) + 1, args.step)):
         part = [f for s in sentences[:k] for f in facts[s]]
         planner._grounded.clear()
+        planner.window_memo.clear()
+        window_rules.clear()
         plan = planner.solve(part, start)
-        windows = (1 if len(sentence_windows(dict((s, facts[s]) for s in sentences[:k]),
-                                             JOINT_STEPS, JOINT_SENTENCES)) <= 1
-                   else len(sentence_windows(dict((s, facts[s]) for s in sentences[:k]))))
-        # rules of the grounded programs still cached (the whole text, or its last windows)
-        rules = max(int(ctl.statistics["problem"]["lp"]["rules"])
-                    for ctl, _ in planner._grounded.values())
+        by_sentence = dict((s, facts[s]) for s in sentences[:k])
+        windows = 1 if fits_jointly(by_sentence) else len(long_text_windows(by_sentence))
+        # rules of the largest window's ground program (windows.solve_window: grounded
+        # once each, not kept) or of the whole text's (kept in the ground cache)
+        rules = max([int(ctl.statistics["problem"]["lp"]["rules"])
+                     for ctl, _ in planner._grounded.values()] + window_rules)
         steps = sum(1 for f in part if isinstance(f, Step))
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         total = plan.ground_ms + plan.solve_ms

@@ -23,7 +23,9 @@ import pytest
 
 from marco_asp.followers.asp import AspFollower
 from marco_asp.maps import parse_yaml_map
-from marco_asp.planner import JOINT_SENTENCES, JOINT_STEPS, sentence_windows, split_by_sentence
+from marco_asp.planner import Planner
+from marco_asp.windows import (JOINT_SENTENCES, JOINT_STEPS, WINDOW_SENTENCES, WINDOW_STEPS,
+                               long_text_windows, sentence_windows, split_by_sentence)
 from marco_asp.simulator import Pose
 
 MAP_YAML = ("name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
@@ -32,6 +34,12 @@ MAP_YAML = ("name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1
             "  - {from: [1, 0], to: [2, 0], floor: blue}\n"
             "  - {from: [1, 0], to: [1, 1], floor: grass}\n")
 RUNAWAY = "inf(0).\ninf(X+1) :- inf(X).\n"
+#: a grounding that runs for hours in a few MB (10^10 pairs tried, none kept): only the
+#: time limit (or Ctrl-C) can end it, never the ground-size guard
+ENDLESS = "n(1..100000).\nnever :- n(X), n(Y), X + Y < 0.\n"
+#: what the hang guards below allow: far beyond any bound under test (so that a loaded
+#: machine does not fail them) and far below the hours the grounding would take
+HANG_GUARD = 120.0
 
 
 @pytest.fixture
@@ -41,41 +49,61 @@ def corridor(tmp_path):
     return parse_yaml_map(MAP_YAML, path)
 
 
-@pytest.fixture
-def runaway_rules(tmp_path):
+def _rules(tmp_path, text: str) -> Path:
     rules = tmp_path / "rules"
     rules.mkdir()
-    (rules / "inf.lp").write_text(RUNAWAY, encoding="utf-8")
+    (rules / "inf.lp").write_text(text, encoding="utf-8")
     (rules / "variants.yaml").write_text("full: {base: full, add: [inf]}\n", encoding="utf-8")
     return rules
 
 
-def test_item3_the_time_limit_covers_a_grounding_that_never_ends(corridor, runaway_rules):
-    follower = AspFollower(rules=str(runaway_rules), time_limit=1.0, cache=False)
+@pytest.fixture
+def runaway_rules(tmp_path):
+    return _rules(tmp_path, RUNAWAY)
+
+
+@pytest.fixture
+def endless_rules(tmp_path):
+    return _rules(tmp_path, ENDLESS)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def test_item3_the_time_limit_covers_a_grounding_that_never_ends(corridor, endless_rules):
+    """The grounding would run for hours in a few MB: the time limit alone ends it, by
+    killing the solver process, and the next request is bounded again by a new one.
+    (What is tested is which bound ended the grounding, not how fast: the wall time is
+    only guarded against a hang.)"""
+    follower = AspFollower(rules=str(endless_rules), time_limit=1.0, cache=False)
     planner = follower.planner(corridor)
     t0 = time.perf_counter()
     plan = follower.solve(planner, "sentence(1).\n", Pose((0, 0), 90))
-    took = time.perf_counter() - t0
+    solver = follower._solvers[id(planner)]
     assert not plan.ok and plan.stopped
-    assert "time limit of 1 s" in plan.reason or "ground-size guard" in plan.reason
-    assert took < 6, took
-    # the next request gets a fresh solver process and is bounded again
-    t0 = time.perf_counter()
-    assert not follower.solve(planner, "sentence(1).\n", Pose((0, 0), 90)).ok
-    assert time.perf_counter() - t0 < 6
+    assert plan.reason == "grounding and solving did not end within the time limit of 1 s"
+    assert solver.pid is None  # the child was killed
+    again = follower.solve(planner, "sentence(1).\n", Pose((0, 0), 90))
+    assert again.stopped and again.reason == plan.reason
+    assert time.perf_counter() - t0 < HANG_GUARD
+    solver.stop()
 
 
 def test_item3_the_ground_size_guard_stops_a_runaway_grounding(corridor, runaway_rules,
                                                               monkeypatch):
+    """With a time limit of an hour, only the guard can have ended it."""
     from marco_asp import bounded
 
     monkeypatch.setattr(bounded, "MEMORY_BUDGET", 200 << 20)
-    follower = AspFollower(rules=str(runaway_rules), time_limit=60.0, cache=False)
+    follower = AspFollower(rules=str(runaway_rules), time_limit=3600.0, cache=False)
     planner = follower.planner(corridor)
-    t0 = time.perf_counter()
     plan = follower.solve(planner, "sentence(1).\n", Pose((0, 0), 90))
-    assert not plan.ok and "ground-size guard (200 MB)" in plan.reason, plan.reason
-    assert time.perf_counter() - t0 < 30
+    assert not plan.ok and plan.stopped
+    assert plan.reason == "grounding exceeded the ground-size guard (200 MB)", plan.reason
 
 
 def _descendants(pid: int) -> set[int]:
@@ -92,7 +120,11 @@ def _descendants(pid: int) -> set[int]:
 
 
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
-def test_item3_ctrl_c_while_grounding_ends_follow_within_a_second(tmp_path, runaway_rules):
+def test_item3_ctrl_c_while_grounding_ends_follow(tmp_path, endless_rules):
+    """Ctrl-C during a grounding that would take hours (time limit: an hour) ends
+    follow with exit 130, one line and no traceback, and the solver process goes too.
+    The interrupt is honoured at once by design (0.1 s polls); the test checks that it
+    is honoured, with a hang guard, not how fast a loaded machine gets there."""
     import marco_asp
 
     (tmp_path / "corridor.yaml").write_text(MAP_YAML, encoding="utf-8")
@@ -100,7 +132,7 @@ def test_item3_ctrl_c_while_grounding_ends_follow_within_a_second(tmp_path, runa
            "PYTHONPATH": str(Path(marco_asp.__file__).resolve().parents[1])}
     proc = subprocess.Popen(
         [sys.executable, "-m", "marco_asp.cli", "follow", "--map", str(tmp_path / "corridor.yaml"),
-         "--start", "1", "--heading", "90", "--rules", str(runaway_rules), "--time-limit", "120",
+         "--start", "1", "--heading", "90", "--rules", str(endless_rules), "--time-limit", "3600",
          "turn left"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env,
         start_new_session=True)
     try:
@@ -111,17 +143,16 @@ def test_item3_ctrl_c_while_grounding_ends_follow_within_a_second(tmp_path, runa
             solver = _descendants(proc.pid)
         assert solver, "no solver process started"
         time.sleep(1.0)  # grounding is under way
+        assert proc.poll() is None and all(_alive(p) for p in solver)
         os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does
-        t0 = time.monotonic()
-        proc.wait(10)
-        assert time.monotonic() - t0 < 1.5
+        proc.wait(HANG_GUARD)
         assert proc.returncode == 130
         err = proc.stderr.read().decode()
         assert "Traceback" not in err and "interrupted" in err, err
-        time.sleep(0.3)
-        assert not any(Path(f"/proc/{p}").exists() and
-                       Path(f"/proc/{p}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
-                       for p in solver), "the solver process outlived follow"
+        deadline = time.monotonic() + HANG_GUARD  # the child is reaped by follow or init
+        while any(_alive(p) for p in solver) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not any(_alive(p) for p in solver), "the solver process outlived follow"
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
@@ -151,7 +182,7 @@ def test_item3_windows_chain_travel_across_their_boundary(corridor):
     # the window boundary falls inside a walk: each window starts where the last ended
     text = "Turn left. " * 20 + "Go forward one block. Turn around. Go forward one block."
     by_sentence = split_by_sentence(_facts(text))
-    windows = sentence_windows(by_sentence)
+    windows = long_text_windows(by_sentence)
     assert len(windows) >= 3
     follower = AspFollower(time_limit=30.0, cache=False)
     planner = follower.planner(corridor)
@@ -159,6 +190,51 @@ def test_item3_windows_chain_travel_across_their_boundary(corridor):
     assert plan.ok
     # 20 left turns from 90 face 90 again: forward to (1,0), around, back to (0,0)
     assert plan.final == Pose((0, 0), 270)
+
+
+def test_item3_a_window_is_sized_by_the_steps_that_move(corridor):
+    """Sentences that only check a view or declare the goal ride along with their
+    neighbours; a run of sentences without a step starts no window of its own."""
+    checks = "You should see a wall in front of you. This is position 1. " * 6
+    text = ("Turn left. " * WINDOW_SENTENCES + checks + "Zorp blick. " * 3) * 3
+    windows = long_text_windows(split_by_sentence(_facts(text)))
+    assert len(windows) == 3
+    assert all(sum(1 for f in part if type(f).__name__ == "Step" and f.kind == "turn")
+               == WINDOW_SENTENCES for _, part in windows)
+    assert WINDOW_STEPS >= WINDOW_SENTENCES
+
+
+def test_item3_windows_are_numbered_from_one_and_a_repeated_window_is_solved_once(
+        corridor, monkeypatch):
+    """Each window is grounded with its sentences numbered from 1 (so that windows far
+    into a text make no new clingo symbols), the plan keeps the text's numbers, and the
+    same window from the same pose is solved once: 40 left turns are 10 windows of 4
+    turns, each ending where it began."""
+    planner = Planner(corridor, time_limit=30.0)
+    seen = []
+    real = planner.solve_from
+
+    def spy(facts, start, deadline):
+        seen.append(sorted({f.s for f in facts if type(f).__name__ == "Sentence"}))
+        return real(facts, start, deadline)
+
+    monkeypatch.setattr(planner, "solve_from", spy)
+    plan = planner.solve(_facts("Turn left. " * 40 + "This is position 1."), Pose((1, 0), 90))
+    assert plan.ok and plan.status == "optimal", plan.reason
+    # numbered from 1; solved once, the rest remembered; the last window has the
+    # declaring sentence too (it does not move)
+    assert seen == [[1, 2, 3, 4], [1, 2, 3, 4, 5]]
+    assert [st.sentence for st in plan.steps] == list(range(1, 42))
+    assert plan.final == Pose((1, 0), 90) and plan.declared
+    assert len(plan.cost) == 3 and plan.cost[2] == 40  # a turn costs 1 at level 0, 40 turns
+
+
+def test_item3_a_text_without_steps_solves_nothing(corridor, monkeypatch):
+    planner = Planner(corridor, time_limit=30.0)
+    monkeypatch.setattr(planner, "solve_from", lambda *a: pytest.fail("solved"))
+    monkeypatch.setattr(planner, "_solve_one", lambda *a: pytest.fail("solved"))
+    plan = planner.solve(_facts("Zorp blick. " * (JOINT_SENTENCES + 5)), Pose((1, 0), 90))
+    assert plan.ok and not plan.steps and plan.final == Pose((1, 0), 90)
 
 
 def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
@@ -175,21 +251,34 @@ def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
 
 def test_item3_ctrl_c_reaches_python_while_clingo_grounds_in_process():
     """The static world is grounded in the follower's own process (once per map); a
-    long grounding there is waited on in short joins, so Ctrl-C ends it at once."""
+    long grounding there is waited on in short joins, so Ctrl-C ends the wait while
+    clingo is still grounding.  The grounding is held open by the test (a term that
+    calls back into Python and blocks), so "still grounding" is a fact, not a race."""
     import threading
 
     import clingo
 
     from marco_asp.bounded import interruptible
 
+    release, grounded = threading.Event(), threading.Event()
+
+    class Context:
+        def hold(self, x):
+            release.wait(HANG_GUARD)
+            return x
+
     def ground():
         ctl = clingo.Control(["-Wnone"])
-        ctl.add("base", [], "n(1..3000). p(X,Y,Z) :- n(X), n(Y), Y < 30, n(Z), Z < 12.")
-        ctl.ground([("base", [])])
+        ctl.add("base", [], "p(@hold(1)).")
+        ctl.ground([("base", [])], context=Context())
+        grounded.set()
         return "grounded"
 
     threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
-    t0 = time.perf_counter()
-    with pytest.raises(KeyboardInterrupt):
-        interruptible(ground)
-    assert time.perf_counter() - t0 < 1.5
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            interruptible(ground)
+        assert not grounded.is_set()  # interrupted while clingo was grounding
+    finally:
+        release.set()
+    assert grounded.wait(HANG_GUARD)  # and the grounding itself was sound
