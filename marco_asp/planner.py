@@ -344,13 +344,13 @@ class Planner:
         return solve_chain(self, long_text_windows(by_sentence), start, deadline, self.time_limit,
                            lambda s, part, pose, dl: solve_window(self, s, part, pose, dl))
 
-    def solve_from(self, facts: list[F.Term], start: Pose, deadline: float) -> Plan:
-        """One solve of ``facts`` from the one pose ``start``, a fact: grounded for this
-        solve only (a long text's window; :func:`marco_asp.windows.solve_window`)."""
+    def solve_from(self, symbols, start: Pose, deadline: float) -> Plan:
+        """One solve of the instruction facts ``symbols`` from the one pose ``start``, a
+        fact: grounded for this solve only (a long text's window, windows.solve_window)."""
         t0 = time.perf_counter()
-        ctl = ground_program([self._static, Facts(F.symbols(facts) + [F.Start(F.Place.of(start.place),
-                                                                          start.heading).symbol()])],
-                             self.dynamic_rules, (), self.clingo_args)
+        begin = F.Start(F.Place.of(start.place), start.heading).symbol()
+        ctl = ground_program([self._static, Facts(list(symbols) + [begin])], self.dynamic_rules,
+                             (), self.clingo_args)
         return self._search(ctl, start, deadline, (time.perf_counter() - t0) * 1000)
 
     def _solve_one(self, facts: list[F.Term], start: Pose, deadline: float | None = None) -> Plan:

@@ -144,14 +144,15 @@ def solve_window(planner, first: int, part: list[F.Term], start, deadline: float
     by = 1 - first
     local = [shift(fact, by) for fact in part]
     memo: OrderedDict = planner.window_memo
-    key = (tuple(F.symbols(local)), start)
+    symbols = tuple(F.symbols(local))
+    key = (symbols, start)
     hit = memo.get(key)
     if hit is not None:
         memo.move_to_end(key)
         plan = _shift_plan(hit, -by)
         plan.ground_ms = plan.solve_ms = 0.0
         return plan
-    plan = planner.solve_from(local, start, deadline)
+    plan = planner.solve_from(symbols, start, deadline)
     if plan.status == "optimal":
         memo[key] = plan
         while len(memo) > MEMO_SIZE:

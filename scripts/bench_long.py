@@ -11,7 +11,13 @@ process and its solver child), and what the follower did.
 Target: each followed (a plan carried out, not a stop with an error) in under 10 s and
 500 MB.  ``--profile DIR`` also writes a cProfile of each run (of the parent process).
 
+``--bounds`` also measures the bounds of bounded.py that tests/test_bounded.py checks
+as behaviour only: how long past a 1 s time limit ``follow`` takes to give up on a
+grounding that would run for hours, and how soon after Ctrl-C (SIGINT to its process
+group) it exits while clingo grounds.
+
     python3 scripts/bench_long.py [--time-limit 600] [--text 10k] [--profile /tmp/prof]
+    python3 scripts/bench_long.py --bounds --text none
 """
 
 from __future__ import annotations
@@ -105,6 +111,44 @@ def run(name: str, text: str, args, scratch: Path) -> dict:
     return figures
 
 
+#: a grounding that runs for hours in a few MB (tests/test_bounded.py's ENDLESS)
+ENDLESS = "n(1..100000).\nnever :- n(X), n(Y), X + Y < 0.\n"
+
+
+def bounds(scratch: Path) -> dict:
+    """Seconds from start to exit with a 1 s time limit, and from SIGINT to exit."""
+    import signal
+    import time
+
+    rules = scratch / "rules"
+    rules.mkdir()
+    (rules / "endless.lp").write_text(ENDLESS, encoding="utf-8")
+    (rules / "variants.yaml").write_text("full: {base: full, add: [endless]}\n", encoding="utf-8")
+    env = dict(os.environ, PYTHONPATH=str(ROOT), MARCO_ASP_CACHE="off")
+
+    def follow(limit: str) -> subprocess.Popen:
+        return subprocess.Popen([sys.executable, "-m", "marco_asp", "follow", "--map", "demo",
+                                 "--start", "1", "--heading", "0", "--rules", str(rules),
+                                 "--time-limit", limit, "turn left"], cwd=ROOT, env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                start_new_session=True)
+
+    out = {}
+    t0 = time.perf_counter()
+    proc = follow("1")
+    err = proc.communicate()[1].decode()
+    out["time_limit_1s_exit_s"] = time.perf_counter() - t0
+    out["time_limit_reason"] = err.strip().splitlines()[-1] if err.strip() else ""
+    proc = follow("3600")
+    time.sleep(3.0)  # start-up, then clingo grounds
+    t0 = time.perf_counter()
+    os.killpg(proc.pid, signal.SIGINT)
+    proc.communicate()
+    out["ctrl_c_exit_s"] = time.perf_counter() - t0
+    out["ctrl_c_status"] = proc.returncode
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--corpus", type=Path, default=CORPUS)
@@ -113,8 +157,10 @@ def main(argv=None) -> int:
     ap.add_argument("--heading", type=int, default=0)
     ap.add_argument("--time-limit", type=float, default=600.0, dest="time_limit",
                     help="follow's --time-limit (default 600 s: the bench measures, it does not cut)")
-    ap.add_argument("--text", action="append", choices=sorted(TEXTS),
-                    help="which text (repeatable; default both)")
+    ap.add_argument("--text", action="append", choices=sorted(TEXTS) + ["none"],
+                    help="which text (repeatable; default both; none: only --bounds)")
+    ap.add_argument("--bounds", action="store_true",
+                    help="also time the time limit and Ctrl-C on an endless grounding")
     ap.add_argument("--profile", metavar="DIR", help="write a cProfile of each run to DIR")
     ap.add_argument("--json", metavar="PATH", help="write the figures as JSON")
     args = ap.parse_args(argv)
@@ -128,7 +174,7 @@ def main(argv=None) -> int:
     results = {}
     ok = True
     with tempfile.TemporaryDirectory(prefix="bench-long-") as scratch:
-        for name in args.text or ["10k", "turn-left"]:
+        for name in [t for t in args.text or ["10k", "turn-left"] if t != "none"]:
             r = results[name] = run(name, TEXTS[name](args.corpus), args, Path(scratch))
             met = r["followed"] and r["wall_s"] < TARGET_S and r["peak_mb"] < TARGET_MB
             ok = ok and met
@@ -140,6 +186,12 @@ def main(argv=None) -> int:
                   + (f", stderr: {r['stderr']}" if r.get("stderr") else "")
                   + f"  [{'met' if met else 'NOT met'}: followed, < {TARGET_S:g} s, < {TARGET_MB:g} MB]",
                   flush=True)
+        if args.bounds:
+            b = results["bounds"] = bounds(Path(scratch))
+            print(f"   bounds: --time-limit 1 on an endless grounding: exit after"
+                  f" {b['time_limit_1s_exit_s']:.1f} s (start-up included): {b['time_limit_reason']}")
+            print(f"           Ctrl-C while grounding: exit {b['ctrl_c_status']} after"
+                  f" {b['ctrl_c_exit_s']:.2f} s", flush=True)
     try:
         load_end = os.getloadavg()[0]
     except OSError:

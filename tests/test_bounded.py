@@ -119,6 +119,19 @@ def _descendants(pid: int) -> set[int]:
     return kids
 
 
+def _forks(pid: int) -> set[int]:
+    """The children of ``pid`` that are forks of it (the solver process), not programs
+    it runs for a moment (git, for the run record)."""
+    def cmdline(p: int) -> bytes:
+        try:
+            return Path(f"/proc/{p}/cmdline").read_bytes()
+        except OSError:
+            return b""
+
+    own = cmdline(pid)
+    return {p for p in _descendants(pid) if own and cmdline(p) == own}
+
+
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
 def test_item3_ctrl_c_while_grounding_ends_follow(tmp_path, endless_rules):
     """Ctrl-C during a grounding that would take hours (time limit: an hour) ends
@@ -140,7 +153,11 @@ def test_item3_ctrl_c_while_grounding_ends_follow(tmp_path, endless_rules):
         solver: set[int] = set()
         while not solver and time.monotonic() < deadline and proc.poll() is None:
             time.sleep(0.2)
-            solver = _descendants(proc.pid)
+            # still a fork of follow half a second later: the solver, not a program
+            # (git) caught between its fork and its exec
+            candidates = _forks(proc.pid)
+            time.sleep(0.5)
+            solver = candidates & _forks(proc.pid)
         assert solver, "no solver process started"
         time.sleep(1.0)  # grounding is under way
         assert proc.poll() is None and all(_alive(p) for p in solver)
@@ -214,9 +231,9 @@ def test_item3_windows_are_numbered_from_one_and_a_repeated_window_is_solved_onc
     seen = []
     real = planner.solve_from
 
-    def spy(facts, start, deadline):
-        seen.append(sorted({f.s for f in facts if type(f).__name__ == "Sentence"}))
-        return real(facts, start, deadline)
+    def spy(symbols, start, deadline):
+        seen.append(sorted(sym.arguments[0].number for sym in symbols if sym.name == "sentence"))
+        return real(symbols, start, deadline)
 
     monkeypatch.setattr(planner, "solve_from", spy)
     plan = planner.solve(_facts("Turn left. " * 40 + "This is position 1."), Pose((1, 0), 90))
