@@ -273,6 +273,25 @@ def test_compare_table_shows_every_front_end_and_what_inference_adds():
     assert "crf (trained on grid)" in text and "60.0% (10) +10.0" in text and "25.0%" in text
     assert "30.0% (5) -20.0 [first 2]" in text
     assert "grid 1/2, l 1/2" in text
+    assert "stopped by the time limit (the default, wall clock): none" in text
+    result["rows"][1].update(paragraph_stopped=3, paragraph_ablation_stopped=1)
+    result["time_limit"] = 20
+    assert "(20 s, wall clock): l crf paragraph 3 (+1 explicit-only)" in format_text(result)
+
+
+def test_stopped_runs_counts_what_the_time_limit_cut():
+    from marco_asp.crf.compare import stopped_runs
+
+    def run(status, error=None):
+        return {"details": {"status": status}, "error": error}
+
+    report = {"items": [{"runs": [run("optimal"), run("best found in time")]},
+                        {"runs": [run("no plan", "no plan: no plan found within 10 s"),
+                                  run("no plan", "no plan: sentence 3: time limit of 10 s"
+                                                 " reached"),
+                                  run("no plan", "no plan: the instruction cannot be"
+                                                 " carried out from this pose")]}]}
+    assert stopped_runs(report) == 3
 
 
 @pytest.mark.parametrize("variant, end", [("full", Pose(MB, 180)),            # implicit travel to B

@@ -28,6 +28,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--without-ablation", action="store_true", dest="without_ablation",
                         help="full rules only: leave out the explicit-only runs (the"
                              " '+inference' figures)")
+    parser.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
+                        dest="time_limit",
+                        help="per run, for every front end (default: the follower's); a"
+                             " wall-clock limit, so a loaded machine stops more runs")
     parser.add_argument("--json", metavar="PATH", help="write the table's figures as JSON")
     parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
 
@@ -41,6 +45,9 @@ def run(args) -> int:
     from ..crf.compare import compare, format_markdown, format_text
     from ..errors import MarcoError
 
+    from ..limits import check_time_limit
+
+    check_time_limit(args.time_limit)
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     for out in (args.json, args.markdown):
@@ -64,7 +71,8 @@ def run(args) -> int:
         raise MarcoError("--reuse-only needs --store DIR")
     result = compare(args.corpus, jobs=args.jobs, limit=args.limit, store=args.store,
                      progress=progress, variants=variants, paragraph_limit=args.paragraph_limit,
-                     ablation_limit=ablation, reuse_only=args.reuse_only)
+                     ablation_limit=ablation, reuse_only=args.reuse_only,
+                     time_limit=args.time_limit)
     print(format_text(result), end="")
     if args.json:
         write_text(args.json, json.dumps(result, indent=1) + "\n")

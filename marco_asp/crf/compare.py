@@ -128,6 +128,14 @@ def _success(report) -> float:
     return next(r["success"] for r in report["summary"] if r["map"] == "all")
 
 
+def stopped_runs(report) -> int:
+    """Runs the time limit stopped: no plan in time, or the best plan found in time (a
+    wall-clock limit: on a loaded machine more runs reach it)."""
+    return sum(1 for it in report["items"] for r in it["runs"]
+               if r["details"].get("status") == "best found in time"
+               or "time limit" in (r["error"] or "") or "within" in (r["error"] or ""))
+
+
 def _own_start_runs(report, data) -> dict:
     """id -> the run started from the segment's own pose (derive.start_pose)."""
     from .derive import start_pose
@@ -156,7 +164,7 @@ def _first(report: dict, n: int) -> dict:
 
 def compare(corpus, jobs=None, limit=None, store=None, progress=print,
             variants=VARIANTS, paragraph_limit=None, ablation_limit=None,
-            reuse_only=False) -> dict:
+            reuse_only=False, time_limit=None) -> dict:
     from .frontend import CrfFrontEnd
     from .baseline import baseline_labels
     from .measures import match_scores
@@ -183,6 +191,8 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
         if fe == "crf":
             opts["crf_model"] = str(models[_other(test)])
         opts["variant"] = variant
+        if time_limit is not None:
+            opts["time_limit"] = time_limit
         if task == "paragraph" and fe != "grammar":
             opts["mode"] = "stepwise"
         return opts
@@ -232,6 +242,8 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                 row[f"{task}_n"] = len(full["items"]) if full else 0
                 if full is None:
                     continue
+                row[f"{task}_runs"] = sum(len(it["runs"]) for it in full["items"])
+                row[f"{task}_stopped"] = stopped_runs(full)
                 ablated = reports.get(f"{fe}-{test}-{task}-explicit_only")
                 if ablated:
                     # inference's gain over the very items the explicit-only run took
@@ -239,6 +251,7 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                     row[f"{task}_explicit_only"] = _success(ablated)
                     row[f"{task}_inference_gain"] = _success(same) - _success(ablated)
                     row[f"{task}_ablation_n"] = len(ablated["items"])
+                    row[f"{task}_ablation_stopped"] = stopped_runs(ablated)
             if f"{fe}-{test}-single-full" not in reports:
                 row["follow_through"] = None
                 rows.append(row)
@@ -270,7 +283,7 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                    for m in MAPS}
     return {"consistency": consistency, "rows": rows, "limit": limit,
             "paragraph_limit": paragraph_limit, "ablation_limit": ablation_limit,
-            "variants": list(variants)}
+            "variants": list(variants), "time_limit": time_limit}
 
 
 def _pct(x) -> str:
@@ -313,6 +326,14 @@ def _notes(result: dict) -> list[str]:
     if result.get("paragraph_limit") is not None:
         lines.append(f"paragraphs: the first {result['paragraph_limit']} of each map's file, "
                      "for every front end")
+    stopped = [f"{r['test_map']} {r['front_end']} {task} {r[f'{task}_stopped']}"
+               + (f" (+{r[f'{task}_ablation_stopped']} explicit-only)"
+                  if r.get(f"{task}_ablation_stopped") else "")
+               for r in result["rows"] for task in ("single", "paragraph")
+               if r.get(f"{task}_stopped") or r.get(f"{task}_ablation_stopped")]
+    limit = result.get("time_limit")
+    lines.append(f"runs stopped by the time limit ({'%g s' % limit if limit else 'the default'}"
+                 f", wall clock): " + (", ".join(stopped) if stopped else "none"))
     for r in result["rows"]:
         if r.get("match_viterbi"):
             v = r["match_viterbi"]
