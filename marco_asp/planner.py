@@ -335,13 +335,13 @@ class Planner:
         facts = F.as_facts(facts)
         by_sentence = split_by_sentence(facts)
         if mode == "stepwise":
-            return solve_chain(self, list(by_sentence.items()), start, deadline, self.time_limit,
+            return solve_chain(list(by_sentence.items()), start, deadline, self.time_limit,
                                lambda s, part, pose, dl: self._solve_one(part, pose, dl))
         if fits_jointly(by_sentence):
             return self._solve_one(facts, start, deadline)
         if start.place not in self.map.places:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
-        return solve_chain(self, long_text_windows(by_sentence), start, deadline, self.time_limit,
+        return solve_chain(long_text_windows(by_sentence), start, deadline, self.time_limit,
                            lambda s, part, pose, dl: solve_window(self, s, part, pose, dl))
 
     def solve_from(self, symbols, start: Pose, deadline: float) -> Plan:

@@ -160,7 +160,7 @@ def solve_window(planner, first: int, part: list[F.Term], start, deadline: float
     return _shift_plan(plan, -by)
 
 
-def solve_chain(planner, parts, start, deadline: float, time_limit: float, solve_part):
+def solve_chain(parts, start, deadline: float, time_limit: float, solve_part):
     """The plans of ``parts`` ((first sentence, facts) each) chained: each starts where
     the previous ended; the first that finds no plan, or the deadline, ends the chain.
     ``solve_part(first, facts, pose, deadline)`` solves one part."""
