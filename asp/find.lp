@@ -8,8 +8,18 @@ Models:  "Position 2 is where the yellow and grey floors intersect", "at the cha
          straight travel, up to three legs) to a place where it holds.  A search is
          the costliest implicit action; among places found, the nearest wins.
          The executor walks the route (a shortest one) between the two poses.
-Reads:   step/2, pre/2, begin/3, ahead/4, heading/1, holds/3, pose/2.
-Defines: find_target(K,Q,T), find_back(K,R,Q,T,L) (target L legs from place R),
+         The same search serves a travel whose goal is not in sight where it
+         starts ("go to the sofa" with no sofa down any hall from here): MARCO
+         moves through the environment until it sees a match.  The follower then
+         walks to a place one segment before the goal, facing it, and the travel
+         itself takes the last segment, so its other conditions still apply.
+Reads:   step/2, pre/2, until/2, count/2, past/2, direction/2, begin/3, ahead/4,
+         heading/1, holds/3, pose/2.
+Defines: find_target(K,Q,T) (a pose where a precondition holds), goal_target(K,Q,T)
+         (a pose one segment before a travel's goal, facing it),
+         find_back(K,R,Q,T,L) (target L legs from place R),
+         goal_view(K,V) (the goal of a travel that may be searched for),
+         goal_in_sight(K,P) (seen from place P: here or down a hall),
          imp(K,P,H,Q,T,find), penalty(K,find,3).
 *%
 
@@ -18,15 +28,32 @@ Defines: find_target(K,Q,T), find_back(K,R,Q,T,L) (target L legs from place R),
 find_fails(K,Q,T) :- step(K,_), pre(K,V), pose(Q,T), not holds(V,Q,T).
 find_target(K,Q,T) :- pre(K,_), pose(Q,T), not find_fails(K,Q,T).
 
+% a travel to a goal (one until-view, not counted, no landmark to pass, no direction
+% given): where the goal is in sight -- here, or down a hall from here in any
+% heading -- the travel reaches it itself; elsewhere the search leads to a pose one
+% segment before the goal, facing it
+goal_view(K,V) :- step(K,travel), until(K,V), not pre(K,_), not count(K,_),
+                  not past(K,_), not direction(K,_).
+goal_in_sight(K,P) :- goal_view(K,V), holds(V,P,_).
+goal_in_sight(K,P) :- goal_view(K,V), ahead(P,T,D,R), D >= 1, holds(V,R,T).
+goal_target(K,Q,T) :- goal_view(K,V), ahead(Q,T,1,R), holds(V,R,T).
+
 % Searched backwards from the few poses that fit (this grounds far less than a search
 % forwards from every pose a step may begin at): from place R the target pose is L
 % legs away when a travel down some heading leads to a place L-1 legs away.  Turning
 % at R onto that heading is always possible, so the heading at R does not matter.
 find_back(K,R,Q,T,1) :- find_target(K,Q,T), ahead(R,T,N,Q), N >= 1.
+% (before a travel's goal the follower turns to face it, arriving from any side)
+find_back(K,R,Q,T,1) :- goal_target(K,Q,T), heading(T1), ahead(R,T1,N,Q), N >= 1.
 find_back(K,R,Q,T,L+1) :- find_back(K,S,Q,T,L), L < find_legs, heading(T1),
                           ahead(R,T1,N,S), N >= 1.
 find_legs_to(K,P,H,Q,T,L) :- begin(K,P,H), find_back(K,P,Q,T,_),
                              L = #min { L2 : find_back(K,P,Q,T,L2) }.
 
-imp(K,P,H,Q,T,find) :- find_legs_to(K,P,H,Q,T,L), L >= 2.
+% one leg to a precondition is a travel straight ahead (infer_travel.lp); one leg to
+% the place before a goal out of sight ends with a turn there, which is this search
+find_min_legs(K,2) :- pre(K,_).
+find_min_legs(K,1) :- goal_view(K,_).
+imp(K,P,H,Q,T,find) :- find_legs_to(K,P,H,Q,T,L), find_min_legs(K,M), L >= M,
+                       not goal_in_sight(K,P).
 penalty(K,find,3) :- impl(K,_,_,_,_,find).

@@ -12,7 +12,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT, one_step
-from asp_maps import MA, MB, MF, MG, MH, MZ, comb
+from asp_maps import MA, MB, MF, MG, MH, ML, MZ, comb
 from marco_asp.executor import execute
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -154,3 +154,60 @@ def test_find_walks_round_a_corner_to_the_described_place(planner):
 def test_without_find_the_place_round_the_corner_is_not_reached():
     plan = Planner(comb(), without=STRICT + ("find",)).solve(AT_THE_CHAIR_DECLARE, Pose(MA, 90))
     assert plan.final.place != MH and plan.steps[0].unmet == ["pre"]
+
+
+# -- find: a travel whose goal is not in sight ---------------------------------------
+#
+# comb: A ---- B ---- L ---- Z ---- o ---- F      from A no hall shows the chair (it
+#              |    (lamp) (easel)                 stands down the side hall at Z); from
+#              G             H (chair)             G (facing B) the lamp is round the
+#                                                  corner at B; nothing shows a barstool
+
+#: "walk to the chair"
+TO_THE_CHAIR = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),here)."})
+#: "walk to the lamp"
+TO_THE_LAMP = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(lamp),here)."})
+#: "walk to the barstool"
+TO_THE_BARSTOOL = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(barstool),here)."})
+
+
+def test_travel_to_a_goal_out_of_sight_searches_and_travels_the_last_segment(planner):
+    start = Pose(MA, 90)
+    plan = planner.solve(TO_THE_CHAIR, start)
+    st = plan.steps[0]
+    # searched to the place before the chair (Z, facing it), then the travel itself
+    assert st.inferred == "find" and st.mid == Pose(MZ, 180) and st.end == Pose(MH, 180)
+    assert st.unmet == [] and not st.relaxed
+    ex = execute(comb(), plan, start, TO_THE_CHAIR)
+    assert ex.error is None and ex.final == Pose(MH, 180)
+
+
+def test_travel_searches_round_a_corner_from_a_side_hall(planner):
+    plan = planner.solve(TO_THE_LAMP, Pose(MG, 0))
+    assert plan.steps[0].inferred == "find" and plan.final.place == ML
+
+
+def test_travel_to_a_goal_in_sight_does_not_search(planner):
+    # the lamp is straight down the hall from A: an ordinary travel
+    plan = planner.solve(TO_THE_LAMP, Pose(MA, 90))
+    assert plan.steps[0].inferred is None and plan.final == Pose(ML, 90)
+    # ... and in sight behind the follower: a turn, not a search
+    plan = planner.solve(TO_THE_LAMP, Pose(MZ, 90))
+    assert plan.steps[0].inferred == "implicit_turn" and plan.final == Pose(ML, 270)
+
+
+def test_travel_to_a_goal_seen_nowhere_does_not_search(planner):
+    plan = planner.solve(TO_THE_BARSTOOL, Pose(MA, 90))
+    assert plan.steps[0].inferred is None and plan.steps[0].relaxed
+
+
+def test_travel_with_a_count_does_not_search(planner):
+    # "walk to the second chair": the count says how far down this hall; no search
+    facts = TO_THE_CHAIR.replace("until(s(1,1,1),v(1,1,1)).",
+                                 "until(s(1,1,1),v(1,1,1)). count(s(1,1,1),2).")
+    assert planner.solve(facts, Pose(MA, 90)).steps[0].inferred != "find"
+
+
+def test_without_find_a_goal_out_of_sight_is_not_reached():
+    plan = Planner(comb(), without=STRICT + ("find",)).solve(TO_THE_CHAIR, Pose(MA, 90))
+    assert plan.final.place != MH and plan.steps[0].relaxed
