@@ -12,15 +12,19 @@ Models:  "Position 2 is where the yellow and grey floors intersect", "at the cha
          starts ("go to the sofa" with no sofa down any hall from here): MARCO
          moves through the environment until it sees a match.  The follower then
          walks to a place one segment before the goal, facing it, and the travel
-         itself takes the last segment, so its other conditions still apply.
+         itself takes the last segment, so its other conditions still apply.  A
+         travel down a described hall that no heading here faces ("go down the blue
+         hall" with no blue hall in sight) searches for such a hall and turns onto
+         it (MARCO's Travel to a distant path, then Turn onto it).
 Reads:   step/2, pre/2, until/2, count/2, past/2, direction/2, begin/3, ahead/4,
          heading/1, holds/3, pose/2.
 Defines: find_target(K,Q,T) (a pose where a precondition holds), goal_target(K,Q,T)
          (a pose one segment before a travel's goal, facing it),
          find_back(K,R,Q,T,L) (target L legs from place R),
          goal_view(K,V) (the goal of a travel that may be searched for),
+         path_view(K,V) (the hall of a travel without a goal, searched for alike),
          goal_in_sight(K,P) (seen from place P: here or down a hall),
-         imp(K,P,H,Q,T,find), penalty(K,find,3).
+         imp(K,P,H,Q,T,find), penalty(K,find,2|3|4).
 *%
 
 #const find_legs = 3.
@@ -29,14 +33,21 @@ find_fails(K,Q,T) :- step(K,_), pre(K,V), pose(Q,T), not holds(V,Q,T).
 find_target(K,Q,T) :- pre(K,_), pose(Q,T), not find_fails(K,Q,T).
 
 % a travel to a goal (one until-view, not counted, no landmark to pass, no direction
-% given): where the goal is in sight -- here, or down a hall from here in any
-% heading -- the travel reaches it itself; elsewhere the search leads to a pose one
-% segment before the goal, facing it
+% given): where the goal's place is in sight -- here, or down a hall from here in any
+% heading (seen from any side: what lies to its sides shows only on arrival) -- the
+% travel reaches it itself; elsewhere the search leads to a pose one segment before
+% the goal, facing it
 goal_view(K,V) :- step(K,travel), until(K,V), not pre(K,_), not count(K,_),
                   not past(K,_), not direction(K,_).
 goal_in_sight(K,P) :- goal_view(K,V), holds(V,P,_).
-goal_in_sight(K,P) :- goal_view(K,V), ahead(P,T,D,R), D >= 1, holds(V,R,T).
+goal_in_sight(K,P) :- goal_view(K,V), ahead(P,_,D,R), D >= 1, holds(V,R,_).
 goal_target(K,Q,T) :- goal_view(K,V), ahead(Q,T,1,R), holds(V,R,T).
+% ... and a travel down a described hall with no goal ("go down the blue hall") where
+% no heading here faces such a hall: the search leads to a pose facing one
+path_view(K,V) :- step(K,travel), path(K,V), not until(K,_), not pre(K,_),
+                  not direction(K,_).
+goal_in_sight(K,P) :- path_view(K,V), holds(V,P,_).
+goal_target(K,Q,T) :- path_view(K,V), holds(V,Q,T).
 
 % Searched backwards from the few poses that fit (this grounds far less than a search
 % forwards from every pose a step may begin at): from place R the target pose is L
@@ -54,6 +65,12 @@ find_legs_to(K,P,H,Q,T,L) :- begin(K,P,H), find_back(K,P,Q,T,_),
 % the place before a goal out of sight ends with a turn there, which is this search
 find_min_legs(K,2) :- pre(K,_).
 find_min_legs(K,1) :- goal_view(K,_).
+find_min_legs(K,1) :- path_view(K,_).
 imp(K,P,H,Q,T,find) :- find_legs_to(K,P,H,Q,T,L), find_min_legs(K,M), L >= M,
                        not goal_in_sight(K,P).
-penalty(K,find,3) :- impl(K,_,_,_,_,find).
+% a goal searched for costs more than a condition of the text left unmet (3): the
+% text's own route comes first; a hall searched for less than travelling one that
+% is not the hall described
+penalty(K,find,3) :- impl(K,_,_,_,_,find), pre(K,_).
+penalty(K,find,4) :- impl(K,_,_,_,_,find), goal_view(K,_).
+penalty(K,find,2) :- impl(K,_,_,_,_,find), path_view(K,_).

@@ -196,6 +196,13 @@ def test_travel_to_a_goal_in_sight_does_not_search(planner):
     assert plan.steps[0].inferred == "implicit_turn" and plan.final == Pose(ML, 270)
 
 
+def test_a_goal_place_in_sight_is_not_searched_for_though_its_sides_show_on_arrival(planner):
+    # "walk to where a wood hall is on your side" from G facing B: B is in sight, its
+    # wood hall lies behind the follower there (on a side only facing east or west)
+    facts = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,floor(wood),side)."})
+    assert planner.solve(facts, Pose(MG, 0)).steps[0].inferred != "find"
+
+
 def test_travel_to_a_goal_seen_nowhere_does_not_search(planner):
     plan = planner.solve(TO_THE_BARSTOOL, Pose(MA, 90))
     assert plan.steps[0].inferred is None and plan.steps[0].relaxed
@@ -211,3 +218,26 @@ def test_travel_with_a_count_does_not_search(planner):
 def test_without_find_a_goal_out_of_sight_is_not_reached():
     plan = Planner(comb(), without=STRICT + ("find",)).solve(TO_THE_CHAIR, Pose(MA, 90))
     assert plan.final.place != MH and plan.steps[0].relaxed
+
+
+# -- find: a travel down a hall that no heading here faces ---------------------------
+#
+# comb: A ---- B ---- L ---- Z ---- o ---- F      wood halls leave B (to G) and Z (to H);
+#              |                  |                from A no heading faces a wood hall,
+#              G                  H (chair)        from B facing east one turn does
+
+
+def test_travel_down_a_hall_out_of_sight_searches_and_turns_onto_it(planner):
+    start = Pose(MA, 90)
+    plan = planner.solve(DOWN_THE_WOOD_HALL, start)
+    st = plan.steps[0]
+    # the nearest wood hall: on to B, turn onto it, down it to G
+    assert st.inferred == "find" and st.mid == Pose(MB, 180) and st.end == Pose(MG, 180)
+    assert st.unmet == []
+    ex = execute(comb(), plan, start, DOWN_THE_WOOD_HALL)
+    assert ex.error is None and ex.final == Pose(MG, 180)
+
+
+def test_travel_down_a_hall_a_turn_away_does_not_search(planner):
+    st = planner.solve(DOWN_THE_WOOD_HALL, Pose(MB, 90)).steps[0]
+    assert st.inferred == "implicit_turn" and st.end == Pose(MG, 180)
