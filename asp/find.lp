@@ -24,6 +24,8 @@ Defines: find_target(K,Q,T) (a pose where a precondition holds), goal_target(K,Q
          goal_view(K,V) (the goal of a travel that may be searched for),
          path_view(K,V) (the hall of a travel without a goal, searched for alike),
          goal_in_sight(K,P) (seen from place P: here or down a hall),
+         goal_search(K) (a travel that may search), goal_legs(K,P,H,L) (the fewest
+         legs to a target from where it begins),
          imp(K,P,H,Q,T,find), penalty(K,find,2|3|4).
 *%
 
@@ -45,7 +47,7 @@ goal_target(K,Q,T) :- goal_view(K,V), ahead(Q,T,1,R), holds(V,R,T).
 % ... and a travel down a described hall with no goal ("go down the blue hall") where
 % no heading here faces such a hall: the search leads to a pose facing one
 path_view(K,V) :- step(K,travel), path(K,V), not until(K,_), not pre(K,_),
-                  not direction(K,_).
+                  not count(K,_), not direction(K,_).
 goal_in_sight(K,P) :- path_view(K,V), holds(V,P,_).
 goal_target(K,Q,T) :- path_view(K,V), holds(V,Q,T).
 
@@ -61,13 +63,16 @@ find_back(K,R,Q,T,L+1) :- find_back(K,S,Q,T,L), L < find_legs, heading(T1),
 find_legs_to(K,P,H,Q,T,L) :- begin(K,P,H), find_back(K,P,Q,T,_),
                              L = #min { L2 : find_back(K,P,Q,T,L2) }.
 
-% one leg to a precondition is a travel straight ahead (infer_travel.lp); one leg to
-% the place before a goal out of sight ends with a turn there, which is this search
-find_min_legs(K,2) :- pre(K,_).
-find_min_legs(K,1) :- goal_view(K,_).
-find_min_legs(K,1) :- path_view(K,_).
-imp(K,P,H,Q,T,find) :- find_legs_to(K,P,H,Q,T,L), find_min_legs(K,M), L >= M,
-                       not goal_in_sight(K,P).
+% one leg to a precondition is a travel straight ahead (infer_travel.lp)
+imp(K,P,H,Q,T,find) :- find_legs_to(K,P,H,Q,T,L), pre(K,_), L >= 2.
+% a travel's goal or hall out of sight: the search goes to the nearest pose before the
+% goal or facing the hall (the fewest legs; one leg ends with a turn there), as a
+% person takes the first match found
+goal_search(K) :- goal_view(K,_).
+goal_search(K) :- path_view(K,_).
+goal_legs(K,P,H,L) :- begin(K,P,H), goal_search(K), find_legs_to(K,P,H,_,_,_),
+                      L = #min { L2 : find_legs_to(K,P,H,_,_,L2) }.
+imp(K,P,H,Q,T,find) :- goal_legs(K,P,H,L), find_legs_to(K,P,H,Q,T,L), not goal_in_sight(K,P).
 % a goal searched for costs more than a condition of the text left unmet (3): the
 % text's own route comes first; a hall searched for less than travelling one that
 % is not the hall described

@@ -231,13 +231,22 @@ def test_travel_down_a_hall_out_of_sight_searches_and_turns_onto_it(planner):
     start = Pose(MA, 90)
     plan = planner.solve(DOWN_THE_WOOD_HALL, start)
     st = plan.steps[0]
-    # the nearest wood hall: on to B, turn onto it, down it to G
-    assert st.inferred == "find" and st.mid == Pose(MB, 180) and st.end == Pose(MG, 180)
+    # a wood hall one leg away (B or Z, both straight down the hall from A): on to
+    # it, turn onto it, down it to its dead end
+    assert st.inferred == "find" and (st.mid, st.end) in {(Pose(MB, 180), Pose(MG, 180)),
+                                                          (Pose(MZ, 180), Pose(MH, 180))}
     assert st.unmet == []
     ex = execute(comb(), plan, start, DOWN_THE_WOOD_HALL)
-    assert ex.error is None and ex.final == Pose(MG, 180)
+    assert ex.error is None and ex.final == st.end
 
 
 def test_travel_down_a_hall_a_turn_away_does_not_search(planner):
     st = planner.solve(DOWN_THE_WOOD_HALL, Pose(MB, 90)).steps[0]
     assert st.inferred == "implicit_turn" and st.end == Pose(MG, 180)
+
+
+def test_a_counted_travel_down_a_hall_out_of_sight_does_not_search(planner):
+    # "go one block down the wood hall": the count is measured from here
+    facts = DOWN_THE_WOOD_HALL.replace("path(s(1,1,1),v(1,1,1)).",
+                                       "path(s(1,1,1),v(1,1,1)). count(s(1,1,1),1).")
+    assert planner.solve(facts, Pose(MA, 90)).steps[0].inferred != "find"

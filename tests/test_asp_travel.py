@@ -96,11 +96,12 @@ def test_travel_back_turns_around_first(planner):
     assert plan.final == Pose(MZ, EAST)
 
 
-def test_travel_stays_in_the_corridor_it_sees(planner):
+def test_travel_stays_in_the_corridor_it_sees():
     # the chair stands down the side hall at H: a single travel east cannot reach it,
     # so recovery relaxes the travel to the end of the hall rather than leave the view
+    # (the search for a goal out of sight is find.lp's: tests/test_asp_infer.py)
     facts = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),here)."})
-    plan = planner.solve(facts, Pose(MA, EAST))
+    plan = Planner(comb(), without=STRICT + ("find",)).solve(facts, Pose(MA, EAST))
     assert plan.final == Pose(MF, EAST)
     assert plan.steps[0].relaxed
 
