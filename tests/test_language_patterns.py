@@ -103,3 +103,17 @@ def test_pronouns_in_conditions_are_not_resolved():
     # "where there is ...", "until they intersect": subjects of a condition, not goals
     _, stop = steps_of("move forward past the hatrack. stop at the alley where there is green octagon floor to your left")
     assert all("obj(hatrack)" not in str(args) for _, args in stop)
+
+
+def test_a_distance_to_one_side_turns_that_way_then_travels():
+    # "one movement to the left": a run to one side, with or without a verb
+    for text in ("then one movement to the left", "walk two spaces to the right"):
+        [steps] = steps_of(text)
+        side = "left" if "left" in text else "right"
+        assert [s[0] for s in steps] == ["turn", "travel"]
+        assert steps[0][1] == {"direction": side} and steps[1][1]["count"] == (2 if "two" in text else 1)
+    # said of a thing ("is"), it stays a description, not a move
+    assert steps_of("the lamp is one block to the left") == [None]
+    # a counted turn ("the second left") is still a travel past one side path, then the turn
+    [steps] = steps_of("take the second left")
+    assert [s[0] for s in steps] == ["travel", "turn"]
