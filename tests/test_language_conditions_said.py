@@ -24,7 +24,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT
-from asp_maps import MA, MB, MZ, A, B, comb, hook
+from asp_maps import MA, MB, ML, MZ, A, B, C, F, comb, hook
 from language_steps import follow, steps_of
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -131,3 +131,68 @@ def test_what_is_said_after_a_coordinated_phrase_is_said_of_it(on_hook):
     view = steps_of(text)[0][0][1]["until"]
     assert ("sees", "pic(tower)", "back") in view and ("sees", "pic(fish)", "back") not in view
     assert follow(on_hook, text, Pose(B, 90)).final == Pose(B, 270)
+
+
+# -- an object to one side: seen down the corridor that way -------------------------------
+
+def test_until_an_object_is_on_your_right_looks_down_the_side_hall(on_comb):
+    text = "walk down the blue hall until the chair is on your right"
+    assert until_of(text) == (("sees", "obj(chair)", "right"),)
+    # the chair stands at H, down the side hall south of Z: facing east it is on the right
+    assert follow(on_comb, text, Pose(MA, 90)).final == Pose(MZ, 90)
+    # "you see a chair on the left" names the other side: walking west it is on the left
+    assert until_of("keep going until you see a chair on the left") == (("sees", "obj(chair)", "left"),)
+
+
+def test_an_object_said_aside_in_a_description_is_not_checked():
+    # "the chair is on your right" said in passing is no check (as before)
+    assert steps_of("the chair is on your right")[0] is None
+
+
+# -- the ways one can go, said in a when-clause ------------------------------------------
+#
+# On HOOK, facing 0 at C the hall ends (wall ahead) and one can only go left (the blue
+# hall to B) or right (the brick hall to D): a T.
+
+def test_the_ways_one_can_go_onto_a_hall_are_that_hall_to_a_side(on_hook):
+    text = "go all the way until the end where you can only turn right or left onto a blue path"
+    assert until_of(text) == (("sees", "tee", "here"), ("sees", "floor(blue)", "side"))
+    assert follow(on_hook, text, Pose(F, 0)).final == Pose(C, 0)
+
+
+def test_when_you_can_only_go_left_or_right_you_are_there(on_hook):
+    text = "when you can either turn only right or left onto a brick path, you are at position 4"
+    steps = steps_of(text)[0]
+    assert steps == [("declare", {"pre": (("sees", "tee", "here"), ("sees", "floor(brick)", "side")),
+                                  "goal": 4})]
+    plan = follow(on_hook, text, Pose(F, 0))
+    assert plan.final == Pose(C, 0) and plan.declared
+
+
+def test_the_verb_inside_a_when_clause_is_the_conditions_own():
+    # "when you are at the lamp, turn left": where to turn, not a check made first
+    assert steps_of("when you are at the lamp, turn left")[0] == \
+        [("turn", {"direction": "left", "pre": (("sees", "obj(lamp)", "here"),)})]
+    # said as a statement it stays a check
+    assert [k for k, _ in steps_of("you are at the lamp. turn left.")[0]] == ["verify"]
+
+
+# -- away from an object; the longer end of a hall ----------------------------------------
+
+def test_away_from_an_object_leaves_it_behind(on_comb):
+    text = "go one space away from the easel"
+    assert steps_of(text)[0][0][1]["away"] == (("sees", "obj(easel)", "front"),)
+    # facing the easel (at Z) from L, the step away is back west, not onto the easel
+    assert follow(on_comb, text, Pose(ML, 90)).final == Pose(MB, 270)
+
+
+def test_to_the_longer_end_of_the_hall_starts_facing_that_way():
+    from asp_maps import BM, BW, BZ, branch
+    planner = Planner(branch(), without=STRICT)
+    steps = steps_of("go to the longer end of the hallway")[0]
+    assert steps == [("travel", {"toward": (("sees", "long", "front"),), "until": (("sees", "end", "here"),)})]
+    # at M the hall runs 3 segments east and 1 west
+    assert follow(planner, "go to the longer end of the hallway", Pose(BM, 270)).final == Pose(BZ, 90)
+    assert follow(planner, "go to the shorter end of the hallway", Pose(BM, 90)).final == Pose(BW, 270)
+    # "the end of the hall" with no length said has no way of its own
+    assert "toward" not in steps_of("go to the end of the hallway")[0][0][1]
