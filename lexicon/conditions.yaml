@@ -60,6 +60,10 @@ concepts:
 category: ENDPHRASE
 concepts:
   end: [all the way, all the way down, the whole way, as far as you can, as far as you can go,
-        as far as possible, as far as it will go, as far as it goes, for as far as it will go,
+        as far as possible,
         until you can go no further, until you cannot go any further, until it ends,
         until the hall ends, until the end]
+  # as far as the hall itself goes: round its corners, to where it really ends
+  whole: [as far as it will go, as far as it goes, for as far as it will go,
+          for as far as it goes, as long as it will go, for as long as it will go,
+          as far as the hall goes, as far as the hallway goes]

@@ -57,3 +57,13 @@ def test_without_the_module_a_winding_hall_is_a_straight_travel():
     plain = Planner(wind(), without=STRICT + ("winding",))
     plan = plain.solve(parse_text("go all the way down the winding hall").facts_text(), Pose(WA, 90))
     assert plan.final == Pose(WB, 90)
+
+
+def test_as_far_as_it_will_go_follows_the_hall_round_its_corners(planner):
+    # "as far as it (will) go(es)": the hall's own extent, round its corners
+    plan = follow(planner, "follow this hall for as far as it will go", Pose(WC, 90))
+    assert plan.final == Pose(WE, 180)
+    plan = follow(planner, "keep going down this hallway for as long as it will go", Pose(WA, 90))
+    assert plan.final == Pose(WC, 180)
+    # "as far as you can" is the end of the straight stretch, as before
+    assert follow(planner, "go as far as you can", Pose(WC, 90)).final == Pose(WD, 90)

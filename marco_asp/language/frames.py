@@ -115,6 +115,7 @@ class ClauseFrame:
     neg: bool = False
     decl: bool = False                           # "this is ...", "you are at ..."
     end: bool = False                            # "to the end", "as far as you can"
+    whole: bool = False                          # "as far as it will go": round its corners
     pos: int | None = None                       # the position number named
     bare_num: int | None = None                  # a number with no noun ("the end of this hall is 5")
     num_first: bool = False                      # ... said first ("3 is at ...")
@@ -372,6 +373,7 @@ def _clause_frame(items: list) -> ClauseFrame:
                 continue
             elif cat == "ENDPHRASE":
                 f.end = True
+                f.whole = f.whole or concept == "whole"
             elif cat == "TIMES":
                 f.times = int(concept)
             elif cat == "NUM":

@@ -1036,6 +1036,8 @@ class _Builder:
                 self.drop(f"{prep} {np.words}")
         if f.end and not until_atoms:
             until_atoms.append(("sees", Thing("end"), "here"))
+        if f.whole:
+            s.args["winding"] = True   # "follow this for as far as it will go": the hall, round its corners
         view = _view(until_atoms)
         s.toward_goal = bool(toward_goal) and len(toward_goal) == len(until_atoms)
         if distance and not count:
