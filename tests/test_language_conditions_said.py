@@ -196,3 +196,15 @@ def test_to_the_longer_end_of_the_hall_starts_facing_that_way():
     assert follow(planner, "go to the shorter end of the hallway", Pose(BM, 90)).final == Pose(BW, 270)
     # "the end of the hall" with no length said has no way of its own
     assert "toward" not in steps_of("go to the end of the hallway")[0][0][1]
+
+
+def test_a_hall_faced_with_no_floor_of_a_kind_is_not_that_floor():
+    from asp_maps import CX, cross
+    planner = Planner(cross(), without=STRICT)
+    view = steps_of("face the hall with no wood floor")[0][0][1]["until"]
+    assert view == (("unsees", "floor(wood)", "front"),)
+    # at X the wood hall runs north: facing it, the follower turns away from it
+    assert follow(planner, "face the hall with no wood floor", Pose(CX, 0)).final.heading != 0
+    assert follow(planner, "face the hall with the wood floor", Pose(CX, 90)).final == Pose(CX, 0)
+    # "no furniture" names no floor: nothing is expected of it
+    assert steps_of("face the hall with no furniture")[0] is None

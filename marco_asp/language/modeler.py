@@ -146,6 +146,9 @@ def view_of(np: Phrase | None, role: str) -> View | None:
     for p in parts:
         head, headcat = p.head, p.headcat
         if p.neg:
+            if p is not np and p.floors and role in ("face", "path"):
+                # "face the fish hall with no pink floors": not that floor down the hall
+                atoms += [("unsees", Floor(fl), "front") for fl in p.floors]
             continue  # "no furniture", "empty": not modelled (a wrong guess misleads)
         if role == "verify" and p.objs and any(q.where in ("left", "right", "back", "side") for q in parts):
             continue  # "the bench ... should be to your left": an object off to the side is not a Where
