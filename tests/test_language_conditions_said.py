@@ -208,3 +208,12 @@ def test_a_hall_faced_with_no_floor_of_a_kind_is_not_that_floor():
     assert follow(planner, "face the hall with the wood floor", Pose(CX, 90)).final == Pose(CX, 0)
     # "no furniture" names no floor: nothing is expected of it
     assert steps_of("face the hall with no furniture")[0] is None
+
+
+def test_a_distance_said_with_a_side_goes_that_way(on_comb):
+    assert steps_of("then two movements to the right")[0] == \
+        [("turn", {"direction": "right"}), ("travel", {"count": 2})]
+    # at A facing north (a wall), one movement to the right is the segment east to B
+    assert follow(on_comb, "one movement to the right", Pose(MA, 0)).final == Pose(MB, 90)
+    # where something is ("the lamp is two blocks to your right") makes no turn
+    assert not any(k == "turn" for k, _ in (steps_of("the lamp is two blocks to your right")[0] or []))

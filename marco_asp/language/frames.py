@@ -438,6 +438,11 @@ def _clause_frame(items: list) -> ClauseFrame:
                     and obj.where != "side":
                 prev_coord.where = obj.where   # "the fish ahead and the towers behind you"
                 continue
+            if obj.kind == "side" and obj.where in ("left", "right") and last_np is not None \
+                    and last_np.headcat == "UNIT" and prev_with is None:
+                # "two movements to the right": a distance said with a side goes that way
+                f.dirs.append(DirPhrase(dir=obj.where, words=c.words, side=True))
+                continue
             if obj.kind == "side":
                 target = last_np
                 if prev_with is not None and prev_with.where is None \
