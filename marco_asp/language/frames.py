@@ -115,6 +115,7 @@ class ClauseFrame:
     neg: bool = False
     decl: bool = False                           # "this is ...", "you are at ..."
     end: bool = False                            # "to the end", "as far as you can"
+    whole: bool = False                          # "as far as it will go": round its corners
     pos: int | None = None                       # the position number named
     bare_num: int | None = None                  # a number with no noun ("the end of this hall is 5")
     num_first: bool = False                      # ... said first ("3 is at ...")
@@ -372,6 +373,7 @@ def _clause_frame(items: list) -> ClauseFrame:
                 continue
             elif cat == "ENDPHRASE":
                 f.end = True
+                f.whole = f.whole or concept == "whole"
             elif cat == "TIMES":
                 f.times = int(concept)
             elif cat == "NUM":
@@ -435,6 +437,11 @@ def _clause_frame(items: list) -> ClauseFrame:
             if obj.kind == "side" and prev_coord is not None and prev_coord.where is None \
                     and obj.where != "side":
                 prev_coord.where = obj.where   # "the fish ahead and the towers behind you"
+                continue
+            if obj.kind == "side" and obj.where in ("left", "right") and last_np is not None \
+                    and last_np.headcat == "UNIT" and prev_with is None:
+                # "two movements to the right": a distance said with a side goes that way
+                f.dirs.append(DirPhrase(dir=obj.where, words=c.words, side=True))
                 continue
             if obj.kind == "side":
                 target = last_np
