@@ -459,12 +459,6 @@ class _Builder:
         goal = self.described_goal(c)
         if goal is not None:
             return goal
-        side_run = self.distance_to_a_side(c.args)
-        if side_run is not None and not c.turn_dirs and not f.be and c.verb in (None, "go", "take"):
-            # "one movement to the left", "walk two spaces to the right": a distance
-            # run to one side is a turn that way, then the travel
-            c.turn_dirs = [DirPhrase(dir=side_run, words=side_run)]
-            c.verb = "go"
         if c.verb is None and (c.turn_dirs and not f.be):
             c.verb = "take"
         if c.verb is None and self.fragment_travel(f, c.args):
@@ -490,17 +484,6 @@ class _Builder:
             return self.travel_clause(c)
         self.drop(f.words)
         return c.steps, None
-
-    @staticmethod
-    def distance_to_a_side(args: list[Arg]) -> str | None:
-        """The side of a counted distance said to one side ("one movement to the
-        left", "two blocks to your right"), else None."""
-        for a in args:
-            np = a.np
-            if a.prep is None and np.kind == "np" and np.headcat == "UNIT" and np.num \
-                    and np.where in ("left", "right"):
-                return np.where
-        return None
 
     def back_to(self, np: Phrase, steps: list[Step]) -> None:
         """"with your back to the wall / the easel / the T": a turn until that is behind."""
