@@ -45,9 +45,11 @@ COMMANDS = {
     "compare-front-ends": "compare_front_ends",
 }
 
-#: commands that solve many texts in one run: started from the command line, they
-#: re-execute themselves once with a faster allocator (marco_asp/allocator.py)
-BATCH_COMMANDS = ("evaluate", "ablate", "compare-front-ends")
+#: commands that ground and solve many programs (many texts, or a long text's chain of
+#: windows): started from the command line, they re-execute themselves once with a
+#: faster allocator (marco_asp/allocator.py).  For follow this halves a 10,000-word
+#: text (46.4 s -> 23.6 s, scripts/bench_long.py) and costs one exec for a short one.
+BATCH_COMMANDS = ("follow", "evaluate", "ablate", "compare-front-ends")
 
 
 def build_parser() -> argparse.ArgumentParser:
