@@ -28,6 +28,7 @@ before ended (:func:`solve_chain`):
 from __future__ import annotations
 
 import dataclasses
+import time
 from collections import OrderedDict
 
 from . import facts as F
@@ -59,28 +60,24 @@ def split_by_sentence(facts) -> dict[int, list[F.Term]]:
     return dict(sorted(groups.items()))
 
 
-def _all_steps(part: list[F.Term]) -> int:
-    return sum(1 for fact in part if isinstance(fact, F.Step))
-
-
-def _moving_steps(part: list[F.Term]) -> int:
-    return sum(1 for fact in part if isinstance(fact, F.Step) and fact.kind in MOVING)
+def _steps(part: list[F.Term], kinds=None) -> int:
+    """The steps among a sentence's facts (only those of ``kinds``, when given)."""
+    return sum(1 for fact in part if isinstance(fact, F.Step) and (kinds is None or fact.kind in kinds))
 
 
 def sentence_windows(by_sentence: dict[int, list[F.Term]], max_steps: int = JOINT_STEPS,
                      max_sentences: int = JOINT_SENTENCES,
-                     weigh=_all_steps) -> list[tuple[int, list[F.Term]]]:
+                     kinds=None) -> list[tuple[int, list[F.Term]]]:
     """Consecutive sentences grouped into windows: (first sentence, facts) each.
 
-    ``weigh(facts)`` is a sentence's share of ``max_steps`` (default: all its steps);
-    a sentence of weight 0 does not count towards ``max_sentences`` either, unless
-    every sentence counts (the default, for the joint bound)."""
-    every = weigh is _all_steps
+    A sentence's steps count towards ``max_steps``: all of them, or with ``kinds`` only
+    steps of those kinds, and then a sentence with none of them rides along without
+    counting towards ``max_sentences`` either (the joint bound counts every sentence)."""
     windows: list[tuple[int, list[F.Term]]] = []
     first, parts, steps, sentences = None, [], 0, 0
     for s, part in by_sentence.items():
-        n = weigh(part)
-        counts = every or n > 0
+        n = _steps(part, kinds)
+        counts = kinds is None or n > 0
         if parts and (steps + n > max_steps or (counts and sentences >= max_sentences)):
             windows.append((first, [f for p in parts for f in p]))
             first, parts, steps, sentences = None, [], 0, 0
@@ -100,7 +97,7 @@ def fits_jointly(by_sentence: dict[int, list[F.Term]]) -> bool:
 
 def long_text_windows(by_sentence: dict[int, list[F.Term]]) -> list[tuple[int, list[F.Term]]]:
     """The windows a text beyond the joint bound is solved in."""
-    return sentence_windows(by_sentence, WINDOW_STEPS, WINDOW_SENTENCES, weigh=_moving_steps)
+    return sentence_windows(by_sentence, WINDOW_STEPS, WINDOW_SENTENCES, kinds=MOVING)
 
 
 # -- numbering a window from 1 -------------------------------------------------------------
@@ -164,8 +161,6 @@ def solve_chain(parts, start, deadline: float, time_limit: float, solve_part):
     """The plans of ``parts`` ((first sentence, facts) each) chained: each starts where
     the previous ended; the first that finds no plan, or the deadline, ends the chain.
     ``solve_part(first, facts, pose, deadline)`` solves one part."""
-    import time
-
     from .planner import Plan
 
     plan = Plan(status="optimal", final=start)
