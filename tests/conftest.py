@@ -55,3 +55,41 @@ def l_map(maps_dir: Path):
     from marco_asp.maps import find_map
 
     return find_map("l", maps_dir)
+
+
+# -- planners on the small drawn maps of asp_maps.py ---------------------------------------
+# (strict rules: asp_facts.STRICT; one planner per test module, as each module had its own)
+
+def _strict_planner(make_map):
+    from asp_facts import STRICT
+    from marco_asp.planner import Planner
+
+    return Planner(make_map(), without=STRICT)
+
+
+@pytest.fixture(scope="module")
+def on_comb():
+    from asp_maps import comb
+
+    return _strict_planner(comb)
+
+
+@pytest.fixture(scope="module")
+def on_cross():
+    from asp_maps import cross
+
+    return _strict_planner(cross)
+
+
+@pytest.fixture(scope="module")
+def on_hook():
+    from asp_maps import hook
+
+    return _strict_planner(hook)
+
+
+@pytest.fixture(scope="module")
+def on_branch():
+    from asp_maps import branch
+
+    return _strict_planner(branch)

@@ -9,24 +9,14 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT, one_step
-from asp_maps import CX, MA, MB, MF, ML, comb, cross
+from asp_maps import CX, MA, MB, MF, ML, comb
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
 
 
 @pytest.fixture(scope="module")
-def on_comb():
-    return Planner(comb(), without=STRICT)
-
-
-@pytest.fixture(scope="module")
 def on_comb_explicit():
     return Planner(comb(), without=STRICT, variant="explicit_only")
-
-
-@pytest.fixture(scope="module")
-def on_cross():
-    return Planner(cross(), without=STRICT)
 
 
 def test_pre_unmet_when_no_place_ahead_matches(on_comb):

@@ -62,11 +62,6 @@ view(v(2,1,1)). sees(v(2,1,1),obj(chair),front).
 """
 
 
-@pytest.fixture(scope="module")
-def on_cross():
-    return Planner(cross(), without=STRICT)
-
-
 def test_joint_mode_lets_the_second_sentence_settle_the_first(on_cross):
     plan = on_cross.solve(AMBIGUOUS_THEN_SETTLED, Pose(CX, 180), mode="joint")
     assert plan.chosen == {1: 2, 2: 1}

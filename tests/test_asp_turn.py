@@ -8,21 +8,11 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT, one_step
-from asp_maps import CX, MB, comb, cross
+from asp_maps import CX, MB
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
 
 HEADINGS = (0, 90, 180, 270)
-
-
-@pytest.fixture(scope="module")
-def on_cross():
-    return Planner(cross(), without=STRICT)
-
-
-@pytest.fixture(scope="module")
-def on_comb():
-    return Planner(comb(), without=STRICT)
 
 
 @pytest.mark.parametrize("heading", HEADINGS)

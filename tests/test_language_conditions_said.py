@@ -24,20 +24,10 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT
-from asp_maps import MA, MB, ML, MZ, A, B, C, F, comb, hook
+from asp_maps import MA, MB, ML, MZ, A, B, C, F
 from language_steps import follow, steps_of
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
-
-
-@pytest.fixture(scope="module")
-def on_comb():
-    return Planner(comb(), without=STRICT)
-
-
-@pytest.fixture(scope="module")
-def on_hook():
-    return Planner(hook(), without=STRICT)
 
 
 def until_of(text):

@@ -16,22 +16,10 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import STRICT
-from asp_maps import BM, BN, BW, BX, BZ, C, F, branch, hook
+from asp_maps import BM, BN, BW, BX, BZ, C, F, branch
 from language_steps import follow, steps_of
 from marco_asp.language import parse_text
-from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
-
-
-@pytest.fixture(scope="module")
-def on_branch():
-    return Planner(branch(), without=STRICT)
-
-
-@pytest.fixture(scope="module")
-def on_hook():
-    return Planner(hook(), without=STRICT)
 
 
 # -- the long and the short way of a hall --------------------------------------------
