@@ -96,6 +96,8 @@ class Plan:
     #: ended by a bound (time limit over grounding, ground-size guard): the same text
     #: from another start heading would end the same way
     stopped: bool = False
+    #: the time limit cut the search (no plan in time, or the best plan found in time)
+    timed_out: bool = False
 
     @property
     def ok(self) -> bool:
@@ -382,11 +384,11 @@ class Planner:
         if not best:
             reason = ("the instruction cannot be carried out from this pose with these rules"
                       if result.unsatisfiable else f"no plan found within {self.time_limit:g} s")
-            return Plan(status="no plan", reason=reason, final=start,
+            return Plan(status="no plan", reason=reason, final=start, timed_out=not finished,
                         ground_ms=ground_ms, solve_ms=solve_ms)
         status = "optimal" if finished and result.exhausted else "best found in time"
         plan = _read_plan(best[1], start)
-        plan.status, plan.cost = status, best[0]
+        plan.status, plan.cost, plan.timed_out = status, best[0], not finished
         plan.ground_ms, plan.solve_ms = ground_ms, solve_ms
         return plan
 

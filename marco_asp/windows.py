@@ -167,12 +167,14 @@ def solve_chain(parts, start, deadline: float, time_limit: float, solve_part):
     pose = start
     for s, part in parts:
         if time.perf_counter() >= deadline:
-            plan.status = "no plan"
+            plan.status, plan.timed_out = "no plan", True
             plan.reason = f"sentence {s}: time limit of {time_limit:g} s reached"
             break
         sub = solve_part(s, part, pose, deadline)
         plan.ground_ms += sub.ground_ms
         plan.solve_ms += sub.solve_ms
+        plan.stopped = plan.stopped or sub.stopped
+        plan.timed_out = plan.timed_out or sub.timed_out
         if not sub.ok:
             plan.status, plan.reason = "no plan", f"sentence {s}: {sub.reason}"
             break

@@ -279,19 +279,42 @@ def test_compare_table_shows_every_front_end_and_what_inference_adds():
     assert "(20 s, wall clock): l crf paragraph 3 (+1 explicit-only)" in format_text(result)
 
 
-def test_stopped_runs_counts_what_the_time_limit_cut():
+def test_stopped_runs_counts_the_runs_flagged_stopped_not_their_messages():
     from marco_asp.crf.compare import stopped_runs
 
-    def run(status, error=None):
-        return {"details": {"status": status}, "error": error}
+    def run(stopped, error=None):
+        return {"details": {"stopped": stopped}, "error": error}
 
-    report = {"items": [{"runs": [run("optimal"), run("best found in time")]},
-                        {"runs": [run("no plan", "no plan: no plan found within 10 s"),
-                                  run("no plan", "no plan: sentence 3: time limit of 10 s"
-                                                 " reached"),
-                                  run("no plan", "no plan: the instruction cannot be"
-                                                 " carried out from this pose")]}]}
-    assert stopped_runs(report) == 3
+    # the flag decides, whatever the message says
+    report = {"items": [{"runs": [run(False), run(True)]},
+                        {"runs": [run(True, "no plan: no plan found within 10 s"),
+                                  run(False, "no plan: the time limit is not what ended it"),
+                                  {"details": {}, "error": None}]}]}
+    assert stopped_runs(report) == 2
+
+
+#: pigeon-hole, 12 pigeons in 11 holes: no answer set, and no CDCL solver proves it in
+#: less than minutes, so only the time limit can end the search
+PIGEONS = ("1 { nest(P,H) : H = 1..11 } 1 :- P = 1..12.\n"
+           ":- nest(P,H), nest(Q,H), P < Q.\n")
+
+
+def test_a_run_the_time_limit_cut_is_flagged_stopped_and_a_finished_one_is_not(tmp_path):
+    """The flag comes from the planner (the search did not finish), not from text."""
+    from marco_asp.followers.asp import AspFollower
+
+    rules = tmp_path / "rules"
+    rules.mkdir()
+    (rules / "pigeons.lp").write_text(PIGEONS, encoding="utf-8")
+    (rules / "variants.yaml").write_text("full: {base: full}\nhard: {base: full, add: [pigeons]}\n",
+                                         encoding="utf-8")
+    m = comb()
+    start = Pose(next(iter(sorted(m.places))), 90)
+    for variant, stopped in (("full", False), ("hard", True)):
+        follower = AspFollower(rules=str(rules), variant=variant, time_limit=0.5, cache=False)
+        outcome = follower.follow_text(follower.planner(m), "turn left", start)
+        assert outcome.details["stopped"] is stopped, variant
+        assert (outcome.error is None) is not stopped
 
 
 @pytest.mark.parametrize("variant, end", [("full", Pose(MB, 180)),            # implicit travel to B

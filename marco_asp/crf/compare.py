@@ -129,11 +129,10 @@ def _success(report) -> float:
 
 
 def stopped_runs(report) -> int:
-    """Runs the time limit stopped: no plan in time, or the best plan found in time (a
-    wall-clock limit: on a loaded machine more runs reach it)."""
-    return sum(1 for it in report["items"] for r in it["runs"]
-               if r["details"].get("status") == "best found in time"
-               or "time limit" in (r["error"] or "") or "within" in (r["error"] or ""))
+    """Runs a bound stopped (the run's ``stopped`` flag): no plan in time, the best plan
+    found in time (a wall-clock limit: on a loaded machine more runs reach it), or the
+    ground-size guard."""
+    return sum(1 for it in report["items"] for r in it["runs"] if r["details"].get("stopped"))
 
 
 def _own_start_runs(report, data) -> dict:

@@ -170,6 +170,8 @@ class AspFollower(Follower):
             "chosen": {str(k): v for k, v in sorted(plan.chosen.items())},
             "ground_ms": round(plan.ground_ms, 2),
             "solve_ms": round(plan.solve_ms, 2),
+            # a bound ended it: the time limit (grounding or search) or the ground-size guard
+            "stopped": plan.stopped or plan.timed_out,
         }
         if not plan.ok:
             return Outcome(final=start, error=f"no plan: {plan.reason}", details=details,
