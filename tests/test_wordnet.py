@@ -7,6 +7,7 @@ pointer to the set-up when it is missing rather than being skipped.
 from __future__ import annotations
 
 import gzip
+import io
 import re
 import warnings
 from pathlib import Path
@@ -268,3 +269,26 @@ def test_divan_is_in_no_lexicon_file():
 
     assert not any("divan" in p.read_text(encoding="utf-8").lower()
                    for p in LEXICON_DIR.glob("*.yaml"))
+
+
+def test_the_reader_loads_the_same_indexes_as_nltks_own_stream(installed):
+    """The lemma indexes and exception lists, read as plain files, are what nltk's
+    seekable stream reads (every lemma, part of speech and synset offset)."""
+    from nltk.corpus.reader.wordnet import WordNetCorpusReader
+
+    ours = wordnet.reader()
+    root = str(wordnet.data_dir())
+    cls = wordnet_setup._reader_class()
+
+    class NltkStream(cls):
+        def open(self, fileid):
+            return WordNetCorpusReader.open(self, fileid)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        theirs = NltkStream(root, None)
+    with ours.open("index.noun") as plain:
+        assert isinstance(plain, io.TextIOWrapper)
+    assert dict(ours._lemma_pos_offset_map) == dict(theirs._lemma_pos_offset_map)
+    assert ours._exception_map == theirs._exception_map
+    assert ours.synsets("dog") == theirs.synsets("dog")

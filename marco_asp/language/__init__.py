@@ -10,6 +10,11 @@ fallback for unknown words) are written separately and imported lazily.
 
 from __future__ import annotations
 
+from .nltk_import import import_nltk
+
+# before any submodule imports a part of nltk (see nltk_import)
+import_nltk()
+
 
 def parse_text(text):
     """Model ``text`` (any string) as sentences, readings and steps; see :mod:`.modeler`."""

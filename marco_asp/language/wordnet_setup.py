@@ -136,6 +136,12 @@ def load_reader(root: Path):
         return _reader_class()(str(root), None)
 
 
+#: WordNet files nltk's reader reads from start to end, once, when it loads
+SEQUENTIAL_FILES = frozenset(
+    [f"index.{pos}" for pos in ("noun", "verb", "adj", "adv")]
+    + [f"{pos}.exc" for pos in ("noun", "verb", "adj", "adv")] + ["lexnames"])
+
+
 def _reader_class():
     from nltk.corpus.reader.wordnet import WordNetCorpusReader
 
@@ -149,6 +155,16 @@ def _reader_class():
 
         def map_wn(self, version="wordnet"):
             return None
+
+        def open(self, fileid):
+            """The files the reader only reads through at load (the four lemma
+            indexes, the exception lists, lexnames) as plain text files: nltk's own
+            seekable stream reads them a line at a time in Python, two thirds of the
+            reader's load time (0.8 of 1.1 s here).  The data files and index.sense,
+            which are searched by seeking, stay nltk's."""
+            if fileid in SEQUENTIAL_FILES:
+                return open(os.path.join(self._root.path, fileid), encoding=self._encoding)
+            return super().open(fileid)
 
     return LocalWordNetReader
 
