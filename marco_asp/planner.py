@@ -24,7 +24,6 @@ from __future__ import annotations
 import hashlib
 import sys
 import time
-from collections import OrderedDict
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -34,10 +33,12 @@ from clingo import ast
 from . import facts as F
 from .bounded import interruptible
 from .errors import MarcoError
+from .lru import LRU
 from .maps import HEADINGS, Map
 from .rules import STATIC_MODULES, check_syntax, module_files, rule_text
 from .simulator import Pose
-from .windows import fits_jointly, long_text_windows, solve_chain, solve_window, split_by_sentence
+from .windows import (MEMO_SIZE as WINDOW_MEMO_SIZE, fits_jointly, long_text_windows, solve_chain,
+                      solve_window, split_by_sentence)
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
 # the default model-guided search (measured on the slowest corpus paragraphs).  clingo's
@@ -299,25 +300,23 @@ class Planner:
         self.map_digest = map_digest(map_symbols)
         self._static = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name,
                                     self.clingo_args)
-        self._grounded: OrderedDict[tuple, tuple[clingo.Control, float]] = OrderedDict()
-        self._ground_cache = ground_cache
+        #: recent groundings: (instruction symbols, start place) -> (Control, ground ms)
+        self._grounded: LRU[tuple, tuple[clingo.Control, float]] = LRU(ground_cache)
         #: optimal plans of long texts' windows (windows.solve_window)
-        self.window_memo: OrderedDict = OrderedDict()
+        self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
 
     # -- grounding ---------------------------------------------------------------
     def _control(self, fact_symbols: tuple, place) -> tuple[clingo.Control, float]:
         key = (fact_symbols, place)
-        if key in self._grounded:
-            self._grounded.move_to_end(key)
-            return self._grounded[key][0], 0.0
+        hit = self._grounded.get(key)
+        if hit is not None:
+            return hit[0], 0.0
         t0 = time.perf_counter()
         p = F.Place.of(place)
         ctl = ground_program([self._static, Facts(fact_symbols)], self.dynamic_rules,
                              [F.Start(p, h).symbol() for h in HEADINGS], self.clingo_args)
         ms = (time.perf_counter() - t0) * 1000
-        self._grounded[key] = (ctl, ms)
-        while len(self._grounded) > self._ground_cache:
-            self._grounded.popitem(last=False)
+        self._grounded.put(key, (ctl, ms))
         return ctl, ms
 
     # -- solving -------------------------------------------------------------------

@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from collections import OrderedDict
 
 from . import facts as F
 
@@ -140,20 +139,17 @@ def solve_window(planner, first: int, part: list[F.Term], start, deadline: float
         return Plan(status="optimal", final=start)  # nothing to do: nothing to solve
     by = 1 - first
     local = [shift(fact, by) for fact in part]
-    memo: OrderedDict = planner.window_memo
+    memo = planner.window_memo
     symbols = tuple(F.symbols(local))
     key = (symbols, start)
     hit = memo.get(key)
     if hit is not None:
-        memo.move_to_end(key)
         plan = _shift_plan(hit, -by)
         plan.ground_ms = plan.solve_ms = 0.0
         return plan
     plan = planner.solve_from(symbols, start, deadline)
     if plan.status == "optimal":
-        memo[key] = plan
-        while len(memo) > MEMO_SIZE:
-            memo.popitem(last=False)
+        memo.put(key, plan)
     return _shift_plan(plan, -by)
 
 

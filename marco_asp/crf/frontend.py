@@ -14,10 +14,10 @@ one step is a Verify with no expectation -- it does nothing, but it can be chose
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from dataclasses import dataclass, field
 
 from .. import facts as F
+from ..lru import LRU
 from .instructions import Step, label_steps, reading_facts, sentence_fact
 from .tokens import Tok, sentence_tokens, text_sentences
 
@@ -108,13 +108,11 @@ class TaggingFrontEnd:
     def parse(self, text: str) -> TaggedText:
         """The labelled text (kept by text: a paragraph is followed from several start
         headings, and the tagging does not depend on the start)."""
-        cache = self.__dict__.setdefault("_parsed", OrderedDict())
-        if text in cache:
-            cache.move_to_end(text)
-            return cache[text]
-        cache[text] = parsed = self._parse(text)
-        while len(cache) > PARSE_CACHE:
-            cache.popitem(last=False)
+        cache = self.__dict__.setdefault("_parsed", LRU(PARSE_CACHE))
+        parsed = cache.get(text)
+        if parsed is None:
+            parsed = self._parse(text)
+            cache.put(text, parsed)
         return parsed
 
     def _parse(self, text: str) -> TaggedText:
