@@ -19,6 +19,11 @@ from marco_asp.facts import facts_text, map_facts
 #: one seat stand for another, has its own test (tests/test_asp_fuzzy.py).
 STRICT = ("fuzzy",)
 
+#: a rule module only a time limit can end: pigeon-hole, 12 pigeons in 11 holes, has no
+#: answer set, and no CDCL solver proves it in less than minutes
+PIGEONS = ("1 { nest(P,H) : H = 1..11 } 1 :- P = 1..12.\n"
+           ":- nest(P,H), nest(Q,H), P < Q.\n")
+
 
 def atoms(m, modules=("world", "perception"), extra: str = "") -> set[str]:
     ctl = clingo.Control(["--models=0", "-Wnone"])

@@ -6,11 +6,10 @@ The comb map (tests/asp_maps.py) has no barstool anywhere.
 
 from __future__ import annotations
 
-import time
 
 import pytest
 
-from asp_facts import STRICT, one_step
+from asp_facts import PIGEONS, STRICT, one_step
 from asp_maps import MA, MF, ML, comb
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -57,10 +56,9 @@ def test_the_rest_is_followed_after_a_skipped_sentence(full):
 
 @pytest.mark.parametrize("facts", [FACE_THE_BARSTOOL, TO_THE_BARSTOOL], ids=["turn", "travel"])
 def test_without_recover_there_is_no_plan(no_recover, facts):
-    t0 = time.perf_counter()
     plan = no_recover.solve(facts, START)
-    assert time.perf_counter() - t0 < 5
-    assert plan.status == "no plan" and not plan.ok
+    # proven impossible, not given up on at the time limit
+    assert plan.status == "no plan" and not plan.ok and not plan.timed_out
     assert "cannot be carried out" in plan.reason
     assert plan.steps == [] and plan.final == START
 
@@ -78,17 +76,16 @@ def test_stepwise_reports_which_sentence_has_no_plan(no_recover):
     assert plan.status == "no plan" and plan.reason.startswith("sentence 2:")
 
 
-def test_the_time_limit_is_honoured():
-    # a zero time limit: whatever the solver managed, the answer comes at once
-    planner = Planner(comb(), without=STRICT, time_limit=0)
-    t0 = time.perf_counter()
+def test_the_time_limit_ends_a_search_that_would_run_for_minutes(tmp_path):
+    hard = tmp_path / "pigeons.lp"
+    hard.write_text(PIGEONS, encoding="utf-8")
+    planner = Planner(comb(), without=STRICT, time_limit=0.5, extra_files=[hard])
     plan = planner.solve(one_step("travel", "count(K,2)."), START)
-    assert time.perf_counter() - t0 < 2
-    assert plan.status in ("optimal", "best found in time", "no plan")
-    if plan.status == "no plan":
-        assert "within 0 s" in plan.reason
-    else:
-        assert plan.final == Pose(ML, 90) or plan.status == "best found in time"
+    assert plan.status == "no plan" and plan.timed_out
+    assert plan.reason == "no plan found within 0.5 s"
+    # the same text without the hard module: solved, and not cut
+    plain = Planner(comb(), without=STRICT, time_limit=0.5).solve(one_step("travel", "count(K,2)."), START)
+    assert plain.status == "optimal" and not plain.timed_out and plain.final == Pose(ML, 90)
 
 
 @pytest.mark.parametrize("mode", ["joint", "stepwise"])

@@ -20,6 +20,7 @@ import sys
 
 import pytest
 
+from asp_facts import PIGEONS
 from asp_maps import MA, MB, MZ, comb
 from marco_asp.crf.baseline import baseline_labels
 from marco_asp.crf.derive import consistent, derive_spans, gold_actions
@@ -291,12 +292,6 @@ def test_stopped_runs_counts_the_runs_flagged_stopped_not_their_messages():
                                   run(False, "no plan: the time limit is not what ended it"),
                                   {"details": {}, "error": None}]}]}
     assert stopped_runs(report) == 2
-
-
-#: pigeon-hole, 12 pigeons in 11 holes: no answer set, and no CDCL solver proves it in
-#: less than minutes, so only the time limit can end the search
-PIGEONS = ("1 { nest(P,H) : H = 1..11 } 1 :- P = 1..12.\n"
-           ":- nest(P,H), nest(Q,H), P < Q.\n")
 
 
 def test_a_run_the_time_limit_cut_is_flagged_stopped_and_a_finished_one_is_not(tmp_path):

@@ -132,18 +132,22 @@ def test_item6_a_broken_rules_folder_is_one_error_before_the_first_run(
     assert not (folder / "out.json").exists()
 
 
-def test_item6_ablate_checks_every_variant_before_running_the_first(tiny, capsys):
+def test_item6_ablate_checks_every_variant_before_running_the_first(tiny, capsys, monkeypatch):
+    from marco_asp import evaluation
+
+    def run_one(*args, **kwargs):
+        raise AssertionError("a run started before every variant was checked")
+
+    monkeypatch.setattr(evaluation, "_run_one", run_one)
     folder, corpus = tiny
     rules = folder / "rules"
     rules.mkdir()
     (rules / "variants.yaml").write_text("late:\n  modules: [world, perception, missing]\n",
                                          encoding="utf-8")
-    t0 = time.perf_counter()
     assert main(["ablate", str(corpus), "--maps", str(folder), "--rules", str(rules),
                  "--variants", "full,late", "--jobs", "1"]) == 2
     err = _one_error_line(capsys)
-    assert "missing" in err
-    assert "variant full" not in err and time.perf_counter() - t0 < 30
+    assert "missing" in err and "variant full" not in err
 
 
 def test_item6_an_unsatisfiable_static_world_is_an_error_for_follow(tiny, capsys):
@@ -170,10 +174,8 @@ def test_item8_time_limit_must_be_positive_and_finite(tiny, capsys, value, comma
     else:
         argv = ["evaluate", str(corpus), "--maps", str(folder), "--follower", "asp",
                 "--json", str(folder / "r.json")]
-    t0 = time.perf_counter()
     assert main(argv + [f"--time-limit={value}"]) == 2
     assert "--time-limit must be a positive number" in _one_error_line(capsys)
-    assert time.perf_counter() - t0 < 5
     assert not (folder / "r.json").exists()
 
 

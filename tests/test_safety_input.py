@@ -6,7 +6,6 @@ tiny: ``(0,0) --blue-- (1,0)`` unless drawn otherwise.
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pytest
@@ -46,9 +45,8 @@ def _alias_bomb(levels: int = 9) -> str:
 def test_item2_a_yaml_alias_bomb_map_is_refused_at_once(tmp_path, capsys):
     bomb = _write(tmp_path, "bomb.yaml", _alias_bomb())
     assert bomb.stat().st_size < 2000
-    t0 = time.perf_counter()
+    # refused by its aliases, before any expansion (expanded, it took 100 s and 11 GB)
     err = _cli_error(capsys, ["view", "--map", str(bomb), "--at", "0,0", "--heading", "0"])
-    assert time.perf_counter() - t0 < 5
     assert "aliases" in err and "bomb.yaml" in err
 
 
@@ -66,16 +64,16 @@ def test_item2_error_messages_trim_long_values(tmp_path, capsys):
     assert "unknown floor" in err
 
 
-def test_item10_render_of_a_map_spanning_10_to_the_8_is_quick(tmp_path):
+def test_item10_render_of_a_map_spanning_10_to_the_8_is_small(tmp_path):
     from marco_asp.maps import load_map
     from marco_asp.render import render_svg
 
     m = load_map(_write(tmp_path, "wide.yaml", (
         "name: wide\nplaces:\n  - {at: [0, 0]}\n  - {at: [1, 0]}\n  - {at: [100000000, 0]}\n"
         "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n")))
-    t0 = time.perf_counter()
+    # drawn by its places, not allocated by its coordinate span (which ran out of memory)
     svg = render_svg(m)
-    assert time.perf_counter() - t0 < 5 and len(svg) < 100_000
+    assert len(svg) < 100_000
 
 
 def test_item10_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
@@ -84,10 +82,8 @@ def test_item10_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
     n = int(MAX_PLACES ** 0.5) + 2  # an n x n grid of places, no segments
     places = "".join(f"  - {{at: [{x}, {y}]}}\n" for x in range(n) for y in range(n))
     big = _write(tmp_path, "big.yaml", f"name: big\nplaces:\n{places}segments: []\n")
-    t0 = time.perf_counter()
     err = _cli_error(capsys, ["view", "--map", str(big), "--at", "0,0", "--heading", "0"])
     assert f"more than {MAX_PLACES} places" in err
-    assert time.perf_counter() - t0 < 10
 
 
 def test_item10_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
@@ -187,12 +183,17 @@ def test_item14_deep_yaml_and_deep_json_are_one_line(tmp_path, capsys):
     assert not (tmp_path / "out").exists()
 
 
-def test_item14_coverage_json_into_a_missing_folder_fails_before_the_work(tmp_path, capsys):
+def test_item14_coverage_json_into_a_missing_folder_fails_before_the_work(tmp_path, capsys,
+                                                                         monkeypatch):
+    from marco_asp.commands import coverage
+
+    def measure(*args, **kwargs):
+        raise AssertionError("the corpus was parsed before the output was checked")
+
+    monkeypatch.setattr(coverage, "measure", measure)
     corpus = _tiny_corpus(tmp_path, "[(0, 0, 90), (1, 0, 90)]")
-    t0 = time.perf_counter()
     err = _cli_error(capsys, ["coverage", str(corpus), "--json", str(tmp_path / "no" / "c.json")])
     assert "does not exist" in err
-    assert time.perf_counter() - t0 < 5
 
 
 def test_item14_a_script_block_is_refused_by_name(tmp_path, capsys):

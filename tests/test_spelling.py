@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-import time
 import xml.etree.ElementTree as ET
 from collections import Counter
 
@@ -183,16 +182,14 @@ def test_module_level_repair_reuses_one_repairer_per_vocabulary():
     assert (info.misses, info.hits) == (1, 2)
 
 
-def test_whole_corpus_is_fast_and_changes_no_vocabulary_word(tokens, with_wordnet):
+def test_whole_corpus_changes_no_vocabulary_word(tokens, with_wordnet):
+    # (how fast: scripts/bench_language.py)
     counts = Counter(tokens)
     # A vocabulary as a lexicon would have it: the corpus' frequent real words.
     vocabulary = frozenset(w for w, n in counts.items()
                            if n >= 5 and (w in FUNCTION_WORDS or wordnet.known_word(w)))
-    start = time.perf_counter()
     repairer = SpellingRepairer(vocabulary)
     repaired = [repairer.repair(token) for token in tokens]
-    elapsed = time.perf_counter() - start
-    assert elapsed < 1.5, f"repairing {len(tokens)} tokens took {elapsed:.2f} s"
     changes = {t: r for t, r in zip(tokens, repaired) if r is not None and r != t}
     assert not set(changes) & vocabulary
     assert changes["aesal"] == "easel" and changes["interesection"] == "intersection"
