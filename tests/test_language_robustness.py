@@ -26,6 +26,26 @@ def test_any_text_gives_a_result(text):
         assert sm.readings or sm.error
 
 
+@pytest.mark.parametrize("text", ["99999999999999999999", "walk 99999999999999999999 blocks",
+                                  "this is position 1001", "take the 5000th right"])
+def test_a_number_beyond_any_map_is_reported_not_modelled(text):
+    """A count or position above MAX_NUMBER (more than any map has places; beyond 2**31
+    clingo has no integer, and the solver failed with OverflowError) is an unknown word:
+    reported, the rest of the sentence modelled, every fact a clingo symbol."""
+    from marco_asp.facts import as_facts, symbols
+
+    result = parse_text(text)
+    number = next(w for w in text.split() if w[0].isdigit())
+    assert any(number in w for w in result.warnings)
+    assert all(sym.type != sym.type.Number or sym.number <= 1000
+               for fact in symbols(as_facts(result)) for sym in fact.arguments)
+
+
+def test_numbers_up_to_the_bound_are_read():
+    assert "count(s(1,1,1),1000)" in parse_text("walk 1000 blocks").facts_text()
+    assert "count(s(1,1,1),3)" in parse_text("walk 3 blocks").facts_text()
+
+
 def test_ten_thousand_words_are_cut_between_clauses():
     """A runaway text without full stops is cut into bounded sentences (which keeps the
     front end linear in the text: its speed is scripts/bench_long.py's), and each cut

@@ -13,6 +13,10 @@ import unicodedata
 #: a sentence longer than this (in tokens) is cut: no real instruction is that long, and
 #: the chunker's cost grows with length
 MAX_SENTENCE_TOKENS = 80
+#: the largest number read as one ("walk 3 blocks", "position 5", "the 2nd hall"): a
+#: count of segments or a position beyond the places any map may have (limits.MAX_PLACES)
+#: means nothing on a map, and beyond 2**31 clingo has no integer for it
+MAX_NUMBER = 1000
 
 _TAG = re.compile(r"<[^>]{0,200}>")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f]")
@@ -93,10 +97,16 @@ def tokenize(sentence: str) -> list[str]:
 
 
 def digit_value(token: str) -> tuple[str, int] | None:
-    """("NUM", 2) for "2", ("ORD", 2) for "2nd"; None for other tokens."""
+    """("NUM", 2) for "2", ("ORD", 2) for "2nd"; None for other tokens, and for numbers
+    above :data:`MAX_NUMBER` (the sentence is then modelled without them)."""
     if token.isdigit():
-        return "NUM", int(token)
-    m = _ORDINAL_DIGITS.match(token)
-    if m:
-        return "ORD", int(m.group(1))
-    return None
+        kind, digits = "NUM", token
+    else:
+        m = _ORDINAL_DIGITS.match(token)
+        if not m:
+            return None
+        kind, digits = "ORD", m.group(1)
+    # the length first: int() of a 5,000-digit token is refused by Python itself
+    if len(digits) > len(str(MAX_NUMBER)) or int(digits) > MAX_NUMBER:
+        return None
+    return kind, int(digits)
