@@ -18,7 +18,7 @@ import importlib
 import sys
 
 from . import __version__
-from .errors import MarcoError
+from .errors import MarcoError, one_line
 
 #: what the exit status means (printed at the end of every --help)
 EXIT_CODES = """exit status:
@@ -94,7 +94,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         status = int(args._run(args) or 0)
     except MarcoError as exc:
-        print(f"marco-asp: error: {exc}", file=sys.stderr)
+        print(f"marco-asp: error: {one_line(str(exc))}", file=sys.stderr)
         status = 2
     except Terminated:
         print("marco-asp: terminated", file=sys.stderr)

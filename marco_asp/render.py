@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from xml.sax.saxutils import escape, quoteattr
 
 from .errors import MarcoError
+from .limits import trim
 from .maps import FLOORS, HEADINGS, PICTURES, STEP, Map
 
 #: floor -> line colour, chosen to resemble the SAIL environments' textures
@@ -109,7 +110,7 @@ def parse_trace(text: str, where: str = "trace", color: str = TRACE_PALETTE[0]) 
     if "(" in body:
         found = _TUPLE.findall(body)
         if not found or _TUPLE.sub("", body).strip("[] ,\t") != "":
-            raise MarcoError(f"{where}: cannot read poses in '{text.strip()}'"
+            raise MarcoError(f"{where}: cannot read poses in {trim(text.strip())}"
                              " (want [(x, y, heading), ...])")
         items = [[a, b] + ([c] if c else []) for a, b, c in found]
     else:
@@ -122,10 +123,10 @@ def parse_trace(text: str, where: str = "trace", color: str = TRACE_PALETTE[0]) 
             x, y = int(parts[0]), int(parts[1])
             h = int(parts[2]) if len(parts) == 3 else UNKNOWN_HEADING
         except ValueError:
-            raise MarcoError(f"{where}: pose {i} '{','.join(parts)}': want x,y or x,y,heading")\
+            raise MarcoError(f"{where}: pose {i} {trim(','.join(parts))}: want x,y or x,y,heading")\
                 from None
         if h not in HEADINGS and h != UNKNOWN_HEADING:
-            raise MarcoError(f"{where}: pose {i} '{','.join(parts)}': heading {h} is not one of"
+            raise MarcoError(f"{where}: pose {i} {trim(','.join(parts))}: heading {h} is not one of"
                              f" {', '.join(map(str, HEADINGS))} (or -1 for unknown)")
         poses.append((x, y, h))
     if not poses:

@@ -175,3 +175,18 @@ def test_evaluate_json_records_the_run(capsys, tmp_path, corpus_dir):
     run = report["run"]
     assert run["variant"] == "full" and run["cache"] == "off (--no-cache)" and run["modules"]
     assert run["version"] == marco_asp.__version__ and "git_commit" in run
+
+
+def test_an_error_quoting_an_input_with_a_line_break_is_one_line(capsys, tmp_path):
+    """(found by the fuzzing suite: a --trace of '0<newline>0' gave a two-line error)"""
+    assert main(["render", "--map", "demo", "--trace", "0\n0",
+                 "-o", str(tmp_path / "out.svg")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "'0\\n0'" in err, err
+    assert not (tmp_path / "out.svg").exists()
+
+
+def test_one_line_escapes_control_characters_and_keeps_the_rest():
+    from marco_asp.errors import one_line
+
+    assert one_line("a\nb\tc\x00 é 日本 ") == "a\\nb\\tc\\x00 é 日本"
