@@ -28,7 +28,7 @@ import time
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from marco_asp.errors import MarcoError
@@ -136,6 +136,9 @@ def follower_on_map(tmp_path_factory):
 
 @_settings("text")
 @given(text=_texts, heading=st.sampled_from([0, 90, 180, 270]))
+# found by the long profile: a number clingo has no integer for crashed the solver
+@example(text="99999999999999999999", heading=0)
+@example(text="walk 99999999999999999999 blocks", heading=90)
 def test_fuzz_instruction_text_gives_a_walk_or_one_error_line(follower_on_map, text, heading):
     from marco_asp.followers import Outcome
     from marco_asp.simulator import Pose
@@ -299,6 +302,8 @@ def test_fuzz_corpus_entries_load_or_fail_in_one_line(corpus):
 @_settings("cli")
 @given(map_text=_map_texts(), trace=st.text(max_size=40),
        out_name=st.sampled_from(["out.svg", "sub/out.svg", "m.yaml", "-"]))
+# found by the long profile: a line break in the trace made the error two lines
+@example(map_text="", trace="0\n0", out_name="out.svg")
 def test_fuzz_render_touches_nothing_but_its_output(map_text, trace, out_name):
     import contextlib
     import io
