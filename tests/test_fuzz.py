@@ -304,6 +304,7 @@ def test_fuzz_corpus_entries_load_or_fail_in_one_line(corpus):
        out_name=st.sampled_from(["out.svg", "sub/out.svg", "m.yaml", "-"]))
 # found by the long profile: a line break in the trace made the error two lines
 @example(map_text="", trace="0\n0", out_name="out.svg")
+@example(map_text="", trace="-:", out_name="out.svg")
 def test_fuzz_render_touches_nothing_but_its_output(map_text, trace, out_name):
     import contextlib
     import io
@@ -317,7 +318,8 @@ def test_fuzz_render_touches_nothing_but_its_output(map_text, trace, out_name):
         out = str(folder / out_name) if out_name != "-" else "-"
         stdout, stderr = io.StringIO(), io.StringIO()
         with _Watch("cli"), contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
-            rc = main(["render", "--map", str(folder / "m.yaml"), "--trace", trace, "-o", out])
+            # --trace=VALUE: a value that starts with '-' is a trace, not an option
+            rc = main(["render", "--map", str(folder / "m.yaml"), f"--trace={trace}", "-o", out])
         err = stderr.getvalue()
         assert "Traceback" not in err
         after = _tree(folder)
