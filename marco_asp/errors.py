@@ -14,7 +14,7 @@ def one_line(message: str) -> str:
     """``message`` as the one line the CLI prints: a line break or other control
     character that a quoted input brought in is shown escaped (``\\n``), so the error
     stays one line whatever the input."""
-    return "".join(ch if ch.isprintable() or ch == " " else ascii(ch)[1:-1] for ch in message.strip())
+    return "".join(ch if ch.isprintable() else ascii(ch)[1:-1] for ch in message.strip())
 
 
 class MapError(MarcoError):

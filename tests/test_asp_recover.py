@@ -6,7 +6,6 @@ The comb map (tests/asp_maps.py) has no barstool anywhere.
 
 from __future__ import annotations
 
-
 import pytest
 
 from asp_facts import PIGEONS, STRICT, one_step
@@ -84,7 +83,8 @@ def test_the_time_limit_ends_a_search_that_would_run_for_minutes(tmp_path):
     assert plan.status == "no plan" and plan.timed_out
     assert plan.reason == "no plan found within 0.5 s"
     # the same text without the hard module: solved, and not cut
-    plain = Planner(comb(), without=STRICT, time_limit=0.5).solve(one_step("travel", "count(K,2)."), START)
+    plain = Planner(comb(), without=STRICT, time_limit=0.5).solve(
+        one_step("travel", "count(K,2)."), START)
     assert plain.status == "optimal" and not plain.timed_out and plain.final == Pose(ML, 90)
 
 
