@@ -169,7 +169,6 @@ def solve_chain(parts, start, deadline: float, time_limit: float, solve_part):
         sub = solve_part(s, part, pose, deadline)
         plan.ground_ms += sub.ground_ms
         plan.solve_ms += sub.solve_ms
-        plan.stopped = plan.stopped or sub.stopped
         plan.timed_out = plan.timed_out or sub.timed_out
         if not sub.ok:
             plan.status, plan.reason = "no plan", f"sentence {s}: {sub.reason}"
