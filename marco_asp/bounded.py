@@ -87,16 +87,20 @@ def _limit_memory() -> None:
 
 
 def _serve(planner, conn) -> None:
-    """The child's loop: (facts, start, mode) in, ("plan", Plan) or an error out."""
+    """The child's loop: ("solve", (facts, start, mode)) in, ("plan", Plan) out, or
+    ("batch", jobs) in, ("plan", [Plan or None]) out; or an error out."""
     from .evaluation import _one_line
 
     while True:
         try:
-            facts, start, mode = conn.recv()
+            kind, request = conn.recv()
         except (EOFError, OSError):
             return
         try:
-            reply = ("plan", planner.solve(facts, start, mode))
+            if kind == "batch":
+                reply = ("plan", planner.solve_batch(request))
+            else:
+                reply = ("plan", planner.solve(*request))
         except MemoryError:
             conn.send(("memory", None))
             return  # the heap is in an unknown state: a fresh child takes over
@@ -166,29 +170,60 @@ class SolverProcess:
             except OSError:  # no process to spare: solve here, without the bounds
                 return self.planner.solve(facts, start, mode)
         limit = self.planner.time_limit
-        deadline = time.monotonic() + limit + GRACE
-        try:
-            self.conn.send((facts, start, mode))
-            while not self.conn.poll(POLL):
-                if time.monotonic() > deadline:
-                    self.stop()
-                    return Plan(status="no plan", final=start, stopped=True,
-                                reason=f"grounding and solving did not end within the time"
-                                       f" limit of {limit:g} s")
-            kind, value = self.conn.recv()
-        except (EOFError, OSError, BrokenPipeError):
-            self.stop()
-            return Plan(status="no plan", final=start, reason="the solver process died")
-        except BaseException:  # Ctrl-C, kill: the child goes too
-            self.stop()
-            raise
+        kind, value = self._ask(("solve", (facts, start, mode)))
         if kind == "plan":
             return value
+        if kind == "timeout":
+            return Plan(status="no plan", final=start, stopped=True,
+                        reason=f"grounding and solving did not end within the time"
+                               f" limit of {limit:g} s")
+        if kind == "died":
+            return Plan(status="no plan", final=start, reason="the solver process died")
         if kind == "memory":
-            self.stop()
             return Plan(status="no plan", final=start, stopped=True,
                         reason=f"grounding exceeded the ground-size guard"
                                f" ({MEMORY_BUDGET >> 20} MB)")
         if kind == "error":
             raise MarcoError(value)
         raise RuntimeError(value)
+
+    def solve_batch(self, jobs):
+        """``planner.solve_batch(jobs)`` in the child (a BatchResult).  A batch the
+        bounds end (time, memory, a dead child) gives every job back to be solved
+        alone, each with its own bounds."""
+        from .batch import BatchResult
+
+        if self.pid is None:
+            try:
+                self._start()
+            except OSError:
+                return self.planner.solve_batch(jobs)
+        kind, value = self._ask(("batch", jobs))
+        if kind == "plan":
+            return value
+        if kind == "error":
+            raise MarcoError(value)
+        if kind == "crash":
+            raise RuntimeError(value)
+        return BatchResult.given_back(len(jobs))
+
+    def _ask(self, request) -> tuple:
+        """Send ``request`` to the child and wait, within the time limit and its grace,
+        for (kind, value); "timeout", "died" and "memory" leave no child behind."""
+        deadline = time.monotonic() + self.planner.time_limit + GRACE
+        try:
+            self.conn.send(request)
+            while not self.conn.poll(POLL):
+                if time.monotonic() > deadline:
+                    self.stop()
+                    return "timeout", None
+            kind, value = self.conn.recv()
+        except (EOFError, OSError, BrokenPipeError):
+            self.stop()
+            return "died", None
+        except BaseException:  # Ctrl-C, kill: the child goes too
+            self.stop()
+            raise
+        if kind == "memory":
+            self.stop()
+        return kind, value

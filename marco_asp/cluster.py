@@ -11,8 +11,8 @@ extra ``pip install 'marco-asp[cluster]'``.
   follower on its first batch and keeps it (with its per-map groundings) for the
   following batches of the same evaluation.  A new evaluation (the next ablation
   variant) replaces it.
-- **Identical results.**  A batch runs :func:`marco_asp.evaluation._run_one` exactly as a
-  local worker does; only the per-run times (``ms``) differ, as between any two runs.
+- **Identical results.**  A batch runs :func:`marco_asp.evaluation._run_group` exactly as a
+  local worker runs a group; only the per-run times (``ms``) differ, as between any two runs.
 - **Lost workers.**  When a worker dies, the scheduler sends its unfinished batches (and
   finished ones whose results were only there) to other workers: Dask does the rerun.
   The count comes from the scheduler's own ``remove-worker`` events, so it is exact.
@@ -159,7 +159,7 @@ def check_fingerprint(client_side: dict) -> None:
 
 def _run_batch(token: str, shared: tuple, batch: Sequence[tuple[int, int]]) -> list:
     """Worker side: run ``batch`` with this thread's follower for evaluation ``token``."""
-    from .evaluation import _make_state, _run_one
+    from .evaluation import _make_state, _run_group
 
     key = (token, threading.get_ident())
     with _WORKER_LOCK:
@@ -174,7 +174,7 @@ def _run_batch(token: str, shared: tuple, batch: Sequence[tuple[int, int]]) -> l
         state = _make_state(follower, unpack_files(options, packed), instructions, maps)
         with _WORKER_LOCK:
             _WORKER_STATE[key] = state
-    return [_run_one(job, state) for job in batch]
+    return _run_group(list(batch), state)
 
 
 def _shared(inputs: tuple) -> tuple:

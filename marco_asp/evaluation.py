@@ -153,26 +153,63 @@ def _pose_list(p: Pose) -> list[int]:
     return [p.place[0], p.place[1], p.heading]
 
 
+def _task(job: tuple[int, int], state: dict):
+    from .followers import Task
+
+    index, heading = job
+    ins: Instruction = state["instructions"][index]
+    return Task(instruction=ins, map=state["maps"][ins.map], start=Pose(ins.start, heading))
+
+
 def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict]:
     """Run instruction ``index`` from start heading ``heading``: (index, run record).
     ``state`` is this worker's (:func:`_make_state`), by default the process's own."""
-    from .followers import Outcome, Task
-
     state = _STATE if state is None else state
-    index, heading = job
-    ins: Instruction = state["instructions"][index]
-    start = Pose(ins.start, heading)
-    task = Task(instruction=ins, map=state["maps"][ins.map], start=start)
+    task = _task(job, state)
     t0 = time.perf_counter()
-    crashed = False
     try:
         outcome = state["follower"].follow(task)
-        if not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose):
-            raise TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     except Exception as exc:  # one broken run must not end the evaluation
+        outcome = exc
+    return _record(job[0], task, outcome, (time.perf_counter() - t0) * 1000.0)
+
+
+def _run_group(jobs: list[tuple[int, int]], state: dict | None = None) -> list[tuple[int, dict]]:
+    """Run several jobs; a follower that plans them together (``batches``) gets them at
+    once, and each run's ``ms`` is its share of the group's time, in proportion to the
+    time its stages report (parse, ground, solve, replay)."""
+    state = _STATE if state is None else state
+    follower = state["follower"]
+    if not getattr(follower, "batches", False) or len(jobs) < 2:
+        return [_run_one(job, state) for job in jobs]
+    tasks = [_task(job, state) for job in jobs]
+    t0 = time.perf_counter()
+    try:
+        outcomes = follower.follow_many(tasks)
+        if len(outcomes) != len(tasks):
+            raise TypeError(f"follow_many() gave {len(outcomes)} outcomes for {len(tasks)} tasks")
+    except Exception:  # noqa: BLE001 - one broken group: each run on its own
+        return [_run_one(job, state) for job in jobs]
+    total = (time.perf_counter() - t0) * 1000.0
+    own = [max(0.01, sum(float(o.details.get(f"{stage}_ms", 0.0)) for stage in STAGES))
+           if hasattr(o, "details") else 0.01 for o in outcomes]
+    scale = total / sum(own)
+    return [_record(job[0], task, outcome, ms * scale)
+            for job, task, outcome, ms in zip(jobs, tasks, outcomes, own)]
+
+
+def _record(index: int, task, outcome, ms: float) -> tuple[int, dict]:
+    """(index, run record) of one run; ``outcome`` an Outcome or the exception it raised."""
+    from .followers import Outcome
+
+    ins, start = task.instruction, task.start
+    crashed = False
+    if not isinstance(outcome, BaseException) and (
+            not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose)):
+        outcome = TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
+    if isinstance(outcome, BaseException):
         # a crash is a failure even where the start happens to be the target
-        outcome, crashed = Outcome(final=start, error=_one_line(exc), error_kind="crash"), True
-    ms = (time.perf_counter() - t0) * 1000.0
+        outcome, crashed = Outcome(final=start, error=_one_line(outcome), error_kind="crash"), True
     return index, {
         "start": _pose_list(start),
         "final": _pose_list(outcome.final),
@@ -263,6 +300,18 @@ class _Progress:
             self.bar.close()
 
 
+def _groups(runs: list[tuple[int, int]], size: int) -> list[list[tuple[int, int]]]:
+    """``runs`` in order, cut into groups of about ``size``, never between two runs of one
+    instruction (its start headings share a grounding when planned alone)."""
+    groups: list[list[tuple[int, int]]] = []
+    for run in runs:
+        if groups and (len(groups[-1]) < size or groups[-1][-1][0] == run[0]):
+            groups[-1].append(run)
+        else:
+            groups.append([run])
+    return groups
+
+
 def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
              record: dict, follower_object=None):
     """The one choice of executor: yield (index, run record) for every run, unordered.
@@ -280,16 +329,22 @@ def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
         else:
             with Cluster(str(cluster)) as opened:
                 yield from opened.run(init_args, runs, record)
-    elif jobs == 1:
-        _init_worker(*init_args, follower_object=follower_object)
-        for job in runs:
-            yield _run_one(job)
     else:
+        from .batch import BATCH_SIZE
+
+        # runs go out in groups (consecutive runs: mostly one file, one map), which a
+        # batching follower plans together; enough groups that the workers stay busy
+        groups = _groups(runs, max(1, min(BATCH_SIZE, -(-len(runs) // (jobs * 4)))))
+        if jobs == 1:
+            _init_worker(*init_args, follower_object=follower_object)
+            for group in groups:
+                yield from _run_group(group)
+            return
         # each worker builds its follower and receives the maps once (initializer);
         # jobs then carry only (instruction index, start heading)
-        chunk = max(1, min(16, len(runs) // (jobs * 8)))
         with multiprocessing.get_context().Pool(jobs, _init_worker, init_args) as pool:
-            yield from pool.imap_unordered(_run_one, runs, chunksize=chunk)
+            for done in pool.imap_unordered(_run_group, groups):
+                yield from done
 
 
 def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None = None,

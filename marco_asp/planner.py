@@ -304,6 +304,7 @@ class Planner:
         self._grounded: LRU[tuple, tuple[clingo.Control, float]] = LRU(ground_cache)
         #: optimal plans of long texts' windows (windows.solve_window)
         self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
+        self._batcher = None
 
     # -- grounding ---------------------------------------------------------------
     def _control(self, fact_symbols: tuple, place) -> tuple[clingo.Control, float]:
@@ -344,6 +345,18 @@ class Planner:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
         return solve_chain(long_text_windows(by_sentence), start, deadline, self.time_limit,
                            lambda s, part, pose, dl: solve_window(self, s, part, pose, dl))
+
+    def solve_batch(self, jobs):
+        """Plans for ``jobs`` (instruction facts, start Pose) of one sentence each,
+        grounded together (:mod:`marco_asp.batch`, a BatchResult): a Plan where it is
+        the one the text gets alone, None where the text must be solved alone
+        (``solve``).  The time limit covers the batch."""
+        from .batch import Batcher
+
+        if self._batcher is None:
+            self._batcher = Batcher(self)
+        deadline = time.perf_counter() + self.time_limit
+        return self._batcher.solve([(tuple(F.symbols(F.as_facts(f))), s) for f, s in jobs], deadline)
 
     def solve_from(self, symbols, start: Pose, deadline: float) -> Plan:
         """One solve of the instruction facts ``symbols`` from the one pose ``start``, a

@@ -22,10 +22,11 @@ LIMIT = 3
 
 def _comparable(items):
     """Items without the timings (ms per run, the planner's *_ms), which differ between
-    any two runs; everything else must be identical."""
+    any two runs, and the size of the batch a plan came from (local groups and cluster
+    batches differ); everything else must be identical."""
     out = []
     for it in items:
-        runs = [{k: ({dk: dv for dk, dv in v.items() if not dk.endswith("_ms")}
+        runs = [{k: ({dk: dv for dk, dv in v.items() if not dk.endswith("_ms") and dk != "batch"}
                      if k == "details" else v) for k, v in r.items() if k != "ms"}
                 for r in it["runs"]]
         out.append({**it, "runs": runs})

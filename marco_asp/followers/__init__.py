@@ -69,6 +69,21 @@ class Follower:
     def follow(self, task: Task) -> Outcome:  # pragma: no cover - interface
         raise NotImplementedError
 
+    #: whether :meth:`follow_many` does more than follow each task in turn (then the
+    #: evaluation hands it groups of runs and shares out the group's time)
+    batches = False
+
+    def follow_many(self, tasks: list[Task]) -> list:
+        """An Outcome, or the exception that ended it, for each of ``tasks``: one broken
+        task must not end the others."""
+        out = []
+        for task in tasks:
+            try:
+                out.append(self.follow(task))
+            except Exception as exc:  # noqa: BLE001 - the caller records it per task
+                out.append(exc)
+        return out
+
     def prepare(self, maps) -> None:
         """Check everything that would make every run fail (rules, options, the world on
         each map) once, before the first run: MarcoError in one line if something does."""

@@ -16,10 +16,12 @@ from functools import lru_cache
 
 from .. import ASP_DIR
 from .. import facts as F
+from ..batch import BatchResult
 from ..bounded import SolverProcess
 from ..cache import default_cache
 from ..executor import execute
 from ..planner import Plan, Planner
+from ..windows import split_by_sentence
 from . import Follower, Outcome, Task
 
 
@@ -107,6 +109,82 @@ class AspFollower(Follower):
     def follow(self, task: Task) -> Outcome:
         planner = self.planner(task.map)
         text = instruction_text(task.instruction)
+        key, hit = self._cached(planner, text, task)
+        if hit is not None:
+            return hit
+        return self.follow_text(planner, text, task.start, key)
+
+    @property
+    def batches(self) -> bool:
+        # a tagger's readings and stepwise chains are planned one text at a time
+        return self.front_end is None and self.mode == "joint"
+
+    def follow_many(self, tasks: list[Task]) -> list:
+        """Follow ``tasks``; those of one sentence are planned in batches per map
+        (:mod:`marco_asp.batch`: the plans they get alone, several times faster), the
+        rest, and a batch's tied texts, one by one."""
+        if not self.batches:
+            return super().follow_many(tasks)
+        out: list = [None] * len(tasks)
+        waiting: dict[int, list] = {}  # id(planner) -> [(i, key, parsed, facts, ms)]
+        planners = {}
+        for i, task in enumerate(tasks):
+            try:
+                planner = self.planner(task.map)
+                text = instruction_text(task.instruction)
+                key, hit = self._cached(planner, text, task)
+                if hit is not None:
+                    out[i] = hit
+                    continue
+                t0 = time.perf_counter()
+                parsed = self.parse(text)
+                parse_ms = (time.perf_counter() - t0) * 1000
+                facts = F.as_facts(parsed)
+                if len(split_by_sentence(facts)) > 1:
+                    out[i] = self._finish(planner, parsed, facts, task.start, key, parse_ms)
+                else:  # one sentence (or none the front end could model)
+                    planners[id(planner)] = planner
+                    waiting.setdefault(id(planner), []).append((i, key, parsed, facts, parse_ms))
+            except Exception as exc:  # noqa: BLE001 - recorded for this task only
+                out[i] = exc
+        for pid, group in waiting.items():
+            planner = planners[pid]
+            try:
+                batch = self._solver(planner).solve_batch([(facts, tasks[i].start)
+                                                           for i, _k, _p, facts, _ms in group])
+            except Exception:  # noqa: BLE001 - the batch is only a shortcut
+                batch = BatchResult.given_back(len(group))
+            for (i, key, parsed, facts, parse_ms), plan in zip(group, batch.plans):
+                try:
+                    if plan is None:  # tied or given back: alone, plus its share of the batch
+                        plan = self.solve(planner, facts, tasks[i].start, self.mode)
+                        plan.ground_ms += batch.ground_ms
+                        plan.solve_ms += batch.solve_ms
+                        batched = 0
+                    else:
+                        batched = len(group)
+                    out[i] = self._finish(planner, parsed, facts, tasks[i].start, key,
+                                          parse_ms, plan, batched)
+                except Exception as exc:  # noqa: BLE001
+                    out[i] = exc
+        return out
+
+    def _finish(self, planner, parsed, facts, start, key, parse_ms, plan=None,
+                batched=0) -> Outcome:
+        """Plan (unless ``plan`` came from a batch), replay, and cache one text."""
+        if plan is None:
+            plan = self.solve(planner, facts, start, self.mode)
+        outcome = self.carry_out(planner, parsed, plan, start)
+        outcome.details["parse_ms"] = round(parse_ms, 2)
+        if batched:
+            # its plan came from a batch of this many texts (times: its share)
+            outcome.details["batch"] = batched
+        if key is not None and not outcome.error:
+            self.cache.put(key, outcome_to_dict(outcome))
+        return outcome
+
+    def _cached(self, planner, text: str, task: Task):
+        """(cache key or None, the cached Outcome or None)."""
         key = None
         if self.cache is not None:
             # the map's digest is the planner's, made once per map (not once per run)
@@ -118,35 +196,33 @@ class AspFollower(Follower):
             hit = self.cache.get(key)
             if hit is not None:
                 try:
-                    return outcome_from_dict(hit)
+                    return key, outcome_from_dict(hit)
                 except ValueError:
-                    pass  # a bad entry is a miss; the put below repairs it
-        outcome = self.follow_text(planner, text, task.start)
-        if key is not None and not outcome.error:
-            self.cache.put(key, outcome_to_dict(outcome))
-        return outcome
+                    pass  # a bad entry is a miss; the put after the run repairs it
+        return key, None
 
     def parse(self, text: str):
         """The front end's model of ``text`` (``facts()``, ``sentences``, ``warnings``)."""
         return _parse(text) if self.front_end is None else self.front_end.parse(text)
 
-    def follow_text(self, planner: Planner, text: str, start) -> Outcome:
+    def follow_text(self, planner: Planner, text: str, start, key=None) -> Outcome:
+        """Parse, plan, replay ``text`` from ``start`` (and cache it under ``key``)."""
         t0 = time.perf_counter()
         parsed = self.parse(text)
         parse_ms = (time.perf_counter() - t0) * 1000
         # the solver process gets the typed facts (pickled), not the whole parse
-        plan = self.solve(planner, F.as_facts(parsed), start, self.mode)
-        outcome = self.carry_out(planner, parsed, plan, start)
-        outcome.details["parse_ms"] = round(parse_ms, 2)
-        return outcome
+        return self._finish(planner, parsed, F.as_facts(parsed), start, key, parse_ms)
 
     def solve(self, planner: Planner, facts, start, mode: str | None = None) -> Plan:
         """``planner.solve`` in the planner's solver process (bounded.py): the time limit
         covers grounding, memory is bounded, Ctrl-C ends it at once."""
+        return self._solver(planner).solve(facts, start, mode or self.mode)
+
+    def _solver(self, planner: Planner) -> SolverProcess:
         solver = self._solvers.get(id(planner))
         if solver is None or solver.planner is not planner:
             solver = self._solvers[id(planner)] = SolverProcess(planner)
-        return solver.solve(facts, start, mode or self.mode)
+        return solver
 
     def carry_out(self, planner: Planner, parsed, plan: Plan, start) -> Outcome:
         """Replay a solved ``plan`` of the ``parsed`` text from ``start`` as an Outcome.

@@ -1,0 +1,338 @@
+"""Many one-sentence texts planned in one grounding, with the plans they get alone.
+
+Why: grounding the dynamic modules has a fixed cost of about 15 ms (clingo prepares
+each of some 280 rules, whatever the facts), several times what a single sentence's
+own atoms cost.  A batch pays it once.  Measured in one process on the development
+single sentences: Grid 36.9 ms per run alone, 9.8 ms in batches of 64; L 52.1 against
+13.6 ms (of 1552 and 1784 runs, 64 and 47 given back).  Paragraphs are not batched:
+their own atoms dominate, and alone one grounding serves four start headings (60
+Grid paragraphs, 240 runs: 50 ms alone, 229 ms batched).
+
+How: every atom of a dynamic predicate gets the text's number as a first argument
+(``step(K,T)`` becomes ``step(N,K,T)``); the static world (map facts and the static
+modules' atoms) is shared.  Every rule gets ``batch_text(N)`` in its body, so the texts
+never meet; the weak constraints get ``N`` in their tuples, so the optimum of the sum
+is every text at its own optimum.  What a text's plan shows becomes
+``batch_shown(N,Atom)``, and its cost elements ``batch_cost(N,Priority,Weight,Tuple)``.
+
+The same plans: when a text has several optimal plans, which one clingo returns depends
+on the ground program's numbering, and the batch numbers it differently.  So after the
+optimum, the batch asks clingo for another model in which some text's shown atoms
+differ while each text keeps its optimal cost; every text that can differ is *tied*
+and is given back (``None``) to be planned alone, as it always was -- together with
+the same text from the other headings at its place, because alone those share one
+grounding, and what it solved before settles the tie.  A text whose optimal plan is
+unique gets that plan here, which is the plan it gets alone.  Anything unusual (a module with
+constructs the transform does not know, a text with no plan, a batch over its time)
+also gives the texts back: the batch is an optimisation, never a different answer.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+from dataclasses import dataclass
+
+import clingo
+from clingo import ast
+
+from . import facts as F
+from .planner import CLINGO_ARGS, _FACTS_AT, Facts, Plan, _read_plan
+
+#: texts planned in one grounding (Grid, 300 sentences, 534 runs, ms per run: 15.1 at
+#: 16, 10.2 at 32, 8.4 at 64 and at 128)
+BATCH_SIZE = 64
+
+_AT = _FACTS_AT
+_TEXT = ast.Variable(_AT, "BATCH_N")
+
+
+class Unbatchable(Exception):
+    """A rule module uses something the batch transform does not model."""
+
+
+def _sig(term):
+    """(name, arity) of an atom's term, or None (a number, a variable, ...)."""
+    if term.ast_type == ast.ASTType.Function:
+        return term.name, len(term.arguments)
+    if term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:
+        return term.symbol.name, len(term.symbol.arguments)
+    return None
+
+
+class _Tag(ast.Transformer):
+    """Puts the text's number first in every atom of a dynamic predicate."""
+
+    def __init__(self, static: set):
+        self.static = static
+
+    def visit_SymbolicAtom(self, atom):
+        return atom.update(symbol=self.term(atom.symbol))
+
+    def term(self, t):
+        if t.ast_type == ast.ASTType.Pool:  # p(a;b): each alternative
+            return t.update(arguments=[self.term(a) for a in t.arguments])
+        if t.ast_type == ast.ASTType.UnaryOperation:  # -p(X), classical negation
+            return t.update(argument=self.term(t.argument))
+        sig = _sig(t)
+        if sig is None or sig in self.static:
+            return t
+        if t.ast_type == ast.ASTType.Function:
+            return t.update(arguments=[_TEXT] + list(t.arguments))
+        return ast.Function(_AT, sig[0], [_TEXT], 0)
+
+    def visit_Defined(self, x):
+        return x if (x.name, x.arity) in self.static else x.update(arity=x.arity + 1)
+
+    def visit_TheoryAtom(self, x):
+        raise Unbatchable("a theory atom")
+
+
+class _HeadCheck(ast.Transformer):
+    """Finds a rule head over a static predicate: its atoms would be shared by all texts."""
+
+    def __init__(self, static: set):
+        self.static = static
+
+    def visit_SymbolicAtom(self, atom):
+        t = atom.symbol
+        while t.ast_type == ast.ASTType.UnaryOperation:
+            t = t.argument
+        sigs = [_sig(a) for a in t.arguments] if t.ast_type == ast.ASTType.Pool else [_sig(t)]
+        if any(s in self.static for s in sigs if s is not None):
+            raise Unbatchable(f"a rule defines the static predicate {sigs[0][0]}")
+        return atom
+
+
+def _atom(name: str, args) -> ast.AST:
+    return ast.Literal(_AT, ast.Sign.NoSign, ast.SymbolicAtom(ast.Function(_AT, name, list(args), 0)))
+
+
+def _plain(name: str, arity: int, variables) -> ast.AST:
+    if arity == 0:
+        return ast.SymbolicTerm(_AT, clingo.Function(name))
+    return ast.Function(_AT, name, list(variables), 0)
+
+
+def tagged_statements(rules, static: set) -> list:
+    """The statements of the dynamic ``rules`` (RuleFiles) for a batch; raises
+    :class:`Unbatchable` on a construct it does not model."""
+    tag, heads = _Tag(static), _HeadCheck(static)
+    in_text = _atom("batch_text", [_TEXT])
+    out = [ast.ShowSignature(_AT, "batch_shown", 2, True),
+           ast.ShowSignature(_AT, "batch_cost", 4, True)]
+    for rf in rules:
+        for stm in rf.statements:
+            kind = stm.ast_type
+            if kind == ast.ASTType.Rule:
+                heads(stm.head)
+                new = tag(stm)
+                out.append(new.update(body=list(new.body) + [in_text]))
+            elif kind == ast.ASTType.Minimize:
+                new = tag(stm)
+                body = list(new.body) + [in_text]
+                out.append(new.update(terms=[_TEXT] + list(new.terms), body=body))
+                # the element itself, so that each text's cost can be summed
+                element = ast.Function(_AT, "", list(stm.terms), 0)
+                out.append(ast.Rule(_AT, _atom("batch_cost", [_TEXT, stm.priority, stm.weight, element]), body))
+            elif kind == ast.ASTType.ShowSignature:
+                if not stm.name:  # "#show." hides what is not shown
+                    out.append(stm)
+                    continue
+                if (stm.name, stm.arity) in static:
+                    raise Unbatchable(f"#show of the static predicate {stm.name}/{stm.arity}")
+                xs = [ast.Variable(_AT, f"BATCH_X{i}") for i in range(stm.arity)]
+                body = [tag(ast.Literal(_AT, ast.Sign.NoSign, ast.SymbolicAtom(_plain(stm.name, stm.arity, xs)))), in_text]
+                out.append(ast.Rule(_AT, _atom("batch_shown", [_TEXT, _plain(stm.name, stm.arity, xs)]), body))
+            elif kind == ast.ASTType.ShowTerm:
+                new = tag(stm)
+                out.append(ast.Rule(_AT, _atom("batch_shown", [_TEXT, stm.term]), list(new.body) + [in_text]))
+            elif kind == ast.ASTType.Program:
+                if stm.name != "base" or stm.parameters:
+                    raise Unbatchable(f"the program part #program {stm.name}")
+                out.append(stm)
+            elif kind in (ast.ASTType.Definition, ast.ASTType.Comment):
+                out.append(stm)
+            elif kind == ast.ASTType.Defined:
+                out.append(tag(stm))
+            else:
+                raise Unbatchable(f"a {kind.name} statement")
+    return out
+
+
+def _tagged(n: int, sym: clingo.Symbol) -> clingo.Symbol:
+    return clingo.Function(sym.name, [clingo.Number(n)] + list(sym.arguments), sym.positive)
+
+
+@dataclass
+class BatchResult:
+    """A Plan per job, or None for a job to be planned alone; and each job's share of
+    the batch's grounding and solving time (ms), already in the plans given."""
+
+    plans: list
+    ground_ms: float = 0.0
+    solve_ms: float = 0.0
+
+    @classmethod
+    def given_back(cls, count: int, ground_ms: float = 0.0, solve_ms: float = 0.0) -> BatchResult:
+        """Every job to be planned alone (with its share of the time the batch took)."""
+        return cls([None] * count, ground_ms, solve_ms)
+
+
+def _counted(cost: clingo.Symbol) -> bool:
+    """Whether a batch_cost atom counts: clingo drops a weak constraint's element whose
+    weight or priority is not an integer (a #min of nothing, #sup)."""
+    return all(a.type == clingo.SymbolType.Number for a in cost.arguments[1:3])
+
+
+class Batcher:
+    """Plans batches of texts on one planner's map and modules."""
+
+    def __init__(self, planner):
+        self.planner = planner
+        static = {(s.name, len(s.arguments)) for s in planner._static.symbols}
+        try:
+            self.statements = tagged_statements(planner.dynamic_rules, static)
+        except Unbatchable as exc:
+            self.statements, self.why_not = None, str(exc)
+        else:
+            self.why_not = ""
+        # the first text goes alone: its grounding shows clingo's warnings about the
+        # rule files (a typo in an edited module), which a batch's messages would not
+        self.warned = False
+
+    @property
+    def usable(self) -> bool:
+        return self.statements is not None
+
+    def solve(self, jobs, deadline: float) -> BatchResult:
+        """Plans for ``jobs`` (instruction symbols, start Pose): a Plan where the text's
+        optimal plan is unique, None where it must be planned alone."""
+        if not self.usable or len(jobs) < 2:
+            return BatchResult.given_back(len(jobs))
+        if not self.warned:
+            self.warned = True
+            rest = self.solve(jobs[1:], deadline)
+            return BatchResult([None] + rest.plans, rest.ground_ms, rest.solve_ms)
+        t0 = time.perf_counter()
+        # the same text from the same pose is one text of the batch
+        ids: dict[tuple, int] = {}
+        for symbols, start in jobs:
+            ids.setdefault((tuple(symbols), start), len(ids))
+        facts = []
+        for (symbols, start), n in ids.items():
+            facts.append(clingo.Function("batch_text", [clingo.Number(n)]))
+            begin = F.Start(F.Place.of(start.place), start.heading).symbol()
+            facts.extend(_tagged(n, s) for s in (*symbols, begin))
+        ctl = clingo.Control(CLINGO_ARGS + list(self.planner.clingo_args),
+                             logger=lambda code, message: None, message_limit=0)
+        with ast.ProgramBuilder(ctl) as builder:
+            builder.add(self.planner._static.statement)
+            builder.add(Facts(facts).statement)
+            for stm in self.statements:
+                builder.add(stm)
+        ctl.ground([("base", [])])
+        t1 = time.perf_counter()
+
+        def shares() -> tuple[float, float]:
+            now = time.perf_counter()
+            return (t1 - t0) * 1000 / len(jobs), (now - t1) * 1000 / len(jobs)
+
+        found = self._optimum(ctl, deadline)
+        if found is None:
+            return BatchResult.given_back(len(jobs), *shares())
+        per: dict[int, list] = defaultdict(list)
+        levels: dict[int, dict[int, int]] = defaultdict(dict)
+        for sym in found:
+            n = sym.arguments[0].number
+            if sym.name == "batch_shown":
+                per[n].append(sym.arguments[1])
+            elif _counted(sym):  # batch_cost(N, Priority, Weight, Tuple): distinct atoms
+                prio, weight = sym.arguments[1].number, sym.arguments[2].number
+                levels[n][prio] = levels[n].get(prio, 0) + weight
+        tied = self._tied(ctl, levels, set(found), len(ids), deadline)
+        if tied is None:
+            return BatchResult.given_back(len(jobs), *shares())
+        share_ground, share_solve = shares()
+        # alone, a text is grounded once for its place and solved from each start
+        # heading in turn, and a tie is settled by what that grounding solved before:
+        # so a tied text goes back with the other headings from its place, to be
+        # solved in the same order as ever
+        tied_families = {(symbols, start.place) for (symbols, start), n in ids.items() if n in tied}
+        plans: list[Plan | None] = []
+        for symbols, start in jobs:
+            n = ids[(tuple(symbols), start)]
+            if (tuple(symbols), start.place) in tied_families:
+                plans.append(None)
+                continue
+            plan = _read_plan(per[n], start)
+            plan.cost = [levels[n][p] for p in sorted(levels[n], reverse=True)]
+            plan.ground_ms, plan.solve_ms = share_ground, share_solve
+            plans.append(plan)
+        return BatchResult(plans, share_ground, share_solve)
+
+    @staticmethod
+    def _optimum(ctl, deadline: float):
+        best: list = []
+
+        def on_model(model):
+            best[:] = [model.symbols(shown=True)]
+
+        with ctl.solve(on_model=on_model, async_=True) as handle:
+            if not handle.wait(max(0.0, deadline - time.perf_counter())):
+                handle.cancel()
+                handle.get()
+                return None
+            result = handle.get()
+        if not best or not result.exhausted:
+            return None  # a text with no plan makes the batch unsatisfiable
+        return best[0]
+
+    @staticmethod
+    def _tied(ctl, levels: dict[int, dict[int, int]], shown: set, count: int,
+              deadline: float) -> set | None:
+        """The texts with another optimal plan: a model in which a text's shown atoms
+        differ while its cost stays its optimum, looked for until there is none.
+
+        Each text's optimum is bounded on its own, level by level (at most its optimal
+        cost at each level: lexicographically no better, so exactly as good), and the
+        batch's sum is not optimised: so a text's alternatives are searched for in its
+        own part of the program, not against everyone's optimality proof again."""
+        with ctl.backend() as backend:
+            differs = [backend.add_atom() for _ in range(count)]
+            for sa in ctl.symbolic_atoms.by_signature("batch_shown", 2):
+                d = differs[sa.symbol.arguments[0].number]
+                backend.add_rule([d], [-sa.literal] if sa.symbol in shown else [sa.literal])
+            weighted: dict[tuple[int, int], list] = defaultdict(list)
+            for sa in ctl.symbolic_atoms.by_signature("batch_cost", 4):
+                if not _counted(sa.symbol):
+                    continue
+                n, prio, weight = (a.number for a in sa.symbol.arguments[:3])
+                weighted[(n, prio)].append((sa.literal, weight))
+            for (n, prio), lits in weighted.items():
+                # :- optimum + 1 <= #sum { W : cost atom of text n at this level }
+                backend.add_weight_rule([], levels[n].get(prio, 0) + 1, lits)
+        ctl.configuration.solve.opt_mode = "ignore"
+        ctl.configuration.solve.models = "1"
+        open_texts, tied = set(range(count)), set()
+        while open_texts:
+            with ctl.backend() as backend:
+                some = backend.add_atom()
+                for n in open_texts:
+                    backend.add_rule([some], [differs[n]])
+            found: list[int] = []
+
+            def on_model(model):
+                found.extend(n for n in open_texts if model.is_true(differs[n]))
+
+            with ctl.solve(on_model=on_model, assumptions=[some], async_=True) as handle:
+                if not handle.wait(max(0.0, deadline - time.perf_counter())):
+                    handle.cancel()
+                    handle.get()
+                    return None
+                handle.get()
+            if not found:
+                break
+            tied.update(found)
+            open_texts.difference_update(found)
+        return tied

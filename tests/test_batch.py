@@ -1,0 +1,181 @@
+"""marco_asp/batch.py: one-sentence texts planned in one grounding get the plans they
+get alone; a text with several optimal plans is given back to be planned alone.
+
+The map (tests/asp_maps.py, HOOK):
+
+       x=0              x=1              x=2              x=3
+y=0    A --------------- B --------------- C --------------- D
+       |   blue, fish     (lamp) blue,      |     brick        (chair)
+       |                         tower      |
+       | wood                               | grass, butterfly
+y=1    E                                    F (sofa)
+"""
+
+from __future__ import annotations
+
+import time
+
+import clingo
+import pytest
+from clingo import ast
+
+from asp_facts import STRICT
+from asp_maps import A, B, C, E, F, hook
+from marco_asp import facts as F_
+from marco_asp.batch import Batcher, tagged_statements, Unbatchable
+from marco_asp.followers import Task
+from marco_asp.followers.asp import AspFollower
+from marco_asp.language import parse_text
+from marco_asp.planner import Facts, Planner, RuleFile
+from marco_asp.simulator import Pose
+
+#: invented sentences, from several poses: turns, travels, goals, a verify, nonsense
+SENTENCES = ["turn left", "turn around", "go forward one segment", "walk to the lamp",
+             "go down the blue hall", "take the wood hall", "face the chair",
+             "go to the end of the hall", "the sofa should be on your left",
+             "walk to the intersection", "stop at the sofa", "xyzzy plugh"]
+POSES = [Pose(A, 90), Pose(B, 270), Pose(C, 0), Pose(E, 0), Pose(F, 0)]
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return Planner(hook(), without=STRICT)
+
+
+@pytest.fixture(scope="module")
+def jobs():
+    return [(tuple(F_.symbols(F_.as_facts(parse_text(s)))), pose)
+            for s in SENTENCES for pose in POSES]
+
+
+def _key(plan):
+    return (plan.status, plan.final, plan.chosen, plan.declared, plan.cost,
+            [(s.step, s.kind, s.direction, s.begin, s.mid, s.end, s.inferred, s.skipped,
+              s.relaxed, s.unmet) for s in plan.steps])
+
+
+def _optimal_plans(planner, symbols, start) -> int:
+    """How many different optimal plans (shown atoms) the text has alone: clingo's
+    optimal-model enumeration, independent of the batch's check."""
+    begin = F_.Start(F_.Place.of(start.place), start.heading).symbol()
+    ctl = clingo.Control(["--opt-mode=optN", "--project=show", "--models=0", "-Wnone"])
+    with ast.ProgramBuilder(ctl) as builder:
+        builder.add(planner._static.statement)
+        builder.add(Facts(list(symbols) + [begin]).statement)
+        for rf in planner.dynamic_rules:
+            for stm in rf.statements:
+                builder.add(stm)
+    ctl.ground([("base", [])])
+    plans = set()
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            if model.optimality_proven:
+                plans.add(frozenset(model.symbols(shown=True)))
+    return len(plans)
+
+
+def test_a_batch_gives_each_text_its_own_plan_or_gives_it_back_when_tied(planner, jobs):
+    batcher = Batcher(planner)
+    assert batcher.usable, batcher.why_not
+    batcher.warned = True  # the first text would go alone (clingo's warnings)
+    result = batcher.solve(jobs, time.perf_counter() + 60)
+    assert len(result.plans) == len(jobs)
+    given_back = 0
+    for (symbols, start), plan in zip(jobs, result.plans):
+        alone = planner._solve_one(list(F_.as_facts(symbols)), start)
+        optimal = _optimal_plans(planner, symbols, start)
+        if plan is None:
+            given_back += 1
+            assert optimal > 1, f"{start}: given back, but it has one optimal plan"
+        else:
+            assert optimal == 1, f"{start}: {optimal} optimal plans, yet not given back"
+            assert _key(plan) == _key(alone)
+            assert plan.ground_ms > 0 and plan.solve_ms > 0
+    # the check is not vacuous: some texts here have several optimal plans, most one
+    assert 0 < given_back < len(jobs) // 2
+
+
+def test_the_same_text_from_the_same_pose_is_planned_once(planner, jobs):
+    batcher = Batcher(planner)
+    batcher.warned = True
+    twice = [jobs[0], jobs[0], jobs[7]]
+    plans = batcher.solve(twice, time.perf_counter() + 60).plans
+    assert plans[0] is not None and _key(plans[0]) == _key(plans[1])
+
+
+def test_the_first_text_goes_alone_so_that_clingo_warnings_are_shown(planner, jobs):
+    result = Batcher(planner).solve(jobs[:3], time.perf_counter() + 60)
+    assert result.plans[0] is None and result.plans[1] is not None
+
+
+def test_a_text_with_no_plan_gives_the_whole_batch_back(jobs, tmp_path):
+    # a module that forbids left turns: "turn left" has no plan, and the batch no
+    # answer set, so every text is planned alone (where only that one fails)
+    no_left = tmp_path / "no_left.lp"
+    no_left.write_text(":- step(K,turn), direction(K,left).\n", encoding="utf-8")
+    planner = Planner(hook(), without=STRICT, extra_files=[no_left])
+    turn_left = jobs[0]
+    assert SENTENCES[0] == "turn left"
+    assert not planner._solve_one(list(F_.as_facts(turn_left[0])), turn_left[1]).ok
+    batcher = Batcher(planner)
+    batcher.warned = True
+    plans = batcher.solve([jobs[7], turn_left, jobs[12]], time.perf_counter() + 60).plans
+    assert plans == [None, None, None]
+    assert batcher.solve([jobs[7], jobs[12]], time.perf_counter() + 60).plans[0] is not None
+
+
+@pytest.mark.parametrize("module, why", [
+    ("#external e(1).\n", "External"),
+    ("ahead(p(9,9),0,1,p(9,8)) :- step(K,turn).\n", "static predicate ahead"),
+    ("#show ahead/4.\n", "static predicate ahead/4"),
+    ("#program later(t).\nq(t).\n", "#program later"),
+])
+def test_a_module_the_transform_does_not_model_leaves_batching_off(module, why):
+    statements = []
+    ast.parse_string(module, statements.append)
+    rf = RuleFile(path=None, digest="", statements=tuple(statements))
+    static = {("ahead", 4)}
+    with pytest.raises(Unbatchable, match=why):
+        tagged_statements([rf], static)
+
+
+def test_tagging_keeps_the_texts_apart_and_the_world_shared():
+    statements = []
+    ast.parse_string("seen(K,X) :- step(K,look), thing(X).\n#show seen/2.\n", statements.append)
+    rf = RuleFile(path=None, digest="", statements=tuple(statements))
+    text = "\n".join(str(s) for s in tagged_statements([rf], {("thing", 1)}))
+    assert "seen(BATCH_N,K,X) :- step(BATCH_N,K,look); thing(X); batch_text(BATCH_N)." in text
+    assert "batch_shown(BATCH_N,seen(BATCH_X0,BATCH_X1)) :- seen(BATCH_N,BATCH_X0,BATCH_X1)" in text
+
+
+def test_follow_many_gives_the_outcomes_of_follow(planner):
+    m = hook()
+    follower = AspFollower(cache=False, without=list(STRICT))
+
+    class _Ins:  # what instruction_text reads
+        def __init__(self, text):
+            self.text, self.sentences = text, [text]
+
+    tasks = [Task(instruction=_Ins(s), map=m, start=pose) for s in SENTENCES[:6] for pose in POSES[:3]]
+    one_by_one = [follower.follow(t) for t in tasks]
+    together = follower.follow_many(tasks)
+    assert sum("batch" in o.details for o in together) > len(tasks) // 2
+    for a, b in zip(one_by_one, together):
+        assert (a.final, a.actions, a.error) == (b.final, b.actions, b.error)
+
+
+def test_a_tied_text_goes_back_with_its_other_headings_from_the_same_place(planner):
+    # alone, the four headings from one place share a grounding, and what it solved
+    # before settles a tie: so they go back together, to be solved in the same order
+    batcher = Batcher(planner)
+    batcher.warned = True
+    checked = 0
+    for sentence in SENTENCES:
+        symbols = tuple(F_.symbols(F_.as_facts(parse_text(sentence))))
+        family = [(symbols, Pose(C, h)) for h in (0, 90, 180, 270)]
+        counts = [_optimal_plans(planner, s, p) for s, p in family]
+        if max(counts) > 1 and min(counts) == 1:
+            plans = batcher.solve(family + [(symbols, Pose(A, 90))], time.perf_counter() + 60).plans
+            assert plans[:4] == [None] * 4
+            checked += 1
+    assert checked, "no sentence here has a tied and an untied heading at C"
