@@ -265,6 +265,7 @@ class Batcher:
             if (tuple(symbols), start.place) in tied_families:
                 plans.append(None)
                 continue
+            self.planner.note_solved(tuple(symbols), start)
             plan = _read_plan(per[n], start)
             plan.cost = [levels[n][p] for p in sorted(levels[n], reverse=True)]
             plan.ground_ms, plan.solve_ms = share_ground, share_solve

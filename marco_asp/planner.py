@@ -300,25 +300,52 @@ class Planner:
         self.map_digest = map_digest(map_symbols)
         self._static = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name,
                                     self.clingo_args)
-        #: recent groundings: (instruction symbols, start place) -> (Control, ground ms)
-        self._grounded: LRU[tuple, tuple[clingo.Control, float]] = LRU(ground_cache)
+        #: recent groundings: (instruction symbols, start place) -> (Control, ground ms,
+        #: the start headings solved on it, in order)
+        self._grounded: LRU[tuple, tuple[clingo.Control, float, list]] = LRU(ground_cache)
+        #: what those groundings would have solved had every text been planned alone:
+        #: a batch (marco_asp.batch) plans some texts without them, and a tie is settled
+        #: by what a grounding solved before, so a grounding used for a text alone must
+        #: have solved the same headings first (see _control)
+        self._solved: LRU[tuple, list] = LRU(ground_cache)
         #: optimal plans of long texts' windows (windows.solve_window)
         self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
         self._batcher = None
 
     # -- grounding ---------------------------------------------------------------
-    def _control(self, fact_symbols: tuple, place) -> tuple[clingo.Control, float]:
-        key = (fact_symbols, place)
+    def note_solved(self, fact_symbols: tuple, start: Pose) -> None:
+        """Count a solve of ``fact_symbols`` from ``start`` made elsewhere (in a batch)
+        as if this planner had made it alone."""
+        key = (fact_symbols, start.place)
+        self._solved.put(key, (self._solved.get(key) or []) + [start.heading])
+
+    def _control(self, fact_symbols: tuple, start: Pose, deadline: float) -> tuple[clingo.Control, float]:
+        """A grounding of the text at ``start``'s place that has solved exactly the
+        headings a text-by-text planner's would have, in the same order; reused when
+        the cached one has, else grounded and those solves repeated."""
+        key = (fact_symbols, start.place)
+        before = self._solved.get(key) or []
+        self._solved.put(key, before + [start.heading])
         hit = self._grounded.get(key)
-        if hit is not None:
+        if hit is not None and hit[2] == before:
+            hit[2].append(start.heading)
             return hit[0], 0.0
         t0 = time.perf_counter()
-        p = F.Place.of(place)
+        p = F.Place.of(start.place)
         ctl = ground_program([self._static, Facts(fact_symbols)], self.dynamic_rules,
                              [F.Start(p, h).symbol() for h in HEADINGS], self.clingo_args)
+        for heading in before:  # what it would have solved: only to settle ties the same way
+            self._assign_start(ctl, Pose(start.place, heading))
+            self._search(ctl, Pose(start.place, heading), deadline, 0.0)
         ms = (time.perf_counter() - t0) * 1000
-        self._grounded.put(key, (ctl, ms))
+        self._grounded.put(key, (ctl, ms, before + [start.heading]))
         return ctl, ms
+
+    @staticmethod
+    def _assign_start(ctl: clingo.Control, start: Pose) -> None:
+        p = F.Place.of(start.place)
+        for h in HEADINGS:
+            ctl.assign_external(F.Start(p, h).symbol(), h == start.heading)
 
     # -- solving -------------------------------------------------------------------
     def solve(self, facts, start: Pose, mode: str = "joint") -> Plan:
@@ -372,10 +399,8 @@ class Planner:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
         if deadline is None:
             deadline = time.perf_counter() + self.time_limit
-        ctl, ground_ms = self._control(tuple(F.symbols(facts)), start.place)
-        p = F.Place.of(start.place)
-        for h in HEADINGS:
-            ctl.assign_external(F.Start(p, h).symbol(), h == start.heading)
+        ctl, ground_ms = self._control(tuple(F.symbols(facts)), start, deadline)
+        self._assign_start(ctl, start)
         return self._search(ctl, start, deadline, ground_ms)
 
     def _search(self, ctl: clingo.Control, start: Pose, deadline: float, ground_ms: float) -> Plan:

@@ -179,3 +179,36 @@ def test_a_tied_text_goes_back_with_its_other_headings_from_the_same_place(plann
             assert plans[:4] == [None] * 4
             checked += 1
     assert checked, "no sentence here has a tied and an untied heading at C"
+
+
+def test_an_evaluation_gives_the_same_items_batched_and_alone(corpus_dir, maps_dir, monkeypatch):
+    # the first 60 Grid sentences: several start headings each, and ties among them
+    from marco_asp.evaluation import evaluate_files
+
+    monkeypatch.setenv("MARCO_ASP_CACHE", "off")
+    files = [corpus_dir / "sail" / "SingleSentence.grid.xml"]
+    reports = {}
+    for batch in (True, False):
+        report = evaluate_files(files, maps_dir, follower="asp", options={"batch": batch},
+                                jobs=1, limit=60, progress=False)
+        reports[batch] = [(it["id"], r["start"], r["final"], r["actions"], r["error"])
+                          for it in report["items"] for r in it["runs"]]
+        batched = sum("batch" in r["details"] for it in report["items"] for r in it["runs"])
+        assert (batched > 0) == batch
+    assert reports[True] == reports[False]
+
+
+def test_a_text_planned_alone_after_a_batch_sees_the_grounding_history_it_always_had():
+    # alone, headings 0 then 90 from C are solved on one grounding; when a batch planned
+    # heading 0, the planner that plans heading 90 alone grounds afresh and solves
+    # heading 0 first, so that a tie at 90 is settled as before
+    for sentence in SENTENCES:
+        by_history, after_batch = (Planner(hook(), without=STRICT) for _ in range(2))
+        facts = list(F_.as_facts(parse_text(sentence)))
+        symbols = tuple(F_.symbols(facts))
+        by_history._solve_one(facts, Pose(C, 0))
+        expected = by_history._solve_one(facts, Pose(C, 90))
+        after_batch.note_solved(symbols, Pose(C, 0))
+        got = after_batch._solve_one(facts, Pose(C, 90))
+        assert _key(got) == _key(expected), sentence
+        assert after_batch._grounded.get((symbols, C))[2] == [0, 90]

@@ -3,7 +3,8 @@
 Options (from the command line): ``variant`` (default full), ``without`` (modules to
 drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
 ``time_limit`` (seconds per solve), ``clingo_args`` (options passed through to clingo),
-``cache`` (False to bypass the result cache),
+``cache`` (False to bypass the result cache), ``batch`` (False to plan every text
+alone: the same plans, more slowly; see :mod:`marco_asp.batch`),
 ``front_end`` (``grammar``, the default, or the taggers ``crf`` / ``baseline`` of
 :mod:`marco_asp.crf`, which bring ``asp/crf_decode.lp``) and ``crf_model`` (a path).
 A planner is built once per map and reused; parses are cached by text.
@@ -71,6 +72,8 @@ class AspFollower(Follower):
         self.without = tuple(options.get("without") or ())
         self.rules = options.get("rules")
         self.mode = options.get("mode") or "joint"
+        #: plan one-sentence texts in batches (the same plans; off to time them alone)
+        self.batch = options.get("batch", True)
         from ..limits import check_time_limit
 
         check_time_limit(options.get("time_limit"))
@@ -117,7 +120,7 @@ class AspFollower(Follower):
     @property
     def batches(self) -> bool:
         # a tagger's readings and stepwise chains are planned one text at a time
-        return self.front_end is None and self.mode == "joint"
+        return self.batch and self.front_end is None and self.mode == "joint"
 
     def follow_many(self, tasks: list[Task]) -> list:
         """Follow ``tasks``; those of one sentence are planned in batches per map
