@@ -121,6 +121,7 @@ def tagged_statements(rules, static: set) -> list:
     in_text = _atom("batch_text", [_TEXT])
     out = [ast.ShowSignature(_AT, "batch_shown", 2, True),
            ast.ShowSignature(_AT, "batch_cost", 4, True)]
+    ast.parse_string(CHECK, out.append)
     for rf in rules:
         for stm in rf.statements:
             kind = stm.ast_type
@@ -158,6 +159,18 @@ def tagged_statements(rules, static: set) -> list:
             else:
                 raise Unbatchable(f"a {kind.name} statement")
     return out
+
+
+#: the check for other optimal plans, grounded with the batch: after the optimum, its
+#: shown atoms are made true (batch_was) and the texts still open (batch_open)
+CHECK = """
+#external batch_was(N,A) : batch_shown(N,A).
+batch_differs(N) :- batch_shown(N,A), not batch_was(N,A).
+batch_differs(N) :- batch_was(N,A), not batch_shown(N,A).
+#external batch_open(N) : batch_text(N).
+batch_some :- batch_differs(N), batch_open(N).
+#show batch_differs/1.
+"""
 
 
 def _tagged(n: int, sym: clingo.Symbol) -> clingo.Symbol:
@@ -247,7 +260,7 @@ class Batcher:
             n = sym.arguments[0].number
             if sym.name == "batch_shown":
                 per[n].append(sym.arguments[1])
-            elif _counted(sym):  # batch_cost(N, Priority, Weight, Tuple): distinct atoms
+            elif sym.name == "batch_cost" and _counted(sym):  # (N, Priority, Weight, Tuple)
                 prio, weight = sym.arguments[1].number, sym.arguments[2].number
                 levels[n][prio] = levels[n].get(prio, 0) + weight
         tied = self._tied(ctl, levels, set(found), len(ids), deadline)
@@ -298,12 +311,13 @@ class Batcher:
         Each text's optimum is bounded on its own, level by level (at most its optimal
         cost at each level: lexicographically no better, so exactly as good), and the
         batch's sum is not optimised: so a text's alternatives are searched for in its
-        own part of the program, not against everyone's optimality proof again."""
+        own part of the program, not against everyone's optimality proof again.  What
+        "differs" means is in the program (:data:`CHECK`): the optimum's shown atoms
+        become true externals."""
+        for sym in shown:
+            if sym.name == "batch_shown":
+                ctl.assign_external(clingo.Function("batch_was", sym.arguments), True)
         with ctl.backend() as backend:
-            differs = [backend.add_atom() for _ in range(count)]
-            for sa in ctl.symbolic_atoms.by_signature("batch_shown", 2):
-                d = differs[sa.symbol.arguments[0].number]
-                backend.add_rule([d], [-sa.literal] if sa.symbol in shown else [sa.literal])
             weighted: dict[tuple[int, int], list] = defaultdict(list)
             for sa in ctl.symbolic_atoms.by_signature("batch_cost", 4):
                 if not _counted(sa.symbol):
@@ -313,20 +327,22 @@ class Batcher:
             for (n, prio), lits in weighted.items():
                 # :- optimum + 1 <= #sum { W : cost atom of text n at this level }
                 backend.add_weight_rule([], levels[n].get(prio, 0) + 1, lits)
+        some = ctl.symbolic_atoms[clingo.Function("batch_some")]
+        if some is None:
+            return set()  # nothing shown, nothing can differ
         ctl.configuration.solve.opt_mode = "ignore"
         ctl.configuration.solve.models = "1"
         open_texts, tied = set(range(count)), set()
+        for n in open_texts:
+            ctl.assign_external(clingo.Function("batch_open", [clingo.Number(n)]), True)
+        differs = {n: clingo.Function("batch_differs", [clingo.Number(n)]) for n in open_texts}
         while open_texts:
-            with ctl.backend() as backend:
-                some = backend.add_atom()
-                for n in open_texts:
-                    backend.add_rule([some], [differs[n]])
             found: list[int] = []
 
             def on_model(model):
-                found.extend(n for n in open_texts if model.is_true(differs[n]))
+                found.extend(n for n in open_texts if model.contains(differs[n]))
 
-            with ctl.solve(on_model=on_model, assumptions=[some], async_=True) as handle:
+            with ctl.solve(on_model=on_model, assumptions=[some.literal], async_=True) as handle:
                 if not handle.wait(max(0.0, deadline - time.perf_counter())):
                     handle.cancel()
                     handle.get()
@@ -336,4 +352,6 @@ class Batcher:
                 break
             tied.update(found)
             open_texts.difference_update(found)
+            for n in found:
+                ctl.assign_external(clingo.Function("batch_open", [clingo.Number(n)]), False)
         return tied

@@ -176,8 +176,9 @@ def _run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict
 
 def _run_group(jobs: list[tuple[int, int]], state: dict | None = None) -> list[tuple[int, dict]]:
     """Run several jobs; a follower that plans them together (``batches``) gets them at
-    once, and each run's ``ms`` is its share of the group's time, in proportion to the
-    time its stages report (parse, ground, solve, replay)."""
+    once.  Each run's ``ms`` is then the time its stages report (parse, ground, solve,
+    replay; a batched plan's ground and solve are its share of the batch) plus an equal
+    share of the rest of the group's time (passing texts to the solver process, ...)."""
     state = _STATE if state is None else state
     follower = state["follower"]
     if not getattr(follower, "batches", False) or len(jobs) < 2:
@@ -191,10 +192,10 @@ def _run_group(jobs: list[tuple[int, int]], state: dict | None = None) -> list[t
     except Exception:  # noqa: BLE001 - one broken group: each run on its own
         return [_run_one(job, state) for job in jobs]
     total = (time.perf_counter() - t0) * 1000.0
-    own = [max(0.01, sum(float(o.details.get(f"{stage}_ms", 0.0)) for stage in STAGES))
-           if hasattr(o, "details") else 0.01 for o in outcomes]
-    scale = total / sum(own)
-    return [_record(job[0], task, outcome, ms * scale)
+    own = [sum(float(o.details.get(f"{stage}_ms", 0.0)) for stage in STAGES)
+           if hasattr(o, "details") else 0.0 for o in outcomes]
+    rest = max(0.0, total - sum(own)) / len(jobs)
+    return [_record(job[0], task, outcome, ms + rest)
             for job, task, outcome, ms in zip(jobs, tasks, outcomes, own)]
 
 
