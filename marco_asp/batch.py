@@ -221,8 +221,9 @@ class Batcher:
     def solve(self, jobs, deadline: float) -> BatchResult:
         """Plans for ``jobs`` (instruction symbols, start Pose): a Plan where the text's
         optimal plan is unique, None where it must be planned alone."""
-        if not self.usable or len(jobs) < 2:
-            return BatchResult.given_back(len(jobs))
+        if not self.usable or len(jobs) < 2 or any(start.place not in self.planner.map.places
+                                                   for _symbols, start in jobs):
+            return BatchResult.given_back(len(jobs))  # alone, an off-map start is an error
         if not self.warned:
             self.warned = True
             rest = self.solve(jobs[1:], deadline)
