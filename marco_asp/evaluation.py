@@ -301,12 +301,18 @@ class _Progress:
             self.bar.close()
 
 
-def _groups(runs: list[tuple[int, int]], size: int) -> list[list[tuple[int, int]]]:
-    """``runs`` in order, cut into groups of about ``size``, never between two runs of one
-    instruction (its start headings share a grounding when planned alone)."""
+#: runs per group of paragraphs, which are planned one by one: as the chunks were before
+#: batching, so that the last group does not keep one worker busy while the others wait
+PLAIN_GROUP = 16
+
+
+def _groups(runs: list[tuple[int, int]], size_of) -> list[list[tuple[int, int]]]:
+    """``runs`` in order, cut into groups of about ``size_of(index)`` (of the group's first
+    instruction), never between two runs of one instruction (its start headings share a
+    grounding when planned alone)."""
     groups: list[list[tuple[int, int]]] = []
     for run in runs:
-        if groups and (len(groups[-1]) < size or groups[-1][-1][0] == run[0]):
+        if groups and (len(groups[-1]) < size_of(groups[-1][0][0]) or groups[-1][-1][0] == run[0]):
             groups[-1].append(run)
         else:
             groups.append([run])
@@ -334,8 +340,12 @@ def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
         from .batch import BATCH_SIZE
 
         # runs go out in groups (consecutive runs: mostly one file, one map), which a
-        # batching follower plans together; enough groups that the workers stay busy
-        groups = _groups(runs, max(1, min(BATCH_SIZE, -(-len(runs) // (jobs * 4)))))
+        # batching follower plans together (its one-sentence texts); enough groups that
+        # the workers stay busy
+        instructions = init_args[2]
+        single = max(1, min(BATCH_SIZE, -(-len(runs) // (jobs * 4))))
+        plain = max(1, min(PLAIN_GROUP, len(runs) // (jobs * 8)))
+        groups = _groups(runs, lambda i: single if instructions[i].kind == "single" else plain)
         if jobs == 1:
             _init_worker(*init_args, follower_object=follower_object)
             for group in groups:

@@ -337,3 +337,13 @@ def test_the_timing_has_a_stage_breakdown_per_task(small_files, maps_dir):
         assert figures["total_s"] >= 0 and figures["p95_ms"] >= figures["median_ms"] >= 0
     run = report["items"][0]["runs"][0]
     assert {"parse_ms", "ground_ms", "solve_ms", "replay_ms"} <= set(run["details"])
+
+
+def test_runs_are_grouped_in_order_without_splitting_an_instruction():
+    from marco_asp.evaluation import _groups
+
+    runs = [(0, 0), (0, 90), (1, 0), (2, 0), (2, 90), (2, 180), (2, 270), (3, 0), (4, 0)]
+    groups = _groups(runs, lambda index: 2 if index < 3 else 1)
+    assert [run for group in groups for run in group] == runs
+    assert groups == [[(0, 0), (0, 90)], [(1, 0), (2, 0), (2, 90), (2, 180), (2, 270)],
+                      [(3, 0)], [(4, 0)]]
