@@ -32,12 +32,13 @@ from __future__ import annotations
 import time
 from collections import defaultdict
 from dataclasses import dataclass
+from pathlib import Path
 
 import clingo
 from clingo import ast
 
 from . import facts as F
-from .planner import CLINGO_ARGS, _FACTS_AT, Facts, Plan, _read_plan
+from .planner import _FACTS_AT, Facts, Plan, RuleFile, _read_plan, ground_program
 
 #: texts planned in one grounding (Grid, 300 sentences, 534 runs, ms per run: 15.1 at
 #: 16, 10.2 at 32, 8.4 at 64 and at 128)
@@ -205,9 +206,11 @@ class Batcher:
         self.planner = planner
         static = {(s.name, len(s.arguments)) for s in planner._static.symbols}
         try:
-            self.statements = tagged_statements(planner.dynamic_rules, static)
+            #: the dynamic modules transformed, as one rule file for ground_program
+            self.program = RuleFile(Path("<batch>"), "", tuple(
+                tagged_statements(planner.dynamic_rules, static)))
         except Unbatchable as exc:
-            self.statements, self.why_not = None, str(exc)
+            self.program, self.why_not = None, str(exc)
         else:
             self.why_not = ""
         # the first text goes alone: its grounding shows clingo's warnings about the
@@ -216,7 +219,7 @@ class Batcher:
 
     @property
     def usable(self) -> bool:
-        return self.statements is not None
+        return self.program is not None
 
     def solve(self, jobs, deadline: float) -> BatchResult:
         """Plans for ``jobs`` (instruction symbols, start Pose): a Plan where the text's
@@ -238,14 +241,8 @@ class Batcher:
             facts.append(clingo.Function("batch_text", [clingo.Number(n)]))
             begin = F.Start(F.Place.of(start.place), start.heading).symbol()
             facts.extend(_tagged(n, s) for s in (*symbols, begin))
-        ctl = clingo.Control(CLINGO_ARGS + list(self.planner.clingo_args),
-                             logger=lambda code, message: None, message_limit=0)
-        with ast.ProgramBuilder(ctl) as builder:
-            builder.add(self.planner._static.statement)
-            builder.add(Facts(facts).statement)
-            for stm in self.statements:
-                builder.add(stm)
-        ctl.ground([("base", [])])
+        ctl = ground_program([self.planner._static, Facts(facts)], [self.program], (),
+                             self.planner.clingo_args, quiet=True)
         t1 = time.perf_counter()
 
         def shares() -> tuple[float, float]:

@@ -117,13 +117,14 @@ class _Messages:
     """Collects clingo's messages so that a rule-file error becomes one clear line; a
     warning (not an error) is shown on stderr, once per process."""
 
-    def __init__(self):
+    def __init__(self, quiet: bool = False):
         self.lines: list[str] = []
+        self.quiet = quiet
 
     def __call__(self, code, message):
         message = message.strip()
         self.lines.append(message)
-        if "error" not in message and message not in _SHOWN:
+        if not self.quiet and "error" not in message and message not in _SHOWN:
             _SHOWN.add(message)
             print(f"marco-asp: clingo: {message}", file=sys.stderr, flush=True)
 
@@ -209,13 +210,15 @@ def external(sym: clingo.Symbol):
                         ast.SymbolicTerm(_FACTS_AT, clingo.Function("false")))
 
 
-def ground_program(facts, rules, externals=(), clingo_args=()) -> clingo.Control:
+def ground_program(facts, rules, externals=(), clingo_args=(), quiet=False) -> clingo.Control:
     """A Control (with the planner's options and ``clingo_args``) with ``facts``
     (:class:`Facts`), ``externals`` (symbols, initially false) and the ``rules``
-    (RuleFiles, as parsed) added in this order, and the base program grounded."""
+    (RuleFiles, as parsed) added in this order, and the base program grounded.
+    ``quiet``: clingo's warnings are not shown (a program made from the rule files,
+    whose messages would not name them as the user wrote them)."""
     from .clingo_messages import explain
 
-    msgs = _Messages()
+    msgs = _Messages(quiet)
     try:
         ctl = clingo.Control(CLINGO_ARGS + list(clingo_args), logger=msgs, message_limit=20)
     except RuntimeError as exc:

@@ -37,9 +37,11 @@ SENTENCES = ["turn left", "turn around", "go forward one segment", "walk to the 
 POSES = [Pose(A, 90), Pose(B, 270), Pose(C, 0), Pose(E, 0), Pose(F, 0)]
 
 
-@pytest.fixture(scope="module")
-def planner():
-    return Planner(hook(), without=STRICT)
+def _module(text: str) -> RuleFile:
+    """A rule module written in the test, parsed."""
+    statements = []
+    ast.parse_string(text, statements.append)
+    return RuleFile(path=None, digest="", statements=tuple(statements))
 
 
 @pytest.fixture(scope="module")
@@ -74,16 +76,16 @@ def _optimal_plans(planner, symbols, start) -> int:
     return len(plans)
 
 
-def test_a_batch_gives_each_text_its_own_plan_or_gives_it_back_when_tied(planner, jobs):
-    batcher = Batcher(planner)
+def test_a_batch_gives_each_text_its_own_plan_or_gives_it_back_when_tied(on_hook, jobs):
+    batcher = Batcher(on_hook)
     assert batcher.usable, batcher.why_not
     batcher.warned = True  # the first text would go alone (clingo's warnings)
     result = batcher.solve(jobs, time.perf_counter() + 60)
     assert len(result.plans) == len(jobs)
     given_back = 0
     for (symbols, start), plan in zip(jobs, result.plans):
-        alone = planner._solve_one(list(F_.as_facts(symbols)), start)
-        optimal = _optimal_plans(planner, symbols, start)
+        alone = on_hook._solve_one(list(F_.as_facts(symbols)), start)
+        optimal = _optimal_plans(on_hook, symbols, start)
         if plan is None:
             given_back += 1
             assert optimal > 1, f"{start}: given back, but it has one optimal plan"
@@ -95,16 +97,16 @@ def test_a_batch_gives_each_text_its_own_plan_or_gives_it_back_when_tied(planner
     assert 0 < given_back < len(jobs) // 2
 
 
-def test_the_same_text_from_the_same_pose_is_planned_once(planner, jobs):
-    batcher = Batcher(planner)
+def test_the_same_text_from_the_same_pose_is_planned_once(on_hook, jobs):
+    batcher = Batcher(on_hook)
     batcher.warned = True
     twice = [jobs[0], jobs[0], jobs[7]]
     plans = batcher.solve(twice, time.perf_counter() + 60).plans
     assert plans[0] is not None and _key(plans[0]) == _key(plans[1])
 
 
-def test_the_first_text_goes_alone_so_that_clingo_warnings_are_shown(planner, jobs):
-    result = Batcher(planner).solve(jobs[:3], time.perf_counter() + 60)
+def test_the_first_text_goes_alone_so_that_clingo_warnings_are_shown(on_hook, jobs):
+    result = Batcher(on_hook).solve(jobs[:3], time.perf_counter() + 60)
     assert result.plans[0] is None and result.plans[1] is not None
 
 
@@ -131,24 +133,18 @@ def test_a_text_with_no_plan_gives_the_whole_batch_back(jobs, tmp_path):
     ("#program later(t).\nq(t).\n", "#program later"),
 ])
 def test_a_module_the_transform_does_not_model_leaves_batching_off(module, why):
-    statements = []
-    ast.parse_string(module, statements.append)
-    rf = RuleFile(path=None, digest="", statements=tuple(statements))
-    static = {("ahead", 4)}
     with pytest.raises(Unbatchable, match=why):
-        tagged_statements([rf], static)
+        tagged_statements([_module(module)], {("ahead", 4)})
 
 
 def test_tagging_keeps_the_texts_apart_and_the_world_shared():
-    statements = []
-    ast.parse_string("seen(K,X) :- step(K,look), thing(X).\n#show seen/2.\n", statements.append)
-    rf = RuleFile(path=None, digest="", statements=tuple(statements))
+    rf = _module("seen(K,X) :- step(K,look), thing(X).\n#show seen/2.\n")
     text = "\n".join(str(s) for s in tagged_statements([rf], {("thing", 1)}))
     assert "seen(BATCH_N,K,X) :- step(BATCH_N,K,look); thing(X); batch_text(BATCH_N)." in text
     assert "batch_shown(BATCH_N,seen(BATCH_X0,BATCH_X1)) :- seen(BATCH_N,BATCH_X0,BATCH_X1)" in text
 
 
-def test_follow_many_gives_the_outcomes_of_follow(planner):
+def test_follow_many_gives_the_outcomes_of_follow():
     m = hook()
     follower = AspFollower(cache=False, without=list(STRICT))
 
@@ -164,16 +160,16 @@ def test_follow_many_gives_the_outcomes_of_follow(planner):
         assert (a.final, a.actions, a.error) == (b.final, b.actions, b.error)
 
 
-def test_a_tied_text_goes_back_with_its_other_headings_from_the_same_place(planner):
+def test_a_tied_text_goes_back_with_its_other_headings_from_the_same_place(on_hook):
     # alone, the four headings from one place share a grounding, and what it solved
     # before settles a tie: so they go back together, to be solved in the same order
-    batcher = Batcher(planner)
+    batcher = Batcher(on_hook)
     batcher.warned = True
     checked = 0
     for sentence in SENTENCES:
         symbols = tuple(F_.symbols(F_.as_facts(parse_text(sentence))))
         family = [(symbols, Pose(C, h)) for h in (0, 90, 180, 270)]
-        counts = [_optimal_plans(planner, s, p) for s, p in family]
+        counts = [_optimal_plans(on_hook, s, p) for s, p in family]
         if max(counts) > 1 and min(counts) == 1:
             plans = batcher.solve(family + [(symbols, Pose(A, 90))], time.perf_counter() + 60).plans
             assert plans[:4] == [None] * 4

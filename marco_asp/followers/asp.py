@@ -139,9 +139,7 @@ class AspFollower(Follower):
                 if hit is not None:
                     out[i] = hit
                     continue
-                t0 = time.perf_counter()
-                parsed = self.parse(text)
-                parse_ms = (time.perf_counter() - t0) * 1000
+                parsed, parse_ms = self._timed_parse(text)
                 facts = F.as_facts(parsed)
                 if len(split_by_sentence(facts)) > 1:
                     out[i] = self._finish(planner, parsed, facts, task.start, key, parse_ms)
@@ -210,11 +208,15 @@ class AspFollower(Follower):
 
     def follow_text(self, planner: Planner, text: str, start, key=None) -> Outcome:
         """Parse, plan, replay ``text`` from ``start`` (and cache it under ``key``)."""
-        t0 = time.perf_counter()
-        parsed = self.parse(text)
-        parse_ms = (time.perf_counter() - t0) * 1000
+        parsed, parse_ms = self._timed_parse(text)
         # the solver process gets the typed facts (pickled), not the whole parse
         return self._finish(planner, parsed, F.as_facts(parsed), start, key, parse_ms)
+
+    def _timed_parse(self, text: str):
+        """(the parse of ``text``, ms it took)."""
+        t0 = time.perf_counter()
+        parsed = self.parse(text)
+        return parsed, (time.perf_counter() - t0) * 1000
 
     def solve(self, planner: Planner, facts, start, mode: str | None = None) -> Plan:
         """``planner.solve`` in the planner's solver process (bounded.py): the time limit
