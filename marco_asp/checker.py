@@ -11,8 +11,11 @@ simulator's view contradicts points at a perception bug on one side or the other
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from . import ASP_DIR
 from . import facts as F
+from .lru import LRU
 from .maps import HEADINGS, Map
 from .simulator import Pose, View, left_of, right_of, view
 
@@ -96,20 +99,59 @@ def perception_facts(m: Map, v: View) -> list[F.Term]:
 VIEW_MODULES = ("defined", "views", "shapes", "fuzzy")
 
 
+#: a stand-in name for a view description in a verdict's key: what a view expects, not
+#: what the text calls it, decides where it holds
+_ANY_VIEW = F.ViewId(0, 0, 0)
+
+#: verdicts already reached, per (pose, the perception there, the view rule files): one
+#: view description's atoms under _ANY_VIEW -> whether it holds there.  The four start
+#: headings of an instruction mostly end where the others did, and directors describe
+#: the same few views, so a replay often asks again what was already grounded (about
+#: 11 ms a grounding, three in four asked before over the Grid paragraphs).
+_VERDICTS: LRU[tuple, dict] = LRU(512)
+
+
 def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]:
     """The view descriptions that hold at ``pose``.
 
     ``view_facts``: the instruction's view/sees/unsees facts (typed, symbols, or text);
     ``modules``: the rule files of the planner's variant; those among VIEW_MODULES
-    are used (default: the shipped views.lp and shapes.lp)."""
-    from .planner import Facts, ground_program, rule_file
+    are used (default: the shipped views.lp and shapes.lp).  Each view description
+    holds or not by its own atoms (views.lp), so each is judged once per perception,
+    rule content and atoms (_VERDICTS); only views not judged before are grounded."""
+    from .planner import rule_file
 
     files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or \
         [ASP_DIR / "views.lp", ASP_DIR / "shapes.lp"]
     if not any(f.stem == "defined" for f in files):
         files = [ASP_DIR / "defined.lp"] + files
-    ctl = ground_program([Facts(F.symbols(place_facts(m, pose)) + F.symbols(F.as_facts(view_facts)))],
-                         [rule_file(f) for f in files])
+    rules = [rule_file(f) for f in files]
+    perceived = tuple(place_facts(m, pose))
+    by_view: dict[F.ViewId, list[F.Term]] = {}
+    for fact in F.as_facts(view_facts):
+        if isinstance(fact, (F.View, F.Sees, F.Unsees)):
+            by_view.setdefault(fact.v, []).append(fact)
+    # the perception is the place's (all four headings): the pose says which one faces
+    where = (pose, perceived, tuple(r.digest for r in rules))
+    known = _VERDICTS.get(where)
+    if known is None:
+        known = {}
+        _VERDICTS.put(where, known)
+    content = {v: frozenset(replace(f, v=_ANY_VIEW) for f in fs) for v, fs in by_view.items()}
+    unjudged = [v for v in by_view if content[v] not in known]
+    if unjudged:
+        held = _ground_holding(perceived, pose, [f for v in unjudged for f in by_view[v]], rules)
+        for v in unjudged:
+            known[content[v]] = v in held
+    return {v for v in by_view if known[content[v]]}
+
+
+def _ground_holding(perceived, pose: Pose, view_facts, rules) -> set[F.ViewId]:
+    """The views among ``view_facts`` that hold at ``pose``, grounded with its
+    perception atoms ``perceived`` and the view ``rules``."""
+    from .planner import Facts, ground_program
+
+    ctl = ground_program([Facts(F.symbols(perceived) + F.symbols(view_facts))], rules)
     held: set[F.ViewId] = set()
     p = F.Place.of(pose.place).symbol()
     with ctl.solve(yield_=True) as handle:

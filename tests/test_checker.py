@@ -60,3 +60,39 @@ def test_a_view_that_fails_is_reported_as_failing(grid_map):
     # (3,5) facing 180 looks down the yellow hall: yellow ahead, no blue in front
     facts = "view(v(1,1,1)). sees(v(1,1,1),floor(yellow),front). view(v(1,1,2)). sees(v(1,1,2),floor(blue),front)."
     assert views_holding(grid_map, Pose((3, 5), 180), facts) == {ViewId(1, 1, 1)}
+
+
+def test_a_view_judged_once_is_not_grounded_again(grid_map, monkeypatch, tmp_path):
+    # the same description under another name at the same pose reuses the verdict;
+    # another heading, another description or edited view rules are grounded afresh
+    from marco_asp import checker
+
+    grounded = []
+    real = checker._ground_holding
+
+    def spy(perceived, pose, view_facts, rules):
+        grounded.append((pose, len(view_facts)))
+        return real(perceived, pose, view_facts, rules)
+
+    monkeypatch.setattr(checker, "_ground_holding", spy)
+    monkeypatch.setattr(checker, "_VERDICTS", checker.LRU(8))
+    yellow = "view(v({n},1,1)). sees(v({n},1,1),floor(yellow),front)."
+    blue = "view(v(3,1,2)). sees(v(3,1,2),floor(blue),front)."
+    pose = Pose((3, 5), 180)
+    assert views_holding(grid_map, pose, yellow.format(n=1)) == {ViewId(1, 1, 1)}
+    assert views_holding(grid_map, pose, yellow.format(n=2)) == {ViewId(2, 1, 1)}
+    assert len(grounded) == 1
+    # only the description not judged yet is grounded
+    assert views_holding(grid_map, pose, yellow.format(n=3) + blue) == {ViewId(3, 1, 1)}
+    assert grounded[-1] == (pose, 2)
+    # facing the other way down the same hall, nothing was judged
+    assert views_holding(grid_map, Pose((3, 5), 0), yellow.format(n=1)) == set()
+    assert len(grounded) == 3
+    # an edited views.lp is new rule content: judged again, by its own rules
+    for name in ("defined", "shapes"):
+        (tmp_path / f"{name}.lp").write_text((ASP_DIR / f"{name}.lp").read_text())
+    views = (ASP_DIR / "views.lp").read_text()
+    (tmp_path / "views.lp").write_text(views + "\nholds(V,P,H) :- view(V), pose(P,H).\n")
+    files = [tmp_path / f"{name}.lp" for name in ("defined", "views", "shapes")]
+    assert views_holding(grid_map, Pose((3, 5), 0), yellow.format(n=1), files) == {ViewId(1, 1, 1)}
+    assert len(grounded) == 4
