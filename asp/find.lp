@@ -6,7 +6,10 @@ Models:  "Position 2 is where the yellow and grey floors intersect", "at the cha
          precondition describes is not straight ahead (infer_travel.lp covers that),
          search for it: walk hall by hall (each leg a turn onto an open path and a
          straight travel, up to three legs) to a place where it holds.  A search is
-         the costliest implicit action; among places found, the nearest wins.
+         the costliest implicit action.  Every pose where the precondition holds,
+         two or three legs away, is offered at one cost: the steps that follow
+         choose among them (and clingo among those that fit equally well); a
+         travel's goal searched for goes to the nearest (below).
          The executor walks the route (a shortest one) between the two poses.
          The same search serves a travel whose goal is not in sight where it
          starts ("go to the sofa" with no sofa down any hall from here): MARCO
