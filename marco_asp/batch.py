@@ -199,6 +199,17 @@ def _counted(cost: clingo.Symbol) -> bool:
     return all(a.type == clingo.SymbolType.Number for a in cost.arguments[1:3])
 
 
+def _solve_within(ctl: clingo.Control, deadline: float, **options):
+    """``ctl.solve(**options)`` until ``deadline``: its SolveResult, or None when the
+    deadline ended it first."""
+    with ctl.solve(async_=True, **options) as handle:
+        if not handle.wait(max(0.0, deadline - time.perf_counter())):
+            handle.cancel()
+            handle.get()
+            return None
+        return handle.get()
+
+
 class Batcher:
     """Plans batches of texts on one planner's map and modules."""
 
@@ -290,13 +301,8 @@ class Batcher:
         def on_model(model):
             best[:] = [model.symbols(shown=True)]
 
-        with ctl.solve(on_model=on_model, async_=True) as handle:
-            if not handle.wait(max(0.0, deadline - time.perf_counter())):
-                handle.cancel()
-                handle.get()
-                return None
-            result = handle.get()
-        if not best or not result.exhausted:
+        result = _solve_within(ctl, deadline, on_model=on_model)
+        if result is None or not best or not result.exhausted:
             return None  # a text with no plan makes the batch unsatisfiable
         return best[0]
 
@@ -340,12 +346,8 @@ class Batcher:
             def on_model(model):
                 found.extend(n for n in open_texts if model.contains(differs[n]))
 
-            with ctl.solve(on_model=on_model, assumptions=[some.literal], async_=True) as handle:
-                if not handle.wait(max(0.0, deadline - time.perf_counter())):
-                    handle.cancel()
-                    handle.get()
-                    return None
-                handle.get()
+            if _solve_within(ctl, deadline, on_model=on_model, assumptions=[some.literal]) is None:
+                return None
             if not found:
                 break
             tied.update(found)

@@ -164,11 +164,8 @@ class SolverProcess:
     def solve(self, facts, start, mode: str = "joint"):
         from .planner import Plan
 
-        if self.pid is None:
-            try:
-                self._start()
-            except OSError:  # no process to spare: solve here, without the bounds
-                return self.planner.solve(facts, start, mode)
+        if not self._running():  # no process to spare: solve here, without the bounds
+            return self.planner.solve(facts, start, mode)
         limit = self.planner.time_limit
         kind, value = self._ask(("solve", (facts, start, mode)))
         if kind == "plan":
@@ -193,11 +190,8 @@ class SolverProcess:
         alone, each with its own bounds."""
         from .batch import BatchResult
 
-        if self.pid is None:
-            try:
-                self._start()
-            except OSError:
-                return self.planner.solve_batch(jobs)
+        if not self._running():
+            return self.planner.solve_batch(jobs)
         kind, value = self._ask(("batch", jobs))
         if kind == "plan":
             return value
@@ -206,6 +200,16 @@ class SolverProcess:
         if kind == "crash":
             raise RuntimeError(value)
         return BatchResult.given_back(len(jobs))
+
+    def _running(self) -> bool:
+        """Whether the child runs, started now if need be: False when no process can be
+        spared (the caller then solves in this process, without the bounds)."""
+        if self.pid is None:
+            try:
+                self._start()
+            except OSError:
+                return False
+        return True
 
     def _ask(self, request) -> tuple:
         """Send ``request`` to the child and wait, within the time limit and its grace,

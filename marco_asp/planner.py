@@ -328,7 +328,7 @@ class Planner:
         the cached one has, else grounded and those solves repeated."""
         key = (fact_symbols, start.place)
         before = self._solved.get(key) or []
-        self._solved.put(key, before + [start.heading])
+        self.note_solved(fact_symbols, start)
         hit = self._grounded.get(key)
         if hit is not None and hit[2] == before:
             hit[2].append(start.heading)
