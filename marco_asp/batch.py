@@ -15,13 +15,12 @@ never meet; the weak constraints get ``N`` in their tuples, so the optimum of th
 is every text at its own optimum.  What a text's plan shows becomes
 ``batch_shown(N,Atom)``, and its cost elements ``batch_cost(N,Priority,Weight,Tuple)``.
 
-The same plans: when a text has several optimal plans, which one clingo returns depends
-on the ground program's numbering, and the batch numbers it differently.  So after the
-optimum, the batch asks clingo for another model in which some text's shown atoms
-differ while each text keeps its optimal cost; every text that can differ is *tied*
-and is given back (``None``) to be planned alone, as it always was -- together with
-the same text from the other headings at its place, because alone those share one
-grounding, and what it solved before settles the tie.  A text whose optimal plan is
+The same plans: when a text has several optimal plans, the planner alone takes the
+first in the canonical order (:mod:`marco_asp.canonical`), while the batch's optimum
+is whichever clingo meets first.  So after the optimum, the batch asks clingo for
+another model in which some text's shown atoms differ while each text keeps its
+optimal cost; every text that can differ is *tied* and is given back (``None``) to be
+planned alone, where all its optimal plans are enumerated.  A text whose optimal plan is
 unique gets that plan here, which is the plan it gets alone.  Anything unusual (a module with
 constructs the transform does not know, a text with no plan, a batch over its time)
 also gives the texts back: the batch is an optimisation, never a different answer.
@@ -276,21 +275,16 @@ class Batcher:
         if tied is None:
             return BatchResult.given_back(len(jobs), *shares())
         share_ground, share_solve = shares()
-        # alone, a text is grounded once for its place and solved from each start
-        # heading in turn, and a tie is settled by what that grounding solved before:
-        # so a tied text goes back with the other headings from its place, to be
-        # solved in the same order as ever
-        tied_families = {(symbols, start.place) for (symbols, start), n in ids.items() if n in tied}
         plans: list[Plan | None] = []
         for symbols, start in jobs:
             n = ids[(tuple(symbols), start)]
-            if (tuple(symbols), start.place) in tied_families:
+            if n in tied:  # alone, the planner takes the canonical one of its plans
                 plans.append(None)
                 continue
-            self.planner.note_solved(tuple(symbols), start)
             plan = _read_plan(per[n], start)
             plan.cost = [levels[n][p] for p in sorted(levels[n], reverse=True)]
             plan.ground_ms, plan.solve_ms = share_ground, share_solve
+            plan.optimal_plans = 1
             plans.append(plan)
         return BatchResult(plans, share_ground, share_solve)
 
@@ -301,6 +295,9 @@ class Batcher:
         def on_model(model):
             best[:] = [model.symbols(shown=True)]
 
+        # the optimum only: enumerating the batch's optimal models would multiply the
+        # texts' ties (the tie check below finds them text by text)
+        ctl.configuration.solve.opt_mode = "opt"
         result = _solve_within(ctl, deadline, on_model=on_model)
         if result is None or not best or not result.exhausted:
             return None  # a text with no plan makes the batch unsatisfiable

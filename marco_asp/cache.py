@@ -47,7 +47,9 @@ CACHE_NAME = "marco-asp"
 FRONT_END_GLOBS = ("marco_asp/language/**/*.py",)
 LEXICON_GLOBS = ("**/*.yaml",)
 #: the Python side of a run after the facts: map facts, solving, executing, scoring
-ENGINE_GLOBS = ("marco_asp/facts.py", "marco_asp/planner.py", "marco_asp/executor.py",
+ENGINE_GLOBS = ("marco_asp/facts.py", "marco_asp/planner.py", "marco_asp/canonical.py",
+                "marco_asp/windows.py", "marco_asp/batch.py", "marco_asp/bounded.py",
+                "marco_asp/executor.py",
                 "marco_asp/checker.py", "marco_asp/simulator.py", "marco_asp/maps.py",
                 "marco_asp/rules.py", "marco_asp/followers/**/*.py")
 

@@ -31,6 +31,7 @@ import clingo
 from clingo import ast
 
 from . import facts as F
+from .canonical import plan_key
 from .bounded import interruptible
 from .errors import MarcoError
 from .lru import LRU
@@ -46,8 +47,17 @@ from .windows import (MEMO_SIZE as WINDOW_MEMO_SIZE, fits_jointly, long_text_win
 # shows each once), except "operation undefined": cas_travel.lp's best_stop takes the
 # #min of a set the grounder cannot yet know to be non-empty, so a ground instance with
 # #sup exists that no model can make true, and clingo says so for every travel.
-CLINGO_ARGS = ["--opt-mode=opt", "--opt-strategy=usc,oll", "-Wno-operation-undefined",
-               "--models=0"]
+#
+# ``optN`` with ``--project=show``: after the optimum is proven, clingo enumerates every
+# optimal model projected on the shown atoms (the plans), so that the planner can take
+# the canonical one (:mod:`marco_asp.canonical`); on the development corpus this costs
+# nothing measurable (one paragraph run in nine has more than one optimal plan).
+CLINGO_ARGS = ["--opt-mode=optN", "--project=show", "--opt-strategy=usc,oll",
+               "-Wno-operation-undefined", "--models=0"]
+#: optimal plans enumerated at most per solve: beyond this many equally good plans the
+#: first in canonical order among those found is taken, and the plan says so
+#: (``Plan.ties_complete``).  The development corpus has at most a few dozen.
+MAX_TIED = 1000
 
 
 @dataclass
@@ -99,6 +109,13 @@ class Plan:
     stopped: bool = False
     #: the time limit cut the search (no plan in time, or the best plan found in time)
     timed_out: bool = False
+    #: how many optimal plans the solve found (the plan is the first of them in the
+    #: canonical order, marco_asp.canonical); for a chain of windows or sentences, the
+    #: product over its parts; 0 when no plan was proven optimal
+    optimal_plans: int = 0
+    #: every optimal plan was enumerated (False: the time limit or MAX_TIED came first,
+    #: and the plan is the first among those found)
+    ties_complete: bool = True
 
     @property
     def ok(self) -> bool:
@@ -303,46 +320,28 @@ class Planner:
         self.map_digest = map_digest(map_symbols)
         self._static = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name,
                                     self.clingo_args)
-        #: recent groundings: (instruction symbols, start place) -> (Control, ground ms,
-        #: the start headings solved on it, in order)
-        self._grounded: LRU[tuple, tuple[clingo.Control, float, list]] = LRU(ground_cache)
-        #: what those groundings would have solved had every text been planned alone:
-        #: a batch (marco_asp.batch) plans some texts without them, and a tie is settled
-        #: by what a grounding solved before, so a grounding used for a text alone must
-        #: have solved the same headings first (see _control)
-        self._solved: LRU[tuple, list] = LRU(ground_cache)
+        #: recent groundings: (instruction symbols, start place) -> Control.  One
+        #: grounding serves the four start headings (the start is an external); which
+        #: headings it solved before does not matter: the plan is the canonical one
+        self._grounded: LRU[tuple, clingo.Control] = LRU(ground_cache)
         #: optimal plans of long texts' windows (windows.solve_window)
         self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
         self._batcher = None
 
     # -- grounding ---------------------------------------------------------------
-    def note_solved(self, fact_symbols: tuple, start: Pose) -> None:
-        """Count a solve of ``fact_symbols`` from ``start`` made elsewhere (in a batch)
-        as if this planner had made it alone."""
+    def _control(self, fact_symbols: tuple, start: Pose) -> tuple[clingo.Control, float]:
+        """A grounding of the text at ``start``'s place (reused from an earlier start
+        heading), and the ms its grounding took now (0 when reused)."""
         key = (fact_symbols, start.place)
-        self._solved.put(key, (self._solved.get(key) or []) + [start.heading])
-
-    def _control(self, fact_symbols: tuple, start: Pose, deadline: float) -> tuple[clingo.Control, float]:
-        """A grounding of the text at ``start``'s place that has solved exactly the
-        headings a text-by-text planner's would have, in the same order; reused when
-        the cached one has, else grounded and those solves repeated."""
-        key = (fact_symbols, start.place)
-        before = self._solved.get(key) or []
-        self.note_solved(fact_symbols, start)
         hit = self._grounded.get(key)
-        if hit is not None and hit[2] == before:
-            hit[2].append(start.heading)
-            return hit[0], 0.0
+        if hit is not None:
+            return hit, 0.0
         t0 = time.perf_counter()
         p = F.Place.of(start.place)
         ctl = ground_program([self._static, Facts(fact_symbols)], self.dynamic_rules,
                              [F.Start(p, h).symbol() for h in HEADINGS], self.clingo_args)
-        for heading in before:  # what it would have solved: only to settle ties the same way
-            self._assign_start(ctl, Pose(start.place, heading))
-            self._search(ctl, Pose(start.place, heading), deadline, 0.0)
-        ms = (time.perf_counter() - t0) * 1000
-        self._grounded.put(key, (ctl, ms, before + [start.heading]))
-        return ctl, ms
+        self._grounded.put(key, ctl)
+        return ctl, (time.perf_counter() - t0) * 1000
 
     @staticmethod
     def _assign_start(ctl: clingo.Control, start: Pose) -> None:
@@ -402,16 +401,24 @@ class Planner:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
         if deadline is None:
             deadline = time.perf_counter() + self.time_limit
-        ctl, ground_ms = self._control(tuple(F.symbols(facts)), start, deadline)
+        ctl, ground_ms = self._control(tuple(F.symbols(facts)), start)
         self._assign_start(ctl, start)
         return self._search(ctl, start, deadline, ground_ms)
 
     def _search(self, ctl: clingo.Control, start: Pose, deadline: float, ground_ms: float) -> Plan:
-        """Solve a grounded program within what is left of ``deadline``."""
-        best: list = []
+        """Solve a grounded program within what is left of ``deadline``: the first of its
+        optimal plans in the canonical order (:mod:`marco_asp.canonical`), or the best
+        plan found in time."""
+        last: list = []
+        optimal: dict[frozenset, tuple[list[int], list]] = {}
 
         def on_model(model: clingo.Model):
-            best[:] = [list(model.cost), model.symbols(shown=True)]
+            symbols = model.symbols(shown=True)
+            last[:] = [list(model.cost), symbols]
+            if model.optimality_proven:
+                optimal.setdefault(frozenset(symbols), (list(model.cost), symbols))
+                return len(optimal) < MAX_TIED   # False stops the enumeration
+            return True
 
         t0 = time.perf_counter()
         with ctl.solve(on_model=on_model, async_=True) as handle:
@@ -421,16 +428,34 @@ class Planner:
                 handle.cancel()
             result = handle.get()
         solve_ms = (time.perf_counter() - t0) * 1000
-        if not best:
+        if not last:
             reason = ("the instruction cannot be carried out from this pose with these rules"
                       if result.unsatisfiable else f"no plan found within {self.time_limit:g} s")
             return Plan(status="no plan", reason=reason, final=start, timed_out=not finished,
                         ground_ms=ground_ms, solve_ms=solve_ms)
-        status = "optimal" if finished and result.exhausted else "best found in time"
-        plan = _read_plan(best[1], start)
-        plan.status, plan.cost, plan.timed_out = status, best[0], not finished
+        exhausted = finished and result.exhausted
+        if not optimal and exhausted:
+            # an optimisation mode that does not enumerate (a --clingo-arg): the last
+            # model of an exhausted search is optimal
+            optimal[frozenset(last[1])] = (last[0], last[1])
+        if optimal:
+            plans = [(cost, _read_plan(symbols, start), symbols) for cost, symbols in optimal.values()]
+            cost, plan, _ = min(plans, key=lambda c: plan_key(start, _walk(c[1]), c[2]))
+            plan.status = "optimal"
+            plan.optimal_plans = len(plans)
+            plan.ties_complete = exhausted
+        else:
+            plan = _read_plan(last[1], start)
+            cost, plan.status, plan.ties_complete = last[0], "best found in time", False
+        plan.cost, plan.timed_out = cost, not finished
         plan.ground_ms, plan.solve_ms = ground_ms, solve_ms
         return plan
+
+
+def _walk(plan: Plan) -> list[Pose]:
+    """The poses a plan passes through: each step's after its implicit phase, then after
+    the step itself, in step order."""
+    return [pose for st in plan.steps for pose in (st.mid, st.end)]
 
 
 def _read_plan(symbols, start: Pose) -> Plan:

@@ -136,7 +136,7 @@ def solve_window(planner, first: int, part: list[F.Term], start, deadline: float
     from .planner import Plan
 
     if not any(isinstance(fact, F.Step) for fact in part):
-        return Plan(status="optimal", final=start)  # nothing to do: nothing to solve
+        return Plan(status="optimal", final=start, optimal_plans=1)  # nothing to solve
     by = 1 - first
     local = [shift(fact, by) for fact in part]
     memo = planner.window_memo
@@ -159,7 +159,7 @@ def solve_chain(parts, start, deadline: float, time_limit: float, solve_part):
     ``solve_part(first, facts, pose, deadline)`` solves one part."""
     from .planner import Plan
 
-    plan = Plan(status="optimal", final=start)
+    plan = Plan(status="optimal", final=start, optimal_plans=1)
     pose = start
     for s, part in parts:
         if time.perf_counter() >= deadline:
@@ -175,6 +175,9 @@ def solve_chain(parts, start, deadline: float, time_limit: float, solve_part):
             break
         if sub.status != "optimal":
             plan.status = sub.status
+        # each part chose the canonical one of its optimal plans
+        plan.optimal_plans *= sub.optimal_plans
+        plan.ties_complete = plan.ties_complete and sub.ties_complete
         plan.steps += sub.steps
         plan.chosen.update(sub.chosen)
         plan.declared = plan.declared or sub.declared

@@ -64,7 +64,6 @@ def main() -> int:
     for k in list(range(args.step, min(args.max_sentences, len(sentences)) + 1, args.step)):
         part = [f for s in sentences[:k] for f in facts[s]]
         planner._grounded.clear()
-        planner._solved.clear()
         planner.window_memo.clear()
         window_rules.clear()
         plan = planner.solve(part, start)
@@ -73,7 +72,7 @@ def main() -> int:
         # rules of the largest window's ground program (windows.solve_window: grounded
         # once each, not kept) or of the whole text's (kept in the ground cache)
         rules = max([int(ctl.statistics["problem"]["lp"]["rules"])
-                     for ctl, _ms, _solved in planner._grounded.values()] + window_rules)
+                     for ctl in planner._grounded.values()] + window_rules)
         steps = sum(1 for f in part if isinstance(f, Step))
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         total = plan.ground_ms + plan.solve_ms

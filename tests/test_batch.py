@@ -28,6 +28,7 @@ from marco_asp.followers.asp import AspFollower
 from marco_asp.language import parse_text
 from marco_asp.planner import Facts, Planner, RuleFile
 from marco_asp.simulator import Pose
+from run_items import tied_runs
 
 #: invented sentences, from several poses: turns, travels, goals, a verify, nonsense
 SENTENCES = ["turn left", "turn around", "go forward one segment", "walk to the lamp",
@@ -160,9 +161,10 @@ def test_follow_many_gives_the_outcomes_of_follow():
         assert (a.final, a.actions, a.error) == (b.final, b.actions, b.error)
 
 
-def test_a_tied_text_goes_back_with_its_other_headings_from_the_same_place(on_hook):
-    # alone, the four headings from one place share a grounding, and what it solved
-    # before settles a tie: so they go back together, to be solved in the same order
+def test_a_tied_text_goes_back_alone_and_its_untied_headings_stay_in_the_batch(on_hook):
+    # alone, the planner takes the canonical one of a text's optimal plans, whatever its
+    # grounding solved before: so only the tied runs go back, and each untied heading
+    # from the same place keeps the batch's plan, which is its plan alone
     batcher = Batcher(on_hook)
     batcher.warned = True
     checked = 0
@@ -172,7 +174,13 @@ def test_a_tied_text_goes_back_with_its_other_headings_from_the_same_place(on_ho
         counts = [_optimal_plans(on_hook, s, p) for s, p in family]
         if max(counts) > 1 and min(counts) == 1:
             plans = batcher.solve(family + [(symbols, Pose(A, 90))], time.perf_counter() + 60).plans
-            assert plans[:4] == [None] * 4
+            for (_s, pose), n, plan in zip(family, counts, plans):
+                if n > 1:
+                    assert plan is None
+                else:
+                    assert plan is not None and plan.optimal_plans == 1
+                    alone = Planner(hook(), without=STRICT).solve(parse_text(sentence), pose)
+                    assert _key(plan) == _key(alone)
             checked += 1
     assert checked, "no sentence here has a tied and an untied heading at C"
 
@@ -191,20 +199,5 @@ def test_an_evaluation_gives_the_same_items_batched_and_alone(corpus_dir, maps_d
                           for it in report["items"] for r in it["runs"]]
         batched = sum("batch" in r["details"] for it in report["items"] for r in it["runs"])
         assert (batched > 0) == batch
+        assert tied_runs(report["items"]) > 0, "the sample must have ties to test anything"
     assert reports[True] == reports[False]
-
-
-def test_a_text_planned_alone_after_a_batch_sees_the_grounding_history_it_always_had():
-    # alone, headings 0 then 90 from C are solved on one grounding; when a batch planned
-    # heading 0, the planner that plans heading 90 alone grounds afresh and solves
-    # heading 0 first, so that a tie at 90 is settled as before
-    for sentence in SENTENCES:
-        by_history, after_batch = (Planner(hook(), without=STRICT) for _ in range(2))
-        facts = list(F_.as_facts(parse_text(sentence)))
-        symbols = tuple(F_.symbols(facts))
-        by_history._solve_one(facts, Pose(C, 0))
-        expected = by_history._solve_one(facts, Pose(C, 90))
-        after_batch.note_solved(symbols, Pose(C, 0))
-        got = after_batch._solve_one(facts, Pose(C, 90))
-        assert _key(got) == _key(expected), sentence
-        assert after_batch._grounded.get((symbols, C))[2] == [0, 90]

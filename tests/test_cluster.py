@@ -14,23 +14,11 @@ import distributed  # the test extra installs it (as the [cluster] extra does)
 import pytest
 
 from marco_asp.cli import main
+from run_items import comparable as _comparable
 from marco_asp.evaluation import evaluate_files
 
 #: single sentences with unknown start heading run four times each: enough batches
 LIMIT = 3
-
-
-def _comparable(items):
-    """Items without the timings (ms per run, the planner's *_ms), which differ between
-    any two runs, and the size of the batch a plan came from (local groups and cluster
-    batches differ); everything else must be identical."""
-    out = []
-    for it in items:
-        runs = [{k: ({dk: dv for dk, dv in v.items() if not dk.endswith("_ms") and dk != "batch"}
-                     if k == "details" else v) for k, v in r.items() if k != "ms"}
-                for r in it["runs"]]
-        out.append({**it, "runs": runs})
-    return json.loads(json.dumps(out))
 
 
 @pytest.fixture(scope="module")

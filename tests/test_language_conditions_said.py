@@ -177,13 +177,16 @@ def test_away_from_an_object_leaves_it_behind(on_comb):
 
 
 def test_to_the_longer_end_of_the_hall_starts_facing_that_way():
-    from asp_maps import BM, BW, BZ, branch
+    from asp_maps import BM, BW, BX, BZ, branch
     planner = Planner(branch(), without=STRICT)
     steps = steps_of("go to the longer end of the hallway")[0]
     assert steps == [("travel", {"toward": (("sees", "long", "front"),), "until": (("sees", "end", "here"),)})]
-    # at M the hall runs 3 segments east and 1 west
+    # at M the hall runs 3 segments east and 1 west; at X 3 west and 1 east.  (At M the
+    # one-segment branch south is as short as the way west: "the shorter end" has two
+    # equally good plans there, so it is asked at X, where the hall has no branch.)
     assert follow(planner, "go to the longer end of the hallway", Pose(BM, 270)).final == Pose(BZ, 90)
-    assert follow(planner, "go to the shorter end of the hallway", Pose(BM, 90)).final == Pose(BW, 270)
+    assert follow(planner, "go to the shorter end of the hallway", Pose(BX, 270)).final == Pose(BZ, 90)
+    assert follow(planner, "go to the longer end of the hallway", Pose(BX, 90)).final == Pose(BW, 270)
     # "the end of the hall" with no length said has no way of its own
     assert "toward" not in steps_of("go to the end of the hallway")[0][0][1]
 

@@ -167,6 +167,7 @@ def run(args) -> int:
         return finish(1, plan={"status": plan.status, "reason": plan.reason}, outcome=None)
     plan_record = {"status": plan.status, "cost": plan.cost,
                    "cost_by_level": dict(named_cost(plan.cost, planner.files)),
+                   "optimal_plans": plan.optimal_plans, "ties_complete": plan.ties_complete,
                    "steps": [_step_record(st) for st in plan.steps]}
     if not plan.steps:
         note("marco-asp: nothing to follow: the plan has no steps (is steps.lp left out?)")

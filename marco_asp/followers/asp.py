@@ -253,6 +253,11 @@ class AspFollower(Follower):
             "solve_ms": round(plan.solve_ms, 2),
             # a bound ended it: the time limit (grounding or search) or the ground-size guard
             "stopped": plan.stopped or plan.timed_out,
+            # how many equally good plans there were; this one is the first of them in
+            # the canonical order (marco_asp.canonical); "ties_complete" false: the
+            # enumeration of the ties was cut short (time limit, or MAX_TIED of them)
+            "optimal_plans": plan.optimal_plans,
+            "ties_complete": plan.ties_complete,
         }
         if not plan.ok:
             return Outcome(final=start, error=f"no plan: {plan.reason}", details=details,
