@@ -12,32 +12,32 @@ Models:  the soft conditions of a step, each a cost when the plan does not meet 
          post   holds when the step ends (purpose clauses: "so that you face ...");
          until  (turns with a direction) holds when the turn ends.
 Reads:   pre/2, path/2, past/2, toward/2, away/2, post/2, until/2, step/2, direction/2;
-         mid/3, done/3, fin/6, theading/3, ahead/4, rotate/3, holds/3.
+         main_begin/3, step_end/3, main_move/6, travel_heading/3, ahead/4, rotate/3, holds/3.
 Defines: unmet(K,C) (a condition kind C of step K is not met), penalty(K,C,W).
 *%
 
 weight(pre,4). weight(path,3). weight(while,1). weight(past,3).
 weight(toward,3). weight(away,3). weight(post,3). weight(until,3).
 
-unmet(K,pre) :- pre(K,V), active(K), mid(K,P,H), not holds(V,P,H).
-unmet(K,post) :- post(K,V), active(K), done(K,P,H), not holds(V,P,H).
+unmet(K,pre) :- pre(K,V), active(K), main_begin(K,P,H), not holds(V,P,H).
+unmet(K,post) :- post(K,V), active(K), step_end(K,P,H), not holds(V,P,H).
 unmet(K,until) :- step(K,turn), direction(K,_), until(K,V), active(K),
-                  done(K,P,H), not holds(V,P,H).
+                  step_end(K,P,H), not holds(V,P,H).
 
 % a travel starts facing its path and every segment travelled is on it
-unmet(K,path) :- step(K,travel), path(K,V), fin(K,P,H,_,_,explicit),
-                 theading(K,H,T), not holds(V,P,T).
-unmet(K,while) :- step(K,travel), path(K,V), fin(K,P,H,Q1,T,explicit), theading(K,H,T),
+unmet(K,path) :- step(K,travel), path(K,V), main_move(K,P,H,_,_,explicit),
+                 travel_heading(K,H,T), not holds(V,P,T).
+unmet(K,while) :- step(K,travel), path(K,V), main_move(K,P,H,Q1,T,explicit), travel_heading(K,H,T),
                   ahead(P,T,D,Q1), ahead(P,T,D2,Q), D2 < D, D2 >= 1, not holds(V,Q,T).
 
 % the landmark of "past" lies strictly before the stop (with "past" alone, the
 % stop is chosen just after it by cas_travel.lp)
-passed(K) :- step(K,travel), past(K,V), fin(K,P,H,Q1,T,explicit),
-             theading(K,H,T), ahead(P,T,D,Q1), ahead(P,T,D2,Q), D2 < D, holds(V,Q,T).
-unmet(K,past) :- step(K,travel), past(K,_), fin(K,_,_,_,_,explicit), not passed(K).
+passed(K) :- step(K,travel), past(K,V), main_move(K,P,H,Q1,T,explicit),
+             travel_heading(K,H,T), ahead(P,T,D,Q1), ahead(P,T,D2,Q), D2 < D, holds(V,Q,T).
+unmet(K,past) :- step(K,travel), past(K,_), main_move(K,_,_,_,_,explicit), not passed(K).
 
-unmet(K,toward) :- step(K,travel), toward(K,V), fin(K,P,H,_,_,explicit),
-                   theading(K,H,T), not holds(V,P,T).
-unmet(K,away) :- away(K,V), active(K), done(K,P,H), rotate(H,around,Hb), not holds(V,P,Hb).
+unmet(K,toward) :- step(K,travel), toward(K,V), main_move(K,P,H,_,_,explicit),
+                   travel_heading(K,H,T), not holds(V,P,T).
+unmet(K,away) :- away(K,V), active(K), step_end(K,P,H), rotate(H,around,Hb), not holds(V,P,Hb).
 
 penalty(K,C,W) :- unmet(K,C), weight(C,W).

@@ -10,19 +10,20 @@ Models:  travel forward (or back: turn around first) and stop where the
          the hall ends), one segment, or the end of the hall.  Travel
          never leaves the corridor the follower sees (ahead/4).
 Reads:   step/2, direction/2, count/2, until/2, path/2, past/2, pre/2 (instruction
-         facts); pose/2, rotate/3, ahead/4, pk/3, holds/3; cnt/2, follows/2, active/1,
-         mid/3, fin/6 (steps.lp).
-Defines: theading(K,H,T)  travel heading T from heading H; tstart(K,P,T);
+         facts); pose/2, rotate/3, ahead/4, pk/3, holds/3; step_count/2, follows/2, active/1,
+         main_begin/3, main_move/6 (steps.lp).
+Defines: travel_heading(K,H,T)  travel heading T from heading H; travel_start(K,P,T);
          stop(K,P,T,D,C)  stopping D segments ahead of P along T costs C;
-         main(K,P,H,Q,T,explicit) for travel steps; travel_dist(K,D);
+         offer_main(K,P,H,Q,T,explicit) for travel steps; travel_dist(K,D);
          penalty(K,stop,C).
 *%
 
-theading(K,H,H)  :- step(K,travel), heading(H), not direction(K,back).
-theading(K,H,H2) :- step(K,travel), direction(K,back), rotate(H,around,H2).
+travel_heading(K,H,H)  :- step(K,travel), heading(H), not direction(K,back).
+travel_heading(K,H,H2) :- step(K,travel), direction(K,back), rotate(H,around,H2).
 
-% where travel K may start: (P,T) = its mid place and travel heading (grounding guard)
-tstart(K,P,T) :- mid(K,P,H), theading(K,H,T).
+% where travel K may start: (P,T) = where its main phase begins, along its travel heading
+% (a grounding guard)
+travel_start(K,P,T) :- main_begin(K,P,H), travel_heading(K,H,T).
 
 has_until(K) :- step(K,travel), until(K,_).
 has_count(K) :- step(K,travel), count(K,_).
@@ -30,22 +31,24 @@ has_past(K)  :- step(K,travel), past(K,_).
 
 % -- until a view: the N-th match, counted from the next place -------------------
 until_fails(K,Q,T) :- step(K,travel), until(K,V), pose(Q,T), not holds(V,Q,T).
-umatch(K,P,T,D) :- tstart(K,P,T), has_until(K), ahead(P,T,D,Q), D >= 1, not until_fails(K,Q,T).
-urank(K,P,T,D,N) :- umatch(K,P,T,D), N = #count { D2 : umatch(K,P,T,D2), D2 <= D }.
-stop(K,P,T,D,0) :- urank(K,P,T,D,N), cnt(K,N).
+until_match(K,P,T,D) :- travel_start(K,P,T), has_until(K), ahead(P,T,D,Q), D >= 1,
+                        not until_fails(K,Q,T).
+until_rank(K,P,T,D,N) :- until_match(K,P,T,D), N = #count { D2 : until_match(K,P,T,D2), D2 <= D }.
+stop(K,P,T,D,0) :- until_rank(K,P,T,D,N), step_count(K,N).
 % ... or counting the place where the follower stands as the first
-stop(K,P,T,D,1) :- tstart(K,P,T), has_until(K), cnt(K,N), N > 1, not until_fails(K,P,T),
-                   urank(K,P,T,D,N-1).
+stop(K,P,T,D,1) :- travel_start(K,P,T), has_until(K), step_count(K,N), N > 1,
+                   not until_fails(K,P,T), until_rank(K,P,T,D,N-1).
 
 % ... and with a landmark to pass ("past the lamp to the intersection"): the N-th
 % match after the first place where the landmark is seen
-amatch(K,P,T,D) :- umatch(K,P,T,D), has_past(K), first_past(K,P,T,D0), D > D0.
-arank(K,P,T,D,N) :- amatch(K,P,T,D), N = #count { D2 : amatch(K,P,T,D2), D2 <= D }.
-stop(K,P,T,D,0) :- arank(K,P,T,D,N), cnt(K,N).
+until_match_past(K,P,T,D) :- until_match(K,P,T,D), has_past(K), first_past(K,P,T,D0), D > D0.
+until_rank_past(K,P,T,D,N) :- until_match_past(K,P,T,D),
+                              N = #count { D2 : until_match_past(K,P,T,D2), D2 <= D }.
+stop(K,P,T,D,0) :- until_rank_past(K,P,T,D,N), step_count(K,N).
 
 % -- a counted distance in segments ----------------------------------------------
 stop(K,P,T,N,0) :- has_count(K), not has_until(K), count(K,N),
-                   ahead(P,T,N,_), tstart(K,P,T).
+                   ahead(P,T,N,_), travel_start(K,P,T).
 % ... or counted from a landmark to pass ("one block past the lamp": the lamp, then
 % one block more), the other reading of a count with "past"
 stop(K,P,T,D0+N,1) :- has_count(K), has_past(K), not has_until(K), count(K,N),
@@ -53,9 +56,9 @@ stop(K,P,T,D0+N,1) :- has_count(K), has_past(K), not has_until(K), count(K,N),
 
 % -- past a landmark: stop at the next place after it (further on costs more) ----
 past_fails(K,Q,T) :- step(K,travel), past(K,V), pose(Q,T), not holds(V,Q,T).
-pmatch(K,P,T,D) :- tstart(K,P,T), has_past(K), ahead(P,T,D,Q), not past_fails(K,Q,T).
-first_past(K,P,T,D) :- pmatch(K,P,T,D), not pmatch_before(K,P,T,D).
-pmatch_before(K,P,T,D) :- pmatch(K,P,T,D), pmatch(K,P,T,D2), D2 < D.
+past_match(K,P,T,D) :- travel_start(K,P,T), has_past(K), ahead(P,T,D,Q), not past_fails(K,Q,T).
+first_past(K,P,T,D) :- past_match(K,P,T,D), not past_match_before(K,P,T,D).
+past_match_before(K,P,T,D) :- past_match(K,P,T,D), past_match(K,P,T,D2), D2 < D.
 stop(K,P,T,D+1,0) :- has_past(K), not has_until(K), not has_count(K), first_past(K,P,T,D),
                      ahead(P,T,D+1,_).
 stop(K,P,T,D,2)   :- has_past(K), not has_until(K), not has_count(K), first_past(K,P,T,D0),
@@ -63,7 +66,8 @@ stop(K,P,T,D,2)   :- has_past(K), not has_until(K), not has_count(K), first_past
 
 % -- no termination: the end of the described path, one segment, or the hall's end
 open_ended(K) :- step(K,travel), not has_until(K), not has_count(K), not has_past(K).
-path_breaks(K,P,T,D) :- tstart(K,P,T), open_ended(K), path(K,V), ahead(P,T,D,Q), not holds(V,Q,T).
+path_breaks(K,P,T,D) :- travel_start(K,P,T), open_ended(K), path(K,V), ahead(P,T,D,Q),
+                        not holds(V,Q,T).
 run_end(K,P,T,D) :- path_breaks(K,P,T,D), D >= 1,
                     not path_breaks_before(K,P,T,D).
 path_breaks_before(K,P,T,D) :- path_breaks(K,P,T,D), path_breaks(K,P,T,D2), D2 < D, D2 >= 1.
@@ -76,13 +80,13 @@ next_cond(K,K2,V) :- open_ended(K), follows(K,K2), pre(K2,V).
 next_cond(K,K2,V) :- open_ended(K), follows(K,K2), step(K2,verify), expect(K2,V).
 has_next_cond(K,K2) :- next_cond(K,K2,_).
 next_pre_fails(K,K2,Q,T) :- next_cond(K,K2,V), pose(Q,T), not holds(V,Q,T).
-next_pre_at(K,P,T,D) :- tstart(K,P,T), has_next_cond(K,K2), active(K2),
+next_pre_at(K,P,T,D) :- travel_start(K,P,T), has_next_cond(K,K2), active(K2),
                         ahead(P,T,D,Q), D >= 1, not next_pre_fails(K,K2,Q,T).
 stop(K,P,T,D,0) :- next_pre_at(K,P,T,D), not next_pre_before(K,P,T,D).
 next_pre_before(K,P,T,D) :- next_pre_at(K,P,T,D), next_pre_at(K,P,T,D2), D2 < D.
-stop(K,P,T,D,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,Q), D >= 1, pk(Q,T,end).
-stop(K,P,T,1,1) :- tstart(K,P,T), open_ended(K), ahead(P,T,1,_).
-stop(K,P,T,D,2) :- tstart(K,P,T), open_ended(K), ahead(P,T,D,_), D >= 1.
+stop(K,P,T,D,1) :- travel_start(K,P,T), open_ended(K), ahead(P,T,D,Q), D >= 1, pk(Q,T,end).
+stop(K,P,T,1,1) :- travel_start(K,P,T), open_ended(K), ahead(P,T,1,_).
+stop(K,P,T,D,2) :- travel_start(K,P,T), open_ended(K), ahead(P,T,D,_), D >= 1.
 
 % an open travel that names only its path, followed by another move, may just
 % orient onto the path: the step that follows says how far ("take the blue path.
@@ -91,14 +95,14 @@ names_path(K) :- path(K,_).
 names_path(K) :- toward(K,_).
 followed_by_move(K) :- open_ended(K), names_path(K), follows(K,K2), active(K2), step(K2,travel).
 followed_by_move(K) :- open_ended(K), names_path(K), follows(K,K2), active(K2), step(K2,turn).
-stop(K,P,T,0,0) :- tstart(K,P,T), followed_by_move(K).
+stop(K,P,T,0,0) :- travel_start(K,P,T), followed_by_move(K).
 
 best_stop(K,P,T,D,C) :- stop(K,P,T,D,_), C = #min { C2 : stop(K,P,T,D,C2) }.
 
-main(K,P,H,Q,T,explicit) :- step(K,travel), mid(K,P,H), theading(K,H,T),
-                            best_stop(K,P,T,D,_), ahead(P,T,D,Q).
+offer_main(K,P,H,Q,T,explicit) :- step(K,travel), main_begin(K,P,H), travel_heading(K,H,T),
+                                  best_stop(K,P,T,D,_), ahead(P,T,D,Q).
 
-travel_dist(K,D) :- step(K,travel), fin(K,P,H,Q,T,explicit), theading(K,H,T),
+travel_dist(K,D) :- step(K,travel), main_move(K,P,H,Q,T,explicit), travel_heading(K,H,T),
                     ahead(P,T,D,Q).
-penalty(K,stop,C) :- step(K,travel), fin(K,P,H,Q,T,explicit), theading(K,H,T),
+penalty(K,stop,C) :- step(K,travel), main_move(K,P,H,Q,T,explicit), travel_heading(K,H,T),
                      ahead(P,T,D,Q), best_stop(K,P,T,D,C), C > 0.

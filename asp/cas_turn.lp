@@ -9,8 +9,8 @@ Models:  "turn left/right/around" rotates by the direction; "face the blue hall"
          longer stretch.  A turn that ends facing a wall when no view asked for
          one costs a little (people rarely mean it).
 Reads:   step/2, direction/2, until/2, toward/2, away/2, sees/3 (instruction facts);
-         pose/2, rotate/3, dirsee/4, ahead/4; holds/3 (views.lp); mid/3, fin/6.
-Defines: main(K,P,H,P,H2,explicit) for turn steps; turn_face_fails(K,P,H);
+         pose/2, rotate/3, dirsee/4, ahead/4; holds/3 (views.lp); main_begin/3, main_move/6.
+Defines: offer_main(K,P,H,P,H2,explicit) for turn steps; turn_face_fails(K,P,H);
          run_length(K,P,H,F,N) (N segments of floor F ahead); penalty(K,facing_wall,2),
          penalty(K,shorter_stretch,1).
 *%
@@ -26,21 +26,21 @@ has_face(K) :- back_view(K,_).
 turn_face_fails(K,P,H) :- face_view(K,V), pose(P,H), not holds(V,P,H).
 turn_face_fails(K,P,H) :- back_view(K,V), rotate(H,around,Hb), pose(P,H), not holds(V,P,Hb).
 
-main(K,P,H,P,H2,explicit) :- step(K,turn), direction(K,D), mid(K,P,H), rotate(H,D,H2).
-main(K,P,H,P,H2,explicit) :- step(K,turn), not has_dir(K), has_face(K),
-                             mid(K,P,H), heading(H2), not turn_face_fails(K,P,H2).
-main(K,P,H,P,H2,explicit) :- step(K,turn), not has_dir(K), not has_face(K),
-                             mid(K,P,H), heading(H2), H2 != H.
+offer_main(K,P,H,P,H2,explicit) :- step(K,turn), direction(K,D), main_begin(K,P,H), rotate(H,D,H2).
+offer_main(K,P,H,P,H2,explicit) :- step(K,turn), not has_dir(K), has_face(K),
+                                   main_begin(K,P,H), heading(H2), not turn_face_fails(K,P,H2).
+offer_main(K,P,H,P,H2,explicit) :- step(K,turn), not has_dir(K), not has_face(K),
+                                   main_begin(K,P,H), heading(H2), H2 != H.
 
 penalty(K,facing_wall,2) :- step(K,turn), not has_view_goal(K),
-                            fin(K,_,_,P,H,explicit), dirsee(P,H,front,wall).
+                            main_move(K,_,_,P,H,explicit), dirsee(P,H,front,wall).
 
 % "face the (long) red hallway" where the red floor runs both ways: the hall meant is
 % its longer stretch
 face_floor(K,F) :- face_view(K,V), sees(V,floor(F),front).
-frun(K,P,H,F,1) :- face_floor(K,F), mid(K,P,_), heading(H), dirsee(P,H,front,floor(F)).
-frun(K,P,H,F,D+1) :- frun(K,P,H,F,D), ahead(P,H,D,Q), dirsee(Q,H,front,floor(F)).
-run_length(K,P,H,F,N) :- frun(K,P,H,F,_), N = #max { D : frun(K,P,H,F,D) }.
+floor_run(K,P,H,F,1) :- face_floor(K,F), main_begin(K,P,_), heading(H), dirsee(P,H,front,floor(F)).
+floor_run(K,P,H,F,D+1) :- floor_run(K,P,H,F,D), ahead(P,H,D,Q), dirsee(Q,H,front,floor(F)).
+run_length(K,P,H,F,N) :- floor_run(K,P,H,F,_), N = #max { D : floor_run(K,P,H,F,D) }.
 longest_run(K,P,F,N) :- run_length(K,P,_,F,_), N = #max { L : run_length(K,P,_,F,L) }.
-penalty(K,shorter_stretch,1) :- step(K,turn), fin(K,P,_,P,H,explicit), run_length(K,P,H,F,L),
+penalty(K,shorter_stretch,1) :- step(K,turn), main_move(K,P,_,P,H,explicit), run_length(K,P,H,F,L),
                                 longest_run(K,P,F,M), L < M.

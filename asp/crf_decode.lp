@@ -10,10 +10,10 @@ Models:  the CRF front end gives each sentence its n best labellings as readings
          illegal best labelling loses to a legal second best, whatever their score
          gap; only where no labelling is legal does the least illegal plan stand.
          Without recover.lp an illegal labelling has no plan at all, same choice.
-Reads:   active/1, fin/6 (steps.lp).
+Reads:   active/1, main_move/6 (steps.lp).
 Defines: illegal(K)  step K of the chosen labelling cannot be carried out as labelled.
 *%
 
-illegal(K) :- active(K), fin(K,_,_,_,_,skip).
-illegal(K) :- active(K), fin(K,_,_,_,_,relaxed).
+illegal(K) :- active(K), main_move(K,_,_,_,_,skip).
+illegal(K) :- active(K), main_move(K,_,_,_,_,relaxed).
 #minimize { 1@3,K : illegal(K) }.

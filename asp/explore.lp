@@ -7,7 +7,7 @@ Models:  "Face the chair" where no heading here shows the chair: walk on (ahead,
          implicit actions, as it is a search.
 Reads:   step/2, direction/2, pose/2, ahead/4, rel/3, dirsee/4; has_face/1,
          turn_face_fails/3 (cas_turn.lp).
-Defines: imp(K,P,H,Q,T,explore), penalty(K,explore,C).
+Defines: offer_implicit(K,P,H,Q,T,explore), penalty(K,explore,C).
 *%
 
 can_face(K,P) :- step(K,turn), has_face(K), pose(P,H), not turn_face_fails(K,P,H),
@@ -17,8 +17,8 @@ explore_dir(K,P,H,H,2) :- step(K,turn), has_face(K), not direction(K,_), begin(K
 explore_dir(K,P,H,T,3) :- step(K,turn), has_face(K), not direction(K,_), begin(K,P,H),
                           not can_face(K,P), rel(H,R,T), R != front, dirsee(P,H,R,path).
 explore_hit(K,P,H,T,D) :- explore_dir(K,P,H,T,_), ahead(P,T,D,Q), D >= 1, can_face(K,Q).
-imp(K,P,H,Q,T,explore) :- explore_hit(K,P,H,T,D), ahead(P,T,D,Q),
-                          not explore_hit_before(K,P,H,T,D).
+offer_implicit(K,P,H,Q,T,explore) :- explore_hit(K,P,H,T,D), ahead(P,T,D,Q),
+                                     not explore_hit_before(K,P,H,T,D).
 explore_hit_before(K,P,H,T,D) :- explore_hit(K,P,H,T,D), explore_hit(K,P,H,T,D2), D2 < D.
-explore_cost(K,P,H,Q,T,C) :- imp(K,P,H,Q,T,explore), explore_dir(K,P,H,T,C).
-penalty(K,explore,C) :- impl(K,P,H,Q,T,explore), explore_cost(K,P,H,Q,T,C).
+explore_cost(K,P,H,Q,T,C) :- offer_implicit(K,P,H,Q,T,explore), explore_dir(K,P,H,T,C).
+penalty(K,explore,C) :- implicit_move(K,P,H,Q,T,explore), explore_cost(K,P,H,Q,T,C).

@@ -29,7 +29,7 @@ Defines: find_target(K,Q,T) (a pose where a precondition holds), goal_target(K,Q
          goal_in_sight(K,P) (seen from place P: here or down a hall),
          goal_search(K) (a travel that may search), goal_legs(K,P,H,L) (the fewest
          legs to a target from where it begins),
-         imp(K,P,H,Q,T,find), penalty(K,find,2|3|4).
+         offer_implicit(K,P,H,Q,T,find), penalty(K,find,2|3|4).
 *%
 
 #const find_legs = 3.
@@ -67,7 +67,7 @@ find_legs_to(K,P,H,Q,T,L) :- begin(K,P,H), find_back(K,P,Q,T,_),
                              L = #min { L2 : find_back(K,P,Q,T,L2) }.
 
 % one leg to a precondition is a travel straight ahead (infer_travel.lp)
-imp(K,P,H,Q,T,find) :- find_legs_to(K,P,H,Q,T,L), pre(K,_), L >= 2.
+offer_implicit(K,P,H,Q,T,find) :- find_legs_to(K,P,H,Q,T,L), pre(K,_), L >= 2.
 % a travel's goal or hall out of sight: the search goes to the nearest pose before the
 % goal or facing the hall (the fewest legs; one leg ends with a turn there), as a
 % person takes the first match found
@@ -75,10 +75,11 @@ goal_search(K) :- goal_view(K,_).
 goal_search(K) :- path_view(K,_).
 goal_legs(K,P,H,L) :- begin(K,P,H), goal_search(K), find_legs_to(K,P,H,_,_,_),
                       L = #min { L2 : find_legs_to(K,P,H,_,_,L2) }.
-imp(K,P,H,Q,T,find) :- goal_legs(K,P,H,L), find_legs_to(K,P,H,Q,T,L), not goal_in_sight(K,P).
+offer_implicit(K,P,H,Q,T,find) :- goal_legs(K,P,H,L), find_legs_to(K,P,H,Q,T,L),
+                                  not goal_in_sight(K,P).
 % a goal searched for costs more than a condition of the text left unmet (3): the
 % text's own route comes first; a hall searched for less than travelling one that
 % is not the hall described
-penalty(K,find,3) :- impl(K,_,_,_,_,find), pre(K,_).
-penalty(K,find,4) :- impl(K,_,_,_,_,find), goal_view(K,_).
-penalty(K,find,2) :- impl(K,_,_,_,_,find), path_view(K,_).
+penalty(K,find,3) :- implicit_move(K,_,_,_,_,find), pre(K,_).
+penalty(K,find,4) :- implicit_move(K,_,_,_,_,find), goal_view(K,_).
+penalty(K,find,2) :- implicit_move(K,_,_,_,_,find), path_view(K,_).

@@ -19,7 +19,8 @@ Models:  MARCO's Find, and Declare-goal with a description.  A find step carries
          goal holds is better), and each part of the description the best place
          misses costs as much.
 Reads:   step/2, until/2, described/1, sees/3, unsees/3 (instruction facts); pose/2,
-         ahead/4 (perception.lp); sat/5 (views.lp); mid/3, fin/6, active/1 (steps.lp).
+         ahead/4 (perception.lp); part_holds/5 (views.lp); main_begin/3, main_move/6,
+         active/1 (steps.lp).
 Defines: find_met(K,P,H,N)   N parts of find step K's description hold at (P,H);
          find_best(K,B)      the most parts that hold anywhere (at a pose where at
                              least one expected thing is seen);
@@ -27,7 +28,7 @@ Defines: find_met(K,P,H,N)   N parts of find step K's description hold at (P,H);
                              last);
          find_dist(K,Q,R,D)  place R is D segments from Q, a place where K's
                              description holds best;
-         main(K,P,H,P2,H2,explicit) for find steps, travel_dist(K,D) (the walk's
+         offer_main(K,P,H,P2,H2,explicit) for find steps, travel_dist(K,D) (the walk's
          length, for prefer.lp's "shortest"), unmet(K,expect),
          penalty(K,find_goal,2), penalty(K,find_part,N).
 *%
@@ -40,8 +41,8 @@ find_view(K,V) :- step(K,find), until(K,V).
 find_part(K,pos(X,R)) :- find_view(K,V), sees(V,X,R).
 find_part(K,neg(X,R)) :- find_view(K,V), unsees(V,X,R).
 find_parts(K,N) :- find_view(K,_), N = #count { X : find_part(K,X) }.
-find_holds(K,P,H,pos(X,R)) :- find_view(K,V), sees(V,X,R), sat(V,X,R,P,H).
-find_holds(K,P,H,neg(X,R)) :- find_view(K,V), unsees(V,X,R), pose(P,H), not sat(V,X,R,P,H).
+find_holds(K,P,H,pos(X,R)) :- find_view(K,V), sees(V,X,R), part_holds(V,X,R,P,H).
+find_holds(K,P,H,neg(X,R)) :- find_view(K,V), unsees(V,X,R), pose(P,H), not part_holds(V,X,R,P,H).
 % a pose is a candidate only where something expected is actually seen
 find_seen(K,P,H) :- find_holds(K,P,H,pos(_,_)).
 find_met(K,P,H,N) :- find_seen(K,P,H), N = #count { X : find_holds(K,P,H,X) }.
@@ -58,22 +59,22 @@ find_search(K) :- step(K,find), not described(K).
 find_search(K) :- step(K,find), described(K), not find_moves_after(K).
 
 % it holds best here: stay; a search from anywhere else walks to a best pose
-find_here(K,P,H) :- mid(K,P,H), step(K,find), find_best(K,B), find_met(K,P,H,B).
-find_goes(K,P,H) :- mid(K,P,H), find_search(K), find_best(K,_), not find_here(K,P,H).
-main(K,P,H,P,H,explicit) :- step(K,find), mid(K,P,H), not find_goes(K,P,H).
-main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_target(K,Q,T), find_near(K,Q,P,_).
+find_here(K,P,H) :- main_begin(K,P,H), step(K,find), find_best(K,B), find_met(K,P,H,B).
+find_goes(K,P,H) :- main_begin(K,P,H), find_search(K), find_best(K,_), not find_here(K,P,H).
+offer_main(K,P,H,P,H,explicit) :- step(K,find), main_begin(K,P,H), not find_goes(K,P,H).
+offer_main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_target(K,Q,T), find_near(K,Q,P,_).
 
 % how far: segments walked from a best place back to each place (the shortest walk);
 % a place further than find_reach segments is not searched for
 find_dist(K,Q,Q,0) :- find_target(K,Q,_).
 find_dist(K,Q,R,D+1) :- find_dist(K,Q,S,D), D < find_reach, ahead(R,_,1,S).
 find_near(K,Q,R,D) :- find_dist(K,Q,R,_), D = #min { D2 : find_dist(K,Q,R,D2) }.
-travel_dist(K,D) :- step(K,find), fin(K,P,_,Q,_,explicit), P != Q, find_near(K,Q,P,D).
+travel_dist(K,D) :- step(K,find), main_move(K,P,_,Q,_,explicit), P != Q, find_near(K,Q,P,D).
 
-penalty(K,find_goal,2) :- step(K,find), fin(K,P,H,Q,T,explicit), (P,H) != (Q,T).
+penalty(K,find_goal,2) :- step(K,find), main_move(K,P,H,Q,T,explicit), (P,H) != (Q,T).
 penalty(K,find_part,N-B) :- step(K,find), active(K), find_parts(K,N), find_best(K,B), N > B.
 % where the description does not fully hold at the end of the step (nothing at all
 % was seen anywhere, or the step was a check in passing)
-unmet(K,expect) :- step(K,find), done(K,P,H), find_parts(K,N), not find_met(K,P,H,N).
+unmet(K,expect) :- step(K,find), step_end(K,P,H), find_parts(K,N), not find_met(K,P,H,N).
 penalty(K,expect,3) :- step(K,find), unmet(K,expect), not find_search(K).
 penalty(K,expect,3) :- step(K,find), unmet(K,expect), not find_best(K,_).

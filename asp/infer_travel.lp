@@ -9,7 +9,7 @@ Models:  "At the corner, turn left" needs a Travel to the corner first: travel a
          opens (the travel between two consecutive turns, or after a travel whose end
          the text left open).
 Reads:   step/2, pre/2, count/2, direction/2, begin/3, ahead/4, rel/3, dirsee/4, holds/3.
-Defines: imp(K,P,H,Q,T,implicit_travel), penalty(K,implicit_travel,1|2).
+Defines: offer_implicit(K,P,H,Q,T,implicit_travel), penalty(K,implicit_travel,1|2).
 *%
 
 pre_count(K,N) :- step(K,turn), pre(K,_), count(K,N).
@@ -19,21 +19,22 @@ pre_count_given(K) :- step(K,turn), count(K,_).
 pre_fails(K,Q,H) :- pre(K,V), pose(Q,H), not holds(V,Q,H).
 pre_match(K,P,H,D) :- begin(K,P,H), pre(K,_), ahead(P,H,D,Q), D >= 1, not pre_fails(K,Q,H).
 pre_rank(K,P,H,D,N) :- pre_match(K,P,H,D), N = #count { D2 : pre_match(K,P,H,D2), D2 <= D }.
-imp(K,P,H,Q,H,implicit_travel) :- pre_rank(K,P,H,D,N), pre_count(K,N), ahead(P,H,D,Q).
+offer_implicit(K,P,H,Q,H,implicit_travel) :- pre_rank(K,P,H,D,N), pre_count(K,N), ahead(P,H,D,Q).
 % ... or down another path, turning to it first, when the place lies elsewhere
 pre_match_turned(K,P,H,T,D) :- begin(K,P,H), pre(K,_), rel(H,R,T), R != front,
                                dirsee(P,H,R,path), ahead(P,T,D,Q), D >= 1, not pre_fails(K,Q,T).
 pre_rank_turned(K,P,H,T,D,N) :- pre_match_turned(K,P,H,T,D),
                                 N = #count { D2 : pre_match_turned(K,P,H,T,D2), D2 <= D }.
-imp(K,P,H,Q,T,implicit_travel) :- pre_rank_turned(K,P,H,T,D,N), pre_count(K,N), ahead(P,T,D,Q).
+offer_implicit(K,P,H,Q,T,implicit_travel) :- pre_rank_turned(K,P,H,T,D,N), pre_count(K,N),
+                                             ahead(P,T,D,Q).
 
 side_open(K,Q,H) :- step(K,turn), direction(K,R), R != around, dirsee(Q,H,R,path).
-imp(K,P,H,Q,H,implicit_travel) :- step(K,turn), direction(K,R), R != around,
-                                  not pre(K,_), begin(K,P,H), not side_open(K,P,H),
-                                  ahead(P,H,D,Q), D >= 1, side_open(K,Q,H),
-                                  not side_open_before(K,P,H,D).
+offer_implicit(K,P,H,Q,H,implicit_travel) :- step(K,turn), direction(K,R), R != around,
+                                             not pre(K,_), begin(K,P,H), not side_open(K,P,H),
+                                             ahead(P,H,D,Q), D >= 1, side_open(K,Q,H),
+                                             not side_open_before(K,P,H,D).
 side_open_before(K,P,H,D) :- begin(K,P,H), ahead(P,H,D,_), side_open(K,Q,H), ahead(P,H,D2,Q),
                              D2 >= 1, D2 < D.
 
-penalty(K,implicit_travel,1) :- impl(K,_,H,_,H,implicit_travel).
-penalty(K,implicit_travel,2) :- impl(K,_,H,_,T,implicit_travel), T != H.
+penalty(K,implicit_travel,1) :- implicit_move(K,_,H,_,H,implicit_travel).
+penalty(K,implicit_travel,2) :- implicit_move(K,_,H,_,T,implicit_travel), T != H.

@@ -7,9 +7,9 @@ Models:  "Go down the brick hallway" said to a follower not facing it needs a Tu
          front, at a cost, so the optimiser turns only when that meets more of what
          was said (the path, the until-view, the count) than going straight on.
 Reads:   step/2, dirsee/4, rel/3.
-Defines: imp(K,P,H,P,H2,implicit_turn), penalty(K,implicit_turn,1).
+Defines: offer_implicit(K,P,H,P,H2,implicit_turn), penalty(K,implicit_turn,1).
 *%
 
-imp(K,P,H,P,H2,implicit_turn) :- step(K,travel), begin(K,P,H), rel(H,R,H2), R != front,
-                                 dirsee(P,H,R,path).
-penalty(K,implicit_turn,1) :- impl(K,_,_,_,_,implicit_turn).
+offer_implicit(K,P,H,P,H2,implicit_turn) :- step(K,travel), begin(K,P,H), rel(H,R,H2), R != front,
+                                            dirsee(P,H,R,path).
+penalty(K,implicit_turn,1) :- implicit_move(K,_,_,_,_,implicit_turn).

@@ -37,11 +37,11 @@ dirsee(P,H,R,pic(W))   :- pose(P,H), rel(H,R,H2), link(P,H2,Q), picture(P,Q,W).
 
 objsee(P,O) :- object(P,O).
 
-pk(P,H,intersection) :- pose(P,H), nopen(P,N), N >= 3.
+pk(P,H,intersection) :- pose(P,H), open_paths(P,N), N >= 3.
 % where two halls meet at a corner is an intersection too, as directors say
-pk(P,H,intersection) :- pose(P,H), nopen(P,2), not straight(P).
-pk(P,H,corner)       :- pose(P,H), nopen(P,2), not straight(P).
-pk(P,H,deadend)      :- pose(P,H), nopen(P,1).
+pk(P,H,intersection) :- pose(P,H), open_paths(P,2), not straight(P).
+pk(P,H,corner)       :- pose(P,H), open_paths(P,2), not straight(P).
+pk(P,H,deadend)      :- pose(P,H), open_paths(P,1).
 pk(P,H,tee)          :- dirsee(P,H,front,wall), dirsee(P,H,left,path), dirsee(P,H,right,path).
 pk(P,H,end)          :- dirsee(P,H,front,wall).
 

@@ -5,7 +5,7 @@ Models:  first, the least cost of what the plan fails to honour plus what it had
          infer (penalty/3: skipped steps, unmet conditions, implicit actions) and
          the readings' preference costs; among equally good plans, the shortest
          (fewest segments travelled), then the fewest turns.
-Reads:   penalty/3, chosen/2, reading/3, travel_dist/2, impl/6, fin/6.
+Reads:   penalty/3, chosen/2, reading/3, travel_dist/2, implicit_move/6, main_move/6.
 Defines: turned(K,Phase) (a phase of K changes heading); optimisation statements.
 
 The levels, as `follow` names the cost vector (highest priority first):
@@ -18,8 +18,8 @@ level 0 turns: phases that change heading
 #minimize { W@2,K,C : penalty(K,C,W) }.
 #minimize { C@2,S,reading : chosen(S,R), reading(S,R,C) }.
 #minimize { D@1,K,dist : travel_dist(K,D) }.
-turned(K,main) :- fin(K,_,H,_,H2,_), H != H2.
-turned(K,implicit) :- impl(K,_,H,_,H2,_), H != H2.
+turned(K,main) :- main_move(K,_,H,_,H2,_), H != H2.
+turned(K,implicit) :- implicit_move(K,_,H,_,H2,_), H != H2.
 #minimize { 1@0,K,Phase : turned(K,Phase) }.
 % every level is in every cost vector, even where nothing is charged at it (clingo
 % drops a level with no element), so the vector can be read by the names above

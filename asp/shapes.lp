@@ -17,25 +17,25 @@ Models:  MARCO's places and paths as the follower sees them by looking round fro
          between(X,Y)  X down the corridor one way and Y the opposite way (X, Y an
                        object obj(O) or a kind of place): "between the bench and the
                        lamp", "between two intersections".
-Reads:   cond/3, reld/1, structure/1, lookway/2 (views.lp); pose/2, ahead/4, dirsee/4, objsee/2,
-         pk/3, stretch/3, rel/3 (perception.lp).
-Defines: more sat/5 atoms for views.lp; inside(P,H); way_len(P,H,R,N) (the corridor in
+Reads:   view_part/3, relative_direction/1, structure/1, lookway/2 (views.lp); pose/2,
+         ahead/4, dirsee/4, objsee/2, pk/3, stretch/3, rel/3 (perception.lp).
+Defines: more part_holds/5 atoms for views.lp; inside(P,H); way_len(P,H,R,N) (the corridor in
          relative direction R is N segments long); longer_way/3, shorter_way/3.
 *%
 
 % -- middle: inside a hall, here or down the corridor ------------------------------
 inside(P,H) :- dirsee(P,H,front,path), dirsee(P,H,back,path).
-sat(V,middle,R,P,H) :- cond(V,middle,R), R != front, R != ahead, inside(P,H).
-sat(V,middle,front,P,H) :- cond(V,middle,front), ahead(P,H,D,Q), D >= 1, inside(Q,H).
-sat(V,middle,ahead,P,H) :- cond(V,middle,ahead), ahead(P,H,_,Q), inside(Q,H).
+part_holds(V,middle,R,P,H) :- view_part(V,middle,R), R != front, R != ahead, inside(P,H).
+part_holds(V,middle,front,P,H) :- view_part(V,middle,front), ahead(P,H,D,Q), D >= 1, inside(Q,H).
+part_holds(V,middle,ahead,P,H) :- view_part(V,middle,ahead), ahead(P,H,_,Q), inside(Q,H).
 
 % -- a kind of place seen down the corridor to one side or behind -------------------
-sat(V,X,R,P,H) :- cond(V,X,R), structure(X), lookway(R,R2), rel(H,R2,H2),
-                  ahead(P,H2,D,Q), D >= 1, pk(Q,H2,X).
+part_holds(V,X,R,P,H) :- view_part(V,X,R), structure(X), lookway(R,R2), rel(H,R2,H2),
+                         ahead(P,H2,D,Q), D >= 1, pk(Q,H2,X).
 
 % -- long and short: how far each way runs ------------------------------------------
-sizing :- cond(_,long,_).
-sizing :- cond(_,short,_).
+sizing :- view_part(_,long,_).
+sizing :- view_part(_,short,_).
 way_len(P,H,R,N) :- sizing, rel(H,R,H2), stretch(P,H2,N).
 % what a way is measured against: the other end of the same hall, or (for a side
 % hall) the longer stretch of the hall the follower stands in; with a wall opposite
@@ -45,21 +45,21 @@ against(left,front). against(left,back). against(right,front). against(right,bac
 across(front,left). across(front,right). across(back,left). across(back,right).
 measured(P,H,R,R2) :- against(R,R2), way_len(P,H,R,_).
 measured(P,H,R,R2) :- across(R,R2), against(R,R3), way_len(P,H,R3,0).
-other_len(P,H,R,M) :- way_len(P,H,R,_), reld(R),
+other_len(P,H,R,M) :- way_len(P,H,R,_), relative_direction(R),
                       M = #max { N : measured(P,H,R,R2), way_len(P,H,R2,N) }.
 longer_way(P,H,R)  :- way_len(P,H,R,N), other_len(P,H,R,M), N > M.
 shorter_way(P,H,R) :- way_len(P,H,R,N), N >= 1, other_len(P,H,R,M), N < M.
 % "ahead", "here" or "any" of a length mean the way in front; "side" either side
-sizeway(R,R) :- reld(R).
+sizeway(R,R) :- relative_direction(R).
 sizeway(R,front) :- R = (ahead;here;any).
 sizeway(side,left). sizeway(side,right).
-sat(V,long,R,P,H)  :- cond(V,long,R), sizeway(R,R2), longer_way(P,H,R2).
-sat(V,short,R,P,H) :- cond(V,short,R), sizeway(R,R2), shorter_way(P,H,R2).
+part_holds(V,long,R,P,H)  :- view_part(V,long,R), sizeway(R,R2), longer_way(P,H,R2).
+part_holds(V,short,R,P,H) :- view_part(V,short,R), sizeway(R,R2), shorter_way(P,H,R2).
 
 % -- between two things, one each way along a hall ----------------------------------
-btw(X) :- cond(_,between(X,_),_).
-btw(Y) :- cond(_,between(_,Y),_).
-seen_way(P,H,obj(O)) :- btw(obj(O)), ahead(P,H,D,Q), D >= 1, objsee(Q,O).
-seen_way(P,H,X) :- btw(X), structure(X), ahead(P,H,D,Q), D >= 1, pk(Q,H,X).
-sat(V,between(X,Y),R,P,H) :- cond(V,between(X,Y),R), R != front, R != ahead, pose(P,H),
-                             seen_way(P,H2,X), rel(H2,back,H3), seen_way(P,H3,Y).
+between_end(X) :- view_part(_,between(X,_),_).
+between_end(Y) :- view_part(_,between(_,Y),_).
+seen_way(P,H,obj(O)) :- between_end(obj(O)), ahead(P,H,D,Q), D >= 1, objsee(Q,O).
+seen_way(P,H,X) :- between_end(X), structure(X), ahead(P,H,D,Q), D >= 1, pk(Q,H,X).
+part_holds(V,between(X,Y),R,P,H) :- view_part(V,between(X,Y),R), R != front, R != ahead, pose(P,H),
+                                    seen_way(P,H2,X), rel(H2,back,H3), seen_way(P,H3,Y).

@@ -4,55 +4,55 @@ steps.lp -- the plan skeleton: readings, the order of steps, two phases per step
 Models:  the planner picks one reading per sentence; the chosen readings' steps run
          in order (sentence by sentence, step by step).  Each step runs in two
          phases: an implicit phase (actions the text leaves unsaid, offered by the
-         infer_* and explore modules as imp/6) and a main phase (the step itself,
-         offered by the cas_* modules and recovery as main/6).  Instead of simple
+         infer_* and explore modules as offer_implicit/6) and a main phase (the step itself,
+         offered by the cas_* modules and recovery as offer_main/6).  Instead of simple
          actions at time points, a phase is a move between two poses: a turn in
          place or a straight travel down a seen corridor, which the executor expands
          into simple actions.  Ground size is linear in the number of steps.
 Reads:   sentence/1, reading/3, step/2, start/2 (instruction and start facts);
-         imp/6, main/6 (other modules).
-Defines: chosen(S,R), active(K), begin(K,P,H) (pose before K), mid(K,P,H) (after the
-         implicit phase), done(K,P,H) (after the step), impl(K,P,H,P2,H2,M) and
-         fin(K,P,H,P2,H2,T) (the moves chosen for the two phases),
-         ends(S,P,H) (pose after sentence S), final(P,H), last_sentence(S),
-         cnt(K,N) (the count of K, default 1), has_view_goal(K), follows(K,K2).
+         offer_implicit/6, offer_main/6 (other modules).
+Defines: chosen(S,R), active(K), begin(K,P,H) (pose before K), main_begin(K,P,H) (after the
+         implicit phase), step_end(K,P,H) (after the step), implicit_move(K,P,H,P2,H2,M) and
+         main_move(K,P,H,P2,H2,T) (the moves chosen for the two phases),
+         sentence_end(S,P,H) (pose after sentence S), final(P,H), last_sentence(S),
+         step_count(K,N) (the count of K, default 1), has_view_goal(K), follows(K,K2).
 *%
 
 has_reading(S) :- reading(S,_,_).
 1 { chosen(S,R) : reading(S,R,_) } 1 :- has_reading(S).
 active(s(S,R,I)) :- step(s(S,R,I),_), chosen(S,R).
 
-next(s(S,R,I),s(S,R,I+1)) :- step(s(S,R,I),_), step(s(S,R,I+1),_).
-last(S,R,s(S,R,I)) :- step(s(S,R,I),_), not step(s(S,R,I+1),_).
+next_step(s(S,R,I),s(S,R,I+1)) :- step(s(S,R,I),_), step(s(S,R,I+1),_).
+last_step(S,R,s(S,R,I)) :- step(s(S,R,I),_), not step(s(S,R,I+1),_).
 prev_sentence(S-1,S) :- sentence(S).
 % the step that may come right after K (the next one of its reading, or the first
 % of a reading of the next sentence)
-follows(K,K2) :- next(K,K2).
-follows(K,s(S+1,R2,1)) :- last(S,R,K), step(s(S+1,R2,1),_).
+follows(K,K2) :- next_step(K,K2).
+follows(K,s(S+1,R2,1)) :- last_step(S,R,K), step(s(S+1,R2,1),_).
 
 has_sentence :- sentence(_).
 first_sentence(S) :- S = #min { X : sentence(X) }, sentence(S).
-ends(S-1,P,H) :- start(P,H), first_sentence(S).
-ends(S,P,H) :- sentence(S), not has_reading(S), prev_sentence(S0,S), ends(S0,P,H).
-ends(S,P,H) :- chosen(S,R), last(S,R,K), done(K,P,H).
-begin(s(S,R,1),P,H) :- chosen(S,R), prev_sentence(S0,S), ends(S0,P,H).
-begin(K2,P,H) :- active(K), next(K,K2), done(K,P,H).
+sentence_end(S-1,P,H) :- start(P,H), first_sentence(S).
+sentence_end(S,P,H) :- sentence(S), not has_reading(S), prev_sentence(S0,S), sentence_end(S0,P,H).
+sentence_end(S,P,H) :- chosen(S,R), last_step(S,R,K), step_end(K,P,H).
+begin(s(S,R,1),P,H) :- chosen(S,R), prev_sentence(S0,S), sentence_end(S0,P,H).
+begin(K2,P,H) :- active(K), next_step(K,K2), step_end(K,P,H).
 
 last_sentence(S) :- S = #max { X : sentence(X) }, sentence(S).
-final(P,H) :- last_sentence(S), ends(S,P,H).
+final(P,H) :- last_sentence(S), sentence_end(S,P,H).
 final(P,H) :- start(P,H), not has_sentence.
 
 % The implicit phase: doing nothing is always offered.
-imp(K,P,H,P,H,none) :- begin(K,P,H).
-1 { impl(K,P,H,P2,H2,M) : imp(K,P,H,P2,H2,M) } 1 :- begin(K,P,H).
-mid(K,P2,H2) :- impl(K,_,_,P2,H2,_).
+offer_implicit(K,P,H,P,H,none) :- begin(K,P,H).
+1 { implicit_move(K,P,H,P2,H2,M) : offer_implicit(K,P,H,P2,H2,M) } 1 :- begin(K,P,H).
+main_begin(K,P2,H2) :- implicit_move(K,_,_,P2,H2,_).
 
 % The main phase: exactly one of the moves the step allows from where it starts.
-1 { fin(K,P,H,P2,H2,T) : main(K,P,H,P2,H2,T) } 1 :- mid(K,P,H).
-done(K,P2,H2) :- fin(K,_,_,P2,H2,_).
+1 { main_move(K,P,H,P2,H2,T) : offer_main(K,P,H,P2,H2,T) } 1 :- main_begin(K,P,H).
+step_end(K,P2,H2) :- main_move(K,_,_,P2,H2,_).
 
-cnt(K,N) :- count(K,N).
-cnt(K,1) :- step(K,_), not count(K,_).
+step_count(K,N) :- count(K,N).
+step_count(K,1) :- step(K,_), not count(K,_).
 has_view_goal(K) :- until(K,_).
 has_view_goal(K) :- post(K,_).
 has_view_goal(K) :- toward(K,_).

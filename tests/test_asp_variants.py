@@ -82,7 +82,7 @@ TURN_LEFT = one_step("turn", "direction(K,left).")
 def test_a_module_in_the_rules_folder_replaces_the_shipped_one(tmp_path):
     # an edited cas_turn.lp that mirrors the directions: "left" turns right
     text = (ASP_DIR / "cas_turn.lp").read_text(encoding="utf-8")
-    rule = "main(K,P,H,P,H2,explicit) :- step(K,turn), direction(K,D), mid(K,P,H), rotate(H,D,H2)."
+    rule = "offer_main(K,P,H,P,H2,explicit) :- step(K,turn), direction(K,D), main_begin(K,P,H), rotate(H,D,H2)."
     assert rule in text, "cas_turn.lp changed: update this test's edit"
     edited = text.replace(rule, rule.replace("rotate(H,D,H2)", "mirror(D,D2), rotate(H,D2,H2)")
                           + "\nmirror(left,right). mirror(right,left). mirror(around,around).")

@@ -25,14 +25,14 @@ def test_every_place_has_four_poses(hook_atoms):
 
 
 @pytest.mark.parametrize("place, n", [(A, 2), (B, 2), (C, 3), (D, 1), (E, 1), (F, 1)])
-def test_nopen_counts_the_paths_leaving_a_place(hook_atoms, place, n):
-    assert f"nopen({p(place)},{n})" in hook_atoms
+def test_open_paths_counts_the_paths_leaving_a_place(hook_atoms, place, n):
+    assert f"open_paths({p(place)},{n})" in hook_atoms
     # exactly one count per place
-    assert sum(a.startswith(f"nopen({p(place)},") for a in hook_atoms) == 1
+    assert sum(a.startswith(f"open_paths({p(place)},") for a in hook_atoms) == 1
 
 
-def test_nopen_four_way():
-    assert f"nopen({p(CX)},4)" in atoms(cross(), ("world",))
+def test_open_paths_four_way():
+    assert f"open_paths({p(CX)},4)" in atoms(cross(), ("world",))
 
 
 @pytest.mark.parametrize("place, is_straight", [
