@@ -21,7 +21,7 @@ Models:  "Position 2 is where the yellow and grey floors intersect", "at the cha
          it (MARCO's Travel to a distant path, then Turn onto it).
 Reads:   step/2, pre/2, until/2, count/2, past/2, direction/2, begin/3, ahead/4,
          heading/1, holds/3, pose/2.
-Defines: find_target(K,Q,T) (a pose where a precondition holds), goal_target(K,Q,T)
+Defines: pre_target(K,Q,T) (a pose where a precondition holds), goal_target(K,Q,T)
          (a pose one segment before a travel's goal, facing it),
          find_back(K,R,Q,T,L) (target L legs from place R),
          goal_view(K,V) (the goal of a travel that may be searched for),
@@ -35,7 +35,7 @@ Defines: find_target(K,Q,T) (a pose where a precondition holds), goal_target(K,Q
 #const find_legs = 3.
 
 find_fails(K,Q,T) :- step(K,_), pre(K,V), pose(Q,T), not holds(V,Q,T).
-find_target(K,Q,T) :- pre(K,_), pose(Q,T), not find_fails(K,Q,T).
+pre_target(K,Q,T) :- pre(K,_), pose(Q,T), not find_fails(K,Q,T).
 
 % a travel to a goal (one until-view, not counted, no landmark to pass, no direction
 % given): where the goal's place is in sight -- here, or down a hall from here in any
@@ -58,7 +58,7 @@ goal_target(K,Q,T) :- path_view(K,V), holds(V,Q,T).
 % forwards from every pose a step may begin at): from place R the target pose is L
 % legs away when a travel down some heading leads to a place L-1 legs away.  Turning
 % at R onto that heading is always possible, so the heading at R does not matter.
-find_back(K,R,Q,T,1) :- find_target(K,Q,T), ahead(R,T,N,Q), N >= 1.
+find_back(K,R,Q,T,1) :- pre_target(K,Q,T), ahead(R,T,N,Q), N >= 1.
 % (before a travel's goal the follower turns to face it, arriving from any side)
 find_back(K,R,Q,T,1) :- goal_target(K,Q,T), heading(T1), ahead(R,T1,N,Q), N >= 1.
 find_back(K,R,Q,T,L+1) :- find_back(K,S,Q,T,L), L < find_legs, heading(T1),

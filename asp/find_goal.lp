@@ -47,7 +47,7 @@ find_holds(K,P,H,neg(X,R)) :- find_view(K,V), unsees(V,X,R), pose(P,H), not part
 find_seen(K,P,H) :- find_holds(K,P,H,pos(_,_)).
 find_met(K,P,H,N) :- find_seen(K,P,H), N = #count { X : find_holds(K,P,H,X) }.
 find_best(K,B) :- find_view(K,_), B = #max { N : find_met(K,_,_,N) }, B > 0.
-find_target(K,Q,T) :- find_best(K,B), find_met(K,Q,T,B).
+find_best_pose(K,Q,T) :- find_best(K,B), find_met(K,Q,T,B).
 
 % a described goal with a move still to come was said in passing
 find_moves_after(K) :- step(K,find), described(K), step(K2,T), active(K2),
@@ -62,11 +62,11 @@ find_search(K) :- step(K,find), described(K), not find_moves_after(K).
 find_here(K,P,H) :- main_begin(K,P,H), step(K,find), find_best(K,B), find_met(K,P,H,B).
 find_goes(K,P,H) :- main_begin(K,P,H), find_search(K), find_best(K,_), not find_here(K,P,H).
 offer_main(K,P,H,P,H,explicit) :- step(K,find), main_begin(K,P,H), not find_goes(K,P,H).
-offer_main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_target(K,Q,T), find_near(K,Q,P,_).
+offer_main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_best_pose(K,Q,T), find_near(K,Q,P,_).
 
 % how far: segments walked from a best place back to each place (the shortest walk);
 % a place further than find_reach segments is not searched for
-find_dist(K,Q,Q,0) :- find_target(K,Q,_).
+find_dist(K,Q,Q,0) :- find_best_pose(K,Q,_).
 find_dist(K,Q,R,D+1) :- find_dist(K,Q,S,D), D < find_reach, ahead(R,_,1,S).
 find_near(K,Q,R,D) :- find_dist(K,Q,R,_), D = #min { D2 : find_dist(K,Q,R,D2) }.
 travel_dist(K,D) :- step(K,find), main_move(K,P,_,Q,_,explicit), P != Q, find_near(K,Q,P,D).

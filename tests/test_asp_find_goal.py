@@ -16,7 +16,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT, one_step
-from asp_maps import MA, MB, MG, MH, ML, MZ, comb, hall
+from asp_maps import MA, MB, MF, MG, MH, ML, MZ, comb, hall, make_map
 from marco_asp.executor import execute
 from marco_asp.planner import Planner
 from marco_asp.simulator import Pose
@@ -63,6 +63,34 @@ def test_find_stays_where_the_description_already_holds(planner):
     plan = planner.solve(FIND_THE_LAMP, Pose(ML, 270))
     assert plan.final == Pose(ML, 270)
     assert execute(comb(), plan, Pose(ML, 270), FIND_THE_LAMP).actions == []
+
+
+#: "at the lamp, look for the sofa"
+AT_THE_LAMP_FIND_THE_SOFA = one_step("find", "until(K,v(1,1,1)). pre(K,v(1,1,2)).",
+                                     {1: "sees(V,obj(sofa),here).", 2: "sees(V,obj(lamp),here)."})
+
+
+def test_a_find_with_a_precondition_starts_there_and_ends_at_what_it_looks_for(planner):
+    # from A: to the lamp at L first (where the search starts), then on to the sofa at F
+    plan = planner.solve(AT_THE_LAMP_FIND_THE_SOFA, Pose(MA, 90))
+    st = plan.steps[0]
+    assert st.mid.place == ML and st.end.place == MF and st.unmet == []
+
+
+def test_where_a_precondition_holds_is_not_what_a_find_looks_for():
+    # a hall with a lamp, and a sofa in a room no path joins to it:
+    #
+    #     (0,0) lamp ---- (1,0) ---- (2,0)      blue hall
+    #
+    #     (0,2) sofa                            no segment
+    #
+    # "at the lamp, look for the sofa" from the lamp: the sofa cannot be reached, so the
+    # search is skipped (recover.lp); the lamp, where the precondition holds, is not a
+    # place the search may end at as if it had found the sofa
+    m = make_map("room", {(0, 0): "lamp", (1, 0): None, (2, 0): None, (0, 2): "sofa"},
+                 [((0, 0), (1, 0), "blue", None), ((1, 0), (2, 0), "blue", None)])
+    plan = Planner(m, without=STRICT).solve(AT_THE_LAMP_FIND_THE_SOFA, Pose((0, 0), 90))
+    assert plan.steps[0].skipped
 
 
 @pytest.mark.parametrize("start, lamp", [((2, 0), (0, 0)), ((3, 0), (5, 0))])
