@@ -11,9 +11,12 @@ Models:  the soft conditions of a step, each a cost when the plan does not meet 
          away   the view is behind the follower when the step ends;
          post   holds when the step ends (purpose clauses: "so that you face ...");
          until  (turns with a direction) holds when the turn ends.
-Reads:   pre/2, path/2, past/2, toward/2, away/2, post/2, until/2, step/2, direction/2;
-         main_begin/3, step_end/3, main_move/6, travel_heading/3, ahead/4, rotate/3, holds/3.
+Reads:   pre/2, path/2, past/2, toward/2, away/2, post/2, until/2, step/2, direction/2
+         (instruction facts); ahead/4, rotate/3 (perception.lp, map facts); holds/3
+         (views.lp); active/1, main_begin/3, step_end/3, main_move/6 (steps.lp);
+         travel_heading/3 (cas_travel.lp); unmet/2 (every module's, for its weight).
 Defines: unmet(K,C) (a condition kind C of step K is not met), penalty(K,C,W).
+Helpers: weight(C,W) (what an unmet condition of kind C costs), passed/1.
 *%
 
 weight(pre,4). weight(path,3). weight(while,1). weight(past,3).

@@ -9,13 +9,23 @@ Models:  travel forward (or back: turn around first) and stop where the
          holds (look-ahead), at the end of the described path (its floor changes or
          the hall ends), one segment, or the end of the hall.  Travel
          never leaves the corridor the follower sees (ahead/4).
-Reads:   step/2, direction/2, count/2, until/2, path/2, past/2, pre/2 (instruction
-         facts); pose/2, rotate/3, ahead/4, pk/3, holds/3; step_count/2, follows/2, active/1,
-         main_begin/3, main_move/6 (steps.lp).
-Defines: travel_heading(K,H,T)  travel heading T from heading H; travel_start(K,P,T);
-         stop(K,P,T,D,C)  stopping D segments ahead of P along T costs C;
-         offer_main(K,P,H,Q,T,explicit) for travel steps; travel_dist(K,D);
-         penalty(K,stop,C).
+Reads:   step/2, direction/2, count/2, until/2, path/2, past/2, pre/2, toward/2,
+         expect/2 (instruction facts); heading/1, rotate/3 (map facts); pose/2,
+         ahead/4, pk/3 (perception.lp); holds/3 (views.lp); step_count/2, follows/2,
+         active/1, main_begin/3, main_move/6 (steps.lp).
+Defines: travel_heading(K,H,T)  travel K begun facing H goes along heading T (T = H, or
+                                behind for "go back");
+         offer_main(K,P,H,Q,T,explicit) for travel steps; travel_dist(K,D) (segments
+         travelled); penalty(K,stop,C).
+Helpers: travel_start(K,P,T)  where travel K may start: its main phase's place and
+                              travel heading;
+         stop(K,P,T,D,C)      stopping D segments ahead of P along T costs C;
+         best_stop/5; has_until/1, has_count/1, has_past/1, open_ended/1;
+         until_fails/3, until_match/4, until_rank/5, until_match_past/4,
+         until_rank_past/5; past_fails/3, past_match/4, past_match_before/4,
+         first_past/4; path_breaks/4, path_breaks_before/4, run_end/4; next_cond/3,
+         has_next_cond/2, next_pre_fails/4, next_pre_at/4, next_pre_before/4;
+         names_path/1, followed_by_move/1.
 *%
 
 travel_heading(K,H,H)  :- step(K,travel), heading(H), not direction(K,back).

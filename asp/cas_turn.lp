@@ -9,10 +9,15 @@ Models:  "turn left/right/around" rotates by the direction; "face the blue hall"
          longer stretch.  A turn that ends facing a wall when no view asked for
          one costs a little (people rarely mean it).
 Reads:   step/2, direction/2, until/2, toward/2, away/2, sees/3 (instruction facts);
-         pose/2, rotate/3, dirsee/4, ahead/4; holds/3 (views.lp); main_begin/3, main_move/6.
-Defines: offer_main(K,P,H,P,H2,explicit) for turn steps; turn_face_fails(K,P,H);
-         run_length(K,P,H,F,N) (N segments of floor F ahead); penalty(K,facing_wall,2),
+         heading/1, rotate/3 (map facts); pose/2, dirsee/4, ahead/4 (perception.lp);
+         holds/3 (views.lp); main_begin/3, main_move/6, has_view_goal/1 (steps.lp).
+Defines: offer_main(K,P,H,P,H2,explicit) for turn steps; has_face(K) (a turn K without
+         direction faces, or turns its back to, a view); turn_face_fails(K,P,H) (at
+         (P,H) that view does not hold); penalty(K,facing_wall,2),
          penalty(K,shorter_stretch,1).
+Helpers: has_dir/1, face_view/2, back_view/2, face_floor/2; floor_run(K,P,H,F,D) (floor
+         F goes on D segments ahead of (P,H)), run_length(K,P,H,F,N) (N: the whole
+         run), longest_run/4.
 *%
 
 has_dir(K) :- direction(K,_).

@@ -11,7 +11,8 @@ Models:  the CRF front end gives each sentence its n best labellings as readings
          gap; only where no labelling is legal does the least illegal plan stand.
          Without recover.lp an illegal labelling has no plan at all, same choice.
 Reads:   active/1, main_move/6 (steps.lp).
-Defines: illegal(K)  step K of the chosen labelling cannot be carried out as labelled.
+Defines: no predicate; a #minimize of illegal steps (priority 3).
+Helpers: illegal(K)  step K of the chosen labelling cannot be carried out as labelled.
 *%
 
 illegal(K) :- active(K), main_move(K,_,_,_,_,skip).

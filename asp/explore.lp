@@ -5,9 +5,12 @@ Models:  "Face the chair" where no heading here shows the chair: walk on (ahead,
          or after turning to another open path) to the nearest place from which a
          heading shows it, then make the turn there.  Costlier than the other
          implicit actions, as it is a search.
-Reads:   step/2, direction/2, pose/2, ahead/4, rel/3, dirsee/4; has_face/1,
-         turn_face_fails/3 (cas_turn.lp).
+Reads:   step/2, direction/2 (instruction facts); pose/2, ahead/4, rel/3, dirsee/4
+         (perception.lp); begin/3, implicit_move/6, offer_implicit/6 (steps.lp and
+         this module's offers); has_face/1, turn_face_fails/3 (cas_turn.lp).
 Defines: offer_implicit(K,P,H,Q,T,explore), penalty(K,explore,C).
+Helpers: can_face(K,P) (some heading at P shows what turn K should face),
+         explore_dir/5, explore_hit/5, explore_hit_before/5, explore_cost/6.
 *%
 
 can_face(K,P) :- step(K,turn), has_face(K), pose(P,H), not turn_face_fails(K,P,H),

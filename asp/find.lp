@@ -19,17 +19,18 @@ Models:  "Position 2 is where the yellow and grey floors intersect", "at the cha
          travel down a described hall that no heading here faces ("go down the blue
          hall" with no blue hall in sight) searches for such a hall and turns onto
          it (MARCO's Travel to a distant path, then Turn onto it).
-Reads:   step/2, pre/2, until/2, count/2, past/2, direction/2, begin/3, ahead/4,
-         heading/1, holds/3, pose/2.
-Defines: pre_target(K,Q,T) (a pose where a precondition holds), goal_target(K,Q,T)
-         (a pose one segment before a travel's goal, facing it),
-         find_back(K,R,Q,T,L) (target L legs from place R),
-         goal_view(K,V) (the goal of a travel that may be searched for),
-         path_view(K,V) (the hall of a travel without a goal, searched for alike),
-         goal_in_sight(K,P) (seen from place P: here or down a hall),
-         goal_search(K) (a travel that may search), goal_legs(K,P,H,L) (the fewest
-         legs to a target from where it begins),
-         offer_implicit(K,P,H,Q,T,find), penalty(K,find,2|3|4).
+Reads:   step/2, pre/2, until/2, count/2, past/2, path/2, direction/2 (instruction
+         facts); heading/1 (map facts); pose/2, ahead/4 (perception.lp); holds/3
+         (views.lp); begin/3, implicit_move/6 (steps.lp).
+Defines: offer_implicit(K,P,H,Q,T,find), penalty(K,find,2|3|4).
+Helpers: pre_target(K,Q,T) (a pose where the precondition of K holds), find_fails/3;
+         goal_target(K,Q,T) (a pose one segment before a travel's goal, facing it, or
+         facing the hall it names); goal_view(K,V) (the goal of a travel that may be
+         searched for); path_view(K,V) (the hall of a travel without a goal, searched
+         for alike); goal_in_sight(K,P) (seen from place P: here or down a hall);
+         goal_search(K) (a travel that may search); find_back(K,R,Q,T,L) (a target L
+         legs from place R); find_legs_to/6; goal_legs(K,P,H,L) (the fewest legs to a
+         target from where K begins).
 *%
 
 #const find_legs = 3.

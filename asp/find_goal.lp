@@ -19,18 +19,21 @@ Models:  MARCO's Find, and Declare-goal with a description.  A find step carries
          goal holds is better), and each part of the description the best place
          misses costs as much.
 Reads:   step/2, until/2, described/1, sees/3, unsees/3 (instruction facts); pose/2,
-         ahead/4 (perception.lp); part_holds/5 (views.lp); main_begin/3, main_move/6,
-         active/1 (steps.lp).
-Defines: find_met(K,P,H,N)   N parts of find step K's description hold at (P,H);
-         find_best(K,B)      the most parts that hold anywhere (at a pose where at
-                             least one expected thing is seen);
-         find_search(K)      K is read as a search (a command, or a goal described
-                             last);
-         find_dist(K,Q,R,D)  place R is D segments from Q, a place where K's
-                             description holds best;
-         offer_main(K,P,H,P2,H2,explicit) for find steps, travel_dist(K,D) (the walk's
+         ahead/4 (perception.lp); part_holds/5 (views.lp, shapes.lp, fuzzy.lp);
+         main_begin/3, step_end/3, main_move/6, active/1 (steps.lp); unmet/2 (its own).
+Defines: offer_main(K,P,H,P2,H2,explicit) for find steps, travel_dist(K,D) (the walk's
          length, for prefer.lp's "shortest"), unmet(K,expect),
-         penalty(K,find_goal,2), penalty(K,find_part,N).
+         penalty(K,find_goal,2), penalty(K,find_part,N), penalty(K,expect,3).
+Helpers: find_view/2, find_part/2, find_parts/2, find_holds/4, find_seen/3;
+         find_met(K,P,H,N)     N parts of find step K's description hold at (P,H);
+         find_best(K,B)        the most parts that hold anywhere (at a pose where at
+                               least one expected thing is seen);
+         find_best_pose(K,Q,T) a pose where K's description holds best;
+         find_search(K)        K is read as a search (a command, or a goal described
+                               last); find_moves_after/1, find_moving/1, find_later/2;
+         find_here/3, find_goes/3;
+         find_dist(K,Q,R,D)    place R is D segments from Q, a place where K's
+                               description holds best; find_near/4 (the fewest).
 *%
 
 #const find_reach = 16.

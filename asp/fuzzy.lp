@@ -6,8 +6,10 @@ Models:  directors name the furniture loosely ("the chair" for the sofa, "the st
          seats: chair, sofa, barstool) expected in a view is also met by another
          object of the same kind.  Switch it off (--without fuzzy) to read objects
          strictly.
-Reads:   view_part/3, lookway/2 (views.lp), objsee/2, ahead/4, pose/2, rel/3 (perception.lp).
-Defines: kind_of(O,K); more part_holds/5 atoms for views.lp.
+Reads:   view_part/3, lookway/2 (views.lp); pose/2, objsee/2, ahead/4, rel/3
+         (perception.lp).
+Defines: more part_holds/5 atoms for views.lp.
+Helpers: kind_of(O,K) (object O is of kind K), alike(O,O2) (two objects of one kind).
 *%
 
 kind_of(chair,seat). kind_of(sofa,seat). kind_of(barstool,seat).

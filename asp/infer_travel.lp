@@ -8,8 +8,13 @@ Models:  "At the corner, turn left" needs a Travel to the corner first: travel a
          means the turn comes further on: travel to the next place where that side
          opens (the travel between two consecutive turns, or after a travel whose end
          the text left open).
-Reads:   step/2, pre/2, count/2, direction/2, begin/3, ahead/4, rel/3, dirsee/4, holds/3.
+Reads:   step/2, pre/2, count/2, direction/2 (instruction facts); pose/2, ahead/4,
+         rel/3, dirsee/4 (perception.lp); holds/3 (views.lp); begin/3, implicit_move/6
+         (steps.lp).
 Defines: offer_implicit(K,P,H,Q,T,implicit_travel), penalty(K,implicit_travel,1|2).
+Helpers: pre_count/2, pre_count_given/1, pre_fails/3, pre_match/4, pre_rank/5,
+         pre_match_turned/5, pre_rank_turned/6; side_open(K,Q,H) (at (Q,H) the side K
+         turns to opens), side_open_before/4.
 *%
 
 pre_count(K,N) :- step(K,turn), pre(K,_), count(K,N).

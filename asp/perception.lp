@@ -5,7 +5,8 @@ Models:  from a pose the follower looks down the corridor ahead, place by place 
          a segment continues; at its own place it sees the path (or wall) in each
          direction with its floor and wall picture (the one behind is remembered from
          before turning), and the object standing there.
-Reads:   pose/2, link/3, floor/3, picture/3, object/2, rotate/3 (world.lp, map facts).
+Reads:   link/3, floor/3, picture/3, object/2, heading/1, rotate/3 (map facts); pose/2,
+         open_paths/2, straight/1 (world.lp).
 Defines: ahead(P,H,D,Q)    from (P,H) place Q is seen D segments down the corridor
                            (D = 0 is P itself);
          dirsee(P,H,R,X)   from (P,H), in relative direction R (front, left, right,
@@ -15,7 +16,8 @@ Defines: ahead(P,H,D,Q)    from (P,H) place Q is seen D segments down the corrid
                            (three or four paths, or a corner), corner, deadend, tee
                            (wall ahead, paths left and right), end (wall ahead);
          stretch(P,H,N)    the corridor ahead of (P,H) runs N segments to its end wall
-                           (0: a wall in front), how long that way looks.
+                           (0: a wall in front), how long that way looks;
+         rel(H,R,H2)       facing H, the relative direction R is heading H2.
 Static:  grounded once per map.  Every other module reads these atoms, never the map
          facts themselves ("views, not maps").
 *%

@@ -5,8 +5,11 @@ Models:  first, the least cost of what the plan fails to honour plus what it had
          infer (penalty/3: skipped steps, unmet conditions, implicit actions) and
          the readings' preference costs; among equally good plans, the shortest
          (fewest segments travelled), then the fewest turns.
-Reads:   penalty/3, chosen/2, reading/3, travel_dist/2, implicit_move/6, main_move/6.
-Defines: turned(K,Phase) (a phase of K changes heading); optimisation statements.
+Reads:   reading/3 (instruction facts); penalty/3 (every module's); travel_dist/2
+         (cas_travel.lp, find_goal.lp); chosen/2, implicit_move/6, main_move/6
+         (steps.lp).
+Defines: no predicate; the optimisation statements.
+Helpers: turned(K,Phase) (a phase of K changes heading).
 
 The levels, as `follow` names the cost vector (highest priority first):
 level 2 penalty: what the plan fails to honour or had to infer, plus reading costs

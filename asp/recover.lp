@@ -7,9 +7,10 @@ Models:  a travel whose until-view or count cannot be met stops elsewhere
          or a find (asp/find_goal.lp) when that module is off, is skipped.  Both
          are costly, so they are chosen only when nothing better exists.  Without
          this module an impossible step yields "no plan".
-Reads:   step/2, main_begin/3, main_move/6, travel_heading/3, ahead/4, pk/3.
-Defines: offer_main(K,P,H,Q,T,relaxed), offer_main(K,P,H,P,H,skip), penalty(K,relaxed,6|7),
-         penalty(K,skip,10).
+Reads:   step/2 (instruction facts); ahead/4, pk/3 (perception.lp); main_begin/3,
+         main_move/6 (steps.lp); travel_heading/3 (cas_travel.lp).
+Defines: offer_main(K,P,H,Q,T,relaxed), offer_main(K,P,H,P,H,skip),
+         penalty(K,relaxed,6|7), penalty(K,skip,10).
 *%
 
 offer_main(K,P,H,Q,T,relaxed) :- step(K,travel), main_begin(K,P,H), travel_heading(K,H,T),

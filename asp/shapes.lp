@@ -19,8 +19,12 @@ Models:  MARCO's places and paths as the follower sees them by looking round fro
                        lamp", "between two intersections".
 Reads:   view_part/3, relative_direction/1, structure/1, lookway/2 (views.lp); pose/2,
          ahead/4, dirsee/4, objsee/2, pk/3, stretch/3, rel/3 (perception.lp).
-Defines: more part_holds/5 atoms for views.lp; inside(P,H); way_len(P,H,R,N) (the corridor in
-         relative direction R is N segments long); longer_way/3, shorter_way/3.
+Defines: more part_holds/5 atoms for views.lp.
+Helpers: inside(P,H) (P is inside a hall: paths ahead and behind); sizing/0 (some view
+         names a length); way_len(P,H,R,N) (the corridor in relative direction R is N
+         segments long); against/2, across/2, measured/4, other_len/4 (what a way is
+         measured against); longer_way/3, shorter_way/3, sizeway/2; between_end(X) (X
+         is one end of a between(X,Y)), seen_way/3.
 *%
 
 % -- middle: inside a hall, here or down the corridor ------------------------------

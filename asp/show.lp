@@ -1,7 +1,10 @@
 %*
 show.lp -- the plan atoms (docs/facts.md), and nothing else.
-Reads:   chosen/2, begin/3, step_end/3, implicit_move/6, main_move/6, unmet/2, penalty/3,
-         declared/0.
+Reads:   step/2, direction/2 (instruction facts); chosen/2, active/1, begin/3,
+         step_end/3, implicit_move/6, main_move/6, final/2 (steps.lp); unmet/2,
+         penalty/3 (the modules'); declared/0 (verify.lp).
+Shows:   chosen/2, step/2, direction/2, begin/3, do/4, inferred/2, skipped/1,
+         relaxed/1, unmet/2, penalty/3, declared/0, final/2.
 *%
 
 #show.

@@ -4,18 +4,24 @@ steps.lp -- the plan skeleton: readings, the order of steps, two phases per step
 Models:  the planner picks one reading per sentence; the chosen readings' steps run
          in order (sentence by sentence, step by step).  Each step runs in two
          phases: an implicit phase (actions the text leaves unsaid, offered by the
-         infer_* and explore modules as offer_implicit/6) and a main phase (the step itself,
-         offered by the cas_* modules and recovery as offer_main/6).  Instead of simple
+         infer_*, explore, find and winding modules as offer_implicit/6; one of them
+         is chosen as implicit_move/6) and a main phase (the step itself, offered by
+         the cas_*, verify, find_goal and recover modules as offer_main/6; one is
+         chosen as main_move/6; docs/facts.md, "Extension points").  Instead of simple
          actions at time points, a phase is a move between two poses: a turn in
          place or a straight travel down a seen corridor, which the executor expands
          into simple actions.  Ground size is linear in the number of steps.
-Reads:   sentence/1, reading/3, step/2, start/2 (instruction and start facts);
-         offer_implicit/6, offer_main/6 (other modules).
-Defines: chosen(S,R), active(K), begin(K,P,H) (pose before K), main_begin(K,P,H) (after the
-         implicit phase), step_end(K,P,H) (after the step), implicit_move(K,P,H,P2,H2,M) and
-         main_move(K,P,H,P2,H2,T) (the moves chosen for the two phases),
-         sentence_end(S,P,H) (pose after sentence S), final(P,H), last_sentence(S),
-         step_count(K,N) (the count of K, default 1), has_view_goal(K), follows(K,K2).
+Reads:   sentence/1, reading/3, step/2, count/2, until/2, post/2, toward/2, away/2,
+         start/2 (instruction and start facts); offer_implicit/6, offer_main/6 (other
+         modules' offers, and its own).
+Defines: chosen(S,R), active(K), begin(K,P,H) (pose before K), main_begin(K,P,H)
+         (after the implicit phase), step_end(K,P,H) (after the step),
+         implicit_move(K,P,H,P2,H2,M) and main_move(K,P,H,P2,H2,T) (the moves chosen
+         for the two phases), offer_implicit(K,P,H,P,H,none) (doing nothing is always
+         offered), final(P,H), step_count(K,N) (the count of K, default 1),
+         has_view_goal(K), follows(K,K2) (K2 may come right after K).
+Helpers: has_reading/1, next_step/2, last_step/3, prev_sentence/2, has_sentence/0,
+         first_sentence/1, last_sentence/1, sentence_end(S,P,H) (pose after sentence S).
 *%
 
 has_reading(S) :- reading(S,_,_).

@@ -5,9 +5,10 @@ Models:  a Verify step checks its expected view where the follower stands (a sof
          check: in a joint solve it steers earlier choices towards plans whose
          views match what was said); Declare-goal stops and declares the goal.
          Neither moves the follower.
-Reads:   step/2, expect/2, main_begin/3, holds/3, active/1.
+Reads:   step/2, expect/2 (instruction facts); holds/3 (views.lp); main_begin/3,
+         active/1 (steps.lp); unmet/2 (its own).
 Defines: offer_main(K,P,H,P,H,explicit) for verify and declare steps; unmet(K,expect);
-         penalty(K,expect,3); declared.
+         penalty(K,expect,3); declared/0 (the plan declares the goal).
 *%
 
 offer_main(K,P,H,P,H,explicit) :- step(K,verify), main_begin(K,P,H).

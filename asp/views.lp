@@ -10,9 +10,17 @@ Models:  a view description V (docs/facts.md) is the conjunction of what it expe
          down the corridor that way, looking round from here ("until the easel is on
          your right").
 Reads:   view/1, sees/3, unsees/3 (instruction facts); pose/2, ahead/4, dirsee/4,
-         objsee/2, pk/3, rel/3 (perception.lp).
-Defines: holds(V,P,H)  view V holds at pose (P,H); lookway(R,R2): a side or behind
-         (R) is looked at in the relative direction R2.
+         objsee/2, pk/3, rel/3 (perception.lp); part_holds/5 (its own, shapes.lp's and
+         fuzzy.lp's).
+Defines: holds(V,P,H)  view V holds at pose (P,H);
+         view_part(V,X,R)  V expects X at R, or expects it not there (its sees and
+                           unsees atoms);
+         part_holds(V,X,R,P,H)  that part of V is met at pose (P,H);
+         lookway(R,R2)  a side or behind (R) is looked at in the relative direction R2;
+         relative_direction(R) (front, left, right, back); structure(X) (a kind of
+         place: intersection, corner, deadend, tee, end).
+Helpers: direction_feature(X) (what is seen in a direction: path, wall, floor(F),
+         pic(W)), is_picture/1, fails/3.
 *%
 
 view_part(V,X,R) :- sees(V,X,R).

@@ -9,12 +9,13 @@ Models:  "all the way down the winding hall", "follow the curving hall to the de
          straight stretch begins; the executor walks that route (as for find.lp).  A
          travel said of a winding hall that does not follow it, where it could, costs
          more.
-Reads:   winding/1 (instruction facts); begin/3, implicit_move/6 (steps.lp); ahead/4, pk/3,
-         dirsee/4, rel/3 (perception.lp).
-Defines: corner_turn(Q,T,T2)  arriving at corner Q along T, the hall turns onto T2;
-         winding_corner(K,P,H,Q,T,L)    from (P,H), L legs along the hall reach corner Q, turned
-                              onto T;
-         offer_implicit(K,P,H,Q,T,winding), penalty(K,unwound,2).
+Reads:   winding/1 (instruction facts); ahead/4, pk/3, dirsee/4, rel/3 (perception.lp);
+         begin/3, implicit_move/6, offer_implicit/6 (steps.lp and this module's offers).
+Defines: offer_implicit(K,P,H,Q,T,winding), penalty(K,unwound,2).
+Helpers: corner_turn(Q,T,T2)  arriving at corner Q along T, the hall turns onto T2;
+         winding_corner(K,P,H,Q,T,L)  from (P,H), L legs along the hall reach corner Q,
+                                      turned onto T;
+         goes_on/5, can_wind/1, wound/1.
 *%
 
 #const wind_legs = 8.

@@ -1,11 +1,16 @@
-"""The fact schema is checked, not only written down.
+"""The fact schema and the rule modules' interface are checked, not only written down.
 
 * ``docs/facts.md`` lists exactly the predicates of :mod:`marco_asp.facts` (each
-  signature as the layer writes it) and the What and Where constants the layer knows.
+  signature as the layer writes it) and the What and Where constants the layer knows,
+  and exactly the extension points below.
 * Every predicate a rule module reads (in a body, a condition, a #show or an
   optimisation statement) is defined by some module or declared in the layer.
-* A module header's ``Reads:`` and ``Defines:`` name only predicates the module reads
-  or defines (read with clingo's own parser).
+* A module header's ``Reads:``, ``Defines:``, ``Helpers:`` and ``Shows:`` say exactly
+  what the module reads, defines and shows (read with clingo's own parser): Reads what
+  it reads from elsewhere (and the extension points it reads), Defines what other
+  modules or the Python side may use, Helpers what only the module itself reads.
+* A predicate defined by two modules is an extension point (docs/facts.md), never a
+  helper that two modules happen to name alike.
 """
 
 from __future__ import annotations
@@ -60,8 +65,8 @@ def _walk(node, role: str, out: set) -> None:
             _walk(c, role, out)
 
 
-def uses(path: Path) -> tuple[set, set]:
-    """(predicates read, predicates defined) by the module at ``path``."""
+def _uses(path: Path) -> dict[str, set]:
+    """The predicates the module at ``path`` reads, defines and shows, by role."""
     out: set = set()
 
     def visit(stm):
@@ -78,12 +83,47 @@ def uses(path: Path) -> tuple[set, set]:
             for lit in stm.body:
                 _walk(lit, "reads", out)
             if t == ast.ASTType.ShowTerm:
-                _walk(stm.term, "reads", out)   # #show p(X) : p(X): shows what it reads
-        elif t == ast.ASTType.ShowSignature and stm.name:
+                for sig in _signature(stm.term) or []:   # #show do(K,main,P,H) : ...
+                    out.add(("shows", sig))
+        elif t == ast.ASTType.ShowSignature and stm.name:   # #show chosen/2: shows what it reads
             out.add(("reads", (stm.name, stm.arity)))
+            out.add(("shows", (stm.name, stm.arity)))
 
     ast.parse_files([str(path)], visit)
-    return ({s for r, s in out if r == "reads"}, {s for r, s in out if r == "defines"})
+    return {role: {s for r, s in out if r == role} for role in ("reads", "defines", "shows")}
+
+
+def uses(path: Path) -> tuple[set, set]:
+    """(predicates read, predicates defined) by the module at ``path``."""
+    u = _uses(path)
+    return u["reads"], u["defines"]
+
+
+#: the extension points: predicates that several modules define, each adding what it
+#: models (docs/facts.md, "Extension points"); any other predicate has one defining module
+EXTENSION_POINTS = {("offer_implicit", 6), ("offer_main", 6), ("penalty", 3),
+                    ("part_holds", 5), ("unmet", 2), ("travel_dist", 2)}
+
+
+def interface(path: Path, read_elsewhere: set) -> dict[str, set]:
+    """What the module's header must say: Reads (what it reads and does not define
+    itself, and the extension points it reads), Defines (what it defines that another
+    module reads, the layer declares, or an extension point), Helpers (what it defines
+    for itself alone) and Shows."""
+    u = _uses(path)
+    reads, defines = u["reads"], u["defines"]
+    public = {s for s in defines if s in read_elsewhere or s in F.PREDICATES or s in EXTENSION_POINTS}
+    return {"Reads": {s for s in reads if s not in defines or s in EXTENSION_POINTS},
+            "Defines": public, "Helpers": defines - public, "Shows": u["shows"]}
+
+
+def _readers() -> dict:
+    """predicate -> the modules that read it."""
+    out: dict = {}
+    for path in MODULES:
+        for sig in _uses(path)["reads"]:
+            out.setdefault(sig, set()).add(path.name)
+    return out
 
 
 # -- module headers -------------------------------------------------------------------
@@ -106,36 +146,76 @@ def _listed(text: str) -> set:
     return found - _TERMS
 
 
-def header(path: Path) -> tuple[set, set]:
-    """(Reads, Defines) of the module's header comment."""
+SECTIONS = ("Reads", "Defines", "Helpers", "Shows")
+
+
+def header(path: Path) -> dict[str, set]:
+    """The predicates each section of the module's header comment names.  A section
+    runs from its label (``Reads:`` at the start of a line) to the next label or a blank
+    line."""
     text = path.read_text(encoding="utf-8")
     m = re.match(r"\s*%\*(.*?)\*%", text, re.DOTALL)
     assert m, f"{path.name}: no header comment"
-    block = m.group(1)
-    reads = re.search(r"Reads:(.*?)(?=\n\s*Defines:|\Z)", block, re.DOTALL)
-    defines = re.search(r"Defines:(.*)", block, re.DOTALL)
-    return (_listed(reads.group(1)) if reads else set(),
-            _listed(defines.group(1)) if defines else set())
+    out: dict[str, set] = {s: set() for s in SECTIONS}
+    current = None
+    for line in m.group(1).splitlines():
+        label = re.match(r"([A-Z]\w*):", line)
+        if label:
+            current = label.group(1) if label.group(1) in SECTIONS else None
+            line = line[label.end():]
+        elif not line.strip():
+            current = None
+        if current:
+            out[current] |= _listed(line)
+    return out
+
+
+def _named(sigs) -> list[str]:
+    return sorted(f"{n}/{a}" for n, a in sigs)
 
 
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: p.name)
-def test_a_module_header_names_only_what_it_reads_and_defines(path):
-    reads, defines = uses(path)
-    said_reads, said_defines = header(path)
-    assert not said_reads - reads, f"{path.name}: Reads lists what it does not read"
-    assert not said_defines - defines, f"{path.name}: Defines lists what it does not define"
+def test_a_module_header_says_exactly_what_it_reads_defines_and_shows(path):
+    readers = _readers()
+    read_elsewhere = {s for s, mods in readers.items() if mods - {path.name}}
+    want = interface(path, read_elsewhere)
+    said = header(path)
+    for section in SECTIONS:
+        missing, extra = want[section] - said[section], said[section] - want[section]
+        assert not missing and not extra, (
+            f"{path.name}: {section}: missing {_named(missing)}, "
+            f"listed but not so {_named(extra)}")
 
 
-def test_every_predicate_read_is_defined_or_declared():
-    defined = set(F.PREDICATES)
-    read_by: dict = {}
+def test_the_header_check_finds_a_name_missing_from_a_section(tmp_path):
+    # a drawn module: its header forgets f/1, which the rule reads, and ends Helpers at the
+    # blank line (e/1 after it is prose, not a section)
+    path = tmp_path / "m.lp"
+    path.write_text("%*\nm.lp -- a test.\nReads:   a/1,\n         b(X,Y).\nDefines: c(X) (a thing)."
+                    "\nHelpers: d/0.\n\nNotes: e/1 is not in a section.\n*%\n"
+                    "c(X) :- a(X), b(X,_), f(X).\nd :- c(1).\n", encoding="utf-8")
+    assert header(path) == {"Reads": {("a", 1), ("b", 2)}, "Defines": {("c", 1)},
+                            "Helpers": {("d", 0)}, "Shows": set()}
+    want = interface(path, read_elsewhere={("c", 1)})
+    assert want["Reads"] - header(path)["Reads"] == {("f", 1)}
+    assert want["Defines"] == {("c", 1)} and want["Helpers"] == {("d", 0)}
+
+
+def test_a_predicate_defined_by_two_modules_is_an_extension_point():
+    by: dict = {}
     for path in MODULES:
-        reads, defines = uses(path)
-        defined |= defines
-        for sig in reads:
-            read_by.setdefault(sig, []).append(path.name)
-    undeclared = {f"{n}/{a}": mods for (n, a), mods in read_by.items() if (n, a) not in defined}
-    assert not undeclared, f"read but neither defined by a module nor in marco_asp/facts.py: {undeclared}"
+        for sig in _uses(path)["defines"]:
+            by.setdefault(sig, []).append(path.name)
+    shared = {f"{n}/{a}": mods for (n, a), mods in by.items()
+              if len(mods) > 1 and (n, a) not in EXTENSION_POINTS}
+    assert not shared, f"defined by several modules, but not an extension point: {shared}"
+
+
+def test_every_extension_point_is_defined_and_read_by_the_modules():
+    readers = _readers()
+    for sig in sorted(EXTENSION_POINTS):
+        assert any(sig in _uses(p)["defines"] for p in MODULES), f"{sig}: no module defines it"
+        assert sig in readers, f"{sig}: no module reads it"
 
 
 # -- docs/facts.md against the layer ----------------------------------------------------
