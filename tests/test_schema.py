@@ -16,6 +16,7 @@
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 from pathlib import Path
 
 import pytest
@@ -65,8 +66,10 @@ def _walk(node, role: str, out: set) -> None:
             _walk(c, role, out)
 
 
-def _uses(path: Path) -> dict[str, set]:
-    """The predicates the module at ``path`` reads, defines and shows, by role."""
+@lru_cache(maxsize=None)
+def _uses(path: Path) -> dict[str, frozenset]:
+    """The predicates the module at ``path`` reads, defines and shows, by role (parsed once
+    per path: the modules do not change while the tests run)."""
     out: set = set()
 
     def visit(stm):
@@ -90,7 +93,8 @@ def _uses(path: Path) -> dict[str, set]:
             out.add(("shows", (stm.name, stm.arity)))
 
     ast.parse_files([str(path)], visit)
-    return {role: {s for r, s in out if r == role} for role in ("reads", "defines", "shows")}
+    return {role: frozenset(s for r, s in out if r == role)
+            for role in ("reads", "defines", "shows")}
 
 
 def uses(path: Path) -> tuple[set, set]:
@@ -112,7 +116,8 @@ def interface(path: Path, read_elsewhere: set) -> dict[str, set]:
     for itself alone) and Shows."""
     u = _uses(path)
     reads, defines = u["reads"], u["defines"]
-    public = {s for s in defines if s in read_elsewhere or s in F.PREDICATES or s in EXTENSION_POINTS}
+    public = {s for s in defines
+              if s in read_elsewhere or s in F.PREDICATES or s in EXTENSION_POINTS}
     return {"Reads": {s for s in reads if s not in defines or s in EXTENSION_POINTS},
             "Defines": public, "Helpers": defines - public, "Shows": u["shows"]}
 
@@ -220,15 +225,48 @@ def test_every_extension_point_is_defined_and_read_by_the_modules():
 
 # -- docs/facts.md against the layer ----------------------------------------------------
 
-def _doc_signatures() -> set:
-    """The predicates that docs/facts.md's tables list: `name(A,B)` or `name` in a row's
-    first cell."""
+#: the heading of docs/facts.md's part on the modules' own interface; the layer's
+#: predicates are the ones listed above it
+MODULES_PART = "## Rule modules: the extension points"
+
+
+def _doc_parts() -> tuple[str, str]:
+    """docs/facts.md: (the layer's part, the rule modules' part)."""
+    text = DOC.read_text(encoding="utf-8")
+    assert MODULES_PART in text, f"docs/facts.md: no section {MODULES_PART!r}"
+    i = text.index(MODULES_PART)
+    return text[:i], text[i:]
+
+
+def _doc_signatures(text: str | None = None) -> set:
+    """The predicates that a part of docs/facts.md's tables list (default: the layer's):
+    `name(A,B)` or `name` in a row's first cell."""
     out = set()
-    for line in DOC.read_text(encoding="utf-8").splitlines():
+    for line in (_doc_parts()[0] if text is None else text).splitlines():
         m = re.match(r"\|\s*`([a-z_]\w*)(?:\(([^`]*)\))?`\s*\|", line)
         if m:
             out.add((m.group(1), len(m.group(2).split(",")) if m.group(2) else 0, line))
     return out
+
+
+def test_docs_list_exactly_the_extension_points():
+    part = _doc_parts()[1]
+    table = part[part.index("### The extension points"):part.index("**`offer_implicit")]
+    listed = {(n, a) for n, a, _ in _doc_signatures(table)}
+    assert listed == EXTENSION_POINTS, f"docs/facts.md's extension points: {_named(listed)}"
+
+
+def test_docs_list_what_a_module_may_read_as_the_modules_define_it():
+    # every predicate of "What a module may read" is defined by the module the row names
+    part = _doc_parts()[1]
+    table = part[part.index("### What a module may read"):part.index("A module must not")]
+    for line in table.splitlines():
+        if not line.startswith("| `"):
+            continue
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        module = ASP_DIR / cells[-1]
+        sigs = _listed(cells[0].replace("`", ""))
+        assert sigs <= _uses(module)["defines"], f"{line}: not all defined by {module.name}"
 
 
 def test_docs_list_every_predicate_of_the_layer():
