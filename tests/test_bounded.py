@@ -1,5 +1,5 @@
-"""Issue 12, item 3: grounding and solving are bounded in time and memory, Ctrl-C is
-honoured at once, and long texts are solved in windows of sentences.
+"""Grounding and solving are bounded in time and memory, Ctrl-C is honoured at once,
+and long texts are solved in windows of sentences.
 
 The map, a corridor with a side hall:
 
@@ -74,7 +74,7 @@ def _alive(pid: int) -> bool:
         return False
 
 
-def test_item3_the_time_limit_covers_a_grounding_that_never_ends(corridor, endless_rules):
+def test_the_time_limit_covers_a_grounding_that_never_ends(corridor, endless_rules):
     """The grounding would run for hours in a few MB: the time limit alone ends it, by
     killing the solver process, and the next request is bounded again by a new one.
     (What is tested is which bound ended the grounding, not how fast: the wall time is
@@ -93,8 +93,7 @@ def test_item3_the_time_limit_covers_a_grounding_that_never_ends(corridor, endle
     solver.stop()
 
 
-def test_item3_the_ground_size_guard_stops_a_runaway_grounding(corridor, runaway_rules,
-                                                              monkeypatch):
+def test_the_ground_size_guard_stops_a_runaway_grounding(corridor, runaway_rules, monkeypatch):
     """With a time limit of an hour, only the guard can have ended it."""
     from marco_asp import bounded
 
@@ -133,7 +132,7 @@ def _forks(pid: int) -> set[int]:
 
 
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
-def test_item3_ctrl_c_while_grounding_ends_follow(tmp_path, endless_rules):
+def test_ctrl_c_while_grounding_ends_follow(tmp_path, endless_rules):
     """Ctrl-C during a grounding that would take hours (time limit: an hour) ends
     follow with exit 130, one line and no traceback, and the solver process goes too.
     The interrupt is honoured at once by design (0.1 s polls); the test checks that it
@@ -182,7 +181,7 @@ def _facts(text: str) -> str:
     return parse_text(text).facts_text()
 
 
-def test_item3_a_long_text_is_solved_in_windows_with_the_pose_carried_across(corridor):
+def test_a_long_text_is_solved_in_windows_with_the_pose_carried_across(corridor):
     # 41 sentences: more than one window; 41 left turns end facing 90 - 41*90 = 0 (mod 360)
     text = "Turn left. " * 41
     by_sentence = split_by_sentence(_facts(text))
@@ -195,7 +194,7 @@ def test_item3_a_long_text_is_solved_in_windows_with_the_pose_carried_across(cor
     assert plan.final == Pose((1, 0), (90 - 41 * 90) % 360)
 
 
-def test_item3_windows_chain_travel_across_their_boundary(corridor):
+def test_windows_chain_travel_across_their_boundary(corridor):
     # the window boundary falls inside a walk: each window starts where the last ended
     text = "Turn left. " * 20 + "Go forward one block. Turn around. Go forward one block."
     by_sentence = split_by_sentence(_facts(text))
@@ -209,7 +208,7 @@ def test_item3_windows_chain_travel_across_their_boundary(corridor):
     assert plan.final == Pose((0, 0), 270)
 
 
-def test_item3_a_window_is_sized_by_the_steps_that_move(corridor):
+def test_a_window_is_sized_by_the_steps_that_move(corridor):
     """Sentences that only check a view or declare the goal ride along with their
     neighbours; a run of sentences without a step starts no window of its own."""
     checks = "You should see a wall in front of you. This is position 1. " * 6
@@ -221,7 +220,7 @@ def test_item3_a_window_is_sized_by_the_steps_that_move(corridor):
     assert WINDOW_STEPS >= WINDOW_SENTENCES
 
 
-def test_item3_windows_are_numbered_from_one_and_a_repeated_window_is_solved_once(
+def test_windows_are_numbered_from_one_and_a_repeated_window_is_solved_once(
         corridor, monkeypatch):
     """Each window is grounded with its sentences numbered from 1 (so that windows far
     into a text make no new clingo symbols), the plan keeps the text's numbers, and the
@@ -246,7 +245,7 @@ def test_item3_windows_are_numbered_from_one_and_a_repeated_window_is_solved_onc
     assert len(plan.cost) == 3 and plan.cost[2] == 40  # a turn costs 1 at level 0, 40 turns
 
 
-def test_item3_a_text_without_steps_solves_nothing(corridor, monkeypatch):
+def test_a_text_without_steps_solves_nothing(corridor, monkeypatch):
     planner = Planner(corridor, time_limit=30.0)
     monkeypatch.setattr(planner, "solve_from", lambda *a: pytest.fail("solved"))
     monkeypatch.setattr(planner, "_solve_one", lambda *a: pytest.fail("solved"))
@@ -254,7 +253,7 @@ def test_item3_a_text_without_steps_solves_nothing(corridor, monkeypatch):
     assert plan.ok and not plan.steps and plan.final == Pose((1, 0), 90)
 
 
-def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
+def test_every_corpus_paragraph_is_one_window(corpus_dir):
     """The windows change nothing on the corpus: each paragraph is still solved jointly."""
     from marco_asp.corpus import load_corpus
     from marco_asp.language import parse_text
@@ -266,7 +265,7 @@ def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
             assert len(windows) == 1, ins.id
 
 
-def test_item3_ctrl_c_reaches_python_while_clingo_grounds_in_process():
+def test_ctrl_c_reaches_python_while_clingo_grounds_in_process():
     """The static world is grounded in the follower's own process (once per map); a
     long grounding there is waited on in short joins, so Ctrl-C ends the wait while
     clingo is still grounding.  The grounding is held open by the test (a term that

@@ -1,4 +1,4 @@
-"""Fuzzing (issue 12): property-based tests over instruction text, maps and corpus entries.
+"""Fuzzing: property-based tests over instruction text, maps and corpus entries.
 
 The contract for any input: a result or one clear error line (a MarcoError, no other
 exception, so no traceback), in bounded time, touching no file but the outputs.

@@ -1,4 +1,4 @@
-"""Second round of error-driven patterns (issue 3): verb-less travel fragments, what is
+"""English patterns found by error analysis, continued: verb-less travel fragments, what is
 behind after a turn, descriptions attached to the noun they describe, and "right" that
 means correct, not a side."""
 

@@ -1,4 +1,4 @@
-"""Goals described, not routed (issue 9): the readings that make find steps for
+"""Goals described, not routed: the readings that make find steps for
 asp/find_goal.lp -- find/look-for commands, "it is at ..." and a place alone as the
 goal described, "position N has ..." -- and the sentences that must stay what they
 were (a check, a travel).  Every sentence here is invented."""

@@ -1,4 +1,4 @@
-"""General English patterns found by error analysis of the planner's failures (issue 3):
+"""General English patterns found by error analysis of the planner's failures:
 descriptions are checks, the hall named in "the end of the X hall" is the one travelled,
 "it"/"there" refer back, side descriptions, positions named as places ahead, counts that
 start at a landmark, and turn-only readings of open-ended "onto"/"towards"."""

@@ -1,6 +1,6 @@
-"""Issue 12, items 4, 6, 8 and 12: failures are reported honestly, never as 0% or a hang.
-
-Tests are named ``test_item<N>_...`` after the issue's numbered cases.  The map:
+"""Failures are reported honestly, never as 0% or a hang: a damaged or unwritable
+result cache, a broken rules folder, an unsatisfiable world, a bad time limit, a killed
+evaluation.  The map:
 
     (0,0) --blue-- (1,0)        position 1 at (0,0), a lamp at (1,0)
 
@@ -58,7 +58,7 @@ def _one_error_line(capsys) -> str:
 # -- 4: the cache is an optimisation ----------------------------------------------------
 
 
-def test_item4_entries_rewritten_as_empty_objects_are_misses_and_are_repaired(
+def test_cache_entries_rewritten_as_empty_objects_are_misses_and_are_repaired(
         tiny, monkeypatch):
     folder, corpus = tiny
     cache = folder / "cache"
@@ -75,8 +75,7 @@ def test_item4_entries_rewritten_as_empty_objects_are_misses_and_are_repaired(
         assert "final" in json.loads(e.read_text(encoding="utf-8"))
 
 
-def test_item4_a_cache_folder_that_is_a_regular_file_gives_one_warning(tiny, monkeypatch,
-                                                                       capsys):
+def test_a_cache_folder_that_is_a_regular_file_gives_one_warning(tiny, monkeypatch, capsys):
     folder, corpus = tiny
     blocker = folder / "not-a-folder"
     blocker.write_text("x", encoding="utf-8")
@@ -87,7 +86,7 @@ def test_item4_a_cache_folder_that_is_a_regular_file_gives_one_warning(tiny, mon
     assert blocker.read_text(encoding="utf-8") == "x"
 
 
-def test_item4_a_full_disk_is_a_warning_and_the_run_goes_on(tiny, monkeypatch, capsys):
+def test_a_full_disk_under_the_cache_is_a_warning_and_the_run_goes_on(tiny, monkeypatch, capsys):
     from marco_asp import cache as cache_module
     from marco_asp.errors import MarcoError
 
@@ -114,7 +113,7 @@ def test_item4_a_full_disk_is_a_warning_and_the_run_goes_on(tiny, monkeypatch, c
      "unsatisfiable"),
 ])
 @pytest.mark.parametrize("command", ["evaluate", "ablate"])
-def test_item6_a_broken_rules_folder_is_one_error_before_the_first_run(
+def test_a_broken_rules_folder_is_one_error_before_the_first_run(
         tiny, capsys, files, message, command):
     folder, corpus = tiny
     rules = folder / "rules"
@@ -132,7 +131,7 @@ def test_item6_a_broken_rules_folder_is_one_error_before_the_first_run(
     assert not (folder / "out.json").exists()
 
 
-def test_item6_ablate_checks_every_variant_before_running_the_first(tiny, capsys, monkeypatch):
+def test_ablate_checks_every_variant_before_running_the_first(tiny, capsys, monkeypatch):
     from marco_asp import evaluation
 
     def run_one(*args, **kwargs):
@@ -150,7 +149,7 @@ def test_item6_ablate_checks_every_variant_before_running_the_first(tiny, capsys
     assert "missing" in err and "variant full" not in err
 
 
-def test_item6_an_unsatisfiable_static_world_is_an_error_for_follow(tiny, capsys):
+def test_an_unsatisfiable_static_world_is_an_error_for_follow(tiny, capsys):
     folder, _ = tiny
     rules = folder / "rules"
     rules.mkdir()
@@ -167,7 +166,7 @@ def test_item6_an_unsatisfiable_static_world_is_an_error_for_follow(tiny, capsys
 
 @pytest.mark.parametrize("value", ["-1", "0", "nan", "inf", "-inf"])
 @pytest.mark.parametrize("command", ["follow", "evaluate"])
-def test_item8_time_limit_must_be_positive_and_finite(tiny, capsys, value, command):
+def test_the_time_limit_must_be_positive_and_finite(tiny, capsys, value, command):
     folder, corpus = tiny
     if command == "follow":
         argv = ["follow", "--map", str(folder / "tiny.yaml"), "--start", "1", "turn left"]
@@ -205,7 +204,7 @@ def _alive(pid: int) -> bool:
 
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
-def test_item12_killing_evaluate_ends_its_pool_workers(tmp_path, sig):
+def test_killing_evaluate_ends_its_pool_workers(tmp_path, sig):
     import marco_asp
 
     (tmp_path / "tiny.yaml").write_text(TINY_YAML, encoding="utf-8")

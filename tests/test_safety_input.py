@@ -1,7 +1,6 @@
-"""Issue 12, items 2, 10, 11, 13 and 14: bad input is one bounded error line.
-
-Tests are named ``test_item<N>_...`` after the issue's numbered cases.  The maps are
-tiny: ``(0,0) --blue-- (1,0)`` unless drawn otherwise.
+"""Bad input is one bounded error line: YAML alias bombs, huge maps and files, map names
+that are paths, coordinates out of range, gold paths off the map, bytes that are not
+UTF-8, deep nesting, scripts in rule files.  The maps are tiny: ``(0,0) --blue-- (1,0)`` unless drawn otherwise.
 """
 
 from __future__ import annotations
@@ -42,7 +41,7 @@ def _alias_bomb(levels: int = 9) -> str:
     return "\n".join(lines) + "\nplaces: []\nsegments: []\n"
 
 
-def test_item2_a_yaml_alias_bomb_map_is_refused_at_once(tmp_path, capsys):
+def test_a_yaml_alias_bomb_map_is_refused_at_once(tmp_path, capsys):
     bomb = _write(tmp_path, "bomb.yaml", _alias_bomb())
     assert bomb.stat().st_size < 2000
     # refused by its aliases, before any expansion (expanded, it took 100 s and 11 GB)
@@ -50,7 +49,7 @@ def test_item2_a_yaml_alias_bomb_map_is_refused_at_once(tmp_path, capsys):
     assert "aliases" in err and "bomb.yaml" in err
 
 
-def test_item2_an_alias_bomb_in_variants_yaml_is_refused(tmp_path):
+def test_an_alias_bomb_in_variants_yaml_is_refused(tmp_path):
     from marco_asp.rules import load_variants
 
     _write(tmp_path, "variants.yaml", "x: &a {modules: [world]}\ny: *a\n")
@@ -58,13 +57,13 @@ def test_item2_an_alias_bomb_in_variants_yaml_is_refused(tmp_path):
         load_variants(tmp_path)
 
 
-def test_item2_error_messages_trim_long_values(tmp_path, capsys):
+def test_error_messages_trim_long_values(tmp_path, capsys):
     m = _write(tmp_path, "m.yaml", TINY_YAML.replace("floor: blue", "floor: " + "q" * 100_000))
     err = _cli_error(capsys, ["view", "--map", str(m), "--at", "0,0", "--heading", "0"])
     assert "unknown floor" in err
 
 
-def test_item10_render_of_a_map_spanning_10_to_the_8_is_small(tmp_path):
+def test_rendering_a_map_spanning_10_to_the_8_is_small(tmp_path):
     from marco_asp.maps import load_map
     from marco_asp.render import render_svg
 
@@ -76,7 +75,7 @@ def test_item10_render_of_a_map_spanning_10_to_the_8_is_small(tmp_path):
     assert len(svg) < 100_000
 
 
-def test_item10_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
+def test_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
     from marco_asp.limits import MAX_PLACES
 
     n = int(MAX_PLACES ** 0.5) + 2  # an n x n grid of places, no segments
@@ -86,7 +85,7 @@ def test_item10_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
     assert f"more than {MAX_PLACES} places" in err
 
 
-def test_item10_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
+def test_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
     from marco_asp.limits import MAX_BYTES
 
     big = tmp_path / "huge.yaml"
@@ -97,7 +96,7 @@ def test_item10_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("name", ["../../../../x", "/etc/passwd", "..", "a/b", "grid.xml"])
-def test_item11_map_names_in_corpus_files_are_plain_names(tmp_path, name):
+def test_map_names_in_corpus_files_are_plain_names(tmp_path, name):
     from marco_asp.corpus import load_corpus
 
     corpus = _write(tmp_path, "SingleSentence.x.xml", (
@@ -107,7 +106,7 @@ def test_item11_map_names_in_corpus_files_are_plain_names(tmp_path, name):
         load_corpus(corpus)
 
 
-def test_item11_find_map_refuses_a_path(tmp_path):
+def test_find_map_refuses_a_path(tmp_path):
     from marco_asp.maps import find_map
 
     with pytest.raises(MarcoError, match="not a plain name"):
@@ -120,7 +119,7 @@ def test_item11_find_map_refuses_a_path(tmp_path):
     ("[true, 0]", "bad coordinates"),
     ("['1e3', 0]", "bad coordinates"),
 ])
-def test_item13_coordinates_are_32_bit_integers(tmp_path, at, message):
+def test_map_coordinates_are_32_bit_integers(tmp_path, at, message):
     from marco_asp.maps import load_map
 
     m = _write(tmp_path, "m.yaml", TINY_YAML.replace("[1, 0]}", at + "}", 1))
@@ -128,7 +127,7 @@ def test_item13_coordinates_are_32_bit_integers(tmp_path, at, message):
         load_map(m)
 
 
-def test_item13_xml_coordinates_beyond_32_bits_are_refused(tmp_path):
+def test_xml_coordinates_beyond_32_bits_are_refused(tmp_path):
     from marco_asp.maps import load_map
 
     m = _write(tmp_path, "m.xml", '<map><node x="4294967300" y="0"/></map>')
@@ -143,7 +142,7 @@ def _tiny_corpus(tmp_path, path: str, kind: str = "SingleSentence", end: str = "
         f'<path>{path}</path></example></examples>'))
 
 
-def test_item13_a_gold_path_with_an_illegal_step_is_refused(tmp_path, capsys):
+def test_a_gold_path_with_an_illegal_step_is_refused(tmp_path, capsys):
     # (0,0) -> (0,1): no segment there
     corpus = _tiny_corpus(tmp_path, "[(0, 0, 180), (0, 1, 180)]")
     err = _cli_error(capsys, ["evaluate", str(corpus), "--maps", str(tmp_path)])
@@ -152,14 +151,14 @@ def test_item13_a_gold_path_with_an_illegal_step_is_refused(tmp_path, capsys):
     _cli_error(capsys, ["evaluate", str(corpus), "--maps", str(tmp_path)])
 
 
-def test_item13_a_paragraph_end_off_the_map_is_refused(tmp_path, capsys):
+def test_a_paragraph_end_off_the_map_is_refused(tmp_path, capsys):
     corpus = _tiny_corpus(tmp_path, "[(0, 0, 90), (1, 0, 90)]", kind="Paragraph",
                           end='start="(0, 0)" end="(7, 7)"')
     err = _cli_error(capsys, ["evaluate", str(corpus), "--maps", str(tmp_path)])
     assert "end (7, 7) is not a place" in err
 
 
-def test_item14_a_non_utf8_map_and_rule_file_are_one_line(tmp_path, capsys):
+def test_a_non_utf8_map_or_rule_file_is_one_error_line(tmp_path, capsys):
     m = _write(tmp_path, "m.yaml", TINY_YAML.encode() + b"# caf\xe9\n")
     err = _cli_error(capsys, ["view", "--map", str(m), "--at", "0,0", "--heading", "0"])
     assert "not UTF-8" in err and "line 7" in err
@@ -173,7 +172,7 @@ def test_item14_a_non_utf8_map_and_rule_file_are_one_line(tmp_path, capsys):
     assert "extra.lp" in err and "not UTF-8" in err
 
 
-def test_item14_deep_yaml_and_deep_json_are_one_line(tmp_path, capsys):
+def test_deeply_nested_yaml_or_json_is_one_error_line(tmp_path, capsys):
     deep = _write(tmp_path, "deep.yaml", "a: " + "[" * 20_000 + "]" * 20_000 + "\n")
     err = _cli_error(capsys, ["view", "--map", str(deep), "--at", "0,0", "--heading", "0"])
     assert "nested" in err
@@ -183,8 +182,7 @@ def test_item14_deep_yaml_and_deep_json_are_one_line(tmp_path, capsys):
     assert not (tmp_path / "out").exists()
 
 
-def test_item14_coverage_json_into_a_missing_folder_fails_before_the_work(tmp_path, capsys,
-                                                                         monkeypatch):
+def test_coverage_json_into_a_missing_folder_fails_before_the_work(tmp_path, capsys, monkeypatch):
     from marco_asp.commands import coverage
 
     def measure(*args, **kwargs):
@@ -196,7 +194,7 @@ def test_item14_coverage_json_into_a_missing_folder_fails_before_the_work(tmp_pa
     assert "does not exist" in err
 
 
-def test_item14_a_script_block_is_refused_by_name(tmp_path, capsys):
+def test_a_script_block_in_a_rule_file_is_refused_by_name(tmp_path, capsys):
     rules = tmp_path / "rules"
     rules.mkdir()
     _write(rules, "extra.lp", "% runs Python\n#script (python)\nimport os\n#end.\n")
@@ -207,13 +205,13 @@ def test_item14_a_script_block_is_refused_by_name(tmp_path, capsys):
     assert "extra.lp: line 2: #script blocks are not allowed" in err
 
 
-def test_item14_a_commented_out_script_is_not_refused():
+def test_a_commented_out_script_is_not_refused():
     from marco_asp.rules import _strip_comments, _SCRIPT_RE
 
     assert not _SCRIPT_RE.search(_strip_comments("% #script (python)\n%* #script *%\na.\n"))
 
 
-def test_item14_an_unknown_map_names_its_corpus_file_and_entry(tmp_path, capsys):
+def test_an_unknown_map_names_its_corpus_file_and_entry(tmp_path, capsys):
     corpus = _write(tmp_path, "SingleSentence.x.xml", (
         '<examples><example id="9-3" map="nowhere"><instruction>turn left</instruction>'
         '<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>'))

@@ -1,8 +1,5 @@
-"""Issue 12, items 1, 7 and 9: outputs never replace what they should write through,
-never overwrite an input, are checked before the work, and survive a closed stdout.
-
-Tests are named ``test_item<N>_...`` after the issue's numbered cases.
-"""
+"""Outputs never replace what they should write through, never overwrite an input, are
+checked before the work, and survive a closed stdout."""
 
 from __future__ import annotations
 
@@ -39,7 +36,7 @@ def _one_error_line(capsys) -> str:
     return err
 
 
-def test_item1_a_symlinked_output_stays_a_link_and_its_target_is_replaced(tmp_path):
+def test_a_symlinked_output_stays_a_link_and_its_target_is_replaced(tmp_path):
     target = tmp_path / "real.svg"
     target.write_text("old", encoding="utf-8")
     link = tmp_path / "link.svg"
@@ -51,7 +48,7 @@ def test_item1_a_symlinked_output_stays_a_link_and_its_target_is_replaced(tmp_pa
     assert sorted(p.name for p in tmp_path.iterdir()) == ["link.svg", "real.svg"]
 
 
-def test_item1_a_fifo_is_written_through_not_replaced(tmp_path):
+def test_a_fifo_is_written_through_not_replaced(tmp_path):
     fifo = tmp_path / "out.fifo"
     os.mkfifo(fifo)
     got: list[bytes] = []
@@ -63,7 +60,7 @@ def test_item1_a_fifo_is_written_through_not_replaced(tmp_path):
     assert stat.S_ISFIFO(os.stat(fifo).st_mode)
 
 
-def test_item1_a_character_device_is_written_through(tmp_path):
+def test_a_character_device_is_written_through(tmp_path):
     # /dev/null stays a device (the old writer renamed a plain file over it as root);
     # a symlink to it is followed too
     link = tmp_path / "null"
@@ -74,7 +71,7 @@ def test_item1_a_character_device_is_written_through(tmp_path):
     assert link.is_symlink()
 
 
-def test_item1_dash_writes_to_stdout(tmp_path):
+def test_an_output_named_dash_goes_to_stdout(tmp_path):
     out = subprocess.run([sys.executable, "-m", "marco_asp.cli", "render", "--map", str(DEMO),
                           "-o", "-"], capture_output=True, text=True, env=_env(), cwd=tmp_path,
                          timeout=60)
@@ -84,7 +81,7 @@ def test_item1_dash_writes_to_stdout(tmp_path):
     assert list(tmp_path.iterdir()) == []  # no file named "-"
 
 
-def test_item1_an_existing_file_keeps_its_mode(tmp_path):
+def test_an_existing_output_file_keeps_its_mode(tmp_path):
     out = tmp_path / "m.svg"
     out.write_text("old", encoding="utf-8")
     out.chmod(0o640)
@@ -92,7 +89,7 @@ def test_item1_an_existing_file_keeps_its_mode(tmp_path):
     assert stat.S_IMODE(out.stat().st_mode) == 0o640 and out.read_text() == "new"
 
 
-def test_item7_import_map_refuses_to_overwrite_its_input(tmp_path, capsys):
+def test_import_map_refuses_to_overwrite_its_input(tmp_path, capsys):
     src = tmp_path / "map-tiny.xml"
     src.write_text(TINY_XML, encoding="utf-8")
     assert main(["import-map", str(src), "-o", str(src)]) == 2
@@ -106,7 +103,7 @@ def test_item7_import_map_refuses_to_overwrite_its_input(tmp_path, capsys):
     assert src.read_text(encoding="utf-8") == TINY_XML
 
 
-def test_item7_a_map_without_places_leaves_the_old_output_alone(tmp_path, capsys):
+def test_a_map_without_places_leaves_the_old_output_alone(tmp_path, capsys):
     src = tmp_path / "empty.xml"
     src.write_text('<map name="empty"></map>\n', encoding="utf-8")
     out = tmp_path / "out.yaml"
@@ -123,14 +120,14 @@ def test_item7_a_map_without_places_leaves_the_old_output_alone(tmp_path, capsys
     lambda d: ["follow", "--map", str(DEMO), "--start", "1", "turn left",
                "--render", str(d / "no" / "f.svg")],
 ])
-def test_item7_output_folders_are_checked_before_the_work(tmp_path, capsys, argv_of):
+def test_output_folders_are_checked_before_the_work(tmp_path, capsys, argv_of):
     # the corpus file is bad on purpose: the output check must come first
     (tmp_path / "c.xml").write_text("<examples>", encoding="utf-8")
     assert main(argv_of(tmp_path)) == 2
     assert "does not exist" in _one_error_line(capsys)
 
 
-def test_item7_an_output_that_is_an_input_of_evaluate_is_refused(tmp_path, capsys):
+def test_an_output_that_is_an_input_of_evaluate_is_refused(tmp_path, capsys):
     corpus = tmp_path / "c.xml"
     corpus.write_text("<examples/>", encoding="utf-8")
     assert main(["evaluate", str(corpus), "--maps", str(tmp_path), "--json", str(corpus)]) == 2
@@ -138,7 +135,7 @@ def test_item7_an_output_that_is_an_input_of_evaluate_is_refused(tmp_path, capsy
     assert corpus.read_text(encoding="utf-8") == "<examples/>"
 
 
-def test_item7_an_unwritable_folder_is_refused_before_the_work(tmp_path):
+def test_an_unwritable_folder_is_refused_before_the_work(tmp_path):
     if os.geteuid() == 0:
         # root writes anywhere: a read-only folder is no obstacle to check for
         pytest.skip("running as root")
@@ -158,7 +155,7 @@ SAIL_CORPUS = ('<examples><example id="1-1" map="tiny"><instruction>turn left</i
                '<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n')
 
 
-def test_item9_a_closed_stdout_keeps_the_json_and_says_so(tmp_path):
+def test_a_closed_stdout_keeps_the_json_and_says_so(tmp_path):
     (tmp_path / "map-tiny.xml").write_text(TINY_XML, encoding="utf-8")
     corpus = tmp_path / "SingleSentence.tiny.xml"
     corpus.write_text(SAIL_CORPUS, encoding="utf-8")
@@ -172,8 +169,7 @@ def test_item9_a_closed_stdout_keeps_the_json_and_says_so(tmp_path):
     assert "standard output was closed" in out.stderr
 
 
-def test_item9_in_process_a_broken_stdout_is_exit_141_not_a_traceback(tmp_path, capsys,
-                                                                      monkeypatch):
+def test_in_process_a_broken_stdout_is_exit_141_not_a_traceback(tmp_path, capsys, monkeypatch):
     class Closed:
         def write(self, s):
             raise BrokenPipeError
