@@ -361,11 +361,17 @@ def find_map(name: str, maps_dir: str | Path) -> Map:
 
     ``name`` comes from corpus files, so it must be a plain name: a path such as
     ``../../x`` or ``/etc/x`` would read maps from outside ``maps_dir``."""
+    return load_map(find_map_file(name, maps_dir))
+
+
+def find_map_file(name: str, maps_dir: str | Path) -> Path:
+    """The file of the map named ``name`` in ``maps_dir`` (what :func:`find_map` reads);
+    MapError when ``name`` is no plain name or no such file is there."""
     d = Path(maps_dir)
     low = str(name).lower()
     if not MAP_NAME_RE.fullmatch(low):
         raise MapError(f"map name {trim(name)} is not a plain name (letters, digits, - and _)")
     for cand in (f"map-{low}.xml", f"{low}.yaml", f"{low}.yml", f"map-{low}.yaml", f"{low}.xml"):
         if (d / cand).exists():
-            return load_map(d / cand)
+            return d / cand
     raise MapError(f"{d}: no map named '{name}' (looked for map-{low}.xml, {low}.yaml)")

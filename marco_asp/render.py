@@ -7,7 +7,11 @@ butterfly, F fish, T tower); objects are labelled diamonds at their places; name
 positions are numbered discs.  Each trace is a polyline through the places it visits,
 shifted a few pixels per trace so that routes sharing a hall stay apart, with a ring
 at its first pose and an arrow (final heading known) or a square ring (unknown) at its
-last; rings and arrows leave a named position under them readable.
+last; rings and arrows leave a named position under them readable.  Optional
+:class:`Mark` notes say what happened along a route (an implicit action and the module
+that inferred it, an unmet condition, a relaxed or skipped step): a tag beside a place,
+and a leg walked by an implicit action drawn as a wide halo under the route.  Every
+place dot carries ``data-place="x,y"``, so a page can tell which place was clicked.
 """
 
 from __future__ import annotations
@@ -41,6 +45,13 @@ ROLE_COLORS = {
     "target": "#8e44ad",    # the place the route should reach
     "error": "#ff1493",     # an illegal move (a leg no segment joins)
 }
+#: one colour per kind of note on a route (Mark.kind): tags and halos, none a floor colour
+MARK_COLORS = {
+    "implicit": "#e65100",  # an implicit action, tagged with the module that inferred it
+    "unmet": "#ad1457",     # a condition of the step that did not hold
+    "relaxed": "#5d4037",   # a travel that stopped elsewhere than it was told
+    "skipped": "#616161",   # a step left out
+}
 #: colours for further traces that the caller did not colour (no role, no floor colour)
 TRACE_PALETTE = ("#ff7f0e", "#1f3fbf", "#17becf", "#7f7f00", "#8c564b", "#bcbd22")
 #: dash patterns telling apart several traces of one role (the first is solid)
@@ -67,6 +78,22 @@ class Trace:
     role: str = ""
     #: dash pattern, to tell apart several traces of one role ("6 4")
     dash: str = ""
+
+
+@dataclass
+class Mark:
+    """A note on a route: a tag reading ``text`` beside the first of ``places``; with
+    two places or more, also the leg through them drawn as a halo under the routes (the
+    walk of an implicit travel).  ``kind`` is a key of MARK_COLORS; ``title`` the
+    tooltip (the whole note, where ``text`` is its short form)."""
+
+    places: list[tuple[int, int]]
+    text: str
+    kind: str = "implicit"
+    title: str = ""
+    #: what the note is about, kept as a data attribute for pages and tests
+    #: (``data-module="implicit_turn"``)
+    data: dict[str, str] = field(default_factory=dict)
 
 
 def role_trace(poses, role: str, label: str = "", dash: str = "") -> Trace:
@@ -242,6 +269,65 @@ def _target_mark(cx: float, cy: float, target) -> str:
     return "".join(parts) + "</g>"
 
 
+#: what each kind of mark means, in the legend
+MARK_WORDS = {"implicit": "implicit action (module)", "unmet": "condition not met",
+              "relaxed": "relaxed travel", "skipped": "skipped step"}
+assert set(MARK_WORDS) == set(MARK_COLORS)
+
+TAG_H = 15  # height of a mark's tag (pixels)
+
+
+def _tag(x: float, y: float, text: str, color: str, anchor: str = "end") -> str:
+    """A small rounded tag reading ``text``, its ``anchor`` edge at x, centred on y."""
+    w = 7 + 6.2 * len(text)
+    left = {"end": x - w, "middle": x - w / 2}.get(anchor, x)
+    return (f'<rect x="{_f(left)}" y="{_f(y - TAG_H / 2)}" width="{_f(w)}" height="{TAG_H}"'
+            f' rx="4" fill="#fff" stroke="{color}" stroke-width="1.5"/>'
+            + _text(left + w / 2, y + 3.8, text, size=10, anchor="middle", weight="bold",
+                    fill=color))
+
+
+def _mark_attrs(mark: Mark) -> str:
+    data = "".join(f" data-{escape(k)}={quoteattr(v)}" for k, v in sorted(mark.data.items()))
+    return f'class="mark" data-kind={quoteattr(mark.kind)}{data}'
+
+
+def _mark_leg(cv: _Canvas, mark: Mark) -> str:
+    """The leg of an implicit walk: a wide translucent halo along its places."""
+    pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (cv.px(*p) for p in mark.places))
+    return (f'<g {_mark_attrs(mark)}><title>{escape(mark.title or mark.text)}</title>'
+            f'<polyline class="mark-leg" points="{pts}" fill="none"'
+            f' stroke="{MARK_COLORS[mark.kind]}" stroke-width="13" stroke-linejoin="round"'
+            ' stroke-linecap="round" opacity="0.45"/></g>')
+
+
+def _mark_tags(cv: _Canvas, marks: Sequence[Mark]) -> str:
+    """Each mark's tag left of its place, the first above it, the second below, then
+    further out by turns (objects are named below right, pictures tagged mid-hall)."""
+    out = ['<g class="marks">']
+    stacked: dict[tuple[int, int], int] = {}
+    for mark in marks:
+        place = tuple(mark.places[0])
+        row = stacked.get(place, 0)
+        stacked[place] = row + 1
+        cx, cy = cv.px(*place)
+        dy = (21 + (row // 2) * (TAG_H + 3)) * (-1 if row % 2 == 0 else 1)
+        out.append(f'<g {_mark_attrs(mark)}><title>{escape(mark.title or mark.text)}</title>'
+                   + _tag(cx - 13, cy + dy, mark.text, MARK_COLORS[mark.kind]) + "</g>")
+    return "".join(out) + "</g>"
+
+
+def _check_mark(m: Map, mark: Mark) -> None:
+    if mark.kind not in MARK_COLORS:
+        raise MarcoError(f"mark {trim(mark.text)}: kind {trim(mark.kind)} is not one of"
+                         f" {', '.join(MARK_COLORS)}")
+    if not mark.places:
+        raise MarcoError(f"mark {trim(mark.text)}: no place")
+    for x, y in mark.places:
+        if (x, y) not in m.places:
+            raise MarcoError(f"mark {trim(mark.text)}: no place {x},{y} on map {m.name}")
+
+
 def _check_trace(m: Map, t: Trace, number: int) -> None:
     name = t.label or f"trace {number}"
     for i, pose in enumerate(t.poses, 1):
@@ -256,18 +342,21 @@ def _check_trace(m: Map, t: Trace, number: int) -> None:
 
 
 def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
-               target=None, show_start: bool = True, starts=None) -> str:
+               target=None, show_start: bool = True, starts=None,
+               marks: Sequence[Mark] = ()) -> str:
     """The map ``m`` with ``traces`` drawn on it, as an SVG document (text).
 
     ``target`` (x, y) or (x, y, heading) marks the place the route should reach; the
     start poses ``starts`` (default: the traces' first poses) are drawn as the start
-    (``show_start``)."""
+    (``show_start``); ``marks`` are notes on the routes (:class:`Mark`)."""
     if not m.places:
         raise MarcoError(f"{m.source or m.name}: map has no places to draw")
     for n, t in enumerate(traces, 1):
         _check_trace(m, t, n)
     if target is not None and tuple(target[:2]) not in m.places:
         raise MarcoError(f"target {tuple(target)}: no place {target[0]},{target[1]} on map {m.name}")
+    for mark in marks:
+        _check_mark(m, mark)
     errors = illegal_move_lines(m, traces)
     starts_given = starts
     cv = _Canvas(m)
@@ -292,7 +381,7 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     for (x, y) in sorted(m.places):
         cx, cy = cv.px(x, y)
         out.append(f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="3.5" fill="#fff" stroke="#333"'
-                   f' stroke-width="1"><title>{x},{y}</title></circle>')
+                   f' stroke-width="1" data-place="{x},{y}"><title>{x},{y}</title></circle>')
     out.append("</g>")
 
     # wall pictures: a tag beside the middle of the segment (above a horizontal one,
@@ -325,9 +414,12 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     if target is not None:
         out.append(_target_mark(*cv.px(*target[:2]), tuple(target)))
 
+    # the legs walked by implicit actions, as halos under the routes they belong to
+    out.extend(_mark_leg(cv, mark) for mark in marks if len(mark.places) > 1)
+
     # traces, each shifted along the diagonal so that two routes in one hall stay apart
     n = len(traces)
-    marks: list[str] = []
+    end_marks: list[str] = []
     starts: dict[tuple[int, int], list[int]] = {}
     for i, t in enumerate(traces):
         off = (i - (n - 1) / 2) * 7
@@ -357,7 +449,7 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
                        + _text(mx, my + 6, "\u2715", size=18, anchor="middle", weight="bold",
                                fill=ROLE_COLORS["error"]) + "</g>")
         out.append("</g>")
-        marks.append(_end_mark(t, pts[-1]))
+        end_marks.append(_end_mark(t, pts[-1]))
         starts.setdefault(tuple(t.poses[0][:2]), []).append(t.poses[0][2])
 
     # named positions go above the route lines (a route passing a position must not
@@ -365,7 +457,8 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     out.append('<g class="positions">')
     for pid, (x, y) in sorted(m.positions.items()):
         cx, cy = cv.px(x, y)
-        out.append(f'<g class="position"><title>position {pid} at {x},{y}</title>'
+        out.append(f'<g class="position" data-place="{x},{y}">'
+                   f'<title>position {pid} at {x},{y}</title>'
                    f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="11" fill="#1b1b1b" stroke="#fff"'
                    f' stroke-width="2"/>'
                    + _text(cx, cy + 4.5, str(pid), size=13, anchor="middle", weight="bold",
@@ -378,7 +471,9 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     if show_start:
         for place, headings in starts.items():
             out.append(_start_mark(*cv.px(*place), place, headings))
-    out.extend(marks)
+    if marks:
+        out.append(_mark_tags(cv, marks))
+    out.extend(end_marks)
 
     # axis labels: the grid coordinates along the top and the left, only those in use
     # (a range over the span would be 10^8 labels for a map with two far-apart places)
@@ -394,7 +489,8 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     out.append("</g>")
 
     legend, legend_h = _legend(cv.map_w + 10, TOP + 10, traces, target is not None,
-                               show_start and bool(traces), bool(errors))
+                               show_start and bool(traces), bool(errors),
+                               sorted({mk.kind for mk in marks}, key=list(MARK_COLORS).index))
     out.append(legend)
 
     width = cv.map_w + LEGEND_W
@@ -423,7 +519,8 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
 
 
 def _legend(x: float, y: float, traces: Sequence[Trace], has_target: bool = False,
-            has_start: bool = False, has_errors: bool = False) -> tuple[str, float]:
+            has_start: bool = False, has_errors: bool = False,
+            mark_kinds: Sequence[str] = ()) -> tuple[str, float]:
     """The legend block at (x, y) and its height."""
     out = ['<g class="legend">']
     row = y
@@ -486,6 +583,12 @@ def _legend(x: float, y: float, traces: Sequence[Trace], has_target: bool = Fals
             out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}"'
                        f' y2="{_f(row - 4)}" stroke="{ROLE_COLORS["error"]}" stroke-width="5"'
                        ' stroke-dasharray="3 5"/>' + _text(x + 40, row, "illegal move"))
+    if mark_kinds:
+        heading("Notes on the route")
+        for kind in mark_kinds:
+            row += 20
+            out.append(_tag(x + 14, row - 4, kind[:3], MARK_COLORS[kind], anchor="middle")
+                       + _text(x + 40, row, MARK_WORDS[kind]))
     out.append("</g>")
     return "\n".join(out), row - y
 

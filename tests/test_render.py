@@ -10,14 +10,16 @@ import pytest
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
 from marco_asp.maps import FLOORS, load_map
-from marco_asp.render import (CELL, ROLE_COLORS, Trace, illegal_moves, parse_trace, render_svg,
-                              role_trace)
+from marco_asp.render import (CELL, MARGIN, ROLE_COLORS, TOP, Mark, Trace, illegal_moves,
+                              parse_trace, render_svg, role_trace)
 
 DEMO = Path(__file__).resolve().parents[1] / "maps" / "demo.yaml"
 NS = {"s": "http://www.w3.org/2000/svg"}
 
 #: position 1 down the blue hall to the lamp, turn left (the README's first instruction)
 README_ROUTE = [(7, 0, 270), (6, 0, 270), (5, 0, 270), (4, 0, 270), (3, 0, 270), (3, 0, 180)]
+#: the pixel of place (0, 0) on the demo map (its places start at x=0, y=0)
+MARGIN_X, TOP_Y = MARGIN, TOP + MARGIN
 
 
 @pytest.fixture(scope="module")
@@ -236,3 +238,49 @@ def test_render_command_colours_by_label_and_reports_illegal_moves(tmp_path, cap
     strokes = [t.find("s:polyline[@class='route']", NS).get("stroke") for t in _traces(root)]
     assert strokes == [ROLE_COLORS["gold"], ROLE_COLORS["follower"]]
     assert root.find(".//s:g[@class='target']", NS) is not None
+
+
+def test_every_place_dot_names_its_place(demo):
+    root = ET.fromstring(render_svg(demo))
+    dots = root.findall(".//s:g[@class='places']/s:circle", NS)
+    assert sorted(d.get("data-place") for d in dots) == sorted(f"{x},{y}" for x, y in demo.places)
+    position = root.find(".//s:g[@class='position']", NS)
+    assert position.get("data-place") in {d.get("data-place") for d in dots}
+
+
+def test_marks_tag_a_place_and_halo_a_leg(demo):
+    turn = Mark(places=[(7, 0)], text="implicit_turn", title="turned before the travel",
+                data={"module": "implicit_turn"})
+    walk = Mark(places=[(5, 0), (5, 1), (5, 2)], text="find", data={"module": "find"})
+    unmet = Mark(places=[(3, 0)], text="unmet: path", kind="unmet")
+    root = ET.fromstring(render_svg(demo, [Trace(README_ROUTE)], marks=[turn, walk, unmet]))
+    tags = root.findall(".//s:g[@class='marks']/s:g[@class='mark']", NS)
+    assert [t.get("data-kind") for t in tags] == ["implicit", "implicit", "unmet"]
+    assert [t.get("data-module") for t in tags] == ["implicit_turn", "find", None]
+    assert tags[0].find("s:title", NS).text == "turned before the travel"
+    assert "implicit_turn" in [t.text for t in tags[0].iter("{http://www.w3.org/2000/svg}text")]
+    (leg,) = root.findall(".//s:polyline[@class='mark-leg']", NS)
+    assert _points(leg) == [(MARGIN_X + 5 * CELL, TOP_Y + 0 * CELL),
+                            (MARGIN_X + 5 * CELL, TOP_Y + 1 * CELL),
+                            (MARGIN_X + 5 * CELL, TOP_Y + 2 * CELL)]
+    # the halo lies under the route, the tags above it
+    order = [el.get("class") for el in root.iter() if el.get("class") in ("mark-leg", "route",
+                                                                        "marks")]
+    assert order == ["mark-leg", "route", "marks"]
+    # the legend explains the kinds drawn, and only those
+    legend = [t.text for t in root.find(".//s:g[@class='legend']", NS).iter(
+        "{http://www.w3.org/2000/svg}text")]
+    assert "implicit action (module)" in legend and "condition not met" in legend
+    assert "skipped step" not in legend
+
+
+def test_a_mark_off_the_map_or_of_an_unknown_kind_is_an_error(demo):
+    with pytest.raises(MarcoError, match="no place 9,9"):
+        render_svg(demo, marks=[Mark(places=[(9, 9)], text="x")])
+    with pytest.raises(MarcoError, match="kind 'odd' is not one of implicit"):
+        render_svg(demo, marks=[Mark(places=[(7, 0)], text="x", kind="odd")])
+
+
+def test_without_marks_the_picture_has_no_mark_layer(demo):
+    svg = render_svg(demo, [Trace(README_ROUTE)])
+    assert 'class="marks"' not in svg and "mark-leg" not in svg
