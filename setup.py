@@ -16,5 +16,7 @@ setup(
     packages=find_packages(include=["marco_asp", "marco_asp.*"])
     + [f"marco_asp._data.{name}" for name in DATA],
     package_dir={f"marco_asp._data.{name}": name for name in DATA},
-    package_data={f"marco_asp._data.{name}": globs for name, globs in DATA.items()},
+    package_data={**{f"marco_asp._data.{name}": globs for name, globs in DATA.items()},
+                  # the web page of `marco-asp serve`
+                  "marco_asp.web": ["templates/*.html", "static/*.js", "static/*.css"]},
 )

@@ -43,6 +43,7 @@ COMMANDS = {
     "import-map": "import_map",
     "train-crf": "train_crf",
     "compare-front-ends": "compare_front_ends",
+    "serve": "serve",
 }
 
 #: commands that ground and solve many programs (many texts, or a long text's chain of
