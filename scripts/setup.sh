@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One-stop set-up on a fresh machine: Debian packages (WordNet 3.0 for the lexicon's
-# fallback), the Python package with its test extra, and WordNet placed where nltk's
-# reader looks.  Safe to run again; prints what it does.
+# fallback, Chromium and chromedriver for the web page's browser tests), the Python
+# package with its test extra, and WordNet placed where nltk's reader looks.  Safe to
+# run again; prints what it does.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,6 +26,20 @@ if ! ls /usr/lib/*/libjemalloc.so.2 /usr/lib64/libjemalloc.so.2 >/dev/null 2>&1;
         { $SUDO apt-get update -qq >/dev/null &&
           DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libjemalloc2 >/dev/null; } ||
             echo "setup: libjemalloc2 not installed: batch commands use the system allocator" >&2
+    fi
+fi
+
+# Chromium and its driver: the browser tests of the web page (tests/test_web_browser.py)
+# drive Debian's browser through Selenium, never a browser download; without them those
+# tests skip, saying why
+if ! [ -x /usr/bin/chromium ] || ! [ -x /usr/bin/chromedriver ]; then
+    if command -v apt-get >/dev/null 2>&1; then
+        SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+        echo "setup: installing Debian packages chromium chromium-driver"
+        $SUDO apt-get update -qq >/dev/null
+        DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq chromium chromium-driver >/dev/null
+    else
+        echo "setup: no apt-get here: the browser tests of the web page will skip" >&2
     fi
 fi
 
