@@ -297,8 +297,8 @@ def _mark_leg(cv: _Canvas, mark: Mark) -> str:
     pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (cv.px(*p) for p in mark.places))
     return (f'<g {_mark_attrs(mark)}><title>{escape(mark.title or mark.text)}</title>'
             f'<polyline class="mark-leg" points="{pts}" fill="none"'
-            f' stroke="{MARK_COLORS[mark.kind]}" stroke-width="13" stroke-linejoin="round"'
-            ' stroke-linecap="round" opacity="0.45"/></g>')
+            f' stroke="{MARK_COLORS[mark.kind]}" stroke-width="22" stroke-linejoin="round"'
+            ' stroke-linecap="round" opacity="0.55"/></g>')
 
 
 def _mark_tags(cv: _Canvas, marks: Sequence[Mark]) -> str:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import html
 import json
 import re
+import socket
 import subprocess
 import sys
 from pathlib import Path
@@ -126,6 +127,21 @@ def test_switching_a_module_off_changes_the_route(client):
     assert final(off) == "7,0,270"  # no implicit turn: the travel is skipped
     assert "skipped" in off and "full without infer_turn" in off
     assert "implicit_turn" not in off.split('id="result-a"', 1)[1].split("<h3>Plan", 1)[0]
+
+
+def test_an_implicit_walk_is_drawn_along_the_legs_it_walked(client):
+    # from position 1 facing west, the lamp is four places ahead: an implicit travel
+    _, page = get(client, start="1", heading="270",
+                  text="Turn left at the lamp. Go to the end of the hall.")
+    svg = page.split('id="result-a"', 1)[1].split("</svg>", 1)[0]
+    leg = re.search(r'<g class="mark" data-kind="implicit" data-module="implicit_travel">'
+                    r'<title>[^<]*</title><polyline class="mark-leg" points="([^"]+)"', svg)
+    assert leg, "no halo for the implicit travel"
+    dots = {(cx, cy): place for cx, cy, place in
+            re.findall(r'<circle cx="([\d.]+)" cy="([\d.]+)"[^>]*data-place="([^"]+)"', svg)}
+    walked = [dots[tuple(p.split(","))] for p in leg.group(1).split()]
+    assert walked == ["7,0", "6,0", "5,0", "4,0", "3,0"]
+    assert "sentence 1, step 1: implicit_travel inferred (7, 0, 270) -&gt; (3, 0, 270)" in page
 
 
 def test_a_variant_switches_modules_off(client):
@@ -296,6 +312,33 @@ def test_bad_server_options_are_one_line_errors(tmp_path, capsys):
     assert main(["serve", "--maps", str(tmp_path / "none")]) == 2
     assert "marco-asp: error: --maps" in capsys.readouterr().err
     assert main(["serve", "--port", "70000"]) == 2
+    capsys.readouterr()
+    with socket.create_server(("127.0.0.1", 0)) as taken:
+        port = taken.getsockname()[1]
+        assert main(["serve", "--port", str(port)]) == 2
+    err = capsys.readouterr().err
+    assert err == f"marco-asp: error: cannot listen on 127.0.0.1:{port}: Address already in use\n"
+
+
+def test_the_command_serves_until_it_is_stopped():
+    import signal
+    import urllib.request
+
+    proc = subprocess.Popen([sys.executable, "-m", "marco_asp", "serve", "--port", "0"],
+                            stderr=subprocess.PIPE, text=True, cwd=REPO_ROOT,
+                            env={"PYTHONPATH": str(REPO_ROOT), "PATH": "/usr/bin:/bin",
+                                 "MARCO_ASP_CACHE": "off"})
+    try:
+        first = proc.stderr.readline()
+        url = re.search(r"(http://127\.0\.0\.1:\d+/)", first).group(1)
+        with urllib.request.urlopen(url + "?map=demo&start=1", timeout=60) as resp:
+            assert resp.status == 200 and b'data-place="7,0"' in resp.read()
+        proc.send_signal(signal.SIGTERM)
+        rest = proc.communicate(timeout=30)[1]
+    finally:
+        proc.kill()
+    assert proc.returncode == 143
+    assert rest.splitlines()[-1] == "marco-asp: terminated"
 
 
 def test_the_page_files_ship_with_the_package():
@@ -306,3 +349,11 @@ def test_the_page_files_ship_with_the_package():
         assert (folder / name).is_file(), name
     setup = (REPO_ROOT / "setup.py").read_text()
     assert "marco_asp.web" in setup and "templates/*.html" in setup
+
+
+def test_the_browser_tests_skip_saying_what_is_missing(monkeypatch):
+    from marco_asp.web import headless
+
+    monkeypatch.setattr(headless, "CHROMIUM", "/nonexistent/chromium")
+    assert "chromium" in headless.missing_browser()
+    assert "scripts/setup.sh installs it" in headless.missing_browser()

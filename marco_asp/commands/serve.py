@@ -26,26 +26,26 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     import sys
+    import threading
 
-    from ..errors import MarcoError
     from ..limits import check_time_limit
 
     check_time_limit(args.time_limit)
-    if not 0 <= args.port <= 65535:
-        raise MarcoError(f"--port {args.port}: want a port number from 0 to 65535")
-    from werkzeug.serving import make_server
-
-    from ..web.server import create_app
+    from ..web.server import create_app, listen
 
     app = create_app(maps_dir=args.maps, rules_dir=args.rules, time_limit=args.time_limit)
-    try:
-        server = make_server(args.host, args.port, app, threaded=True)
-    except OSError as exc:
-        raise MarcoError(f"cannot listen on {args.host}:{args.port}: {exc.strerror}") from None
+    server = listen(app, args.host, args.port)
     print(f"marco-asp serve: http://{args.host}:{server.port}/ (Ctrl-C stops it)",
           file=sys.stderr, flush=True)
+    # served from a thread while this one waits: werkzeug's serve_forever swallows
+    # KeyboardInterrupt, and Ctrl-C (130) and kill (143) must end the command as
+    # everywhere else (marco_asp/cli.py)
+    thread = threading.Thread(target=server.serve_forever, name="marco-asp-serve", daemon=True)
+    thread.start()
     try:
-        server.serve_forever()
+        while thread.is_alive():
+            thread.join(0.5)
     finally:
+        server.shutdown()
         server.server_close()
     return 0

@@ -3,8 +3,9 @@
 The walk is the follower's trace of :mod:`marco_asp.render` (the poses its actions
 start from, then the final pose); each note of the plan becomes a :class:`Mark`: a tag
 naming the module that inferred an implicit action (and a halo along the legs that
-action walked), an unmet condition, a relaxed or a skipped step.  Without a route the
-map is drawn with the start alone, so that a place can be picked on it.
+action walked: the executor marks each action with its step), an unmet condition, a
+relaxed or a skipped step.  Without a route the map is drawn with the start alone, so
+that a place can be picked on it.
 """
 
 from __future__ import annotations
@@ -25,37 +26,32 @@ def walk(result: dict) -> list[tuple[int, int, int]]:
     return [tuple(a["from"]) for a in result["actions"]] + [tuple(result["final"])]
 
 
-def implicit_legs(result: dict) -> list[Mark]:
-    """One halo per run of consecutive implicit actions that moves: the places it walks
-    through, tagged with the module that inferred it (turns in place draw no leg)."""
+def implicit_leg(result: dict, step: str) -> list[tuple[int, int]]:
+    """The places the implicit actions of ``step`` walk through (one place for a turn in
+    place): where each starts, then where the last one ends."""
     poses = walk(result)
-    legs: list[Mark] = []
-    run: list[tuple[int, int, int]] = []
-    label = None
-
-    def close():
-        places = [tuple(p[:2]) for p in run]
-        if label and len(set(places)) > 1:
-            legs.append(Mark(places=_dedup(places), text=label, kind="implicit",
-                             title=f"walked by {label}", data={"module": label}))
-
-    for i, action in enumerate(result.get("actions", [])):
-        mark = action.get("implicit")
-        if mark != label:
-            close()
-            run, label = [], mark
-        if mark:
-            run = run or [poses[i]]
-            run.append(poses[i + 1])
-    close()
-    return legs
+    mine = [i for i, a in enumerate(result.get("actions", []))
+            if a.get("step") == step and a.get("implicit")]
+    if not mine:
+        return []
+    return _dedup([(poses[i][0], poses[i][1]) for i in mine]
+                  + [(poses[mine[-1] + 1][0], poses[mine[-1] + 1][1])])
 
 
 def note_marks(result: dict) -> list[Mark]:
-    """A tag per note (implicit action, unmet condition, relaxed or skipped step)."""
-    return [Mark(places=[tuple(n["place"])], text=n["what"], kind=n["kind"], title=n["text"],
-                 data={"module": n["what"]} if n["kind"] == "implicit" else {})
-            for n in result.get("notes", [])]
+    """A mark per note: a tag (an implicit action's also a halo along the legs it walks),
+    naming the module that inferred it, the unmet condition, or the relaxed or skipped
+    step."""
+    marks = []
+    for n in result.get("notes", []):
+        places = [(n["place"][0], n["place"][1])]
+        data: dict[str, str] = {}
+        if n["kind"] == "implicit":
+            places = implicit_leg(result, n["step"]) or places
+            data = {"module": n["what"]}
+        marks.append(Mark(places=places, text=n["what"], kind=n["kind"], title=n["text"],
+                          data=data))
+    return marks
 
 
 def route_svg(m: Map, result: dict, title: str = "") -> str:
@@ -66,7 +62,7 @@ def route_svg(m: Map, result: dict, title: str = "") -> str:
         x, y, h = result["final"]
         head += f": ends at ({x}, {y}, {h})"
         svg = render_svg(m, [role_trace(poses, "follower", label="route")], title=head,
-                         marks=implicit_legs(result) + note_marks(result))
+                         marks=note_marks(result))
         return inline(svg)
     return map_svg(m, result["start"], result.get("chosen_heading"), head)
 

@@ -201,11 +201,12 @@ def _finish(m: Map, result: dict, t0: float, title: str) -> dict:
 def _notes(result: dict) -> list[dict]:
     """What the plan marks, one entry each: ``kind`` (implicit, unmet, relaxed, skipped),
     ``what`` (its tag: the module that inferred an implicit action, the unmet condition),
-    ``place`` and ``text`` (a sentence saying it)."""
+    ``place`` and ``text`` (a sentence saying it); an implicit action's ``step`` too."""
     notes = []
     for st in (result["plan"] or {}).get("steps", []):
         if st["inferred"]:
-            notes.append({"kind": "implicit", "what": st["inferred"], "place": st["begin"][:2],
+            notes.append({"kind": "implicit", "what": st["inferred"], "step": st["step"],
+                          "place": st["begin"][:2],
                           "text": f"{st['where']}: {st['inferred']} inferred"
                                   f" {tuple(st['begin'])} -> {tuple(st['after_implicit'])}"})
         for cond, words in zip(st["unmet"], st["unmet_words"], strict=True):

@@ -42,9 +42,9 @@ def missing_browser() -> str | None:
 def served(app) -> Iterator[str]:
     """Serve the Flask ``app`` on a free port of 127.0.0.1 from a thread; yields the base
     URL ("http://127.0.0.1:PORT/") and stops the server on leaving."""
-    from werkzeug.serving import make_server
+    from .server import listen
 
-    server = make_server("127.0.0.1", 0, app, threaded=True)
+    server = listen(app, "127.0.0.1", 0)
     thread = threading.Thread(target=server.serve_forever, name="marco-asp-page", daemon=True)
     thread.start()
     try:

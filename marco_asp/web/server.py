@@ -74,6 +74,29 @@ def create_app(maps_dir: str | Path | None = None, rules_dir: str | Path | None 
     return app
 
 
+def listen(app: Flask, host: str, port: int):
+    """A threaded WSGI server of ``app`` bound to ``host``:``port`` (0: a free port), not
+    yet serving; MarcoError in one line when it cannot listen there (werkzeug would
+    print two lines and exit itself, so the socket is bound here first)."""
+    import os
+    import socket
+
+    from werkzeug.serving import make_server, select_address_family
+
+    if not 0 <= port <= 65535:
+        raise MarcoError(f"--port {port}: want a port number from 0 to 65535")
+    try:
+        sock = socket.create_server((host, port), family=select_address_family(host, port))
+    except OSError as exc:
+        # the system's words ("Address already in use", "Name or service not known")
+        # without the address that socket.create_server appends: it is in the message
+        why = (os.strerror(exc.errno) if exc.errno and exc.errno > 0 else exc.strerror) or ""
+        why = why.split(" (while attempting to bind", 1)[0] or str(exc)
+        raise MarcoError(f"cannot listen on {host}:{port}: {why}") from None
+    with sock:  # the server keeps a duplicate of the bound socket
+        return make_server(host, sock.getsockname()[1], app, threaded=True, fd=sock.fileno())
+
+
 def _follow_sides(adapter: FollowAdapter, m: Map, place, state: PageState,
                   errors: list[str]) -> list[dict]:
     """The result of each side; an error on one side is a message, the other side's
