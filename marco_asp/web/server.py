@@ -48,7 +48,7 @@ def create_app(maps_dir: str | Path | None = None, rules_dir: str | Path | None 
         try:
             m = shelf.get(state.map)
             if state.start:
-                place = m.resolve_place(state.start)
+                place = _start_place(m, state)
             for side, setting in state.sides():
                 try:
                     adapter.check(setting)
@@ -117,6 +117,18 @@ def _follow_sides(adapter: FollowAdapter, m: Map, place, state: PageState,
         result["side"] = side
         results.append(result)
     return results
+
+
+def _start_place(m: Map, state: PageState) -> tuple[int, int]:
+    """The place of the start; its error names the map by the page's name for it, not
+    by the server's path to its file."""
+    try:
+        return m.resolve_place(state.start)
+    except MarcoError as exc:
+        message = str(exc)
+        if m.source and message.startswith(f"{m.source}: "):
+            message = message[len(m.source) + 2:]
+        raise MarcoError(f"start {state.start} on map {state.map}: {message}") from None
 
 
 def _side(state: PageState, side: str) -> str:
