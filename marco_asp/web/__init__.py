@@ -6,5 +6,7 @@ route with what was inferred, switch rule modules off, compare two settings.
 * :mod:`.state`: the page's whole state as URL query parameters, read and checked;
 * :mod:`.follow_adapter`: the one module that calls the follower (a plain dict out);
 * :mod:`.drawing`: that dict drawn on the map with :mod:`marco_asp.render`;
-* :mod:`.server`: the Flask application (``templates/page.html``, ``static/``).
+* :mod:`.server`: the Flask application (``templates/page.html``, ``static/``);
+* :mod:`.headless`: the page in Debian's headless Chromium, for the browser tests and
+  ``scripts/screenshot_page.py``.
 """
