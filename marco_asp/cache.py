@@ -32,8 +32,8 @@ import shutil
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
-from . import LEXICON_DIR, PROJECT_ROOT
-from .atomic import write_bytes
+from .package import LEXICON_DIR, PROJECT_ROOT
+from .io.atomic import write_bytes
 from .errors import MarcoError
 
 #: bump to invalidate every entry when the stored value's format changes
@@ -50,7 +50,7 @@ LEXICON_GLOBS = ("**/*.yaml",)
 ENGINE_GLOBS = ("marco_asp/facts.py", "marco_asp/planner.py", "marco_asp/canonical.py",
                 "marco_asp/windows.py", "marco_asp/batch.py", "marco_asp/bounded.py",
                 "marco_asp/executor.py",
-                "marco_asp/checker.py", "marco_asp/simulator.py", "marco_asp/maps.py",
+                "marco_asp/checker.py", "marco_asp/world/simulator.py", "marco_asp/world/maps.py",
                 "marco_asp/rules.py", "marco_asp/followers/**/*.py")
 
 
@@ -116,7 +116,7 @@ def engine_version() -> str:
 
 
 def map_digest(m) -> str:
-    """Content hash of a :class:`~marco_asp.maps.Map`, whatever file format it came from."""
+    """Content hash of a :class:`~marco_asp.world.maps.Map`, whatever file format it came from."""
     return hashlib.sha256(m.to_yaml().encode("utf-8")).hexdigest()
 
 

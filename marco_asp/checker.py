@@ -2,7 +2,7 @@
 follower actually stands, judged from the *simulator's* perception?
 
 The planner derives what is seen from map facts with ``asp/perception.lp``; this
-checker derives the same perception atoms from :func:`marco_asp.simulator.view`
+checker derives the same perception atoms from :func:`marco_asp.world.simulator.view`
 (the Python perception model, written separately) -- the views of all four headings at
 the follower's place, as turning in place shows them -- and evaluates the instruction's
 view descriptions with ``asp/views.lp`` and ``asp/shapes.lp``.  A Verify that the plan believes met but the
@@ -13,11 +13,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from . import ASP_DIR
+from .package import ASP_DIR
 from . import facts as F
 from .lru import LRU
-from .maps import HEADINGS, Map
-from .simulator import Pose, View, left_of, right_of, view
+from .world.maps import HEADINGS, Map
+from .world.simulator import Pose, View, left_of, right_of, view
 
 
 def _dirsee(out: list, place, heading: int, rel: str, floor: str | None,

@@ -17,7 +17,7 @@ import argparse
 import importlib
 import sys
 
-from . import __version__
+from .package import __version__
 from .errors import MarcoError, one_line
 
 #: what the exit status means (printed at the end of every --help)
@@ -77,7 +77,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from .atomic import guard_stdout, stdout_lost
+    from .io.atomic import guard_stdout, stdout_lost
 
     parser = build_parser()
     args = parser.parse_args(argv)

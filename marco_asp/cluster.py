@@ -140,7 +140,7 @@ def fingerprint() -> dict:
     would give other results, so it refuses to run."""
     import clingo
 
-    from . import ASP_DIR
+    from .package import ASP_DIR
     from .cache import engine_version, front_end_version, tree_digest, wordnet_available
 
     return {"rule modules": tree_digest(["*.lp", "variants.yaml"], ASP_DIR),

@@ -270,7 +270,7 @@ def _side(label: str, report_item: Mapping, runs: Sequence[Mapping], map_obj,
 def build_html(result: Mapping, base: Mapping, new: Mapping, maps_dir: Path) -> str:
     """One page: each won or lost instruction with the runs that changed, the base plan
     and the new plan side by side, each drawn on the map with the gold path."""
-    from .maps import find_map
+    from .world.maps import find_map
     from .report import CSS, _e, _pose
 
     b_items = {stats.item_key(it): it for it in base.get("items", ())}
@@ -315,7 +315,7 @@ def build_html(result: Mapping, base: Mapping, new: Mapping, maps_dir: Path) -> 
 
 def write_html(result: Mapping, base: Mapping, new: Mapping, out_dir: str | Path,
                maps_dir: str | Path | None = None) -> Path:
-    from .atomic import write_text
+    from .io.atomic import write_text
     from .report import resolve_maps_dir
 
     out = Path(out_dir)

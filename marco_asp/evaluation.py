@@ -40,11 +40,11 @@ import sys
 import time
 from pathlib import Path
 
-from .atomic import write_text
-from .corpus import Instruction, load_corpus
+from .io.atomic import write_text
+from .world.corpus import Instruction, load_corpus
 from .errors import CorpusError, MarcoError
-from .maps import HEADINGS, Map, find_map
-from .simulator import Pose
+from .world.maps import HEADINGS, Map, find_map
+from .world.simulator import Pose
 
 TASKS = ("single", "paragraph")
 TASK_TITLES = {"single": "single sentences", "paragraph": "paragraphs"}

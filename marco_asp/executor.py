@@ -3,7 +3,7 @@
 Each phase of a step is a move between two poses (a turn in place, or a straight
 travel, possibly with a turn before and after); the executor expands it into the
 simple actions ``left``, ``right``, ``forward``, ``verify`` and ``declare``, runs
-them in the :class:`~marco_asp.simulator.Simulator` (which refuses illegal moves), and
+them in the :class:`~marco_asp.world.simulator.Simulator` (which refuses illegal moves), and
 marks each implicit action with the module that inferred it.  It checks that every
 phase ends at the pose the plan promised.
 """
@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 
 from . import facts as F
 from .errors import IllegalMove
-from .maps import HEADING_OF, TURNS, Map
+from .world.maps import HEADING_OF, TURNS, Map
 from .planner import Plan, StepPlan
-from .simulator import Pose, Simulator
+from .world.simulator import Pose, Simulator
 
 def turns(frm: int, to: int, direction: str | None = None) -> list[str]:
     """The simple turns from heading ``frm`` to ``to``; turning around goes the way the
@@ -33,7 +33,7 @@ def route(m: Map, a: Pose, b: Pose) -> list[str]:
     between two poses."""
     from collections import deque
 
-    from .simulator import step as take
+    from .world.simulator import step as take
 
     back: dict[Pose, tuple[Pose, str] | None] = {a: None}
     queue = deque([a])

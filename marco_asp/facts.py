@@ -37,7 +37,7 @@ import clingo
 from clingo import Function, Number, SymbolType
 
 from .errors import MarcoError
-from .maps import HEADINGS, ROTATIONS, Map
+from .world.maps import HEADINGS, ROTATIONS, Map
 
 #: the groups of predicates, in the order docs/facts.md lists them
 GROUPS = {

@@ -35,9 +35,9 @@ from .canonical import plan_key
 from .bounded import interruptible
 from .errors import MarcoError
 from .lru import LRU
-from .maps import HEADINGS, Map
+from .world.maps import HEADINGS, Map
 from .rules import STATIC_MODULES, check_syntax, module_files, rule_text
-from .simulator import Pose
+from .world.simulator import Pose
 from .windows import (MEMO_SIZE as WINDOW_MEMO_SIZE, fits_jointly, long_text_windows, solve_chain,
                       solve_window, split_by_sentence)
 

@@ -16,7 +16,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from .ablation import ALL, BINS, HUMAN
-from .atomic import write_bytes
+from .io.atomic import write_bytes
 from .errors import MarcoError
 from .evaluation import RATING_BINS
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import functools
 import subprocess
 
-from . import PROJECT_ROOT, __version__
+from .package import PROJECT_ROOT, __version__
 
 
 @functools.lru_cache(maxsize=1)
@@ -56,7 +56,7 @@ def run_record(follower: str = "asp", options: dict | None = None) -> dict:
         files = module_files(variant, tuple(options.get("without") or ()), options.get("rules"))
         front_end = options.get("front_end") or "grammar"
         if front_end != "grammar":  # the taggers bring their decoding module
-            from . import ASP_DIR
+            from .package import ASP_DIR
 
             files.append(ASP_DIR / "crf_decode.lp")
         record.update({

@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 from xml.sax.saxutils import escape, quoteattr
 
 from .errors import MarcoError
-from .limits import trim
-from .maps import FLOORS, HEADINGS, PICTURES, STEP, Map
+from .io.limits import trim
+from .world.maps import FLOORS, HEADINGS, PICTURES, STEP, Map
 
 #: floor -> line colour, chosen to resemble the SAIL environments' textures
 FLOOR_COLORS = {

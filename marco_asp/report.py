@@ -21,7 +21,7 @@ from collections import Counter
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from . import PROJECT_ROOT
+from .package import PROJECT_ROOT
 from .errors import MarcoError
 from .render import DASHES, ROLE_COLORS  # one colour per role, as in every picture
 
@@ -60,7 +60,7 @@ DEFAULT_MAX_PICTURES = 500
 
 def load_run(path: str | Path) -> dict:
     """Read and check an evaluation JSON report; MarcoError naming file and item if not one."""
-    from .limits import load_json, read_text
+    from .io.limits import load_json, read_text
 
     path = Path(path)
     data = load_json(read_text(path, "report"), path)
@@ -159,7 +159,7 @@ def off_route_sentence(item: Mapping, run: Mapping) -> tuple[int | None, list[in
     for a in run.get("actions") or ():
         if a.get("action") != "forward":
             continue
-        from .maps import STEP
+        from .world.maps import STEP
 
         x, y, h = a["from"]
         dx, dy = STEP.get(h % 360, (0, 0))
@@ -258,7 +258,7 @@ def run_groups(failed) -> list[tuple[list, list]]:
 
 
 def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
-    from .maps import find_map
+    from .world.maps import find_map
     from .render import render_svg, role_trace
 
     name = str(item["map"])
@@ -553,7 +553,7 @@ def build_html(report: Mapping, maps_dir: Path, source: str = "",
 def write_report(run_path: str | Path, out_dir: str | Path, maps_dir: str | Path | None = None,
                  max_pictures: int | None = DEFAULT_MAX_PICTURES) -> Path:
     """Read ``run_path`` and write ``out_dir/index.html`` (atomically); returns its path."""
-    from .atomic import write_text
+    from .io.atomic import write_text
 
     report = load_run(run_path)
     out = Path(out_dir)

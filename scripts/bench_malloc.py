@@ -30,13 +30,13 @@ def child(path: Path, maps: Path, limit: int) -> dict:
     """The measurement itself (in the process whose allocator is measured)."""
     sys.path.insert(0, str(ROOT))
     from marco_asp import facts as F
-    from marco_asp.corpus import load_corpus
+    from marco_asp.world.corpus import load_corpus
     from marco_asp.evaluation import start_headings
     from marco_asp.followers.asp import instruction_text
     from marco_asp.language import parse_text
-    from marco_asp.maps import find_map
+    from marco_asp.world.maps import find_map
     from marco_asp.planner import Planner
-    from marco_asp.simulator import Pose
+    from marco_asp.world.simulator import Pose
 
     items = load_corpus(path)[:limit]
     m = find_map(items[0].map, maps)

@@ -5,13 +5,13 @@ its coordinates, floors, pictures and objects.  Headings (docs/facts.md): 0 move
 y-1 (up in the drawings), 90 to x+1 (right), 180 to y+1 (down), 270 to x-1 (left);
 a right turn adds 90, so facing 0 the left path is the one at heading 270.
 
-The maps are built in code as :class:`marco_asp.maps.Map` objects; ``make_map``
+The maps are built in code as :class:`marco_asp.world.maps.Map` objects; ``make_map``
 checks each segment joins two existing grid neighbours, as the file readers do.
 """
 
 from __future__ import annotations
 
-from marco_asp.maps import Map, Segment
+from marco_asp.world.maps import Map, Segment
 
 
 def make_map(name: str, places: dict, segments: list, positions: dict | None = None) -> Map:

@@ -45,14 +45,14 @@ def maps_dir(corpus_dir: Path) -> Path:
 
 @pytest.fixture(scope="session")
 def grid_map(maps_dir: Path):
-    from marco_asp.maps import find_map
+    from marco_asp.world.maps import find_map
 
     return find_map("grid", maps_dir)
 
 
 @pytest.fixture(scope="session")
 def l_map(maps_dir: Path):
-    from marco_asp.maps import find_map
+    from marco_asp.world.maps import find_map
 
     return find_map("l", maps_dir)
 

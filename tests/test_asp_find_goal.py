@@ -19,7 +19,7 @@ from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MG, MH, ML, MZ, comb, hall
 from marco_asp.executor import execute
 from marco_asp.planner import Planner
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 
 #: "find the chair"
 FIND_THE_CHAIR = one_step("find", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),here)."})

@@ -15,7 +15,7 @@ from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MF, MG, MH, ML, MZ, comb
 from marco_asp.executor import execute
 from marco_asp.planner import Planner
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 
 DOWN_THE_WOOD_HALL = one_step("travel", "path(K,v(1,1,1)).", {1: "sees(V,floor(wood),front)."})
 AT_THE_EASEL_TURN_RIGHT = one_step("turn", "direction(K,right). pre(K,v(1,1,1)).",

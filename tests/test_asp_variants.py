@@ -21,7 +21,7 @@ from marco_asp import ASP_DIR
 from marco_asp.errors import MarcoError
 from marco_asp.planner import Planner
 from marco_asp.rules import load_variants, module_files
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 
 FULL = ["defined", "world", "perception", "views", "shapes", "fuzzy", "steps", "cas_turn", "cas_travel",
         "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "find", "find_goal",

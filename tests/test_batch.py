@@ -27,7 +27,7 @@ from marco_asp.followers import Task
 from marco_asp.followers.asp import AspFollower
 from marco_asp.language import parse_text
 from marco_asp.planner import Facts, Planner, RuleFile
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 from run_items import tied_runs
 
 #: invented sentences, from several poses: turns, travels, goals, a verify, nonsense

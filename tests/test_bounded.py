@@ -22,11 +22,11 @@ from pathlib import Path
 import pytest
 
 from marco_asp.followers.asp import AspFollower
-from marco_asp.maps import parse_yaml_map
+from marco_asp.world.maps import parse_yaml_map
 from marco_asp.planner import Planner
 from marco_asp.windows import (JOINT_SENTENCES, JOINT_STEPS, WINDOW_SENTENCES, WINDOW_STEPS,
                                long_text_windows, sentence_windows, split_by_sentence)
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 
 MAP_YAML = ("name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
             "  - {at: [2, 0]}\n  - {at: [1, 1]}\nsegments:\n"
@@ -256,7 +256,7 @@ def test_item3_a_text_without_steps_solves_nothing(corridor, monkeypatch):
 
 def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
     """The windows change nothing on the corpus: each paragraph is still solved jointly."""
-    from marco_asp.corpus import load_corpus
+    from marco_asp.world.corpus import load_corpus
     from marco_asp.language import parse_text
 
     for name in ("Paragraph.grid.xml", "Paragraph.l.xml"):

@@ -9,7 +9,7 @@ import pytest
 
 from marco_asp import cache as cache_mod
 from marco_asp.cache import ResultCache, default_cache, map_digest
-from marco_asp.maps import Map, Segment
+from marco_asp.world.maps import Map, Segment
 
 TEXTS = ["turn left", "go down the blue hall to the lamp", "this is position 4"]
 STARTS = [(1, 1, 0), (1, 1, 90)]

@@ -28,10 +28,10 @@ from asp_facts import STRICT
 from asp_maps import A, B, C, E, F, hall, hook
 from marco_asp.canonical import move_key, walk_key
 from marco_asp.language import parse_text
-from marco_asp.maps import HEADINGS
+from marco_asp.world.maps import HEADINGS
 from marco_asp.planner import Planner
 from marco_asp.rules import module_files
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 
 #: invented sentences, several of which have equally good plans on HOOK
 SENTENCES = ["go forward one segment", "walk to the lamp", "go down the blue hall",

@@ -13,7 +13,7 @@ import pytest
 import marco_asp
 from marco_asp.cli import main
 from marco_asp.errors import MapError
-from marco_asp.maps import load_map, shipped_map
+from marco_asp.world.maps import load_map, shipped_map
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from marco_asp.corpus import load_corpus, parse_name
+from marco_asp.world.corpus import load_corpus, parse_name
 from marco_asp.errors import CorpusError
 
 DIRECTORS = {"EDA", "EMWC", "KLS", "KXP", "TJS", "WLH"}

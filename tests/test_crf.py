@@ -30,7 +30,7 @@ from marco_asp.crf.model import CrfModel, train
 from marco_asp.crf.tokens import sentence_tokens
 from marco_asp.errors import MarcoError
 from marco_asp.planner import Planner
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 from marco_asp import ASP_DIR
 
 

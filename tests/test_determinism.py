@@ -15,9 +15,9 @@ from marco_asp import planner as planner_module
 from marco_asp.evaluation import evaluate_files
 from marco_asp.followers.asp import instruction_text
 from marco_asp.language import parse_text
-from marco_asp.maps import HEADINGS
+from marco_asp.world.maps import HEADINGS
 from marco_asp.planner import Planner
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 from run_items import comparable, tied_runs
 from test_canonical import _key, reversed_rules
 
@@ -76,7 +76,7 @@ def test_without_the_canonical_choice_those_rule_files_would_follow_other_plans(
         a for a in planner_module.CLINGO_ARGS if a != "--project=show"])
     monkeypatch.setattr(planner_module, "CLINGO_ARGS", [
         "--opt-mode=opt" if a.startswith("--opt-mode") else a for a in planner_module.CLINGO_ARGS])
-    from marco_asp.corpus import load_corpus
+    from marco_asp.world.corpus import load_corpus
 
     plain = Planner(grid_map)
     reordered = Planner(grid_map, rules_dir=reversed_rules(tmp_path / "rules"))

@@ -17,7 +17,7 @@ from asp_maps import MA, MB, MG, ML, MZ, comb
 from marco_asp.executor import execute, moves, turns
 from marco_asp.facts import StepId
 from marco_asp.planner import Plan, Planner, StepPlan
-from marco_asp.simulator import Pose, step
+from marco_asp.world.simulator import Pose, step
 
 MAP = comb()
 

@@ -126,7 +126,7 @@ _texts = st.one_of(
 @pytest.fixture(scope="module")
 def follower_on_map(tmp_path_factory):
     from marco_asp.followers.asp import AspFollower
-    from marco_asp.maps import parse_yaml_map
+    from marco_asp.world.maps import parse_yaml_map
 
     folder = tmp_path_factory.mktemp("fuzzmap")
     m = parse_yaml_map(MAP_YAML, folder / "fuzz.yaml")
@@ -141,7 +141,7 @@ def follower_on_map(tmp_path_factory):
 @example(text="walk 99999999999999999999 blocks", heading=90)
 def test_fuzz_instruction_text_gives_a_walk_or_one_error_line(follower_on_map, text, heading):
     from marco_asp.followers import Outcome
-    from marco_asp.simulator import Pose
+    from marco_asp.world.simulator import Pose
 
     follower, planner = follower_on_map
     with _Watch("text"):
@@ -209,9 +209,9 @@ def _map_texts(draw) -> str:
 @_settings("map")
 @given(text=_map_texts(), suffix=st.sampled_from([".yaml", ".xml"]))
 def test_fuzz_map_files_load_or_fail_in_one_line(text, suffix):
-    from marco_asp.maps import load_map
+    from marco_asp.world.maps import load_map
     from marco_asp.render import render_svg
-    from marco_asp.simulator import Pose, view
+    from marco_asp.world.simulator import Pose, view
 
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / f"m{suffix}"

@@ -27,7 +27,7 @@ from asp_facts import STRICT
 from asp_maps import MA, MB, ML, MZ, A, B, C, F
 from language_steps import follow, steps_of
 from marco_asp.planner import Planner
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 
 
 def until_of(text):

@@ -19,7 +19,7 @@ import pytest
 from asp_maps import BM, BN, BW, BX, BZ, C, F, branch
 from language_steps import follow, steps_of
 from marco_asp.language import parse_text
-from marco_asp.simulator import Pose
+from marco_asp.world.simulator import Pose
 
 
 # -- the long and the short way of a hall --------------------------------------------

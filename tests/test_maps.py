@@ -8,7 +8,7 @@ import pytest
 
 from marco_asp.cli import main
 from marco_asp.errors import MapError
-from marco_asp.maps import FLOORS, OBJECTS, PICTURES, Map, load_map, load_yaml_map
+from marco_asp.world.maps import FLOORS, OBJECTS, PICTURES, Map, load_map, load_yaml_map
 
 REPO = Path(__file__).resolve().parents[1]
 DEMO = REPO / "maps" / "demo.yaml"

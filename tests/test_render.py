@@ -9,7 +9,7 @@ import pytest
 
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
-from marco_asp.maps import FLOORS, load_map
+from marco_asp.world.maps import FLOORS, load_map
 from marco_asp.render import (CELL, ROLE_COLORS, Trace, illegal_moves, parse_trace, render_svg,
                               role_trace)
 

@@ -65,7 +65,7 @@ def test_item2_error_messages_trim_long_values(tmp_path, capsys):
 
 
 def test_item10_render_of_a_map_spanning_10_to_the_8_is_small(tmp_path):
-    from marco_asp.maps import load_map
+    from marco_asp.world.maps import load_map
     from marco_asp.render import render_svg
 
     m = load_map(_write(tmp_path, "wide.yaml", (
@@ -77,7 +77,7 @@ def test_item10_render_of_a_map_spanning_10_to_the_8_is_small(tmp_path):
 
 
 def test_item10_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
-    from marco_asp.limits import MAX_PLACES
+    from marco_asp.io.limits import MAX_PLACES
 
     n = int(MAX_PLACES ** 0.5) + 2  # an n x n grid of places, no segments
     places = "".join(f"  - {{at: [{x}, {y}]}}\n" for x in range(n) for y in range(n))
@@ -87,7 +87,7 @@ def test_item10_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
 
 
 def test_item10_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
-    from marco_asp.limits import MAX_BYTES
+    from marco_asp.io.limits import MAX_BYTES
 
     big = tmp_path / "huge.yaml"
     with open(big, "wb") as fh:
@@ -98,7 +98,7 @@ def test_item10_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
 
 @pytest.mark.parametrize("name", ["../../../../x", "/etc/passwd", "..", "a/b", "grid.xml"])
 def test_item11_map_names_in_corpus_files_are_plain_names(tmp_path, name):
-    from marco_asp.corpus import load_corpus
+    from marco_asp.world.corpus import load_corpus
 
     corpus = _write(tmp_path, "SingleSentence.x.xml", (
         f'<examples><example id="1-1" map="{name}"><instruction>turn left</instruction>'
@@ -108,7 +108,7 @@ def test_item11_map_names_in_corpus_files_are_plain_names(tmp_path, name):
 
 
 def test_item11_find_map_refuses_a_path(tmp_path):
-    from marco_asp.maps import find_map
+    from marco_asp.world.maps import find_map
 
     with pytest.raises(MarcoError, match="not a plain name"):
         find_map("../maps/demo", tmp_path)
@@ -121,7 +121,7 @@ def test_item11_find_map_refuses_a_path(tmp_path):
     ("['1e3', 0]", "bad coordinates"),
 ])
 def test_item13_coordinates_are_32_bit_integers(tmp_path, at, message):
-    from marco_asp.maps import load_map
+    from marco_asp.world.maps import load_map
 
     m = _write(tmp_path, "m.yaml", TINY_YAML.replace("[1, 0]}", at + "}", 1))
     with pytest.raises(MarcoError, match=message):
@@ -129,7 +129,7 @@ def test_item13_coordinates_are_32_bit_integers(tmp_path, at, message):
 
 
 def test_item13_xml_coordinates_beyond_32_bits_are_refused(tmp_path):
-    from marco_asp.maps import load_map
+    from marco_asp.world.maps import load_map
 
     m = _write(tmp_path, "m.xml", '<map><node x="4294967300" y="0"/></map>')
     with pytest.raises(MarcoError, match="out of range"):

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from marco_asp.atomic import write_text
+from marco_asp.io.atomic import write_text
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
 
@@ -142,7 +142,7 @@ def test_item7_an_unwritable_folder_is_refused_before_the_work(tmp_path):
     if os.geteuid() == 0:
         # root writes anywhere: a read-only folder is no obstacle to check for
         pytest.skip("running as root")
-    from marco_asp.atomic import check_output
+    from marco_asp.io.atomic import check_output
 
     ro = tmp_path / "ro"
     ro.mkdir()
@@ -184,8 +184,8 @@ def test_item9_in_process_a_broken_stdout_is_exit_141_not_a_traceback(tmp_path, 
     (tmp_path / "map-tiny.xml").write_text(TINY_XML, encoding="utf-8")
     corpus = tmp_path / "SingleSentence.tiny.xml"
     corpus.write_text(SAIL_CORPUS, encoding="utf-8")
-    monkeypatch.setattr("marco_asp.atomic._stdout_closed",
-                        lambda: __import__("marco_asp.atomic").atomic._LOST.__setitem__(0, True))
+    monkeypatch.setattr("marco_asp.io.atomic._stdout_closed",
+                        lambda: __import__("marco_asp.io.atomic").io.atomic._LOST.__setitem__(0, True))
     monkeypatch.setattr(sys, "stdout", Closed())
     rc = main(["evaluate", str(corpus), "--maps", str(tmp_path), "--follower", "stay",
                "--jobs", "1", "--json", str(tmp_path / "r.json")])

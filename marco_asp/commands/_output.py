@@ -1,4 +1,4 @@
-"""Writing a command's output through :mod:`marco_asp.atomic` (whole files or nothing;
+"""Writing a command's output through :mod:`marco_asp.io.atomic` (whole files or nothing;
 ``-`` is standard output; devices and FIFOs are written straight through)."""
 
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ..atomic import write_text
+from ..io.atomic import write_text
 
 
 def write_text_atomic(path: str | Path, text: str) -> None:

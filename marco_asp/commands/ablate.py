@@ -46,7 +46,7 @@ def run(args) -> int:
 
     from ..ablation import (format_markdown, format_text, known_variants, parse_variants,
                             run_ablation)
-    from ..atomic import write_json, write_text
+    from ..io.atomic import write_json, write_text
     from ..errors import MarcoError
 
     if not Path(args.maps).is_dir():
@@ -60,8 +60,8 @@ def run(args) -> int:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.plot and not args.plot.lower().endswith(".png"):
         raise MarcoError(f"--plot {args.plot}: want a .png path")
-    from ..atomic import check_output
-    from ..limits import check_time_limit
+    from ..io.atomic import check_output
+    from ..io.limits import check_time_limit
 
     # check outputs before hours of solving, not after
     for opt in ("json", "markdown", "plot"):

@@ -23,7 +23,7 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     from pathlib import Path
 
-    from ..atomic import write_json, write_text
+    from ..io.atomic import write_json, write_text
     from ..compare import compare_reports, format_markdown, format_text, write_html
     from ..errors import MarcoError
     from ..report import load_run

@@ -41,11 +41,11 @@ def run(args) -> int:
     import sys
     from pathlib import Path
 
-    from ..atomic import write_text
+    from ..io.atomic import write_text
     from ..crf.compare import compare, format_markdown, format_text
     from ..errors import MarcoError
 
-    from ..limits import check_time_limit
+    from ..io.limits import check_time_limit
 
     check_time_limit(args.time_limit)
     if args.jobs is not None and args.jobs < 1:

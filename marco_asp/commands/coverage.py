@@ -50,9 +50,9 @@ def _shape(sm) -> str:
 def run(args) -> int:
     import sys
 
-    from .. import __version__
-    from ..atomic import check_output
-    from ..corpus import load_corpus
+    from ..package import __version__
+    from ..io.atomic import check_output
+    from ..world.corpus import load_corpus
     from ._input import corpus_paths, scratch_folder
     from ._output import write_json_output
 

@@ -72,8 +72,8 @@ def run(args) -> int:
         raise MarcoError(f"--maps {args.maps}: no such folder")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
-    from ..atomic import check_output
-    from ..limits import check_time_limit
+    from ..io.atomic import check_output
+    from ..io.limits import check_time_limit
 
     check_time_limit(args.time_limit)
     # outputs are checked before the (possibly long) run, not after it

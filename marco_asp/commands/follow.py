@@ -35,7 +35,7 @@ EPILOG = _epilog()
 
 
 def add_arguments(parser) -> None:
-    from ..maps import HEADINGS  # the one heading table
+    from ..world.maps import HEADINGS  # the one heading table
 
     parser.add_argument("text", metavar="TEXT", help="the route instruction ('-' reads stdin)")
     parser.add_argument("--map", required=True, metavar="MAP",
@@ -88,13 +88,13 @@ def run(args) -> int:
     import sys
 
     from .. import facts as F
-    from ..atomic import check_output
+    from ..io.atomic import check_output
     from ..followers.asp import AspFollower, plan_lines
-    from ..limits import check_time_limit
-    from ..maps import HEADINGS, load_map
+    from ..io.limits import check_time_limit
+    from ..world.maps import HEADINGS, load_map
     from ..provenance import run_record
     from ..rules import cost_text, named_cost
-    from ..simulator import Pose
+    from ..world.simulator import Pose
     from ._input import text_argument
     from ._output import write_json_output, write_text_atomic
 

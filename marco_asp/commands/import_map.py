@@ -12,9 +12,9 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from ..atomic import check_output
+    from ..io.atomic import check_output
     from ..errors import MapError
-    from ..maps import load_xml_map, parse_yaml_map
+    from ..world.maps import load_xml_map, parse_yaml_map
     from ._output import write_text_atomic
 
     if not str(args.source).lower().endswith(".xml"):
@@ -30,7 +30,7 @@ def run(args) -> int:
     write_text_atomic(args.output, text)
     import sys
 
-    from ..atomic import is_stdout
+    from ..io.atomic import is_stdout
 
     # with -o - the map itself is on stdout: the summary goes to stderr
     print(f"{args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"

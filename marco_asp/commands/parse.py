@@ -39,12 +39,12 @@ def parse_record(result) -> dict:
 def run(args) -> int:
     import sys
 
-    from .. import __version__
+    from ..package import __version__
     from ..language import parse_text
     from ._input import text_argument
     from ._output import write_json_output
 
-    from ..atomic import check_output
+    from ..io.atomic import check_output
 
     check_output(args.json, "--json", inputs=())
     text = text_argument(args.text[0]) if args.text == ["-"] else " ".join(args.text)

@@ -45,8 +45,8 @@ def read_trace_file(path: str) -> list[tuple[str, str]]:
 def run(args) -> int:
     import sys
 
-    from ..atomic import check_output, is_stdout
-    from ..maps import load_map
+    from ..io.atomic import check_output, is_stdout
+    from ..world.maps import load_map
     from ..render import (DASHES, ROLE_COLORS, TRACE_PALETTE, illegal_move_lines, parse_trace,
                           render_svg)
     from ._output import write_text_atomic

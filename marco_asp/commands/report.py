@@ -19,7 +19,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from ..atomic import check_output
+    from ..io.atomic import check_output
     from ..errors import MarcoError
     from ..report import DEFAULT_MAX_PICTURES, write_report
 

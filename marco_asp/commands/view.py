@@ -19,7 +19,7 @@ def add_arguments(parser) -> None:
 def parse_heading(text: str) -> int:
     """'90' -> 90; MarcoError naming the value unless it is one of the four headings."""
     from ..errors import MarcoError
-    from ..maps import HEADINGS
+    from ..world.maps import HEADINGS
 
     try:
         h = int(str(text).strip())
@@ -34,12 +34,12 @@ def run(args) -> int:
     import dataclasses
     import sys
 
-    from .. import __version__
-    from ..maps import load_map
-    from ..simulator import Pose, view
+    from ..package import __version__
+    from ..world.maps import load_map
+    from ..world.simulator import Pose, view
     from ._output import write_json_output
 
-    from ..atomic import check_output
+    from ..io.atomic import check_output
 
     check_output(args.json, "--json", inputs=[args.map])
     heading = parse_heading(args.heading)

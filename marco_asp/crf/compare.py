@@ -49,7 +49,7 @@ def _derivation_digest(singles: dict) -> str:
     the rule modules, the lexicon and the corpus files."""
     import hashlib
 
-    from .. import ASP_DIR, LEXICON_DIR
+    from ..package import ASP_DIR, LEXICON_DIR
 
     h = hashlib.sha256()
     here = Path(__file__).parent
@@ -64,7 +64,7 @@ def _derivation_digest(singles: dict) -> str:
 def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=None) -> dict:
     """Per map: the labelled sentences and the ids whose labels fit their gold path
     (kept in ``store``/consistent.json, reused while nothing they depend on changed)."""
-    from ..maps import find_map
+    from ..world.maps import find_map
     from ..planner import Planner
     from .derive import consistent, labelled_corpus
 
@@ -90,7 +90,7 @@ def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=No
                  "with their gold path")
         out[m] = {"data": data, "consistent": ok}
     if saved:
-        from ..atomic import write_text
+        from ..io.atomic import write_text
 
         write_text(saved, json.dumps({"digest": digest, "limit": limit, "consistent":
                                       {m: sorted(out[m]["consistent"]) for m in MAPS}}) + "\n")
@@ -114,7 +114,7 @@ def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, p
     report = evaluate_files([str(path)], str(maps), follower="asp", options=options,
                             jobs=jobs, limit=limit, progress=False)
     if saved:
-        from ..atomic import write_text
+        from ..io.atomic import write_text
 
         write_text(saved, report_json(report))
     return report

@@ -32,8 +32,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
-from ..maps import Map
-from ..simulator import Pose
+from ..world.maps import Map
+from ..world.simulator import Pose
 from .inventory import bio
 from .tokens import Tok, sentence_tokens
 
@@ -273,9 +273,9 @@ class LabelledSentence:
 
 def labelled_corpus(paths, maps_dir) -> list[LabelledSentence]:
     """Every single sentence of the SingleSentence ``paths`` with its derived labels."""
-    from ..corpus import load_corpus
+    from ..world.corpus import load_corpus
     from ..errors import MarcoError
-    from ..maps import find_map
+    from ..world.maps import find_map
 
     maps: dict[str, Map] = {}
     out = []

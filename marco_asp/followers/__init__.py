@@ -11,10 +11,10 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass, field
 
-from ..corpus import Instruction
+from ..world.corpus import Instruction
 from ..errors import MarcoError
-from ..maps import Map
-from ..simulator import Pose
+from ..world.maps import Map
+from ..world.simulator import Pose
 
 FOLLOWER_NAMES = ("stay", "gold", "asp")
 

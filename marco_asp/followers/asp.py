@@ -15,7 +15,7 @@ from __future__ import annotations
 import time
 from functools import lru_cache
 
-from .. import ASP_DIR
+from ..package import ASP_DIR
 from .. import facts as F
 from ..batch import BatchResult
 from ..bounded import SolverProcess
@@ -74,7 +74,7 @@ class AspFollower(Follower):
         self.mode = options.get("mode") or "joint"
         #: plan one-sentence texts in batches (the same plans; off to time them alone)
         self.batch = options.get("batch", True)
-        from ..limits import check_time_limit
+        from ..io.limits import check_time_limit
 
         check_time_limit(options.get("time_limit"))
         self.time_limit = float(options.get("time_limit") or 10.0)
@@ -286,7 +286,7 @@ def outcome_to_dict(o: Outcome) -> dict:
 def outcome_from_dict(d: dict) -> Outcome:
     """The Outcome stored by :func:`outcome_to_dict`; ValueError when ``d`` is not one
     (a cache entry rewritten, truncated or from another version)."""
-    from ..simulator import Pose
+    from ..world.simulator import Pose
 
     try:
         final, actions, declared = d["final"], d["actions"], d["declared"]

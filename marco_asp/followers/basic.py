@@ -9,7 +9,7 @@ reads :attr:`Instruction.path`.
 from __future__ import annotations
 
 from ..errors import IllegalMove
-from ..simulator import Pose, Simulator, actions_between
+from ..world.simulator import Pose, Simulator, actions_between
 from . import Follower, Outcome, Task, action_record
 
 

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import yaml
 
-from .. import LEXICON_DIR
+from ..package import LEXICON_DIR
 from ..errors import MarcoError
 from .text import digit_value, tokenize
 

@@ -102,7 +102,7 @@ def _atomic_write_bytes(dst: Path, data: bytes) -> None:
     """Through the project's one atomic writer (temp file + rename); the database is
     public data, readable by all.  An unwritable folder is an OSError here, which the
     callers treat as "no WordNet"."""
-    from ..atomic import write_bytes
+    from ..io.atomic import write_bytes
     from ..errors import MarcoError
 
     try:

@@ -26,7 +26,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .errors import MarcoError
+from ..errors import MarcoError
 
 #: the output path that means standard output
 STDOUT = "-"

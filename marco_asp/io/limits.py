@@ -18,7 +18,7 @@ from pathlib import Path
 
 import yaml
 
-from .errors import MarcoError
+from ..errors import MarcoError
 
 MB = 1 << 20
 #: size caps by kind of file, in bytes (the development corpus's largest files are

@@ -15,8 +15,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import CorpusError, MarcoError
-from .limits import MAX_COORDINATE, read_bytes, read_text, trim
+from ..errors import CorpusError, MarcoError
+from ..io.limits import MAX_COORDINATE, read_bytes, read_text, trim
 from .maps import HEADINGS, MAP_NAME_RE, Map, find_map
 
 Place = tuple[int, int]

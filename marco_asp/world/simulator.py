@@ -1,6 +1,6 @@
 """The simulator: poses, the simple actions with their legality, and MARCO's perception.
 
-A :class:`Pose` is a place and a heading (0, 90, 180, 270; see :mod:`marco_asp.maps`).
+A :class:`Pose` is a place and a heading (0, 90, 180, 270; see :mod:`marco_asp.world.maps`).
 Simple actions are ``left``, ``right``, ``forward`` (travel one segment), ``verify``
 and ``declare``.  ``forward`` into a wall raises :class:`~marco_asp.errors.IllegalMove`.
 
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .errors import IllegalMove
+from ..errors import IllegalMove
 from .maps import DIRECTION_NAMES, HEADINGS, TURNS, Map, Place
 
 
