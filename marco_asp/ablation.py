@@ -200,7 +200,7 @@ def parse_variants(spec: str | None, known: Sequence[str] | None = None) -> list
 def known_variants(rules: str | None = None) -> list[str] | None:
     """Variant names defined in the rules (``asp/variants.yaml``), None if rules.py is absent."""
     try:
-        from .rules import load_variants
+        from .solving.rules import load_variants
     except ImportError:
         return None
     return list(load_variants(rules))

@@ -46,12 +46,12 @@ CACHE_NAME = "marco-asp"
 #: under the package root, the lexicon wherever it lives (checkout or installed wheel)
 FRONT_END_GLOBS = ("marco_asp/language/**/*.py",)
 LEXICON_GLOBS = ("**/*.yaml",)
-#: the Python side of a run after the facts: map facts, solving, executing, scoring
-ENGINE_GLOBS = ("marco_asp/facts.py", "marco_asp/planner.py", "marco_asp/canonical.py",
-                "marco_asp/windows.py", "marco_asp/batch.py", "marco_asp/bounded.py",
-                "marco_asp/executor.py",
+#: the Python side of a run after the facts: map facts, solving (the fact layer, rules,
+#: grounding, planner, canonical choice, windows, batch, bounded solving), executing,
+#: scoring
+ENGINE_GLOBS = ("marco_asp/solving/**/*.py", "marco_asp/executor.py",
                 "marco_asp/checker.py", "marco_asp/world/simulator.py", "marco_asp/world/maps.py",
-                "marco_asp/rules.py", "marco_asp/followers/**/*.py")
+                "marco_asp/followers/**/*.py")
 
 
 _DIGESTS: dict[str, tuple[tuple[int, int], str]] = {}

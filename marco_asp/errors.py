@@ -17,6 +17,14 @@ def one_line(message: str) -> str:
     return "".join(ch if ch.isprintable() else ascii(ch)[1:-1] for ch in message.strip())
 
 
+def exception_line(exc: BaseException) -> str:
+    """An exception that escaped a run as one line: its type and the first line of its
+    message (``ValueError: bad value``), as a run's record and the solver process report
+    it."""
+    text = str(exc).strip().splitlines()
+    return f"{type(exc).__name__}: {text[0] if text else ''}".rstrip(": ")
+
+
 class MapError(MarcoError):
     """A map file that cannot be read or is malformed."""
 

@@ -42,7 +42,7 @@ from pathlib import Path
 
 from .io.atomic import write_text
 from .world.corpus import Instruction, load_corpus
-from .errors import CorpusError, MarcoError
+from .errors import CorpusError, MarcoError, exception_line
 from .world.maps import HEADINGS, Map, find_map
 from .world.simulator import Pose
 
@@ -144,11 +144,6 @@ def end_with_parent() -> None:
     threading.Thread(target=watch, name="end-with-parent", daemon=True).start()
 
 
-def _one_line(exc: BaseException) -> str:
-    text = str(exc).strip().splitlines()
-    return f"{type(exc).__name__}: {text[0] if text else ''}".rstrip(": ")
-
-
 def _pose_list(p: Pose) -> list[int]:
     return [p.place[0], p.place[1], p.heading]
 
@@ -210,7 +205,7 @@ def _record(index: int, task, outcome, ms: float) -> tuple[int, dict]:
         outcome = TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     if isinstance(outcome, BaseException):
         # a crash is a failure even where the start happens to be the target
-        outcome, crashed = Outcome(final=start, error=_one_line(outcome), error_kind="crash"), True
+        outcome, crashed = Outcome(final=start, error=exception_line(outcome), error_kind="crash"), True
     return index, {
         "start": _pose_list(start),
         "final": _pose_list(outcome.final),
@@ -337,7 +332,7 @@ def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
             with Cluster(str(cluster)) as opened:
                 yield from opened.run(init_args, runs, record)
     else:
-        from .batch import BATCH_SIZE
+        from .solving.batch import BATCH_SIZE
 
         # runs go out in groups (consecutive runs: mostly one file, one map), which a
         # batching follower plans together (its one-sentence texts); enough groups that

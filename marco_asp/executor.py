@@ -12,10 +12,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from . import facts as F
+from .solving import facts as F
 from .errors import IllegalMove
 from .world.maps import HEADING_OF, TURNS, Map
-from .planner import Plan, StepPlan
+from .solving.plan import Plan, StepPlan
 from .world.simulator import Pose, Simulator
 
 def turns(frm: int, to: int, direction: str | None = None) -> list[str]:

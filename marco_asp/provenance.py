@@ -7,8 +7,11 @@ from __future__ import annotations
 
 import functools
 import subprocess
+from pathlib import Path
 
+from .cache import file_digest  # the cache key's digest: each file read once
 from .package import PROJECT_ROOT, __version__
+from .solving.rules import user_modules
 
 
 @functools.lru_cache(maxsize=1)
@@ -50,7 +53,7 @@ def run_record(follower: str = "asp", options: dict | None = None) -> dict:
               "git_dirty": git["dirty"] if git else None,
               "follower": follower}
     if follower == "asp":
-        from .rules import module_files, module_records
+        from .solving.rules import module_files
 
         variant = options.get("variant") or "full"
         files = module_files(variant, tuple(options.get("without") or ()), options.get("rules"))
@@ -72,3 +75,11 @@ def run_record(follower: str = "asp", options: dict | None = None) -> dict:
             "crf_model": options.get("crf_model"),
         })
     return record
+
+
+def module_records(files, rules_dir: str | Path | None = None) -> list[dict]:
+    """What a run's JSON says about its rule modules: name, file, sha256, origin."""
+    mine = {Path(f) for f, _ in user_modules(files, rules_dir)}
+    return [{"module": Path(f).stem, "file": str(f),
+             "sha256": file_digest(f),
+             "from": "rules folder" if Path(f) in mine else "shipped"} for f in files]

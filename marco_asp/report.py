@@ -354,7 +354,7 @@ def _headings(headings) -> str:
 def _group_block(n: int, item: Mapping, headings, members, base_plan) -> str:
     """One block for a group of runs: what they did, once; after the first block the
     plan only where it differs from the first block's."""
-    from .explain import step_words, unmet_words
+    from .solving.explain import step_words, unmet_words
 
     run, kinds = members[0]
     tags = "".join(f'<span class="tag k-{_e(_slug(k))}">{_e(k)}</span>' for k in kinds)

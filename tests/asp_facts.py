@@ -12,7 +12,7 @@ from __future__ import annotations
 import clingo
 
 from marco_asp import ASP_DIR
-from marco_asp.facts import facts_text, map_facts
+from marco_asp.solving.facts import facts_text, map_facts
 
 
 #: Module tests read objects strictly (a chair is only a chair); asp/fuzzy.lp, which lets

@@ -62,7 +62,7 @@ def l_map(maps_dir: Path):
 
 def _strict_planner(make_map):
     from asp_facts import STRICT
-    from marco_asp.planner import Planner
+    from marco_asp.solving.planner import Planner
 
     return Planner(make_map(), without=STRICT)
 

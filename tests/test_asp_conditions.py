@@ -10,7 +10,7 @@ import pytest
 
 from asp_facts import STRICT, one_step
 from asp_maps import CX, MA, MB, MF, ML, comb
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 

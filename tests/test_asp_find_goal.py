@@ -18,7 +18,7 @@ import pytest
 from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MG, MH, ML, MZ, comb, hall
 from marco_asp.executor import execute
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 #: "find the chair"
@@ -114,7 +114,7 @@ def test_without_find_goal_the_find_step_is_not_done():
 
 
 def test_no_find_goal_variant_lists_every_module_but_find_goal():
-    from marco_asp.rules import load_variants
+    from marco_asp.solving.rules import load_variants
     v = load_variants()
     assert "find_goal" in v["full"]
     assert v["no_find_goal"] == [x for x in v["full"] if x != "find_goal"]

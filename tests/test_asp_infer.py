@@ -14,7 +14,7 @@ import pytest
 from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MF, MG, MH, ML, MZ, comb
 from marco_asp.executor import execute
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 DOWN_THE_WOOD_HALL = one_step("travel", "path(K,v(1,1,1)).", {1: "sees(V,floor(wood),front)."})

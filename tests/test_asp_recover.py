@@ -10,7 +10,7 @@ import pytest
 
 from asp_facts import PIGEONS, STRICT, one_step
 from asp_maps import MA, MF, ML, comb
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 FACE_THE_BARSTOOL = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(barstool),front)."})

@@ -14,7 +14,7 @@ import pytest
 
 from asp_facts import STRICT, one_step
 from asp_maps import M4, MA, MB, MF, MG, ML, MZ, comb
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 EAST = 90

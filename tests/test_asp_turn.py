@@ -9,7 +9,7 @@ import pytest
 
 from asp_facts import STRICT, one_step
 from asp_maps import CX, MB
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 HEADINGS = (0, 90, 180, 270)

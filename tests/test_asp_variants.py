@@ -1,4 +1,4 @@
-"""Variants and rule folders (marco_asp/rules.py, asp/variants.yaml), and the
+"""Variants and rule folders (marco_asp/solving/rules.py, asp/variants.yaml), and the
 must-show ablation: instructions that need an implicit Turn or an implicit Travel
 succeed with the full variant and change as expected without the inferring modules.
 
@@ -19,8 +19,8 @@ from asp_facts import STRICT, one_step
 from asp_maps import CX, MA, MB, MG, ML, MZ, comb, cross
 from marco_asp import ASP_DIR
 from marco_asp.errors import MarcoError
-from marco_asp.planner import Planner
-from marco_asp.rules import load_variants, module_files
+from marco_asp.solving.planner import Planner
+from marco_asp.solving.rules import load_variants, module_files
 from marco_asp.world.simulator import Pose
 
 FULL = ["defined", "world", "perception", "views", "shapes", "fuzzy", "steps", "cas_turn", "cas_travel",
@@ -130,7 +130,8 @@ def test_a_file_naming_no_module_is_one_error_naming_the_nearest(tmp_path):
 
 
 def test_user_modules_say_what_came_from_the_rules_folder(tmp_path):
-    from marco_asp.rules import module_records, user_modules
+    from marco_asp.provenance import module_records
+    from marco_asp.solving.rules import user_modules
 
     shutil.copy(ASP_DIR / "prefer.lp", tmp_path / "prefer.lp")
     files = module_files("full", rules_dir=tmp_path)

@@ -1,4 +1,4 @@
-"""marco_asp/batch.py: one-sentence texts planned in one grounding get the plans they
+"""marco_asp/solving/batch.py: one-sentence texts planned in one grounding get the plans they
 get alone; a text with several optimal plans is given back to be planned alone.
 
 The map (tests/asp_maps.py, HOOK):
@@ -21,12 +21,13 @@ from clingo import ast
 
 from asp_facts import STRICT
 from asp_maps import A, B, C, E, F, hook
-from marco_asp import facts as F_
-from marco_asp.batch import Batcher, tagged_statements, Unbatchable
+from marco_asp.solving import facts as F_
+from marco_asp.solving.batch import Batcher, tagged_statements, Unbatchable
 from marco_asp.followers import Task
 from marco_asp.followers.asp import AspFollower
 from marco_asp.language import parse_text
-from marco_asp.planner import Facts, Planner, RuleFile
+from marco_asp.solving.grounding import Facts, RuleFile
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 from run_items import tied_runs
 
@@ -63,7 +64,7 @@ def _optimal_plans(planner, symbols, start) -> int:
     begin = F_.Start(F_.Place.of(start.place), start.heading).symbol()
     ctl = clingo.Control(["--opt-mode=optN", "--project=show", "--models=0", "-Wnone"])
     with ast.ProgramBuilder(ctl) as builder:
-        builder.add(planner._static.statement)
+        builder.add(planner.static_facts.statement)
         builder.add(Facts(list(symbols) + [begin]).statement)
         for rf in planner.dynamic_rules:
             for stm in rf.statements:

@@ -23,9 +23,9 @@ import pytest
 
 from marco_asp.followers.asp import AspFollower
 from marco_asp.world.maps import parse_yaml_map
-from marco_asp.planner import Planner
-from marco_asp.windows import (JOINT_SENTENCES, JOINT_STEPS, WINDOW_SENTENCES, WINDOW_STEPS,
-                               long_text_windows, sentence_windows, split_by_sentence)
+from marco_asp.solving.planner import Planner
+from marco_asp.solving.windows import (JOINT_SENTENCES, JOINT_STEPS, WINDOW_SENTENCES,
+    WINDOW_STEPS, long_text_windows, sentence_windows, split_by_sentence)
 from marco_asp.world.simulator import Pose
 
 MAP_YAML = ("name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
@@ -96,7 +96,7 @@ def test_item3_the_time_limit_covers_a_grounding_that_never_ends(corridor, endle
 def test_item3_the_ground_size_guard_stops_a_runaway_grounding(corridor, runaway_rules,
                                                               monkeypatch):
     """With a time limit of an hour, only the guard can have ended it."""
-    from marco_asp import bounded
+    from marco_asp.solving import bounded
 
     monkeypatch.setattr(bounded, "MEMORY_BUDGET", 200 << 20)
     follower = AspFollower(rules=str(runaway_rules), time_limit=3600.0, cache=False)
@@ -275,7 +275,7 @@ def test_item3_ctrl_c_reaches_python_while_clingo_grounds_in_process():
 
     import clingo
 
-    from marco_asp.bounded import interruptible
+    from marco_asp.solving.bounded import interruptible
 
     release, grounded = threading.Event(), threading.Event()
 

@@ -186,7 +186,7 @@ def test_editing_a_shipped_module_via_rules_dir_recomputes_only_variants_using_i
     """The real variants: an edited infer_travel.lp in --rules changes the keys of the
     variants that load it (full, no_implicit_turn) and no others."""
     from marco_asp import ASP_DIR
-    from marco_asp.rules import load_variants, module_files
+    from marco_asp.solving.rules import load_variants, module_files
 
     edited = tmp_path / "rules"
     edited.mkdir()

@@ -29,7 +29,7 @@ from marco_asp.crf.inventory import bio, chunks
 from marco_asp.crf.model import CrfModel, train
 from marco_asp.crf.tokens import sentence_tokens
 from marco_asp.errors import MarcoError
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 from marco_asp import ASP_DIR
 

@@ -1,6 +1,6 @@
 """One plan per instruction, whatever runs it: every way of running an evaluation gives
 identical items on a corpus sample that has ties (runs with several equally good
-plans), because the planner takes the canonical one of them (marco_asp/canonical.py).
+plans), because the planner takes the canonical one of them (marco_asp/solving/canonical.py).
 
 Each comparison is against one reference evaluation, one process, cache off, of the
 first Grid paragraphs.  The reformulation test has a twin without the canonical choice,
@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import pytest
 
-from marco_asp import planner as planner_module
+from marco_asp.solving import grounding as grounding_module
 from marco_asp.evaluation import evaluate_files
 from marco_asp.followers.asp import instruction_text
 from marco_asp.language import parse_text
 from marco_asp.world.maps import HEADINGS
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 from run_items import comparable, tied_runs
 from test_canonical import _key, reversed_rules
@@ -72,10 +72,10 @@ def test_without_the_canonical_choice_those_rule_files_would_follow_other_plans(
         corpus_dir, grid_map, tmp_path, monkeypatch):
     # clingo's first optimal model instead of the canonical one: the same sample's ties
     # fall differently under the reordered rules (this is why the tests above can fail)
-    monkeypatch.setattr(planner_module, "CLINGO_ARGS", [
-        a for a in planner_module.CLINGO_ARGS if a != "--project=show"])
-    monkeypatch.setattr(planner_module, "CLINGO_ARGS", [
-        "--opt-mode=opt" if a.startswith("--opt-mode") else a for a in planner_module.CLINGO_ARGS])
+    monkeypatch.setattr(grounding_module, "CLINGO_ARGS", [
+        a for a in grounding_module.CLINGO_ARGS if a != "--project=show"])
+    monkeypatch.setattr(grounding_module, "CLINGO_ARGS", [
+        "--opt-mode=opt" if a.startswith("--opt-mode") else a for a in grounding_module.CLINGO_ARGS])
     from marco_asp.world.corpus import load_corpus
 
     plain = Planner(grid_map)

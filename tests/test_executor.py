@@ -15,8 +15,9 @@ import pytest
 from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MG, ML, MZ, comb
 from marco_asp.executor import execute, moves, turns
-from marco_asp.facts import StepId
-from marco_asp.planner import Plan, Planner, StepPlan
+from marco_asp.solving.facts import StepId
+from marco_asp.solving.plan import Plan, StepPlan
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose, step
 
 MAP = comb()

@@ -9,7 +9,7 @@ import typing
 import clingo
 import pytest
 
-from marco_asp import facts as F
+from marco_asp.solving import facts as F
 from marco_asp.errors import MarcoError
 
 #: a sample value for each field type (What gets each of its kinds in turn)

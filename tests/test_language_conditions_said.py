@@ -26,7 +26,7 @@ import pytest
 from asp_facts import STRICT
 from asp_maps import MA, MB, ML, MZ, A, B, C, F
 from language_steps import follow, steps_of
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 

@@ -14,7 +14,7 @@ from asp_facts import STRICT
 from asp_maps import A, B, C, D, F, hook
 from language_steps import follow, steps_of
 from marco_asp.language import parse_text
-from marco_asp.planner import Planner
+from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 

@@ -32,7 +32,7 @@ def test_a_number_beyond_any_map_is_reported_not_modelled(text):
     """A count or position above MAX_NUMBER (more than any map has places; beyond 2**31
     clingo has no integer, and the solver failed with OverflowError) is an unknown word:
     reported, the rest of the sentence modelled, every fact a clingo symbol."""
-    from marco_asp.facts import as_facts, symbols
+    from marco_asp.solving.facts import as_facts, symbols
 
     result = parse_text(text)
     number = next(w for w in text.split() if w[0].isdigit())

@@ -51,7 +51,7 @@ def test_item2_a_yaml_alias_bomb_map_is_refused_at_once(tmp_path, capsys):
 
 
 def test_item2_an_alias_bomb_in_variants_yaml_is_refused(tmp_path):
-    from marco_asp.rules import load_variants
+    from marco_asp.solving.rules import load_variants
 
     _write(tmp_path, "variants.yaml", "x: &a {modules: [world]}\ny: *a\n")
     with pytest.raises(MarcoError, match="aliases"):
@@ -208,7 +208,7 @@ def test_item14_a_script_block_is_refused_by_name(tmp_path, capsys):
 
 
 def test_item14_a_commented_out_script_is_not_refused():
-    from marco_asp.rules import _strip_comments, _SCRIPT_RE
+    from marco_asp.solving.rules import _strip_comments, _SCRIPT_RE
 
     assert not _SCRIPT_RE.search(_strip_comments("% #script (python)\n%* #script *%\na.\n"))
 

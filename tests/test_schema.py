@@ -1,6 +1,6 @@
 """The fact schema is checked, not only written down.
 
-* ``docs/facts.md`` lists exactly the predicates of :mod:`marco_asp.facts` (each
+* ``docs/facts.md`` lists exactly the predicates of :mod:`marco_asp.solving.facts` (each
   signature as the layer writes it) and the What and Where constants the layer knows.
 * Every predicate a rule module reads (in a body, a condition, a #show or an
   optimisation statement) is defined by some module or declared in the layer.
@@ -17,7 +17,7 @@ import pytest
 from clingo import SymbolType, ast
 
 from marco_asp import ASP_DIR, PROJECT_ROOT
-from marco_asp import facts as F
+from marco_asp.solving import facts as F
 
 DOC = PROJECT_ROOT / "docs" / "facts.md"
 MODULES = sorted(ASP_DIR.glob("*.lp"))

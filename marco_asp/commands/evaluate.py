@@ -81,7 +81,7 @@ def run(args) -> int:
     check_output(args.markdown, "--markdown", inputs=args.files)
     options = follower_options(args)
     if args.follower == "asp":
-        from ..rules import module_files
+        from ..solving.rules import module_files
         from .follow import announce_user_modules
 
         announce_user_modules(module_files(options.get("variant") or "full",

@@ -8,7 +8,7 @@ HELP = "follow a route instruction on a map: print the plan, the final pose and 
 def _epilog() -> str:
     import textwrap
 
-    from ..explain import MARKERS
+    from ..solving.explain import MARKERS
 
     def para(text: str, indent: str = "  ", hang: str = "  ") -> str:
         return textwrap.fill(text, 88, initial_indent=indent, subsequent_indent=indent + hang)
@@ -76,7 +76,7 @@ def note(text: str) -> None:
 
 def announce_user_modules(files, rules_dir) -> None:
     """Say on stderr which loaded modules came from the user's --rules folder."""
-    from ..rules import user_modules
+    from ..solving.rules import user_modules
 
     mine = user_modules(files, rules_dir)
     if rules_dir is not None:
@@ -87,13 +87,13 @@ def announce_user_modules(files, rules_dir) -> None:
 def run(args) -> int:
     import sys
 
-    from .. import facts as F
+    from ..solving import facts as F
     from ..io.atomic import check_output
     from ..followers.asp import AspFollower, plan_lines
     from ..io.limits import check_time_limit
     from ..world.maps import HEADINGS, load_map
     from ..provenance import run_record
-    from ..rules import cost_text, named_cost
+    from ..solving.rules import cost_text, named_cost
     from ..world.simulator import Pose
     from ._input import text_argument
     from ._output import write_json_output, write_text_atomic
@@ -130,7 +130,7 @@ def run(args) -> int:
     for warning in parsed.warnings:
         note(f"note: {warning}")
     if args.facts:
-        from ..facts import facts_text, map_facts
+        from ..solving.facts import facts_text, map_facts
 
         facts_out = sys.stderr if args.json == "-" else sys.stdout
         print("% facts passed to clingo: the instruction facts (docs/facts.md) ...", file=facts_out)

@@ -65,7 +65,7 @@ def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=No
     """Per map: the labelled sentences and the ids whose labels fit their gold path
     (kept in ``store``/consistent.json, reused while nothing they depend on changed)."""
     from ..world.maps import find_map
-    from ..planner import Planner
+    from ..solving.planner import Planner
     from .derive import consistent, labelled_corpus
 
     saved = Path(store) / "consistent.json" if store else None

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .. import facts as F
+from ..solving import facts as F
 from ..lru import LRU
 from .instructions import Step, label_steps, reading_facts, sentence_fact
 from .tokens import Tok, sentence_tokens, text_sentences
@@ -57,7 +57,7 @@ class TaggedText:
         self.warnings = list(warnings or [])
 
     def typed_facts(self) -> list:
-        """The instruction facts (marco_asp.facts classes)."""
+        """The instruction facts (marco_asp.solving.facts classes)."""
         out = []
         for ts in self.sentences:
             out.append(sentence_fact(ts.index))

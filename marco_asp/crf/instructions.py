@@ -2,7 +2,7 @@
 
 :func:`label_steps` is the one place where a labelled sentence becomes compound action
 specifications (docs/crf.md, "The action inventory"); :func:`reading_facts` turns them
-into the typed instruction facts of :mod:`marco_asp.facts` (``docs/facts.md``).  A chunk's
+into the typed instruction facts of :mod:`marco_asp.solving.facts` (``docs/facts.md``).  A chunk's
 arguments come from its own tokens:
 
 * a *count* is the first number, "twice"-like word or ordinal in the chunk;
@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .. import facts as F
+from ..solving import facts as F
 from .inventory import chunks
 from .tokens import Tok
 
@@ -34,7 +34,7 @@ _GOAL_WORDS = {("PREP", "until"), ("PREP", "to"), ("PREP", "into"), ("PREP", "at
 
 @dataclass(frozen=True)
 class View:
-    """A conjunction of (what, where) expectations: a :class:`marco_asp.facts.What` and
+    """A conjunction of (what, where) expectations: a :class:`marco_asp.solving.facts.What` and
     a place word (``here``, ``front``, ``any`` ...)."""
 
     atoms: tuple

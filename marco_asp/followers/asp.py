@@ -4,7 +4,7 @@ Options (from the command line): ``variant`` (default full), ``without`` (module
 drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
 ``time_limit`` (seconds per solve), ``clingo_args`` (options passed through to clingo),
 ``cache`` (False to bypass the result cache), ``batch`` (False to plan every text
-alone: the same plans, more slowly; see :mod:`marco_asp.batch`),
+alone: the same plans, more slowly; see :mod:`marco_asp.solving.batch`),
 ``front_end`` (``grammar``, the default, or the taggers ``crf`` / ``baseline`` of
 :mod:`marco_asp.crf`, which bring ``asp/crf_decode.lp``) and ``crf_model`` (a path).
 A planner is built once per map and reused; parses are cached by text.
@@ -16,13 +16,14 @@ import time
 from functools import lru_cache
 
 from ..package import ASP_DIR
-from .. import facts as F
-from ..batch import BatchResult
-from ..bounded import SolverProcess
+from ..solving import facts as F
+from ..solving.plan import BatchResult
+from ..solving.bounded import SolverProcess
 from ..cache import default_cache
 from ..executor import execute
-from ..planner import Plan, Planner
-from ..windows import split_by_sentence
+from ..solving.plan import Plan
+from ..solving.planner import Planner
+from ..solving.windows import split_by_sentence
 from . import Follower, Outcome, Task
 
 
@@ -104,7 +105,7 @@ class AspFollower(Follower):
         """Rule files parse, the variant resolves, the static world has an answer set
         on every map (all checked by building the planners), and the other modules
         parse: one error now instead of a failed run per instruction."""
-        from ..rules import check_syntax
+        from ..solving.rules import check_syntax
 
         for m in maps:
             check_syntax(self.planner(m).dynamic_files)
@@ -124,7 +125,7 @@ class AspFollower(Follower):
 
     def follow_many(self, tasks: list[Task]) -> list:
         """Follow ``tasks``; those of one sentence are planned in batches per map
-        (:mod:`marco_asp.batch`: the plans they get alone, several times faster), the
+        (:mod:`marco_asp.solving.batch`: the plans they get alone, several times faster), the
         rest, and a batch's tied texts, one by one."""
         if not self.batches:
             return super().follow_many(tasks)
@@ -254,7 +255,7 @@ class AspFollower(Follower):
             # a bound ended it: the time limit (grounding or search) or the ground-size guard
             "stopped": plan.stopped or plan.timed_out,
             # how many equally good plans there were; this one is the first of them in
-            # the canonical order (marco_asp.canonical); "ties_complete" false: the
+            # the canonical order (marco_asp.solving.canonical); "ties_complete" false: the
             # enumeration of the ties was cut short (time limit, or MAX_TIED of them)
             "optimal_plans": plan.optimal_plans,
             "ties_complete": plan.ties_complete,

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from .. import facts as F
-from ..facts import Between, Floor, Obj, Pic, Thing, What
+from ..solving import facts as F
+from ..solving.facts import Between, Floor, Obj, Pic, Thing, What
 from .frames import Arg, ClauseFrame, DirPhrase, Phrase, build_frames
 from .lexicon import tag
 from .text import split_sentences, tokenize
@@ -44,15 +44,15 @@ _SIZE_WHERE = {"back": "back", "until": "side", "pre": "side", "verify": "any", 
 @dataclass(frozen=True)
 class View:
     """A conjunction of (polarity, what, where) atoms: ("sees", Floor("brick"), "right");
-    polarity is "sees" or "unsees", what a :class:`marco_asp.facts.What`, where one of
-    :data:`marco_asp.facts.WHERES`."""
+    polarity is "sees" or "unsees", what a :class:`marco_asp.solving.facts.What`, where one of
+    :data:`marco_asp.solving.facts.WHERES`."""
 
     atoms: tuple
 
     def __post_init__(self):
         for atom in self.atoms:
             if not isinstance(atom[1], What):
-                raise TypeError(f"a view's What is a marco_asp.facts.What (Thing, Obj, Floor, ...),"
+                raise TypeError(f"a view's What is a marco_asp.solving.facts.What (Thing, Obj, Floor, ...),"
                                 f" not {atom[1]!r}")
 
     def describe(self) -> str:
@@ -1065,10 +1065,10 @@ _POLARITY = {"sees": F.Sees, "unsees": F.Unsees}
 
 class ParseResult:
     """What the front end makes of a text: the sentence models, the warnings, and the
-    instruction facts (``docs/facts.md``) as typed facts of :mod:`marco_asp.facts`.
+    instruction facts (``docs/facts.md``) as typed facts of :mod:`marco_asp.solving.facts`.
 
     Another front end can build one from its own ``SentenceModel``/``Reading``/``Step``/
-    ``View`` objects; :meth:`marco_asp.planner.Planner.solve` takes it as it is."""
+    ``View`` objects; :meth:`marco_asp.solving.planner.Planner.solve` takes it as it is."""
 
     def __init__(self, sentences: list[SentenceModel], warnings: list[str]):
         self.sentences = sentences

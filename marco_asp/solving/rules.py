@@ -15,9 +15,9 @@ import difflib
 import re
 from pathlib import Path
 
-from .package import ASP_DIR
-from .errors import MarcoError
-from .io.limits import load_yaml, read_text, trim
+from ..package import ASP_DIR
+from ..errors import MarcoError
+from ..io.limits import load_yaml, read_text, trim
 
 #: Modules grounded once per map (their atoms become facts for every solve).
 STATIC_MODULES = ("world", "perception")
@@ -147,16 +147,6 @@ def user_modules(files, rules_dir: str | Path | None) -> list[tuple[Path, str]]:
     shipped = set(shipped_modules())
     return [(Path(f), "replaces the shipped module" if Path(f).stem in shipped else "new module")
             for f in files if Path(f).resolve().parent == rdir]
-
-
-def module_records(files, rules_dir: str | Path | None = None) -> list[dict]:
-    """What a run's JSON says about its rule modules: name, file, sha256, origin."""
-    from .cache import file_digest  # the cache key's digest: each file read once
-
-    mine = {Path(f) for f, _ in user_modules(files, rules_dir)}
-    return [{"module": Path(f).stem, "file": str(f),
-             "sha256": file_digest(f),
-             "from": "rules folder" if Path(f) in mine else "shipped"} for f in files]
 
 
 #: a line of prefer.lp naming an optimisation level: "% level 2 penalty: ..."

@@ -16,7 +16,7 @@ is every text at its own optimum.  What a text's plan shows becomes
 ``batch_shown(N,Atom)``, and its cost elements ``batch_cost(N,Priority,Weight,Tuple)``.
 
 The same plans: when a text has several optimal plans, the planner alone takes the
-first in the canonical order (:mod:`marco_asp.canonical`), while the batch's optimum
+first in the canonical order (:mod:`marco_asp.solving.canonical`), while the batch's optimum
 is whichever clingo meets first.  So after the optimum, the batch asks clingo for
 another model in which some text's shown atoms differ while each text keeps its
 optimal cost; every text that can differ is *tied* and is given back (``None``) to be
@@ -30,20 +30,20 @@ from __future__ import annotations
 
 import time
 from collections import defaultdict
-from dataclasses import dataclass
 from pathlib import Path
 
 import clingo
 from clingo import ast
 
 from . import facts as F
-from .planner import _FACTS_AT, Facts, Plan, RuleFile, _read_plan, ground_program
+from .grounding import FACTS_AT, Facts, RuleFile, ground_program
+from .plan import BatchResult, Plan, read_plan
 
 #: texts planned in one grounding (Grid, 300 sentences, 534 runs, ms per run: 15.1 at
 #: 16, 10.2 at 32, 8.4 at 64 and at 128)
 BATCH_SIZE = 64
 
-_AT = _FACTS_AT
+_AT = FACTS_AT
 _TEXT = ast.Variable(_AT, "BATCH_N")
 
 
@@ -177,21 +177,6 @@ def _tagged(n: int, sym: clingo.Symbol) -> clingo.Symbol:
     return clingo.Function(sym.name, [clingo.Number(n)] + list(sym.arguments), sym.positive)
 
 
-@dataclass
-class BatchResult:
-    """A Plan per job, or None for a job to be planned alone; and each job's share of
-    the batch's grounding and solving time (ms), already in the plans given."""
-
-    plans: list
-    ground_ms: float = 0.0
-    solve_ms: float = 0.0
-
-    @classmethod
-    def given_back(cls, count: int, ground_ms: float = 0.0, solve_ms: float = 0.0) -> BatchResult:
-        """Every job to be planned alone (with its share of the time the batch took)."""
-        return cls([None] * count, ground_ms, solve_ms)
-
-
 def _counted(cost: clingo.Symbol) -> bool:
     """Whether a batch_cost atom counts: clingo drops a weak constraint's element whose
     weight or priority is not an integer (a #min of nothing, #sup)."""
@@ -214,7 +199,7 @@ class Batcher:
 
     def __init__(self, planner):
         self.planner = planner
-        static = {(s.name, len(s.arguments)) for s in planner._static.symbols}
+        static = {(s.name, len(s.arguments)) for s in planner.static_facts.symbols}
         try:
             #: the dynamic modules transformed, as one rule file for ground_program
             self.program = RuleFile(Path("<batch>"), "", tuple(
@@ -251,7 +236,7 @@ class Batcher:
             facts.append(clingo.Function("batch_text", [clingo.Number(n)]))
             begin = F.Start(F.Place.of(start.place), start.heading).symbol()
             facts.extend(_tagged(n, s) for s in (*symbols, begin))
-        ctl = ground_program([self.planner._static, Facts(facts)], [self.program], (),
+        ctl = ground_program([self.planner.static_facts, Facts(facts)], [self.program], (),
                              self.planner.clingo_args, quiet=True)
         t1 = time.perf_counter()
 
@@ -281,7 +266,7 @@ class Batcher:
             if n in tied:  # alone, the planner takes the canonical one of its plans
                 plans.append(None)
                 continue
-            plan = _read_plan(per[n], start)
+            plan = read_plan(per[n], start)
             plan.cost = [levels[n][p] for p in sorted(levels[n], reverse=True)]
             plan.ground_ms, plan.solve_ms = share_ground, share_solve
             plan.optimal_plans = 1

@@ -2,7 +2,7 @@
 
 clingo cannot interrupt its grounder, and while it grounds Python sees no Ctrl-C; a
 rule such as ``inf(X+1) :- inf(X).`` grounds until memory runs out.  So a
-:class:`SolverProcess` forks a child that holds the :class:`~marco_asp.planner.Planner`
+:class:`SolverProcess` forks a child that holds the :class:`~marco_asp.solving.planner.Planner`
 (its static facts and ground cache come along, copied on write) and answers solve
 requests over a pipe, while the parent waits in short polls:
 
@@ -27,7 +27,8 @@ import threading
 import time
 from multiprocessing.connection import Pipe
 
-from .errors import MarcoError
+from ..errors import MarcoError, exception_line
+from .plan import BatchResult, Plan
 
 #: how much the child's address space may grow beyond its size at fork (bytes)
 MEMORY_BUDGET = 1536 << 20
@@ -89,8 +90,6 @@ def _limit_memory() -> None:
 def _serve(planner, conn) -> None:
     """The child's loop: ("solve", (facts, start, mode)) in, ("plan", Plan) out, or
     ("batch", jobs) in, ("plan", [Plan or None]) out; or an error out."""
-    from .evaluation import _one_line
-
     while True:
         try:
             kind, request = conn.recv()
@@ -107,7 +106,7 @@ def _serve(planner, conn) -> None:
         except MarcoError as exc:
             reply = ("error", str(exc))
         except Exception as exc:  # noqa: BLE001 - sent to the parent as one line
-            reply = ("crash", _one_line(exc))
+            reply = ("crash", exception_line(exc))
         conn.send(reply)
 
 
@@ -162,8 +161,6 @@ class SolverProcess:
 
     # -- solving --------------------------------------------------------------------
     def solve(self, facts, start, mode: str = "joint"):
-        from .planner import Plan
-
         if not self._running():  # no process to spare: solve here, without the bounds
             return self.planner.solve(facts, start, mode)
         limit = self.planner.time_limit
@@ -188,8 +185,6 @@ class SolverProcess:
         """``planner.solve_batch(jobs)`` in the child (a BatchResult).  A batch the
         bounds end (time, memory, a dead child) gives every job back to be solved
         alone, each with its own bounds."""
-        from .batch import BatchResult
-
         if not self._running():
             return self.planner.solve_batch(jobs)
         kind, value = self._ask(("batch", jobs))

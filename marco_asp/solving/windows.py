@@ -31,6 +31,7 @@ import dataclasses
 import time
 
 from . import facts as F
+from .plan import Plan
 
 #: a text of at most this many steps (over all readings) and sentences is solved
 #: jointly, whole.  The corpus's longest paragraph has 29 steps and 16 sentences, so
@@ -133,8 +134,6 @@ def _shift_plan(plan, by: int):
 
 def solve_window(planner, first: int, part: list[F.Term], start, deadline: float):
     """One window's plan from ``start``: numbered from 1, solved (or remembered)."""
-    from .planner import Plan
-
     if not any(isinstance(fact, F.Step) for fact in part):
         return Plan(status="optimal", final=start, optimal_plans=1)  # nothing to solve
     by = 1 - first
@@ -157,8 +156,6 @@ def solve_chain(parts, start, deadline: float, time_limit: float, solve_part):
     """The plans of ``parts`` ((first sentence, facts) each) chained: each starts where
     the previous ended; the first that finds no plan, or the deadline, ends the chain.
     ``solve_part(first, facts, pose, deadline)`` solves one part."""
-    from .planner import Plan
-
     plan = Plan(status="optimal", final=start, optimal_plans=1)
     pose = start
     for s, part in parts:

@@ -30,7 +30,7 @@ from collections.abc import Iterable, Sequence
 
 import clingo
 
-from .world.simulator import Pose
+from ..world.simulator import Pose
 
 #: the unit step ahead for each heading (maps.py: 0 moves to y-1, 90 to x+1, ...)
 _AHEAD = {0: (0, -1), 90: (1, 0), 180: (0, 1), 270: (-1, 0)}

@@ -1,0 +1,205 @@
+"""Grounding: rule files parsed once, facts as one statement, a program grounded with
+the planner's clingo options, and the static world grounded once per map.
+
+Facts cross to clingo as symbols (:mod:`marco_asp.solving.facts`), added through the
+program builder; nothing is formatted as text and parsed again on the way.
+
+* Each rule file is parsed once per process (into clingo's AST, by content digest)
+  and its statements are handed to every new grounding.
+* The static modules (world, perception) are grounded once per map and rule content;
+  their atoms become facts for every later solve ("static facts grounded once").
+"""
+
+from __future__ import annotations
+
+import hashlib
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import clingo
+from clingo import ast
+
+from ..errors import MarcoError
+from .bounded import interruptible
+from .clingo_messages import explain
+from .rules import check_syntax, rule_text
+
+# core-guided optimisation (usc,oll) proves these plans optimal several times faster than
+# the default model-guided search (measured on the slowest corpus paragraphs).  clingo's
+# warnings stay on (an atom no rule defines is a typo or a missing module; the planner
+# shows each once), except "operation undefined": cas_travel.lp's best_stop takes the
+# #min of a set the grounder cannot yet know to be non-empty, so a ground instance with
+# #sup exists that no model can make true, and clingo says so for every travel.
+#
+# ``optN`` with ``--project=show``: after the optimum is proven, clingo enumerates every
+# optimal model projected on the shown atoms (the plans), so that the planner can take
+# the canonical one (:mod:`marco_asp.solving.canonical`); on the development corpus this costs
+# nothing measurable (one paragraph run in nine has more than one optimal plan).
+CLINGO_ARGS = ["--opt-mode=optN", "--project=show", "--opt-strategy=usc,oll",
+               "-Wno-operation-undefined", "--models=0"]
+
+#: clingo's warnings already shown in this process
+_SHOWN: set[str] = set()
+
+
+class _Messages:
+    """Collects clingo's messages so that a rule-file error becomes one clear line; a
+    warning (not an error) is shown on stderr, once per process."""
+
+    def __init__(self, quiet: bool = False):
+        self.lines: list[str] = []
+        self.quiet = quiet
+
+    def __call__(self, code, message):
+        message = message.strip()
+        self.lines.append(message)
+        if not self.quiet and "error" not in message and message not in _SHOWN:
+            _SHOWN.add(message)
+            print(f"marco-asp: clingo: {message}", file=sys.stderr, flush=True)
+
+    def first_error(self) -> str:
+        for line in self.lines:
+            if "error" in line:
+                return line.splitlines()[0]
+        return self.lines[0].splitlines()[0] if self.lines else "unknown clingo error"
+
+
+# -- rule files, parsed once --------------------------------------------------------------
+
+@dataclass(frozen=True)
+class RuleFile:
+    """A rule module parsed into clingo's AST: its path, content digest and statements."""
+
+    path: Path
+    digest: str
+    statements: tuple
+
+
+_PARSED: dict[tuple[str, str], RuleFile] = {}
+_BY_STAT: dict[str, tuple[tuple[int, int], RuleFile]] = {}
+
+
+def rule_file(path) -> RuleFile:
+    """The rule file at ``path``, parsed (once per process for each content; the file
+    is read again only when its size or modification time changes)."""
+    path = Path(path)
+    try:
+        st = path.stat()
+    except OSError as exc:
+        raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
+    stamp = (st.st_mtime_ns, st.st_size)
+    hit = _BY_STAT.get(str(path))
+    if hit is not None and hit[0] == stamp:
+        return hit[1]
+    text = rule_text(path)
+    digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    key = (str(path), digest)
+    if key not in _PARSED:
+        msgs = _Messages()
+        statements: list = []
+        try:
+            # parsed from the file (not the text read above) so that clingo's messages
+            # name the file and its lines
+            ast.parse_files([str(path)], statements.append, logger=msgs, message_limit=20)
+        except RuntimeError:
+            check_syntax([path])   # the one-line "FILE: line N: ..." of a syntax error
+            raise MarcoError(f"{path}: {msgs.first_error()}") from None
+        _PARSED[key] = RuleFile(path, digest, tuple(statements))
+    _BY_STAT[str(path)] = (stamp, _PARSED[key])
+    return _PARSED[key]
+
+
+def rules_digest(files) -> str:
+    """One digest of rule files' names and contents (for caching)."""
+    h = hashlib.sha256()
+    for rf in files:
+        h.update(rf.path.name.encode() + b"\0" + rf.digest.encode() + b"\n")
+    return h.hexdigest()
+
+
+FACTS_AT = ast.Location(ast.Position("<facts>", 1, 1), ast.Position("<facts>", 1, 1))
+
+
+class Facts:
+    """Ground facts ready for a grounding: one statement that states them all (a pool
+    of their symbols, which the grounder unpools).  Measured on the Grid map's 2171
+    static atoms, a pool is added and grounded in about 3 ms, the same atoms through
+    the backend (two Python calls per atom) in about 25 ms, as program text in 75 ms."""
+
+    def __init__(self, symbols):
+        self.symbols = tuple(symbols)
+        self.statement = None if not self.symbols else ast.Rule(
+            FACTS_AT, ast.Literal(FACTS_AT, ast.Sign.NoSign, ast.SymbolicAtom(
+                ast.Pool(FACTS_AT, [ast.SymbolicTerm(FACTS_AT, sym) for sym in self.symbols]))), [])
+
+
+def external(sym: clingo.Symbol):
+    """The statement ``#external sym.`` (initially false)."""
+    return ast.External(FACTS_AT, ast.SymbolicAtom(ast.SymbolicTerm(FACTS_AT, sym)), [],
+                        ast.SymbolicTerm(FACTS_AT, clingo.Function("false")))
+
+
+def ground_program(facts, rules, externals=(), clingo_args=(), quiet=False) -> clingo.Control:
+    """A Control (with the planner's options and ``clingo_args``) with ``facts``
+    (:class:`Facts`), ``externals`` (symbols, initially false) and the ``rules``
+    (RuleFiles, as parsed) added in this order, and the base program grounded.
+    ``quiet``: clingo's warnings are not shown (a program made from the rule files,
+    whose messages would not name them as the user wrote them)."""
+    msgs = _Messages(quiet)
+    try:
+        ctl = clingo.Control(CLINGO_ARGS + list(clingo_args), logger=msgs, message_limit=20)
+    except RuntimeError as exc:
+        raise MarcoError(f"--clingo-arg {' '.join(clingo_args)}: clingo refuses it: {exc}") from None
+    with ast.ProgramBuilder(ctl) as builder:
+        for part in facts:
+            if part.statement is not None:
+                builder.add(part.statement)
+        for sym in externals:
+            builder.add(external(sym))
+    for rf in rules:
+        try:
+            with ast.ProgramBuilder(ctl) as builder:
+                for stm in rf.statements:
+                    builder.add(stm)
+        except RuntimeError:
+            raise MarcoError(explain(msgs.lines, None)) from None
+    try:
+        ctl.ground([("base", [])])
+    except RuntimeError:
+        raise MarcoError("grounding failed: " + explain(msgs.lines, None)) from None
+    return ctl
+
+
+# -- the map, once -------------------------------------------------------------------------
+
+_STATIC_CACHE: dict[tuple, Facts] = {}
+
+
+def map_digest(map_symbols) -> str:
+    """Content digest of a map as the rules see it (its facts)."""
+    h = hashlib.sha256()
+    for sym in map_symbols:
+        h.update(str(sym).encode() + b"\n")
+    return h.hexdigest()
+
+
+def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_args=()) -> Facts:
+    """The atoms of the static modules over the map (the map facts included), grounded
+    once per map, rule content and clingo options."""
+    key = (digest, rules_digest(files), tuple(clingo_args))
+    if key not in _STATIC_CACHE:
+        def ground_and_solve() -> tuple | None:
+            ctl = ground_program([Facts(map_symbols)], files, clingo_args=clingo_args)
+            with ctl.solve(yield_=True) as handle:
+                for model in handle:
+                    return tuple(model.symbols(atoms=True))
+            return None
+
+        # in a thread, so that Ctrl-C is honoured while clingo grounds a large map
+        atoms = interruptible(ground_and_solve)
+        if atoms is None:  # an empty world would give "optimal" empty plans: say so
+            raise MarcoError(f"the static modules ({', '.join(f.path.name for f in files)}) have no"
+                             f" answer set on map {map_name}: the world is unsatisfiable")
+        _STATIC_CACHE[key] = Facts(atoms)
+    return _STATIC_CACHE[key]

@@ -1,0 +1,198 @@
+"""Solving: instruction facts + map facts + rule modules -> a plan, with clingo.
+
+Facts cross to clingo as symbols (:mod:`marco_asp.solving.facts`); rule files are parsed
+once and the static world is grounded once per map (:mod:`.grounding`).
+* The start pose is an external atom, so one grounding of an instruction serves the
+  four start headings of the evaluation protocol.
+* ``joint`` mode solves a whole paragraph at once, so later sentences can settle the
+  ambiguity of earlier ones; ``stepwise`` solves sentence by sentence as MARCO did,
+  each from where the previous one ended.
+* A time limit per solve keeps the best plan found so far; an unsatisfiable program or
+  no model within the limit is a clear "no plan" with its reason, never a hang.
+
+Where the time of a solve goes is kept in :class:`Plan`: ``ground_ms`` (adding the
+facts and rules and grounding) and ``solve_ms`` (search and optimisation).
+"""
+
+from __future__ import annotations
+
+import time
+
+import clingo
+
+from ..errors import MarcoError
+from ..lru import LRU
+from ..world.maps import HEADINGS, Map
+from ..world.simulator import Pose
+from . import facts as F
+from .batch import Batcher
+from .canonical import plan_key
+from .grounding import Facts, ground_program, map_digest, rule_file, rules_digest, static_atoms
+from .plan import Plan, read_plan, walk
+from .rules import STATIC_MODULES, module_files
+from .windows import MEMO_SIZE as WINDOW_MEMO_SIZE
+from .windows import fits_jointly, long_text_windows, solve_chain, solve_window, split_by_sentence
+
+#: the time limit of a solve (grounding and search) unless one is given: the one
+#: default of the follower's, the command line's and the API's time limit
+DEFAULT_TIME_LIMIT = 10.0
+#: optimal plans enumerated at most per solve: beyond this many equally good plans the
+#: first in canonical order among those found is taken, and the plan says so
+#: (``Plan.ties_complete``).  The development corpus has at most a few dozen.
+MAX_TIED = 1000
+
+
+class Planner:
+    """Plans instructions on one map with one set of rule modules."""
+
+    def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
+                 time_limit: float = DEFAULT_TIME_LIMIT, ground_cache: int = 8, extra_files=(),
+                 clingo_args=()):
+        self.map = m
+        #: options passed through to clingo (--clingo-arg), after the planner's own
+        self.clingo_args = tuple(clingo_args or ())
+        # extra_files: modules a front end brings (the CRF's crf_decode.lp)
+        self.files = module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
+        self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
+        self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
+        rules = [rule_file(f) for f in self.files]
+        # defined.lp declares the map's optional inputs (object/2, picture/3) for the
+        # static modules too
+        self.static_rules = [r for r in rules if r.path.stem in STATIC_MODULES + ("defined",)]
+        self.dynamic_rules = [r for r in rules if r.path.stem not in STATIC_MODULES]
+        #: digest of the variant's rule files (names and contents), for cache keys
+        self.rules_digest = rules_digest(rules)
+        self.time_limit = time_limit
+        map_symbols = F.symbols(F.map_facts(m))
+        #: digest of the map's facts, for cache keys
+        self.map_digest = map_digest(map_symbols)
+        self.static_facts = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name,
+                                    self.clingo_args)
+        #: recent groundings: (instruction symbols, start place) -> Control.  One
+        #: grounding serves the four start headings (the start is an external); which
+        #: headings it solved before does not matter: the plan is the canonical one
+        self._grounded: LRU[tuple, clingo.Control] = LRU(ground_cache)
+        #: optimal plans of long texts' windows (windows.solve_window)
+        self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
+        self._batcher = None
+
+    # -- grounding ---------------------------------------------------------------
+    def _control(self, fact_symbols: tuple, start: Pose) -> tuple[clingo.Control, float]:
+        """A grounding of the text at ``start``'s place (reused from an earlier start
+        heading), and the ms its grounding took now (0 when reused)."""
+        key = (fact_symbols, start.place)
+        hit = self._grounded.get(key)
+        if hit is not None:
+            return hit, 0.0
+        t0 = time.perf_counter()
+        p = F.Place.of(start.place)
+        ctl = ground_program([self.static_facts, Facts(fact_symbols)], self.dynamic_rules,
+                             [F.Start(p, h).symbol() for h in HEADINGS], self.clingo_args)
+        self._grounded.put(key, ctl)
+        return ctl, (time.perf_counter() - t0) * 1000
+
+    @staticmethod
+    def _assign_start(ctl: clingo.Control, start: Pose) -> None:
+        p = F.Place.of(start.place)
+        for h in HEADINGS:
+            ctl.assign_external(F.Start(p, h).symbol(), h == start.heading)
+
+    # -- solving -------------------------------------------------------------------
+    def solve(self, facts, start: Pose, mode: str = "joint") -> Plan:
+        """Plan the instruction ``facts`` (a ParseResult, typed facts, symbols, or ASP
+        text written by hand) from ``start``; the time limit covers the whole text.
+
+        ``joint`` solves the whole text at once when it fits the joint bound (as every
+        corpus paragraph does), else a chain of windows of sentences, each starting
+        where the previous one ended (:mod:`marco_asp.solving.windows`): ground size and
+        solving time grow with the window, not with the text.  ``stepwise`` chains
+        single sentences.
+        """
+        if mode not in ("joint", "stepwise"):
+            raise MarcoError(f"unknown mode '{mode}' (want joint or stepwise)")
+        deadline = time.perf_counter() + self.time_limit
+        facts = F.as_facts(facts)
+        by_sentence = split_by_sentence(facts)
+        if mode == "stepwise":
+            return solve_chain(list(by_sentence.items()), start, deadline, self.time_limit,
+                               lambda s, part, pose, dl: self._solve_one(part, pose, dl))
+        if fits_jointly(by_sentence):
+            return self._solve_one(facts, start, deadline)
+        if start.place not in self.map.places:
+            raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
+        return solve_chain(long_text_windows(by_sentence), start, deadline, self.time_limit,
+                           lambda s, part, pose, dl: solve_window(self, s, part, pose, dl))
+
+    def solve_batch(self, jobs):
+        """Plans for ``jobs`` (instruction facts, start Pose) of one sentence each,
+        grounded together (:mod:`marco_asp.solving.batch`, a BatchResult): a Plan where it is
+        the one the text gets alone, None where the text must be solved alone
+        (``solve``).  The time limit covers the batch."""
+        if self._batcher is None:
+            self._batcher = Batcher(self)
+        deadline = time.perf_counter() + self.time_limit
+        return self._batcher.solve([(tuple(F.symbols(F.as_facts(f))), s) for f, s in jobs], deadline)
+
+    def solve_from(self, symbols, start: Pose, deadline: float) -> Plan:
+        """One solve of the instruction facts ``symbols`` from the one pose ``start``, a
+        fact: grounded for this solve only (a long text's window, windows.solve_window)."""
+        t0 = time.perf_counter()
+        begin = F.Start(F.Place.of(start.place), start.heading).symbol()
+        ctl = ground_program([self.static_facts, Facts(list(symbols) + [begin])], self.dynamic_rules,
+                             (), self.clingo_args)
+        return self._search(ctl, start, deadline, (time.perf_counter() - t0) * 1000)
+
+    def _solve_one(self, facts: list[F.Term], start: Pose, deadline: float | None = None) -> Plan:
+        if start.place not in self.map.places:
+            raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
+        if deadline is None:
+            deadline = time.perf_counter() + self.time_limit
+        ctl, ground_ms = self._control(tuple(F.symbols(facts)), start)
+        self._assign_start(ctl, start)
+        return self._search(ctl, start, deadline, ground_ms)
+
+    def _search(self, ctl: clingo.Control, start: Pose, deadline: float, ground_ms: float) -> Plan:
+        """Solve a grounded program within what is left of ``deadline``: the first of its
+        optimal plans in the canonical order (:mod:`marco_asp.solving.canonical`), or the best
+        plan found in time."""
+        last: list = []
+        optimal: dict[frozenset, tuple[list[int], list]] = {}
+
+        def on_model(model: clingo.Model):
+            symbols = model.symbols(shown=True)
+            last[:] = [list(model.cost), symbols]
+            if model.optimality_proven:
+                optimal.setdefault(frozenset(symbols), (list(model.cost), symbols))
+                return len(optimal) < MAX_TIED   # False stops the enumeration
+            return True
+
+        t0 = time.perf_counter()
+        with ctl.solve(on_model=on_model, async_=True) as handle:
+            # what grounding left of the time limit (at least a moment to find a model)
+            finished = handle.wait(max(0.05, deadline - time.perf_counter()))
+            if not finished:
+                handle.cancel()
+            result = handle.get()
+        solve_ms = (time.perf_counter() - t0) * 1000
+        if not last:
+            reason = ("the instruction cannot be carried out from this pose with these rules"
+                      if result.unsatisfiable else f"no plan found within {self.time_limit:g} s")
+            return Plan(status="no plan", reason=reason, final=start, timed_out=not finished,
+                        ground_ms=ground_ms, solve_ms=solve_ms)
+        exhausted = finished and result.exhausted
+        if not optimal and exhausted:
+            # an optimisation mode that does not enumerate (a --clingo-arg): the last
+            # model of an exhausted search is optimal
+            optimal[frozenset(last[1])] = (last[0], last[1])
+        if optimal:
+            plans = [(cost, read_plan(symbols, start), symbols) for cost, symbols in optimal.values()]
+            cost, plan, _ = min(plans, key=lambda c: plan_key(start, walk(c[1]), c[2]))
+            plan.status = "optimal"
+            plan.optimal_plans = len(plans)
+            plan.ties_complete = exhausted
+        else:
+            plan = read_plan(last[1], start)
+            cost, plan.status, plan.ties_complete = last[0], "best found in time", False
+        plan.cost, plan.timed_out = cost, not finished
+        plan.ground_ms, plan.solve_ms = ground_ms, solve_ms
+        return plan
