@@ -49,8 +49,8 @@ LEXICON_GLOBS = ("**/*.yaml",)
 #: the Python side of a run after the facts: map facts, solving (the fact layer, rules,
 #: grounding, planner, canonical choice, windows, batch, bounded solving), executing,
 #: scoring
-ENGINE_GLOBS = ("marco_asp/solving/**/*.py", "marco_asp/executor.py",
-                "marco_asp/checker.py", "marco_asp/world/simulator.py", "marco_asp/world/maps.py",
+ENGINE_GLOBS = ("marco_asp/solving/**/*.py", "marco_asp/replay/executor.py",
+                "marco_asp/replay/checker.py", "marco_asp/world/simulator.py", "marco_asp/world/maps.py",
                 "marco_asp/followers/**/*.py")
 
 

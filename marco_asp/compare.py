@@ -245,7 +245,7 @@ def _side(label: str, report_item: Mapping, runs: Sequence[Mapping], map_obj,
           title: str) -> str:
     """One side of a flipped instruction: its changed runs on the map (gold path, walks,
     start and target drawn as the failure report draws them) and their plans."""
-    from .render import DASHES, render_svg, role_trace
+    from .replay.render import DASHES, render_svg, role_trace
     from .report import _actions_table, _e, _plan_lines, _plan_pre, _pose, _svg_inline, _walk
 
     traces = []

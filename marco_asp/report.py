@@ -3,7 +3,7 @@
 Input is the JSON report of ``marco-asp evaluate`` (or one of ``ablate --save-runs``).
 For every instruction with a failed run the page shows the text, the instruction facts,
 each failed run's plan with the implicit actions marked, and the map with the gold
-path and the follower's paths drawn (via :func:`marco_asp.render.render_svg`).  A table
+path and the follower's paths drawn (via :func:`marco_asp.replay.render.render_svg`).  A table
 of the most frequent failure kinds heads the page; select boxes filter by director,
 map and failure kind.  No server and no network: CSS, JS and SVG are inline.
 
@@ -23,7 +23,7 @@ from pathlib import Path
 
 from .package import PROJECT_ROOT
 from .errors import MarcoError
-from .render import DASHES, ROLE_COLORS  # one colour per role, as in every picture
+from .replay.render import DASHES, ROLE_COLORS  # one colour per role, as in every picture
 
 # outcome kinds (exactly one per failed run)
 NO_PLAN = "no plan"
@@ -259,7 +259,7 @@ def run_groups(failed) -> list[tuple[list, list]]:
 
 def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
     from .world.maps import find_map
-    from .render import render_svg, role_trace
+    from .replay.render import render_svg, role_trace
 
     name = str(item["map"])
     if name not in maps:

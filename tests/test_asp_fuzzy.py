@@ -51,7 +51,7 @@ def test_a_verify_of_a_chair_ahead_is_met_by_the_sofa(fuzzy, strict):
 
 
 def test_the_executor_judges_verifies_with_the_same_fuzzy_meanings(fuzzy):
-    from marco_asp.executor import execute
+    from marco_asp.replay.executor import execute
 
     start = Pose(MZ, 90)
     plan = fuzzy.solve(SEE_A_CHAIR, start)

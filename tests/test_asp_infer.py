@@ -13,7 +13,7 @@ import pytest
 
 from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MF, MG, MH, ML, MZ, comb
-from marco_asp.executor import execute
+from marco_asp.replay.executor import execute
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 

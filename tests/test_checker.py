@@ -1,4 +1,4 @@
-"""marco_asp/checker.py: the simulator's perception, fed to views.lp, judges every view
+"""marco_asp/replay/checker.py: the simulator's perception, fed to views.lp, judges every view
 description exactly as the planner's own perception (asp/perception.lp) does.
 
 Two independent derivations of what the follower sees -- Python (simulator.view) and
@@ -13,7 +13,7 @@ import clingo
 import pytest
 
 from marco_asp import ASP_DIR
-from marco_asp.checker import views_holding
+from marco_asp.replay.checker import views_holding
 from marco_asp.world.simulator import Pose
 from marco_asp.solving.facts import ViewId, facts_text, map_facts
 
@@ -65,7 +65,7 @@ def test_a_view_that_fails_is_reported_as_failing(grid_map):
 def test_a_view_judged_once_is_not_grounded_again(grid_map, monkeypatch, tmp_path):
     # the same description under another name at the same pose reuses the verdict;
     # another heading, another description or edited view rules are grounded afresh
-    from marco_asp import checker
+    from marco_asp.replay import checker
 
     grounded = []
     real = checker._ground_holding

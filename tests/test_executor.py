@@ -1,4 +1,4 @@
-"""marco_asp/executor.py: replaying plans as simple actions in the simulator.
+"""marco_asp/replay/executor.py: replaying plans as simple actions in the simulator.
 
 The comb map (tests/asp_maps.py):
 
@@ -14,7 +14,7 @@ import pytest
 
 from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MG, ML, MZ, comb
-from marco_asp.executor import execute, moves, turns
+from marco_asp.replay.executor import execute, moves, turns
 from marco_asp.solving.facts import StepId
 from marco_asp.solving.plan import Plan, StepPlan
 from marco_asp.solving.planner import Planner
@@ -117,7 +117,7 @@ def test_each_verify_is_checked_with_its_own_views_only(planner, monkeypatch):
     """A check grounds the views its step expects, not every view of the text (which
     made replaying a long text quadratic), and judges them as before: a path ahead of
     A facing east holds, an easel at A does not."""
-    from marco_asp import checker
+    from marco_asp.replay import checker
 
     facts = (one_step("verify", "expect(K,v(1,1,1)).", {1: "sees(V,path,front)."})
              + "sentence(2). reading(2,1,0). step(s(2,1,1),verify). expect(s(2,1,1),v(2,1,1)).\n"

@@ -66,7 +66,7 @@ def test_item2_error_messages_trim_long_values(tmp_path, capsys):
 
 def test_item10_render_of_a_map_spanning_10_to_the_8_is_small(tmp_path):
     from marco_asp.world.maps import load_map
-    from marco_asp.render import render_svg
+    from marco_asp.replay.render import render_svg
 
     m = load_map(_write(tmp_path, "wide.yaml", (
         "name: wide\nplaces:\n  - {at: [0, 0]}\n  - {at: [1, 0]}\n  - {at: [100000000, 0]}\n"

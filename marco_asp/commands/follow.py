@@ -185,7 +185,7 @@ def run(args) -> int:
     if outcome.error:
         note(f"marco-asp: error while carrying out the plan: {outcome.error}")
     if args.render:
-        from ..render import render_svg, role_trace
+        from ..replay.render import render_svg, role_trace
 
         poses = [tuple(a["from"]) for a in outcome.actions] + \
             [(outcome.final.place[0], outcome.final.place[1], outcome.final.heading)]

@@ -47,8 +47,8 @@ def run(args) -> int:
 
     from ..io.atomic import check_output, is_stdout
     from ..world.maps import load_map
-    from ..render import (DASHES, ROLE_COLORS, TRACE_PALETTE, illegal_move_lines, parse_trace,
-                          render_svg)
+    from ..replay.render import (DASHES, ROLE_COLORS, TRACE_PALETTE, illegal_move_lines,
+        parse_trace, render_svg)
     from ._output import write_text_atomic
 
     check_output(args.output, "-o", inputs=[args.map, *args.trace_file])

@@ -20,7 +20,7 @@ from ..solving import facts as F
 from ..solving.plan import BatchResult
 from ..solving.bounded import SolverProcess
 from ..cache import default_cache
-from ..executor import execute
+from ..replay.executor import execute
 from ..solving.plan import Plan
 from ..solving.planner import Planner
 from ..solving.windows import split_by_sentence

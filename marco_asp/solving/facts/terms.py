@@ -37,7 +37,7 @@ GROUPS = {
     "start": "Start facts (an external atom of the planner: one grounding serves four start headings)",
     "instruction": "Instruction facts (made by the language front end)",
     "perception": "Perception atoms (defined by `asp/perception.lp` from the map facts; "
-                  "made by `marco_asp/checker.py` from the simulator's own view)",
+                  "made by `marco_asp/replay/checker.py` from the simulator's own view)",
     "plan": "Plan atoms (shown by `asp/show.lp`, read by `marco_asp/solving/planner.py`)",
 }
 

@@ -10,13 +10,17 @@ phase ends at the pose the plan promised.
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass, field
 
-from .solving import facts as F
-from .errors import IllegalMove
-from .world.maps import HEADING_OF, TURNS, Map
-from .solving.plan import Plan, StepPlan
-from .world.simulator import Pose, Simulator
+from ..solving import facts as F
+from ..errors import IllegalMove
+from ..world.maps import HEADING_OF, TURNS, Map
+from ..solving.plan import Plan, StepPlan
+from ..world.simulator import Pose, Simulator
+from ..world.simulator import step as take
+from . import checker
+
 
 def turns(frm: int, to: int, direction: str | None = None) -> list[str]:
     """The simple turns from heading ``frm`` to ``to``; turning around goes the way the
@@ -31,10 +35,6 @@ def route(m: Map, a: Pose, b: Pose) -> list[str]:
     """A shortest sequence of simple actions leading from pose a to pose b (breadth
     first over poses): how the executor walks a search (find.lp, find_goal.lp)
     between two poses."""
-    from collections import deque
-
-    from .world.simulator import step as take
-
     back: dict[Pose, tuple[Pose, str] | None] = {a: None}
     queue = deque([a])
     while queue:
@@ -86,8 +86,6 @@ def check_verifies(m: Map, plan: Plan, facts, modules=None) -> list[dict]:
     """Judge each Verify step of the plan with the simulator's perception (checker.py),
     by the view semantics among the planner's ``modules``; ``facts`` are the
     instruction facts (typed, symbols, a ParseResult or text)."""
-    from .checker import views_holding
-
     facts = F.as_facts(facts)
     expected: dict[F.StepId, list[F.ViewId]] = {}
     for fact in facts:
@@ -105,7 +103,7 @@ def check_verifies(m: Map, plan: Plan, facts, modules=None) -> list[dict]:
         if st.kind != "verify" or st.step not in expected:
             continue
         mine = [f for v in dict.fromkeys(expected[st.step]) for f in view_facts.get(v, [])]
-        held = views_holding(m, st.end, mine, modules)
+        held = checker.views_holding(m, st.end, mine, modules)
         results.append({"step": st.term, "pose": str(st.end),
                         "holds": all(v in held for v in expected[st.step])})
     return results

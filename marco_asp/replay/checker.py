@@ -13,11 +13,12 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from .package import ASP_DIR
-from .solving import facts as F
-from .lru import LRU
-from .world.maps import HEADINGS, Map
-from .world.simulator import Pose, View, left_of, right_of, view
+from ..package import ASP_DIR
+from ..solving import facts as F
+from ..solving.grounding import Facts, ground_program, rule_file
+from ..lru import LRU
+from ..world.maps import HEADINGS, Map
+from ..world.simulator import Pose, View, left_of, right_of, view
 
 
 def _dirsee(out: list, place, heading: int, rel: str, floor: str | None,
@@ -119,8 +120,6 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
     are used (default: the shipped views.lp and shapes.lp).  Each view description
     holds or not by its own atoms (views.lp), so each is judged once per perception,
     rule content and atoms (_VERDICTS); only views not judged before are grounded."""
-    from .solving.grounding import rule_file
-
     files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or \
         [ASP_DIR / "views.lp", ASP_DIR / "shapes.lp"]
     if not any(f.stem == "defined" for f in files):
@@ -149,8 +148,6 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
 def _ground_holding(perceived, pose: Pose, view_facts, rules) -> set[F.ViewId]:
     """The views among ``view_facts`` that hold at ``pose``, grounded with its
     perception atoms ``perceived`` and the view ``rules``."""
-    from .solving.grounding import Facts, ground_program
-
     ctl = ground_program([Facts(F.symbols(perceived) + F.symbols(view_facts))], rules)
     held: set[F.ViewId] = set()
     p = F.Place.of(pose.place).symbol()

@@ -17,9 +17,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from xml.sax.saxutils import escape, quoteattr
 
-from .errors import MarcoError
-from .io.limits import trim
-from .world.maps import FLOORS, HEADINGS, PICTURES, STEP, Map
+from ..errors import MarcoError
+from ..io.limits import trim
+from ..world.maps import FLOORS, HEADINGS, PICTURES, STEP, Map
 
 #: floor -> line colour, chosen to resemble the SAIL environments' textures
 FLOOR_COLORS = {
