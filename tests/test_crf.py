@@ -22,12 +22,13 @@ import pytest
 
 from asp_facts import PIGEONS
 from asp_maps import MA, MB, MZ, comb
-from marco_asp.crf.baseline import baseline_labels
-from marco_asp.crf.derive import consistent, derive_spans, gold_actions
-from marco_asp.crf.frontend import TaggedSentence, TaggedText, distinct
-from marco_asp.crf.inventory import bio, chunks
-from marco_asp.crf.model import CrfModel, train
-from marco_asp.crf.tokens import sentence_tokens
+from marco_asp.language.tagging.baseline import baseline_labels
+from marco_asp.experiments.front_ends import consistent
+from marco_asp.language.tagging.derive import derive_spans, gold_actions
+from marco_asp.language.tagging.tagger import distinct, labelled_result
+from marco_asp.language.tagging.inventory import bio, chunks
+from marco_asp.language.tagging.model import CrfModel, train
+from marco_asp.language.tagging.tokens import sentence_tokens
 from marco_asp.errors import MarcoError
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
@@ -90,7 +91,7 @@ def test_illegal_best_labelling_loses_to_legal_second_best():
     n = len(toks)
     nine = bio(n, [("TRAVEL_COUNT", 0, n)])
     easel = bio(n, [("TRAVEL_UNTIL", 0, n)])
-    facts = TaggedText([TaggedSentence(1, "", toks, [(nine, 0), (easel, 20)])]).facts()
+    facts = labelled_result([(toks, [(nine, 0), (easel, 20)])])
     start = Pose(MA, 90)
     decoding = Planner(comb(), extra_files=[ASP_DIR / "crf_decode.lp"]).solve(facts, start)
     assert decoding.chosen == {1: 2} and decoding.final == Pose(MZ, 90)
@@ -104,7 +105,7 @@ def test_legality_does_not_override_the_score_when_both_are_legal():
     n = len(toks)
     one = bio(n, [("TRAVEL_COUNT", 0, n)])
     easel = bio(n, [("TRAVEL_UNTIL", 0, n)])
-    facts = TaggedText([TaggedSentence(1, "", toks, [(one, 0), (easel, 20)])]).facts()
+    facts = labelled_result([(toks, [(one, 0), (easel, 20)])])
     plan = Planner(comb(), extra_files=[ASP_DIR / "crf_decode.lp"]).solve(facts, Pose(MA, 90))
     assert plan.chosen == {1: 1} and plan.final == Pose(MB, 90)
 
@@ -194,7 +195,7 @@ def test_rule_baseline_reads_sides_ordinals_and_a_final_landmark():
 
 
 def test_exact_and_overlap_match():
-    from marco_asp.crf.measures import match_scores
+    from marco_asp.language.tagging.measures import match_scores
 
     ref = bio(8, [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 3, 8)])
     pred = bio(8, [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 4, 8), ("FACE", 2, 3)])
@@ -213,7 +214,7 @@ def test_exact_and_overlap_match():
 def test_label_arguments_come_from_the_chunk(text, action, end):
     toks = sentence_tokens(text)
     labels = bio(len(toks), [(action, 0, len(toks))])
-    facts = TaggedText([TaggedSentence(1, "", toks, [(labels, 0)])]).facts()
+    facts = labelled_result([(toks, [(labels, 0)])])
     plan = Planner(comb()).solve(facts, Pose(MA, 90))
     assert plan.final == Pose(end, 90)
 
@@ -257,7 +258,7 @@ def test_train_crf_command_on_invented_sentences(tmp_path):
 
 
 def test_compare_table_shows_every_front_end_and_what_inference_adds():
-    from marco_asp.crf.compare import format_text
+    from marco_asp.experiments.front_ends import format_text
 
     m = {"exact": {"f1": 0.5}, "overlap": {"f1": 0.75}}
     row = {"test_map": "l", "annotated": 1, "sentences": 2, "follow_through": 0.5,
@@ -281,7 +282,7 @@ def test_compare_table_shows_every_front_end_and_what_inference_adds():
 
 
 def test_stopped_runs_counts_the_runs_flagged_stopped_not_their_messages():
-    from marco_asp.crf.compare import stopped_runs
+    from marco_asp.experiments.front_ends import stopped_runs
 
     def run(stopped, error=None):
         return {"details": {"stopped": stopped}, "error": error}

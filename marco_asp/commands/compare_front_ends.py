@@ -42,7 +42,7 @@ def run(args) -> int:
     from pathlib import Path
 
     from ..io.atomic import write_text
-    from ..crf.compare import compare, format_markdown, format_text
+    from ..experiments.front_ends import compare, format_markdown, format_text
     from ..errors import MarcoError
 
     from ..io.limits import check_time_limit

@@ -18,9 +18,9 @@ def run(args) -> int:
     from collections import Counter
     from pathlib import Path
 
-    from ..crf.derive import labelled_corpus
-    from ..crf.inventory import chunks
-    from ..crf.model import train
+    from ..language.tagging.derive import labelled_corpus
+    from ..language.tagging.inventory import chunks
+    from ..language.tagging.model import train
     from ..errors import MarcoError
 
     maps = args.maps or str(Path(args.files[0]).resolve().parent / "maps")

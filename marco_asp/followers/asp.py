@@ -6,24 +6,26 @@ drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
 ``cache`` (False to bypass the result cache), ``batch`` (False to plan every text
 alone: the same plans, more slowly; see :mod:`marco_asp.solving.batch`),
 ``front_end`` (``grammar``, the default, or the taggers ``crf`` / ``baseline`` of
-:mod:`marco_asp.crf`, which bring ``asp/crf_decode.lp``) and ``crf_model`` (a path).
+:mod:`marco_asp.language.tagging`, which bring ``asp/crf_decode.lp``) and ``crf_model`` (a path).
 A planner is built once per map and reused; parses are cached by text.
 """
 
 from __future__ import annotations
 
 import time
-from functools import lru_cache
 
-from ..package import ASP_DIR
-from ..solving import facts as F
-from ..solving.plan import BatchResult
-from ..solving.bounded import SolverProcess
 from ..cache import default_cache
+from ..io.limits import check_time_limit
+from ..language.frontend import get_front_end
+from ..package import ASP_DIR
 from ..replay.executor import execute
-from ..solving.plan import Plan
+from ..solving import facts as F
+from ..solving.bounded import SolverProcess
+from ..solving.plan import BatchResult, Plan
 from ..solving.planner import Planner
+from ..solving.rules import check_syntax
 from ..solving.windows import split_by_sentence
+from ..world.simulator import Pose
 from . import Follower, Outcome, Task
 
 
@@ -32,13 +34,6 @@ from . import Follower, Outcome, Task
 #: mostly reach the same places (on 30 L paragraphs with the CRF, 8 kept: 277 of 564
 #: groundings reused, 64 kept: 380; plans identical)
 STEPWISE_GROUND_CACHE = 64
-
-
-@lru_cache(maxsize=512)
-def _parse(text: str):
-    from ..language import parse_text
-
-    return parse_text(text)
 
 
 def plan_lines(plan: Plan, sentences: dict[int, str] | None = None) -> list[str]:
@@ -75,25 +70,21 @@ class AspFollower(Follower):
         self.mode = options.get("mode") or "joint"
         #: plan one-sentence texts in batches (the same plans; off to time them alone)
         self.batch = options.get("batch", True)
-        from ..io.limits import check_time_limit
-
         check_time_limit(options.get("time_limit"))
         self.time_limit = float(options.get("time_limit") or 10.0)
         self.clingo_args = tuple(options.get("clingo_args") or ())
         self.cache = default_cache() if options.get("cache", True) else None
         self._planners: dict[str, Planner] = {}
         self._solvers: dict[int, SolverProcess] = {}
-        self.front_end = None
-        if (options.get("front_end") or "grammar") != "grammar":
-            from ..crf.frontend import get_front_end
-
-            self.front_end = get_front_end(options["front_end"], options.get("crf_model"))
+        self.front_end = get_front_end(options.get("front_end") or "grammar",
+                                       options.get("crf_model"))
+        if self.front_end.name != "grammar":
             self.cache = None  # the cache key knows the grammar's code, not a model file
 
     def planner(self, m) -> Planner:
         key = m.source or m.name
         if key not in self._planners:
-            extra = [] if self.front_end is None else [ASP_DIR / "crf_decode.lp"]
+            extra = [ASP_DIR / f"{m}.lp" for m in self.front_end.modules]
             self._planners[key] = Planner(m, self.variant, self.without, self.rules,
                                           self.time_limit, extra_files=extra,
                                           clingo_args=self.clingo_args,
@@ -105,8 +96,6 @@ class AspFollower(Follower):
         """Rule files parse, the variant resolves, the static world has an answer set
         on every map (all checked by building the planners), and the other modules
         parse: one error now instead of a failed run per instruction."""
-        from ..solving.rules import check_syntax
-
         for m in maps:
             check_syntax(self.planner(m).dynamic_files)
 
@@ -121,7 +110,7 @@ class AspFollower(Follower):
     @property
     def batches(self) -> bool:
         # a tagger's readings and stepwise chains are planned one text at a time
-        return self.batch and self.front_end is None and self.mode == "joint"
+        return self.batch and self.front_end.name == "grammar" and self.mode == "joint"
 
     def follow_many(self, tasks: list[Task]) -> list:
         """Follow ``tasks``; those of one sentence are planned in batches per map
@@ -205,7 +194,7 @@ class AspFollower(Follower):
 
     def parse(self, text: str):
         """The front end's model of ``text`` (``facts()``, ``sentences``, ``warnings``)."""
-        return _parse(text) if self.front_end is None else self.front_end.parse(text)
+        return self.front_end.parse(text)
 
     def follow_text(self, planner: Planner, text: str, start, key=None) -> Outcome:
         """Parse, plan, replay ``text`` from ``start`` (and cache it under ``key``)."""
@@ -237,10 +226,8 @@ class AspFollower(Follower):
         planner), ``replay_ms`` (the executor, with the Verify checks); ``follow_text``
         adds ``parse_ms`` (the front end; a text parsed before costs nothing)."""
         sentences = {s.index: s.text for s in parsed.sentences}
-        facts_text = parsed.facts_text() if hasattr(parsed, "facts_text") else \
-            F.facts_text(F.as_facts(parsed))
         details = {
-            "facts": facts_text,
+            "facts": parsed.facts_text(),
             "status": plan.status,
             "plan": plan_lines(plan, sentences),
             "skipped": [st.term for st in plan.steps if st.skipped],
@@ -287,8 +274,6 @@ def outcome_to_dict(o: Outcome) -> dict:
 def outcome_from_dict(d: dict) -> Outcome:
     """The Outcome stored by :func:`outcome_to_dict`; ValueError when ``d`` is not one
     (a cache entry rewritten, truncated or from another version)."""
-    from ..world.simulator import Pose
-
     try:
         final, actions, declared = d["final"], d["actions"], d["declared"]
         error, details = d["error"], d["details"]

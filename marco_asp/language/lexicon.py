@@ -18,6 +18,8 @@ import yaml
 
 from ..package import LEXICON_DIR
 from ..errors import MarcoError
+from . import wordnet
+from .spelling import repair
 from .text import digit_value, tokenize
 
 #: files in lookup priority: when one phrase has senses in several files, the first wins
@@ -125,16 +127,12 @@ def _inflections(word: str):
 
 @functools.lru_cache(maxsize=1)
 def _helpers():
-    """The spelling and WordNet helpers, if they are installed (written separately)."""
-    repair = nearest = None
+    """The spelling helper's ``repair``, and WordNet's ``nearest_concept`` where
+    WordNet's data is installed (None otherwise)."""
+    nearest = None
     try:
-        from .spelling import repair  # noqa: F811
-    except ImportError:
-        repair = None
-    try:
-        from . import wordnet as _wn
-        if _wn.available():
-            nearest = _wn.nearest_concept
+        if wordnet.available():
+            nearest = wordnet.nearest_concept
     except Exception:  # a broken or missing WordNet install only switches the fallback off
         nearest = None
     return repair, nearest

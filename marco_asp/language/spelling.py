@@ -31,6 +31,9 @@ from functools import lru_cache
 
 from nltk.metrics.distance import edit_distance
 
+# WordNet's word lists are loaded on the first question, not at import (about 0.1 s)
+from . import wordnet
+
 # Closed-class English words that WordNet (nouns, verbs, adjectives, adverbs only) does
 # not list, and contractions: all real words, so never misspellings of something else.
 FUNCTION_WORDS = frozenset("""
@@ -65,8 +68,6 @@ _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
 
 def _wordnet_knows(word: str) -> bool | None:
     """Whether WordNet knows ``word``; None when WordNet is not installed."""
-    from . import wordnet  # lazy: loading WordNet's word lists costs about 0.1 s
-
     return wordnet.known_word(word) if wordnet.available() else None
 
 

@@ -19,6 +19,9 @@ import sys
 import warnings
 from pathlib import Path
 
+from ..errors import MarcoError
+from ..io.atomic import write_bytes
+
 DEBIAN_WORDNET_DIR = Path("/usr/share/wordnet")
 DEBIAN_LICENSE = Path("/usr/share/doc/wordnet-base/copyright")
 
@@ -102,9 +105,6 @@ def _atomic_write_bytes(dst: Path, data: bytes) -> None:
     """Through the project's one atomic writer (temp file + rename); the database is
     public data, readable by all.  An unwritable folder is an OSError here, which the
     callers treat as "no WordNet"."""
-    from ..io.atomic import write_bytes
-    from ..errors import MarcoError
-
     try:
         write_bytes(dst, data)
         os.chmod(dst, 0o644)

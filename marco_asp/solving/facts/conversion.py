@@ -37,9 +37,7 @@ def as_facts(facts) -> list[Term]:
     ``facts()`` method), typed facts, clingo symbols, or ASP text written by hand."""
     if isinstance(facts, str):
         return from_text(facts)
-    if callable(getattr(facts, "symbols", None)):
-        facts = facts.symbols()
-    elif callable(getattr(facts, "facts", None)):
+    if callable(getattr(facts, "facts", None)):
         facts = facts.facts()
         if isinstance(facts, str):
             return from_text(facts)

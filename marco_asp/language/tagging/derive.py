@@ -24,7 +24,7 @@ The heuristic (docs/crf.md, "Deriving the labels"):
 
 Whether a derived labelling is *consistent* with its gold path -- its facts, planned
 from the segment's start, end at the segment's final pose -- is checked by
-:func:`consistent` (the planner, full variant).
+:func:`marco_asp.experiments.front_ends.consistent` (the planner, full variant).
 """
 
 from __future__ import annotations
@@ -32,9 +32,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
-from ..world.maps import Map
-from ..world.simulator import Pose
+from ...errors import MarcoError
+from ...world.corpus import load_corpus
+from ...world.maps import Map, find_map
+from ...world.simulator import Pose
 from .inventory import bio
+from .steps import landmark, split_goal, split_past
 from .tokens import Tok, sentence_tokens
 
 _TURN_WORDS = {"left": "TURN_LEFT", "right": "TURN_RIGHT", "around": "TURN_AROUND"}
@@ -156,11 +159,9 @@ def _travel_label(toks, action: GoldAction, m: Map | None) -> str:
         x, y, h = action.end
         if m.neighbour((x, y), h) is None:
             return "TRAVEL_END"
-    from .instructions import _landmark, _split_goal, _split_past
-
-    rest, passed = _split_past(toks)
-    if _landmark(_split_goal(rest)[1], facing=False) is not None or \
-            _landmark(passed, facing=False) is not None:
+    rest, passed = split_past(toks)
+    if landmark(split_goal(rest)[1], facing=False) is not None or \
+            landmark(passed, facing=False) is not None:
         return "TRAVEL_UNTIL"
     if n == action.arg:
         return "TRAVEL_COUNT"
@@ -253,17 +254,6 @@ def start_pose(path) -> Pose:
     return Pose((x, y), h)
 
 
-def consistent(planner, tokens: list[Tok], labels: list[str], path) -> bool:
-    """Do the labels' facts, planned from the segment's start, end at its final pose?"""
-    from .frontend import labelled_facts
-
-    plan = planner.solve(labelled_facts([(tokens, [(labels, 0)])]), start_pose(path))
-    if not plan.ok or plan.final is None:
-        return False
-    x, y, h = path[-1]
-    return plan.final.place == (x, y) and (h == -1 or plan.final.heading == h)
-
-
 @dataclass
 class LabelledSentence:
     instruction: object          # the corpus Instruction (single sentence)
@@ -273,10 +263,6 @@ class LabelledSentence:
 
 def labelled_corpus(paths, maps_dir) -> list[LabelledSentence]:
     """Every single sentence of the SingleSentence ``paths`` with its derived labels."""
-    from ..world.corpus import load_corpus
-    from ..errors import MarcoError
-    from ..world.maps import find_map
-
     maps: dict[str, Map] = {}
     out = []
     for p in paths:

@@ -8,11 +8,13 @@ answer-set planner picks the best-scoring labelling whose plan is legal from the
 pose (``asp/crf_decode.lp``) -- Shimizu & Haas's map-constrained Viterbi written as
 rules.  Training labels come from the corpus's gold path segments, not from hand
 annotation (:mod:`.derive`).  :mod:`.baseline` is their hand-written rule baseline;
-:mod:`.frontend` makes either a front end of the ASP follower.
+:mod:`.tagger` makes either a front end of the ASP follower (registered in
+:mod:`marco_asp.language.frontend`), building the instruction model of
+:mod:`marco_asp.language.instructions` as the rule grammar does.
 
 One file per concern: ``tokens`` (words and their lexicon classes), ``inventory``
 (labels, chunks), ``derive`` (labels from gold paths), ``features``, ``model``
-(train, save, load, n-best), ``instructions`` (labels -> instruction facts),
-``baseline``, ``frontend``, ``measures`` (exact / overlap match), ``compare`` (the
-three-front-end table).
+(train, save, load, n-best), ``steps`` (labels -> steps of the instruction model),
+``baseline``, ``tagger`` (the front ends), ``measures`` (exact / overlap match).  The
+three-front-end table is :mod:`marco_asp.experiments.front_ends`.
 """

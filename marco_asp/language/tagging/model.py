@@ -15,7 +15,7 @@ from collections import defaultdict
 from itertools import islice
 from pathlib import Path
 
-from ..errors import MarcoError
+from ...errors import MarcoError
 from .features import sentence_features
 from .tokens import Tok
 

@@ -22,11 +22,24 @@ labellings of every sentence was too slow here); the grammar keeps its joint sol
 
 from __future__ import annotations
 
+import hashlib
 import json
 import tempfile
 from pathlib import Path
 
 from ..errors import MarcoError
+from ..io.atomic import write_text
+from ..language import instructions
+from ..language.tagging import derive
+from ..language.tagging.baseline import baseline_labels
+from ..language.tagging.derive import labelled_corpus, start_pose
+from ..language.tagging.measures import match_scores
+from ..language.tagging.model import train
+from ..language.tagging.tagger import CrfFrontEnd, labelled_result
+from ..language.tagging.tokens import Tok
+from ..package import ASP_DIR, LEXICON_DIR
+from ..solving.planner import Planner
+from ..world.maps import find_map
 
 MAPS = ("grid", "l")
 FRONT_ENDS = ("grammar", "crf", "baseline")
@@ -47,13 +60,10 @@ def _files(corpus: Path) -> tuple[dict, dict, Path]:
 def _derivation_digest(singles: dict) -> str:
     """What the derived labels and their consistency depend on: the derivation's code,
     the rule modules, the lexicon and the corpus files."""
-    import hashlib
-
-    from ..package import ASP_DIR, LEXICON_DIR
-
     h = hashlib.sha256()
-    here = Path(__file__).parent
-    files = [here / f"{n}.py" for n in ("derive", "instructions", "inventory", "tokens")] + \
+    here = Path(derive.__file__).parent
+    files = [here / f"{n}.py" for n in ("derive", "steps", "inventory", "tokens")] + \
+        [Path(instructions.__file__)] + \
         sorted(ASP_DIR.glob("*.lp")) + \
         sorted(LEXICON_DIR.glob("*.yaml")) + [Path(singles[m]) for m in MAPS]
     for f in files:
@@ -61,13 +71,19 @@ def _derivation_digest(singles: dict) -> str:
     return h.hexdigest()
 
 
+def consistent(planner, tokens: list[Tok], labels: list[str], path) -> bool:
+    """Do the labels' steps, planned from the segment's start (derive.start_pose), end
+    at its final pose?  (The planner gets the labelling's parse: typed facts.)"""
+    plan = planner.solve(labelled_result([(tokens, [(labels, 0)])]), start_pose(path))
+    if not plan.ok or plan.final is None:
+        return False
+    x, y, h = path[-1]
+    return plan.final.place == (x, y) and (h == -1 or plan.final.heading == h)
+
+
 def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=None) -> dict:
     """Per map: the labelled sentences and the ids whose labels fit their gold path
     (kept in ``store``/consistent.json, reused while nothing they depend on changed)."""
-    from ..world.maps import find_map
-    from ..solving.planner import Planner
-    from .derive import consistent, labelled_corpus
-
     saved = Path(store) / "consistent.json" if store else None
     digest = _derivation_digest(singles)
     known = {}
@@ -90,8 +106,6 @@ def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=No
                  "with their gold path")
         out[m] = {"data": data, "consistent": ok}
     if saved:
-        from ..io.atomic import write_text
-
         write_text(saved, json.dumps({"digest": digest, "limit": limit, "consistent":
                                       {m: sorted(out[m]["consistent"]) for m in MAPS}}) + "\n")
     return out
@@ -114,8 +128,6 @@ def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, p
     report = evaluate_files([str(path)], str(maps), follower="asp", options=options,
                             jobs=jobs, limit=limit, progress=False)
     if saved:
-        from ..io.atomic import write_text
-
         write_text(saved, report_json(report))
     return report
 
@@ -137,8 +149,6 @@ def stopped_runs(report) -> int:
 
 def _own_start_runs(report, data) -> dict:
     """id -> the run started from the segment's own pose (derive.start_pose)."""
-    from .derive import start_pose
-
     paths = {d.instruction.id: d.instruction.path for d in data}
     out = {}
     for it in report["items"]:
@@ -164,11 +174,6 @@ def _first(report: dict, n: int) -> dict:
 def compare(corpus, jobs=None, limit=None, store=None, progress=print,
             variants=VARIANTS, paragraph_limit=None, ablation_limit=None,
             reuse_only=False, time_limit=None) -> dict:
-    from .frontend import CrfFrontEnd
-    from .baseline import baseline_labels
-    from .measures import match_scores
-    from .model import train
-
     corpus = Path(corpus)
     singles, paragraphs, maps = _files(corpus)
     store = Path(store) if store else None

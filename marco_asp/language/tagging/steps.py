@@ -1,9 +1,9 @@
-"""Labels -> instruction facts: what each action of the inventory asks the planner for.
+"""Labels -> steps: what each action of the inventory asks the planner for.
 
 :func:`label_steps` is the one place where a labelled sentence becomes compound action
-specifications (docs/crf.md, "The action inventory"); :func:`reading_facts` turns them
-into the typed instruction facts of :mod:`marco_asp.solving.facts` (``docs/facts.md``).  A chunk's
-arguments come from its own tokens:
+specifications (docs/crf.md, "The action inventory"): the steps and views of the
+instruction model (:mod:`marco_asp.language.instructions`), which hands the planner
+their typed facts (``docs/facts.md``).  A chunk's arguments come from its own tokens:
 
 * a *count* is the first number, "twice"-like word or ordinal in the chunk;
 * a *landmark* is what the chunk names after its last until-like word ("until",
@@ -18,9 +18,8 @@ arguments come from its own tokens:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
-from ..solving import facts as F
+from ...solving import facts as F
+from ..instructions import Step, View
 from .inventory import chunks
 from .tokens import Tok
 
@@ -30,20 +29,6 @@ _STRUCTURES = ("intersection", "corner", "deadend", "tee", "end")
 _GOAL_WORDS = {("PREP", "until"), ("PREP", "to"), ("PREP", "into"), ("PREP", "at"),
                ("PREP", "when"), ("PREP", "toward"), ("PREP", "onto"),
                ("VERB", "reach"), ("VERB", "see"), ("VERB", "face")}
-
-
-@dataclass(frozen=True)
-class View:
-    """A conjunction of (what, where) expectations: a :class:`marco_asp.solving.facts.What` and
-    a place word (``here``, ``front``, ``any`` ...)."""
-
-    atoms: tuple
-
-
-@dataclass
-class Step:
-    kind: str                                   # turn | travel | declare
-    args: dict = field(default_factory=dict)    # direction, count, until, path, goal
 
 
 def _count(toks: list[Tok]) -> int | None:
@@ -60,7 +45,7 @@ def _says_end(toks: list[Tok]) -> bool:
                or (t.cat == "ORD" and t.concept == "-1") for t in toks)
 
 
-def _split_goal(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
+def split_goal(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
     """(tokens before the chunk's last until-like word, tokens after it)."""
     cut = None
     for i, t in enumerate(toks):
@@ -71,33 +56,33 @@ def _split_goal(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
     return toks[:cut], toks[cut + 1:]
 
 
-def _landmark(toks: list[Tok], facing: bool) -> View | None:
+def landmark(toks: list[Tok], facing: bool) -> View | None:
     atoms = []
     for i, t in enumerate(toks):
         side = next((u.concept for u in toks[i + 1:i + 4]
                      if u.cat in ("SIDE", "DIR") and u.concept in ("left", "right")), None)
         if t.cat == "OBJ":
-            atoms.append((F.Obj(t.concept), "front" if facing else "here"))
+            atoms.append(("sees", F.Obj(t.concept), "front" if facing else "here"))
         elif t.cat == "FLOOR":
-            atoms.append((F.Floor(t.concept), "front" if facing else side or "any"))
+            atoms.append(("sees", F.Floor(t.concept), "front" if facing else side or "any"))
         elif t.cat == "PIC":
-            atoms.append((F.Pic(t.concept), "front" if facing else "any"))
+            atoms.append(("sees", F.Pic(t.concept), "front" if facing else "any"))
         elif t.cat == "PLACE" and t.concept in _STRUCTURES and not facing:
-            atoms.append((F.Thing(t.concept), "here"))
+            atoms.append(("sees", F.Thing(t.concept), "here"))
     if not atoms and not facing and any(t.cat == "PATH" for t in toks):
         # "to the second alley": a place where a side path opens
-        atoms.append((F.Thing("path"), "side"))
+        atoms.append(("sees", F.Thing("path"), "side"))
     unique = tuple(dict.fromkeys(atoms))
     return View(unique) if unique else None
 
 
 def _path(toks: list[Tok]) -> View | None:
-    floors = tuple(dict.fromkeys((F.Floor(t.concept), "front")
+    floors = tuple(dict.fromkeys(("sees", F.Floor(t.concept), "front")
                                  for t in toks if t.cat == "FLOOR"))
     return View(floors) if floors else None
 
 
-def _split_past(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
+def split_past(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
     """(the chunk without its "past X" phrase, the tokens of X): "past" up to the next
     until-like word or the chunk's end."""
     start = next((i for i, t in enumerate(toks) if (t.cat, t.concept) == ("PREP", "past")), None)
@@ -123,20 +108,20 @@ def _until_count(toks: list[Tok]) -> int | None:
 
 def _travel(toks: list[Tok], action: str) -> Step:
     step = Step("travel")
-    toks, passed = _split_past(toks)
-    past = _landmark(passed, facing=False)
+    toks, passed = split_past(toks)
+    past = landmark(passed, facing=False)
     if past is not None:
         step.args["past"] = past
-    before, after = _split_goal(toks)
+    before, after = split_goal(toks)
     path = _path(before if before or action == "TRAVEL_UNTIL" else toks)
     if path is not None:
         step.args["path"] = path
     if action == "TRAVEL_COUNT":
         step.args["count"] = _count(toks) or 1
     elif action == "TRAVEL_END":
-        step.args["until"] = View(((F.Thing("end"), "here"),))
+        step.args["until"] = View((("sees", F.Thing("end"), "here"),))
     elif action == "TRAVEL_UNTIL":
-        view = _landmark(after, facing=False)
+        view = landmark(after, facing=False)
         if view is not None:
             step.args["until"] = view
             n = _until_count(toks)
@@ -150,14 +135,14 @@ def chunk_steps(action: str, toks: list[Tok]) -> list[Step]:
     if action in ("TURN_LEFT", "TURN_RIGHT", "TURN_AROUND"):
         return [Step("turn", {"direction": action.split("_")[1].lower()})]
     if action == "FACE":
-        view = _landmark(_split_goal(toks)[1], facing=True)
+        view = landmark(split_goal(toks)[1], facing=True)
         return [Step("turn", {"until": view} if view else {})]
     if action in ("TAKE_LEFT", "TAKE_RIGHT"):
         side = action.split("_")[1].lower()
         if _says_end(toks):
-            travel = Step("travel", {"until": View(((F.Thing("end"), "here"),))})
+            travel = Step("travel", {"until": View((("sees", F.Thing("end"), "here"),))})
         else:
-            travel = Step("travel", {"until": View(((F.Thing("path"), side),))})
+            travel = Step("travel", {"until": View((("sees", F.Thing("path"), side),))})
             n = _count(toks)
             if n and n > 1:
                 travel.args["count"] = n
@@ -176,31 +161,3 @@ def label_steps(tokens: list[Tok], labels: list[str]) -> list[Step]:
     for c in chunks(labels):
         steps += chunk_steps(c.action, tokens[c.start:c.end])
     return steps
-
-
-def reading_facts(sentence: int, reading: int, cost: int, steps: list[Step]) -> list:
-    """The instruction facts of one reading (docs/facts.md), typed."""
-    out = [F.Reading(sentence, reading, cost)]
-    j = 0
-    for i, st in enumerate(steps, 1):
-        k = F.StepId(sentence, reading, i)
-        out.append(F.Step(k, st.kind))
-        for key, value in st.args.items():
-            if isinstance(value, View):
-                j += 1
-                v = F.ViewId(sentence, reading, j)
-                out += [F.VIEW_ARGS[key](k, v), F.View(v)]
-                out += [F.Sees(v, what, where) for what, where in value.atoms]
-            elif key == "direction":
-                out.append(F.Direction(k, value))
-            elif key == "count":
-                out.append(F.Count(k, value))
-            elif key == "goal":
-                out.append(F.Goal(k, value))
-            else:  # pragma: no cover - label_steps makes no other argument
-                raise ValueError(f"unknown step argument {key!r}")
-    return out
-
-
-def sentence_fact(sentence: int):
-    return F.Sentence(sentence)

@@ -8,17 +8,21 @@ the planner choose the best-scoring labelling whose plan is legal from the start
 pose, jointly over the sentences of a paragraph.  The ``baseline`` front end has one
 labelling per sentence.
 
+Both build the instruction model of :mod:`marco_asp.language.instructions` (a
+:class:`~marco_asp.language.instructions.ParseResult` of sentences, readings, steps and
+views), as the rule grammar does, so the planner gets typed facts from every front end.
+
 A labelling with no action (all ``O``: "you should see a lamp") is a reading whose
 one step is a Verify with no expectation -- it does nothing, but it can be chosen.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
-from ..solving import facts as F
-from ..lru import LRU
-from .instructions import Step, label_steps, reading_facts, sentence_fact
+from ...lru import LRU
+from ..instructions import ParseResult, Reading, Sentence, Step
+from .baseline import baseline_labels
+from .model import CrfModel
+from .steps import label_steps
 from .tokens import Tok, sentence_tokens, text_sentences
 
 #: reading cost per nat of CRF score below the best labelling
@@ -29,16 +33,8 @@ NBEST = 5
 MAX_COST = 30
 #: labelled texts kept per front end
 PARSE_CACHE = 256
-FRONT_ENDS = ("grammar", "crf", "baseline")
-
-
-@dataclass
-class TaggedSentence:
-    index: int
-    text: str
-    tokens: list = field(default_factory=list)
-    #: distinct labellings, best first: (labels, cost)
-    candidates: list = field(default_factory=list)
+#: the rule modules a tagging front end brings to the planner (asp/NAME.lp)
+DECODING_MODULES = ("crf_decode",)
 
 
 def _steps_or_noop(tokens: list[Tok], labels: list[str]) -> list[Step]:
@@ -49,34 +45,19 @@ def _key(steps: list[Step]) -> tuple:
     return tuple((s.kind, tuple(sorted((k, repr(v)) for k, v in s.args.items()))) for s in steps)
 
 
-class TaggedText:
-    """A labelled text: what the ASP follower needs of a front end's result."""
-
-    def __init__(self, sentences: list[TaggedSentence], warnings: list[str] | None = None):
-        self.sentences = sentences
-        self.warnings = list(warnings or [])
-
-    def typed_facts(self) -> list:
-        """The instruction facts (marco_asp.solving.facts classes)."""
-        out = []
-        for ts in self.sentences:
-            out.append(sentence_fact(ts.index))
-            for r, (labels, cost) in enumerate(ts.candidates, 1):
-                out += reading_facts(ts.index, r, cost, _steps_or_noop(ts.tokens, labels))
-        return out
-
-    def symbols(self) -> list:
-        return F.symbols(self.typed_facts())
-
-    def facts(self) -> str:
-        """As text: the edge (--facts, the planner's text interface)."""
-        return F.facts_text(self.typed_facts())
+def labelled_sentence(index: int, text: str, tokens: list[Tok],
+                      labellings: list[tuple[list[str], int]]) -> Sentence:
+    """The sentence ``index`` with one reading per labelling ((labels, cost) each, in
+    order): the steps its labels ask for."""
+    return Sentence(index, text, list(tokens),
+                    readings=[Reading(cost, _steps_or_noop(tokens, labels))
+                              for labels, cost in labellings])
 
 
-def labelled_facts(sentences) -> str:
-    """Facts of [(tokens, [(labels, cost), ...]), ...] (sentences numbered from 1)."""
-    return TaggedText([TaggedSentence(i, "", toks, list(cands))
-                       for i, (toks, cands) in enumerate(sentences, 1)]).facts()
+def labelled_result(sentences) -> ParseResult:
+    """The parse of [(tokens, [(labels, cost), ...]), ...] (sentences numbered from 1)."""
+    return ParseResult([labelled_sentence(i, "", toks, list(labellings))
+                        for i, (toks, labellings) in enumerate(sentences, 1)], [])
 
 
 def distinct(tokens: list[Tok], scored, n: int = NBEST) -> list[tuple[list[str], int]]:
@@ -98,14 +79,17 @@ def distinct(tokens: list[Tok], scored, n: int = NBEST) -> list[tuple[list[str],
 
 
 class TaggingFrontEnd:
-    """Text -> :class:`TaggedText`; subclasses say how a sentence is labelled."""
+    """Text -> :class:`ParseResult` by labelling each sentence's tokens; subclasses say
+    how a sentence is labelled."""
 
     name = "tagging"
+    #: the rule modules this front end brings to the planner
+    modules = DECODING_MODULES
 
     def label(self, tokens: list[Tok]) -> list[tuple[list[str], int]]:  # pragma: no cover
         raise NotImplementedError
 
-    def parse(self, text: str) -> TaggedText:
+    def parse(self, text: str) -> ParseResult:
         """The labelled text (kept by text: a paragraph is followed from several start
         headings, and the tagging does not depend on the start)."""
         cache = self.__dict__.setdefault("_parsed", LRU(PARSE_CACHE))
@@ -115,20 +99,18 @@ class TaggingFrontEnd:
             cache.put(text, parsed)
         return parsed
 
-    def _parse(self, text: str) -> TaggedText:
+    def _parse(self, text: str) -> ParseResult:
         sentences = []
         for i, s in enumerate(text_sentences(text), 1):
             toks = sentence_tokens(s)
-            sentences.append(TaggedSentence(i, s, toks, self.label(toks)))
-        return TaggedText(sentences)
+            sentences.append(labelled_sentence(i, s, toks, self.label(toks)))
+        return ParseResult(sentences, [])
 
 
 class CrfFrontEnd(TaggingFrontEnd):
     name = "crf"
 
     def __init__(self, model_path, nbest: int = NBEST):
-        from .model import CrfModel
-
         self.model = CrfModel.load(model_path)
         self.nbest = nbest
 
@@ -141,22 +123,4 @@ class BaselineFrontEnd(TaggingFrontEnd):
     name = "baseline"
 
     def label(self, tokens: list[Tok]) -> list[tuple[list[str], int]]:
-        from .baseline import baseline_labels
-
         return [(baseline_labels(tokens), 0)]
-
-
-def get_front_end(name: str, crf_model=None):
-    """The tagging front end ``name`` (``grammar`` is the rule grammar: None here)."""
-    from ..errors import MarcoError
-
-    if name == "grammar":
-        return None
-    if name == "baseline":
-        return BaselineFrontEnd()
-    if name == "crf":
-        if not crf_model:
-            raise MarcoError("--front-end crf needs --crf-model PATH (train one with "
-                             "marco-asp train-crf)")
-        return CrfFrontEnd(crf_model)
-    raise MarcoError(f"unknown front end '{name}' (known: {', '.join(FRONT_ENDS)})")

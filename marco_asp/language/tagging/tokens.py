@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..language.lexicon import tag
-from ..language.text import split_sentences, tokenize
+from ..lexicon import tag
+from ..text import split_sentences, tokenize
 
 #: categories whose concept names a thing of one particular map (kept out of the class)
 CONTENT_CATEGORIES = ("FLOOR", "OBJ", "PIC")
