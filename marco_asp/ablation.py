@@ -19,7 +19,8 @@ from collections.abc import Callable, Mapping, Sequence
 
 from . import stats
 from .errors import MarcoError
-from .evaluation import RATING_BINS
+from .evaluation import RATING_BINS, as_config, check_followers, evaluate_files
+from .followers.config import FollowerConfig
 
 DEFAULT_VARIANTS = ("full", "no_implicit_travel", "no_implicit_turn", "explicit_only")
 #: the mean-rating bins of the MARCO paper's Table 1, in column order (the one
@@ -214,7 +215,7 @@ def _summary_of(report: Mapping) -> dict:
 def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
                  jobs: int | None = None, limit: int | None = None, rules: str | None = None,
                  follower: str = "asp", progress: Callable[[str], None] | None = None,
-                 keep_reports: bool = False, options: Mapping | None = None,
+                 keep_reports: bool = False, config: FollowerConfig | Mapping | None = None,
                  cluster: str | None = None) -> dict:
     """Evaluate each variant (one after the other, each with the whole process pool, or
     with the whole Dask ``cluster``: one connection, or one LocalCluster, for them all).
@@ -223,21 +224,17 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
     "reports": {variant: {options, summary, by_director, by_rating, timing}},
     "crashed": {variant: runs that crashed, for variants with any}}``;
     with ``keep_reports`` also ``"full_reports"`` (the complete evaluation reports).
-    ``options`` go to the follower with every variant (e.g. mode, time_limit, cache).
+    ``config`` goes to the follower with every variant (e.g. mode, time_limit, cache).
     """
-    from .evaluation import check_followers, evaluate_files
-
     if not variants:
         raise MarcoError("no variant to run")
+    config = as_config(config)
 
-    def options_of(name: str) -> dict:
-        opts: dict = {**(options or {}), "variant": name}
-        if rules:
-            opts["rules"] = str(rules)
-        return opts
+    def config_of(name: str) -> FollowerConfig:
+        return config.replace(variant=name, **({"rules": str(rules)} if rules else {}))
 
     # every variant's rules are checked before the first one runs
-    check_followers(paths, maps_dir, follower, [options_of(n) for n in variants], limit)
+    check_followers(paths, maps_dir, follower, [config_of(n) for n in variants], limit)
     reports: dict[str, dict] = {}
     with contextlib.ExitStack() as stack:
         if cluster is not None:
@@ -248,7 +245,7 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
             if progress:
                 progress(f"variant {name} ({i}/{len(variants)})")
             reports[name] = evaluate_files(list(paths), maps_dir, follower=follower,
-                                           options=options_of(name), jobs=jobs, limit=limit,
+                                           config=config_of(name), jobs=jobs, limit=limit,
                                            cluster=cluster)
     baseline = "full" if "full" in reports else list(reports)[0]
     result = {

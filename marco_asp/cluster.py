@@ -41,6 +41,7 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 from .errors import MarcoError
+from .followers.config import FollowerConfig
 
 LOCAL = re.compile(r"local:(\d+)$")
 
@@ -82,12 +83,12 @@ def _digest(files: list[tuple[str, bytes]]) -> str:
     return h.hexdigest()
 
 
-def pack_files(options: dict) -> dict:
+def pack_files(config: FollowerConfig) -> dict:
     """``{option: (is a folder, absolute path, [(file name, bytes), ...])}`` for the path
     options set (:func:`_files_of`)."""
     packed = {}
     for key in PATH_OPTIONS:
-        value = options.get(key)
+        value = getattr(config, key)
         if not value:
             continue
         path = Path(value).resolve()
@@ -107,13 +108,13 @@ def _same_files_at(path: Path, digest: str) -> bool:
         return False
 
 
-def unpack_files(options: dict, packed: dict) -> dict:
-    """Worker side: ``options`` with each packed path option pointing at the client's
+def unpack_files(config: FollowerConfig, packed: dict) -> FollowerConfig:
+    """Worker side: ``config`` with each packed path option pointing at the client's
     files: at the client's own absolute path when this machine sees the same files there
     (a LocalCluster, a shared file system), else at a copy in a folder of the temporary
     directory named by their digest (made once per machine and contents; written aside
     and renamed, so that workers starting together never see half a folder)."""
-    out = dict(options)
+    out = {}
     for key, (is_dir, client_path, files) in packed.items():
         digest = _digest(files)
         if Path(client_path).exists() and _same_files_at(Path(client_path), digest):
@@ -129,7 +130,7 @@ def unpack_files(options: dict, packed: dict) -> dict:
             except OSError:  # another worker made it first
                 shutil.rmtree(aside, ignore_errors=True)
         out[key] = str(root) if is_dir else str(root / files[0][0])
-    return out
+    return config.replace(**out)
 
 
 @functools.lru_cache(maxsize=1)
@@ -141,7 +142,7 @@ def fingerprint() -> dict:
     import clingo
 
     from .package import ASP_DIR
-    from .cache import engine_version, front_end_version, tree_digest, wordnet_available
+    from .followers.cache import engine_version, front_end_version, tree_digest, wordnet_available
 
     return {"rule modules": tree_digest(["*.lp", "variants.yaml"], ASP_DIR),
             "front end": front_end_version(), "engine": engine_version(),
@@ -169,9 +170,9 @@ def _run_batch(token: str, shared: tuple, batch: Sequence[tuple[int, int]]) -> l
             for old in [k for k in _WORKER_STATE if k[0] != token]:
                 del _WORKER_STATE[old]
     if state is None:
-        follower, options, instructions, maps, packed, client_side = shared
+        follower, config, instructions, maps, packed, client_side = shared
         check_fingerprint(client_side)
-        state = _make_state(follower, unpack_files(options, packed), instructions, maps)
+        state = _make_state(follower, unpack_files(config, packed), instructions, maps)
         with _WORKER_LOCK:
             _WORKER_STATE[key] = state
     return _run_group(list(batch), state)
@@ -303,8 +304,8 @@ class Cluster:
         # batches go to whoever is idle; in one group with the inputs they were all
         # assigned up front and left to work stealing (measured: one worker finished
         # 11 s before the other)
-        follower, options, instructions, maps = init_args
-        inputs = (follower, options, instructions, maps, pack_files(options), fingerprint())
+        follower, config, instructions, maps = init_args
+        inputs = (follower, config, instructions, maps, pack_files(config), fingerprint())
         shared = client.submit(_shared, inputs, key=f"marco-inputs-{token}", pure=False)
         # every batch depends on the shared inputs, and the scheduler places a task where
         # its inputs are: held by one worker, they drew every batch to it (measured: the

@@ -38,8 +38,11 @@ import os
 import statistics
 import sys
 import time
+from collections.abc import Mapping
 from pathlib import Path
 
+from .followers.config import FollowerConfig
+from .followers.registry import get_follower
 from .io.atomic import write_text
 from .world.corpus import Instruction, load_corpus
 from .errors import CorpusError, MarcoError, exception_line
@@ -98,13 +101,11 @@ def is_success(ins: Instruction, start: Pose, final: Pose) -> bool:
 _STATE: dict = {}
 
 
-def _make_state(follower: str, options: dict, instructions: list[Instruction],
+def _make_state(follower: str, config: FollowerConfig, instructions: list[Instruction],
                 maps: dict[str, Map], follower_object=None) -> dict:
     """What a worker keeps between runs: its follower (with its per-map groundings),
     the instructions and the maps."""
-    from .followers import get_follower
-
-    return {"follower": follower_object or get_follower(follower, **options),
+    return {"follower": follower_object or get_follower(follower, config),
             "instructions": instructions, "maps": maps}
 
 
@@ -149,7 +150,7 @@ def _pose_list(p: Pose) -> list[int]:
 
 
 def _task(job: tuple[int, int], state: dict):
-    from .followers import Task
+    from .followers.interface import Task
 
     index, heading = job
     ins: Instruction = state["instructions"][index]
@@ -196,7 +197,7 @@ def _run_group(jobs: list[tuple[int, int]], state: dict | None = None) -> list[t
 
 def _record(index: int, task, outcome, ms: float) -> tuple[int, dict]:
     """(index, run record) of one run; ``outcome`` an Outcome or the exception it raised."""
-    from .followers import Outcome
+    from .followers.interface import Outcome
 
     ins, start = task.instruction, task.start
     crashed = False
@@ -353,18 +354,18 @@ def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
                 yield from done
 
 
-def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None = None,
+def evaluate_files(paths, maps_dir, follower: str = "stay",
+                   config: FollowerConfig | Mapping | None = None,
                    jobs: int | None = None, limit: int | None = None,
                    progress: bool | None = None, cluster=None) -> dict:
     """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report.
 
-    ``cluster``: run on Dask (an address, ``local:N``, or an open cluster.Cluster)
-    instead of ``jobs`` local processes; the report then has a ``cluster`` entry
-    (address, workers, lost workers, retried batches and runs).
+    ``config``: the follower's configuration (or its options by name); ``cluster``: run
+    on Dask (an address, ``local:N``, or an open cluster.Cluster) instead of ``jobs``
+    local processes; the report then has a ``cluster`` entry (address, workers, lost
+    workers, retried batches and runs).
     """
-    from .followers import get_follower
-
-    options = dict(options or {})
+    config = as_config(config)
     paths = [str(p) for p in paths]
     if not paths:
         raise MarcoError("no corpus files given")
@@ -374,26 +375,24 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
     instructions, maps = _load(paths, maps_dir, limit)
     # fail early, in one line, on a bad name or option, broken rule files or variants
     # or an unsatisfiable world: before the first run, not as 0% after all of them
-    first = get_follower(follower, **options)
+    first = get_follower(follower, config)
     first.prepare(list(maps.values()))
-    run_options = options
+    run_config = config
     cache = getattr(first, "cache", None)
     if cache is not None and not cache.writable():  # one warning, here, not one per run
-        run_options = {**options, "cache": False}
-    from .provenance import run_record
-
+        run_config = config.replace(cache=False)
     # what the runs are made with, taken before them (the checkout may move meanwhile)
-    record = run_record(follower, run_options)
+    record = run_config.provenance(follower)
     runs = [(i, h) for i, ins in enumerate(instructions) for h in start_headings(ins)]
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     jobs = min(jobs, max(1, len(runs)))
     bar = _Progress(len(runs), True if progress is None else progress)
     results: dict[int, list[dict]] = {i: [] for i in range(len(instructions))}
-    init_args = (follower, run_options, instructions, maps)
+    init_args = (follower, run_config, instructions, maps)
     cluster_record: dict = {}
     try:
         for index, run in _execute(init_args, runs, jobs, cluster, cluster_record,
-                                   first if run_options is options else None):
+                                   first if run_config is config else None):
             results[index].append(run)
             bar.tick()
     finally:
@@ -413,7 +412,7 @@ def evaluate_files(paths, maps_dir, follower: str = "stay", options: dict | None
             "gold_path": [list(p) for p in ins.path],
             "runs": item_runs,
         })
-    report = {"follower": follower, "options": options, "files": paths, "run": record}
+    report = {"follower": follower, "options": config.options(), "files": paths, "run": record}
     report.update(summary_rows(items))
     report["crashed"] = crashed_runs(items)
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}
@@ -449,14 +448,19 @@ def stage_times(runs: list[dict]) -> dict:
     return out
 
 
-def check_followers(paths, maps_dir, follower: str, option_sets, limit: int | None = None) -> None:
-    """Build and prepare the follower once per option set (e.g. per ablation variant) on
-    the maps of ``paths``: a broken variant stops the command before the first run."""
-    from .followers import get_follower
-
+def check_followers(paths, maps_dir, follower: str, configs, limit: int | None = None) -> None:
+    """Build and prepare the follower once per configuration (e.g. per ablation variant)
+    on the maps of ``paths``: a broken variant stops the command before the first run."""
     _, maps = _load([str(p) for p in paths], maps_dir, limit)
-    for options in option_sets:
-        get_follower(follower, **options).prepare(list(maps.values()))
+    for config in configs:
+        get_follower(follower, config).prepare(list(maps.values()))
+
+
+def as_config(config: FollowerConfig | Mapping | None) -> FollowerConfig:
+    """A FollowerConfig from one, or from options by name (an unknown name is an error)."""
+    if isinstance(config, FollowerConfig):
+        return config
+    return FollowerConfig.from_options(config)
 
 
 def _percentile(values: list[float], q: float) -> float:

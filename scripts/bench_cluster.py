@@ -134,7 +134,7 @@ def main() -> int:
                     help="rounds of both executors, the first of each alternating (ABBA)")
     args = ap.parse_args()
     os.environ["MARCO_ASP_CACHE"] = "off"
-    common = dict(follower="asp", options={"cache": False}, limit=args.limit, progress=False)
+    common = dict(follower="asp", config={"cache": False}, limit=args.limit, progress=False)
     def run_local():
         t0 = time.perf_counter()
         report = evaluate_files(args.files, args.maps, jobs=args.workers, **common)

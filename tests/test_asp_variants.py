@@ -130,7 +130,7 @@ def test_a_file_naming_no_module_is_one_error_naming_the_nearest(tmp_path):
 
 
 def test_user_modules_say_what_came_from_the_rules_folder(tmp_path):
-    from marco_asp.provenance import module_records
+    from marco_asp.followers.config import module_records
     from marco_asp.solving.rules import user_modules
 
     shutil.copy(ASP_DIR / "prefer.lp", tmp_path / "prefer.lp")

@@ -23,7 +23,7 @@ from asp_facts import STRICT
 from asp_maps import A, B, C, E, F, hook
 from marco_asp.solving import facts as F_
 from marco_asp.solving.batch import Batcher, tagged_statements, Unbatchable
-from marco_asp.followers import Task
+from marco_asp.followers.interface import Task
 from marco_asp.followers.asp import AspFollower
 from marco_asp.language import parse_text
 from marco_asp.solving.grounding import Facts, RuleFile
@@ -194,7 +194,7 @@ def test_an_evaluation_gives_the_same_items_batched_and_alone(corpus_dir, maps_d
     files = [corpus_dir / "sail" / "SingleSentence.grid.xml"]
     reports = {}
     for batch in (True, False):
-        report = evaluate_files(files, maps_dir, follower="asp", options={"batch": batch},
+        report = evaluate_files(files, maps_dir, follower="asp", config={"batch": batch},
                                 jobs=1, limit=60, progress=False)
         reports[batch] = [(it["id"], r["start"], r["final"], r["actions"], r["error"])
                           for it in report["items"] for r in it["runs"]]

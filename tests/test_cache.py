@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from marco_asp import cache as cache_mod
-from marco_asp.cache import ResultCache, default_cache, map_digest
+from marco_asp.followers import cache as cache_mod
+from marco_asp.followers.cache import ResultCache, default_cache, map_digest
 from marco_asp.world.maps import Map, Segment
 
 TEXTS = ["turn left", "go down the blue hall to the lamp", "this is position 4"]

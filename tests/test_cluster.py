@@ -29,7 +29,7 @@ def corpus_file(corpus_dir):
 @pytest.fixture(scope="module")
 def local_items(corpus_file, maps_dir):
     report = evaluate_files([corpus_file], str(maps_dir), follower="asp",
-                            options={"cache": False}, jobs=1, limit=LIMIT)
+                            config={"cache": False}, jobs=1, limit=LIMIT)
     return _comparable(report["items"])
 
 
@@ -76,7 +76,7 @@ def test_a_worker_killed_mid_run_loses_no_result(cluster, corpus_file, maps_dir,
     killer = threading.Thread(target=kill_a_busy_worker, daemon=True)
     killer.start()
     report = evaluate_files([corpus_file], str(maps_dir), follower="asp",
-                            options={"cache": False}, limit=LIMIT,
+                            config={"cache": False}, limit=LIMIT,
                             cluster=lc.scheduler_address)
     killer.join(5)
     assert killed, "no worker was busy with the evaluation"
@@ -160,7 +160,7 @@ def test_dask_commands_with_a_relative_rules_folder_give_the_local_items(
     (tmp_path / "my_rules" / "prefer.lp").write_text(
         (ASP_DIR / "prefer.lp").read_text() + HYPOTHESIS)
     options = {"cache": False, "rules": "my_rules"}
-    local = evaluate_files([corpus_file], str(maps_dir), follower="asp", options=options,
+    local = evaluate_files([corpus_file], str(maps_dir), follower="asp", config=options,
                            jobs=1, limit=LIMIT)
     assert _comparable(local["items"]) != local_items, "the edited module changed nothing"
     out = tmp_path / "c.json"
@@ -177,6 +177,7 @@ def test_the_files_of_path_options_are_sent_and_rebuilt(tmp_path, monkeypatch):
     import tempfile
 
     from marco_asp.cluster import pack_files, unpack_files
+    from marco_asp.followers.config import FollowerConfig
 
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
     (tmp_path / "tmp").mkdir()
@@ -188,23 +189,23 @@ def test_the_files_of_path_options_are_sent_and_rebuilt(tmp_path, monkeypatch):
     (rules / "notes.txt").write_text("not a module")
     model = tmp_path / "tagger.crfsuite"
     model.write_bytes(b"\x00model")
-    packed = pack_files({"rules": str(rules), "crf_model": str(model), "mode": "joint"})
+    packed = pack_files(FollowerConfig(rules=str(rules), crf_model=str(model), mode="joint"))
     assert set(packed) == {"rules", "crf_model"}
     # a worker that sees the client's files at the client's paths uses them there
-    here = unpack_files({"rules": "rules", "crf_model": "m", "mode": "joint"}, packed)
-    assert here == {"rules": str(rules), "crf_model": str(model), "mode": "joint"}
+    here = unpack_files(FollowerConfig(rules="rules", crf_model="m", mode="joint"), packed)
+    assert here == FollowerConfig(rules=str(rules), crf_model=str(model), mode="joint")
     # one that does not (the client's folder is gone, or holds other files) rebuilds them
     (rules / "prefer.lp").write_text("b.\n")
     model.unlink()
-    options = unpack_files({"rules": "rules", "crf_model": "m", "mode": "joint"}, packed)
-    assert options["mode"] == "joint"
-    rebuilt = Path(options["rules"])
+    options = unpack_files(FollowerConfig(rules="rules", crf_model="m", mode="joint"), packed)
+    assert options.mode == "joint"
+    rebuilt = Path(options.rules)
     assert rebuilt.parent == tmp_path / "tmp"
     assert sorted(p.name for p in rebuilt.iterdir()) == ["prefer.lp", "variants.yaml"]
     assert (rebuilt / "prefer.lp").read_text() == "a.\n"
-    assert Path(options["crf_model"]).read_bytes() == b"\x00model"
+    assert Path(options.crf_model).read_bytes() == b"\x00model"
     # the same contents again: the same folder, made once
-    assert unpack_files({"rules": "x"}, {"rules": packed["rules"]})["rules"] == str(rebuilt)
+    assert unpack_files(FollowerConfig(rules="x"), {"rules": packed["rules"]}).rules == str(rebuilt)
 
 
 def test_a_worker_with_another_marco_asp_refuses_in_one_line(cluster, corpus_file, maps_dir,

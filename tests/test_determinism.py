@@ -32,7 +32,7 @@ def paragraphs(corpus_dir):
 
 def _items(paragraphs, maps_dir, limit=LIMIT, **how):
     options = how.pop("options", {"cache": False})
-    return evaluate_files(paragraphs, str(maps_dir), follower="asp", options=options,
+    return evaluate_files(paragraphs, str(maps_dir), follower="asp", config=options,
                           limit=limit, progress=False, **how)["items"]
 
 

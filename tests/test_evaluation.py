@@ -9,11 +9,12 @@ from pathlib import Path
 
 import pytest
 
-from marco_asp import followers
+from marco_asp.followers import registry
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
 from marco_asp.evaluation import evaluate_files, rating_bin, summary_rows
-from marco_asp.followers import Follower, Outcome, get_follower
+from marco_asp.followers.interface import TaskFollower, Outcome
+from marco_asp.followers.registry import get_follower
 
 # A single-sentence file on the Grid map: 1-1 starts with unknown heading and turns to
 # 180; 1-2 starts known (180) and moves one segment on.  Place (3, 5) and its link
@@ -130,7 +131,7 @@ def test_gold_replay_is_legal_over_the_dev_corpus(corpus_dir, maps_dir):
 def test_report_keys(small_files, maps_dir):
     singles, paragraphs = small_files
     report = evaluate_files([singles, paragraphs], maps_dir, follower="gold",
-                            options={"mode": "joint"}, jobs=1)
+                            config={"mode": "joint"}, jobs=1)
     assert list(report) == ["follower", "options", "files", "run", "summary", "by_director",
                             "by_rating", "crashed", "timing", "items"]
     assert report["follower"] == "gold" and report["options"] == {"mode": "joint"}
@@ -183,7 +184,7 @@ def test_summary_rows_on_hand_made_items():
         {"task": "paragraph", "map": "all", "bin": "5-6", "n": 1, "success": 1.0, "human_success": 0.8}]
 
 
-class CrashyFollower(Follower):
+class CrashyFollower(TaskFollower):
     """Raises on start heading 90, returns a non-Outcome on 180, stays otherwise."""
 
     name = "crashy"
@@ -198,10 +199,10 @@ class CrashyFollower(Follower):
 
 @pytest.mark.parametrize("jobs", [1, 2])
 def test_follower_exception_is_recorded_not_fatal(small_files, maps_dir, monkeypatch, jobs):
-    monkeypatch.setitem(followers._REGISTRY, "crashy", f"{__name__}:CrashyFollower")
+    monkeypatch.setitem(registry.FOLLOWERS, "crashy", f"{__name__}:CrashyFollower")
     singles, paragraphs = small_files
     report = evaluate_files([singles, paragraphs], maps_dir, follower="crashy",
-                            options={"mode": "stepwise"}, jobs=jobs)
+                            config={"mode": "stepwise"}, jobs=jobs)
     runs = {r["start"][2]: r for r in _items(report)["1"]["runs"]}
     assert runs[90]["error"] == "RuntimeError: boom" and runs[90]["success"] is False
     assert "not an Outcome" in runs[180]["error"] and runs[180]["success"] is False
@@ -215,7 +216,7 @@ def test_crashed_runs_are_counted_and_evaluate_exits_3(small_files, maps_dir, mo
     """A run on which the follower crashed is a failure in the tables (not an
     instruction followed badly) and is counted apart; the report is still written, and
     the exit status says something went wrong."""
-    monkeypatch.setitem(followers._REGISTRY, "crashy", f"{__name__}:CrashyFollower")
+    monkeypatch.setitem(registry.FOLLOWERS, "crashy", f"{__name__}:CrashyFollower")
     singles, paragraphs = small_files
     out_json = tmp_path / "r.json"
     code = main(["evaluate", str(singles), str(paragraphs), "--maps", str(maps_dir),
@@ -244,7 +245,7 @@ def test_runs_that_find_no_plan_are_not_crashes(small_files, maps_dir, tmp_path)
 def test_follower_registry(monkeypatch):
     with pytest.raises(MarcoError, match="unknown follower 'nope'"):
         get_follower("nope")
-    monkeypatch.setitem(followers._REGISTRY, "asp", "marco_asp.followers._not_there:AspFollower")
+    monkeypatch.setitem(registry.FOLLOWERS, "asp", "marco_asp.followers._not_there:AspFollower")
     with pytest.raises(MarcoError, match="follower 'asp' is not available"):
         get_follower("asp")
     assert get_follower("stay", variant="full", unknown_option=1).name == "stay"

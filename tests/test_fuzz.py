@@ -140,7 +140,7 @@ def follower_on_map(tmp_path_factory):
 @example(text="99999999999999999999", heading=0)
 @example(text="walk 99999999999999999999 blocks", heading=90)
 def test_fuzz_instruction_text_gives_a_walk_or_one_error_line(follower_on_map, text, heading):
-    from marco_asp.followers import Outcome
+    from marco_asp.followers.interface import Outcome
     from marco_asp.world.simulator import Pose
 
     follower, planner = follower_on_map

@@ -89,7 +89,7 @@ def run(args) -> int:
 
     result = run_ablation(args.files, args.maps, variants, jobs=args.jobs, limit=args.limit,
                           rules=args.rules, follower=args.follower, progress=progress,
-                          keep_reports=bool(args.save_runs), options=options, cluster=args.cluster)
+                          keep_reports=bool(args.save_runs), config=options, cluster=args.cluster)
     full_reports = result.pop("full_reports", None)
     print(format_text(result["table"]), end="")
     if full_reports:

@@ -89,7 +89,7 @@ def run(args) -> int:
                               args.rules)
     with scratch_folder() as scratch:
         report = evaluate_files(corpus_paths(args.files, scratch), args.maps,
-                                follower=args.follower, options=options, jobs=args.jobs,
+                                follower=args.follower, config=options, jobs=args.jobs,
                                 limit=args.limit, cluster=args.cluster)
     # the tables are the result, unless stdout carries the JSON
     print(format_tables(report), file=sys.stderr if "-" in (args.json, args.markdown) else sys.stdout)

@@ -87,36 +87,35 @@ def announce_user_modules(files, rules_dir) -> None:
 def run(args) -> int:
     import sys
 
-    from ..solving import facts as F
+    from ..solving.facts import facts_text, map_facts
     from ..io.atomic import check_output
-    from ..followers.asp import AspFollower, plan_lines
-    from ..io.limits import check_time_limit
-    from ..world.maps import HEADINGS, load_map
-    from ..provenance import run_record
-    from ..solving.rules import cost_text, named_cost
-    from ..world.simulator import Pose
+    from ..followers.asp import AspFollower
+    from ..followers.config import FollowerConfig
+    from ..followers.interface import plan_json, pose_json
+    from ..world.maps import load_map
+    from ..solving.rules import cost_text
+    from ..replay.render import render_svg, role_trace
     from ._input import text_argument
     from ._output import write_json_output, write_text_atomic
 
-    check_time_limit(args.time_limit)
+    config = FollowerConfig.from_options(
+        variant=args.variant, without=args.without, rules=args.rules, mode=args.mode,
+        time_limit=args.time_limit, clingo_args=args.clingo_args, cache=False,
+        front_end=args.front_end, crf_model=args.crf_model)
     check_output(args.json, "--json", inputs=[args.map])
     check_output(args.render, "--render", inputs=[args.map])
     text = text_argument(args.text)
     m = load_map(args.map)
     place = m.resolve_place(args.start)
-    options = {"variant": args.variant, "without": args.without, "rules": args.rules,
-               "mode": args.mode, "time_limit": args.time_limit,
-               "clingo_args": args.clingo_args, "cache": False,
-               "front_end": args.front_end, "crf_model": args.crf_model}
-    follower = AspFollower(**options)
-    planner = follower.planner(m)
+    follower = AspFollower(config)
+    planner = follower.planner(m)  # the rule files are read (a broken one said) first
     # stdout carries one thing: the JSON (--json -), else the facts (--facts), else the plan
     out = sys.stderr if args.json == "-" or args.facts else sys.stdout
 
     def say(line: str = "") -> None:
         print(line, file=out)
 
-    record = {"run": run_record("asp", options), "map": m.name, "map_file": m.source,
+    record = {"run": config.provenance("asp"), "map": m.name, "map_file": m.source,
               "text": text, "start": {"place": list(place), "heading": args.heading}}
 
     def finish(rc: int, **fields) -> int:
@@ -130,8 +129,6 @@ def run(args) -> int:
     for warning in parsed.warnings:
         note(f"note: {warning}")
     if args.facts:
-        from ..solving.facts import facts_text, map_facts
-
         facts_out = sys.stderr if args.json == "-" else sys.stdout
         print("% facts passed to clingo: the instruction facts (docs/facts.md) ...", file=facts_out)
         print(parsed.facts_text().rstrip(), file=facts_out)
@@ -145,17 +142,9 @@ def run(args) -> int:
             "the text is empty" if not text.strip()
             else "no sentence of the text gives a step to carry out"))
         return finish(1, plan=None, outcome=None)
-    headings = [args.heading] if args.heading is not None else list(HEADINGS)
-    best = None
-    for h in headings:
-        start = Pose(place, h)
-        plan = follower.solve(planner, F.as_facts(parsed), start, args.mode)
-        rank = (not plan.ok, plan.cost)
-        if best is None or rank < best[0]:
-            best = (rank, start, plan)
-        if plan.stopped:  # grounding is the same for every heading: it would stop again
-            break
-    _, start, plan = best
+    # the follower interface: plan (the best start heading where it is unknown), replay
+    outcome = follower.follow_from(m, parsed, place, args.heading)
+    start, plan = outcome.start, outcome.plan
     # said once the modules have been read and grounded: a broken one is the only line
     announce_user_modules(planner.files, args.rules)
     record["start"]["chosen_heading"] = start.heading
@@ -164,19 +153,14 @@ def run(args) -> int:
              " text best")
     if not plan.ok:
         note(f"marco-asp: no plan: {plan.reason}")
-        return finish(1, plan={"status": plan.status, "reason": plan.reason}, outcome=None)
-    plan_record = {"status": plan.status, "cost": plan.cost,
-                   "cost_by_level": dict(named_cost(plan.cost, planner.files)),
-                   "optimal_plans": plan.optimal_plans, "ties_complete": plan.ties_complete,
-                   "steps": [_step_record(st) for st in plan.steps]}
+        return finish(1, plan=plan_json(plan), outcome=None)
+    plan_record = plan_json(plan, outcome.cost_by_level)
     if not plan.steps:
         note("marco-asp: nothing to follow: the plan has no steps (is steps.lp left out?)")
         return finish(1, plan=plan_record, outcome=None)
     say(f"plan ({plan.status}, cost {cost_text(plan.cost, planner.files)}):")
-    sentences = {s.index: s.text for s in parsed.sentences}
-    for line in plan_lines(plan, sentences):
+    for line in outcome.details["plan"]:
         say(line)
-    outcome = follower.carry_out(planner, parsed, plan, start)
     say("actions: " + " ".join(
         a["action"] + (f"[{a['implicit']}]" if a["implicit"] else "") for a in outcome.actions))
     where = m.position_of(outcome.final.place)
@@ -185,25 +169,11 @@ def run(args) -> int:
     if outcome.error:
         note(f"marco-asp: error while carrying out the plan: {outcome.error}")
     if args.render:
-        from ..replay.render import render_svg, role_trace
-
-        poses = [tuple(a["from"]) for a in outcome.actions] + \
-            [(outcome.final.place[0], outcome.final.place[1], outcome.final.heading)]
+        poses = [tuple(a["from"]) for a in outcome.actions] + [tuple(pose_json(outcome.final))]
         write_text_atomic(args.render, render_svg(m, [role_trace(poses, "follower")],
                                                   title=text[:80]))
         note(f"wrote {args.render}")
-    final = outcome.final
     return finish(0 if not outcome.error else 1, plan=plan_record, outcome={
-        "actions": outcome.actions, "final": [final.place[0], final.place[1], final.heading],
+        "actions": outcome.actions, "final": pose_json(outcome.final),
         "position": where, "declared": outcome.declared, "error": outcome.error,
         "verified": outcome.details.get("verified")})
-
-
-def _step_record(st) -> dict:
-    def pose(p):
-        return [p.place[0], p.place[1], p.heading]
-
-    return {"step": st.term, "sentence": st.sentence, "reading": st.reading, "kind": st.kind,
-            "direction": st.direction, "begin": pose(st.begin), "after_implicit": pose(st.mid),
-            "end": pose(st.end), "inferred": st.inferred, "skipped": st.skipped,
-            "relaxed": st.relaxed, "unmet": list(st.unmet)}

@@ -125,7 +125,7 @@ def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, p
         progress(f"{name}: not in the store, left out")
         return None
     progress(f"{name}: evaluating")
-    report = evaluate_files([str(path)], str(maps), follower="asp", options=options,
+    report = evaluate_files([str(path)], str(maps), follower="asp", config=options,
                             jobs=jobs, limit=limit, progress=False)
     if saved:
         write_text(saved, report_json(report))

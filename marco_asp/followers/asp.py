@@ -1,32 +1,30 @@
 """The ASP follower: front end -> instruction facts -> clingo plan -> simulated walk.
 
-Options (from the command line): ``variant`` (default full), ``without`` (modules to
-drop), ``rules`` (a folder of edited modules), ``mode`` (joint or stepwise),
-``time_limit`` (seconds per solve), ``clingo_args`` (options passed through to clingo),
-``cache`` (False to bypass the result cache), ``batch`` (False to plan every text
-alone: the same plans, more slowly; see :mod:`marco_asp.solving.batch`),
-``front_end`` (``grammar``, the default, or the taggers ``crf`` / ``baseline`` of
-:mod:`marco_asp.language.tagging`, which bring ``asp/crf_decode.lp``) and ``crf_model`` (a path).
-A planner is built once per map and reused; parses are cached by text.
+Its options are a :class:`~marco_asp.followers.config.FollowerConfig`: the rule modules
+(variant, without, rules), the mode (joint or stepwise), the time limit per solve,
+clingo's options, the result cache, batching (off: every text planned alone, the same
+plans more slowly; see :mod:`marco_asp.solving.batch`), the front end (the grammar, or
+the taggers of :mod:`marco_asp.language.tagging`, which bring ``asp/crf_decode.lp``) and
+its CRF model.  A planner is built once per map and reused; parses are cached by text.
 """
 
 from __future__ import annotations
 
 import time
 
-from ..cache import default_cache
-from ..io.limits import check_time_limit
 from ..language.frontend import get_front_end
-from ..package import ASP_DIR
 from ..replay.executor import execute
 from ..solving import facts as F
 from ..solving.bounded import SolverProcess
 from ..solving.plan import BatchResult, Plan
 from ..solving.planner import Planner
-from ..solving.rules import check_syntax
+from ..solving.rules import check_syntax, named_cost
 from ..solving.windows import split_by_sentence
+from ..world.maps import HEADINGS, Map
 from ..world.simulator import Pose
-from . import Follower, Outcome, Task
+from .cache import default_cache
+from .config import FollowerConfig
+from .interface import Outcome, Task, TaskFollower
 
 
 #: grounded sentences a stepwise planner keeps: a paragraph's later sentences are
@@ -59,37 +57,25 @@ def plan_lines(plan: Plan, sentences: dict[int, str] | None = None) -> list[str]
     return lines
 
 
-class AspFollower(Follower):
+class AspFollower(TaskFollower):
     name = "asp"
 
-    def __init__(self, **options):
-        super().__init__(**options)
-        self.variant = options.get("variant") or "full"
-        self.without = tuple(options.get("without") or ())
-        self.rules = options.get("rules")
-        self.mode = options.get("mode") or "joint"
-        #: plan one-sentence texts in batches (the same plans; off to time them alone)
-        self.batch = options.get("batch", True)
-        check_time_limit(options.get("time_limit"))
-        self.time_limit = float(options.get("time_limit") or 10.0)
-        self.clingo_args = tuple(options.get("clingo_args") or ())
-        self.cache = default_cache() if options.get("cache", True) else None
+    def __init__(self, config: FollowerConfig | None = None, **options):
+        super().__init__(config, **options)
         self._planners: dict[str, Planner] = {}
         self._solvers: dict[int, SolverProcess] = {}
-        self.front_end = get_front_end(options.get("front_end") or "grammar",
-                                       options.get("crf_model"))
-        if self.front_end.name != "grammar":
-            self.cache = None  # the cache key knows the grammar's code, not a model file
+        self.front_end = get_front_end(self.config.front_end, self.config.crf_model)
+        self.cache = default_cache() if self.config.cacheable else None
 
     def planner(self, m) -> Planner:
+        """The planner of map ``m`` (built on first use, then reused)."""
         key = m.source or m.name
         if key not in self._planners:
-            extra = [ASP_DIR / f"{m}.lp" for m in self.front_end.modules]
-            self._planners[key] = Planner(m, self.variant, self.without, self.rules,
-                                          self.time_limit, extra_files=extra,
-                                          clingo_args=self.clingo_args,
+            c = self.config
+            self._planners[key] = Planner(m, files=c.rule_files(), time_limit=c.time_limit,
+                                          clingo_args=c.clingo_args,
                                           **({"ground_cache": STEPWISE_GROUND_CACHE}
-                                             if self.mode == "stepwise" else {}))
+                                             if c.mode == "stepwise" else {}))
         return self._planners[key]
 
     def prepare(self, maps) -> None:
@@ -110,7 +96,8 @@ class AspFollower(Follower):
     @property
     def batches(self) -> bool:
         # a tagger's readings and stepwise chains are planned one text at a time
-        return self.batch and self.front_end.name == "grammar" and self.mode == "joint"
+        c = self.config
+        return c.batch and c.front_end == "grammar" and c.mode == "joint"
 
     def follow_many(self, tasks: list[Task]) -> list:
         """Follow ``tasks``; those of one sentence are planned in batches per map
@@ -148,7 +135,7 @@ class AspFollower(Follower):
             for (i, key, parsed, facts, parse_ms), plan in zip(group, batch.plans):
                 try:
                     if plan is None:  # tied or given back: alone, plus its share of the batch
-                        plan = self.solve(planner, facts, tasks[i].start, self.mode)
+                        plan = self.solve(planner, facts, tasks[i].start)
                         plan.ground_ms += batch.ground_ms
                         plan.solve_ms += batch.solve_ms
                         batched = 0
@@ -164,7 +151,7 @@ class AspFollower(Follower):
                 batched=0) -> Outcome:
         """Plan (unless ``plan`` came from a batch), replay, and cache one text."""
         if plan is None:
-            plan = self.solve(planner, facts, start, self.mode)
+            plan = self.solve(planner, facts, start)
         outcome = self.carry_out(planner, parsed, plan, start)
         outcome.details["parse_ms"] = round(parse_ms, 2)
         if batched:
@@ -180,10 +167,7 @@ class AspFollower(Follower):
         if self.cache is not None:
             # the map's digest is the planner's, made once per map (not once per run)
             key = self.cache.run_key(text=text, map=planner.map_digest, start=task.start,
-                                     mode=self.mode, rule_files=planner.files,
-                                     time_limit=self.time_limit,
-                                     **({"clingo_args": list(self.clingo_args)}
-                                        if self.clingo_args else {}))
+                                     rule_files=planner.files, **self.config.cache_key_parts())
             hit = self.cache.get(key)
             if hit is not None:
                 try:
@@ -211,7 +195,7 @@ class AspFollower(Follower):
     def solve(self, planner: Planner, facts, start, mode: str | None = None) -> Plan:
         """``planner.solve`` in the planner's solver process (bounded.py): the time limit
         covers grounding, memory is bounded, Ctrl-C ends it at once."""
-        return self._solver(planner).solve(facts, start, mode or self.mode)
+        return self._solver(planner).solve(facts, start, mode or self.config.mode)
 
     def _solver(self, planner: Planner) -> SolverProcess:
         solver = self._solvers.get(id(planner))
@@ -249,13 +233,47 @@ class AspFollower(Follower):
         }
         if not plan.ok:
             return Outcome(final=start, error=f"no plan: {plan.reason}", details=details,
-                           error_kind="no_plan")
+                           error_kind="no_plan", start=start, plan=plan)
         t0 = time.perf_counter()
         ex = execute(planner.map, plan, start, parsed, planner.files)
         details["replay_ms"] = round((time.perf_counter() - t0) * 1000, 2)
         details["verified"] = ex.verified
         return Outcome(final=ex.final, actions=ex.actions, declared=ex.declared,
-                       error=ex.error, details=details, error_kind=ex.error_kind)
+                       error=ex.error, details=details, error_kind=ex.error_kind,
+                       start=start, plan=plan)
+
+    # -- one text on one map, the heading maybe unknown (the command line, the API) --------
+    def plan_from(self, planner: Planner, facts, place, heading: int | None = None
+                  ) -> tuple[Pose, Plan]:
+        """The plan of the instruction ``facts`` from ``place``, and the start pose it
+        begins at: facing ``heading``; or, where the heading is unknown (None), facing
+        the way that fits the text best: each of the four headings is tried, the best
+        plan wins (a plan before no plan, then the least cost), the first heading on a
+        tie; a plan a bound stopped ends the search (the grounding is the same for every
+        heading: it would stop again)."""
+        best = None
+        for h in [heading] if heading is not None else HEADINGS:
+            start = Pose(place, h)
+            plan = self.solve(planner, facts, start)
+            rank = (not plan.ok, plan.cost)
+            if best is None or rank < best[0]:
+                best = (rank, start, plan)
+            if plan.stopped:
+                break
+        _, start, plan = best
+        return start, plan
+
+    def follow_from(self, m: Map, parsed, place, heading: int | None = None) -> Outcome:
+        """Follow the ``parsed`` text (:meth:`parse`) on map ``m`` from ``place``, facing
+        ``heading`` or, where it is unknown (None), the way that fits the text best
+        (:meth:`plan_from`); the Outcome says the start pose chosen, the plan and its
+        cost by level.  Not cached: one text, followed once."""
+        planner = self.planner(m)
+        start, plan = self.plan_from(planner, F.as_facts(parsed), place, heading)
+        outcome = self.carry_out(planner, parsed, plan, start)
+        if plan.ok:
+            outcome.cost_by_level = dict(named_cost(plan.cost, planner.files))
+        return outcome
 
 
 def instruction_text(ins) -> str:

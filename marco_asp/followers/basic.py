@@ -10,17 +10,17 @@ from __future__ import annotations
 
 from ..errors import IllegalMove
 from ..world.simulator import Pose, Simulator, actions_between
-from . import Follower, Outcome, Task, action_record
+from .interface import Outcome, Task, TaskFollower, action_record
 
 
-class StayFollower(Follower):
+class StayFollower(TaskFollower):
     name = "stay"
 
     def follow(self, task: Task) -> Outcome:
         return Outcome(final=task.start)
 
 
-class GoldFollower(Follower):
+class GoldFollower(TaskFollower):
     name = "gold"
 
     def follow(self, task: Task) -> Outcome:

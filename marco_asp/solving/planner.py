@@ -47,12 +47,15 @@ class Planner:
 
     def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
                  time_limit: float = DEFAULT_TIME_LIMIT, ground_cache: int = 8, extra_files=(),
-                 clingo_args=()):
+                 clingo_args=(), files=None):
         self.map = m
         #: options passed through to clingo (--clingo-arg), after the planner's own
         self.clingo_args = tuple(clingo_args or ())
-        # extra_files: modules a front end brings (the CRF's crf_decode.lp)
-        self.files = module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
+        # the rule files in load order: ``files`` as given (a follower's configuration
+        # says them), else the variant's after ``without`` and ``rules_dir``, then
+        # ``extra_files`` (modules a front end brings: the CRF's crf_decode.lp)
+        self.files = list(files) if files is not None else \
+            module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         rules = [rule_file(f) for f in self.files]

@@ -32,9 +32,10 @@ import shutil
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
-from .package import LEXICON_DIR, PROJECT_ROOT
-from .io.atomic import write_bytes
-from .errors import MarcoError
+from ..errors import MarcoError
+from ..io.atomic import write_bytes
+from ..language import wordnet
+from ..package import LEXICON_DIR, PROJECT_ROOT
 
 #: bump to invalidate every entry when the stored value's format changes
 CACHE_FORMAT = 1
@@ -77,8 +78,6 @@ def file_digest(path: str | Path) -> str:
 def wordnet_available() -> bool:
     """Whether the front end has its WordNet fallback: a text parsed without it can
     model an unknown word differently, so it is part of every key."""
-    from .language import wordnet
-
     return wordnet.available()
 
 
