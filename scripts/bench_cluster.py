@@ -28,8 +28,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from marco_asp.cluster import Cluster  # noqa: E402
-from marco_asp.evaluation import evaluate_files  # noqa: E402
+from marco_asp.experiments.cluster import Cluster  # noqa: E402
+from marco_asp.experiments.evaluation import evaluate_files  # noqa: E402
 
 
 def _without_timings(items):

@@ -31,7 +31,7 @@ def child(path: Path, maps: Path, limit: int) -> dict:
     sys.path.insert(0, str(ROOT))
     from marco_asp.solving import facts as F
     from marco_asp.world.corpus import load_corpus
-    from marco_asp.evaluation import start_headings
+    from marco_asp.experiments.protocol import start_headings
     from marco_asp.followers.asp import instruction_text
     from marco_asp.language import parse_text
     from marco_asp.world.maps import find_map

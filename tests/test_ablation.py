@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from marco_asp import ablation
+from marco_asp.experiments import ablation
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
 

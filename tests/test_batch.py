@@ -188,7 +188,7 @@ def test_a_tied_text_goes_back_alone_and_its_untied_headings_stay_in_the_batch(o
 
 def test_an_evaluation_gives_the_same_items_batched_and_alone(corpus_dir, maps_dir, monkeypatch):
     # the first 60 Grid sentences: several start headings each, and ties among them
-    from marco_asp.evaluation import evaluate_files
+    from marco_asp.experiments.evaluation import evaluate_files
 
     monkeypatch.setenv("MARCO_ASP_CACHE", "off")
     files = [corpus_dir / "sail" / "SingleSentence.grid.xml"]

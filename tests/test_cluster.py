@@ -15,7 +15,7 @@ import pytest
 
 from marco_asp.cli import main
 from run_items import comparable as _comparable
-from marco_asp.evaluation import evaluate_files
+from marco_asp.experiments.evaluation import evaluate_files
 
 #: single sentences with unknown start heading run four times each: enough batches
 LIMIT = 3
@@ -35,7 +35,7 @@ def local_items(corpus_file, maps_dir):
 
 @pytest.fixture(scope="module")
 def cluster():
-    from marco_asp.cluster import _local_cluster
+    from marco_asp.experiments.cluster import _local_cluster
 
     # the LocalCluster that --cluster local:2 starts (forkserver workers, quiet settings)
     with _local_cluster(distributed, 2) as lc, distributed.Client(lc) as client:
@@ -176,7 +176,7 @@ def test_dask_commands_with_a_relative_rules_folder_give_the_local_items(
 def test_the_files_of_path_options_are_sent_and_rebuilt(tmp_path, monkeypatch):
     import tempfile
 
-    from marco_asp.cluster import pack_files, unpack_files
+    from marco_asp.experiments.cluster import pack_files, unpack_files
     from marco_asp.followers.config import FollowerConfig
 
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
@@ -212,7 +212,7 @@ def test_a_worker_with_another_marco_asp_refuses_in_one_line(cluster, corpus_fil
                                                               monkeypatch, capsys):
     """The client's fingerprint says another clingo and no WordNet: the workers (this
     checkout) refuse their first batch, and evaluate ends in one line."""
-    from marco_asp import cluster as cluster_module
+    from marco_asp.experiments import cluster as cluster_module
 
     lc, _client = cluster
     other = {**cluster_module.fingerprint(), "clingo": "0.0.1", "WordNet": "elsewhere"}

@@ -7,10 +7,10 @@ import re
 
 import pytest
 
-from marco_asp import ablation, compare
+from marco_asp.experiments import ablation, compare
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
-from marco_asp.evaluation import evaluate_files
+from marco_asp.experiments.evaluation import evaluate_files
 
 
 def _item(iid, m, director, successes, file="/a/f.xml", text="go forward"):

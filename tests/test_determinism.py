@@ -12,7 +12,7 @@ from __future__ import annotations
 import pytest
 
 from marco_asp.solving import grounding as grounding_module
-from marco_asp.evaluation import evaluate_files
+from marco_asp.experiments.evaluation import evaluate_files
 from marco_asp.followers.asp import instruction_text
 from marco_asp.language import parse_text
 from marco_asp.world.maps import HEADINGS

@@ -12,7 +12,9 @@ import pytest
 from marco_asp.followers import registry
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
-from marco_asp.evaluation import evaluate_files, rating_bin, summary_rows
+from marco_asp.experiments.evaluation import evaluate_files
+from marco_asp.experiments.protocol import rating_bin
+from marco_asp.experiments.tables import summary_rows
 from marco_asp.followers.interface import TaskFollower, Outcome
 from marco_asp.followers.registry import get_follower
 
@@ -308,7 +310,7 @@ def test_cli_report_into_missing_folder(small_files, maps_dir, tmp_path, capsys)
 
 def test_progress_off_a_terminal_is_a_periodic_line_with_rate_and_eta(small_files, maps_dir,
                                                                       capsys, monkeypatch):
-    import marco_asp.evaluation as evaluation
+    import marco_asp.experiments.evaluation as evaluation
 
     monkeypatch.setattr(evaluation, "PROGRESS_EVERY_S", 0.0)
     singles, _ = small_files
@@ -341,10 +343,10 @@ def test_the_timing_has_a_stage_breakdown_per_task(small_files, maps_dir):
 
 
 def test_runs_are_grouped_in_order_without_splitting_an_instruction():
-    from marco_asp.evaluation import _groups
+    from marco_asp.experiments.runs import group_runs
 
     runs = [(0, 0), (0, 90), (1, 0), (2, 0), (2, 90), (2, 180), (2, 270), (3, 0), (4, 0)]
-    groups = _groups(runs, lambda index: 2 if index < 3 else 1)
+    groups = group_runs(runs, lambda index: 2 if index < 3 else 1)
     assert [run for group in groups for run in group] == runs
     assert groups == [[(0, 0), (0, 90)], [(1, 0), (2, 0), (2, 90), (2, 180), (2, 270)],
                       [(3, 0)], [(4, 0)]]

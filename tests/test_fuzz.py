@@ -276,7 +276,7 @@ def _corpus_texts(draw) -> tuple[str, str]:
 @_settings("corpus")
 @given(corpus=_corpus_texts())
 def test_fuzz_corpus_entries_load_or_fail_in_one_line(corpus):
-    from marco_asp.evaluation import _load
+    from marco_asp.experiments.protocol import load_instructions
 
     kind, body = corpus
     with tempfile.TemporaryDirectory() as d:
@@ -286,7 +286,7 @@ def test_fuzz_corpus_entries_load_or_fail_in_one_line(corpus):
         path.write_text(body, encoding="utf-8", errors="surrogatepass")
         with _Watch("corpus"):
             try:
-                instructions, maps = _load([path], folder, None)
+                instructions, maps = load_instructions([path], folder, None)
             except MarcoError as exc:
                 _one_line(exc)
                 return

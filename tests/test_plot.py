@@ -7,7 +7,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from marco_asp.plot import plot_ablation  # noqa: E402
+from marco_asp.experiments.plot import plot_ablation  # noqa: E402
 
 
 def _rows():

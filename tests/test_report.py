@@ -7,7 +7,7 @@ import re
 
 import pytest
 
-from marco_asp import report as rp
+from marco_asp.experiments import report as rp
 from marco_asp.cli import main
 
 

@@ -133,12 +133,12 @@ def test_item6_a_broken_rules_folder_is_one_error_before_the_first_run(
 
 
 def test_item6_ablate_checks_every_variant_before_running_the_first(tiny, capsys, monkeypatch):
-    from marco_asp import evaluation
+    from marco_asp.experiments import runs
 
     def run_one(*args, **kwargs):
         raise AssertionError("a run started before every variant was checked")
 
-    monkeypatch.setattr(evaluation, "_run_one", run_one)
+    monkeypatch.setattr(runs, "run_one", run_one)
     folder, corpus = tiny
     rules = folder / "rules"
     rules.mkdir()

@@ -11,7 +11,7 @@ from fractions import Fraction
 import pytest
 from scipy.stats import binomtest, permutation_test
 
-from marco_asp import stats
+from marco_asp.experiments import stats
 
 
 def test_binomial_two_sided_known_values():

@@ -44,8 +44,8 @@ def run(args) -> int:
     import sys
     from pathlib import Path
 
-    from ..ablation import (format_markdown, format_text, known_variants, parse_variants,
-                            run_ablation)
+    from ..experiments.ablation import (format_markdown, format_text, known_variants,
+        parse_variants, run_ablation)
     from ..io.atomic import write_json, write_text
     from ..errors import MarcoError
 
@@ -100,11 +100,11 @@ def run(args) -> int:
     if args.markdown:
         write_text(args.markdown, format_markdown(result["table"]))
     if args.plot:
-        from ..plot import plot_ablation
+        from ..experiments.plot import plot_ablation
 
         plot_ablation(result["table"], args.plot)
     if result["crashed"]:  # the results are written, but something went wrong
-        from ..evaluation import crash_note
+        from ..experiments.tables import crash_note
 
         print(crash_note(sum(result["crashed"].values()), "ablate") + ": "
               + ", ".join(f"{name} {n}" for name, n in result["crashed"].items()), file=sys.stderr)

@@ -24,9 +24,9 @@ def run(args) -> int:
     from pathlib import Path
 
     from ..io.atomic import write_json, write_text
-    from ..compare import compare_reports, format_markdown, format_text, write_html
+    from ..experiments.compare import compare_reports, format_markdown, format_text, write_html
     from ..errors import MarcoError
-    from ..report import load_run
+    from ..experiments.pages import load_run
 
     for opt in ("json", "markdown"):
         value = getattr(args, opt)

@@ -64,7 +64,8 @@ def run(args) -> int:
     from pathlib import Path
 
     from ..errors import MarcoError
-    from ..evaluation import evaluate_files, format_markdown, format_tables, report_json
+    from ..experiments.evaluation import evaluate_files, report_json
+    from ..experiments.tables import format_markdown, format_tables
     from ._input import corpus_paths, scratch_folder
     from ._output import write_text_atomic
 
@@ -98,7 +99,7 @@ def run(args) -> int:
     if args.markdown:
         write_text_atomic(args.markdown, format_markdown(report))
     if report["crashed"]:  # the results are written, but something went wrong
-        from ..evaluation import crash_note
+        from ..experiments.tables import crash_note
 
         print(crash_note(report["crashed"]), file=sys.stderr)
         return 3

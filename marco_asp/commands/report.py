@@ -21,7 +21,7 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     from ..io.atomic import check_output
     from ..errors import MarcoError
-    from ..report import DEFAULT_MAX_PICTURES, write_report
+    from ..experiments.report import DEFAULT_MAX_PICTURES, write_report
 
     check_output(args.output, "-o", folder=True)
 

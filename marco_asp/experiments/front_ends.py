@@ -40,6 +40,8 @@ from ..language.tagging.tokens import Tok
 from ..package import ASP_DIR, LEXICON_DIR
 from ..solving.planner import Planner
 from ..world.maps import find_map
+from .evaluation import evaluate_files, report_json
+from .tables import summary_rows
 
 MAPS = ("grid", "l")
 FRONT_ENDS = ("grammar", "crf", "baseline")
@@ -113,8 +115,6 @@ def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=No
 
 def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, progress,
               reuse_only: bool = False):
-    from ..evaluation import evaluate_files, report_json
-
     saved = store / f"{name}.json" if store else None
     if saved and saved.exists():
         report = json.loads(saved.read_text())
@@ -161,8 +161,6 @@ def _own_start_runs(report, data) -> dict:
 
 def _first(report: dict, n: int) -> dict:
     """The report restricted to its first ``n`` items (what ``--limit n`` would run)."""
-    from ..evaluation import summary_rows
-
     items = report["items"][:n]
     out = {k: v for k, v in report.items() if k not in ("items", "summary", "by_director",
                                                             "by_rating")}

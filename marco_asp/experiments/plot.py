@@ -16,9 +16,9 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from .ablation import ALL, BINS, HUMAN
-from .io.atomic import write_bytes
-from .errors import MarcoError
-from .evaluation import RATING_BINS
+from ..io.atomic import write_bytes
+from ..errors import MarcoError
+from .protocol import RATING_BINS
 
 #: bin -> its centre, used when a bin has no mean rating recorded
 BIN_CENTRES = {name: (low + high) / 2 for name, low, high in RATING_BINS}

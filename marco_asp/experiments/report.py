@@ -14,16 +14,19 @@ gets one *outcome* kind (why it ended where it did) and any number of *symptom* 
 
 from __future__ import annotations
 
-import html
 import json
 import re
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from .package import PROJECT_ROOT
-from .errors import MarcoError
-from .replay.render import DASHES, ROLE_COLORS  # one colour per role, as in every picture
+from ..errors import MarcoError
+from .pages import (CSS, actions_table, escape, inline_svg, is_pose, load_run, plan_pre, pose_text,
+    resolve_maps_dir, run_plan_lines, walked_poses)
+from ..replay.render import DASHES, render_svg, ROLE_COLORS, role_trace
+from ..world.maps import find_map, STEP
+from ..solving.explain import step_words, unmet_words
+from ..io.atomic import write_text
 
 # outcome kinds (exactly one per failed run)
 NO_PLAN = "no plan"
@@ -56,41 +59,6 @@ DEFAULT_MAX_PICTURES = 500
 
 
 # -- reading the run ---------------------------------------------------------------
-
-
-def load_run(path: str | Path) -> dict:
-    """Read and check an evaluation JSON report; MarcoError naming file and item if not one."""
-    from .io.limits import load_json, read_text
-
-    path = Path(path)
-    data = load_json(read_text(path, "report"), path)
-    if not isinstance(data, dict) or not isinstance(data.get("items"), list):
-        raise MarcoError(f"{path}: not an evaluation report (no 'items' list; "
-                         "an ablation's per-variant runs come from ablate --save-runs)")
-    for i, item in enumerate(data["items"]):
-        where = f"{path}: items[{i}]"
-        if not isinstance(item, dict):
-            raise MarcoError(f"{where}: not an object")
-        for key in ("id", "map", "runs"):
-            if key not in item:
-                raise MarcoError(f"{where}: missing '{key}'")
-        if not isinstance(item["runs"], list):
-            raise MarcoError(f"{where} ({item['id']}): 'runs' is not a list")
-        for j, run in enumerate(item["runs"]):
-            if not isinstance(run, dict) or "success" not in run or "final" not in run:
-                raise MarcoError(f"{where} ({item['id']}): runs[{j}]: want success and final")
-            for k, a in enumerate(run.get("actions") or ()):
-                if not isinstance(a, dict) or not _is_pose(a.get("from")):
-                    raise MarcoError(f"{where} ({item['id']}): runs[{j}].actions[{k}]:"
-                                     " want {action, from: [x, y, h], ...}")
-            if not _is_pose(run["final"]):
-                raise MarcoError(f"{where} ({item['id']}): runs[{j}].final is not [x, y, h]")
-    return data
-
-
-def _is_pose(value) -> bool:
-    return (isinstance(value, list) and len(value) == 3
-            and all(isinstance(v, int) and not isinstance(v, bool) for v in value))
 
 
 # -- failure kinds -------------------------------------------------------------------
@@ -159,8 +127,6 @@ def off_route_sentence(item: Mapping, run: Mapping) -> tuple[int | None, list[in
     for a in run.get("actions") or ():
         if a.get("action") != "forward":
             continue
-        from .world.maps import STEP
-
         x, y, h = a["from"]
         dx, dy = STEP.get(h % 360, (0, 0))
         if (x + dx, y + dy) not in gold:
@@ -171,53 +137,11 @@ def off_route_sentence(item: Mapping, run: Mapping) -> tuple[int | None, list[in
 # -- finding the maps --------------------------------------------------------------------
 
 
-def resolve_maps_dir(report: Mapping, given: str | Path | None) -> Path:
-    """``--maps`` if given; else beside the report's corpus files; else the shared corpus."""
-    if given is not None:
-        d = Path(given)
-        if not d.is_dir():
-            raise MarcoError(f"--maps {given}: no such folder")
-        return d
-    candidates = []
-    for f in report.get("files") or ():
-        p = Path(str(f))
-        candidates += [p.parent / "maps", p.parent.parent / "sail" / "maps"]
-    candidates += [Path("../shared/corpus/sail/maps"),
-                   PROJECT_ROOT.parent / "shared" / "corpus" / "sail" / "maps"]
-    for d in candidates:
-        if d.is_dir():
-            return d
-    raise MarcoError("no maps folder found beside the report's corpus files or in "
-                     "../shared/corpus/sail/maps: give --maps DIR")
-
-
 # -- the page ------------------------------------------------------------------------------
-
-
-def _e(value) -> str:
-    return html.escape("" if value is None else str(value), quote=True)
-
-
-def _pose(p) -> str:
-    if not p:
-        return "?"
-    return "(" + ", ".join(str(v) for v in p) + ")"
 
 
 def _slug(kind: str) -> str:
     return kind.replace(",", "").replace(" ", "-")
-
-
-def _svg_inline(svg: str) -> str:
-    # an inline <svg> in HTML must not carry the XML declaration
-    if svg.startswith("<?xml"):
-        svg = svg.split("?>", 1)[1].lstrip()
-    return svg
-
-
-def _walk(run: Mapping) -> tuple:
-    """The poses a run walked through (its actions' start poses and its final pose)."""
-    return tuple(tuple(a["from"]) for a in run.get("actions") or ()) + (tuple(run["final"]),)
 
 
 #: the first pose of a plan line ("travel: (1, 6, 90) -> ...")
@@ -233,7 +157,7 @@ def _plan_without_start(plan: list, run: Mapping) -> list[str]:
     for i, text in enumerate(lines[:2]):
         body = text.strip()
         if start and body.startswith("[implicit_turn]") and \
-                body.split("]", 1)[1].strip().startswith(_pose(start)):
+                body.split("]", 1)[1].strip().startswith(pose_text(start)):
             lines = lines[:i] + lines[i + 1:]
             break
     for i, text in enumerate(lines):
@@ -258,9 +182,6 @@ def run_groups(failed) -> list[tuple[list, list]]:
 
 
 def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
-    from .world.maps import find_map
-    from .replay.render import render_svg, role_trace
-
     name = str(item["map"])
     if name not in maps:
         maps[name] = find_map(name, maps_dir)
@@ -272,53 +193,20 @@ def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
     for n, (headings, members) in enumerate(run_groups(failed)):
         # short: the legend keeps about 22 characters
         label = "follower from " + ",".join(str(h) for h in headings)
-        traces.append(role_trace(_walk(members[0][0]), "follower", label=label,
+        traces.append(role_trace(walked_poses(members[0][0]), "follower", label=label,
                                  dash=DASHES[n % len(DASHES)]))
     target = item.get("target")
     target = tuple(target) if target and tuple(target[:2]) in maps[name].places else None
     # every failed run's start heading gets its arrow, not only the drawn walks'
-    starts = [tuple(r["start"]) for r, _k in failed if _is_pose(r.get("start"))]
-    return _svg_inline(render_svg(maps[name], traces, target=target, starts=starts or None,
+    starts = [tuple(r["start"]) for r, _k in failed if is_pose(r.get("start"))]
+    return inline_svg(render_svg(maps[name], traces, target=target, starts=starts or None,
                                   title=f"{item['id']} on {maps[name].name}"))
-
-
-def _actions_table(run: Mapping) -> str:
-    actions = run.get("actions") or []
-    if not actions:
-        return '<p class="muted">no actions</p>'
-    with_step = any("step" in a for a in actions)
-    rows = []
-    for i, a in enumerate(actions, 1):
-        implicit = a.get("implicit")
-        cls = ' class="implicit"' if implicit else ""
-        mark = f'<span class="tag imp">implicit: {_e(implicit)}</span>' if implicit else ""
-        sent = "" if a.get("sentence") is None else _e(a["sentence"])
-        step = f"<td>{_e(a.get('step'))}</td>" if with_step else ""
-        rows.append(f"<tr{cls}><td>{i}</td><td>{_e(a.get('action'))}</td>"
-                    f"<td>{_e(_pose(a.get('from')))}</td><td>{sent}</td>{step}<td>{mark}</td></tr>")
-    head = "<th>step</th>" if with_step else ""
-    return ('<table class="acts"><thead><tr><th>#</th><th>action</th><th>from</th>'
-            f"<th>sentence</th>{head}<th></th></tr></thead><tbody>" + "".join(rows)
-            + "</tbody></table>")
-
-
-def _plan_lines(run: Mapping) -> list[str]:
-    return [p if isinstance(p, str) else json.dumps(p)
-            for p in (run.get("details") or {}).get("plan") or ()]
-
-
-def _plan_pre(lines: list[str]) -> str:
-    out = []
-    for text in lines:
-        cls = "implicit" if "implicit" in text or text.lstrip().startswith("[") else ""
-        out.append(f'<span class="{cls}">{_e(text)}</span>')
-    return "<pre>" + "\n".join(out) + "</pre>"
 
 
 def _plan(run: Mapping) -> str:
     """The follower's plan listing (``details.plan``), implicit steps highlighted."""
-    lines = _plan_lines(run)
-    return ('<div class="plan"><b>plan</b>' + _plan_pre(lines) + "</div>") if lines else ""
+    lines = run_plan_lines(run)
+    return ('<div class="plan"><b>plan</b>' + plan_pre(lines) + "</div>") if lines else ""
 
 
 def _plan_difference(base: list[str], other: list[str]) -> str:
@@ -329,7 +217,7 @@ def _plan_difference(base: list[str], other: list[str]) -> str:
     if not changed:
         return '<p class="muted">same plan</p>'
     return "<pre>" + "\n".join(
-        f'<span class="{"del" if d[0] == "-" else "ins"}">{_e(d)}</span>' for d in changed) \
+        f'<span class="{"del" if d[0] == "-" else "ins"}">{escape(d)}</span>' for d in changed) \
         + "</pre>"
 
 
@@ -342,8 +230,8 @@ def _list_block(title: str, values, words=None) -> str:
             return json.dumps(v)
         return words(v) if words else v
 
-    items = "".join(f"<li>{_e(text(v))}</li>" for v in values)
-    return f'<div class="lst"><b>{_e(title)}</b><ul>{items}</ul></div>'
+    items = "".join(f"<li>{escape(text(v))}</li>" for v in values)
+    return f'<div class="lst"><b>{escape(title)}</b><ul>{items}</ul></div>'
 
 
 def _headings(headings) -> str:
@@ -354,34 +242,32 @@ def _headings(headings) -> str:
 def _group_block(n: int, item: Mapping, headings, members, base_plan) -> str:
     """One block for a group of runs: what they did, once; after the first block the
     plan only where it differs from the first block's."""
-    from .solving.explain import step_words, unmet_words
-
     run, kinds = members[0]
-    tags = "".join(f'<span class="tag k-{_e(_slug(k))}">{_e(k)}</span>' for k in kinds)
+    tags = "".join(f'<span class="tag k-{escape(_slug(k))}">{escape(k)}</span>' for k in kinds)
     off = off_route_sentence(item, run)
     off_txt = ""
     if off:
         sent, place = off
-        where = f"{_pose(place)}" + ("" if sent is None else f" (sentence {_e(sent)})")
+        where = f"{pose_text(place)}" + ("" if sent is None else f" (sentence {escape(sent)})")
         off_txt = f'<div class="muted">first move off the gold route: from {where}</div>'
-    err = f'<div class="err">{_e(run.get("error"))}</div>' if run.get("error") else ""
+    err = f'<div class="err">{escape(run.get("error"))}</div>' if run.get("error") else ""
     details = run.get("details") or {}
-    lines = _plan_lines(run)
+    lines = run_plan_lines(run)
     if n == 0 or not lines:
         plan = _plan(run)
     else:
         plan = ('<div class="plan"><b>plan, where it differs from the first block</b>'
                 + _plan_difference(base_plan or [], lines) + "</div>")
     acts = "".join(
-        f"<details><summary>actions from heading {_e((r.get('start') or [0, 0, '?'])[2])}"
-        f" ({len(r.get('actions') or [])})</summary>{_actions_table(r)}</details>"
+        f"<details><summary>actions from heading {escape((r.get('start') or [0, 0, '?'])[2])}"
+        f" ({len(r.get('actions') or [])})</summary>{actions_table(r)}</details>"
         for r, _k in members)
     # the line style of this block's walk in the picture (DASHES: solid, dashed, ...)
     style = ("solid", "dashed", "dotted", "double")[n % len(DASHES)]
     swatch = f'<span class="swatch" style="border-top:3px {style} {FOLLOWER_COLOR}"></span>'
     start = run.get("start") or [None, None]
-    return (f'<div class="run"><div class="runhead">{swatch} {_e(_headings(headings))}'
-            f' at {_e(_pose(start[:2]))} &rarr; final {_e(_pose(run.get("final")))} {tags}'
+    return (f'<div class="run"><div class="runhead">{swatch} {escape(_headings(headings))}'
+            f' at {escape(pose_text(start[:2]))} &rarr; final {escape(pose_text(run.get("final")))} {tags}'
             f'{" <span class=muted>(declared goal)</span>" if run.get("declared") else ""}'
             f"</div>{err}{off_txt}"
             + '<div class="rundetail">' + plan + "</div>" + acts
@@ -394,22 +280,22 @@ def _item_block(item: Mapping, failed, picture: str | None) -> str:
     kinds = sorted({k for _r, ks in failed for k in ks})
     # the start headings of one instruction in one block where their runs agree
     groups = run_groups(failed)
-    base = _plan_lines(groups[0][1][0][0]) if groups else None
+    base = run_plan_lines(groups[0][1][0][0]) if groups else None
     warnings = list(dict.fromkeys(w for run, _k in failed
                                   for w in (run.get("details") or {}).get("warnings") or ()))
     facts = None
     for run, _k in failed:
         facts = (run.get("details") or {}).get("facts") or facts
     rating = item.get("rating")
-    meta = [f"{_e(item.get('task', ''))}", f"map {_e(item['map'])}",
-            f"director {_e(item.get('director', ''))}",
-            f"start {_e(_pose(item.get('start')))}", f"target {_e(_pose(item.get('target')))}",
+    meta = [f"{escape(item.get('task', ''))}", f"map {escape(item['map'])}",
+            f"director {escape(item.get('director', ''))}",
+            f"start {escape(pose_text(item.get('start')))}", f"target {escape(pose_text(item.get('target')))}",
             f"success {100 * float(item.get('success') or 0):.0f}%"]
     if rating is not None:
         meta.append(f"rating {float(rating):.2f}")
     if item.get("human_success") is not None:
         meta.append(f"humans {100 * float(item['human_success']):.0f}%")
-    facts_html = (f'<details><summary>facts</summary><pre>{_e(facts)}</pre></details>'
+    facts_html = (f'<details><summary>facts</summary><pre>{escape(facts)}</pre></details>'
                   if facts else '<p class="muted">no facts recorded</p>')
     if picture is not None:
         pic = ('<details class="map"><summary>map: gold path (black), follower (red; a line'
@@ -417,40 +303,15 @@ def _item_block(item: Mapping, failed, picture: str | None) -> str:
                f' rings)</summary><template>{picture}</template></details>')
     else:
         pic = '<p class="muted">map not drawn (picture limit; see --max-pictures)</p>'
-    return (f'<section class="item" data-director="{_e(item.get("director", ""))}"'
-            f' data-map="{_e(item["map"])}" data-kinds="{_e("|".join(kinds))}">'
-            f'<h3>{_e(item["id"])}</h3><div class="meta">{" &middot; ".join(meta)}</div>'
-            f'<blockquote>{_e(item.get("text", ""))}</blockquote>{facts_html}'
+    return (f'<section class="item" data-director="{escape(item.get("director", ""))}"'
+            f' data-map="{escape(item["map"])}" data-kinds="{escape("|".join(kinds))}">'
+            f'<h3>{escape(item["id"])}</h3><div class="meta">{" &middot; ".join(meta)}</div>'
+            f'<blockquote>{escape(item.get("text", ""))}</blockquote>{facts_html}'
             + "".join(_group_block(n, item, hs, members, base)
                       for n, (hs, members) in enumerate(groups))
             + _list_block("warnings (the same text, so the same for every run)", warnings)
             + pic + "</section>")
 
-
-CSS = """
-body{font-family:system-ui,Arial,sans-serif;margin:1.5em;color:#222;max-width:1100px}
-h1{font-size:1.4em} h3{margin:.2em 0;font-size:1.05em}
-table{border-collapse:collapse} td,th{border:1px solid #ccc;padding:2px 8px;text-align:left}
-th{background:#f3f3f3} .num{text-align:right}
-.item{border:1px solid #ddd;border-radius:6px;padding:.6em 1em;margin:1em 0}
-.meta,.muted{color:#666;font-size:.9em}
-blockquote{background:#f8f8f0;border-left:4px solid #cc9;margin:.5em 0;padding:.4em .8em}
-pre{background:#f4f4f4;padding:.5em;font-size:.85em;white-space:pre-wrap;
-  overflow-wrap:anywhere}
-details pre{max-height:24em;overflow:auto}
-span.del{color:#a00} span.ins{color:#060}
-.run{border-top:1px dashed #ccc;margin-top:.5em;padding-top:.4em}
-.swatch{display:inline-block;width:2.2em;vertical-align:middle}
-.tag{display:inline-block;background:#eee;border-radius:3px;padding:0 5px;margin-left:4px;
-  font-size:.85em} .tag.imp{background:#fde8b0}
-tr.implicit td,span.implicit{background:#fff4d6}
-.acts td{font-size:.85em;padding:1px 6px}
-.rundetail{display:flex;gap:1em;align-items:flex-start;flex-wrap:wrap}
-.rundetail .plan{flex:1;min-width:20em} .rundetail pre{margin:.2em 0}
-.err{color:#a00;font-family:monospace;font-size:.9em}
-#filters{position:sticky;top:0;background:#fff;padding:.5em 0;border-bottom:1px solid #ddd}
-#kinds td a{cursor:pointer;color:#0645ad}
-"""
 
 JS = """
 (function(){
@@ -501,8 +362,8 @@ JS = """
 
 
 def _select(ident: str, label: str, values: Sequence[str]) -> str:
-    opts = "".join(f'<option value="{_e(v)}">{_e(v)}</option>' for v in values)
-    return (f'<label>{_e(label)} <select id="{ident}"><option value="">all</option>'
+    opts = "".join(f'<option value="{escape(v)}">{escape(v)}</option>' for v in values)
+    return (f'<label>{escape(label)} <select id="{ident}"><option value="">all</option>'
             f"{opts}</select></label> ")
 
 
@@ -520,9 +381,9 @@ def build_html(report: Mapping, maps_dir: Path, source: str = "",
             else None
         blocks.append(_item_block(item, fr, pic))
     rows = "".join(
-        f'<tr><td><a data-kind="{_e(k)}">{_e(k)}</a></td><td class="num">{r}</td>'
+        f'<tr><td><a data-kind="{escape(k)}">{escape(k)}</a></td><td class="num">{r}</td>'
         f'<td class="num">{100 * r / n_failed:.1f}%</td><td class="num">{it}</td>'
-        f'<td class="muted">{_e(KIND_HELP.get(k, ""))}</td></tr>'
+        f'<td class="muted">{escape(KIND_HELP.get(k, ""))}</td></tr>'
         for k, r, it in counts)
     directors = sorted({str(it.get("director", "")) for it, _ in failed})
     map_names = sorted({str(it["map"]) for it, _ in failed})
@@ -532,8 +393,8 @@ def build_html(report: Mapping, maps_dir: Path, source: str = "",
         f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
     files = ", ".join(str(f) for f in report.get("files") or ())
     summary = (f"<p>{n_failed} failed runs of {n_runs}, in {len(failed)} of "
-               f"{len(report.get('items', ()))} instructions. Source: {_e(source)}; corpus: "
-               f"{_e(files)}.</p>")
+               f"{len(report.get('items', ()))} instructions. Source: {escape(source)}; corpus: "
+               f"{escape(files)}.</p>")
     kinds_table = ("<table id=kinds><thead><tr><th>failure kind</th><th>runs</th>"
                    "<th>share of failed runs</th><th>instructions</th><th>meaning</th></tr>"
                    f"</thead><tbody>{rows}</tbody></table>"
@@ -545,16 +406,14 @@ def build_html(report: Mapping, maps_dir: Path, source: str = "",
                + f' <span class="muted">showing <span id="shown">{len(failed)}</span> of '
                f"{len(failed)} instructions</span></div>")
     return ("<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8>"
-            f"<title>{_e(title)}</title><style>{CSS}</style></head><body>"
-            f"<h1>{_e(title)}</h1>{summary}<h2>Most frequent failure kinds</h2>{kinds_table}"
+            f"<title>{escape(title)}</title><style>{CSS}</style></head><body>"
+            f"<h1>{escape(title)}</h1>{summary}<h2>Most frequent failure kinds</h2>{kinds_table}"
             f"{filters}" + "\n".join(blocks) + f"<script>{JS}</script></body></html>\n")
 
 
 def write_report(run_path: str | Path, out_dir: str | Path, maps_dir: str | Path | None = None,
                  max_pictures: int | None = DEFAULT_MAX_PICTURES) -> Path:
     """Read ``run_path`` and write ``out_dir/index.html`` (atomically); returns its path."""
-    from .io.atomic import write_text
-
     report = load_run(run_path)
     out = Path(out_dir)
     if out.exists() and not out.is_dir():

@@ -18,13 +18,17 @@ and :func:`build_html` only read its result and the two reports.
 
 from __future__ import annotations
 
-import html
 import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from . import stats
-from .errors import MarcoError
+from ..errors import MarcoError
+from ..replay.render import DASHES, render_svg, role_trace
+from .pages import (actions_table, CSS, escape, inline_svg, plan_pre, pose_text, resolve_maps_dir,
+                    run_plan_lines, walked_poses)
+from ..world.maps import find_map
+from ..io.atomic import write_text
 
 ALL = "all"
 TEXT_WIDTH = 90  # characters of instruction text kept in the won/lost lists
@@ -245,34 +249,28 @@ def _side(label: str, report_item: Mapping, runs: Sequence[Mapping], map_obj,
           title: str) -> str:
     """One side of a flipped instruction: its changed runs on the map (gold path, walks,
     start and target drawn as the failure report draws them) and their plans."""
-    from .replay.render import DASHES, render_svg, role_trace
-    from .report import _actions_table, _e, _plan_lines, _plan_pre, _pose, _svg_inline, _walk
-
     traces = []
     gold = [tuple(p) for p in report_item.get("gold_path") or ()]
     if gold:
         traces.append(role_trace(gold, "gold", label="gold path"))
     blocks = []
     for n, r in enumerate(runs):
-        traces.append(role_trace(_walk(r), "follower", label=f"{label} from {r['start'][2]}",
+        traces.append(role_trace(walked_poses(r), "follower", label=f"{label} from {r['start'][2]}",
                                  dash=DASHES[n % len(DASHES)]))
-        err = f'<div class="err">{_e(r.get("error"))}</div>' if r.get("error") else ""
-        plan = _plan_lines(r)
-        blocks.append(f'<div class="run"><b>start {_e(_pose(r.get("start")))} &rarr; final '
-                      f'{_e(_pose(r.get("final")))}: {"success" if r.get("success") else "failure"}'
-                      f"</b>{err}" + (_plan_pre(plan) if plan else _actions_table(r)) + "</div>")
+        err = f'<div class="err">{escape(r.get("error"))}</div>' if r.get("error") else ""
+        plan = run_plan_lines(r)
+        blocks.append(f'<div class="run"><b>start {escape(pose_text(r.get("start")))} &rarr; final '
+                      f'{escape(pose_text(r.get("final")))}: {"success" if r.get("success") else "failure"}'
+                      f"</b>{err}" + (plan_pre(plan) if plan else actions_table(r)) + "</div>")
     target = report_item.get("target")
     target = tuple(target) if target and tuple(target[:2]) in map_obj.places else None
-    svg = _svg_inline(render_svg(map_obj, traces, title=title, target=target))
-    return f'<div class="side"><h4>{_e(label)}</h4>{svg}' + "".join(blocks) + "</div>"
+    svg = inline_svg(render_svg(map_obj, traces, title=title, target=target))
+    return f'<div class="side"><h4>{escape(label)}</h4>{svg}' + "".join(blocks) + "</div>"
 
 
 def build_html(result: Mapping, base: Mapping, new: Mapping, maps_dir: Path) -> str:
     """One page: each won or lost instruction with the runs that changed, the base plan
     and the new plan side by side, each drawn on the map with the gold path."""
-    from .world.maps import find_map
-    from .report import CSS, _e, _pose
-
     b_items = {stats.item_key(it): it for it in base.get("items", ())}
     n_items = {stats.item_key(it): it for it in new.get("items", ())}
     maps: dict = {}
@@ -290,34 +288,31 @@ def build_html(result: Mapping, base: Mapping, new: Mapping, maps_dir: Path) -> 
                          if bool(r["success"]) != bool(n_runs[r["start"][2]]["success"])]
             n_changed = [n_runs[r["start"][2]] for r in b_changed]
             title = f"{f['id']} on {maps[name].name}"
-            meta = (f"{_e(f['task'])} &middot; map {_e(f['map'])} &middot; director "
-                    f"{_e(f['director'])} &middot; start {_e(_pose(f['start']))} &middot; "
+            meta = (f"{escape(f['task'])} &middot; map {escape(f['map'])} &middot; director "
+                    f"{escape(f['director'])} &middot; start {escape(pose_text(f['start']))} &middot; "
                     f"success {_pct(f['base'])} &rarr; {_pct(f['new'])}")
             sections.append(
-                f'<section class="item {kind}"><h3>{_e(f["id"])}</h3><div class="meta">{meta}'
-                f'</div><blockquote>{_e(b_item.get("text", ""))}</blockquote><div class="sides">'
+                f'<section class="item {kind}"><h3>{escape(f["id"])}</h3><div class="meta">{meta}'
+                f'</div><blockquote>{escape(b_item.get("text", ""))}</blockquote><div class="sides">'
                 + _side("base", b_item, b_changed, maps[name], title)
                 + _side("new", n_item, n_changed, maps[name], title)
                 + "</div></section>")
-    diffs = "".join(f"<li><code>{_e(d)}</code></li>" for d in result["option_differences"])
-    head = (f"<h1>{_e(result['new']['path'])} against {_e(result['base']['path'])}</h1>"
-            f"<p>{_e(_test_line(result))}</p>"
+    diffs = "".join(f"<li><code>{escape(d)}</code></li>" for d in result["option_differences"])
+    head = (f"<h1>{escape(result['new']['path'])} against {escape(result['base']['path'])}</h1>"
+            f"<p>{escape(_test_line(result))}</p>"
             + (f"<p>Options that differ:</p><ul>{diffs}</ul>" if diffs
                else "<p>The options are the same.</p>")
-            + f"<p>base: <code>{_e(result['base']['path'])}</code>, new: <code>"
-            f"{_e(result['new']['path'])}</code>. {len(result['won'])} instructions won, "
+            + f"<p>base: <code>{escape(result['base']['path'])}</code>, new: <code>"
+            f"{escape(result['new']['path'])}</code>. {len(result['won'])} instructions won, "
             f"{len(result['lost'])} lost; each shows the start headings whose outcome changed,"
             " the base run on the left, the new one on the right.</p>")
     return ("<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8><title>compare "
-            f"{_e(result['new']['path'])}</title><style>{CSS}{CSS_EXTRA}</style></head><body>"
+            f"{escape(result['new']['path'])}</title><style>{CSS}{CSS_EXTRA}</style></head><body>"
             + head + "\n".join(sections) + "</body></html>\n")
 
 
 def write_html(result: Mapping, base: Mapping, new: Mapping, out_dir: str | Path,
                maps_dir: str | Path | None = None) -> Path:
-    from .io.atomic import write_text
-    from .report import resolve_maps_dir
-
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise MarcoError(f"--html {out_dir}: exists and is not a folder")

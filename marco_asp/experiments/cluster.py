@@ -6,12 +6,12 @@ start heading) to a Dask scheduler: ``tcp://host:8786`` (started with Dask's own
 of N single-threaded worker processes on 127.0.0.1, for trying it).  Needs the optional
 extra ``pip install 'marco-asp[cluster]'``.
 
-- **Per-worker state, as in the local pool.**  The follower's name and options, the
+- **Per-worker state, as in the local pool.**  The follower's name and configuration, the
   instructions and the maps go to every worker once per evaluation; each worker thread builds its
   follower on its first batch and keeps it (with its per-map groundings) for the
   following batches of the same evaluation.  A new evaluation (the next ablation
   variant) replaces it.
-- **Identical results.**  A batch runs :func:`marco_asp.evaluation._run_group` exactly as a
+- **Identical results.**  A batch runs :func:`marco_asp.experiments.runs.run_group` exactly as a
   local worker runs a group; only the per-run times (``ms``) differ, as between any two runs.
 - **Lost workers.**  When a worker dies, the scheduler sends its unfinished batches (and
   finished ones whose results were only there) to other workers: Dask does the rerun.
@@ -40,12 +40,15 @@ import uuid
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
-from .errors import MarcoError
-from .followers.config import FollowerConfig
+from ..errors import MarcoError
+from ..followers.config import FollowerConfig
+from ..package import ASP_DIR
+from ..followers.cache import engine_version, front_end_version, tree_digest, wordnet_available
+from .runs import make_state, run_group
 
 LOCAL = re.compile(r"local:(\d+)$")
 
-#: per worker process: (evaluation token, thread id) -> the state of evaluation._init_worker
+#: per worker process: (evaluation token, thread id) -> the state of runs.init_worker
 _WORKER_STATE: dict = {}
 _WORKER_LOCK = threading.Lock()
 
@@ -141,9 +144,6 @@ def fingerprint() -> dict:
     would give other results, so it refuses to run."""
     import clingo
 
-    from .package import ASP_DIR
-    from .followers.cache import engine_version, front_end_version, tree_digest, wordnet_available
-
     return {"rule modules": tree_digest(["*.lp", "variants.yaml"], ASP_DIR),
             "front end": front_end_version(), "engine": engine_version(),
             "WordNet": wordnet_available(), "clingo": clingo.__version__}
@@ -160,8 +160,6 @@ def check_fingerprint(client_side: dict) -> None:
 
 def _run_batch(token: str, shared: tuple, batch: Sequence[tuple[int, int]]) -> list:
     """Worker side: run ``batch`` with this thread's follower for evaluation ``token``."""
-    from .evaluation import _make_state, _run_group
-
     key = (token, threading.get_ident())
     with _WORKER_LOCK:
         state = _WORKER_STATE.get(key)
@@ -172,10 +170,10 @@ def _run_batch(token: str, shared: tuple, batch: Sequence[tuple[int, int]]) -> l
     if state is None:
         follower, config, instructions, maps, packed, client_side = shared
         check_fingerprint(client_side)
-        state = _make_state(follower, unpack_files(config, packed), instructions, maps)
+        state = make_state(follower, unpack_files(config, packed), instructions, maps)
         with _WORKER_LOCK:
             _WORKER_STATE[key] = state
-    return _run_group(list(batch), state)
+    return run_group(list(batch), state)
 
 
 def _shared(inputs: tuple) -> tuple:
@@ -227,7 +225,8 @@ LOCAL_CONFIG = {
 }
 
 #: modules the forkserver imports once, so that its forked workers start with them
-PRELOAD = ["distributed", "marco_asp.cluster", "marco_asp.evaluation", "marco_asp.followers.asp"]
+PRELOAD = ["distributed", "marco_asp.experiments.cluster", "marco_asp.experiments.evaluation",
+           "marco_asp.followers.asp"]
 
 
 def _local_cluster(distributed, workers: int):

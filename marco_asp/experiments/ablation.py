@@ -5,7 +5,7 @@ Oracle files do); one column for all instructions and one per mean-rating bin (1
 2.5-3.5, 3.5-5, 5-6, x < rating <= y).  A cell is the success rate over the
 instructions in it (each instruction's success is already the mean over its start
 headings) with the number of instructions.  Each variant is tested against the baseline
-(``full``) with the exact sign-flip test of :mod:`marco_asp.stats` over the very same
+(``full``) with the exact sign-flip test of :mod:`marco_asp.experiments.stats` over the very same
 instructions (the unit is the instruction, not the instruction x start heading run).
 
 :func:`ablation_table` is pure (reports in, rows out) so it can be tested on hand-made
@@ -18,9 +18,12 @@ import contextlib
 from collections.abc import Callable, Mapping, Sequence
 
 from . import stats
-from .errors import MarcoError
-from .evaluation import RATING_BINS, as_config, check_followers, evaluate_files
-from .followers.config import FollowerConfig
+from ..errors import MarcoError
+from .protocol import RATING_BINS, rating_bin
+from .evaluation import as_config, check_followers, evaluate_files
+from ..followers.config import FollowerConfig
+from ..solving.rules import load_variants
+from .cluster import Cluster
 
 DEFAULT_VARIANTS = ("full", "no_implicit_travel", "no_implicit_turn", "explicit_only")
 #: the mean-rating bins of the MARCO paper's Table 1, in column order (the one
@@ -28,13 +31,6 @@ DEFAULT_VARIANTS = ("full", "no_implicit_travel", "no_implicit_turn", "explicit_
 BINS = tuple(name for name, _, _ in RATING_BINS)
 HUMAN = "human"
 ALL = "all"
-
-
-def rating_bin(rating: float | None) -> str | None:
-    """The Table 1 bin of a mean human rating (the evaluation's definition)."""
-    from .evaluation import rating_bin as _rating_bin
-
-    return _rating_bin(rating)
 
 
 def _bins_present(items: Sequence[Mapping]) -> list[str]:
@@ -198,12 +194,9 @@ def parse_variants(spec: str | None, known: Sequence[str] | None = None) -> list
     return names
 
 
-def known_variants(rules: str | None = None) -> list[str] | None:
-    """Variant names defined in the rules (``asp/variants.yaml``), None if rules.py is absent."""
-    try:
-        from .solving.rules import load_variants
-    except ImportError:
-        return None
+def known_variants(rules: str | None = None) -> list[str]:
+    """Variant names defined in the rules (``asp/variants.yaml``, and a ``--rules``
+    folder's)."""
     return list(load_variants(rules))
 
 
@@ -238,8 +231,6 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
     reports: dict[str, dict] = {}
     with contextlib.ExitStack() as stack:
         if cluster is not None:
-            from .cluster import Cluster
-
             cluster = stack.enter_context(Cluster(cluster))
         for i, name in enumerate(variants, 1):
             if progress:
