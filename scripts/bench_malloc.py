@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the allocator (marco_asp/allocator.py): the planner's work on the first
+"""Benchmark of the allocator (marco_asp/cli/allocator.py): the planner's work on the first
 N texts of a development file, run once with glibc's malloc and once with jemalloc
 preloaded, each in a fresh process, alternately for a few rounds; prints the CPU time of
 each run, ground and solve time summed over the runs, and whether the plans (status,
@@ -72,7 +72,7 @@ def main(argv=None) -> int:
     if args.child:
         print(json.dumps(child(path, args.corpus / "maps", args.limit)))
         return 0
-    from marco_asp.allocator import library
+    from marco_asp.cli.allocator import library
 
     lib = library()
     if lib is None:

@@ -16,7 +16,7 @@ if ! [ -f /usr/share/wordnet/data.noun ] || ! [ -f /usr/share/wordnet/index.sens
     fi
 fi
 
-# jemalloc: the faster allocator the batch commands preload (marco_asp/allocator.py);
+# jemalloc: the faster allocator the batch commands preload (marco_asp/cli/allocator.py);
 # optional, so a failure here only leaves them on the system allocator
 if ! ls /usr/lib/*/libjemalloc.so.2 /usr/lib64/libjemalloc.so.2 >/dev/null 2>&1; then
     if command -v apt-get >/dev/null 2>&1; then

@@ -1,4 +1,4 @@
-"""The faster allocator for batch commands (marco_asp/allocator.py): when a command
+"""The faster allocator for batch commands (marco_asp/cli/allocator.py): when a command
 re-executes itself with jemalloc preloaded, and when it leaves the process alone."""
 
 import subprocess
@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from marco_asp import allocator, cli
+from marco_asp.cli import allocator, app as cli
 
 
 @pytest.fixture
@@ -49,7 +49,7 @@ def test_main_with_arguments_never_reexecutes(fake_library, monkeypatch, tmp_pat
 
 @pytest.mark.skipif(allocator.library() is None, reason="jemalloc is not installed")
 def test_the_reexecuted_process_runs_on_jemalloc():
-    code = ("from marco_asp.allocator import use_fast_allocator; use_fast_allocator(); "
+    code = ("from marco_asp.cli.allocator import use_fast_allocator; use_fast_allocator(); "
             "print('jemalloc' in open('/proc/self/maps').read())")
     env = {k: v for k, v in __import__("os").environ.items()
            if k not in ("LD_PRELOAD", allocator.SWITCH)}

@@ -321,12 +321,12 @@ def test_progress_off_a_terminal_is_a_periodic_line_with_rate_and_eta(small_file
 
 
 def test_evaluate_defaults_to_the_asp_follower_and_has_no_cache_option():
-    from marco_asp.cli import build_parser
-    from marco_asp.commands.evaluate import follower_options
+    from marco_asp.cli.app import build_parser
+    from marco_asp.cli.options import follower_config
 
     args = build_parser().parse_args(["evaluate", "x.xml", "--maps", ".", "--no-cache"])
     assert args.follower == "asp"
-    assert follower_options(args) == {"cache": False}
+    assert follower_config(args).options() == {"cache": False}
 
 
 def test_the_timing_has_a_stage_breakdown_per_task(small_files, maps_dir):

@@ -185,7 +185,7 @@ def test_item14_deep_yaml_and_deep_json_are_one_line(tmp_path, capsys):
 
 def test_item14_coverage_json_into_a_missing_folder_fails_before_the_work(tmp_path, capsys,
                                                                          monkeypatch):
-    from marco_asp.commands import coverage
+    from marco_asp.cli.commands import coverage
 
     def measure(*args, **kwargs):
         raise AssertionError("the corpus was parsed before the output was checked")

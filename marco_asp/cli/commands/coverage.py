@@ -1,8 +1,14 @@
 """``marco-asp coverage FILE...``: how much of a corpus the language front end models."""
 
 from __future__ import annotations
-
-HELP = "run the language front end over corpus files and report its coverage"
+import sys
+from collections import Counter
+from ...language import parse_text
+from ...package import __version__
+from ...io.atomic import check_output
+from ...world.corpus import load_corpus
+from ..inputs import corpus_paths, scratch_folder
+from ..outputs import write_json_output
 
 
 def add_arguments(parser) -> None:
@@ -15,10 +21,6 @@ def add_arguments(parser) -> None:
 
 def measure(texts: list[str], top: int = 15) -> dict:
     """Coverage figures over instruction texts (each text is one or more sentences)."""
-    from collections import Counter
-
-    from ..language import parse_text
-
     sentences = with_cas = 0
     unknown, gaps, skipped = Counter(), Counter(), Counter()
     for text in texts:
@@ -48,14 +50,6 @@ def _shape(sm) -> str:
 
 
 def run(args) -> int:
-    import sys
-
-    from ..package import __version__
-    from ..io.atomic import check_output
-    from ..world.corpus import load_corpus
-    from ._input import corpus_paths, scratch_folder
-    from ._output import write_json_output
-
     check_output(args.json, "--json", inputs=args.files)  # before the work, not after
     texts = []
     with scratch_folder() as scratch:

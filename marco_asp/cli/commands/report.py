@@ -1,8 +1,10 @@
 """``marco-asp report``: an HTML page of the failures of an evaluation run."""
 
 from __future__ import annotations
-
-HELP = "write DIR/index.html listing the failed runs of an evaluation JSON report"
+import sys
+from ...io.atomic import check_output
+from ...errors import MarcoError
+from ...experiments.report import DEFAULT_MAX_PICTURES, write_report
 
 
 def add_arguments(parser) -> None:
@@ -19,17 +21,11 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from ..io.atomic import check_output
-    from ..errors import MarcoError
-    from ..experiments.report import DEFAULT_MAX_PICTURES, write_report
-
     check_output(args.output, "-o", folder=True)
 
     limit = DEFAULT_MAX_PICTURES if args.max_pictures is None else args.max_pictures
     if limit < 0:
         raise MarcoError(f"--max-pictures must be >= 0, not {limit}")
     path = write_report(args.run, args.output, args.maps, max_pictures=limit)
-    import sys
-
     print(f"wrote {path}", file=sys.stderr)  # a note: the page is the result
     return 0

@@ -2,14 +2,23 @@
 
 from __future__ import annotations
 
-HELP = "follow a route instruction on a map: print the plan, the final pose and the goal"
+import sys
+import textwrap
+
+from ...followers.asp import AspFollower
+from ...followers.interface import plan_json, pose_json
+from ...io.atomic import check_output
+from ...replay.render import render_svg, role_trace
+from ...solving.explain import MARKERS
+from ...solving.facts import facts_text, map_facts
+from ...solving.rules import cost_text
+from ...world.maps import HEADINGS, load_map
+from ..inputs import text_argument
+from ..options import add_follower_options, follower_config
+from ..outputs import announce_user_modules, note, write_json_output, write_text_atomic
 
 
 def _epilog() -> str:
-    import textwrap
-
-    from ..solving.explain import MARKERS
-
     def para(text: str, indent: str = "  ", hang: str = "  ") -> str:
         return textwrap.fill(text, 88, initial_indent=indent, subsequent_indent=indent + hang)
 
@@ -35,73 +44,26 @@ EPILOG = _epilog()
 
 
 def add_arguments(parser) -> None:
-    from ..world.maps import HEADINGS  # the one heading table
-
     parser.add_argument("text", metavar="TEXT", help="the route instruction ('-' reads stdin)")
     parser.add_argument("--map", required=True, metavar="MAP",
                         help="map file (.yaml or SAIL .xml) or a shipped map's name (demo)")
     parser.add_argument("--start", required=True, metavar="POS",
                         help="named position (4) or place (3,5)")
-    parser.add_argument("--heading", type=int, choices=HEADINGS,
+    parser.add_argument("--heading", type=int, choices=HEADINGS,  # the one heading table
                         help="start heading; unknown when left out: the follower looks"
                              " around and starts facing the way that fits the text best")
-    parser.add_argument("--variant", default="full", metavar="NAME",
-                        help="named set of rule modules (asp/variants.yaml)")
-    parser.add_argument("--without", action="append", default=[], metavar="MODULE",
-                        help="leave a rule module out (repeatable)")
-    parser.add_argument("--rules", metavar="DIR", help="folder of edited rule modules")
-    parser.add_argument("--mode", choices=("joint", "stepwise"), default="joint")
-    parser.add_argument("--time-limit", type=float, default=10.0, dest="time_limit",
-                        metavar="SECONDS", help="time limit for grounding and solving the text, per start heading"
-                             " (default 10)")
-    parser.add_argument("--clingo-arg", action="append", default=[], dest="clingo_args",
-                        metavar="ARG", help="an option passed to clingo, e.g."
-                        " --clingo-arg=--opt-strategy=bb (repeatable)")
     parser.add_argument("--facts", action="store_true",
                         help="print the facts passed to clingo (on stdout; the plan goes to"
                              " stderr)")
     parser.add_argument("--json", metavar="PATH",
                         help="write the run as JSON to PATH ('-' for stdout)")
-    from .evaluate import add_front_end_arguments
-
-    add_front_end_arguments(parser)
     parser.add_argument("--render", metavar="OUT.svg", help="draw the walk on the map")
-
-
-def note(text: str) -> None:
-    import sys
-
-    print(text, file=sys.stderr)
-
-
-def announce_user_modules(files, rules_dir) -> None:
-    """Say on stderr which loaded modules came from the user's --rules folder."""
-    from ..solving.rules import user_modules
-
-    mine = user_modules(files, rules_dir)
-    if rules_dir is not None:
-        note(f"note: --rules {rules_dir}: " + (", ".join(f"{f.name} ({what})" for f, what in mine)
-                                              or "no module of this variant comes from there"))
+    # one text, followed once: no result cache
+    add_follower_options(parser, cache=False)
 
 
 def run(args) -> int:
-    import sys
-
-    from ..solving.facts import facts_text, map_facts
-    from ..io.atomic import check_output
-    from ..followers.asp import AspFollower
-    from ..followers.config import FollowerConfig
-    from ..followers.interface import plan_json, pose_json
-    from ..world.maps import load_map
-    from ..solving.rules import cost_text
-    from ..replay.render import render_svg, role_trace
-    from ._input import text_argument
-    from ._output import write_json_output, write_text_atomic
-
-    config = FollowerConfig.from_options(
-        variant=args.variant, without=args.without, rules=args.rules, mode=args.mode,
-        time_limit=args.time_limit, clingo_args=args.clingo_args, cache=False,
-        front_end=args.front_end, crf_model=args.crf_model)
+    config = follower_config(args, cache=False)
     check_output(args.json, "--json", inputs=[args.map])
     check_output(args.render, "--render", inputs=[args.map])
     text = text_argument(args.text)

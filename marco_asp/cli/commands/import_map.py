@@ -1,8 +1,11 @@
 """``marco-asp import-map FILE.xml -o FILE.yaml``: a SAIL corpus map in the project's YAML format."""
 
 from __future__ import annotations
-
-HELP = "convert a SAIL XML map to the project's YAML map format"
+import sys
+from ...io.atomic import check_output, is_stdout
+from ...errors import MapError
+from ...world.maps import load_xml_map, parse_yaml_map
+from ..outputs import write_text_atomic
 
 
 def add_arguments(parser) -> None:
@@ -12,11 +15,6 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from ..io.atomic import check_output
-    from ..errors import MapError
-    from ..world.maps import load_xml_map, parse_yaml_map
-    from ._output import write_text_atomic
-
     if not str(args.source).lower().endswith(".xml"):
         raise MapError(f"{args.source}: import-map reads SAIL .xml maps")
     check_output(args.output, "-o", inputs=[args.source])
@@ -28,10 +26,6 @@ def run(args) -> int:
     if (back.places, back.positions, back.segments) != (m.places, m.positions, m.segments):
         raise MapError(f"{args.output}: converted map does not read back the same as {args.source}")
     write_text_atomic(args.output, text)
-    import sys
-
-    from ..io.atomic import is_stdout
-
     # with -o - the map itself is on stdout: the summary goes to stderr
     print(f"{args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"
           f" {len(m.positions)} named positions",

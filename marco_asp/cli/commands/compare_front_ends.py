@@ -1,9 +1,13 @@
 """``marco-asp compare-front-ends``: the grammar, the CRF and the rule baseline in one table."""
 
 from __future__ import annotations
-
-HELP = ("train the CRF on one development map, test on the other (both ways), and table it"
-        " against the rule grammar and the rule baseline")
+import json
+import sys
+from pathlib import Path
+from ...io.atomic import write_text
+from ...experiments.front_ends import compare, format_markdown, format_text
+from ...errors import MarcoError
+from ...io.limits import check_time_limit
 
 
 def add_arguments(parser) -> None:
@@ -37,16 +41,6 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    import json
-    import sys
-    from pathlib import Path
-
-    from ..io.atomic import write_text
-    from ..experiments.front_ends import compare, format_markdown, format_text
-    from ..errors import MarcoError
-
-    from ..io.limits import check_time_limit
-
     check_time_limit(args.time_limit)
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")

@@ -2,8 +2,11 @@
 instruction, with the paired test that ``ablate`` uses."""
 
 from __future__ import annotations
-
-HELP = "compare two evaluation runs instruction by instruction: won/lost, paired exact test"
+from pathlib import Path
+from ...io.atomic import write_json, write_text
+from ...experiments.compare import compare_reports, format_markdown, format_text, write_html
+from ...errors import MarcoError
+from ...experiments.pages import load_run
 
 
 def add_arguments(parser) -> None:
@@ -21,13 +24,6 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from pathlib import Path
-
-    from ..io.atomic import write_json, write_text
-    from ..experiments.compare import compare_reports, format_markdown, format_text, write_html
-    from ..errors import MarcoError
-    from ..experiments.pages import load_run
-
     for opt in ("json", "markdown"):
         value = getattr(args, opt)
         if value and not Path(value).resolve().parent.is_dir():

@@ -1,8 +1,12 @@
 """``marco-asp parse "TEXT"``: show how the language front end reads a route instruction."""
 
 from __future__ import annotations
-
-HELP = "show the tokens, frames, steps and facts the language front end makes of TEXT"
+import sys
+from ...package import __version__
+from ...language import parse_text
+from ..inputs import text_argument
+from ..outputs import write_json_output
+from ...io.atomic import check_output
 
 
 def add_arguments(parser) -> None:
@@ -37,15 +41,6 @@ def parse_record(result) -> dict:
 
 
 def run(args) -> int:
-    import sys
-
-    from ..package import __version__
-    from ..language import parse_text
-    from ._input import text_argument
-    from ._output import write_json_output
-
-    from ..io.atomic import check_output
-
     check_output(args.json, "--json", inputs=())
     text = text_argument(args.text[0]) if args.text == ["-"] else " ".join(args.text)
     result = parse_text(text)

@@ -1,8 +1,13 @@
 """``marco-asp train-crf``: train the CRF action tagger on SingleSentence files."""
 
 from __future__ import annotations
-
-HELP = "train the CRF action tagger on SingleSentence files (labels derived from gold paths)"
+import time
+from collections import Counter
+from pathlib import Path
+from ...language.tagging.derive import labelled_corpus
+from ...language.tagging.inventory import chunks
+from ...language.tagging.model import train
+from ...errors import MarcoError
 
 
 def add_arguments(parser) -> None:
@@ -14,15 +19,6 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    import time
-    from collections import Counter
-    from pathlib import Path
-
-    from ..language.tagging.derive import labelled_corpus
-    from ..language.tagging.inventory import chunks
-    from ..language.tagging.model import train
-    from ..errors import MarcoError
-
     maps = args.maps or str(Path(args.files[0]).resolve().parent / "maps")
     if not Path(maps).is_dir():
         raise MarcoError(f"--maps {maps}: no such folder")

@@ -1,8 +1,14 @@
 """``marco-asp view --map M --at PLACE --heading H``: what the follower sees from a pose."""
 
 from __future__ import annotations
-
-HELP = "print what the follower sees from a pose (MARCO's perception model)"
+import dataclasses
+import sys
+from ...errors import MarcoError
+from ...world.maps import HEADINGS, load_map
+from ...package import __version__
+from ...world.simulator import Pose, view
+from ..outputs import write_json_output
+from ...io.atomic import check_output
 
 
 def add_arguments(parser) -> None:
@@ -18,9 +24,6 @@ def add_arguments(parser) -> None:
 
 def parse_heading(text: str) -> int:
     """'90' -> 90; MarcoError naming the value unless it is one of the four headings."""
-    from ..errors import MarcoError
-    from ..world.maps import HEADINGS
-
     try:
         h = int(str(text).strip())
     except ValueError:
@@ -31,16 +34,6 @@ def parse_heading(text: str) -> int:
 
 
 def run(args) -> int:
-    import dataclasses
-    import sys
-
-    from ..package import __version__
-    from ..world.maps import load_map
-    from ..world.simulator import Pose, view
-    from ._output import write_json_output
-
-    from ..io.atomic import check_output
-
     check_output(args.json, "--json", inputs=[args.map])
     heading = parse_heading(args.heading)
     m = load_map(args.map)

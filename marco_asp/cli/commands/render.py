@@ -1,8 +1,14 @@
 """``marco-asp render --map M [--trace POSES] [--trace-file FILE] -o out.svg``: a route picture."""
 
 from __future__ import annotations
-
-HELP = "draw a map (and routes on it) as an SVG picture"
+import sys
+from ...errors import MarcoError
+from ...io.atomic import check_output, is_stdout
+from ...world.maps import load_map
+from ...replay.render import (DASHES, illegal_move_lines, parse_trace, render_svg, ROLE_COLORS,
+                              TRACE_PALETTE)
+from ..outputs import write_text_atomic
+from .view import parse_heading
 
 
 def add_arguments(parser) -> None:
@@ -26,8 +32,6 @@ def add_arguments(parser) -> None:
 
 def read_trace_file(path: str) -> list[tuple[str, str]]:
     """(where, text) for each route line of ``path``; MarcoError if it cannot be read."""
-    from ..errors import MarcoError
-
     try:
         with open(path, encoding="utf-8") as fh:
             lines = fh.read().splitlines()
@@ -43,14 +47,6 @@ def read_trace_file(path: str) -> list[tuple[str, str]]:
 
 
 def run(args) -> int:
-    import sys
-
-    from ..io.atomic import check_output, is_stdout
-    from ..world.maps import load_map
-    from ..replay.render import (DASHES, ROLE_COLORS, TRACE_PALETTE, illegal_move_lines,
-        parse_trace, render_svg)
-    from ._output import write_text_atomic
-
     check_output(args.output, "-o", inputs=[args.map, *args.trace_file])
 
     sources = [(f"--trace {i}", text) for i, text in enumerate(args.trace, 1)]
@@ -78,8 +74,6 @@ def run(args) -> int:
             args.target, "", "")
         target = tuple(m.resolve_place(head))
         if h:
-            from .view import parse_heading
-
             target += (parse_heading(h),)
     svg = render_svg(m, traces, title=args.title, target=target)  # raises before writing
     write_text_atomic(args.output, svg)

@@ -1,0 +1,36 @@
+"""Writing a command's output through :mod:`marco_asp.io.atomic` (whole files or nothing;
+``-`` is standard output; devices and FIFOs are written straight through), and the
+notes a command writes on standard error."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from ..io.atomic import write_text
+from ..solving.rules import user_modules
+
+
+def write_text_atomic(path: str | Path, text: str) -> None:
+    """Write ``text`` to ``path`` (UTF-8); MarcoError on failure (a missing folder
+    included: output paths are typed by the user)."""
+    write_text(path, text, parents=False)
+
+
+def write_json_output(path: str | Path, data) -> None:
+    """``--json PATH``: the JSON of a run, indented, to PATH or (``-``) stdout."""
+    write_text_atomic(path, json.dumps(data, indent=1, ensure_ascii=False, default=str) + "\n")
+
+
+def note(text: str) -> None:
+    """A note, warning or error line on stderr (stdout carries the results)."""
+    print(text, file=sys.stderr)
+
+
+def announce_user_modules(files, rules_dir) -> None:
+    """Say on stderr which loaded modules came from the user's --rules folder."""
+    mine = user_modules(files, rules_dir)
+    if rules_dir is not None:
+        note(f"note: --rules {rules_dir}: " + (", ".join(f"{f.name} ({what})" for f, what in mine)
+                                              or "no module of this variant comes from there"))
