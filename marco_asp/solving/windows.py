@@ -111,7 +111,7 @@ def shift(term, by: int):
     if not isinstance(term, F.Term):
         return term
     changes = {}
-    for name, _, _ in term._codecs:
+    for name in term.field_names():
         value = getattr(term, name)
         if isinstance(value, F.Term):
             moved = shift(value, by)

@@ -20,6 +20,7 @@ import yaml
 
 from ..errors import MapError, MarcoError
 from ..io.limits import MAX_COORDINATE, MAX_PLACES, load_yaml, read_bytes, read_text, trim
+from ..package import MAPS_DIR
 
 FLOORS = ("blue", "brick", "concrete", "flower", "grass", "gravel", "wood", "yellow")
 PICTURES = ("butterfly", "fish", "tower")
@@ -335,8 +336,6 @@ def load_map(path: str | Path) -> Map:
 def shipped_map(name: str | Path) -> Path | None:
     """The shipped map file called ``name`` (no folder, no suffix), unless ``name`` is
     an existing file of the working directory; else None."""
-    from ..package import MAPS_DIR
-
     text = str(name)
     if not text or Path(text).exists() or Path(text).suffix or "/" in text or "\\" in text:
         return None
@@ -347,8 +346,6 @@ def shipped_map(name: str | Path) -> Path | None:
 
 
 def shipped_map_names() -> list[str]:
-    from ..package import MAPS_DIR
-
     return sorted(p.stem for p in MAPS_DIR.glob("*.yaml"))
 
 

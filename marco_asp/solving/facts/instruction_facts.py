@@ -180,7 +180,8 @@ WHERES = ("here", "front", "left", "right", "back", "side", "ahead", "any")
 def sentence_of(fact: Term) -> int | None:
     """The sentence an instruction fact belongs to (its S, or the S of its step or
     view term), None for other facts."""
-    first = getattr(fact, fact._codecs[0][0]) if fact._codecs else None
+    names = fact.field_names()
+    first = getattr(fact, names[0]) if names else None
     if isinstance(first, int) and isinstance(fact, (Sentence, Reading)):
         return first
     if isinstance(first, (StepId, ViewId)):

@@ -96,6 +96,11 @@ class Term:
         return cls(*[frm(a) for (_, _, frm), a in zip(codecs, sym.arguments)])
 
     @classmethod
+    def field_names(cls) -> tuple[str, ...]:
+        """The names of the term's fields, in order: its arguments."""
+        return tuple(name for name, _, _ in cls._codecs)
+
+    @classmethod
     def signature(cls) -> str:
         """``link(P,H,Q)``: the name with the fields as variables."""
         if not cls._codecs:
