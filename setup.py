@@ -3,7 +3,7 @@ wheel as ``marco_asp/_data/{asp,lexicon,maps}``.
 
 The checkout keeps ``asp/``, ``lexicon/`` and ``maps/`` at the top, where people edit
 them; a wheel must carry them inside the package.  ``package_dir`` maps each folder
-onto a data package, and ``marco_asp._data_dir`` finds whichever copy is there.
+onto a data package, and ``marco_asp.package.data_dir`` finds whichever copy is there.
 Everything else (name, version, dependencies, entry point) is in pyproject.toml.
 """
 
@@ -16,5 +16,7 @@ setup(
     packages=find_packages(include=["marco_asp", "marco_asp.*"])
     + [f"marco_asp._data.{name}" for name in DATA],
     package_dir={f"marco_asp._data.{name}": name for name in DATA},
-    package_data={f"marco_asp._data.{name}": globs for name, globs in DATA.items()},
+    # py.typed: the package's type hints are for its users' type checkers too (PEP 561)
+    package_data={"marco_asp": ["py.typed"],
+                  **{f"marco_asp._data.{name}": globs for name, globs in DATA.items()}},
 )
