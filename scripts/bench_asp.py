@@ -22,12 +22,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from marco_asp.world.corpus import load_corpus  # noqa: E402
-from marco_asp.solving.facts import Step  # noqa: E402
 from marco_asp.language import parse_text  # noqa: E402
-from marco_asp.world.maps import find_map  # noqa: E402
+from marco_asp.solving.facts import Step  # noqa: E402
 from marco_asp.solving.planner import Planner  # noqa: E402
 from marco_asp.solving.windows import fits_jointly, long_text_windows, split_by_sentence  # noqa: E402
+from marco_asp.world.corpus import load_corpus  # noqa: E402
+from marco_asp.world.maps import find_map  # noqa: E402
 from marco_asp.world.simulator import Pose  # noqa: E402
 
 

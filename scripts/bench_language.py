@@ -15,8 +15,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from marco_asp.world.corpus import load_corpus  # noqa: E402
 from marco_asp.language import parse_text  # noqa: E402
+from marco_asp.world.corpus import load_corpus  # noqa: E402
 
 CORPUS = ROOT.parent / "shared" / "corpus" / "sail"
 FILES = ["SingleSentence.grid.xml", "SingleSentence.l.xml", "Paragraph.grid.xml", "Paragraph.l.xml"]

@@ -40,8 +40,8 @@ TARGET_S, TARGET_MB = 10.0, 500.0
 def text_10k(corpus: Path, words: int = WORDS) -> str:
     """The first ``words`` words of the development paragraphs, Grid then L."""
     sys.path.insert(0, str(ROOT))
-    from marco_asp.world.corpus import load_corpus
     from marco_asp.followers.asp import instruction_text
+    from marco_asp.world.corpus import load_corpus
 
     out: list[str] = []
     for name in ("Paragraph.grid.xml", "Paragraph.l.xml"):

@@ -29,13 +29,13 @@ CORPUS = ROOT.parent / "shared" / "corpus" / "sail"
 def child(path: Path, maps: Path, limit: int) -> dict:
     """The measurement itself (in the process whose allocator is measured)."""
     sys.path.insert(0, str(ROOT))
-    from marco_asp.solving import facts as F
-    from marco_asp.world.corpus import load_corpus
     from marco_asp.experiments.protocol import start_headings
     from marco_asp.followers.asp import instruction_text
     from marco_asp.language import parse_text
-    from marco_asp.world.maps import find_map
+    from marco_asp.solving import facts as F
     from marco_asp.solving.planner import Planner
+    from marco_asp.world.corpus import load_corpus
+    from marco_asp.world.maps import find_map
     from marco_asp.world.simulator import Pose
 
     items = load_corpus(path)[:limit]

@@ -18,9 +18,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from marco_asp.world.corpus import load_corpus  # noqa: E402
 from marco_asp.followers.asp import instruction_text  # noqa: E402
 from marco_asp.language import parse_text  # noqa: E402
+from marco_asp.world.corpus import load_corpus  # noqa: E402
 
 CORPUS = ROOT.parent / "shared" / "corpus"
 FILES = ["sail/SingleSentence.grid.xml", "sail/SingleSentence.l.xml",

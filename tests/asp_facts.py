@@ -14,7 +14,6 @@ import clingo
 from marco_asp import ASP_DIR
 from marco_asp.solving.facts import facts_text, map_facts
 
-
 #: Module tests read objects strictly (a chair is only a chair); asp/fuzzy.lp, which lets
 #: one seat stand for another, has its own test (tests/test_asp_fuzzy.py).
 STRICT = ("fuzzy",)

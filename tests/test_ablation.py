@@ -6,9 +6,9 @@ import json
 
 import pytest
 
-from marco_asp.experiments import ablation
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
+from marco_asp.experiments import ablation
 
 
 def _item(iid, rating, human, successes, file="f.ccgsettrc"):

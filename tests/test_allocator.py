@@ -6,7 +6,8 @@ import sys
 
 import pytest
 
-from marco_asp.cli import allocator, app as cli
+from marco_asp.cli import allocator
+from marco_asp.cli import app as cli
 
 
 @pytest.fixture

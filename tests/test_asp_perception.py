@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import atoms, p
-from asp_maps import A, B, C, CN, CROSS_FLOOR, CW, CX, D, E, F, cross, hook
+from asp_maps import CN, CROSS_FLOOR, CW, CX, A, B, C, D, E, F, cross, hook
 
 MODULES = ("world", "perception")
 #: relative direction -> degrees added to the heading (right = +90)

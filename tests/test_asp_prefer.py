@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT, one_step
-from asp_maps import CX, MA, MB, cross, comb, hall
+from asp_maps import CX, MA, MB, comb, cross, hall
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import atoms, p
-from asp_maps import A, B, C, CE, CN, CS, CW, CX, D, E, F, cross, hook
+from asp_maps import CE, CN, CS, CW, CX, A, B, C, D, E, cross, hook
 
 MAPS = {"hook": hook(), "cross": cross()}
 V = "v(1,1,1)"

@@ -14,8 +14,8 @@ import pytest
 
 from asp_facts import STRICT
 from asp_maps import WA, WB, WC, WD, WE, wind
-from marco_asp.replay.executor import execute
 from marco_asp.language import parse_text
+from marco_asp.replay.executor import execute
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 

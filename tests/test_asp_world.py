@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import atoms, p
-from asp_maps import A, B, C, CX, D, E, F, cross, hook
+from asp_maps import CX, A, B, C, D, E, F, cross, hook
 
 
 @pytest.fixture(scope="module")

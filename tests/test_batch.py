@@ -21,11 +21,11 @@ from clingo import ast
 
 from asp_facts import STRICT
 from asp_maps import A, B, C, E, F, hook
-from marco_asp.solving import facts as F_
-from marco_asp.solving.batch import Batcher, tagged_statements, Unbatchable
-from marco_asp.followers.interface import Task
 from marco_asp.followers.asp import AspFollower
+from marco_asp.followers.interface import Task
 from marco_asp.language import parse_text
+from marco_asp.solving import facts as F_
+from marco_asp.solving.batch import Batcher, Unbatchable, tagged_statements
 from marco_asp.solving.grounding import Facts, RuleFile
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose

@@ -22,10 +22,17 @@ from pathlib import Path
 import pytest
 
 from marco_asp.followers.asp import AspFollower
-from marco_asp.world.maps import parse_yaml_map
 from marco_asp.solving.planner import Planner
-from marco_asp.solving.windows import (JOINT_SENTENCES, JOINT_STEPS, WINDOW_SENTENCES,
-    WINDOW_STEPS, long_text_windows, sentence_windows, split_by_sentence)
+from marco_asp.solving.windows import (
+    JOINT_SENTENCES,
+    JOINT_STEPS,
+    WINDOW_SENTENCES,
+    WINDOW_STEPS,
+    long_text_windows,
+    sentence_windows,
+    split_by_sentence,
+)
+from marco_asp.world.maps import parse_yaml_map
 from marco_asp.world.simulator import Pose
 
 MAP_YAML = ("name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
@@ -256,8 +263,8 @@ def test_item3_a_text_without_steps_solves_nothing(corridor, monkeypatch):
 
 def test_item3_every_corpus_paragraph_is_one_window(corpus_dir):
     """The windows change nothing on the corpus: each paragraph is still solved jointly."""
-    from marco_asp.world.corpus import load_corpus
     from marco_asp.language import parse_text
+    from marco_asp.world.corpus import load_corpus
 
     for name in ("Paragraph.grid.xml", "Paragraph.l.xml"):
         for ins in load_corpus(corpus_dir / "sail" / name):

@@ -26,11 +26,11 @@ from clingo import ast
 
 from asp_facts import STRICT
 from asp_maps import A, B, C, E, F, hall, hook
-from marco_asp.solving.canonical import move_key, walk_key
 from marco_asp.language import parse_text
-from marco_asp.world.maps import HEADINGS
+from marco_asp.solving.canonical import move_key, walk_key
 from marco_asp.solving.planner import Planner
 from marco_asp.solving.rules import module_files
+from marco_asp.world.maps import HEADINGS
 from marco_asp.world.simulator import Pose
 
 #: invented sentences, several of which have equally good plans on HOOK

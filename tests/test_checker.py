@@ -14,8 +14,8 @@ import pytest
 
 from marco_asp import ASP_DIR
 from marco_asp.replay.checker import views_holding
-from marco_asp.world.simulator import Pose
 from marco_asp.solving.facts import ViewId, facts_text, map_facts
+from marco_asp.world.simulator import Pose
 
 WHATS = ["obj(chair)", "obj(barstool)", "obj(lamp)", "floor(blue)", "floor(brick)", "floor(concrete)",
          "pic(fish)", "pic(tower)", "path", "wall", "intersection", "corner", "deadend",

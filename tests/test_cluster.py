@@ -14,8 +14,8 @@ import distributed  # the test extra installs it (as the [cluster] extra does)
 import pytest
 
 from marco_asp.cli import main
-from run_items import comparable as _comparable
 from marco_asp.experiments.evaluation import evaluate_files
+from run_items import comparable as _comparable
 
 #: single sentences with unknown start heading run four times each: enough batches
 LIMIT = 3

@@ -7,9 +7,9 @@ import re
 
 import pytest
 
-from marco_asp.experiments import ablation, compare
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
+from marco_asp.experiments import ablation, compare
 from marco_asp.experiments.evaluation import evaluate_files
 
 

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from marco_asp.world.corpus import load_corpus, parse_name
 from marco_asp.errors import CorpusError
+from marco_asp.world.corpus import load_corpus, parse_name
 
 DIRECTORS = {"EDA", "EMWC", "KLS", "KXP", "TJS", "WLH"}
 

@@ -22,17 +22,17 @@ import pytest
 
 from asp_facts import PIGEONS
 from asp_maps import MA, MB, MZ, comb
-from marco_asp.language.tagging.baseline import baseline_labels
+from marco_asp import ASP_DIR
+from marco_asp.errors import MarcoError
 from marco_asp.experiments.front_ends import consistent
+from marco_asp.language.tagging.baseline import baseline_labels
 from marco_asp.language.tagging.derive import derive_spans, gold_actions
-from marco_asp.language.tagging.tagger import distinct, labelled_result
 from marco_asp.language.tagging.inventory import bio, chunks
 from marco_asp.language.tagging.model import CrfModel, train
+from marco_asp.language.tagging.tagger import distinct, labelled_result
 from marco_asp.language.tagging.tokens import sentence_tokens
-from marco_asp.errors import MarcoError
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
-from marco_asp import ASP_DIR
 
 
 def _spans(text, path):

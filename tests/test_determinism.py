@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import pytest
 
-from marco_asp.solving import grounding as grounding_module
 from marco_asp.experiments.evaluation import evaluate_files
 from marco_asp.followers.asp import instruction_text
 from marco_asp.language import parse_text
-from marco_asp.world.maps import HEADINGS
+from marco_asp.solving import grounding as grounding_module
 from marco_asp.solving.planner import Planner
+from marco_asp.world.maps import HEADINGS
 from marco_asp.world.simulator import Pose
 from run_items import comparable, tied_runs
 from test_canonical import _key, reversed_rules

@@ -9,13 +9,13 @@ from pathlib import Path
 
 import pytest
 
-from marco_asp.followers import registry
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
 from marco_asp.experiments.evaluation import evaluate_files
 from marco_asp.experiments.protocol import rating_bin
 from marco_asp.experiments.tables import summary_rows
-from marco_asp.followers.interface import TaskFollower, Outcome
+from marco_asp.followers import registry
+from marco_asp.followers.interface import Outcome, TaskFollower
 from marco_asp.followers.registry import get_follower
 
 # A single-sentence file on the Grid map: 1-1 starts with unknown heading and turns to

@@ -9,8 +9,8 @@ import typing
 import clingo
 import pytest
 
-from marco_asp.solving import facts as F
 from marco_asp.errors import MarcoError
+from marco_asp.solving import facts as F
 
 #: a sample value for each field type (What gets each of its kinds in turn)
 WHATS = [F.Obj("chair"), F.Floor("blue"), F.Pic("fish"), F.Thing("intersection"),

@@ -209,8 +209,8 @@ def _map_texts(draw) -> str:
 @_settings("map")
 @given(text=_map_texts(), suffix=st.sampled_from([".yaml", ".xml"]))
 def test_fuzz_map_files_load_or_fail_in_one_line(text, suffix):
-    from marco_asp.world.maps import load_map
     from marco_asp.replay.render import render_svg
+    from marco_asp.world.maps import load_map
     from marco_asp.world.simulator import Pose, view
 
     with tempfile.TemporaryDirectory() as d:

@@ -21,8 +21,6 @@ HOOK (pictures along the halls)::
 
 from __future__ import annotations
 
-import pytest
-
 from asp_facts import STRICT
 from asp_maps import MA, MB, ML, MZ, A, B, C, F
 from language_steps import follow, steps_of

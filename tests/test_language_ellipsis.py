@@ -11,7 +11,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT
-from asp_maps import A, B, C, D, F, hook
+from asp_maps import A, B, C, D, hook
 from language_steps import follow, steps_of
 from marco_asp.language import parse_text
 from marco_asp.solving.planner import Planner

@@ -3,10 +3,8 @@ behind after a turn, descriptions attached to the noun they describe, and "right
 means correct, not a side."""
 
 from language_steps import steps_of
-from marco_asp.solving.facts import Floor, Thing
 from marco_asp.language import parse_text
-
-
+from marco_asp.solving.facts import Floor, Thing
 
 
 def test_verbless_path_to_path_is_a_travel():

@@ -7,8 +7,6 @@ from language_steps import steps_of
 from marco_asp.language import parse_text
 
 
-
-
 def test_there_is_with_a_distance_is_a_check_ahead_not_a_travel():
     [steps] = steps_of("There is a bench two segments farther down the hall (in front of you)")
     assert steps == [("verify", {"expect": (("sees", "obj(barstool)", "front"),)})]

@@ -14,13 +14,10 @@ north at C the follower faces a wall with paths left and right (a T).
 
 from __future__ import annotations
 
-import pytest
-
-from asp_maps import BM, BN, BW, BX, BZ, C, F, branch
+from asp_maps import BM, BN, BW, BX, BZ, C, F
 from language_steps import follow, steps_of
 from marco_asp.language import parse_text
 from marco_asp.world.simulator import Pose
-
 
 # -- the long and the short way of a hall --------------------------------------------
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from marco_asp.experiments.plot import plot_ablation  # noqa: E402
+from marco_asp.experiments.plot import plot_ablation
 
 
 def _rows():

@@ -9,9 +9,16 @@ import pytest
 
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
+from marco_asp.replay.render import (
+    CELL,
+    ROLE_COLORS,
+    Trace,
+    illegal_moves,
+    parse_trace,
+    render_svg,
+    role_trace,
+)
 from marco_asp.world.maps import FLOORS, load_map
-from marco_asp.replay.render import (CELL, ROLE_COLORS, Trace, illegal_moves, parse_trace,
-    render_svg, role_trace)
 
 DEMO = Path(__file__).resolve().parents[1] / "maps" / "demo.yaml"
 NS = {"s": "http://www.w3.org/2000/svg"}

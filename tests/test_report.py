@@ -7,8 +7,8 @@ import re
 
 import pytest
 
-from marco_asp.experiments import report as rp
 from marco_asp.cli import main
+from marco_asp.experiments import report as rp
 
 
 def _act(action, x, y, h, implicit=None, sentence=None):

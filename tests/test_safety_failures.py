@@ -88,8 +88,8 @@ def test_item4_a_cache_folder_that_is_a_regular_file_gives_one_warning(tiny, mon
 
 
 def test_item4_a_full_disk_is_a_warning_and_the_run_goes_on(tiny, monkeypatch, capsys):
-    from marco_asp.followers import cache as cache_module
     from marco_asp.errors import MarcoError
+    from marco_asp.followers import cache as cache_module
 
     folder, corpus = tiny
     monkeypatch.setenv("MARCO_ASP_CACHE", str(folder / "cache"))

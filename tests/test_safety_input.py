@@ -65,8 +65,8 @@ def test_item2_error_messages_trim_long_values(tmp_path, capsys):
 
 
 def test_item10_render_of_a_map_spanning_10_to_the_8_is_small(tmp_path):
-    from marco_asp.world.maps import load_map
     from marco_asp.replay.render import render_svg
+    from marco_asp.world.maps import load_map
 
     m = load_map(_write(tmp_path, "wide.yaml", (
         "name: wide\nplaces:\n  - {at: [0, 0]}\n  - {at: [1, 0]}\n  - {at: [100000000, 0]}\n"
@@ -208,7 +208,7 @@ def test_item14_a_script_block_is_refused_by_name(tmp_path, capsys):
 
 
 def test_item14_a_commented_out_script_is_not_refused():
-    from marco_asp.solving.rules import _strip_comments, _SCRIPT_RE
+    from marco_asp.solving.rules import _SCRIPT_RE, _strip_comments
 
     assert not _SCRIPT_RE.search(_strip_comments("% #script (python)\n%* #script *%\na.\n"))
 

@@ -15,9 +15,9 @@ from pathlib import Path
 
 import pytest
 
-from marco_asp.io.atomic import write_text
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
+from marco_asp.io.atomic import write_text
 
 REPO = Path(__file__).resolve().parents[1]
 DEMO = REPO / "maps" / "demo.yaml"

@@ -11,8 +11,15 @@ import pytest
 from marco_asp.cli import main
 from marco_asp.errors import IllegalMove
 from marco_asp.world.maps import load_map
-from marco_asp.world.simulator import (Pose, Simulator, actions_between, left_of, right_of, step,
-    view)
+from marco_asp.world.simulator import (
+    Pose,
+    Simulator,
+    actions_between,
+    left_of,
+    right_of,
+    step,
+    view,
+)
 
 DEMO = Path(__file__).resolve().parents[1] / "maps" / "demo.yaml"
 

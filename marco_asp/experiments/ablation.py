@@ -17,13 +17,13 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Callable, Mapping, Sequence
 
-from . import stats
 from ..errors import MarcoError
-from .protocol import RATING_BINS, rating_bin
-from .evaluation import as_config, check_followers, evaluate_files
 from ..followers.config import FollowerConfig
 from ..solving.rules import load_variants
+from . import stats
 from .cluster import Cluster
+from .evaluation import as_config, check_followers, evaluate_files
+from .protocol import RATING_BINS, rating_bin
 
 DEFAULT_VARIANTS = ("full", "no_implicit_travel", "no_implicit_turn", "explicit_only")
 #: the mean-rating bins of the MARCO paper's Table 1, in column order (the one

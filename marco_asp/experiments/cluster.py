@@ -41,9 +41,9 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 from ..errors import MarcoError
+from ..followers.cache import engine_version, front_end_version, tree_digest, wordnet_available
 from ..followers.config import FollowerConfig
 from ..package import ASP_DIR
-from ..followers.cache import engine_version, front_end_version, tree_digest, wordnet_available
 from .runs import make_state, run_group
 
 LOCAL = re.compile(r"local:(\d+)$")

@@ -22,13 +22,22 @@ import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from . import stats
 from ..errors import MarcoError
-from ..replay.render import DASHES, render_svg, role_trace
-from .pages import (actions_table, CSS, escape, inline_svg, plan_pre, pose_text, resolve_maps_dir,
-                    run_plan_lines, walked_poses)
-from ..world.maps import find_map
 from ..io.atomic import write_text
+from ..replay.render import DASHES, render_svg, role_trace
+from ..world.maps import find_map
+from . import stats
+from .pages import (
+    CSS,
+    actions_table,
+    escape,
+    inline_svg,
+    plan_pre,
+    pose_text,
+    resolve_maps_dir,
+    run_plan_lines,
+    walked_poses,
+)
 
 ALL = "all"
 TEXT_WIDTH = 90  # characters of instruction text kept in the won/lost lists

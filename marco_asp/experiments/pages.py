@@ -14,7 +14,6 @@ from ..errors import MarcoError
 from ..io.limits import load_json, read_text
 from ..package import PROJECT_ROOT
 
-
 # -- reading the run ---------------------------------------------------------------
 
 def load_run(path: str | Path) -> dict:

@@ -15,9 +15,9 @@ import io
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from .ablation import ALL, BINS, HUMAN
-from ..io.atomic import write_bytes
 from ..errors import MarcoError
+from ..io.atomic import write_bytes
+from .ablation import ALL, BINS, HUMAN
 from .protocol import RATING_BINS
 
 #: bin -> its centre, used when a bin has no mean rating recorded

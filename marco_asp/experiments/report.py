@@ -21,12 +21,23 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from ..errors import MarcoError
-from .pages import (CSS, actions_table, escape, inline_svg, is_pose, load_run, plan_pre, pose_text,
-    resolve_maps_dir, run_plan_lines, walked_poses)
-from ..replay.render import DASHES, render_svg, ROLE_COLORS, role_trace
-from ..world.maps import find_map, STEP
-from ..solving.explain import step_words, unmet_words
 from ..io.atomic import write_text
+from ..replay.render import DASHES, ROLE_COLORS, render_svg, role_trace
+from ..solving.explain import step_words, unmet_words
+from ..world.maps import STEP, find_map
+from .pages import (
+    CSS,
+    actions_table,
+    escape,
+    inline_svg,
+    is_pose,
+    load_run,
+    plan_pre,
+    pose_text,
+    resolve_maps_dir,
+    run_plan_lines,
+    walked_poses,
+)
 
 # outcome kinds (exactly one per failed run)
 NO_PLAN = "no plan"

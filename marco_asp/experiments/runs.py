@@ -89,7 +89,7 @@ def run_one(job: tuple[int, int], state: dict | None = None) -> tuple[int, dict]
     t0 = time.perf_counter()
     try:
         outcome = state["follower"].follow(task)
-    except Exception as exc:  # one broken run must not end the evaluation
+    except Exception as exc:  # noqa: BLE001 - one broken run must not end the evaluation
         outcome = exc
     return record_run(job[0], task, outcome, (time.perf_counter() - t0) * 1000.0)
 

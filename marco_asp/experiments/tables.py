@@ -9,6 +9,7 @@ import json
 
 from .protocol import RATING_BINS, TASK_TITLES, TASKS, rating_bin
 
+
 def _mean(values) -> float:
     values = list(values)
     return sum(values) / len(values) if values else 0.0

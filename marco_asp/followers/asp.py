@@ -26,7 +26,6 @@ from .cache import default_cache
 from .config import FollowerConfig
 from .interface import Outcome, Task, TaskFollower
 
-
 #: grounded sentences a stepwise planner keeps: a paragraph's later sentences are
 #: grounded once per place they start from, and the runs from the other start headings
 #: mostly reach the same places (on 30 L paragraphs with the CRF, 8 kept: 277 of 564

@@ -24,6 +24,7 @@ import subprocess
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from ..errors import MarcoError
 from ..io.limits import check_time_limit, trim
@@ -89,7 +90,8 @@ class FollowerConfig:
     def replace(self, **changes) -> FollowerConfig:
         """This config with ``changes`` (option name -> value) given as well; None, an
         empty list or "" unsets an option (back to its default)."""
-        values, given = {}, list(self.given)
+        values: dict[str, Any] = {}
+        given = list(self.given)
         for name, value in changes.items():
             if value is None or (isinstance(value, (list, tuple, str)) and not value):
                 values[name] = _DEFAULTS[name]

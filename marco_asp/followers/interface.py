@@ -122,10 +122,10 @@ class TaskFollower:
     #: evaluation hands it groups of runs and shares out the group's time)
     batches = False
 
-    def follow_many(self, tasks: list[Task]) -> list:
+    def follow_many(self, tasks: list[Task]) -> list[Outcome | Exception]:
         """An Outcome, or the exception that ended it, for each of ``tasks``: one broken
         task must not end the others."""
-        out = []
+        out: list[Outcome | Exception] = []
         for task in tasks:
             try:
                 out.append(self.follow(task))

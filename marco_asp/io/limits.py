@@ -120,7 +120,7 @@ def load_yaml(text: str, source) -> object:
     """Parse YAML ``text`` safely; MarcoError ``SOURCE: line N: ...`` on any problem."""
     try:
         _check_events(text, source)
-        return yaml.load(text, Loader=_FAST or yaml.SafeLoader)  # noqa: S506 (safe loaders)
+        return yaml.load(text, Loader=_FAST or yaml.SafeLoader)  # safe loaders only
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = f"line {mark.line + 1}: " if mark else ""

@@ -11,8 +11,19 @@ from ..solving.facts import Floor, Obj, Thing
 from .instructions import Reading, Sentence, Step, View
 from .phrases import Arg, ClauseFrame, DirPhrase, Phrase
 from .travel import fragment_travel, has_goal, place_ahead, split_past, travel_step, turn_onto
-from .views import (BACK_TO_PLACE, LOCATIVE, PRE, UNTIL, arg_view, away_view, count_of,
-                    is_np, make_view, verify_view, view_of)
+from .views import (
+    BACK_TO_PLACE,
+    LOCATIVE,
+    PRE,
+    UNTIL,
+    arg_view,
+    away_view,
+    count_of,
+    is_np,
+    make_view,
+    verify_view,
+    view_of,
+)
 
 #: noun phrases that "it" / "there" can refer back to
 _REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}

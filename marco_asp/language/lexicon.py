@@ -16,8 +16,8 @@ from pathlib import Path
 
 import yaml
 
-from ..package import LEXICON_DIR
 from ..errors import MarcoError
+from ..package import LEXICON_DIR
 from . import wordnet
 from .spelling import repair
 from .text import digit_value, tokenize
@@ -133,7 +133,7 @@ def _helpers():
     try:
         if wordnet.available():
             nearest = wordnet.nearest_concept
-    except Exception:  # a broken or missing WordNet install only switches the fallback off
+    except Exception:  # noqa: BLE001 - a broken WordNet install only switches the fallback off
         nearest = None
     return repair, nearest
 
@@ -149,14 +149,14 @@ def _resolve_unknown(word: str) -> tuple[str, str] | None:
     if repair is not None and len(word) >= 3:
         try:
             fixed = repair(word, lex.vocabulary)
-        except Exception:
+        except Exception:  # noqa: BLE001 - a failed repair leaves the word unknown
             fixed = None
         if fixed and lex.lookup(fixed):
             return fixed, "spelling"
     if nearest is not None and len(word) >= 3:
         try:
             cid = nearest(word, lex.concept_words())
-        except Exception:
+        except Exception:  # noqa: BLE001 - a failed WordNet look-up leaves the word unknown
             cid = None
         if cid and ":" in cid:
             return cid, "wordnet"

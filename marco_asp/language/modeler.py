@@ -40,7 +40,7 @@ def model_sentence(index: int, text: str, context: dict | None = None) -> Senten
         sm.readings = ReadingBuilder(sm, context).build(sm.frames)
         if not sm.readings:
             sm.error = "no action could be modelled"
-    except Exception as exc:  # a front-end bug must not stop the other sentences
+    except Exception as exc:  # noqa: BLE001 - a front-end bug must not stop the other sentences
         sm.readings = []
         sm.error = f"internal error: {type(exc).__name__}: {exc}"
     return sm
@@ -49,7 +49,7 @@ def model_sentence(index: int, text: str, context: dict | None = None) -> Senten
 def parse_text(text) -> ParseResult:
     try:
         pieces = split_sentences(text if isinstance(text, str) else str(text))
-    except Exception as exc:
+    except Exception as exc:  # noqa: BLE001 - parse_text never raises on a string: a warning
         return ParseResult([], [f"text could not be split: {type(exc).__name__}"])
     sentences, warnings = [], []
     context: dict = {}

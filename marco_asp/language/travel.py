@@ -10,7 +10,16 @@ from dataclasses import replace
 from ..solving.facts import Thing
 from .instructions import Step
 from .phrases import Arg, ClauseFrame, DirPhrase
-from .views import STRUCT_AT_HERE, UNTIL, between_view, count_of, is_np, make_view, view_of, where_of
+from .views import (
+    STRUCT_AT_HERE,
+    UNTIL,
+    between_view,
+    count_of,
+    is_np,
+    make_view,
+    view_of,
+    where_of,
+)
 
 
 def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],

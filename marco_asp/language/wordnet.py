@@ -320,8 +320,8 @@ def _readings(form: str) -> tuple[str, ...]:
         if name not in wanted:
             continue
         lemmas = {lemma for lemma, p in forms if p == name and (lemma == form or not exact)}
-        counts[pos] = sum(l.count() for lemma in lemmas
-                          for l in wn.lemmas(lemma, pos) if l.name().lower() == lemma)
+        counts[pos] = sum(sense.count() for lemma in lemmas
+                          for sense in wn.lemmas(lemma, pos) if sense.name().lower() == lemma)
     top = max(counts.values(), default=0)
     keep = [pos for pos, n in counts.items() if 4 * n >= top]
     return tuple(sorted(keep, key=lambda pos: -counts[pos]))  # stable: n, a, v

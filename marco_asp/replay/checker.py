@@ -13,10 +13,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from ..lru import LRU
 from ..package import ASP_DIR
 from ..solving import facts as F
 from ..solving.grounding import Facts, ground_program, rule_file
-from ..lru import LRU
 from ..world.maps import HEADINGS, Map
 from ..world.simulator import Pose, View, left_of, right_of, view
 

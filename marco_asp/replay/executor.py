@@ -13,10 +13,10 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass, field
 
-from ..solving import facts as F
 from ..errors import IllegalMove
-from ..world.maps import HEADING_OF, TURNS, Map
+from ..solving import facts as F
 from ..solving.plan import Plan, StepPlan
+from ..world.maps import HEADING_OF, TURNS, Map
 from ..world.simulator import Pose, Simulator
 from ..world.simulator import step as take
 from . import checker

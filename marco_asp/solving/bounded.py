@@ -25,10 +25,14 @@ import os
 import signal
 import threading
 import time
+from collections.abc import Callable
 from multiprocessing.connection import Pipe
+from typing import TypeVar
 
 from ..errors import MarcoError, exception_line
 from .plan import BatchResult, Plan
+
+T = TypeVar("T")
 
 #: how much the child's address space may grow beyond its size at fork (bytes)
 MEMORY_BUDGET = 1536 << 20
@@ -38,7 +42,7 @@ GRACE = 1.0
 POLL = 0.1
 
 
-def interruptible(fn, *args):
+def interruptible(fn: Callable[..., T], *args) -> T | None:
     """``fn(*args)`` in a thread while this one waits in short joins: clingo releases the
     GIL while it grounds, so Ctrl-C reaches the main thread at once (the abandoned
     thread is a daemon and ends with the process)."""

@@ -87,8 +87,15 @@ def walk(plan: Plan) -> list[Pose]:
 
 def read_plan(symbols, start: Pose) -> Plan:
     chosen: dict[int, int] = {}
-    kinds, dirs, begins, mids, ends = {}, {}, {}, {}, {}
-    inferred, skipped, relaxed, unmet = {}, set(), set(), {}
+    kinds: dict[F.StepId, str] = {}
+    dirs: dict[F.StepId, str] = {}
+    begins: dict[F.StepId, Pose] = {}
+    mids: dict[F.StepId, Pose] = {}
+    ends: dict[F.StepId, Pose] = {}
+    inferred: dict[F.StepId, str] = {}
+    skipped: set[F.StepId] = set()
+    relaxed: set[F.StepId] = set()
+    unmet: dict[F.StepId, list[str]] = {}
     declared, final = False, None
     for sym in symbols:
         cls = F.PREDICATES.get((sym.name, len(sym.arguments)))

@@ -17,6 +17,7 @@ facts and rules and grounding) and ``solve_ms`` (search and optimisation).
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 
 import clingo
 
@@ -159,7 +160,7 @@ class Planner:
         optimal plans in the canonical order (:mod:`marco_asp.solving.canonical`), or the best
         plan found in time."""
         last: list = []
-        optimal: dict[frozenset, tuple[list[int], list]] = {}
+        optimal: dict[frozenset, tuple[list[int], Sequence[clingo.Symbol]]] = {}
 
         def on_model(model: clingo.Model):
             symbols = model.symbols(shown=True)

@@ -15,9 +15,9 @@ import difflib
 import re
 from pathlib import Path
 
-from ..package import ASP_DIR
 from ..errors import MarcoError
 from ..io.limits import load_yaml, read_text, trim
+from ..package import ASP_DIR
 
 #: Modules grounded once per map (their atoms become facts for every solve).
 STATIC_MODULES = ("world", "perception")

@@ -74,14 +74,16 @@ def sentence_windows(by_sentence: dict[int, list[F.Term]], max_steps: int = JOIN
     steps of those kinds, and then a sentence with none of them rides along without
     counting towards ``max_sentences`` either (the joint bound counts every sentence)."""
     windows: list[tuple[int, list[F.Term]]] = []
-    first, parts, steps, sentences = None, [], 0, 0
+    first, steps, sentences = 0, 0, 0
+    parts: list[list[F.Term]] = []
     for s, part in by_sentence.items():
         n = _steps(part, kinds)
         counts = kinds is None or n > 0
         if parts and (steps + n > max_steps or (counts and sentences >= max_sentences)):
             windows.append((first, [f for p in parts for f in p]))
-            first, parts, steps, sentences = None, [], 0, 0
-        first = s if first is None else first
+            parts, steps, sentences = [], 0, 0
+        if not parts:  # a window begins
+            first = s
         parts.append(part)
         steps += n
         sentences += counts
@@ -110,7 +112,7 @@ def shift(term, by: int):
     """``term`` with every sentence number in it moved by ``by`` (nested terms too)."""
     if not isinstance(term, F.Term):
         return term
-    changes = {}
+    changes: dict[str, object] = {}
     for name in term.field_names():
         value = getattr(term, name)
         if isinstance(value, F.Term):
@@ -119,7 +121,8 @@ def shift(term, by: int):
                 changes[name] = moved
     if isinstance(term, _NUMBERED):
         changes["s"] = term.s + by
-    return dataclasses.replace(term, **changes) if changes else term
+    # every Term is a dataclass (facts.terms.term), which mypy cannot see of the base class
+    return dataclasses.replace(term, **changes) if changes else term  # type: ignore[type-var]
 
 
 def _shift_plan(plan, by: int):

@@ -6,8 +6,13 @@ import sys
 from pathlib import Path
 
 from ...errors import MarcoError
-from ...experiments.ablation import (format_markdown, format_text, known_variants, parse_variants,
-                                     run_ablation)
+from ...experiments.ablation import (
+    format_markdown,
+    format_text,
+    known_variants,
+    parse_variants,
+    run_ablation,
+)
 from ...experiments.plot import plot_ablation
 from ...experiments.tables import crash_note
 from ...io.atomic import check_output, write_json, write_text

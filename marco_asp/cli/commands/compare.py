@@ -2,11 +2,13 @@
 instruction, with the paired test that ``ablate`` uses."""
 
 from __future__ import annotations
+
 from pathlib import Path
-from ...io.atomic import write_json, write_text
-from ...experiments.compare import compare_reports, format_markdown, format_text, write_html
+
 from ...errors import MarcoError
+from ...experiments.compare import compare_reports, format_markdown, format_text, write_html
 from ...experiments.pages import load_run
+from ...io.atomic import write_json, write_text
 
 
 def add_arguments(parser) -> None:

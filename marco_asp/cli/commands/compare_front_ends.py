@@ -1,12 +1,14 @@
 """``marco-asp compare-front-ends``: the grammar, the CRF and the rule baseline in one table."""
 
 from __future__ import annotations
+
 import json
 import sys
 from pathlib import Path
-from ...io.atomic import write_text
-from ...experiments.front_ends import compare, format_markdown, format_text
+
 from ...errors import MarcoError
+from ...experiments.front_ends import compare, format_markdown, format_text
+from ...io.atomic import write_text
 from ...io.limits import check_time_limit
 
 

@@ -1,11 +1,13 @@
 """``marco-asp coverage FILE...``: how much of a corpus the language front end models."""
 
 from __future__ import annotations
+
 import sys
 from collections import Counter
+
+from ...io.atomic import check_output
 from ...language import parse_text
 from ...package import __version__
-from ...io.atomic import check_output
 from ...world.corpus import load_corpus
 from ..inputs import corpus_paths, scratch_folder
 from ..outputs import write_json_output

@@ -1,9 +1,11 @@
 """``marco-asp import-map FILE.xml -o FILE.yaml``: a SAIL corpus map in the project's YAML format."""
 
 from __future__ import annotations
+
 import sys
-from ...io.atomic import check_output, is_stdout
+
 from ...errors import MapError
+from ...io.atomic import check_output, is_stdout
 from ...world.maps import load_xml_map, parse_yaml_map
 from ..outputs import write_text_atomic
 

@@ -1,12 +1,14 @@
 """``marco-asp parse "TEXT"``: show how the language front end reads a route instruction."""
 
 from __future__ import annotations
+
 import sys
-from ...package import __version__
+
+from ...io.atomic import check_output
 from ...language import parse_text
+from ...package import __version__
 from ..inputs import text_argument
 from ..outputs import write_json_output
-from ...io.atomic import check_output
 
 
 def add_arguments(parser) -> None:

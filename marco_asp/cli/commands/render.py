@@ -1,12 +1,20 @@
 """``marco-asp render --map M [--trace POSES] [--trace-file FILE] -o out.svg``: a route picture."""
 
 from __future__ import annotations
+
 import sys
+
 from ...errors import MarcoError
 from ...io.atomic import check_output, is_stdout
+from ...replay.render import (
+    DASHES,
+    ROLE_COLORS,
+    TRACE_PALETTE,
+    illegal_move_lines,
+    parse_trace,
+    render_svg,
+)
 from ...world.maps import load_map
-from ...replay.render import (DASHES, illegal_move_lines, parse_trace, render_svg, ROLE_COLORS,
-                              TRACE_PALETTE)
 from ..outputs import write_text_atomic
 from .view import parse_heading
 

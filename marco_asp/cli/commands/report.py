@@ -1,10 +1,12 @@
 """``marco-asp report``: an HTML page of the failures of an evaluation run."""
 
 from __future__ import annotations
+
 import sys
-from ...io.atomic import check_output
+
 from ...errors import MarcoError
 from ...experiments.report import DEFAULT_MAX_PICTURES, write_report
+from ...io.atomic import check_output
 
 
 def add_arguments(parser) -> None:

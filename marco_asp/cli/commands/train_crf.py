@@ -1,13 +1,15 @@
 """``marco-asp train-crf``: train the CRF action tagger on SingleSentence files."""
 
 from __future__ import annotations
+
 import time
 from collections import Counter
 from pathlib import Path
+
+from ...errors import MarcoError
 from ...language.tagging.derive import labelled_corpus
 from ...language.tagging.inventory import chunks
 from ...language.tagging.model import train
-from ...errors import MarcoError
 
 
 def add_arguments(parser) -> None:

@@ -1,14 +1,16 @@
 """``marco-asp view --map M --at PLACE --heading H``: what the follower sees from a pose."""
 
 from __future__ import annotations
+
 import dataclasses
 import sys
+
 from ...errors import MarcoError
-from ...world.maps import HEADINGS, load_map
+from ...io.atomic import check_output
 from ...package import __version__
+from ...world.maps import HEADINGS, load_map
 from ...world.simulator import Pose, view
 from ..outputs import write_json_output
-from ...io.atomic import check_output
 
 
 def add_arguments(parser) -> None:

@@ -13,17 +13,73 @@ accepts a ``ParseResult``, a sequence of these facts, or clingo symbols.  The la
 stage may import this package (the contract), and nothing else of solving.
 """
 
-from .terms import (GROUPS, PREDICATES, FactError, Term, term, Place, StepId, ViewId, What, Obj,
-    Floor, Pic, Between, Thing, THINGS)
-from .map_facts import (IsPlace, Link, SegmentFloor, SegmentPicture, ObjectAt, Heading, Rotate,
-    map_facts, Start)
-from .instruction_facts import (Sentence, Reading, Step, Direction, Count, Goal, Winding,
-    Described, ViewArg, Until, Path, Past, Toward, Away, Pre, Post, Expect, VIEW_ARGS, View, Sees,
-    Unsees, WHERES, sentence_of)
-from .perception_atoms import PoseAt, Ahead, ObjSee, DirSee, PlaceKind, Stretch, Rel
-from .plan_atoms import (Chosen, Begin, Do, Inferred, Skipped, Relaxed, Unmet, Penalty, Declared,
-    Final)
-from .conversion import decode, symbols, as_facts, from_text, facts_text
+from .conversion import as_facts, decode, facts_text, from_text, symbols
+from .instruction_facts import (
+    VIEW_ARGS,
+    WHERES,
+    Away,
+    Count,
+    Described,
+    Direction,
+    Expect,
+    Goal,
+    Past,
+    Path,
+    Post,
+    Pre,
+    Reading,
+    Sees,
+    Sentence,
+    Step,
+    Toward,
+    Unsees,
+    Until,
+    View,
+    ViewArg,
+    Winding,
+    sentence_of,
+)
+from .map_facts import (
+    Heading,
+    IsPlace,
+    Link,
+    ObjectAt,
+    Rotate,
+    SegmentFloor,
+    SegmentPicture,
+    Start,
+    map_facts,
+)
+from .perception_atoms import Ahead, DirSee, ObjSee, PlaceKind, PoseAt, Rel, Stretch
+from .plan_atoms import (
+    Begin,
+    Chosen,
+    Declared,
+    Do,
+    Final,
+    Inferred,
+    Penalty,
+    Relaxed,
+    Skipped,
+    Unmet,
+)
+from .terms import (
+    GROUPS,
+    PREDICATES,
+    THINGS,
+    Between,
+    FactError,
+    Floor,
+    Obj,
+    Pic,
+    Place,
+    StepId,
+    Term,
+    Thing,
+    ViewId,
+    What,
+    term,
+)
 
 __all__ = [
     "GROUPS", "PREDICATES", "FactError", "Term", "term", "Place", "StepId", "ViewId", "What", "Obj",

@@ -82,6 +82,7 @@ def map_facts(m: Map) -> list[Term]:
             if q is None:
                 continue
             seg = m.segment(p, q)
+            assert seg is not None  # neighbour() found it
             out.append(Link(Place.of(p), h, Place.of(q)))
             out.append(SegmentFloor(Place.of(p), Place.of(q), seg.floor))
             if seg.picture:

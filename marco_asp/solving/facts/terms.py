@@ -24,7 +24,7 @@ from __future__ import annotations
 import dataclasses
 import typing
 from dataclasses import dataclass
-from typing import ClassVar
+from typing import ClassVar, TypeVar, dataclass_transform
 
 import clingo
 from clingo import Function, Number, SymbolType
@@ -42,7 +42,7 @@ GROUPS = {
 }
 
 #: (name, arity) -> class, of every declared predicate
-PREDICATES: dict[tuple[str, int], type] = {}
+PREDICATES: dict[tuple[str, int], type[Term]] = {}
 
 
 class FactError(MarcoError):
@@ -116,7 +116,12 @@ def _variable(field_name: str) -> str:
     return field_name.upper() if len(field_name) <= 2 else field_name.capitalize()
 
 
-def term(name: str, group: str | None = None):
+T = TypeVar("T", bound=type)
+
+
+# the decorated classes are frozen dataclasses: said so for type checkers (PEP 681)
+@dataclass_transform(frozen_default=True)
+def term(name: str, group: str | None = None) -> typing.Callable[[T], T]:
     """Declare a dataclass as the term (or, with a ``group``, the predicate) ``name``."""
 
     def wrap(cls):
@@ -176,7 +181,7 @@ class What(Term):
     @classmethod
     def from_symbol(cls, sym: clingo.Symbol) -> What:
         if cls is not What:   # a kind of What reads its own form
-            return super().from_symbol.__func__(cls, sym)
+            return super().from_symbol(sym)
         if sym.type == SymbolType.Function and not sym.arguments:
             return Thing(sym.name)
         kind = _WHAT.get(sym.name) if sym.type == SymbolType.Function else None
@@ -223,6 +228,6 @@ class Thing(What):
         return cls(_const_value(sym))
 
 
-_WHAT = {"obj": Obj, "floor": Floor, "pic": Pic, "between": Between}
+_WHAT: dict[str, type[What]] = {"obj": Obj, "floor": Floor, "pic": Pic, "between": Between}
 THINGS = ("path", "wall", "intersection", "corner", "deadend", "tee", "end", "middle", "long", "short")
 
