@@ -1,4 +1,4 @@
-"""marco_asp/facts.py: every predicate of the schema goes to a clingo symbol and back,
+"""marco_asp/solving/facts/: every predicate of the schema goes to a clingo symbol and back,
 and text written by hand is read by clingo's parser and checked against the schema."""
 
 from __future__ import annotations

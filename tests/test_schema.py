@@ -135,7 +135,7 @@ def test_every_predicate_read_is_defined_or_declared():
         for sig in reads:
             read_by.setdefault(sig, []).append(path.name)
     undeclared = {f"{n}/{a}": mods for (n, a), mods in read_by.items() if (n, a) not in defined}
-    assert not undeclared, f"read but neither defined by a module nor in marco_asp/facts.py: {undeclared}"
+    assert not undeclared, f"read but neither defined by a module nor in marco_asp/solving/facts/: {undeclared}"
 
 
 # -- docs/facts.md against the layer ----------------------------------------------------
@@ -162,7 +162,7 @@ def test_docs_list_no_predicate_the_layer_does_not_declare():
     for name, arity, line in _doc_signatures():
         if (name, arity) in F.PREDICATES or (name in whats) or name in F.WHERES:
             continue
-        pytest.fail(f"docs/facts.md lists `{name}/{arity}`, which marco_asp/facts.py does not declare: {line}")
+        pytest.fail(f"docs/facts.md lists `{name}/{arity}`, which marco_asp/solving/facts/ does not declare: {line}")
 
 
 def test_docs_write_each_predicate_as_the_layer_does():

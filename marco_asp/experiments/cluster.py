@@ -40,6 +40,8 @@ import uuid
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
+import clingo
+
 from ..errors import MarcoError
 from ..followers.cache import engine_version, front_end_version, tree_digest, wordnet_available
 from ..followers.config import FollowerConfig
@@ -142,8 +144,6 @@ def fingerprint() -> dict:
     rule modules, the front end's code and lexicon, the engine's code, whether WordNet
     is there, clingo's version.  A worker whose fingerprint differs from the client's
     would give other results, so it refuses to run."""
-    import clingo
-
     return {"rule modules": tree_digest(["*.lp", "variants.yaml"], ASP_DIR),
             "front end": front_end_version(), "engine": engine_version(),
             "WordNet": wordnet_available(), "clingo": clingo.__version__}

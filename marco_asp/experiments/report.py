@@ -14,6 +14,7 @@ gets one *outcome* kind (why it ended where it did) and any number of *symptom* 
 
 from __future__ import annotations
 
+import difflib
 import json
 import re
 from collections import Counter
@@ -222,8 +223,6 @@ def _plan(run: Mapping) -> str:
 
 def _plan_difference(base: list[str], other: list[str]) -> str:
     """Only the lines where ``other`` differs from ``base`` (- base, + other)."""
-    import difflib
-
     changed = [d for d in difflib.ndiff(base, other) if d[:2] in ("- ", "+ ")]
     if not changed:
         return '<p class="muted">same plan</p>'

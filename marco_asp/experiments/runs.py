@@ -7,8 +7,11 @@ the report.  The local process pool (:mod:`.evaluation`) and the Dask workers
 
 from __future__ import annotations
 
+import ctypes
 import multiprocessing
 import os
+import signal
+import threading
 import time
 
 from ..errors import exception_line
@@ -45,13 +48,9 @@ def end_with_parent() -> None:
     """In a pool worker: die with the parent (a ``kill -9`` of evaluate left workers
     printing BrokenPipeError tracebacks), and leave Ctrl-C to the parent, which ends
     the pool (a worker's own KeyboardInterrupt is a traceback per worker)."""
-    import signal
-
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     try:
-        import ctypes
-
         libc = ctypes.CDLL(None, use_errno=True)
         PR_SET_PDEATHSIG = 1
         libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
@@ -65,8 +64,6 @@ def end_with_parent() -> None:
         while os.getppid() == parent:
             time.sleep(0.5)
         os._exit(1)
-
-    import threading
 
     threading.Thread(target=watch, name="end-with-parent", daemon=True).start()
 

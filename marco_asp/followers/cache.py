@@ -29,6 +29,7 @@ import hashlib
 import json
 import os
 import shutil
+import sys
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
@@ -246,8 +247,6 @@ _WARNED: set[str] = set()
 
 
 def _warn_once(message: str) -> None:
-    import sys
-
     if message not in _WARNED:
         _WARNED.add(message)
         print(message, file=sys.stderr, flush=True)

@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 import os
 from pathlib import Path
@@ -132,8 +133,6 @@ def load_yaml(text: str, source) -> object:
 
 def load_json(text: str, source) -> object:
     """Parse JSON ``text``; deep nesting and syntax errors are one line naming ``source``."""
-    import json
-
     try:
         return json.loads(text)
     except RecursionError:

@@ -28,6 +28,7 @@ from __future__ import annotations
 import atexit
 import os
 import shutil
+import sys
 import tempfile
 import threading
 import warnings
@@ -85,8 +86,6 @@ def _nltk_paths() -> list[str]:
     nltk's own list when nltk is loaded; otherwise the same list built the way
     ``nltk.data`` builds it, because importing nltk only to read it costs about 3 s
     (nltk pulls in scipy) and spelling repair asks on its first unknown word."""
-    import sys
-
     nltk = sys.modules.get("nltk")
     if nltk is not None and hasattr(nltk, "data"):
         return list(nltk.data.path)

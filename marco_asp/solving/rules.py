@@ -15,6 +15,8 @@ import difflib
 import re
 from pathlib import Path
 
+import clingo
+
 from ..errors import MarcoError
 from ..io.limits import load_yaml, read_text, trim
 from ..package import ASP_DIR
@@ -212,8 +214,6 @@ def _strip_comments(text: str) -> str:
 def check_syntax(files) -> None:
     """Each rule file parses (without grounding anything): MarcoError ``FILE: line N:
     ...`` for the first error, so a broken ``--rules`` folder stops a command at once."""
-    import clingo
-
     for path in files:
         lines: list[str] = []
         ctl = clingo.Control(["-Wnone"], logger=lambda code, msg: lines.append(msg.strip()),

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import clingo
-from clingo import SymbolType
+from clingo import SymbolType, ast
 
 from .terms import PREDICATES, FactError, Term
 
@@ -48,8 +48,6 @@ def from_text(text: str, where: str = "facts") -> list[Term]:
     """The facts written in ``text`` (ASP facts, as in ``docs/facts.md``), read by
     clingo's own parser and checked against the schema; a rule, a non-ground atom or an
     undeclared predicate is a clear error naming it."""
-    from clingo import ast
-
     out: list[Term] = []
     problems: list[str] = []
 
