@@ -7,7 +7,7 @@ Reads:   place/1, link/3, heading/1, rotate/3 (map facts, docs/facts.md).
 Defines: pose(P,H)   the follower can stand at P facing H;
          open_paths(P,N)  N paths leave place P;
          straight(P) two of P's paths are opposite each other.
-Static:  grounded once per map (see marco_asp/planner.py).
+Static:  grounded once per map (see marco_asp/solving/grounding.py).
 *%
 
 pose(P,H) :- place(P), heading(H).

@@ -1,28 +1,35 @@
-"""marco-asp: route instructions -> logic facts -> answer-set plans -> simulated walks."""
+"""marco-asp: route instructions -> logic facts -> answer-set plans -> simulated walks.
 
-from pathlib import Path
+The Python API (:mod:`marco_asp.api`): ``marco_asp.follow(text, map, start)`` follows a
+route instruction in one call, ``marco_asp.Follower(map)`` follows many on one map,
+``marco_asp.load_map`` reads a map; each returns or takes the types named in
+:data:`__all__`.  The version and the data folders come from :mod:`marco_asp.package`.
+"""
 
-__version__ = "0.1.0"
+from __future__ import annotations
 
-#: The Python package's own folder.
-PACKAGE_DIR = Path(__file__).resolve().parent
-#: The folder holding the package: the checkout in a source tree or editable install,
-#: site-packages in an installed wheel.
-PROJECT_ROOT = PACKAGE_DIR.parent
+import importlib
+from typing import TYPE_CHECKING
 
+from .package import ASP_DIR, LEXICON_DIR, MAPS_DIR, PACKAGE_DIR, PROJECT_ROOT, __version__
 
-def _data_dir(name: str) -> Path:
-    """Where the shipped data folder ``name`` (asp, lexicon, maps) lives.
+if TYPE_CHECKING:
+    from .api import Follower, FollowerConfig, Map, Outcome, Pose, follow, load_map
 
-    A wheel carries the checkout's top-level ``asp/``, ``lexicon/`` and ``maps/`` as
-    ``marco_asp/_data/NAME`` (``[tool.setuptools.package-dir]`` in pyproject.toml); in a
-    checkout (or an editable install, which imports from the checkout) they stay the
-    top-level folders beside the package, where people edit them.
-    """
-    installed = PACKAGE_DIR / "_data" / name
-    return installed if installed.is_dir() else PROJECT_ROOT / name
+#: the names of the Python API, imported from marco_asp.api on first use
+API = ("Follower", "FollowerConfig", "Map", "Outcome", "Pose", "follow", "load_map")
+
+__all__ = ["ASP_DIR", "LEXICON_DIR", "MAPS_DIR", "PACKAGE_DIR", "PROJECT_ROOT", "__version__",
+           "Follower", "FollowerConfig", "Map", "Outcome", "Pose", "follow", "load_map"]
 
 
-ASP_DIR = _data_dir("asp")
-LEXICON_DIR = _data_dir("lexicon")
-MAPS_DIR = _data_dir("maps")
+def __getattr__(name: str):
+    # the API on first use, not on "import marco_asp": it loads the stages (clingo, nltk),
+    # which the command line's --help and the package's data folders do without
+    if name in API:
+        return getattr(importlib.import_module(f"{__name__}.api"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(API))

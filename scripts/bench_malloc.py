@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the allocator (marco_asp/allocator.py): the planner's work on the first
+"""Benchmark of the allocator (marco_asp/cli/allocator.py): the planner's work on the first
 N texts of a development file, run once with glibc's malloc and once with jemalloc
 preloaded, each in a fresh process, alternately for a few rounds; prints the CPU time of
 each run, ground and solve time summed over the runs, and whether the plans (status,
@@ -29,14 +29,14 @@ CORPUS = ROOT.parent / "shared" / "corpus" / "sail"
 def child(path: Path, maps: Path, limit: int) -> dict:
     """The measurement itself (in the process whose allocator is measured)."""
     sys.path.insert(0, str(ROOT))
-    from marco_asp import facts as F
-    from marco_asp.corpus import load_corpus
-    from marco_asp.evaluation import start_headings
+    from marco_asp.experiments.protocol import start_headings
     from marco_asp.followers.asp import instruction_text
     from marco_asp.language import parse_text
-    from marco_asp.maps import find_map
-    from marco_asp.planner import Planner
-    from marco_asp.simulator import Pose
+    from marco_asp.solving import facts as F
+    from marco_asp.solving.planner import Planner
+    from marco_asp.world.corpus import load_corpus
+    from marco_asp.world.maps import find_map
+    from marco_asp.world.simulator import Pose
 
     items = load_corpus(path)[:limit]
     m = find_map(items[0].map, maps)
@@ -72,7 +72,7 @@ def main(argv=None) -> int:
     if args.child:
         print(json.dumps(child(path, args.corpus / "maps", args.limit)))
         return 0
-    from marco_asp.allocator import library
+    from marco_asp.cli.allocator import library
 
     lib = library()
     if lib is None:

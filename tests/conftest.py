@@ -45,14 +45,14 @@ def maps_dir(corpus_dir: Path) -> Path:
 
 @pytest.fixture(scope="session")
 def grid_map(maps_dir: Path):
-    from marco_asp.maps import find_map
+    from marco_asp.world.maps import find_map
 
     return find_map("grid", maps_dir)
 
 
 @pytest.fixture(scope="session")
 def l_map(maps_dir: Path):
-    from marco_asp.maps import find_map
+    from marco_asp.world.maps import find_map
 
     return find_map("l", maps_dir)
 
@@ -62,7 +62,7 @@ def l_map(maps_dir: Path):
 
 def _strict_planner(make_map):
     from asp_facts import STRICT
-    from marco_asp.planner import Planner
+    from marco_asp.solving.planner import Planner
 
     return Planner(make_map(), without=STRICT)
 

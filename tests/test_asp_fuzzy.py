@@ -15,8 +15,8 @@ import pytest
 
 from asp_facts import STRICT, one_step
 from asp_maps import MA, MF, MZ, comb
-from marco_asp.planner import Planner
-from marco_asp.simulator import Pose
+from marco_asp.solving.planner import Planner
+from marco_asp.world.simulator import Pose
 
 TO_THE_STOOL = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(barstool),here)."})
 TO_THE_EASEL = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(easel),here)."})
@@ -51,7 +51,7 @@ def test_a_verify_of_a_chair_ahead_is_met_by_the_sofa(fuzzy, strict):
 
 
 def test_the_executor_judges_verifies_with_the_same_fuzzy_meanings(fuzzy):
-    from marco_asp.executor import execute
+    from marco_asp.replay.executor import execute
 
     start = Pose(MZ, 90)
     plan = fuzzy.solve(SEE_A_CHAIR, start)

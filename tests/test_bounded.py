@@ -22,11 +22,18 @@ from pathlib import Path
 import pytest
 
 from marco_asp.followers.asp import AspFollower
-from marco_asp.maps import parse_yaml_map
-from marco_asp.planner import Planner
-from marco_asp.windows import (JOINT_SENTENCES, JOINT_STEPS, WINDOW_SENTENCES, WINDOW_STEPS,
-                               long_text_windows, sentence_windows, split_by_sentence)
-from marco_asp.simulator import Pose
+from marco_asp.solving.planner import Planner
+from marco_asp.solving.windows import (
+    JOINT_SENTENCES,
+    JOINT_STEPS,
+    WINDOW_SENTENCES,
+    WINDOW_STEPS,
+    long_text_windows,
+    sentence_windows,
+    split_by_sentence,
+)
+from marco_asp.world.maps import parse_yaml_map
+from marco_asp.world.simulator import Pose
 
 MAP_YAML = ("name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
             "  - {at: [2, 0]}\n  - {at: [1, 1]}\nsegments:\n"
@@ -95,7 +102,7 @@ def test_the_time_limit_covers_a_grounding_that_never_ends(corridor, endless_rul
 
 def test_the_ground_size_guard_stops_a_runaway_grounding(corridor, runaway_rules, monkeypatch):
     """With a time limit of an hour, only the guard can have ended it."""
-    from marco_asp import bounded
+    from marco_asp.solving import bounded
 
     monkeypatch.setattr(bounded, "MEMORY_BUDGET", 200 << 20)
     follower = AspFollower(rules=str(runaway_rules), time_limit=3600.0, cache=False)
@@ -255,8 +262,8 @@ def test_a_text_without_steps_solves_nothing(corridor, monkeypatch):
 
 def test_every_corpus_paragraph_is_one_window(corpus_dir):
     """The windows change nothing on the corpus: each paragraph is still solved jointly."""
-    from marco_asp.corpus import load_corpus
     from marco_asp.language import parse_text
+    from marco_asp.world.corpus import load_corpus
 
     for name in ("Paragraph.grid.xml", "Paragraph.l.xml"):
         for ins in load_corpus(corpus_dir / "sail" / name):
@@ -274,7 +281,7 @@ def test_ctrl_c_reaches_python_while_clingo_grounds_in_process():
 
     import clingo
 
-    from marco_asp.bounded import interruptible
+    from marco_asp.solving.bounded import interruptible
 
     release, grounded = threading.Event(), threading.Event()
 

@@ -19,9 +19,9 @@ import pytest
 from asp_facts import STRICT, one_step
 from asp_maps import make_map
 from marco_asp import PROJECT_ROOT
-from marco_asp.executor import execute
-from marco_asp.planner import Planner
-from marco_asp.simulator import Pose
+from marco_asp.replay.executor import execute
+from marco_asp.solving.planner import Planner
+from marco_asp.world.simulator import Pose
 from test_schema import header, interface
 
 DOC = PROJECT_ROOT / "docs" / "facts.md"

@@ -1,4 +1,4 @@
-"""marco_asp/facts.py: every predicate of the schema goes to a clingo symbol and back,
+"""marco_asp/solving/facts/: every predicate of the schema goes to a clingo symbol and back,
 and text written by hand is read by clingo's parser and checked against the schema."""
 
 from __future__ import annotations
@@ -9,8 +9,8 @@ import typing
 import clingo
 import pytest
 
-from marco_asp import facts as F
 from marco_asp.errors import MarcoError
+from marco_asp.solving import facts as F
 
 #: a sample value for each field type (What gets each of its kinds in turn)
 WHATS = [F.Obj("chair"), F.Floor("blue"), F.Pic("fish"), F.Thing("intersection"),

@@ -11,11 +11,11 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT
-from asp_maps import A, B, C, D, F, hook
+from asp_maps import A, B, C, D, hook
 from language_steps import follow, steps_of
 from marco_asp.language import parse_text
-from marco_asp.planner import Planner
-from marco_asp.simulator import Pose
+from marco_asp.solving.planner import Planner
+from marco_asp.world.simulator import Pose
 
 
 @pytest.fixture(scope="module")

@@ -87,8 +87,8 @@ def test_a_cache_folder_that_is_a_regular_file_gives_one_warning(tiny, monkeypat
 
 
 def test_a_full_disk_under_the_cache_is_a_warning_and_the_run_goes_on(tiny, monkeypatch, capsys):
-    from marco_asp import cache as cache_module
     from marco_asp.errors import MarcoError
+    from marco_asp.followers import cache as cache_module
 
     folder, corpus = tiny
     monkeypatch.setenv("MARCO_ASP_CACHE", str(folder / "cache"))
@@ -132,12 +132,12 @@ def test_a_broken_rules_folder_is_one_error_before_the_first_run(
 
 
 def test_ablate_checks_every_variant_before_running_the_first(tiny, capsys, monkeypatch):
-    from marco_asp import evaluation
+    from marco_asp.experiments import runs
 
     def run_one(*args, **kwargs):
         raise AssertionError("a run started before every variant was checked")
 
-    monkeypatch.setattr(evaluation, "_run_one", run_one)
+    monkeypatch.setattr(runs, "run_one", run_one)
     folder, corpus = tiny
     rules = folder / "rules"
     rules.mkdir()

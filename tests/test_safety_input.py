@@ -50,7 +50,7 @@ def test_a_yaml_alias_bomb_map_is_refused_at_once(tmp_path, capsys):
 
 
 def test_an_alias_bomb_in_variants_yaml_is_refused(tmp_path):
-    from marco_asp.rules import load_variants
+    from marco_asp.solving.rules import load_variants
 
     _write(tmp_path, "variants.yaml", "x: &a {modules: [world]}\ny: *a\n")
     with pytest.raises(MarcoError, match="aliases"):
@@ -64,8 +64,8 @@ def test_error_messages_trim_long_values(tmp_path, capsys):
 
 
 def test_rendering_a_map_spanning_10_to_the_8_is_small(tmp_path):
-    from marco_asp.maps import load_map
-    from marco_asp.render import render_svg
+    from marco_asp.replay.render import render_svg
+    from marco_asp.world.maps import load_map
 
     m = load_map(_write(tmp_path, "wide.yaml", (
         "name: wide\nplaces:\n  - {at: [0, 0]}\n  - {at: [1, 0]}\n  - {at: [100000000, 0]}\n"
@@ -76,7 +76,7 @@ def test_rendering_a_map_spanning_10_to_the_8_is_small(tmp_path):
 
 
 def test_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
-    from marco_asp.limits import MAX_PLACES
+    from marco_asp.io.limits import MAX_PLACES
 
     n = int(MAX_PLACES ** 0.5) + 2  # an n x n grid of places, no segments
     places = "".join(f"  - {{at: [{x}, {y}]}}\n" for x in range(n) for y in range(n))
@@ -86,7 +86,7 @@ def test_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
 
 
 def test_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
-    from marco_asp.limits import MAX_BYTES
+    from marco_asp.io.limits import MAX_BYTES
 
     big = tmp_path / "huge.yaml"
     with open(big, "wb") as fh:
@@ -97,7 +97,7 @@ def test_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
 
 @pytest.mark.parametrize("name", ["../../../../x", "/etc/passwd", "..", "a/b", "grid.xml"])
 def test_map_names_in_corpus_files_are_plain_names(tmp_path, name):
-    from marco_asp.corpus import load_corpus
+    from marco_asp.world.corpus import load_corpus
 
     corpus = _write(tmp_path, "SingleSentence.x.xml", (
         f'<examples><example id="1-1" map="{name}"><instruction>turn left</instruction>'
@@ -107,7 +107,7 @@ def test_map_names_in_corpus_files_are_plain_names(tmp_path, name):
 
 
 def test_find_map_refuses_a_path(tmp_path):
-    from marco_asp.maps import find_map
+    from marco_asp.world.maps import find_map
 
     with pytest.raises(MarcoError, match="not a plain name"):
         find_map("../maps/demo", tmp_path)
@@ -120,7 +120,7 @@ def test_find_map_refuses_a_path(tmp_path):
     ("['1e3', 0]", "bad coordinates"),
 ])
 def test_map_coordinates_are_32_bit_integers(tmp_path, at, message):
-    from marco_asp.maps import load_map
+    from marco_asp.world.maps import load_map
 
     m = _write(tmp_path, "m.yaml", TINY_YAML.replace("[1, 0]}", at + "}", 1))
     with pytest.raises(MarcoError, match=message):
@@ -128,7 +128,7 @@ def test_map_coordinates_are_32_bit_integers(tmp_path, at, message):
 
 
 def test_xml_coordinates_beyond_32_bits_are_refused(tmp_path):
-    from marco_asp.maps import load_map
+    from marco_asp.world.maps import load_map
 
     m = _write(tmp_path, "m.xml", '<map><node x="4294967300" y="0"/></map>')
     with pytest.raises(MarcoError, match="out of range"):
@@ -183,7 +183,7 @@ def test_deeply_nested_yaml_or_json_is_one_error_line(tmp_path, capsys):
 
 
 def test_coverage_json_into_a_missing_folder_fails_before_the_work(tmp_path, capsys, monkeypatch):
-    from marco_asp.commands import coverage
+    from marco_asp.cli.commands import coverage
 
     def measure(*args, **kwargs):
         raise AssertionError("the corpus was parsed before the output was checked")
@@ -206,7 +206,7 @@ def test_a_script_block_in_a_rule_file_is_refused_by_name(tmp_path, capsys):
 
 
 def test_a_commented_out_script_is_not_refused():
-    from marco_asp.rules import _strip_comments, _SCRIPT_RE
+    from marco_asp.solving.rules import _SCRIPT_RE, _strip_comments
 
     assert not _SCRIPT_RE.search(_strip_comments("% #script (python)\n%* #script *%\na.\n"))
 

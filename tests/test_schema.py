@@ -1,6 +1,6 @@
 """The fact schema and the rule modules' interface are checked, not only written down.
 
-* ``docs/facts.md`` lists exactly the predicates of :mod:`marco_asp.facts` (each
+* ``docs/facts.md`` lists exactly the predicates of :mod:`marco_asp.solving.facts` (each
   signature as the layer writes it) and the What and Where constants the layer knows,
   and exactly the extension points below.
 * Every predicate a rule module reads (in a body, a condition, a #show or an
@@ -23,7 +23,7 @@ import pytest
 from clingo import SymbolType, ast
 
 from marco_asp import ASP_DIR, PROJECT_ROOT
-from marco_asp import facts as F
+from marco_asp.solving import facts as F
 
 DOC = PROJECT_ROOT / "docs" / "facts.md"
 MODULES = sorted(ASP_DIR.glob("*.lp"))
@@ -280,7 +280,7 @@ def test_docs_list_no_predicate_the_layer_does_not_declare():
     for name, arity, line in _doc_signatures():
         if (name, arity) in F.PREDICATES or (name in whats) or name in F.WHERES:
             continue
-        pytest.fail(f"docs/facts.md lists `{name}/{arity}`, which marco_asp/facts.py does not declare: {line}")
+        pytest.fail(f"docs/facts.md lists `{name}/{arity}`, which marco_asp/solving/facts/ does not declare: {line}")
 
 
 def test_docs_write_each_predicate_as_the_layer_does():

@@ -18,8 +18,8 @@ from urllib.parse import parse_qs, parse_qsl, urlencode, urlsplit
 
 import pytest
 
-from marco_asp import limits
 from marco_asp.errors import MarcoError
+from marco_asp.io import limits
 from marco_asp.web.server import create_app
 from marco_asp.web.state import PageState, Setting, parse_state
 

@@ -9,18 +9,18 @@ reads :attr:`Instruction.path`.
 from __future__ import annotations
 
 from ..errors import IllegalMove
-from ..simulator import Pose, Simulator, actions_between
-from . import Follower, Outcome, Task, action_record
+from ..world.simulator import Pose, Simulator, actions_between
+from .interface import Outcome, Task, TaskFollower, action_record
 
 
-class StayFollower(Follower):
+class StayFollower(TaskFollower):
     name = "stay"
 
     def follow(self, task: Task) -> Outcome:
         return Outcome(final=task.start)
 
 
-class GoldFollower(Follower):
+class GoldFollower(TaskFollower):
     name = "gold"
 
     def follow(self, task: Task) -> Outcome:

@@ -16,8 +16,10 @@ from pathlib import Path
 
 import yaml
 
-from .. import LEXICON_DIR
 from ..errors import MarcoError
+from ..package import LEXICON_DIR
+from . import wordnet
+from .spelling import repair
 from .text import digit_value, tokenize
 
 #: files in lookup priority: when one phrase has senses in several files, the first wins
@@ -125,17 +127,13 @@ def _inflections(word: str):
 
 @functools.lru_cache(maxsize=1)
 def _helpers():
-    """The spelling and WordNet helpers, if they are installed (written separately)."""
-    repair = nearest = None
+    """The spelling helper's ``repair``, and WordNet's ``nearest_concept`` where
+    WordNet's data is installed (None otherwise)."""
+    nearest = None
     try:
-        from .spelling import repair  # noqa: F811
-    except ImportError:
-        repair = None
-    try:
-        from . import wordnet as _wn
-        if _wn.available():
-            nearest = _wn.nearest_concept
-    except Exception:  # a broken or missing WordNet install only switches the fallback off
+        if wordnet.available():
+            nearest = wordnet.nearest_concept
+    except Exception:  # noqa: BLE001 - a broken WordNet install only switches the fallback off
         nearest = None
     return repair, nearest
 
@@ -151,14 +149,14 @@ def _resolve_unknown(word: str) -> tuple[str, str] | None:
     if repair is not None and len(word) >= 3:
         try:
             fixed = repair(word, lex.vocabulary)
-        except Exception:
+        except Exception:  # noqa: BLE001 - a failed repair leaves the word unknown
             fixed = None
         if fixed and lex.lookup(fixed):
             return fixed, "spelling"
     if nearest is not None and len(word) >= 3:
         try:
             cid = nearest(word, lex.concept_words())
-        except Exception:
+        except Exception:  # noqa: BLE001 - a failed WordNet look-up leaves the word unknown
             cid = None
         if cid and ":" in cid:
             return cid, "wordnet"

@@ -28,6 +28,7 @@ from __future__ import annotations
 import atexit
 import os
 import shutil
+import sys
 import tempfile
 import threading
 import warnings
@@ -85,8 +86,6 @@ def _nltk_paths() -> list[str]:
     nltk's own list when nltk is loaded; otherwise the same list built the way
     ``nltk.data`` builds it, because importing nltk only to read it costs about 3 s
     (nltk pulls in scipy) and spelling repair asks on its first unknown word."""
-    import sys
-
     nltk = sys.modules.get("nltk")
     if nltk is not None and hasattr(nltk, "data"):
         return list(nltk.data.path)
@@ -320,8 +319,8 @@ def _readings(form: str) -> tuple[str, ...]:
         if name not in wanted:
             continue
         lemmas = {lemma for lemma, p in forms if p == name and (lemma == form or not exact)}
-        counts[pos] = sum(l.count() for lemma in lemmas
-                          for l in wn.lemmas(lemma, pos) if l.name().lower() == lemma)
+        counts[pos] = sum(sense.count() for lemma in lemmas
+                          for sense in wn.lemmas(lemma, pos) if sense.name().lower() == lemma)
     top = max(counts.values(), default=0)
     keep = [pos for pos, n in counts.items() if 4 * n >= top]
     return tuple(sorted(keep, key=lambda pos: -counts[pos]))  # stable: n, a, v

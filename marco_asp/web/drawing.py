@@ -10,8 +10,8 @@ that a place can be picked on it.
 
 from __future__ import annotations
 
-from ..maps import HEADINGS, Map
-from ..render import UNKNOWN_HEADING, Mark, render_svg, role_trace
+from ..replay.render import UNKNOWN_HEADING, Mark, render_svg, role_trace
+from ..world.maps import HEADINGS, Map
 
 
 def inline(svg: str) -> str:

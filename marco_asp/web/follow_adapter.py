@@ -7,14 +7,14 @@ process and replay; with the heading unknown the same search: the four headings 
 the best plan kept by (not ok, cost), the first heading winning ties) and returns plain
 data: plan lines and steps, each implicit action with the module that inferred it,
 unmet conditions, relaxed and skipped steps, the instruction facts, the final pose, the
-timing and the SVG.  When the package grows its Python API (``marco_asp.follow`` /
-``marco_asp.Follower`` with a typed config), this is the only file that changes.
+timing and the SVG.  The heading search is the follower's own
+(:meth:`~marco_asp.followers.asp.AspFollower.plan_from`, as for ``follow`` and the API).
 
 Followers are kept between requests (their planners keep each map's static grounding),
 one per setting, rule files' content and map file, a few at a time.  Every follow runs
 in one worker thread that lives as long as the adapter: a solver process is forked by
 the thread that first solves and dies with that thread (``PR_SET_PDEATHSIG``,
-:mod:`marco_asp.bounded`), so a server's short-lived request threads must not fork it;
+:mod:`marco_asp.solving.bounded`), so a server's short-lived request threads must not fork it;
 and one thread means one follow at a time, as the solver processes expect.
 """
 
@@ -24,21 +24,17 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from .. import facts as F
-from ..cache import file_digest
-from ..explain import step_words, unmet_words
 from ..followers.asp import AspFollower, plan_lines
-from ..limits import check_time_limit
+from ..followers.cache import file_digest
+from ..followers.config import FollowerConfig
+from ..io.limits import check_time_limit
 from ..lru import LRU
-from ..maps import HEADINGS, Map
-from ..rules import (
-    cost_text,
-    load_variants,
-    module_files,
-    shipped_modules,
-    user_modules,
-)
-from ..simulator import Pose
+from ..solving import facts as F
+from ..solving.explain import step_words, unmet_words
+from ..solving.planner import DEFAULT_TIME_LIMIT
+from ..solving.rules import cost_text, load_variants, module_files, shipped_modules, user_modules
+from ..world.maps import Map
+from ..world.simulator import Pose
 from .drawing import route_svg
 from .state import Setting
 
@@ -50,7 +46,8 @@ class FollowAdapter:
     """The follower as the page uses it, for the rules of ``rules_dir`` (None: the
     shipped ones) and a time limit per start heading, as ``follow --time-limit``."""
 
-    def __init__(self, rules_dir: str | Path | None = None, time_limit: float = 10.0):
+    def __init__(self, rules_dir: str | Path | None = None,
+                 time_limit: float = DEFAULT_TIME_LIMIT):
         check_time_limit(time_limit)
         self.rules_dir = str(rules_dir) if rules_dir is not None else None
         self.time_limit = float(time_limit)
@@ -101,8 +98,13 @@ class FollowAdapter:
                 "the text is empty" if not text.strip()
                 else "no sentence of the text gives a step to carry out"))
             return _finish(m, result, t0, title)
-        start, plan = _best_heading(follower, planner, facts, place, heading, setting.mode,
-                                    result["headings"])
+        tried: list = []
+        start, plan = follower.plan_from(planner, facts, place, heading, tried)
+        result["headings"] = [
+            {"heading": pose.heading, "status": p.status,
+             "cost": cost_text(p.cost, planner.files) if p.ok else p.reason,
+             "ground_ms": round(p.ground_ms, 2), "solve_ms": round(p.solve_ms, 2)}
+            for pose, p in tried]
         result["chosen_heading"] = start.heading
         result["timing"]["ground_ms"] = round(sum(h["ground_ms"] for h in result["headings"]), 2)
         result["timing"]["solve_ms"] = round(sum(h["solve_ms"] for h in result["headings"]), 2)
@@ -138,31 +140,11 @@ class FollowAdapter:
         key = (setting, tuple((str(f), file_digest(f)) for f in files), map_stamp)
         follower = self._followers.get(key)
         if follower is None:
-            follower = AspFollower(variant=setting.variant, without=list(setting.without),
-                                   rules=self.rules_dir, mode=setting.mode,
-                                   time_limit=self.time_limit, cache=False)
+            follower = AspFollower(FollowerConfig(
+                variant=setting.variant, without=tuple(setting.without), rules=self.rules_dir,
+                mode=setting.mode, time_limit=self.time_limit, cache=False))
             self._followers.put(key, follower)
         return follower
-
-
-def _best_heading(follower, planner, facts, place, heading, mode: str, tried: list):
-    """(start pose, plan) from ``place``: at ``heading``, or (None) the best of the four
-    headings by (not ok, cost), the first winning ties, as ``follow`` without
-    ``--heading``.  Each solve is appended to ``tried``."""
-    best = None
-    for h in ([heading] if heading is not None else list(HEADINGS)):
-        start = Pose(place, h)
-        plan = follower.solve(planner, facts, start, mode)
-        tried.append({"heading": h, "status": plan.status,
-                      "cost": cost_text(plan.cost, planner.files) if plan.ok else plan.reason,
-                      "ground_ms": round(plan.ground_ms, 2), "solve_ms": round(plan.solve_ms, 2)})
-        rank = (not plan.ok, plan.cost)
-        if best is None or rank < best[0]:
-            best = (rank, start, plan)
-        if plan.stopped:  # the grounding is the same for every heading: it would stop again
-            break
-    assert best is not None  # at least one heading was tried
-    return best[1], best[2]
 
 
 def _result(m: Map, place, heading, text: str, setting: Setting, parsed) -> dict:

@@ -12,8 +12,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import MapError, MarcoError
-from ..limits import trim
-from ..maps import MAP_NAME_RE, Map, find_map_file, load_map
+from ..io.limits import trim
+from ..package import MAPS_DIR
+from ..world.maps import MAP_NAME_RE, Map, find_map_file, load_map
 
 #: suffixes of map files (the formats load_map reads)
 MAP_SUFFIXES = (".yaml", ".yml", ".xml")
@@ -23,7 +24,6 @@ class MapShelf:
     """Maps by plain name, from ``maps_dir`` (if given) and the shipped maps folder."""
 
     def __init__(self, maps_dir: str | Path | None = None):
-        from .. import MAPS_DIR
 
         self.folders: list[Path] = []
         if maps_dir is not None:

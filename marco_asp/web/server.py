@@ -16,7 +16,7 @@ from pathlib import Path
 from flask import Flask, render_template, request, url_for
 
 from ..errors import MarcoError, one_line
-from ..maps import Map
+from ..world.maps import Map
 from .drawing import map_svg
 from .follow_adapter import FollowAdapter
 from .map_shelf import MapShelf

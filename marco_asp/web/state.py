@@ -26,8 +26,8 @@ from dataclasses import dataclass, field
 from urllib.parse import urlencode
 
 from ..errors import MarcoError
-from ..limits import MAX_BYTES, trim
-from ..maps import HEADINGS
+from ..io.limits import MAX_BYTES, trim
+from ..world.maps import HEADINGS
 
 MODES = ("joint", "stepwise")
 #: parameters taking one value, and their defaults

@@ -1,0 +1,89 @@
+"""``marco-asp ablate``: the MARCO paper's Table 1 for the rule-module variants."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from ...errors import MarcoError
+from ...experiments.ablation import (
+    format_markdown,
+    format_text,
+    known_variants,
+    parse_variants,
+    run_ablation,
+)
+from ...experiments.plot import plot_ablation
+from ...experiments.tables import crash_note
+from ...io.atomic import check_output, write_json, write_text
+from ..options import add_follower_options, follower_config
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("files", nargs="+", metavar="FILE", help="corpus files (.xml, .ccgsettrc)")
+    parser.add_argument("--maps", required=True, metavar="DIR",
+                        help="folder with the maps (map-grid.xml, map-l.xml, ...)")
+    parser.add_argument("--variants", metavar="A,B,...",
+                        help="variants to run (default: full, no_implicit_travel, no_implicit_turn,"
+                             " explicit_only); '+A,B' runs the defaults plus A and B")
+    parser.add_argument("--jobs", type=int, default=None, metavar="N",
+                        help="parallel worker processes per variant (default: number of cores)")
+    parser.add_argument("--cluster", metavar="ADDRESS",
+                        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+                             " local:N starts N workers on this machine (extra [cluster])")
+    parser.add_argument("--limit", type=int, default=None, metavar="N",
+                        help="only the first N instructions of each file (quick runs)")
+    parser.add_argument("--json", metavar="PATH", help="write table, significance and summaries")
+    parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
+    parser.add_argument("--plot", metavar="PATH.png", help="success against rating, per variant")
+    parser.add_argument("--save-runs", metavar="DIR", dest="save_runs",
+                        help="also write each variant's full evaluation report to DIR/VARIANT.json"
+                             " (input for marco-asp report)")
+    parser.add_argument("--follower", default="asp", metavar="NAME",
+                        help="follower to ablate (default: asp; stay/gold ignore variants)")
+    # the variants come from --variants, every other follower option from the group
+    add_follower_options(parser, variant=False)
+
+
+def run(args) -> int:
+    if not Path(args.maps).is_dir():
+        raise MarcoError(f"--maps {args.maps}: no such folder")
+    for f in args.files:
+        if not Path(f).is_file():
+            raise MarcoError(f"{f}: no such corpus file")
+    if args.rules and not Path(args.rules).is_dir():
+        raise MarcoError(f"--rules {args.rules}: no such folder")
+    if args.jobs is not None and args.jobs < 1:
+        raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
+    if args.plot and not args.plot.lower().endswith(".png"):
+        raise MarcoError(f"--plot {args.plot}: want a .png path")
+    # check outputs before hours of solving, not after
+    for opt in ("json", "markdown", "plot"):
+        check_output(getattr(args, opt), f"--{opt}", inputs=args.files)
+    check_output(args.save_runs, "--save-runs", folder=True)
+    config = follower_config(args)
+    known = known_variants(args.rules) if args.follower == "asp" else None
+    variants = parse_variants(args.variants, known)
+
+    def progress(msg: str) -> None:
+        print(f"ablate: {msg}", file=sys.stderr, flush=True)
+
+    result = run_ablation(args.files, args.maps, variants, jobs=args.jobs, limit=args.limit,
+                          rules=args.rules, follower=args.follower, progress=progress,
+                          keep_reports=bool(args.save_runs), config=config, cluster=args.cluster)
+    full_reports = result.pop("full_reports", None)
+    print(format_text(result["table"]), end="")
+    if full_reports:
+        for name, report in full_reports.items():
+            write_json(Path(args.save_runs) / f"{name}.json", report)
+    if args.json:
+        write_json(args.json, result)
+    if args.markdown:
+        write_text(args.markdown, format_markdown(result["table"]))
+    if args.plot:
+        plot_ablation(result["table"], args.plot)
+    if result["crashed"]:  # the results are written, but something went wrong
+        print(crash_note(sum(result["crashed"].values()), "ablate") + ": "
+              + ", ".join(f"{name} {n}" for name, n in result["crashed"].items()), file=sys.stderr)
+        return 3
+    return 0

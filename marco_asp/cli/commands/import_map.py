@@ -1,0 +1,35 @@
+"""``marco-asp import-map FILE.xml -o FILE.yaml``: a SAIL corpus map in the project's YAML format."""
+
+from __future__ import annotations
+
+import sys
+
+from ...errors import MapError
+from ...io.atomic import check_output, is_stdout
+from ...world.maps import load_xml_map, parse_yaml_map
+from ..outputs import write_text_atomic
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("source", metavar="FILE.xml", help="SAIL map (e.g. map-grid.xml)")
+    parser.add_argument("-o", "--output", metavar="FILE.yaml", required=True,
+                        help="YAML file to write (replaced atomically)")
+
+
+def run(args) -> int:
+    if not str(args.source).lower().endswith(".xml"):
+        raise MapError(f"{args.source}: import-map reads SAIL .xml maps")
+    check_output(args.output, "-o", inputs=[args.source])
+    m = load_xml_map(args.source)
+    text = m.to_yaml()
+    # read the text back before writing it: an import that does not round-trip is a bug,
+    # and must not replace what the output held before
+    back = parse_yaml_map(text, args.output)
+    if (back.places, back.positions, back.segments) != (m.places, m.positions, m.segments):
+        raise MapError(f"{args.output}: converted map does not read back the same as {args.source}")
+    write_text_atomic(args.output, text)
+    # with -o - the map itself is on stdout: the summary goes to stderr
+    print(f"{args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"
+          f" {len(m.positions)} named positions",
+          file=sys.stderr if is_stdout(args.output) else sys.stdout)
+    return 0

@@ -1,0 +1,160 @@
+"""An independent check of Verify steps: does the expected view hold where the
+follower actually stands, judged from the *simulator's* perception?
+
+The planner derives what is seen from map facts with ``asp/perception.lp``; this
+checker derives the same perception atoms from :func:`marco_asp.world.simulator.view`
+(the Python perception model, written separately) -- the views of all four headings at
+the follower's place, as turning in place shows them -- and evaluates the instruction's
+view descriptions with ``asp/views.lp`` and ``asp/shapes.lp``.  A Verify that the plan believes met but the
+simulator's view contradicts points at a perception bug on one side or the other.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from ..lru import LRU
+from ..package import ASP_DIR
+from ..solving import facts as F
+from ..solving.grounding import Facts, ground_program, rule_file
+from ..world.maps import HEADINGS, Map
+from ..world.simulator import Pose, View, left_of, right_of, view
+
+
+def _dirsee(out: list, place, heading: int, rel: str, floor: str | None,
+            picture: str | None) -> None:
+    p = F.Place.of(place)
+    if floor is None:
+        out.append(F.DirSee(p, heading, rel, F.Thing("wall")))
+        return
+    out.append(F.DirSee(p, heading, rel, F.Thing("path")))
+    out.append(F.DirSee(p, heading, rel, F.Floor(floor)))
+    if picture:
+        out.append(F.DirSee(p, heading, rel, F.Pic(picture)))
+
+
+def place_facts(m: Map, pose: Pose) -> list[F.Term]:
+    """The perception atoms for a pose and what turning in place there shows: the views
+    of all four headings at the place (shapes.lp looks round: "a dead end to your
+    left", "between the lamp and the chair"), and the relative directions."""
+    out: list[F.Term] = []
+    for h in HEADINGS:
+        for rel, h2 in (("front", h), ("left", left_of(h)), ("right", right_of(h)),
+                        ("back", (h + 180) % 360)):
+            out.append(F.Rel(h, rel, h2))
+    for h in HEADINGS:
+        out += perception_facts(m, view(m, Pose(pose.place, h)))
+    return out
+
+
+def perception_facts(m: Map, v: View) -> list[F.Term]:
+    """The perception atoms views.lp reads, for one pose, from the simulator's view."""
+    h = v.pose.heading
+    here = F.Place.of(v.pose.place)
+    out: list[F.Term] = [F.PoseAt(here, h), F.Heading(h)]
+    previous = None
+    for pv in v.places:
+        q = F.Place.of(pv.place)
+        out.append(F.Ahead(here, h, pv.distance, q))
+        if pv.object:
+            out.append(F.ObjSee(q, pv.object))
+        # pictures of side paths are seen only from the place itself (distance 0)
+        side = (lambda d: m.segment_towards(pv.place, d)) if pv.distance == 0 else (lambda d: None)
+        seg_l, seg_r = side(left_of(h)), side(right_of(h))
+        _dirsee(out, pv.place, h, "front", pv.floor_ahead, pv.picture_ahead)
+        _dirsee(out, pv.place, h, "left", pv.left, seg_l.picture if seg_l else None)
+        _dirsee(out, pv.place, h, "right", pv.right, seg_r.picture if seg_r else None)
+        if pv.distance == 0:
+            behind = m.segment_towards(v.pose.place, (h + 180) % 360)
+            _dirsee(out, v.pose.place, h, "back", v.behind, behind.picture if behind else None)
+            back_open = v.behind is not None
+        else:
+            # the segment the view came along
+            _dirsee(out, pv.place, h, "back", previous.floor_ahead, previous.picture_ahead)
+            back_open = True
+        open_dirs = {d for d, x in (("front", pv.floor_ahead), ("left", pv.left),
+                                    ("right", pv.right)) if x is not None}
+        if back_open:
+            open_dirs.add("back")
+        kinds = []
+        corner = len(open_dirs) == 2 and open_dirs not in ({"front", "back"}, {"left", "right"})
+        if len(open_dirs) >= 3 or corner:
+            kinds.append("intersection")
+        if len(open_dirs) == 1:
+            kinds.append("deadend")
+        if corner:
+            kinds.append("corner")
+        if pv.floor_ahead is None:
+            kinds.append("end")
+            if pv.left is not None and pv.right is not None:
+                kinds.append("tee")
+        out += [F.PlaceKind(q, h, k) for k in kinds]
+        previous = pv
+    # how far the corridor runs that way: the last place seen
+    out.append(F.Stretch(here, h, v.places[-1].distance))
+    return out
+
+
+#: the modules that say when a view description holds (not how the follower plans),
+#: with defined.lp, which declares the inputs a text may leave without facts (unsees/3)
+VIEW_MODULES = ("defined", "views", "shapes", "fuzzy")
+
+
+#: a stand-in name for a view description in a verdict's key: what a view expects, not
+#: what the text calls it, decides where it holds
+_ANY_VIEW = F.ViewId(0, 0, 0)
+
+#: verdicts already reached, per (pose, the perception there, the view rule files): one
+#: view description's atoms under _ANY_VIEW -> whether it holds there.  The four start
+#: headings of an instruction mostly end where the others did, and directors describe
+#: the same few views, so a replay often asks again what was already grounded (about
+#: 11 ms a grounding, three in four asked before over the Grid paragraphs).
+_VERDICTS: LRU[tuple, dict] = LRU(512)
+
+
+def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]:
+    """The view descriptions that hold at ``pose``.
+
+    ``view_facts``: the instruction's view/sees/unsees facts (typed, symbols, or text);
+    ``modules``: the rule files of the planner's variant; those among VIEW_MODULES
+    are used (default: the shipped views.lp and shapes.lp).  Each view description
+    holds or not by its own atoms (views.lp), so each is judged once per perception,
+    rule content and atoms (_VERDICTS); only views not judged before are grounded."""
+    files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or \
+        [ASP_DIR / "views.lp", ASP_DIR / "shapes.lp"]
+    if not any(f.stem == "defined" for f in files):
+        files = [ASP_DIR / "defined.lp"] + files
+    rules = [rule_file(f) for f in files]
+    perceived = tuple(place_facts(m, pose))
+    by_view: dict[F.ViewId, list[F.Term]] = {}
+    for fact in F.as_facts(view_facts):
+        if isinstance(fact, (F.View, F.Sees, F.Unsees)):
+            by_view.setdefault(fact.v, []).append(fact)
+    # the perception is the place's (all four headings): the pose says which one faces
+    where = (pose, perceived, tuple(r.digest for r in rules))
+    known = _VERDICTS.get(where)
+    if known is None:
+        known = {}
+        _VERDICTS.put(where, known)
+    content = {v: frozenset(replace(f, v=_ANY_VIEW) for f in fs) for v, fs in by_view.items()}
+    unjudged = [v for v in by_view if content[v] not in known]
+    if unjudged:
+        held = _ground_holding(perceived, pose, [f for v in unjudged for f in by_view[v]], rules)
+        for v in unjudged:
+            known[content[v]] = v in held
+    return {v for v in by_view if known[content[v]]}
+
+
+def _ground_holding(perceived, pose: Pose, view_facts, rules) -> set[F.ViewId]:
+    """The views among ``view_facts`` that hold at ``pose``, grounded with its
+    perception atoms ``perceived`` and the view ``rules``."""
+    ctl = ground_program([Facts(F.symbols(perceived) + F.symbols(view_facts))], rules)
+    held: set[F.ViewId] = set()
+    p = F.Place.of(pose.place).symbol()
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            for sym in model.symbols(atoms=True):
+                if sym.name == "holds" and len(sym.arguments) == 3 and sym.arguments[1] == p \
+                        and sym.arguments[2].number == pose.heading:
+                    held.add(F.ViewId.from_symbol(sym.arguments[0]))
+    return held
