@@ -9,13 +9,11 @@ repos:
         entry: ruff check --force-exclude
         language: system
         types: [python]
-      # TODO(issue 21): enable after the code base has been run through `ruff format`
-      # once (the lead does it after merging the branches):
-      # - id: ruff-format
-      #   name: ruff format --check
-      #   entry: ruff format --check --force-exclude
-      #   language: system
-      #   types: [python]
+      - id: ruff-format
+        name: ruff format --check
+        entry: ruff format --check --force-exclude
+        language: system
+        types: [python]
       - id: mypy
         name: mypy (the public API and marco_asp/solving, pyproject.toml [tool.mypy])
         entry: mypy

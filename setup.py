@@ -18,7 +18,9 @@ setup(
     package_dir={f"marco_asp._data.{name}": name for name in DATA},
     # py.typed: the package's type hints are for its users' type checkers too (PEP 561);
     # marco_asp.web: the page of `marco-asp serve`
-    package_data={"marco_asp": ["py.typed"],
-                  **{f"marco_asp._data.{name}": globs for name, globs in DATA.items()},
-                  "marco_asp.web": ["templates/*.html", "static/*.js", "static/*.css"]},
+    package_data={
+        "marco_asp": ["py.typed"],
+        **{f"marco_asp._data.{name}": globs for name, globs in DATA.items()},
+        "marco_asp.web": ["templates/*.html", "static/*.js", "static/*.css"],
+    },
 )

@@ -19,8 +19,21 @@ if TYPE_CHECKING:
 #: the names of the Python API, imported from marco_asp.api on first use
 API = ("Follower", "FollowerConfig", "Map", "Outcome", "Pose", "follow", "load_map")
 
-__all__ = ["ASP_DIR", "LEXICON_DIR", "MAPS_DIR", "PACKAGE_DIR", "PROJECT_ROOT", "__version__",
-           "Follower", "FollowerConfig", "Map", "Outcome", "Pose", "follow", "load_map"]
+__all__ = [
+    "ASP_DIR",
+    "LEXICON_DIR",
+    "MAPS_DIR",
+    "PACKAGE_DIR",
+    "PROJECT_ROOT",
+    "__version__",
+    "Follower",
+    "FollowerConfig",
+    "Map",
+    "Outcome",
+    "Pose",
+    "follow",
+    "load_map",
+]
 
 
 def __getattr__(name: str):

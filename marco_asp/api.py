@@ -61,16 +61,23 @@ class Follower:
         # or an unsatisfiable world is an error here, not at the first text
         self._follower.planner(self.map)
 
-    def follow(self, text: str, start: PlaceSpec, heading: int | None = None,
-               target: PlaceSpec | None = None) -> Outcome:
+    def follow(
+        self,
+        text: str,
+        start: PlaceSpec,
+        heading: int | None = None,
+        target: PlaceSpec | None = None,
+    ) -> Outcome:
         """Follow ``text`` from ``start`` (a named position, or a place (x, y)) facing
         ``heading`` (0, 90, 180 or 270); with ``heading`` None the follower looks around
         and starts facing the way that fits the text best, as ``marco-asp follow`` does.
         With a ``target`` (a named position, a place (x, y), or a pose (x, y, heading)),
         :attr:`Outcome.success` says whether the follower ended there."""
         if heading is not None and heading not in HEADINGS:
-            raise MarcoError(f"heading {heading!r}: want one of {', '.join(map(str, HEADINGS))}"
-                             " or None (unknown)")
+            raise MarcoError(
+                f"heading {heading!r}: want one of {', '.join(map(str, HEADINGS))}"
+                " or None (unknown)"
+            )
         place = self.place(start)
         parsed = self._follower.parse(text)
         outcome = self._follower.follow_from(self.map, parsed, place, heading)
@@ -85,8 +92,11 @@ class Follower:
             return self.map.resolve_place(spec)
         if isinstance(spec, int) and not isinstance(spec, bool):
             return self.map.resolve_place(str(spec))
-        if isinstance(spec, Sequence) and len(spec) == 2 \
-                and all(isinstance(v, int) and not isinstance(v, bool) for v in spec):
+        if (
+            isinstance(spec, Sequence)
+            and len(spec) == 2
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in spec)
+        ):
             return self.map.resolve_place(f"{spec[0]},{spec[1]}")
         raise MarcoError(f"{spec!r}: want a named position (4) or a place (x, y)")
 
@@ -99,8 +109,14 @@ class Follower:
         return final.place == self.place(target)
 
 
-def follow(text: str, map: str | Path | Map, start: PlaceSpec, heading: int | None = None,
-           target: PlaceSpec | None = None, **config) -> Outcome:
+def follow(
+    text: str,
+    map: str | Path | Map,
+    start: PlaceSpec,
+    heading: int | None = None,
+    target: PlaceSpec | None = None,
+    **config,
+) -> Outcome:
     """Follow the route instruction ``text`` on ``map`` (a map file, a shipped map's name
     such as ``"demo"``, or a loaded Map) from ``start`` (a named position, or a place
     (x, y)); ``heading`` None: the heading that fits the text best.  ``config``: the

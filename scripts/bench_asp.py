@@ -37,8 +37,13 @@ def main() -> int:
     ap.add_argument("--map", default="l")
     ap.add_argument("--max-sentences", type=int, default=40)
     ap.add_argument("--step", type=int, default=5)
-    ap.add_argument("--time-limit", type=float, default=600.0, dest="time_limit",
-                    help="for each text (default 600 s: the bench measures, it does not cut)")
+    ap.add_argument(
+        "--time-limit",
+        type=float,
+        default=600.0,
+        dest="time_limit",
+        help="for each text (default 600 s: the bench measures, it does not cut)",
+    )
     args = ap.parse_args()
     corpus = Path(args.corpus)
     m = find_map(args.map, corpus / "maps")
@@ -57,9 +62,13 @@ def main() -> int:
         return plan
 
     planner._search = counted
-    print(f"static facts (world, perception) grounded once: {1000 * (time.perf_counter() - t0):.0f} ms")
-    print(f"{'sentences':>9} {'steps':>6} {'windows':>7} {'rules':>8} {'rules/sent':>10}"
-          f" {'ground ms':>9} {'solve ms':>9} {'ms/sent':>7} {'peak MB':>7}  status")
+    print(
+        f"static facts (world, perception) grounded once: {1000 * (time.perf_counter() - t0):.0f} ms"
+    )
+    print(
+        f"{'sentences':>9} {'steps':>6} {'windows':>7} {'rules':>8} {'rules/sent':>10}"
+        f" {'ground ms':>9} {'solve ms':>9} {'ms/sent':>7} {'peak MB':>7}  status"
+    )
     sentences = sorted(facts)
     for k in list(range(args.step, min(args.max_sentences, len(sentences)) + 1, args.step)):
         part = [f for s in sentences[:k] for f in facts[s]]
@@ -71,14 +80,18 @@ def main() -> int:
         windows = 1 if fits_jointly(by_sentence) else len(long_text_windows(by_sentence))
         # rules of the largest window's ground program (windows.solve_window: grounded
         # once each, not kept) or of the whole text's (kept in the ground cache)
-        rules = max([int(ctl.statistics["problem"]["lp"]["rules"])
-                     for ctl in planner._grounded.values()] + window_rules)
+        rules = max(
+            [int(ctl.statistics["problem"]["lp"]["rules"]) for ctl in planner._grounded.values()]
+            + window_rules
+        )
         steps = sum(1 for f in part if isinstance(f, Step))
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         total = plan.ground_ms + plan.solve_ms
         per_sentence = f"{rules / k:.0f}" if windows == 1 else "-"  # a window's share is not k's
-        print(f"{k:>9} {steps:>6} {windows:>7} {rules:>8} {per_sentence:>10} {plan.ground_ms:>9.0f}"
-              f" {plan.solve_ms:>9.0f} {total / k:>7.0f} {peak:>7.0f}  {plan.status}")
+        print(
+            f"{k:>9} {steps:>6} {windows:>7} {rules:>8} {per_sentence:>10} {plan.ground_ms:>9.0f}"
+            f" {plan.solve_ms:>9.0f} {total / k:>7.0f} {peak:>7.0f}  {plan.status}"
+        )
     return 0
 
 

@@ -33,10 +33,28 @@ from marco_asp.experiments.evaluation import evaluate_files  # noqa: E402
 
 
 def _without_timings(items):
-    return json.loads(json.dumps([
-        {**it, "runs": [{k: ({dk: dv for dk, dv in v.items() if not dk.endswith("_ms")}
-                             if k == "details" else v) for k, v in r.items() if k != "ms"}
-                        for r in it["runs"]]} for it in items]))
+    return json.loads(
+        json.dumps(
+            [
+                {
+                    **it,
+                    "runs": [
+                        {
+                            k: (
+                                {dk: dv for dk, dv in v.items() if not dk.endswith("_ms")}
+                                if k == "details"
+                                else v
+                            )
+                            for k, v in r.items()
+                            if k != "ms"
+                        }
+                        for r in it["runs"]
+                    ],
+                }
+                for it in items
+            ]
+        )
+    )
 
 
 class TreeCpu:
@@ -102,14 +120,19 @@ class TreeCpu:
         me = os.getpid()
         parents = set(self.parent.values())
         used = self._used()
-        solvers = {p for p in used if p not in parents and self.parent.get(p) != me
-                   and self.parent.get(p) in used}
+        solvers = {
+            p
+            for p in used
+            if p not in parents and self.parent.get(p) != me and self.parent.get(p) in used
+        }
         workers = {self.parent[p] for p in solvers}
         rest = set(used) - solvers - workers - {me}
         part = lambda ps: sum(used[p] for p in ps)  # noqa: E731
-        return (f"this process {used.get(me, 0.0):.1f}, {len(workers)} workers "
-                f"{part(workers):.1f}, {len(solvers)} solver processes {part(solvers):.1f}, "
-                f"other {part(rest):.1f}")
+        return (
+            f"this process {used.get(me, 0.0):.1f}, {len(workers)} workers "
+            f"{part(workers):.1f}, {len(solvers)} solver processes {part(solvers):.1f}, "
+            f"other {part(rest):.1f}"
+        )
 
     def _used(self) -> dict[int, float]:
         used = {p: t - self.before.get(p, 0.0) for p, t in self.seen.items()}
@@ -123,18 +146,30 @@ class TreeCpu:
 def main() -> int:
     sail = ROOT.parent / "shared" / "corpus" / "sail"
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("files", nargs="*", default=[str(sail / "SingleSentence.grid.xml"),
-                                                  str(sail / "SingleSentence.l.xml")])
+    ap.add_argument(
+        "files",
+        nargs="*",
+        default=[str(sail / "SingleSentence.grid.xml"), str(sail / "SingleSentence.l.xml")],
+    )
     ap.add_argument("--maps", default=str(sail / "maps"))
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--limit", type=int, default=None)
-    ap.add_argument("--cluster-first", action="store_true", dest="cluster_first",
-                    help="run the cluster first (load on a shared machine drifts: try both orders)")
-    ap.add_argument("--rounds", type=int, default=1,
-                    help="rounds of both executors, the first of each alternating (ABBA)")
+    ap.add_argument(
+        "--cluster-first",
+        action="store_true",
+        dest="cluster_first",
+        help="run the cluster first (load on a shared machine drifts: try both orders)",
+    )
+    ap.add_argument(
+        "--rounds",
+        type=int,
+        default=1,
+        help="rounds of both executors, the first of each alternating (ABBA)",
+    )
     args = ap.parse_args()
     os.environ["MARCO_ASP_CACHE"] = "off"
     common = dict(follower="asp", config={"cache": False}, limit=args.limit, progress=False)
+
     def run_local():
         t0 = time.perf_counter()
         report = evaluate_files(args.files, args.maps, jobs=args.workers, **common)
@@ -148,8 +183,14 @@ def main() -> int:
             report = evaluate_files(args.files, args.maps, cluster=cluster, **common)
             t2 = time.perf_counter()
         t3 = time.perf_counter()
-        return report, t3 - t0, (f" (start {t1 - t0:.1f} s, runs {t2 - t1:.1f} s, close "
-                                 f"{t3 - t2:.1f} s; {report['cluster']['batches']} batches)")
+        return (
+            report,
+            t3 - t0,
+            (
+                f" (start {t1 - t0:.1f} s, runs {t2 - t1:.1f} s, close "
+                f"{t3 - t2:.1f} s; {report['cluster']['batches']} batches)"
+            ),
+        )
 
     same = True
     walls: dict[str, list[float]] = {"local": [], "cluster": []}
@@ -167,23 +208,35 @@ def main() -> int:
             cpus[which].append(cpu.seconds())
             roles = cpu.roles() if hasattr(cpu, "before") else ""
             label = "local process pool" if which == "local" else f"--cluster local:{args.workers}"
-            print(f"round {n + 1}: {label}: {wall:.1f} s wall, {cpus[which][-1]:.1f} s CPU"
-                  f"{extra}, load average "
-                  f"{load:.1f} -> {os.getloadavg()[0]:.1f}", flush=True)
+            print(
+                f"round {n + 1}: {label}: {wall:.1f} s wall, {cpus[which][-1]:.1f} s CPU"
+                f"{extra}, load average "
+                f"{load:.1f} -> {os.getloadavg()[0]:.1f}",
+                flush=True,
+            )
             if roles:
                 print(f"  CPU s: {roles}", flush=True)
         local, dask = reports["local"], reports["cluster"]
         same = same and _without_timings(local["items"]) == _without_timings(dask["items"])
-        print(f"round {n + 1}: ratio cluster / local: "
-              f"{walls['cluster'][-1] / walls['local'][-1]:.2f}", flush=True)
+        print(
+            f"round {n + 1}: ratio cluster / local: "
+            f"{walls['cluster'][-1] / walls['local'][-1]:.2f}",
+            flush=True,
+        )
     runs = sum(len(it["runs"]) for it in local["items"])
     a, b = sum(walls["local"]), sum(walls["cluster"])
-    print(f"{len(local['items'])} instructions, {runs} runs, {args.workers} workers, "
-          f"{args.rounds} round(s)")
+    print(
+        f"{len(local['items'])} instructions, {runs} runs, {args.workers} workers, "
+        f"{args.rounds} round(s)"
+    )
     print(f"local process pool: {a:.1f} s wall, {sum(cpus['local']):.1f} s CPU in all")
-    print(f"--cluster local:{args.workers}: {b:.1f} s wall, {sum(cpus['cluster']):.1f} s CPU in all")
-    print(f"ratio cluster / local: {b / a:.2f} wall, "
-          f"{sum(cpus['cluster']) / max(sum(cpus['local']), 1e-9):.2f} CPU")
+    print(
+        f"--cluster local:{args.workers}: {b:.1f} s wall, {sum(cpus['cluster']):.1f} s CPU in all"
+    )
+    print(
+        f"ratio cluster / local: {b / a:.2f} wall, "
+        f"{sum(cpus['cluster']) / max(sum(cpus['local']), 1e-9):.2f} CPU"
+    )
     print(f"items identical but for timings: {'yes' if same else 'NO'}")
     return 0 if same else 1
 

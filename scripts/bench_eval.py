@@ -34,10 +34,20 @@ EVALS = {"single": "SingleSentence", "paragraph": "Paragraph"}
 def run_eval(tree: Path, kind: str, out: Path, jobs: int | None, corpus: Path) -> dict:
     stem = EVALS[kind]
     # through cli.main, not "-m marco_asp": older checkouts have no __main__
-    cmd = [sys.executable, "-c", "import sys; from marco_asp.cli import main; sys.exit(main())",
-           "evaluate", str(corpus / f"{stem}.grid.xml"),
-           str(corpus / f"{stem}.l.xml"), "--maps", str(corpus / "maps"), "--follower", "asp",
-           "--json", str(out)]
+    cmd = [
+        sys.executable,
+        "-c",
+        "import sys; from marco_asp.cli import main; sys.exit(main())",
+        "evaluate",
+        str(corpus / f"{stem}.grid.xml"),
+        str(corpus / f"{stem}.l.xml"),
+        "--maps",
+        str(corpus / "maps"),
+        "--follower",
+        "asp",
+        "--json",
+        str(out),
+    ]
     if jobs:
         cmd += ["--jobs", str(jobs)]
     env = dict(os.environ, PYTHONPATH=str(tree), MARCO_ASP_CACHE="off")
@@ -50,18 +60,27 @@ def run_eval(tree: Path, kind: str, out: Path, jobs: int | None, corpus: Path) -
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--tree", action="append", type=Path,
-                    help="a checkout to measure (repeatable; default: this one)")
+    ap.add_argument(
+        "--tree",
+        action="append",
+        type=Path,
+        help="a checkout to measure (repeatable; default: this one)",
+    )
     ap.add_argument("--jobs", type=int, default=None, help="worker processes (default: cores)")
     ap.add_argument("--out", type=Path, default=None, help="folder for the JSON reports")
     ap.add_argument("--corpus", type=Path, default=CORPUS, help="the SAIL corpus folder")
-    ap.add_argument("--compare", action="store_true",
-                    help="check that every tree gives the same items as the first")
+    ap.add_argument(
+        "--compare",
+        action="store_true",
+        help="check that every tree gives the same items as the first",
+    )
     args = ap.parse_args(argv)
     trees = [t.resolve() for t in (args.tree or [ROOT])]
     out = args.out or Path(tempfile.mkdtemp(prefix="marco-bench-"))
     out.mkdir(parents=True, exist_ok=True)
-    print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}; reports in {out}")
+    print(
+        f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}; reports in {out}"
+    )
     results = {}
     for n, tree in enumerate(trees):
         for kind in EVALS:
@@ -69,10 +88,15 @@ def main(argv=None) -> int:
             results[(n, kind)] = run_eval(tree, kind, path, args.jobs, args.corpus)
             t = results[(n, kind)]["timing"].get(kind, {})
             stages = t.get("stages", {})
-            breakdown = ", ".join(f"{s} {v['total_s']:.1f} s" for s, v in stages.items()) or "no stages"
-            print(f"[{n}] {tree}  {kind:9s}: wall {results[(n, kind)]['wall_s']:6.1f} s, "
-                  f"median {t.get('median_ms', 0):6.1f} ms, p95 {t.get('p95_ms', 0):6.1f} ms "
-                  f"per run ({breakdown})", flush=True)
+            breakdown = (
+                ", ".join(f"{s} {v['total_s']:.1f} s" for s, v in stages.items()) or "no stages"
+            )
+            print(
+                f"[{n}] {tree}  {kind:9s}: wall {results[(n, kind)]['wall_s']:6.1f} s, "
+                f"median {t.get('median_ms', 0):6.1f} ms, p95 {t.get('p95_ms', 0):6.1f} ms "
+                f"per run ({breakdown})",
+                flush=True,
+            )
         total = sum(results[(n, k)]["wall_s"] for k in EVALS)
         print(f"[{n}] both evaluations: {total:.1f} s", flush=True)
     if len(trees) > 1:

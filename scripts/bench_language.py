@@ -38,9 +38,12 @@ def main() -> int:
         result.facts()
     total = time.perf_counter() - start
     from marco_asp.language import wordnet
+
     print(f"WordNet reader loaded: {wordnet._reader is not None}")
-    print(f"language front end: {len(texts)} texts, {sentences} sentences, {steps} steps "
-          f"in {total:.2f} s (of which {warm:.2f} s start-up); {'OK' if total < 10 else 'TOO SLOW'} (< 10 s)")
+    print(
+        f"language front end: {len(texts)} texts, {sentences} sentences, {steps} steps "
+        f"in {total:.2f} s (of which {warm:.2f} s start-up); {'OK' if total < 10 else 'TOO SLOW'} (< 10 s)"
+    )
     print(spelling_figure())
     return 0
 
@@ -58,15 +61,18 @@ def spelling_figure() -> str:
         for instruction in ET.parse(path).iter("instruction"):
             tokens += re.findall(r"[a-z]+(?:'[a-z]+)?", (instruction.text or "").lower())
     counts = Counter(tokens)
-    vocabulary = frozenset(w for w, n in counts.items()
-                           if n >= 5 and (w in FUNCTION_WORDS or wordnet.known_word(w)))
+    vocabulary = frozenset(
+        w for w, n in counts.items() if n >= 5 and (w in FUNCTION_WORDS or wordnet.known_word(w))
+    )
     start = time.perf_counter()
     repairer = SpellingRepairer(vocabulary)
     for token in tokens:
         repairer.repair(token)
     took = time.perf_counter() - start
-    return (f"spelling repair: {len(tokens)} tokens in {took:.2f} s;"
-            f" {'OK' if took < 1.5 else 'TOO SLOW'} (< 1.5 s)")
+    return (
+        f"spelling repair: {len(tokens)} tokens in {took:.2f} s;"
+        f" {'OK' if took < 1.5 else 'TOO SLOW'} (< 1.5 s)"
+    )
 
 
 if __name__ == "__main__":

@@ -61,6 +61,7 @@ TEXTS = {"10k": lambda corpus: text_10k(corpus), "turn-left": lambda corpus: tex
 
 def time_v(stderr: str) -> dict:
     """The figures of ``/usr/bin/time -v`` (the last lines of stderr)."""
+
     def field(name: str) -> str:
         m = re.search(rf"^\s*{re.escape(name)}: (.*)$", stderr, re.M)
         return m.group(1).strip() if m else ""
@@ -70,27 +71,55 @@ def time_v(stderr: str) -> dict:
     seconds = 0.0
     for p in parts:
         seconds = seconds * 60 + p
-    return {"wall_s": seconds,
-            "cpu_s": float(field("User time (seconds)") or 0) + float(field("System time (seconds)") or 0),
-            "peak_mb": int(field("Maximum resident set size (kbytes)") or 0) / 1024}
+    return {
+        "wall_s": seconds,
+        "cpu_s": float(field("User time (seconds)") or 0)
+        + float(field("System time (seconds)") or 0),
+        "peak_mb": int(field("Maximum resident set size (kbytes)") or 0) / 1024,
+    }
 
 
 def run(name: str, text: str, args, scratch: Path) -> dict:
     text_file = scratch / f"{name}.txt"
     text_file.write_text(text, encoding="utf-8")
     out = scratch / f"{name}.json"
-    follow = ["follow", "--map", args.map, "--start", args.start, "--heading", str(args.heading),
-              "--time-limit", str(args.time_limit), "--json", str(out), "-"]
+    follow = [
+        "follow",
+        "--map",
+        args.map,
+        "--start",
+        args.start,
+        "--heading",
+        str(args.heading),
+        "--time-limit",
+        str(args.time_limit),
+        "--json",
+        str(out),
+        "-",
+    ]
     if args.profile:
         Path(args.profile).mkdir(parents=True, exist_ok=True)
-        py = [sys.executable, "-m", "cProfile", "-o", str(Path(args.profile) / f"{name}.prof"),
-              "-m", "marco_asp"]
+        py = [
+            sys.executable,
+            "-m",
+            "cProfile",
+            "-o",
+            str(Path(args.profile) / f"{name}.prof"),
+            "-m",
+            "marco_asp",
+        ]
     else:
         py = [sys.executable, "-m", "marco_asp"]
     env = dict(os.environ, PYTHONPATH=str(ROOT), MARCO_ASP_CACHE="off")
     with open(text_file, encoding="utf-8") as stdin:
-        proc = subprocess.run(["/usr/bin/time", "-v"] + py + follow, stdin=stdin, cwd=ROOT,
-                              env=env, capture_output=True, text=True)
+        proc = subprocess.run(
+            ["/usr/bin/time", "-v"] + py + follow,
+            stdin=stdin,
+            cwd=ROOT,
+            env=env,
+            capture_output=True,
+            text=True,
+        )
     figures = time_v(proc.stderr)
     figures["exit"] = proc.returncode
     record = json.loads(out.read_text(encoding="utf-8")) if out.exists() else {}
@@ -103,10 +132,11 @@ def run(name: str, text: str, args, scratch: Path) -> dict:
     figures["final"] = outcome.get("final")
     figures["error"] = outcome.get("error")
     figures["words"] = len(text.split())
-    figures["followed"] = (proc.returncode == 0 and bool(outcome) and not outcome.get("error"))
+    figures["followed"] = proc.returncode == 0 and bool(outcome) and not outcome.get("error")
     if proc.returncode not in (0, 1):
-        tail = [line for line in proc.stderr.splitlines() if line.strip()
-                and not line.startswith("\t")][-3:]
+        tail = [
+            line for line in proc.stderr.splitlines() if line.strip() and not line.startswith("\t")
+        ][-3:]
         figures["stderr"] = " | ".join(tail)
     return figures
 
@@ -127,11 +157,30 @@ def bounds(scratch: Path) -> dict:
     env = dict(os.environ, PYTHONPATH=str(ROOT), MARCO_ASP_CACHE="off")
 
     def follow(limit: str) -> subprocess.Popen:
-        return subprocess.Popen([sys.executable, "-m", "marco_asp", "follow", "--map", "demo",
-                                 "--start", "1", "--heading", "0", "--rules", str(rules),
-                                 "--time-limit", limit, "turn left"], cwd=ROOT, env=env,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                                start_new_session=True)
+        return subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "marco_asp",
+                "follow",
+                "--map",
+                "demo",
+                "--start",
+                "1",
+                "--heading",
+                "0",
+                "--rules",
+                str(rules),
+                "--time-limit",
+                limit,
+                "turn left",
+            ],
+            cwd=ROOT,
+            env=env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            start_new_session=True,
+        )
 
     out = {}
     t0 = time.perf_counter()
@@ -155,12 +204,24 @@ def main(argv=None) -> int:
     ap.add_argument("--map", default="demo")
     ap.add_argument("--start", default="1")
     ap.add_argument("--heading", type=int, default=0)
-    ap.add_argument("--time-limit", type=float, default=600.0, dest="time_limit",
-                    help="follow's --time-limit (default 600 s: the bench measures, it does not cut)")
-    ap.add_argument("--text", action="append", choices=sorted(TEXTS) + ["none"],
-                    help="which text (repeatable; default both; none: only --bounds)")
-    ap.add_argument("--bounds", action="store_true",
-                    help="also time the time limit and Ctrl-C on an endless grounding")
+    ap.add_argument(
+        "--time-limit",
+        type=float,
+        default=600.0,
+        dest="time_limit",
+        help="follow's --time-limit (default 600 s: the bench measures, it does not cut)",
+    )
+    ap.add_argument(
+        "--text",
+        action="append",
+        choices=sorted(TEXTS) + ["none"],
+        help="which text (repeatable; default both; none: only --bounds)",
+    )
+    ap.add_argument(
+        "--bounds",
+        action="store_true",
+        help="also time the time limit and Ctrl-C on an endless grounding",
+    )
     ap.add_argument("--profile", metavar="DIR", help="write a cProfile of each run to DIR")
     ap.add_argument("--json", metavar="PATH", help="write the figures as JSON")
     args = ap.parse_args(argv)
@@ -178,28 +239,36 @@ def main(argv=None) -> int:
             r = results[name] = run(name, TEXTS[name](args.corpus), args, Path(scratch))
             met = r["followed"] and r["wall_s"] < TARGET_S and r["peak_mb"] < TARGET_MB
             ok = ok and met
-            print(f"{name:>9}: {r['words']} words, wall {r['wall_s']:.1f} s, cpu {r['cpu_s']:.1f} s,"
-                  f" peak {r['peak_mb']:.0f} MB, exit {r['exit']}, plan {r['status']}"
-                  f" ({r['steps']} steps), {r['actions']} actions, final {r['final']}"
-                  + (f", reason: {r['reason']}" if r["reason"] else "")
-                  + (f", error: {r['error']}" if r["error"] else "")
-                  + (f", stderr: {r['stderr']}" if r.get("stderr") else "")
-                  + f"  [{'met' if met else 'NOT met'}: followed, < {TARGET_S:g} s, < {TARGET_MB:g} MB]",
-                  flush=True)
+            print(
+                f"{name:>9}: {r['words']} words, wall {r['wall_s']:.1f} s, cpu {r['cpu_s']:.1f} s,"
+                f" peak {r['peak_mb']:.0f} MB, exit {r['exit']}, plan {r['status']}"
+                f" ({r['steps']} steps), {r['actions']} actions, final {r['final']}"
+                + (f", reason: {r['reason']}" if r["reason"] else "")
+                + (f", error: {r['error']}" if r["error"] else "")
+                + (f", stderr: {r['stderr']}" if r.get("stderr") else "")
+                + f"  [{'met' if met else 'NOT met'}: followed, < {TARGET_S:g} s, < {TARGET_MB:g} MB]",
+                flush=True,
+            )
         if args.bounds:
             b = results["bounds"] = bounds(Path(scratch))
-            print(f"   bounds: --time-limit 1 on an endless grounding: exit after"
-                  f" {b['time_limit_1s_exit_s']:.1f} s (start-up included): {b['time_limit_reason']}")
-            print(f"           Ctrl-C while grounding: exit {b['ctrl_c_status']} after"
-                  f" {b['ctrl_c_exit_s']:.2f} s", flush=True)
+            print(
+                f"   bounds: --time-limit 1 on an endless grounding: exit after"
+                f" {b['time_limit_1s_exit_s']:.1f} s (start-up included): {b['time_limit_reason']}"
+            )
+            print(
+                f"           Ctrl-C while grounding: exit {b['ctrl_c_status']} after"
+                f" {b['ctrl_c_exit_s']:.2f} s",
+                flush=True,
+            )
     try:
         load_end = os.getloadavg()[0]
     except OSError:
         load_end = float("nan")
     print(f"load average at end: {load_end:.2f}")
     if args.json:
-        Path(args.json).write_text(json.dumps({"load": [load, load_end], "runs": results},
-                                              indent=1), encoding="utf-8")
+        Path(args.json).write_text(
+            json.dumps({"load": [load, load_end], "runs": results}, indent=1), encoding="utf-8"
+        )
     return 0 if ok else 1
 
 

@@ -52,12 +52,27 @@ def child(path: Path, maps: Path, limit: int) -> dict:
             ground += plan.ground_ms
             solve += plan.solve_ms
             runs += 1
-            digest.update(repr((plan.status, plan.cost, plan.final,
-                                [(str(st.step), st.begin, st.mid, st.end, st.inferred)
-                                 for st in plan.steps])).encode())
-    return {"cpu_s": time.process_time() - c0, "ground_s": ground / 1000,
-            "solve_s": solve / 1000, "runs": runs, "plans": digest.hexdigest()[:16],
-            "preload": os.environ.get("LD_PRELOAD", "")}
+            digest.update(
+                repr(
+                    (
+                        plan.status,
+                        plan.cost,
+                        plan.final,
+                        [
+                            (str(st.step), st.begin, st.mid, st.end, st.inferred)
+                            for st in plan.steps
+                        ],
+                    )
+                ).encode()
+            )
+    return {
+        "cpu_s": time.process_time() - c0,
+        "ground_s": ground / 1000,
+        "solve_s": solve / 1000,
+        "runs": runs,
+        "plans": digest.hexdigest()[:16],
+        "preload": os.environ.get("LD_PRELOAD", ""),
+    }
 
 
 def main(argv=None) -> int:
@@ -76,11 +91,22 @@ def main(argv=None) -> int:
 
     lib = library()
     if lib is None:
-        print("bench_malloc: jemalloc is not installed (Debian: apt-get install libjemalloc2)",
-              file=sys.stderr)
+        print(
+            "bench_malloc: jemalloc is not installed (Debian: apt-get install libjemalloc2)",
+            file=sys.stderr,
+        )
         return 1
-    cmd = [sys.executable, __file__, "--child", "--file", args.file, "--corpus", str(args.corpus),
-           "--limit", str(args.limit)]
+    cmd = [
+        sys.executable,
+        __file__,
+        "--child",
+        "--file",
+        args.file,
+        "--corpus",
+        str(args.corpus),
+        "--limit",
+        str(args.limit),
+    ]
     base = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
     setups = {"glibc": base, "jemalloc": dict(base, LD_PRELOAD=lib)}
     results: dict[str, list[dict]] = {name: [] for name in setups}
@@ -90,12 +116,17 @@ def main(argv=None) -> int:
             out = subprocess.run(cmd, env=env, check=True, capture_output=True, text=True).stdout
             r = json.loads(out.strip().splitlines()[-1])
             results[name].append(r)
-            print(f"  {name:8s}: CPU {r['cpu_s']:6.2f} s  (ground {r['ground_s']:6.2f} s,"
-                  f" solve {r['solve_s']:5.2f} s, {r['runs']} runs)  plans {r['plans']}", flush=True)
+            print(
+                f"  {name:8s}: CPU {r['cpu_s']:6.2f} s  (ground {r['ground_s']:6.2f} s,"
+                f" solve {r['solve_s']:5.2f} s, {r['runs']} runs)  plans {r['plans']}",
+                flush=True,
+            )
     best = {name: min(r["cpu_s"] for r in rs) for name, rs in results.items()}
     same = len({r["plans"] for rs in results.values() for r in rs}) == 1
-    print(f"best CPU: glibc {best['glibc']:.2f} s, jemalloc {best['jemalloc']:.2f} s"
-          f" (ratio {best['jemalloc'] / best['glibc']:.2f}); plans {'the same' if same else 'DIFFER'}")
+    print(
+        f"best CPU: glibc {best['glibc']:.2f} s, jemalloc {best['jemalloc']:.2f} s"
+        f" (ratio {best['jemalloc'] / best['glibc']:.2f}); plans {'the same' if same else 'DIFFER'}"
+    )
     return 0 if same else 1
 
 

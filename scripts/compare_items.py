@@ -31,8 +31,10 @@ def compare(old: dict, new: dict) -> list[str]:
         (text, ra), (_, rb) = a[key], b[key]
         for part in ("final", "actions"):
             if ra[part] != rb[part]:
-                diffs.append(f"{key} {text[:70]!r}: {part} differs: {ra[part] if part == 'final' else len(ra[part])} "
-                             f"-> {rb[part] if part == 'final' else len(rb[part])}")
+                diffs.append(
+                    f"{key} {text[:70]!r}: {part} differs: {ra[part] if part == 'final' else len(ra[part])} "
+                    f"-> {rb[part] if part == 'final' else len(rb[part])}"
+                )
     return diffs
 
 

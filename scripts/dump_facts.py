@@ -23,9 +23,12 @@ from marco_asp.language import parse_text  # noqa: E402
 from marco_asp.world.corpus import load_corpus  # noqa: E402
 
 CORPUS = ROOT.parent / "shared" / "corpus"
-FILES = ["sail/SingleSentence.grid.xml", "sail/SingleSentence.l.xml",
-         "sail/Paragraph.grid.xml", "sail/Paragraph.l.xml"] + \
-        [f"oracle/dev-fold{i}.ccgsettrc" for i in range(5)]
+FILES = [
+    "sail/SingleSentence.grid.xml",
+    "sail/SingleSentence.l.xml",
+    "sail/Paragraph.grid.xml",
+    "sail/Paragraph.l.xml",
+] + [f"oracle/dev-fold{i}.ccgsettrc" for i in range(5)]
 
 
 def texts(corpus: Path) -> list[str]:
@@ -41,7 +44,9 @@ def texts(corpus: Path) -> list[str]:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--corpus", type=Path, default=CORPUS, help="corpus folder (default ../shared/corpus)")
+    ap.add_argument(
+        "--corpus", type=Path, default=CORPUS, help="corpus folder (default ../shared/corpus)"
+    )
     args = ap.parse_args(argv)
     out = sys.stdout
     for text in texts(args.corpus):

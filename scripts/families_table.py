@@ -36,8 +36,10 @@ def text() -> str:
     rows, details = [], []
     for f in ALL:
         d, v = f.drawn, f.development
-        rows.append(f"| {f.name} | {f.meaning} | {d.map} {d.start} -> {d.end} |"
-                    f" {v.map} {v.start} -> {v.end} | {f.serves} |")
+        rows.append(
+            f"| {f.name} | {f.meaning} | {d.map} {d.start} -> {d.end} |"
+            f" {v.map} {v.start} -> {v.end} | {f.serves} |"
+        )
         details.append(f"\n## {f.name}\n\n{f.meaning}.\n")
         for where in (d, v):
             details.append(f"\n{where.map}, from {where.start} to {where.end}:\n")

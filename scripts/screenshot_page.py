@@ -17,9 +17,15 @@ from urllib.parse import urlencode
 
 ROOT = Path(__file__).resolve().parents[1]
 #: the page's state in the picture
-STATE = [("map", "demo"), ("start", "1"), ("heading", "unknown"),
-         ("text", "Turn left at the lamp. Go to the end of the hall."),
-         ("compare", "1"), ("b_without", "infer_travel"), ("b_without", "find")]
+STATE = [
+    ("map", "demo"),
+    ("start", "1"),
+    ("heading", "unknown"),
+    ("text", "Turn left at the lamp. Go to the end of the hall."),
+    ("compare", "1"),
+    ("b_without", "infer_travel"),
+    ("b_without", "find"),
+]
 
 
 def main() -> int:
@@ -43,8 +49,10 @@ def main() -> int:
             return 1
         # the whole page, not the window: the viewport made as tall as the document
         height = driver.execute_script("return document.documentElement.scrollHeight")
-        driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", {
-            "width": args.width, "height": height, "deviceScaleFactor": 1, "mobile": False})
+        driver.execute_cdp_cmd(
+            "Emulation.setDeviceMetricsOverride",
+            {"width": args.width, "height": height, "deviceScaleFactor": 1, "mobile": False},
+        )
         driver.save_screenshot(args.output)
     print(f"wrote {args.output} ({args.width} x {height})", file=sys.stderr)
     return 0

@@ -20,8 +20,7 @@ STRICT = ("fuzzy",)
 
 #: a rule module only a time limit can end: pigeon-hole, 12 pigeons in 11 holes, has no
 #: answer set, and no CDCL solver proves it in less than minutes
-PIGEONS = ("1 { nest(P,H) : H = 1..11 } 1 :- P = 1..12.\n"
-           ":- nest(P,H), nest(Q,H), P < Q.\n")
+PIGEONS = "1 { nest(P,H) : H = 1..11 } 1 :- P = 1..12.\n:- nest(P,H), nest(Q,H), P < Q.\n"
 
 
 def atoms(m, modules=("world", "perception"), extra: str = "") -> set[str]:

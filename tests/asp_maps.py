@@ -45,8 +45,13 @@ def hook() -> Map:
     return make_map(
         "hook",
         {A: None, B: "lamp", C: None, D: "chair", E: None, F: "sofa"},
-        [(A, B, "blue", "fish"), (B, C, "blue", "tower"), (C, D, "brick", None),
-         (A, E, "wood", None), (C, F, "grass", "butterfly")],
+        [
+            (A, B, "blue", "fish"),
+            (B, C, "blue", "tower"),
+            (C, D, "brick", None),
+            (A, E, "wood", None),
+            (C, F, "grass", "butterfly"),
+        ],
     )
 
 
@@ -70,8 +75,12 @@ def cross() -> Map:
     return make_map(
         "cross",
         {CN: None, CW: "chair", CX: None, CE: None, CS: "lamp"},
-        [(CX, CN, "wood", "fish"), (CW, CX, "blue", None), (CX, CE, "brick", None),
-         (CX, CS, "grass", None)],
+        [
+            (CX, CN, "wood", "fish"),
+            (CW, CX, "blue", None),
+            (CX, CE, "brick", None),
+            (CX, CS, "grass", None),
+        ],
     )
 
 
@@ -94,11 +103,16 @@ MA, MB, ML, MZ, M4, MF, MG, MH = (0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (5, 0),
 def comb() -> Map:
     return make_map(
         "comb",
-        {MA: None, MB: None, ML: "lamp", MZ: "easel", M4: None, MF: "sofa",
-         MG: None, MH: "chair"},
-        [(MA, MB, "blue", None), (MB, ML, "blue", None), (ML, MZ, "blue", None),
-         (MZ, M4, "brick", None), (M4, MF, "brick", None),
-         (MB, MG, "wood", None), (MZ, MH, "wood", None)],
+        {MA: None, MB: None, ML: "lamp", MZ: "easel", M4: None, MF: "sofa", MG: None, MH: "chair"},
+        [
+            (MA, MB, "blue", None),
+            (MB, ML, "blue", None),
+            (ML, MZ, "blue", None),
+            (MZ, M4, "brick", None),
+            (M4, MF, "brick", None),
+            (MB, MG, "wood", None),
+            (MZ, MH, "wood", None),
+        ],
         positions={1: MA, 2: MZ},
     )
 
@@ -114,8 +128,7 @@ def comb() -> Map:
 def hall() -> Map:
     places = {(x, 0): None for x in range(6)}
     places[(0, 0)] = places[(5, 0)] = "lamp"
-    return make_map("hall", places,
-                    [((x, 0), (x + 1, 0), "blue", None) for x in range(5)])
+    return make_map("hall", places, [((x, 0), (x + 1, 0), "blue", None) for x in range(5)])
 
 
 # -- BRANCH: a long hall with a short dead-end branch (place shapes, shapes.lp) ------
@@ -137,8 +150,13 @@ def branch() -> Map:
     return make_map(
         "branch",
         {BW: "lamp", BM: None, BN: None, BX: "chair", BZ: None, BS: None},
-        [(BW, BM, "blue", None), (BM, BN, "blue", None), (BN, BX, "blue", None),
-         (BX, BZ, "blue", None), (BM, BS, "grass", None)],
+        [
+            (BW, BM, "blue", None),
+            (BM, BN, "blue", None),
+            (BN, BX, "blue", None),
+            (BX, BZ, "blue", None),
+            (BM, BS, "grass", None),
+        ],
     )
 
 
@@ -162,6 +180,11 @@ def wind() -> Map:
     return make_map(
         "wind",
         {WA: None, WB: None, WC: None, WD: None, WE: "chair", WG: None},
-        [(WA, WB, "wood", None), (WB, WC, "wood", None), (WC, WD, "wood", None),
-         (WD, WE, "wood", None), (WG, WC, "wood", None)],
+        [
+            (WA, WB, "wood", None),
+            (WB, WC, "wood", None),
+            (WC, WD, "wood", None),
+            (WD, WE, "wood", None),
+            (WG, WC, "wood", None),
+        ],
     )

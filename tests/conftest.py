@@ -60,6 +60,7 @@ def l_map(maps_dir: Path):
 # -- planners on the small drawn maps of asp_maps.py ---------------------------------------
 # (strict rules: asp_facts.STRICT; one planner per test module, as each module had its own)
 
+
 def _strict_planner(make_map):
     from asp_facts import STRICT
     from marco_asp.solving.planner import Planner

@@ -11,8 +11,12 @@ def steps_of(text, reading=0):
         if len(sm.readings) <= reading:
             out.append(None)
             continue
-        out.append([(s.kind, {k: (_atoms(v) if hasattr(v, "atoms") else v) for k, v in s.args.items()})
-                    for s in sm.readings[reading].steps])
+        out.append(
+            [
+                (s.kind, {k: (_atoms(v) if hasattr(v, "atoms") else v) for k, v in s.args.items()})
+                for s in sm.readings[reading].steps
+            ]
+        )
     return out
 
 

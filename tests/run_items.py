@@ -11,9 +11,18 @@ def comparable(items):
     batches differ); everything else must be identical."""
     out = []
     for it in items:
-        runs = [{k: ({dk: dv for dk, dv in v.items() if not dk.endswith("_ms") and dk != "batch"}
-                     if k == "details" else v) for k, v in r.items() if k != "ms"}
-                for r in it["runs"]]
+        runs = [
+            {
+                k: (
+                    {dk: dv for dk, dv in v.items() if not dk.endswith("_ms") and dk != "batch"}
+                    if k == "details"
+                    else v
+                )
+                for k, v in r.items()
+                if k != "ms"
+            }
+            for r in it["runs"]
+        ]
         out.append({**it, "runs": runs})
     return json.loads(json.dumps(out))
 

@@ -13,8 +13,15 @@ from marco_asp.experiments import ablation
 
 def _item(iid, rating, human, successes, file="f.ccgsettrc"):
     runs = [{"start": [1, 1, h], "success": bool(s)} for h, s in zip((0, 90, 180, 270), successes)]
-    return {"id": iid, "file": file, "task": "paragraph", "rating": rating,
-            "human_success": human, "success": sum(successes) / len(successes), "runs": runs}
+    return {
+        "id": iid,
+        "file": file,
+        "task": "paragraph",
+        "rating": rating,
+        "human_success": human,
+        "success": sum(successes) / len(successes),
+        "runs": runs,
+    }
 
 
 def _reports():
@@ -118,8 +125,9 @@ def test_parse_variants():
 
 def test_run_ablation_on_the_corpus_with_a_baseline_follower(corpus_dir, maps_dir):
     oracle = corpus_dir / "oracle" / "dev-fold0.ccgsettrc"
-    result = ablation.run_ablation([str(oracle)], str(maps_dir), ["full", "explicit_only"],
-                                   jobs=1, limit=12, follower="gold")
+    result = ablation.run_ablation(
+        [str(oracle)], str(maps_dir), ["full", "explicit_only"], jobs=1, limit=12, follower="gold"
+    )
     rows = _by(result["table"])
     # the gold follower ignores the variant: both rows agree, and the test says so
     assert rows[("full", "all")]["success"] == rows[("explicit_only", "all")]["success"]
@@ -134,10 +142,30 @@ def test_run_ablation_on_the_corpus_with_a_baseline_follower(corpus_dir, maps_di
 def test_ablate_command_writes_json_markdown_and_plot(tmp_path, corpus_dir, maps_dir, capsys):
     oracle = corpus_dir / "oracle" / "dev-fold1.ccgsettrc"
     out = tmp_path / "ab.json"
-    rc = main(["ablate", str(oracle), "--maps", str(maps_dir), "--follower", "stay",
-               "--variants", "full,no_implicit_turn", "--limit", "10", "--jobs", "1",
-               "--json", str(out), "--markdown", str(tmp_path / "ab.md"),
-               "--plot", str(tmp_path / "ab.png"), "--save-runs", str(tmp_path / "runs")])
+    rc = main(
+        [
+            "ablate",
+            str(oracle),
+            "--maps",
+            str(maps_dir),
+            "--follower",
+            "stay",
+            "--variants",
+            "full,no_implicit_turn",
+            "--limit",
+            "10",
+            "--jobs",
+            "1",
+            "--json",
+            str(out),
+            "--markdown",
+            str(tmp_path / "ab.md"),
+            "--plot",
+            str(tmp_path / "ab.png"),
+            "--save-runs",
+            str(tmp_path / "runs"),
+        ]
+    )
     assert rc == 0
     printed = capsys.readouterr().out
     assert "human" in printed and "no_implicit_turn" in printed
@@ -154,15 +182,24 @@ def test_ablate_command_writes_json_markdown_and_plot(tmp_path, corpus_dir, maps
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["ablate", "nothere.ccgsettrc", "--maps", "."], "nothere.ccgsettrc: no such corpus file"),
-    (["ablate", "FILE", "--maps", "/no/such/dir"], "--maps /no/such/dir: no such folder"),
-    (["ablate", "FILE", "--maps", "MAPS", "--plot", "x.svg"], "want a .png path"),
-    (["ablate", "FILE", "--maps", "MAPS", "--json", "/no/dir/ab.json"], "folder /no/dir"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["ablate", "nothere.ccgsettrc", "--maps", "."], "nothere.ccgsettrc: no such corpus file"),
+        (["ablate", "FILE", "--maps", "/no/such/dir"], "--maps /no/such/dir: no such folder"),
+        (["ablate", "FILE", "--maps", "MAPS", "--plot", "x.svg"], "want a .png path"),
+        (["ablate", "FILE", "--maps", "MAPS", "--json", "/no/dir/ab.json"], "folder /no/dir"),
+    ],
+)
 def test_bad_input_is_one_line(argv, message, corpus_dir, maps_dir, capsys):
-    argv = [str(corpus_dir / "oracle" / "dev-fold0.ccgsettrc") if a == "FILE" else
-            str(maps_dir) if a == "MAPS" else a for a in argv]
+    argv = [
+        str(corpus_dir / "oracle" / "dev-fold0.ccgsettrc")
+        if a == "FILE"
+        else str(maps_dir)
+        if a == "MAPS"
+        else a
+        for a in argv
+    ]
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1

@@ -50,10 +50,16 @@ def test_main_with_arguments_never_reexecutes(fake_library, monkeypatch, tmp_pat
 
 @pytest.mark.skipif(allocator.library() is None, reason="jemalloc is not installed")
 def test_the_reexecuted_process_runs_on_jemalloc():
-    code = ("from marco_asp.cli.allocator import use_fast_allocator; use_fast_allocator(); "
-            "print('jemalloc' in open('/proc/self/maps').read())")
-    env = {k: v for k, v in __import__("os").environ.items()
-           if k not in ("LD_PRELOAD", allocator.SWITCH)}
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                         check=True).stdout
+    code = (
+        "from marco_asp.cli.allocator import use_fast_allocator; use_fast_allocator(); "
+        "print('jemalloc' in open('/proc/self/maps').read())"
+    )
+    env = {
+        k: v
+        for k, v in __import__("os").environ.items()
+        if k not in ("LD_PRELOAD", allocator.SWITCH)
+    }
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    ).stdout
     assert out.strip() == "True"

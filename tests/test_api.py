@@ -97,36 +97,44 @@ def test_options_by_name_reach_the_planner():
     # facing 0 (a wall) at position 1, the hall is behind a turn the text leaves unsaid
     full = marco_asp.follow("go down the blue hall", "demo", 1, heading=0)
     assert full.actions[0]["implicit"] == "implicit_turn"
-    explicit = marco_asp.follow("go down the blue hall", "demo", 1, heading=0,
-                                variant="explicit_only")
+    explicit = marco_asp.follow(
+        "go down the blue hall", "demo", 1, heading=0, variant="explicit_only"
+    )
     assert not any(a["implicit"] for a in explicit.actions)
     assert explicit.final != full.final
 
 
-@pytest.mark.parametrize("call, message", [
-    (lambda: marco_asp.follow(DEMO_TEXT, "no-such-map", 1), "no such map file"),
-    (lambda: marco_asp.follow(DEMO_TEXT, "demo", 99), "no named position 99"),
-    (lambda: marco_asp.follow(DEMO_TEXT, "demo", (40, 40)), "no place at 40,40"),
-    (lambda: marco_asp.follow(DEMO_TEXT, "demo", 1, heading=45), "heading 45"),
-    (lambda: marco_asp.follow(DEMO_TEXT, "demo", 1, varaint="full"), "unknown follower option"),
-    (lambda: marco_asp.follow(DEMO_TEXT, "demo", 1, time_limit=-1), "--time-limit"),
-])
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: marco_asp.follow(DEMO_TEXT, "no-such-map", 1), "no such map file"),
+        (lambda: marco_asp.follow(DEMO_TEXT, "demo", 99), "no named position 99"),
+        (lambda: marco_asp.follow(DEMO_TEXT, "demo", (40, 40)), "no place at 40,40"),
+        (lambda: marco_asp.follow(DEMO_TEXT, "demo", 1, heading=45), "heading 45"),
+        (lambda: marco_asp.follow(DEMO_TEXT, "demo", 1, varaint="full"), "unknown follower option"),
+        (lambda: marco_asp.follow(DEMO_TEXT, "demo", 1, time_limit=-1), "--time-limit"),
+    ],
+)
 def test_bad_input_is_one_clear_error(call, message):
     with pytest.raises(MarcoError, match=message):
         call()
 
 
 def test_importing_the_package_loads_no_stage():
-    code = ("import sys, marco_asp; marco_asp.ASP_DIR; "
-            "print(sorted(m for m in ('clingo', 'nltk', 'marco_asp.api') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True, cwd=ROOT).stdout
+    code = (
+        "import sys, marco_asp; marco_asp.ASP_DIR; "
+        "print(sorted(m for m in ('clingo', 'nltk', 'marco_asp.api') if m in sys.modules))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT
+    ).stdout
     assert out.strip() == "[]"
 
 
 def test_the_readme_python_api_examples_run():
-    failed, attempted = doctest.testfile(str(ROOT / "README.md"), module_relative=False,
-                                         optionflags=doctest.ELLIPSIS)
+    failed, attempted = doctest.testfile(
+        str(ROOT / "README.md"), module_relative=False, optionflags=doctest.ELLIPSIS
+    )
     assert attempted >= 3 and failed == 0
 
 

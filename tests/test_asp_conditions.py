@@ -21,8 +21,9 @@ def on_comb_explicit():
 
 def test_pre_unmet_when_no_place_ahead_matches(on_comb):
     # "at the barstool, turn right": there is no barstool; the turn is still made here
-    facts = one_step("turn", "direction(K,right). pre(K,v(1,1,1)).",
-                     {1: "sees(V,obj(barstool),here)."})
+    facts = one_step(
+        "turn", "direction(K,right). pre(K,v(1,1,1)).", {1: "sees(V,obj(barstool),here)."}
+    )
     plan = on_comb.solve(facts, Pose(MA, 90))
     st = plan.steps[0]
     assert st.unmet == ["pre"]
@@ -30,36 +31,41 @@ def test_pre_unmet_when_no_place_ahead_matches(on_comb):
 
 
 def test_pre_unmet_without_implicit_travel(on_comb_explicit):
-    facts = one_step("turn", "direction(K,right). pre(K,v(1,1,1)).",
-                     {1: "sees(V,obj(easel),here)."})
+    facts = one_step(
+        "turn", "direction(K,right). pre(K,v(1,1,1)).", {1: "sees(V,obj(easel),here)."}
+    )
     assert on_comb_explicit.solve(facts, Pose(MA, 90)).steps[0].unmet == ["pre"]
 
 
 def test_pre_met_where_the_step_starts(on_comb):
-    facts = one_step("turn", "direction(K,right). pre(K,v(1,1,1)).",
-                     {1: "sees(V,intersection,here)."})
+    facts = one_step(
+        "turn", "direction(K,right). pre(K,v(1,1,1)).", {1: "sees(V,intersection,here)."}
+    )
     plan = on_comb.solve(facts, Pose(MB, 90))
     assert plan.steps[0].unmet == [] and plan.final == Pose(MB, 180)
 
 
 def test_post_unmet_and_met(on_cross):
     # "turn left so that you face the lamp": facing 0 at X, left is the chair's hall
-    facts = one_step("turn", "direction(K,left). post(K,v(1,1,1)).",
-                     {1: "sees(V,obj(lamp),front)."})
+    facts = one_step(
+        "turn", "direction(K,left). post(K,v(1,1,1)).", {1: "sees(V,obj(lamp),front)."}
+    )
     plan = on_cross.solve(facts, Pose(CX, 0))
     assert plan.final == Pose(CX, 270) and plan.steps[0].unmet == ["post"]
     assert plan.cost[0] == 3  # weight(post,3)
     # "turn right so that you face the brick hall": met
-    facts = one_step("turn", "direction(K,right). post(K,v(1,1,1)).",
-                     {1: "sees(V,floor(brick),front)."})
+    facts = one_step(
+        "turn", "direction(K,right). post(K,v(1,1,1)).", {1: "sees(V,floor(brick),front)."}
+    )
     plan = on_cross.solve(facts, Pose(CX, 0))
     assert plan.final == Pose(CX, 90) and plan.steps[0].unmet == [] and plan.cost[0] == 0
 
 
 def test_until_of_a_turn_with_a_direction(on_cross):
     # "turn right to face the blue hall": right from 0 is 90 (brick); the direction wins
-    facts = one_step("turn", "direction(K,right). until(K,v(1,1,1)).",
-                     {1: "sees(V,floor(blue),front)."})
+    facts = one_step(
+        "turn", "direction(K,right). until(K,v(1,1,1)).", {1: "sees(V,floor(blue),front)."}
+    )
     plan = on_cross.solve(facts, Pose(CX, 0))
     assert plan.final == Pose(CX, 90) and plan.steps[0].unmet == ["until"]
 
@@ -91,8 +97,11 @@ def test_away_unmet_and_met(on_comb, on_comb_explicit):
 
 def test_while_unmet_when_the_travel_leaves_the_path(on_comb):
     # "follow the blue hall to the sofa": the last two segments are brick
-    facts = one_step("travel", "path(K,v(1,1,1)). until(K,v(1,1,2)).",
-                     {1: "sees(V,floor(blue),front).", 2: "sees(V,obj(sofa),here)."})
+    facts = one_step(
+        "travel",
+        "path(K,v(1,1,1)). until(K,v(1,1,2)).",
+        {1: "sees(V,floor(blue),front).", 2: "sees(V,obj(sofa),here)."},
+    )
     plan = on_comb.solve(facts, Pose(MA, 90))
     assert plan.final == Pose(MF, 90)
     assert plan.steps[0].unmet == ["while"]

@@ -26,11 +26,13 @@ FIND_THE_CHAIR = one_step("find", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),h
 #: "find the lamp"
 FIND_THE_LAMP = one_step("find", "until(K,v(1,1,1)).", {1: "sees(V,obj(lamp),here)."})
 #: "look for the easel where the wood hall is"
-EASEL_AND_WOOD = one_step("find", "until(K,v(1,1,1)).",
-                          {1: "sees(V,obj(easel),here). sees(V,floor(wood),any)."})
+EASEL_AND_WOOD = one_step(
+    "find", "until(K,v(1,1,1)).", {1: "sees(V,obj(easel),here). sees(V,floor(wood),any)."}
+)
 #: "it is at the chair" (a described goal)
-IT_IS_AT_THE_CHAIR = one_step("find", "until(K,v(1,1,1)). described(K).",
-                              {1: "sees(V,obj(chair),here)."})
+IT_IS_AT_THE_CHAIR = one_step(
+    "find", "until(K,v(1,1,1)). described(K).", {1: "sees(V,obj(chair),here)."}
+)
 
 
 def two_sentences(first: str, second: str) -> str:
@@ -66,8 +68,11 @@ def test_find_stays_where_the_description_already_holds(planner):
 
 
 #: "at the lamp, look for the sofa"
-AT_THE_LAMP_FIND_THE_SOFA = one_step("find", "until(K,v(1,1,1)). pre(K,v(1,1,2)).",
-                                     {1: "sees(V,obj(sofa),here).", 2: "sees(V,obj(lamp),here)."})
+AT_THE_LAMP_FIND_THE_SOFA = one_step(
+    "find",
+    "until(K,v(1,1,1)). pre(K,v(1,1,2)).",
+    {1: "sees(V,obj(sofa),here).", 2: "sees(V,obj(lamp),here)."},
+)
 
 
 def test_a_find_with_a_precondition_starts_there_and_ends_at_what_it_looks_for(planner):
@@ -87,8 +92,11 @@ def test_where_a_precondition_holds_is_not_what_a_find_looks_for():
     # "at the lamp, look for the sofa" from the lamp: the sofa cannot be reached, so the
     # search is skipped (recover.lp); the lamp, where the precondition holds, is not a
     # place the search may end at as if it had found the sofa
-    m = make_map("room", {(0, 0): "lamp", (1, 0): None, (2, 0): None, (0, 2): "sofa"},
-                 [((0, 0), (1, 0), "blue", None), ((1, 0), (2, 0), "blue", None)])
+    m = make_map(
+        "room",
+        {(0, 0): "lamp", (1, 0): None, (2, 0): None, (0, 2): "sofa"},
+        [((0, 0), (1, 0), "blue", None), ((1, 0), (2, 0), "blue", None)],
+    )
     plan = Planner(m, without=STRICT).solve(AT_THE_LAMP_FIND_THE_SOFA, Pose((0, 0), 90))
     assert plan.steps[0].skipped
 
@@ -109,9 +117,17 @@ def test_find_goes_to_a_partial_match_when_nothing_holds_fully():
     # "the easel where the wood hall is" on a map whose easel stands at L (no wood):
     # the nearest place with the easel or a wood hall is taken (one part unmet)
     from asp_maps import make_map
-    m = make_map("comb-easel-at-l", {MA: None, MB: None, ML: "easel", MZ: None, MG: None},
-                 [(MA, MB, "blue", None), (MB, ML, "blue", None), (ML, MZ, "blue", None),
-                  (MB, MG, "wood", None)])
+
+    m = make_map(
+        "comb-easel-at-l",
+        {MA: None, MB: None, ML: "easel", MZ: None, MG: None},
+        [
+            (MA, MB, "blue", None),
+            (MB, ML, "blue", None),
+            (ML, MZ, "blue", None),
+            (MB, MG, "wood", None),
+        ],
+    )
     plan = Planner(m, without=STRICT).solve(EASEL_AND_WOOD, Pose(MZ, 270))
     assert plan.final.place == ML
     assert "expect" in plan.steps[0].unmet
@@ -125,7 +141,7 @@ def test_described_goal_said_last_is_searched_for(planner):
 def test_described_goal_with_a_move_to_come_is_a_check_in_passing(planner):
     facts = two_sentences(IT_IS_AT_THE_CHAIR, THEN_TURN_LEFT)
     plan = planner.solve(facts, Pose(MA, 90))
-    assert plan.steps[0].end == Pose(MA, 90)          # not searched for
+    assert plan.steps[0].end == Pose(MA, 90)  # not searched for
     assert plan.steps[0].unmet == ["expect"]
     assert plan.final == Pose(MA, 0)
 
@@ -143,6 +159,7 @@ def test_without_find_goal_the_find_step_is_not_done():
 
 def test_no_find_goal_variant_lists_every_module_but_find_goal():
     from marco_asp.solving.rules import load_variants
+
     v = load_variants()
     assert "find_goal" in v["full"]
     assert v["no_find_goal"] == [x for x in v["full"] if x != "find_goal"]

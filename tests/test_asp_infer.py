@@ -18,8 +18,9 @@ from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
 DOWN_THE_WOOD_HALL = one_step("travel", "path(K,v(1,1,1)).", {1: "sees(V,floor(wood),front)."})
-AT_THE_EASEL_TURN_RIGHT = one_step("turn", "direction(K,right). pre(K,v(1,1,1)).",
-                                   {1: "sees(V,obj(easel),here)."})
+AT_THE_EASEL_TURN_RIGHT = one_step(
+    "turn", "direction(K,right). pre(K,v(1,1,1)).", {1: "sees(V,obj(easel),here)."}
+)
 FACE_THE_CHAIR = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),front)."})
 
 
@@ -29,6 +30,7 @@ def planner():
 
 
 # -- infer_turn ------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("heading", [0, 90, 270])
 def test_travel_down_a_hall_not_faced_turns_first(planner, heading):
@@ -54,6 +56,7 @@ def test_travel_from_a_dead_end_facing_the_wall_turns_first(planner):
 
 # -- infer_travel ------------------------------------------------------------------------
 
+
 def test_at_the_easel_turn_right_travels_there_first(planner):
     plan = planner.solve(AT_THE_EASEL_TURN_RIGHT, Pose(MA, 90))
     st = plan.steps[0]
@@ -65,8 +68,11 @@ def test_at_the_easel_turn_right_travels_there_first(planner):
 
 @pytest.mark.parametrize("n, place", [(1, MB), (2, MZ)])
 def test_at_the_nth_intersection_turn_right(planner, n, place):
-    facts = one_step("turn", f"direction(K,right). count(K,{n}). pre(K,v(1,1,1)).",
-                     {1: "sees(V,intersection,here)."})
+    facts = one_step(
+        "turn",
+        f"direction(K,right). count(K,{n}). pre(K,v(1,1,1)).",
+        {1: "sees(V,intersection,here)."},
+    )
     plan = planner.solve(facts, Pose(MA, 90))
     assert plan.steps[0].inferred == "implicit_travel"
     assert plan.final == Pose(place, 180)
@@ -96,6 +102,7 @@ def test_turn_to_an_open_side_needs_no_travel(planner):
 
 
 # -- explore -------------------------------------------------------------------------------
+
 
 def test_face_a_view_only_visible_from_elsewhere(planner):
     # "face the chair": no heading at A shows it; walking east, Z facing south does
@@ -210,8 +217,9 @@ def test_travel_to_a_goal_seen_nowhere_does_not_search(planner):
 
 def test_travel_with_a_count_does_not_search(planner):
     # "walk to the second chair": the count says how far down this hall; no search
-    facts = TO_THE_CHAIR.replace("until(s(1,1,1),v(1,1,1)).",
-                                 "until(s(1,1,1),v(1,1,1)). count(s(1,1,1),2).")
+    facts = TO_THE_CHAIR.replace(
+        "until(s(1,1,1),v(1,1,1)).", "until(s(1,1,1),v(1,1,1)). count(s(1,1,1),2)."
+    )
     assert planner.solve(facts, Pose(MA, 90)).steps[0].inferred != "find"
 
 
@@ -233,8 +241,10 @@ def test_travel_down_a_hall_out_of_sight_searches_and_turns_onto_it(planner):
     st = plan.steps[0]
     # a wood hall one leg away (B or Z, both straight down the hall from A): on to
     # it, turn onto it, down it to its dead end
-    assert st.inferred == "find" and (st.mid, st.end) in {(Pose(MB, 180), Pose(MG, 180)),
-                                                          (Pose(MZ, 180), Pose(MH, 180))}
+    assert st.inferred == "find" and (st.mid, st.end) in {
+        (Pose(MB, 180), Pose(MG, 180)),
+        (Pose(MZ, 180), Pose(MH, 180)),
+    }
     assert st.unmet == []
     ex = execute(comb(), plan, start, DOWN_THE_WOOD_HALL)
     assert ex.error is None and ex.final == st.end
@@ -247,6 +257,7 @@ def test_travel_down_a_hall_a_turn_away_does_not_search(planner):
 
 def test_a_counted_travel_down_a_hall_out_of_sight_does_not_search(planner):
     # "go one block down the wood hall": the count is measured from here
-    facts = DOWN_THE_WOOD_HALL.replace("path(s(1,1,1),v(1,1,1)).",
-                                       "path(s(1,1,1),v(1,1,1)). count(s(1,1,1),1).")
+    facts = DOWN_THE_WOOD_HALL.replace(
+        "path(s(1,1,1),v(1,1,1)).", "path(s(1,1,1),v(1,1,1)). count(s(1,1,1),1)."
+    )
     assert planner.solve(facts, Pose(MA, 90)).steps[0].inferred != "find"

@@ -32,12 +32,13 @@ def ahead_of(found: set[str], place, heading) -> list[tuple[int, str]]:
     out = []
     for a in found:
         if a.startswith(prefix):
-            d, q = a[len(prefix):-1].split(",", 1)
+            d, q = a[len(prefix) : -1].split(",", 1)
             out.append((int(d), q))
     return sorted(out)
 
 
 # -- ahead/4 -----------------------------------------------------------------------
+
 
 def test_ahead_runs_down_the_corridor_and_stops_at_the_wall(hook_atoms):
     assert ahead_of(hook_atoms, A, 90) == [(0, p(A)), (1, p(B)), (2, p(C)), (3, p(D))]
@@ -60,6 +61,7 @@ def test_ahead_does_not_turn_corners(hook_atoms):
 
 # -- dirsee/4 ----------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("heading", [0, 90, 180, 270])
 @pytest.mark.parametrize("rel", ["front", "left", "right", "back"])
 def test_dirsee_floor_in_each_relative_direction(cross_atoms, heading, rel):
@@ -80,7 +82,9 @@ def test_dirsee_left_and_right_by_the_heading_convention(cross_atoms):
     assert f"dirsee({p(CX)},90,right,floor(grass))" in cross_atoms
 
 
-@pytest.mark.parametrize("heading, rel", [(0, "front"), (90, "left"), (180, "back"), (270, "right")])
+@pytest.mark.parametrize(
+    "heading, rel", [(0, "front"), (90, "left"), (180, "back"), (270, "right")]
+)
 def test_dirsee_picture_of_the_one_segment_that_has_one(cross_atoms, heading, rel):
     # only the wood segment X-N has a picture (fish); it lies at absolute heading 0
     assert f"dirsee({p(CX)},{heading},{rel},pic(fish))" in cross_atoms
@@ -110,25 +114,29 @@ def test_objsee_only_where_the_object_stands(hook_atoms, cross_atoms):
 
 # -- pk/3: kinds of place ------------------------------------------------------------
 
+
 def kinds(found, place, heading) -> set[str]:
     prefix = f"pk({p(place)},{heading},"
-    return {a[len(prefix):-1] for a in found if a.startswith(prefix)}
+    return {a[len(prefix) : -1] for a in found if a.startswith(prefix)}
 
 
-@pytest.mark.parametrize("place, heading, expected", [
-    (A, 90, {"corner", "intersection"}),     # halls meeting at a corner intersect too
-    (A, 270, {"corner", "intersection", "end"}),  # wall ahead, path left (south), wall right
-    (A, 0, {"corner", "intersection", "end"}),    # wall ahead, wall left, path right
-    (B, 90, set()),                          # a straight hall, looking along it
-    (B, 0, {"tee", "end"}),                  # facing the hall's side wall: paths left and right
-    (C, 90, {"intersection"}),
-    (C, 0, {"intersection", "tee", "end"}),  # the T proper: wall ahead, blue left, brick right
-    (C, 180, {"intersection"}),
-    (D, 90, {"deadend", "end"}),
-    (D, 270, {"deadend"}),
-    (E, 180, {"deadend", "end"}),
-    (F, 0, {"deadend"}),
-])
+@pytest.mark.parametrize(
+    "place, heading, expected",
+    [
+        (A, 90, {"corner", "intersection"}),  # halls meeting at a corner intersect too
+        (A, 270, {"corner", "intersection", "end"}),  # wall ahead, path left (south), wall right
+        (A, 0, {"corner", "intersection", "end"}),  # wall ahead, wall left, path right
+        (B, 90, set()),  # a straight hall, looking along it
+        (B, 0, {"tee", "end"}),  # facing the hall's side wall: paths left and right
+        (C, 90, {"intersection"}),
+        (C, 0, {"intersection", "tee", "end"}),  # the T proper: wall ahead, blue left, brick right
+        (C, 180, {"intersection"}),
+        (D, 90, {"deadend", "end"}),
+        (D, 270, {"deadend"}),
+        (E, 180, {"deadend", "end"}),
+        (F, 0, {"deadend"}),
+    ],
+)
 def test_kinds_of_place(hook_atoms, place, heading, expected):
     assert kinds(hook_atoms, place, heading) == expected
 

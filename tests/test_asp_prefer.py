@@ -21,12 +21,15 @@ def on_hall():
     return Planner(hall(), without=STRICT)
 
 
-@pytest.mark.parametrize("start, end", [
-    (Pose((2, 0), 0), Pose((0, 0), 270)),    # west lamp 2 segments away, east one 3
-    (Pose((2, 0), 180), Pose((0, 0), 270)),
-    (Pose((3, 0), 0), Pose((5, 0), 90)),     # the other way round
-    (Pose((3, 0), 180), Pose((5, 0), 90)),
-])
+@pytest.mark.parametrize(
+    "start, end",
+    [
+        (Pose((2, 0), 0), Pose((0, 0), 270)),  # west lamp 2 segments away, east one 3
+        (Pose((2, 0), 180), Pose((0, 0), 270)),
+        (Pose((3, 0), 0), Pose((5, 0), 90)),  # the other way round
+        (Pose((3, 0), 180), Pose((5, 0), 90)),
+    ],
+)
 def test_the_nearer_of_two_equal_goals_wins(on_hall, start, end):
     # facing the wall, either lamp needs one implicit turn (same cost): distance decides
     plan = on_hall.solve(TO_THE_LAMP, start)
@@ -42,9 +45,11 @@ def test_open_ended_travel_takes_one_block_rather_than_the_whole_hall():
 
 
 def test_preferred_reading_wins_when_nothing_else_differs():
-    facts = ("sentence(1). reading(1,1,0). reading(1,2,1). "
-             "step(s(1,1,1),turn). direction(s(1,1,1),left). "
-             "step(s(1,2,1),turn). direction(s(1,2,1),right).\n")
+    facts = (
+        "sentence(1). reading(1,1,0). reading(1,2,1). "
+        "step(s(1,1,1),turn). direction(s(1,1,1),left). "
+        "step(s(1,2,1),turn). direction(s(1,2,1),right).\n"
+    )
     plan = Planner(cross(), without=STRICT).solve(facts, Pose(CX, 0))
     assert plan.chosen == {1: 1} and plan.final == Pose(CX, 270)
 

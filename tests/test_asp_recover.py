@@ -46,8 +46,9 @@ def test_unreachable_travel_goal_is_relaxed_to_the_hall_end(full):
 
 
 def test_the_rest_is_followed_after_a_skipped_sentence(full):
-    facts = FACE_THE_BARSTOOL + ("sentence(2). reading(2,1,0). step(s(2,1,1),travel). "
-                                 "count(s(2,1,1),2).\n")
+    facts = FACE_THE_BARSTOOL + (
+        "sentence(2). reading(2,1,0). step(s(2,1,1),travel). count(s(2,1,1),2).\n"
+    )
     plan = full.solve(facts, START)
     assert [st.skipped for st in plan.steps] == [True, False]
     assert plan.final == Pose(ML, 90)
@@ -70,7 +71,8 @@ def test_without_recover_a_possible_instruction_still_plans(no_recover):
 def test_stepwise_reports_which_sentence_has_no_plan(no_recover):
     facts = one_step("travel", "count(K,2).") + (
         "sentence(2). reading(2,1,0). step(s(2,1,1),turn). until(s(2,1,1),v(2,1,1)). "
-        "view(v(2,1,1)). sees(v(2,1,1),obj(barstool),front).\n")
+        "view(v(2,1,1)). sees(v(2,1,1),obj(barstool),front).\n"
+    )
     plan = no_recover.solve(facts, START, mode="stepwise")
     assert plan.status == "no plan" and plan.reason.startswith("sentence 2:")
 
@@ -84,7 +86,8 @@ def test_the_time_limit_ends_a_search_that_would_run_for_minutes(tmp_path):
     assert plan.reason == "no plan found within 0.5 s"
     # the same text without the hard module: solved, and not cut
     plain = Planner(comb(), without=STRICT, time_limit=0.5).solve(
-        one_step("travel", "count(K,2)."), START)
+        one_step("travel", "count(K,2)."), START
+    )
     assert plain.status == "optimal" and not plain.timed_out and plain.final == Pose(ML, 90)
 
 
@@ -93,7 +96,8 @@ def test_a_sentence_with_no_reading_is_passed_over(full, mode):
     # sentence 2 could not be modelled (sentence(2) without readings): 1 and 3 are followed
     facts = one_step("travel", "count(K,1).") + (
         "sentence(2). sentence(3). reading(3,1,0). step(s(3,1,1),turn). "
-        "direction(s(3,1,1),right).\n")
+        "direction(s(3,1,1),right).\n"
+    )
     plan = full.solve(facts, START, mode=mode)
     assert plan.ok and plan.chosen == {1: 1, 3: 1}
     assert [st.sentence for st in plan.steps] == [1, 3]

@@ -32,13 +32,20 @@ def test_travel_count_segments(planner, n, place):
     assert plan.status == "optimal"
     assert plan.final == Pose(place, EAST)
     st = plan.steps[0]
-    assert (st.kind, st.inferred, st.skipped, st.relaxed, st.unmet) == ("travel", None, False, False, [])
+    assert (st.kind, st.inferred, st.skipped, st.relaxed, st.unmet) == (
+        "travel",
+        None,
+        False,
+        False,
+        [],
+    )
 
 
 @pytest.mark.parametrize("n, place", [(1, MB), (2, MZ)])
 def test_travel_to_the_nth_intersection(planner, n, place):
-    facts = one_step("travel", f"count(K,{n}). until(K,v(1,1,1)).",
-                     {1: "sees(V,intersection,here)."})
+    facts = one_step(
+        "travel", f"count(K,{n}). until(K,v(1,1,1)).", {1: "sees(V,intersection,here)."}
+    )
     plan = planner.solve(facts, Pose(MA, EAST))
     assert plan.final == Pose(place, EAST)
     assert plan.cost[0] == 0
@@ -107,12 +114,14 @@ def test_travel_stays_in_the_corridor_it_sees():
 
 
 def test_past_with_until_stops_at_the_first_match_after_the_landmark(planner):
-    facts = one_step("travel", "past(K,v(1,1,1)). until(K,v(1,1,2)).",
-                     {1: "sees(V,obj(lamp),here).", 2: "sees(V,intersection,here)."})
+    facts = one_step(
+        "travel",
+        "past(K,v(1,1,1)). until(K,v(1,1,2)).",
+        {1: "sees(V,obj(lamp),here).", 2: "sees(V,intersection,here)."},
+    )
     plan = planner.solve(facts, Pose(MA, EAST))
     assert plan.final == Pose(MZ, EAST)
     assert plan.steps[0].unmet == []
-
 
 
 def test_a_count_past_a_landmark_is_counted_from_it_when_it_is_not_on_the_way(planner):

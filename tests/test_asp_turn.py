@@ -22,8 +22,13 @@ def test_turn_a_direction(on_cross, heading, direction, degrees):
     assert plan.status == "optimal"
     assert plan.final == Pose(CX, (heading + degrees) % 360)
     (st,) = plan.steps
-    assert (st.kind, st.direction, st.inferred, st.skipped, st.unmet) == \
-        ("turn", direction, None, False, [])
+    assert (st.kind, st.direction, st.inferred, st.skipped, st.unmet) == (
+        "turn",
+        direction,
+        None,
+        False,
+        [],
+    )
     assert st.begin == st.mid == Pose(CX, heading)
 
 
@@ -80,12 +85,16 @@ def test_turn_to_face_a_wall_is_done_but_costs(on_comb):
 #
 # From S the brick runs one segment west and two east: "face the brick hall" means east.
 
+
 def test_face_a_hall_that_runs_both_ways_faces_its_longer_stretch():
     from asp_maps import make_map
 
     places = {(0, 0): None, (1, 0): None, (2, 0): None, (3, 0): None}
-    segs = [((0, 0), (1, 0), "brick", None), ((1, 0), (2, 0), "brick", None),
-            ((2, 0), (3, 0), "brick", None)]
+    segs = [
+        ((0, 0), (1, 0), "brick", None),
+        ((1, 0), (2, 0), "brick", None),
+        ((2, 0), (3, 0), "brick", None),
+    ]
     planner = Planner(make_map("stretch", places, segs), without=STRICT)
     facts = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,floor(brick),front)."})
     for h in (0, 90, 180, 270):

@@ -23,9 +23,28 @@ from marco_asp.solving.planner import Planner
 from marco_asp.solving.rules import load_variants, module_files
 from marco_asp.world.simulator import Pose
 
-FULL = ["defined", "world", "perception", "views", "shapes", "fuzzy", "steps", "cas_turn", "cas_travel",
-        "cas_conditions", "verify", "infer_turn", "infer_travel", "explore", "find", "find_goal",
-        "winding", "recover", "prefer", "show"]
+FULL = [
+    "defined",
+    "world",
+    "perception",
+    "views",
+    "shapes",
+    "fuzzy",
+    "steps",
+    "cas_turn",
+    "cas_travel",
+    "cas_conditions",
+    "verify",
+    "infer_turn",
+    "infer_travel",
+    "explore",
+    "find",
+    "find_goal",
+    "winding",
+    "recover",
+    "prefer",
+    "show",
+]
 
 
 def stems(files) -> list[str]:
@@ -34,13 +53,17 @@ def stems(files) -> list[str]:
 
 # -- shipped variants ----------------------------------------------------------------------
 
-@pytest.mark.parametrize("variant, dropped", [
-    ("full", []),
-    ("no_implicit_travel", ["infer_travel", "find", "find_goal"]),
-    ("no_implicit_turn", ["infer_turn"]),
-    ("explicit_only", ["infer_travel", "infer_turn", "explore", "find", "find_goal"]),
-    ("no_find_goal", ["find_goal"]),
-])
+
+@pytest.mark.parametrize(
+    "variant, dropped",
+    [
+        ("full", []),
+        ("no_implicit_travel", ["infer_travel", "find", "find_goal"]),
+        ("no_implicit_turn", ["infer_turn"]),
+        ("explicit_only", ["infer_travel", "infer_turn", "explore", "find", "find_goal"]),
+        ("no_find_goal", ["find_goal"]),
+    ],
+)
 def test_module_files_of_each_shipped_variant(variant, dropped):
     files = module_files(variant)
     assert stems(files) == [m for m in FULL if m not in dropped]
@@ -48,13 +71,19 @@ def test_module_files_of_each_shipped_variant(variant, dropped):
 
 
 def test_the_shipped_variants_are_exactly_these():
-    assert set(load_variants()) == {"full", "no_implicit_travel", "no_implicit_turn",
-                                    "explicit_only", "no_find_goal"}
+    assert set(load_variants()) == {
+        "full",
+        "no_implicit_travel",
+        "no_implicit_turn",
+        "explicit_only",
+        "no_find_goal",
+    }
 
 
 def test_without_drops_a_module():
-    assert stems(module_files("full", ("explore", "recover"))) == \
-        [m for m in FULL if m not in ("explore", "recover")]
+    assert stems(module_files("full", ("explore", "recover"))) == [
+        m for m in FULL if m not in ("explore", "recover")
+    ]
 
 
 def test_without_an_unknown_module_is_an_error():
@@ -84,8 +113,11 @@ def test_a_module_in_the_rules_folder_replaces_the_shipped_one(tmp_path):
     text = (ASP_DIR / "cas_turn.lp").read_text(encoding="utf-8")
     rule = "offer_main(K,P,H,P,H2,explicit) :- step(K,turn), direction(K,D), main_begin(K,P,H), rotate(H,D,H2)."
     assert rule in text, "cas_turn.lp changed: update this test's edit"
-    edited = text.replace(rule, rule.replace("rotate(H,D,H2)", "mirror(D,D2), rotate(H,D2,H2)")
-                          + "\nmirror(left,right). mirror(right,left). mirror(around,around).")
+    edited = text.replace(
+        rule,
+        rule.replace("rotate(H,D,H2)", "mirror(D,D2), rotate(H,D2,H2)")
+        + "\nmirror(left,right). mirror(right,left). mirror(around,around).",
+    )
     (tmp_path / "cas_turn.lp").write_text(edited, encoding="utf-8")
 
     files = module_files("full", rules_dir=tmp_path)
@@ -95,15 +127,18 @@ def test_a_module_in_the_rules_folder_replaces_the_shipped_one(tmp_path):
 
     start = Pose(CX, 0)
     assert Planner(cross(), without=STRICT).solve(TURN_LEFT, start).final == Pose(CX, 270)
-    assert Planner(cross(), without=STRICT, rules_dir=tmp_path).solve(TURN_LEFT, start).final == Pose(CX, 90)
+    assert Planner(cross(), without=STRICT, rules_dir=tmp_path).solve(
+        TURN_LEFT, start
+    ).final == Pose(CX, 90)
 
 
 def test_a_new_module_in_the_rules_folder_is_added_where_its_variants_file_says(tmp_path):
     # a new module forbidding to end facing west: the left turn from 0 is then skipped
     (tmp_path / "never_west.lp").write_text(":- final(_,270).\n", encoding="utf-8")
     # the user's full extends the shipped full (a base naming its own name)
-    (tmp_path / "variants.yaml").write_text("full:\n  base: full\n  add: [never_west]\n",
-                                            encoding="utf-8")
+    (tmp_path / "variants.yaml").write_text(
+        "full:\n  base: full\n  add: [never_west]\n", encoding="utf-8"
+    )
     files = module_files("full", rules_dir=tmp_path)
     assert stems(files) == FULL + ["never_west"]
     # the shipped variants derived from full see the user's full
@@ -114,8 +149,9 @@ def test_a_new_module_in_the_rules_folder_is_added_where_its_variants_file_says(
 
 def test_a_new_module_can_be_left_out_again(tmp_path):
     (tmp_path / "never_west.lp").write_text(":- final(_,270).\n", encoding="utf-8")
-    (tmp_path / "variants.yaml").write_text("full:\n  base: full\n  add: [never_west]\n",
-                                            encoding="utf-8")
+    (tmp_path / "variants.yaml").write_text(
+        "full:\n  base: full\n  add: [never_west]\n", encoding="utf-8"
+    )
     assert stems(module_files("full", ("never_west",), rules_dir=tmp_path)) == FULL
 
 
@@ -136,7 +172,8 @@ def test_user_modules_say_what_came_from_the_rules_folder(tmp_path):
     shutil.copy(ASP_DIR / "prefer.lp", tmp_path / "prefer.lp")
     files = module_files("full", rules_dir=tmp_path)
     assert [(f.name, what) for f, what in user_modules(files, tmp_path)] == [
-        ("prefer.lp", "replaces the shipped module")]
+        ("prefer.lp", "replaces the shipped module")
+    ]
     records = {r["module"]: r for r in module_records(files, tmp_path)}
     assert records["prefer"]["from"] == "rules folder" and records["steps"]["from"] == "shipped"
     assert len(records["steps"]["sha256"]) == 64
@@ -167,16 +204,24 @@ def test_a_copied_static_module_is_used_too(tmp_path):
     assert "objsee(P,O) :- object(P,O)." in text
     (tmp_path / "perception.lp").write_text(
         text.replace("objsee(P,O) :- object(P,O).", "objsee(P,O) :- object(P,O), #false."),
-        encoding="utf-8")
+        encoding="utf-8",
+    )
     facts = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(easel),here)."})
     assert Planner(comb(), without=STRICT).solve(facts, Pose(MA, 90)).final == Pose(MZ, 90)
-    assert Planner(comb(), without=STRICT, rules_dir=tmp_path).solve(facts, Pose(MA, 90)).steps[0].relaxed
+    assert (
+        Planner(comb(), without=STRICT, rules_dir=tmp_path)
+        .solve(facts, Pose(MA, 90))
+        .steps[0]
+        .relaxed
+    )
 
 
 def test_a_variants_file_in_the_rules_folder(tmp_path):
     (tmp_path / "variants.yaml").write_text(
         "strict:\n  base: full\n  without: [recover]\n"
-        "west_free:\n  base: explicit_only\n  add: [never_west]\n", encoding="utf-8")
+        "west_free:\n  base: explicit_only\n  add: [never_west]\n",
+        encoding="utf-8",
+    )
     (tmp_path / "never_west.lp").write_text(":- final(_,270).\n", encoding="utf-8")
     variants = load_variants(tmp_path)
     assert {"full", "strict", "west_free"} <= set(variants)
@@ -186,10 +231,18 @@ def test_a_variants_file_in_the_rules_folder(tmp_path):
     assert stems(module_files("west_free", rules_dir=tmp_path))[-1] == "never_west"
 
     impossible = one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(barstool),front)."})
-    assert Planner(comb(), without=STRICT, variant="strict", rules_dir=tmp_path).solve(
-        impossible, Pose(MA, 90)).status == "no plan"
-    assert Planner(cross(), without=STRICT, variant="west_free", rules_dir=tmp_path).solve(
-        TURN_LEFT, Pose(CX, 0)).steps[0].skipped
+    assert (
+        Planner(comb(), without=STRICT, variant="strict", rules_dir=tmp_path)
+        .solve(impossible, Pose(MA, 90))
+        .status
+        == "no plan"
+    )
+    assert (
+        Planner(cross(), without=STRICT, variant="west_free", rules_dir=tmp_path)
+        .solve(TURN_LEFT, Pose(CX, 0))
+        .steps[0]
+        .skipped
+    )
 
 
 def test_a_broken_variants_file_is_one_clear_error(tmp_path):
@@ -214,24 +267,31 @@ def test_a_module_with_a_syntax_error_names_its_file(tmp_path):
 # -- the must-show: implicit actions and the ablation variants ------------------------------------
 
 # B facing east, "go down the wood hall": the wood hall leaves B southwards (needs a Turn)
-NEEDS_TURN = (one_step("travel", "path(K,v(1,1,1)).", {1: "sees(V,floor(wood),front)."}),
-              Pose(MB, 90))
+NEEDS_TURN = (
+    one_step("travel", "path(K,v(1,1,1)).", {1: "sees(V,floor(wood),front)."}),
+    Pose(MB, 90),
+)
 # A facing east, "at the easel, turn right": the easel is three places on (needs a Travel)
-NEEDS_TRAVEL = (one_step("turn", "direction(K,right). pre(K,v(1,1,1)).",
-                         {1: "sees(V,obj(easel),here)."}), Pose(MA, 90))
+NEEDS_TRAVEL = (
+    one_step("turn", "direction(K,right). pre(K,v(1,1,1)).", {1: "sees(V,obj(easel),here)."}),
+    Pose(MA, 90),
+)
 
-RIGHT_TURN_POSE = Pose(MG, 180)     # down the wood hall at G
-RIGHT_TRAVEL_POSE = Pose(MZ, 180)   # at the easel, facing the chair's hall
-NO_TURN_POSE = Pose(ML, 90)         # went straight on east: the wood path is not followed
-NO_TRAVEL_POSE = Pose(MA, 180)      # turned right on the spot, facing A's south wall
+RIGHT_TURN_POSE = Pose(MG, 180)  # down the wood hall at G
+RIGHT_TRAVEL_POSE = Pose(MZ, 180)  # at the easel, facing the chair's hall
+NO_TURN_POSE = Pose(ML, 90)  # went straight on east: the wood path is not followed
+NO_TRAVEL_POSE = Pose(MA, 180)  # turned right on the spot, facing A's south wall
 
 
-@pytest.mark.parametrize("variant, turn_case, travel_case", [
-    ("full", (RIGHT_TURN_POSE, "implicit_turn"), (RIGHT_TRAVEL_POSE, "implicit_travel")),
-    ("no_implicit_turn", (NO_TURN_POSE, None), (RIGHT_TRAVEL_POSE, "implicit_travel")),
-    ("no_implicit_travel", (RIGHT_TURN_POSE, "implicit_turn"), (NO_TRAVEL_POSE, None)),
-    ("explicit_only", (NO_TURN_POSE, None), (NO_TRAVEL_POSE, None)),
-])
+@pytest.mark.parametrize(
+    "variant, turn_case, travel_case",
+    [
+        ("full", (RIGHT_TURN_POSE, "implicit_turn"), (RIGHT_TRAVEL_POSE, "implicit_travel")),
+        ("no_implicit_turn", (NO_TURN_POSE, None), (RIGHT_TRAVEL_POSE, "implicit_travel")),
+        ("no_implicit_travel", (RIGHT_TURN_POSE, "implicit_turn"), (NO_TRAVEL_POSE, None)),
+        ("explicit_only", (NO_TURN_POSE, None), (NO_TRAVEL_POSE, None)),
+    ],
+)
 def test_implicit_actions_by_variant(variant, turn_case, travel_case):
     planner = Planner(comb(), without=STRICT, variant=variant)
     for (facts, start), (pose, inferred) in ((NEEDS_TURN, turn_case), (NEEDS_TRAVEL, travel_case)):
@@ -247,7 +307,9 @@ def test_implicit_actions_by_variant(variant, turn_case, travel_case):
 
 
 def test_without_flags_match_the_named_variants():
-    for without, variant in ((("infer_turn",), "no_implicit_turn"),
-                             (("infer_travel", "find", "find_goal"), "no_implicit_travel"),
-                             (("find_goal",), "no_find_goal")):
+    for without, variant in (
+        (("infer_turn",), "no_implicit_turn"),
+        (("infer_travel", "find", "find_goal"), "no_implicit_travel"),
+        (("find_goal",), "no_find_goal"),
+    ):
         assert module_files("full", without) == module_files(variant)

@@ -26,14 +26,14 @@ CASES = [
     # -- objects --------------------------------------------------------------------
     ("cross", "sees(V,obj(chair),here).", CW, 90, True),
     ("cross", "sees(V,obj(chair),here).", CX, 270, False),
-    ("cross", "sees(V,obj(chair),front).", CX, 270, True),      # one segment down
+    ("cross", "sees(V,obj(chair),front).", CX, 270, True),  # one segment down
     ("cross", "sees(V,obj(chair),front).", CX, 0, False),
-    ("cross", "sees(V,obj(chair),front).", CW, 90, False),      # front excludes here
-    ("cross", "sees(V,obj(chair),ahead).", CW, 90, True),       # ahead includes here
+    ("cross", "sees(V,obj(chair),front).", CW, 90, False),  # front excludes here
+    ("cross", "sees(V,obj(chair),ahead).", CW, 90, True),  # ahead includes here
     ("cross", "sees(V,obj(chair),ahead).", CX, 270, True),
     ("cross", "sees(V,obj(lamp),ahead).", CX, 270, False),
-    ("hook", "sees(V,obj(chair),ahead).", A, 90, True),         # three segments down
-    ("hook", "sees(V,obj(sofa),ahead).", A, 90, False),         # down a side hall: unseen
+    ("hook", "sees(V,obj(chair),ahead).", A, 90, True),  # three segments down
+    ("hook", "sees(V,obj(sofa),ahead).", A, 90, False),  # down a side hall: unseen
     # objects stand at places: one here is beside the follower, "to the left" / "on a
     # side" / "any"; to a side or behind it may also be seen down the corridor that
     # way (the chair stands at W, west of X)
@@ -49,8 +49,8 @@ CASES = [
     ("cross", "sees(V,obj(chair),right).", CX, 180, True),
     ("cross", "sees(V,obj(chair),back).", CX, 90, True),
     ("cross", "sees(V,obj(chair),right).", CX, 0, False),
-    ("cross", "sees(V,obj(chair),side).", CX, 90, False),      # ahead, not to a side
-    ("hook", "sees(V,obj(sofa),right).", C, 90, True),         # down the side hall to F
+    ("cross", "sees(V,obj(chair),side).", CX, 90, False),  # ahead, not to a side
+    ("hook", "sees(V,obj(sofa),right).", C, 90, True),  # down the side hall to F
     ("hook", "sees(V,obj(sofa),right).", B, 90, False),
     # -- floors in each direction (facing 0 at X: wood front, blue left, brick right,
     #    grass back) ------------------------------------------------------------------
@@ -62,25 +62,25 @@ CASES = [
     ("cross", "sees(V,floor(grass),back).", CX, 0, True),
     ("cross", "sees(V,floor(brick),side).", CX, 0, True),
     ("cross", "sees(V,floor(blue),side).", CX, 0, True),
-    ("cross", "sees(V,floor(grass),side).", CX, 0, False),     # behind is not a side
+    ("cross", "sees(V,floor(grass),side).", CX, 0, False),  # behind is not a side
     ("cross", "sees(V,floor(grass),any).", CX, 0, True),
     ("cross", "sees(V,floor(grass),here).", CX, 90, True),
     ("cross", "sees(V,floor(gravel),any).", CX, 0, False),
-    ("cross", "sees(V,floor(blue),left).", CX, 180, False),    # facing 180 blue is right
+    ("cross", "sees(V,floor(blue),left).", CX, 180, False),  # facing 180 blue is right
     ("cross", "sees(V,floor(blue),right).", CX, 180, True),
     # floors down the corridor: the segment ahead or a side path at a place ahead
-    ("hook", "sees(V,floor(brick),ahead).", A, 90, True),      # C's front, 2 places on
-    ("hook", "sees(V,floor(grass),ahead).", A, 90, True),      # C's side path south
+    ("hook", "sees(V,floor(brick),ahead).", A, 90, True),  # C's front, 2 places on
+    ("hook", "sees(V,floor(grass),ahead).", A, 90, True),  # C's side path south
     ("hook", "sees(V,floor(grass),ahead).", B, 270, False),
     ("hook", "sees(V,floor(wood),ahead).", B, 90, False),
     # -- pictures -----------------------------------------------------------------------
     ("cross", "sees(V,pic(fish),front).", CX, 0, True),
     ("cross", "sees(V,pic(fish),front).", CX, 90, False),
     ("cross", "sees(V,pic(fish),left).", CX, 90, True),
-    ("hook", "sees(V,pic(tower),ahead).", A, 90, True),        # B -> C has the tower
+    ("hook", "sees(V,pic(tower),ahead).", A, 90, True),  # B -> C has the tower
     ("hook", "sees(V,pic(tower),ahead).", C, 90, False),
-    ("hook", "sees(V,pic(butterfly),ahead).", C, 90, True),    # C's side path F
-    ("hook", "sees(V,pic(fish),here).", B, 90, True),          # behind, remembered
+    ("hook", "sees(V,pic(butterfly),ahead).", C, 90, True),  # C's side path F
+    ("hook", "sees(V,pic(fish),here).", B, 90, True),  # behind, remembered
     # -- paths and walls -----------------------------------------------------------------
     ("hook", "sees(V,wall,front).", B, 0, True),
     ("hook", "sees(V,wall,front).", B, 90, False),
@@ -88,37 +88,37 @@ CASES = [
     ("hook", "sees(V,path,right).", B, 0, True),
     ("hook", "sees(V,path,back).", B, 0, False),
     ("hook", "sees(V,wall,back).", B, 0, True),
-    ("hook", "sees(V,path,side).", C, 90, True),               # south side path F
+    ("hook", "sees(V,path,side).", C, 90, True),  # south side path F
     ("hook", "sees(V,path,side).", B, 90, False),
     ("hook", "sees(V,wall,side).", B, 90, True),
     ("hook", "sees(V,wall,any).", A, 90, True),
     ("cross", "sees(V,wall,any).", CX, 0, False),
-    ("hook", "sees(V,wall,here).", D, 90, True),               # facing the end wall
+    ("hook", "sees(V,wall,here).", D, 90, True),  # facing the end wall
     ("hook", "sees(V,wall,here).", D, 270, False),
     ("hook", "sees(V,path,ahead).", A, 90, True),
     ("hook", "sees(V,path,front).", D, 90, False),
-    ("hook", "sees(V,path,here).", D, 90, True),               # the one path, behind
+    ("hook", "sees(V,path,here).", D, 90, True),  # the one path, behind
     # -- kinds of place -------------------------------------------------------------------
     ("hook", "sees(V,intersection,here).", C, 90, True),
     ("hook", "sees(V,intersection,here).", B, 90, False),
-    ("hook", "sees(V,intersection,front).", A, 90, True),      # C, two places on
+    ("hook", "sees(V,intersection,front).", A, 90, True),  # C, two places on
     ("hook", "sees(V,intersection,ahead).", A, 90, True),
     ("hook", "sees(V,intersection,ahead).", D, 270, True),
-    ("hook", "sees(V,intersection,ahead).", B, 270, True),    # A, a corner, is one too
+    ("hook", "sees(V,intersection,ahead).", B, 270, True),  # A, a corner, is one too
     ("hook", "sees(V,corner,here).", A, 90, True),
     ("hook", "sees(V,corner,here).", B, 90, False),
     ("hook", "sees(V,corner,ahead).", C, 270, True),
-    ("hook", "sees(V,corner,ahead).", A, 90, True),            # ahead includes here: A
+    ("hook", "sees(V,corner,ahead).", A, 90, True),  # ahead includes here: A
     ("hook", "sees(V,deadend,here).", D, 270, True),
     ("hook", "sees(V,deadend,ahead).", A, 90, True),
-    ("hook", "sees(V,deadend,ahead).", C, 180, True),          # F
-    ("hook", "sees(V,deadend,ahead).", E, 0, True),            # E itself (A is a corner)
+    ("hook", "sees(V,deadend,ahead).", C, 180, True),  # F
+    ("hook", "sees(V,deadend,ahead).", E, 0, True),  # E itself (A is a corner)
     ("hook", "sees(V,tee,here).", C, 0, True),
     ("hook", "sees(V,tee,here).", C, 90, False),
-    ("hook", "sees(V,tee,here).", A, 270, False),              # path only on one side
+    ("hook", "sees(V,tee,here).", A, 270, False),  # path only on one side
     ("hook", "sees(V,end,here).", D, 90, True),
     ("hook", "sees(V,end,here).", D, 270, False),
-    ("hook", "sees(V,end,ahead).", A, 90, True),               # D facing 90
+    ("hook", "sees(V,end,ahead).", A, 90, True),  # D facing 90
     ("hook", "sees(V,end,front).", B, 90, True),
     ("hook", "sees(V,end,any).", E, 180, True),
     # -- unsees and conjunctions ------------------------------------------------------------
@@ -132,14 +132,23 @@ CASES = [
     ("hook", "sees(V,obj(chair),here). sees(V,floor(blue),back).", D, 90, False),
     ("hook", "sees(V,intersection,here). unsees(V,path,left).", C, 90, True),
     ("hook", "sees(V,intersection,here). unsees(V,path,right).", C, 90, False),
-    ("cross", "sees(V,floor(wood),front). sees(V,floor(blue),left). "
-              "sees(V,floor(brick),right). sees(V,floor(grass),back).", CX, 0, True),
+    (
+        "cross",
+        "sees(V,floor(wood),front). sees(V,floor(blue),left). "
+        "sees(V,floor(brick),right). sees(V,floor(grass),back).",
+        CX,
+        0,
+        True,
+    ),
     ("cross", "sees(V,floor(wood),front). sees(V,floor(blue),right).", CX, 0, False),
 ]
 
 
-@pytest.mark.parametrize("map_name, conds, place, heading, expected", CASES,
-                         ids=[f"{c[0]}-{c[1]}@{c[2][0]},{c[2][1]},{c[3]}" for c in CASES])
+@pytest.mark.parametrize(
+    "map_name, conds, place, heading, expected",
+    CASES,
+    ids=[f"{c[0]}-{c[1]}@{c[2][0]},{c[2][1]},{c[3]}" for c in CASES],
+)
 def test_view_holds(map_name, conds, place, heading, expected):
     assert holds(map_name, conds, place, heading) is expected
 
@@ -153,8 +162,10 @@ def test_a_view_holds_at_exactly_the_matching_poses():
 
 
 def test_views_are_independent():
-    facts = ("view(v(1,1,1)). sees(v(1,1,1),obj(lamp),here). "
-             "view(v(1,1,2)). sees(v(1,1,2),obj(chair),here).")
+    facts = (
+        "view(v(1,1,1)). sees(v(1,1,1),obj(lamp),here). "
+        "view(v(1,1,2)). sees(v(1,1,2),obj(chair),here)."
+    )
     found = atoms(cross(), ("world", "perception", "views"), facts)
     assert f"holds(v(1,1,1),{p(CS)},0)" in found
     assert f"holds(v(1,1,2),{p(CS)},0)" not in found

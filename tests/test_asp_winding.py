@@ -49,13 +49,16 @@ def test_from_the_t_the_winding_hall_goes_round_d_to_the_dead_end(planner):
 
 def test_a_hall_not_said_to_wind_stops_at_the_first_corner(planner):
     assert follow(planner, "go all the way down the hall", Pose(WA, 90)).final == Pose(WB, 90)
-    assert follow(planner, "follow the hall until you reach the dead end",
-                  Pose(WC, 90)).final != Pose(WE, 180)
+    assert follow(
+        planner, "follow the hall until you reach the dead end", Pose(WC, 90)
+    ).final != Pose(WE, 180)
 
 
 def test_without_the_module_a_winding_hall_is_a_straight_travel():
     plain = Planner(wind(), without=STRICT + ("winding",))
-    plan = plain.solve(parse_text("go all the way down the winding hall").facts_text(), Pose(WA, 90))
+    plan = plain.solve(
+        parse_text("go all the way down the winding hall").facts_text(), Pose(WA, 90)
+    )
     assert plan.final == Pose(WB, 90)
 
 

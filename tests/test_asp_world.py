@@ -35,11 +35,16 @@ def test_open_paths_four_way():
     assert f"open_paths({p(CX)},4)" in atoms(cross(), ("world",))
 
 
-@pytest.mark.parametrize("place, is_straight", [
-    (A, False),  # corner: east and south
-    (B, True),   # west and east
-    (C, True),   # west and east (plus the side path south)
-    (D, False), (E, False), (F, False),  # dead ends
-])
+@pytest.mark.parametrize(
+    "place, is_straight",
+    [
+        (A, False),  # corner: east and south
+        (B, True),  # west and east
+        (C, True),  # west and east (plus the side path south)
+        (D, False),
+        (E, False),
+        (F, False),  # dead ends
+    ],
+)
 def test_straight_needs_two_opposite_paths(hook_atoms, place, is_straight):
     assert (f"straight({p(place)})" in hook_atoms) is is_straight

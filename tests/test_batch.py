@@ -32,10 +32,20 @@ from marco_asp.world.simulator import Pose
 from run_items import tied_runs
 
 #: invented sentences, from several poses: turns, travels, goals, a verify, nonsense
-SENTENCES = ["turn left", "turn around", "go forward one segment", "walk to the lamp",
-             "go down the blue hall", "take the wood hall", "face the chair",
-             "go to the end of the hall", "the sofa should be on your left",
-             "walk to the intersection", "stop at the sofa", "xyzzy plugh"]
+SENTENCES = [
+    "turn left",
+    "turn around",
+    "go forward one segment",
+    "walk to the lamp",
+    "go down the blue hall",
+    "take the wood hall",
+    "face the chair",
+    "go to the end of the hall",
+    "the sofa should be on your left",
+    "walk to the intersection",
+    "stop at the sofa",
+    "xyzzy plugh",
+]
 POSES = [Pose(A, 90), Pose(B, 270), Pose(C, 0), Pose(E, 0), Pose(F, 0)]
 
 
@@ -48,14 +58,34 @@ def _module(text: str) -> RuleFile:
 
 @pytest.fixture(scope="module")
 def jobs():
-    return [(tuple(F_.symbols(F_.as_facts(parse_text(s)))), pose)
-            for s in SENTENCES for pose in POSES]
+    return [
+        (tuple(F_.symbols(F_.as_facts(parse_text(s)))), pose) for s in SENTENCES for pose in POSES
+    ]
 
 
 def _key(plan):
-    return (plan.status, plan.final, plan.chosen, plan.declared, plan.cost,
-            [(s.step, s.kind, s.direction, s.begin, s.mid, s.end, s.inferred, s.skipped,
-              s.relaxed, s.unmet) for s in plan.steps])
+    return (
+        plan.status,
+        plan.final,
+        plan.chosen,
+        plan.declared,
+        plan.cost,
+        [
+            (
+                s.step,
+                s.kind,
+                s.direction,
+                s.begin,
+                s.mid,
+                s.end,
+                s.inferred,
+                s.skipped,
+                s.relaxed,
+                s.unmet,
+            )
+            for s in plan.steps
+        ],
+    )
 
 
 def _optimal_plans(planner, symbols, start) -> int:
@@ -128,12 +158,15 @@ def test_a_text_with_no_plan_gives_the_whole_batch_back(jobs, tmp_path):
     assert batcher.solve([jobs[7], jobs[12]], time.perf_counter() + 60).plans[0] is not None
 
 
-@pytest.mark.parametrize("module, why", [
-    ("#external e(1).\n", "External"),
-    ("ahead(p(9,9),0,1,p(9,8)) :- step(K,turn).\n", "static predicate ahead"),
-    ("#show ahead/4.\n", "static predicate ahead/4"),
-    ("#program later(t).\nq(t).\n", "#program later"),
-])
+@pytest.mark.parametrize(
+    "module, why",
+    [
+        ("#external e(1).\n", "External"),
+        ("ahead(p(9,9),0,1,p(9,8)) :- step(K,turn).\n", "static predicate ahead"),
+        ("#show ahead/4.\n", "static predicate ahead/4"),
+        ("#program later(t).\nq(t).\n", "#program later"),
+    ],
+)
 def test_a_module_the_transform_does_not_model_leaves_batching_off(module, why):
     with pytest.raises(Unbatchable, match=why):
         tagged_statements([_module(module)], {("ahead", 4)})
@@ -154,7 +187,9 @@ def test_follow_many_gives_the_outcomes_of_follow():
         def __init__(self, text):
             self.text, self.sentences = text, [text]
 
-    tasks = [Task(instruction=_Ins(s), map=m, start=pose) for s in SENTENCES[:6] for pose in POSES[:3]]
+    tasks = [
+        Task(instruction=_Ins(s), map=m, start=pose) for s in SENTENCES[:6] for pose in POSES[:3]
+    ]
     one_by_one = [follower.follow(t) for t in tasks]
     together = follower.follow_many(tasks)
     assert sum("batch" in o.details for o in together) > len(tasks) // 2
@@ -194,10 +229,20 @@ def test_an_evaluation_gives_the_same_items_batched_and_alone(corpus_dir, maps_d
     files = [corpus_dir / "sail" / "SingleSentence.grid.xml"]
     reports = {}
     for batch in (True, False):
-        report = evaluate_files(files, maps_dir, follower="asp", config={"batch": batch},
-                                jobs=1, limit=60, progress=False)
-        reports[batch] = [(it["id"], r["start"], r["final"], r["actions"], r["error"])
-                          for it in report["items"] for r in it["runs"]]
+        report = evaluate_files(
+            files,
+            maps_dir,
+            follower="asp",
+            config={"batch": batch},
+            jobs=1,
+            limit=60,
+            progress=False,
+        )
+        reports[batch] = [
+            (it["id"], r["start"], r["final"], r["actions"], r["error"])
+            for it in report["items"]
+            for r in it["runs"]
+        ]
         batched = sum("batch" in r["details"] for it in report["items"] for r in it["runs"])
         assert (batched > 0) == batch
         assert tied_runs(report["items"]) > 0, "the sample must have ties to test anything"

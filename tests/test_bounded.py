@@ -35,11 +35,13 @@ from marco_asp.solving.windows import (
 from marco_asp.world.maps import parse_yaml_map
 from marco_asp.world.simulator import Pose
 
-MAP_YAML = ("name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
-            "  - {at: [2, 0]}\n  - {at: [1, 1]}\nsegments:\n"
-            "  - {from: [0, 0], to: [1, 0], floor: blue}\n"
-            "  - {from: [1, 0], to: [2, 0], floor: blue}\n"
-            "  - {from: [1, 0], to: [1, 1], floor: grass}\n")
+MAP_YAML = (
+    "name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
+    "  - {at: [2, 0]}\n  - {at: [1, 1]}\nsegments:\n"
+    "  - {from: [0, 0], to: [1, 0], floor: blue}\n"
+    "  - {from: [1, 0], to: [2, 0], floor: blue}\n"
+    "  - {from: [1, 0], to: [1, 1], floor: grass}\n"
+)
 RUNAWAY = "inf(0).\ninf(X+1) :- inf(X).\n"
 #: a grounding that runs for hours in a few MB (10^10 pairs tried, none kept): only the
 #: time limit (or Ctrl-C) can end it, never the ground-size guard
@@ -128,6 +130,7 @@ def _descendants(pid: int) -> set[int]:
 def _forks(pid: int) -> set[int]:
     """The children of ``pid`` that are forks of it (the solver process), not programs
     it runs for a moment (git, for the run record)."""
+
     def cmdline(p: int) -> bytes:
         try:
             return Path(f"/proc/{p}/cmdline").read_bytes()
@@ -147,13 +150,34 @@ def test_ctrl_c_while_grounding_ends_follow(tmp_path, endless_rules):
     import marco_asp
 
     (tmp_path / "corridor.yaml").write_text(MAP_YAML, encoding="utf-8")
-    env = {**os.environ, "MARCO_ASP_CACHE": "off",
-           "PYTHONPATH": str(Path(marco_asp.__file__).resolve().parents[1])}
+    env = {
+        **os.environ,
+        "MARCO_ASP_CACHE": "off",
+        "PYTHONPATH": str(Path(marco_asp.__file__).resolve().parents[1]),
+    }
     proc = subprocess.Popen(
-        [sys.executable, "-m", "marco_asp.cli", "follow", "--map", str(tmp_path / "corridor.yaml"),
-         "--start", "1", "--heading", "90", "--rules", str(endless_rules), "--time-limit", "3600",
-         "turn left"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env,
-        start_new_session=True)
+        [
+            sys.executable,
+            "-m",
+            "marco_asp.cli",
+            "follow",
+            "--map",
+            str(tmp_path / "corridor.yaml"),
+            "--start",
+            "1",
+            "--heading",
+            "90",
+            "--rules",
+            str(endless_rules),
+            "--time-limit",
+            "3600",
+            "turn left",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        env=env,
+        start_new_session=True,
+    )
     try:
         deadline = time.monotonic() + 60
         solver: set[int] = set()
@@ -222,13 +246,14 @@ def test_a_window_is_sized_by_the_steps_that_move(corridor):
     text = ("Turn left. " * WINDOW_SENTENCES + checks + "Zorp blick. " * 3) * 3
     windows = long_text_windows(split_by_sentence(_facts(text)))
     assert len(windows) == 3
-    assert all(sum(1 for f in part if type(f).__name__ == "Step" and f.kind == "turn")
-               == WINDOW_SENTENCES for _, part in windows)
+    assert all(
+        sum(1 for f in part if type(f).__name__ == "Step" and f.kind == "turn") == WINDOW_SENTENCES
+        for _, part in windows
+    )
     assert WINDOW_STEPS >= WINDOW_SENTENCES
 
 
-def test_windows_are_numbered_from_one_and_a_repeated_window_is_solved_once(
-        corridor, monkeypatch):
+def test_windows_are_numbered_from_one_and_a_repeated_window_is_solved_once(corridor, monkeypatch):
     """Each window is grounded with its sentences numbered from 1 (so that windows far
     into a text make no new clingo symbols), the plan keeps the text's numbers, and the
     same window from the same pose is solved once: 40 left turns are 10 windows of 4

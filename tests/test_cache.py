@@ -27,8 +27,10 @@ def _variants(tmp_path: Path) -> dict[str, list[Path]]:
     files["world"].write_text("place(P) :- link(P,_,_).\n")
     files["travel"].write_text("implicit(travel) :- step(T).\n")
     files["turn"].write_text("implicit(turn) :- step(T).\n")
-    return {"with_travel": [files["world"], files["travel"]],
-            "with_turn": [files["world"], files["turn"]]}
+    return {
+        "with_travel": [files["world"], files["travel"]],
+        "with_turn": [files["world"], files["turn"]],
+    }
 
 
 def _tiny_map() -> Map:
@@ -40,8 +42,12 @@ def _tiny_map() -> Map:
 
 
 def _keys(c: ResultCache, variants, m) -> dict[tuple, str]:
-    return {(v, t, s): c.run_key(text=t, map=m, start=s, mode="paragraph", rule_files=files)
-            for v, files in variants.items() for t in TEXTS for s in STARTS}
+    return {
+        (v, t, s): c.run_key(text=t, map=m, start=s, mode="paragraph", rule_files=files)
+        for v, files in variants.items()
+        for t in TEXTS
+        for s in STARTS
+    }
 
 
 def test_key_is_stable_and_order_independent_in_parts():
@@ -98,6 +104,7 @@ def test_front_end_version_follows_lexicon_and_language_files(tmp_path, monkeypa
     lex = tmp_path / "lexicon" / "floors.yaml"
     lex.write_text("blue: [blue, navy]\n")
     (tmp_path / "marco_asp" / "language" / "parse.py").write_text("X = 1\n")
+
     def version():
         return cache_mod.front_end_digest(tmp_path, tmp_path / "lexicon")
 
@@ -123,8 +130,7 @@ def test_get_put_clear_roundtrip(tmp_path):
     c.put(k, value)
     assert c.get(k) == value and k in c and len(c) == 1
     # no temporary files left behind by the atomic write
-    assert [p.name for p in (tmp_path / "cache").rglob("*")
-            if p.is_file()] == [f"{k}.json"]
+    assert [p.name for p in (tmp_path / "cache").rglob("*") if p.is_file()] == [f"{k}.json"]
     # a second cache object on the same directory sees it (another worker process)
     assert ResultCache(tmp_path / "cache").get(k) == value
     c.put(k, {"final": [0, 0, 0]})
@@ -190,21 +196,31 @@ def test_editing_a_shipped_module_via_rules_dir_recomputes_only_variants_using_i
 
     edited = tmp_path / "rules"
     edited.mkdir()
-    (edited / "infer_travel.lp").write_text((ASP_DIR / "infer_travel.lp").read_text()
-                                            + "\n% edited\n")
+    (edited / "infer_travel.lp").write_text(
+        (ASP_DIR / "infer_travel.lp").read_text() + "\n% edited\n"
+    )
     c = ResultCache(tmp_path / "cache")
     m = _tiny_map()
     variants = load_variants()
     changed = set()
     for v in ("full", "no_implicit_travel", "no_implicit_turn", "explicit_only"):
-        before = c.run_key(text="go to the lamp", map=m, start=(1, 1, 0), mode=None,
-                           rule_files=module_files(v))
-        after = c.run_key(text="go to the lamp", map=m, start=(1, 1, 0), mode=None,
-                          rule_files=module_files(v, rules_dir=edited))
+        before = c.run_key(
+            text="go to the lamp", map=m, start=(1, 1, 0), mode=None, rule_files=module_files(v)
+        )
+        after = c.run_key(
+            text="go to the lamp",
+            map=m,
+            start=(1, 1, 0),
+            mode=None,
+            rule_files=module_files(v, rules_dir=edited),
+        )
         if before != after:
             changed.add(v)
-    assert changed == {v for v in ("full", "no_implicit_travel", "no_implicit_turn",
-                                   "explicit_only") if "infer_travel" in variants[v]}
+    assert changed == {
+        v
+        for v in ("full", "no_implicit_travel", "no_implicit_turn", "explicit_only")
+        if "infer_travel" in variants[v]
+    }
     assert changed == {"full", "no_implicit_turn"}
 
 
@@ -218,8 +234,9 @@ def test_wordnet_on_and_off_give_different_keys(tmp_path, monkeypatch):
     files = _variants(tmp_path)["with_travel"]
 
     def key():
-        return c.run_key(text="walk to the futon", map=m, start=(1, 1, 0), mode=None,
-                         rule_files=files)
+        return c.run_key(
+            text="walk to the futon", map=m, start=(1, 1, 0), mode=None, rule_files=files
+        )
 
     monkeypatch.setattr(wordnet, "available", lambda: True)
     on = key()
@@ -236,8 +253,9 @@ def test_an_edited_rule_file_is_read_again_for_the_key(tmp_path):
     c = ResultCache(tmp_path / "cache")
     m = _tiny_map()
     before = c.run_key(text="turn left", map=m, start=(1, 1, 0), mode=None, rule_files=files)
-    files[1].write_text("implicit(travel) :- step(U).\n")   # same size, other content
+    files[1].write_text("implicit(travel) :- step(U).\n")  # same size, other content
     import os
+
     st = os.stat(files[1])
     os.utime(files[1], ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000))
     after = c.run_key(text="turn left", map=m, start=(1, 1, 0), mode=None, rule_files=files)

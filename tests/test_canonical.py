@@ -34,28 +34,67 @@ from marco_asp.world.maps import HEADINGS
 from marco_asp.world.simulator import Pose
 
 #: invented sentences, several of which have equally good plans on HOOK
-SENTENCES = ["go forward one segment", "walk to the lamp", "go down the blue hall",
-             "go to the end of the hall", "walk to the intersection", "go down the hall",
-             "face the blue hall", "walk forward", "go to a dead end", "turn left",
-             "take the wood hall", "stop at the sofa"]
+SENTENCES = [
+    "go forward one segment",
+    "walk to the lamp",
+    "go down the blue hall",
+    "go to the end of the hall",
+    "walk to the intersection",
+    "go down the hall",
+    "face the blue hall",
+    "walk forward",
+    "go to a dead end",
+    "turn left",
+    "take the wood hall",
+    "stop at the sofa",
+]
 POSES = [Pose(place, h) for place in (A, B, C, E, F) for h in HEADINGS]
 
 
 def _key(plan):
-    return (plan.status, plan.final, plan.chosen, plan.declared, plan.cost,
-            [(s.step, s.kind, s.direction, s.begin, s.mid, s.end, s.inferred, s.skipped,
-              s.relaxed, s.unmet) for s in plan.steps])
+    return (
+        plan.status,
+        plan.final,
+        plan.chosen,
+        plan.declared,
+        plan.cost,
+        [
+            (
+                s.step,
+                s.kind,
+                s.direction,
+                s.begin,
+                s.mid,
+                s.end,
+                s.inferred,
+                s.skipped,
+                s.relaxed,
+                s.unmet,
+            )
+            for s in plan.steps
+        ],
+    )
 
 
 def test_the_least_change_of_course_comes_first():
-    here = Pose((2, 2), 90)   # facing east (x+1)
+    here = Pose((2, 2), 90)  # facing east (x+1)
     stay, turn_right, turn_left, turn_round = (here.turned(d) for d in (0, 90, -90, 180))
-    assert move_key(here, stay) < move_key(here, turn_right) < move_key(here, turn_left) \
+    assert (
+        move_key(here, stay)
+        < move_key(here, turn_right)
+        < move_key(here, turn_left)
         < move_key(here, turn_round)
+    )
     ahead1, ahead2 = Pose((3, 2), 90), Pose((4, 2), 90)
     right, left, back = Pose((2, 3), 180), Pose((2, 1), 0), Pose((1, 2), 270)
-    assert move_key(here, stay) < move_key(here, ahead1) < move_key(here, ahead2) \
-        < move_key(here, right) < move_key(here, left) < move_key(here, back)
+    assert (
+        move_key(here, stay)
+        < move_key(here, ahead1)
+        < move_key(here, ahead2)
+        < move_key(here, right)
+        < move_key(here, left)
+        < move_key(here, back)
+    )
 
 
 def test_a_walk_is_seen_move_by_move_from_where_the_follower_stands():
@@ -65,7 +104,9 @@ def test_a_walk_is_seen_move_by_move_from_where_the_follower_stands():
         assert walk_key(start, [start.turned(90)]) == walk_key(Pose((5, 5), 0), [Pose((5, 5), 90)])
     # different walks from one start never share a key
     start = Pose((1, 1), 0)
-    walks = [[Pose((1, 1), h), Pose(p, h)] for h in HEADINGS for p in ((1, 0), (2, 1), (1, 2), (0, 1))]
+    walks = [
+        [Pose((1, 1), h), Pose(p, h)] for h in HEADINGS for p in ((1, 0), (2, 1), (1, 2), (0, 1))
+    ]
     assert len({walk_key(start, w) for w in walks}) == len(walks)
 
 
@@ -74,9 +115,9 @@ def test_facing_a_wall_with_two_equal_ways_the_follower_turns_right():
     planner = Planner(hall(), without=STRICT)
     plan = planner.solve(parse_text("go forward one segment"), Pose((2, 0), 0))
     assert plan.status == "optimal" and plan.optimal_plans == 2 and plan.ties_complete
-    assert plan.final == Pose((3, 0), 90)   # turned right, then ahead
+    assert plan.final == Pose((3, 0), 90)  # turned right, then ahead
     plan = planner.solve(parse_text("go forward one segment"), Pose((2, 0), 180))
-    assert plan.optimal_plans == 2 and plan.final == Pose((1, 0), 270)   # right again
+    assert plan.optimal_plans == 2 and plan.final == Pose((1, 0), 270)  # right again
 
 
 def test_an_untied_plan_says_it_is_the_only_optimal_one(on_hook):
@@ -138,8 +179,10 @@ def test_stepwise_and_windowed_chains_take_the_canonical_plan_of_each_part():
     # 20 sentences: beyond the joint bound, so solved in windows
     long_text = " ".join(["Go forward one segment. Turn around."] * 10)
     warmed = Planner(hall(), without=STRICT)
-    warmed.solve(parse_text(long_text), Pose((2, 0), 180))   # another solve first
-    plans = [p.solve(parse_text(long_text), Pose((2, 0), 0))
-             for p in (Planner(hall(), without=STRICT), warmed)]
+    warmed.solve(parse_text(long_text), Pose((2, 0), 180))  # another solve first
+    plans = [
+        p.solve(parse_text(long_text), Pose((2, 0), 0))
+        for p in (Planner(hall(), without=STRICT), warmed)
+    ]
     assert plans[0].optimal_plans >= 2 and _key(plans[0]) == _key(plans[1])
     assert plans[0].steps[0].end == Pose((3, 0), 90)

@@ -17,13 +17,34 @@ from marco_asp.replay.checker import views_holding
 from marco_asp.solving.facts import ViewId, facts_text, map_facts
 from marco_asp.world.simulator import Pose
 
-WHATS = ["obj(chair)", "obj(barstool)", "obj(lamp)", "floor(blue)", "floor(brick)", "floor(concrete)",
-         "pic(fish)", "pic(tower)", "path", "wall", "intersection", "corner", "deadend",
-         "tee", "end", "middle", "long", "short", "between(obj(lamp),obj(chair))",
-         "between(intersection,intersection)", "between(obj(sofa),end)"]
+WHATS = [
+    "obj(chair)",
+    "obj(barstool)",
+    "obj(lamp)",
+    "floor(blue)",
+    "floor(brick)",
+    "floor(concrete)",
+    "pic(fish)",
+    "pic(tower)",
+    "path",
+    "wall",
+    "intersection",
+    "corner",
+    "deadend",
+    "tee",
+    "end",
+    "middle",
+    "long",
+    "short",
+    "between(obj(lamp),obj(chair))",
+    "between(intersection,intersection)",
+    "between(obj(sofa),end)",
+]
 WHERES = ["here", "front", "left", "right", "back", "side", "ahead", "any"]
-VIEWS = {f"v(1,1,{i})": f"sees(v(1,1,{i}),{what},{where})."
-         for i, (what, where) in enumerate(itertools.product(WHATS, WHERES), 1)}
+VIEWS = {
+    f"v(1,1,{i})": f"sees(v(1,1,{i}),{what},{where})."
+    for i, (what, where) in enumerate(itertools.product(WHATS, WHERES), 1)
+}
 VIEW_FACTS = "\n".join(f"view({v}). {fact}" for v, fact in VIEWS.items())
 
 

@@ -20,8 +20,14 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 
 def test_version_from_python_dash_m(tmp_path):
     env = dict(os.environ, PYTHONPATH=str(REPO_ROOT))
-    done = subprocess.run([sys.executable, "-m", "marco_asp", "--version"], cwd=tmp_path,
-                          env=env, capture_output=True, text=True, timeout=60)
+    done = subprocess.run(
+        [sys.executable, "-m", "marco_asp", "--version"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == f"marco-asp {marco_asp.__version__}"
 
@@ -69,8 +75,9 @@ def run_cli(capsys, *args):
 def test_follow_json_on_stdout_records_the_run(capsys):
     import json
 
-    rc, out, err = run_cli(capsys, "follow", "--map", "demo", "--start", "1", "--heading", "270",
-                           TEXT, "--json", "-")
+    rc, out, err = run_cli(
+        capsys, "follow", "--map", "demo", "--start", "1", "--heading", "270", TEXT, "--json", "-"
+    )
     assert rc == 0, err
     record = json.loads(out)  # stdout holds the JSON alone
     run = record["run"]
@@ -100,8 +107,19 @@ def test_follow_an_empty_text_exits_1_with_one_line(capsys, monkeypatch):
 
 
 def test_follow_without_steps_is_nothing_to_follow(capsys):
-    rc, out, err = run_cli(capsys, "follow", "--map", "demo", "--start", "1", "--heading", "270",
-                           "--without", "steps", TEXT)
+    rc, out, err = run_cli(
+        capsys,
+        "follow",
+        "--map",
+        "demo",
+        "--start",
+        "1",
+        "--heading",
+        "270",
+        "--without",
+        "steps",
+        TEXT,
+    )
     assert rc == 1 and "nothing to follow" in err
 
 
@@ -116,8 +134,19 @@ def test_follow_says_which_modules_came_from_the_rules_folder(capsys, tmp_path):
     import shutil
 
     shutil.copy(marco_asp.ASP_DIR / "prefer.lp", tmp_path / "prefer.lp")
-    rc, out, err = run_cli(capsys, "follow", "--map", "demo", "--start", "1", "--heading", "270",
-                           "--rules", str(tmp_path), TEXT)
+    rc, out, err = run_cli(
+        capsys,
+        "follow",
+        "--map",
+        "demo",
+        "--start",
+        "1",
+        "--heading",
+        "270",
+        "--rules",
+        str(tmp_path),
+        TEXT,
+    )
     assert rc == 0
     assert "prefer.lp (replaces the shipped module)" in err
 
@@ -142,8 +171,9 @@ def test_parse_of_nothing_exits_1(capsys):
 def test_view_json(capsys):
     import json
 
-    rc, out, err = run_cli(capsys, "view", "--map", "demo", "--at", "1", "--heading", "270",
-                           "--json", "-")
+    rc, out, err = run_cli(
+        capsys, "view", "--map", "demo", "--at", "1", "--heading", "270", "--json", "-"
+    )
     assert rc == 0
     record = json.loads(out)
     assert record["position"] == 1 and record["places"][0]["place"] == [7, 0]
@@ -154,7 +184,7 @@ def test_coverage_json_on_stdout_from_a_corpus_on_stdin(capsys, monkeypatch, cor
     import json
 
     text = (corpus_dir / "sail" / "SingleSentence.grid.xml").read_text(encoding="utf-8")
-    head = text[:text.index("</example>", text.index("<example")) + len("</example>")]
+    head = text[: text.index("</example>", text.index("<example")) + len("</example>")]
     monkeypatch.setattr("sys.stdin", io.StringIO(head + "\n</examples>\n"))
     rc, out, err = run_cli(capsys, "coverage", "-", "--json", "-")
     assert rc == 0
@@ -167,8 +197,21 @@ def test_evaluate_json_records_the_run(capsys, tmp_path, corpus_dir):
 
     sail = corpus_dir / "sail"
     out = tmp_path / "r.json"
-    rc = main(["evaluate", str(sail / "SingleSentence.grid.xml"), "--maps", str(sail / "maps"),
-               "--limit", "2", "--jobs", "1", "--no-cache", "--json", str(out)])
+    rc = main(
+        [
+            "evaluate",
+            str(sail / "SingleSentence.grid.xml"),
+            "--maps",
+            str(sail / "maps"),
+            "--limit",
+            "2",
+            "--jobs",
+            "1",
+            "--no-cache",
+            "--json",
+            str(out),
+        ]
+    )
     assert rc == 0
     report = json.loads(out.read_text())
     assert report["follower"] == "asp"  # the default
@@ -179,8 +222,9 @@ def test_evaluate_json_records_the_run(capsys, tmp_path, corpus_dir):
 
 def test_an_error_quoting_an_input_with_a_line_break_is_one_line(capsys, tmp_path):
     """(found by the fuzzing suite: a --trace of '0<newline>0' gave a two-line error)"""
-    assert main(["render", "--map", "demo", "--trace", "0\n0",
-                 "-o", str(tmp_path / "out.svg")]) == 2
+    assert (
+        main(["render", "--map", "demo", "--trace", "0\n0", "-o", str(tmp_path / "out.svg")]) == 2
+    )
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "'0\\n0'" in err, err
     assert not (tmp_path / "out.svg").exists()

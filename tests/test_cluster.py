@@ -28,8 +28,9 @@ def corpus_file(corpus_dir):
 
 @pytest.fixture(scope="module")
 def local_items(corpus_file, maps_dir):
-    report = evaluate_files([corpus_file], str(maps_dir), follower="asp",
-                            config={"cache": False}, jobs=1, limit=LIMIT)
+    report = evaluate_files(
+        [corpus_file], str(maps_dir), follower="asp", config={"cache": False}, jobs=1, limit=LIMIT
+    )
     return _comparable(report["items"])
 
 
@@ -42,13 +43,28 @@ def cluster():
         yield lc, client
 
 
-def test_evaluate_on_a_cluster_gives_the_local_items(tmp_path, cluster, corpus_file, maps_dir,
-                                                     local_items, monkeypatch, capsys):
+def test_evaluate_on_a_cluster_gives_the_local_items(
+    tmp_path, cluster, corpus_file, maps_dir, local_items, monkeypatch, capsys
+):
     lc, _client = cluster
     monkeypatch.setenv("MARCO_ASP_CACHE", "off")
     out = tmp_path / "c.json"
-    rc = main(["evaluate", corpus_file, "--maps", str(maps_dir), "--follower", "asp",
-               "--limit", str(LIMIT), "--cluster", lc.scheduler_address, "--json", str(out)])
+    rc = main(
+        [
+            "evaluate",
+            corpus_file,
+            "--maps",
+            str(maps_dir),
+            "--follower",
+            "asp",
+            "--limit",
+            str(LIMIT),
+            "--cluster",
+            lc.scheduler_address,
+            "--json",
+            str(out),
+        ]
+    )
     assert rc == 0
     report = json.loads(out.read_text())
     assert _comparable(report["items"]) == local_items
@@ -66,8 +82,7 @@ def test_a_worker_killed_mid_run_loses_no_result(cluster, corpus_file, maps_dir,
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline and not killed:
             for address, keys in client.processing().items():
-                if any(str(k).startswith("marco-runs-")
-                       for k in keys) and address in pids:
+                if any(str(k).startswith("marco-runs-") for k in keys) and address in pids:
                     os.kill(pids[address], signal.SIGKILL)
                     killed.append(address)
                     return
@@ -75,9 +90,14 @@ def test_a_worker_killed_mid_run_loses_no_result(cluster, corpus_file, maps_dir,
 
     killer = threading.Thread(target=kill_a_busy_worker, daemon=True)
     killer.start()
-    report = evaluate_files([corpus_file], str(maps_dir), follower="asp",
-                            config={"cache": False}, limit=LIMIT,
-                            cluster=lc.scheduler_address)
+    report = evaluate_files(
+        [corpus_file],
+        str(maps_dir),
+        follower="asp",
+        config={"cache": False},
+        limit=LIMIT,
+        cluster=lc.scheduler_address,
+    )
     killer.join(5)
     assert killed, "no worker was busy with the evaluation"
     assert _comparable(report["items"]) == local_items
@@ -86,8 +106,21 @@ def test_a_worker_killed_mid_run_loses_no_result(cluster, corpus_file, maps_dir,
 
 
 def test_bad_cluster_addresses_are_one_line(corpus_file, maps_dir, capsys):
-    assert main(["evaluate", corpus_file, "--maps", str(maps_dir), "--limit", "1",
-                 "--cluster", "local:0"]) == 2
+    assert (
+        main(
+            [
+                "evaluate",
+                corpus_file,
+                "--maps",
+                str(maps_dir),
+                "--limit",
+                "1",
+                "--cluster",
+                "local:0",
+            ]
+        )
+        == 2
+    )
     assert "needs at least one worker" in capsys.readouterr().err
 
 
@@ -118,22 +151,54 @@ def dask_commands(tmp_path_factory):
     import marco_asp
 
     home = tmp_path_factory.mktemp("dask")
-    env = {**os.environ, "PYTHONPATH": str(Path(marco_asp.__file__).resolve().parent.parent),
-           "MARCO_ASP_CACHE": "off", "TMPDIR": str(home)}  # where workers rebuild --rules
+    env = {
+        **os.environ,
+        "PYTHONPATH": str(Path(marco_asp.__file__).resolve().parent.parent),
+        "MARCO_ASP_CACHE": "off",
+        "TMPDIR": str(home),
+    }  # where workers rebuild --rules
     dask = [sys.executable, "-m", "dask"]
     scheduler_file = home / "scheduler.json"
     scheduler = subprocess.Popen(
-        dask + ["scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                "--scheduler-file", str(scheduler_file)],
-        cwd=home, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        dask
+        + [
+            "scheduler",
+            "--host",
+            "127.0.0.1",
+            "--port",
+            "0",
+            "--no-dashboard",
+            "--scheduler-file",
+            str(scheduler_file),
+        ],
+        cwd=home,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     workers = None
     try:
         _wait_for_file(scheduler_file, scheduler, "dask scheduler")
         address = json.loads(scheduler_file.read_text())["address"]
         workers = subprocess.Popen(
-            dask + ["worker", address, "--nworkers", "2", "--nthreads", "1", "--no-dashboard",
-                    "--local-directory", str(home / "workers")],
-            cwd=home, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            dask
+            + [
+                "worker",
+                address,
+                "--nworkers",
+                "2",
+                "--nthreads",
+                "1",
+                "--no-dashboard",
+                "--local-directory",
+                str(home / "workers"),
+            ],
+            cwd=home,
+            env=env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
         with distributed.Client(address) as client:
             client.wait_for_workers(2, timeout=180)
         yield address
@@ -149,7 +214,8 @@ def dask_commands(tmp_path_factory):
 
 
 def test_dask_commands_with_a_relative_rules_folder_give_the_local_items(
-        dask_commands, tmp_path, corpus_file, maps_dir, local_items, monkeypatch):
+    dask_commands, tmp_path, corpus_file, maps_dir, local_items, monkeypatch
+):
     """Remote workers run in their own folders: a --rules path relative to the client's
     folder still reaches them (its files are sent), and they use the edited module."""
     from marco_asp import ASP_DIR
@@ -158,15 +224,32 @@ def test_dask_commands_with_a_relative_rules_folder_give_the_local_items(
     monkeypatch.setenv("MARCO_ASP_CACHE", "off")
     (tmp_path / "my_rules").mkdir()
     (tmp_path / "my_rules" / "prefer.lp").write_text(
-        (ASP_DIR / "prefer.lp").read_text() + HYPOTHESIS)
+        (ASP_DIR / "prefer.lp").read_text() + HYPOTHESIS
+    )
     options = {"cache": False, "rules": "my_rules"}
-    local = evaluate_files([corpus_file], str(maps_dir), follower="asp", config=options,
-                           jobs=1, limit=LIMIT)
+    local = evaluate_files(
+        [corpus_file], str(maps_dir), follower="asp", config=options, jobs=1, limit=LIMIT
+    )
     assert _comparable(local["items"]) != local_items, "the edited module changed nothing"
     out = tmp_path / "c.json"
-    rc = main(["evaluate", corpus_file, "--maps", str(maps_dir), "--follower", "asp",
-               "--limit", str(LIMIT), "--rules", "my_rules", "--cluster", dask_commands,
-               "--json", str(out)])
+    rc = main(
+        [
+            "evaluate",
+            corpus_file,
+            "--maps",
+            str(maps_dir),
+            "--follower",
+            "asp",
+            "--limit",
+            str(LIMIT),
+            "--rules",
+            "my_rules",
+            "--cluster",
+            dask_commands,
+            "--json",
+            str(out),
+        ]
+    )
     assert rc == 0
     report = json.loads(out.read_text())
     assert _comparable(report["items"]) == _comparable(local["items"])
@@ -208,8 +291,9 @@ def test_the_files_of_path_options_are_sent_and_rebuilt(tmp_path, monkeypatch):
     assert unpack_files(FollowerConfig(rules="x"), {"rules": packed["rules"]}).rules == str(rebuilt)
 
 
-def test_a_worker_with_another_marco_asp_refuses_in_one_line(cluster, corpus_file, maps_dir,
-                                                              monkeypatch, capsys):
+def test_a_worker_with_another_marco_asp_refuses_in_one_line(
+    cluster, corpus_file, maps_dir, monkeypatch, capsys
+):
     """The client's fingerprint says another clingo and no WordNet: the workers (this
     checkout) refuse their first batch, and evaluate ends in one line."""
     from marco_asp.experiments import cluster as cluster_module
@@ -218,8 +302,23 @@ def test_a_worker_with_another_marco_asp_refuses_in_one_line(cluster, corpus_fil
     other = {**cluster_module.fingerprint(), "clingo": "0.0.1", "WordNet": "elsewhere"}
     monkeypatch.setattr(cluster_module, "fingerprint", lambda: other)
     monkeypatch.setenv("MARCO_ASP_CACHE", "off")
-    assert main(["evaluate", corpus_file, "--maps", str(maps_dir), "--follower", "asp",
-                 "--limit", "1", "--cluster", lc.scheduler_address]) == 2
+    assert (
+        main(
+            [
+                "evaluate",
+                corpus_file,
+                "--maps",
+                str(maps_dir),
+                "--follower",
+                "asp",
+                "--limit",
+                "1",
+                "--cluster",
+                lc.scheduler_address,
+            ]
+        )
+        == 2
+    )
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "another marco_asp than the client" in err[0]
     assert "differs: WordNet, clingo" in err[0]

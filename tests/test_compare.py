@@ -15,24 +15,46 @@ from marco_asp.experiments.evaluation import evaluate_files
 
 def _item(iid, m, director, successes, file="/a/f.xml", text="go forward"):
     heads = (0, 90, 180, 270)[: len(successes)]
-    runs = [{"start": [1, 1, h], "final": [1, 1, h], "success": bool(s), "actions": []}
-            for h, s in zip(heads, successes)]
-    return {"id": iid, "task": "paragraph", "map": m, "director": director, "file": file,
-            "text": text, "start": [1, 1, -1], "success": sum(successes) / len(successes),
-            "runs": runs}
+    runs = [
+        {"start": [1, 1, h], "final": [1, 1, h], "success": bool(s), "actions": []}
+        for h, s in zip(heads, successes)
+    ]
+    return {
+        "id": iid,
+        "task": "paragraph",
+        "map": m,
+        "director": director,
+        "file": file,
+        "text": text,
+        "start": [1, 1, -1],
+        "success": sum(successes) / len(successes),
+        "runs": runs,
+    }
 
 
 def _pair():
-    base = {"follower": "asp", "options": {"variant": "full"}, "files": ["/a/f.xml"], "items": [
-        _item("1", "grid", "EDA", [1, 1, 1, 1]), _item("2", "grid", "KXP", [0, 0, 0, 0]),
-        _item("3", "l", "EDA", [1, 0, 1, 0], text="  a   long\ntext " + "word " * 40),
-        _item("4", "l", "KXP", [1, 1, 1, 1])]}
-    new = {"follower": "asp", "options": {"variant": "mine", "rules": "r/"},
-           "files": ["/b/f.xml"], "items": [
-        _item("1", "grid", "EDA", [1, 1, 1, 1], file="/b/f.xml"),
-        _item("2", "grid", "KXP", [1, 1, 1, 0], file="/b/f.xml"),
-        _item("3", "l", "EDA", [0, 0, 0, 0], file="/b/f.xml"),
-        _item("4", "l", "KXP", [1, 1, 1, 1], file="/b/f.xml")]}
+    base = {
+        "follower": "asp",
+        "options": {"variant": "full"},
+        "files": ["/a/f.xml"],
+        "items": [
+            _item("1", "grid", "EDA", [1, 1, 1, 1]),
+            _item("2", "grid", "KXP", [0, 0, 0, 0]),
+            _item("3", "l", "EDA", [1, 0, 1, 0], text="  a   long\ntext " + "word " * 40),
+            _item("4", "l", "KXP", [1, 1, 1, 1]),
+        ],
+    }
+    new = {
+        "follower": "asp",
+        "options": {"variant": "mine", "rules": "r/"},
+        "files": ["/b/f.xml"],
+        "items": [
+            _item("1", "grid", "EDA", [1, 1, 1, 1], file="/b/f.xml"),
+            _item("2", "grid", "KXP", [1, 1, 1, 0], file="/b/f.xml"),
+            _item("3", "l", "EDA", [0, 0, 0, 0], file="/b/f.xml"),
+            _item("4", "l", "KXP", [1, 1, 1, 1], file="/b/f.xml"),
+        ],
+    }
     return base, new
 
 
@@ -67,21 +89,35 @@ def test_p_value_is_ablates_for_the_same_pair(corpus_dir, maps_dir):
     r = compare.compare_reports(stay, gold, "stay.json", "gold.json")
     sig = ablation.significance({"full": stay, "gold": gold})["gold"]
     assert r["test"]["p"] == sig["p"] and r["test"]["n"] == sig["n"] == 14
-    assert r["test"]["won"] == sum(g["success"] > s["success"]
-                                   for g, s in zip(gold["items"], stay["items"])) > 0
+    assert (
+        r["test"]["won"]
+        == sum(g["success"] > s["success"] for g, s in zip(gold["items"], stay["items"]))
+        > 0
+    )
     assert r["option_differences"] == ["follower: stay -> gold"]
 
 
-def test_command_writes_markdown_json_and_the_page_of_flips(tmp_path, corpus_dir, maps_dir,
-                                                            capsys):
+def test_command_writes_markdown_json_and_the_page_of_flips(tmp_path, corpus_dir, maps_dir, capsys):
     path = [str(corpus_dir / "oracle" / "dev-fold1.ccgsettrc")]
     a, b = tmp_path / "stay.json", tmp_path / "gold.json"
     a.write_text(json.dumps(evaluate_files(path, str(maps_dir), follower="stay", jobs=1, limit=6)))
     gold = evaluate_files(path, str(maps_dir), follower="gold", jobs=1, limit=6)
     b.write_text(json.dumps(gold))
-    rc = main(["compare", str(a), str(b), "--json", str(tmp_path / "c.json"),
-               "--markdown", str(tmp_path / "c.md"), "--html", str(tmp_path / "page"),
-               "--maps", str(maps_dir)])
+    rc = main(
+        [
+            "compare",
+            str(a),
+            str(b),
+            "--json",
+            str(tmp_path / "c.json"),
+            "--markdown",
+            str(tmp_path / "c.md"),
+            "--html",
+            str(tmp_path / "page"),
+            "--maps",
+            str(maps_dir),
+        ]
+    )
     assert rc == 0
     out = capsys.readouterr().out
     assert "paired by instruction: n = 6" in out

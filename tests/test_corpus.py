@@ -15,8 +15,10 @@ DIRECTORS = {"EDA", "EMWC", "KLS", "KXP", "TJS", "WLH"}
 @pytest.fixture(scope="module")
 def sail(corpus_dir):
     d = corpus_dir / "sail"
-    return {name: load_corpus(d / f"{name}.xml") for name in
-            ("Paragraph.grid", "Paragraph.l", "SingleSentence.grid", "SingleSentence.l")}
+    return {
+        name: load_corpus(d / f"{name}.xml")
+        for name in ("Paragraph.grid", "Paragraph.l", "SingleSentence.grid", "SingleSentence.l")
+    }
 
 
 @pytest.fixture(scope="module")
@@ -28,8 +30,12 @@ def oracle(corpus_dir):
 
 def test_sail_counts_kinds_and_maps(sail):
     counts = {name: len(items) for name, items in sail.items()}
-    assert counts == {"Paragraph.grid": 225, "Paragraph.l": 237,
-                      "SingleSentence.grid": 874, "SingleSentence.l": 1070}
+    assert counts == {
+        "Paragraph.grid": 225,
+        "Paragraph.l": 237,
+        "SingleSentence.grid": 874,
+        "SingleSentence.l": 1070,
+    }
     for name, items in sail.items():
         kind = "paragraph" if name.startswith("Paragraph") else "single"
         assert {i.kind for i in items} == {kind}
@@ -67,8 +73,9 @@ def test_oracle_counts_and_fields(oracle, grid_map):
     everything = [i for items in oracle.values() for i in items]
     assert {i.map for i in everything} == {"grid", "l"}
     assert {i.director for i in everything} == DIRECTORS
-    assert all(i.kind == "paragraph" and i.rating is not None and 1 <= i.rating <= 6
-               for i in everything)
+    assert all(
+        i.kind == "paragraph" and i.rating is not None and 1 <= i.rating <= 6 for i in everything
+    )
     assert all(len(i.sentences) == len(i.implicit) >= 1 for i in everything)
     marks = sum(a.endswith("[I]") for i in everything for acts in i.implicit for a in acts)
     assert marks == 155 + 206 + 52  # FORWARD[I], LEFT[I], RIGHT[I] in the files
@@ -79,8 +86,12 @@ def test_oracle_counts_and_fields(oracle, grid_map):
     assert (ins.start_position, ins.end_position) == (5, 3)
     assert ins.start == (1, 11) and ins.start_heading == 0
     assert ins.end == grid_map.positions[3] == (0, 9)
-    assert ins.sentences == ["turn so that the walls are on your right and back",
-                             "walk forward once", "turn right", "walk forward twice"]
+    assert ins.sentences == [
+        "turn so that the walls are on your right and back",
+        "walk forward once",
+        "turn right",
+        "walk forward twice",
+    ]
     assert ins.implicit == [["LEFT"], ["FORWARD"], ["RIGHT"], ["FORWARD", "FORWARD"]]
     assert ins.path == [(1, 11, 0), (1, 11, 270), (0, 11, 270), (0, 11, 0), (0, 10, 0), (0, 9, 0)]
 
@@ -123,20 +134,28 @@ def _expect_error(path: Path, *words: str, maps_dir=None) -> str:
 
 
 def test_small_good_sail_file(tmp_path):
-    p = _sail(tmp_path, "Paragraph.tiny.xml", GOOD_EXAMPLE.format(
-        id="7", text=" walk \n  on ", path="[(3, 5, -1), (3, 5, 180), (3, 6, 180)]"))
+    p = _sail(
+        tmp_path,
+        "Paragraph.tiny.xml",
+        GOOD_EXAMPLE.format(
+            id="7", text=" walk \n  on ", path="[(3, 5, -1), (3, 5, 180), (3, 6, 180)]"
+        ),
+    )
     (ins,) = load_corpus(p)
     assert ins.text == "walk on" and ins.kind == "paragraph" and ins.path[-1] == (3, 6, 180)
 
 
-@pytest.mark.parametrize("path_text, words", [
-    ("[(3, 5, -1), (3, 5, 45)]", ["entry 7", "pose 1", "heading"]),
-    ("[(3, 5, 0), (3, 5, -1)]", ["entry 7", "pose 1"]),
-    ("[(3, 5)]", ["entry 7", "no heading"]),
-    ("[(3, 5, 0), oops]", ["entry 7", "oops"]),
-    ("(3, 5, 0)", ["entry 7", "bad path"]),
-    ("[]", ["entry 7", "empty path"]),
-])
+@pytest.mark.parametrize(
+    "path_text, words",
+    [
+        ("[(3, 5, -1), (3, 5, 45)]", ["entry 7", "pose 1", "heading"]),
+        ("[(3, 5, 0), (3, 5, -1)]", ["entry 7", "pose 1"]),
+        ("[(3, 5)]", ["entry 7", "no heading"]),
+        ("[(3, 5, 0), oops]", ["entry 7", "oops"]),
+        ("(3, 5, 0)", ["entry 7", "bad path"]),
+        ("[]", ["entry 7", "empty path"]),
+    ],
+)
 def test_malformed_sail_path(tmp_path, path_text, words):
     p = _sail(tmp_path, "Paragraph.bad.xml", GOOD_EXAMPLE.format(id="7", text="go", path=path_text))
     _expect_error(p, *words)
@@ -202,15 +221,18 @@ def test_small_good_oracle_file(tmp_path, maps_dir, l_map):
     assert ins.end == l_map.positions[4] and ins.rating == 5.2 and ins.human_success == 1.0
 
 
-@pytest.mark.parametrize("old, new, words", [
-    ("RIGHT(23,18,90)", "JUMP(23,18,90)", ["WLH_L0_5_4_Dirs_1", "sentence 1", "JUMP"]),
-    ("\tx=4", "", ["WLH_L0_5_4_Dirs_1", "missing x="]),
-    ("\tx=4", "\tx=99", ["WLH_L0_5_4_Dirs_1", "x=99"]),
-    ("map=l", "map=moon", ["WLH_L0_5_4_Dirs_1", "moon"]),
-    ("go forward\nyou:ps\n", "go forward\n", ["WLH_L0_5_4_Dirs_1", "triples"]),
-    ("directionRating=(5.2,1.17)", "directionRating=high", ["directionRating"]),
-    ("(23, 19, 180)", "(23, 19, 45)", ["sentence 2", "heading"]),
-])
+@pytest.mark.parametrize(
+    "old, new, words",
+    [
+        ("RIGHT(23,18,90)", "JUMP(23,18,90)", ["WLH_L0_5_4_Dirs_1", "sentence 1", "JUMP"]),
+        ("\tx=4", "", ["WLH_L0_5_4_Dirs_1", "missing x="]),
+        ("\tx=4", "\tx=99", ["WLH_L0_5_4_Dirs_1", "x=99"]),
+        ("map=l", "map=moon", ["WLH_L0_5_4_Dirs_1", "moon"]),
+        ("go forward\nyou:ps\n", "go forward\n", ["WLH_L0_5_4_Dirs_1", "triples"]),
+        ("directionRating=(5.2,1.17)", "directionRating=high", ["directionRating"]),
+        ("(23, 19, 180)", "(23, 19, 45)", ["sentence 2", "heading"]),
+    ],
+)
 def test_malformed_oracle(tmp_path, maps_dir, old, new, words):
     assert old in ORACLE_OK
     _expect_error(_oracle(tmp_path, ORACLE_OK.replace(old, new)), *words, maps_dir=maps_dir)

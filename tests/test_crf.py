@@ -37,7 +37,9 @@ from marco_asp.world.simulator import Pose
 
 def _spans(text, path):
     toks = sentence_tokens(text)
-    return [(a, " ".join(t.word for t in toks[s:e])) for a, s, e in derive_spans(toks, path, comb())]
+    return [
+        (a, " ".join(t.word for t in toks[s:e])) for a, s, e in derive_spans(toks, path, comb())
+    ]
 
 
 def test_gold_actions_compress_turns_and_travels():
@@ -50,7 +52,9 @@ def test_derived_labels_count_then_turn():
     # A east one block to B, then right (south): two clauses, "and" outside both
     path = [(0, 0, 90), (1, 0, 90), (1, 0, 180)]
     assert _spans("walk forward one block and turn right", path) == [
-        ("TRAVEL_COUNT", "walk forward one block"), ("TURN_RIGHT", "turn right")]
+        ("TRAVEL_COUNT", "walk forward one block"),
+        ("TURN_RIGHT", "turn right"),
+    ]
 
 
 def test_derived_labels_take_the_second_right():
@@ -79,8 +83,10 @@ def test_derived_labels_check_against_the_gold_path():
 def test_chunks_read_bio_back():
     labels = bio(6, [("TURN_LEFT", 0, 2), ("TRAVEL", 3, 6)])
     assert labels[2] == "O" and labels[3] == "B-TRAVEL"
-    assert [(c.action, c.start, c.end) for c in chunks(labels)] == [("TURN_LEFT", 0, 2),
-                                                                   ("TRAVEL", 3, 6)]
+    assert [(c.action, c.start, c.end) for c in chunks(labels)] == [
+        ("TURN_LEFT", 0, 2),
+        ("TRAVEL", 3, 6),
+    ]
 
 
 def test_illegal_best_labelling_loses_to_legal_second_best():
@@ -110,12 +116,14 @@ def test_legality_does_not_override_the_score_when_both_are_legal():
     assert plan.chosen == {1: 1} and plan.final == Pose(MB, 90)
 
 
-_TINY = [("turn left", [("TURN_LEFT", 0, 2)]),
-         ("turn right", [("TURN_RIGHT", 0, 2)]),
-         ("walk forward two blocks", [("TRAVEL_COUNT", 0, 4)]),
-         ("turn left and walk forward one block", [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 3, 7)]),
-         ("go to the lamp", [("TRAVEL_UNTIL", 0, 4)]),
-         ("walk to the end of the hall", [("TRAVEL_END", 0, 7)])]
+_TINY = [
+    ("turn left", [("TURN_LEFT", 0, 2)]),
+    ("turn right", [("TURN_RIGHT", 0, 2)]),
+    ("walk forward two blocks", [("TRAVEL_COUNT", 0, 4)]),
+    ("turn left and walk forward one block", [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 3, 7)]),
+    ("go to the lamp", [("TRAVEL_UNTIL", 0, 4)]),
+    ("walk to the end of the hall", [("TRAVEL_END", 0, 7)]),
+]
 
 
 def _tiny_examples():
@@ -160,8 +168,9 @@ def test_nbest_is_the_exact_k_best_of_every_labelling(tmp_path):
             total = total + step + nodes[t][index[seq[t]]]
         return total
 
-    every = sorted(((score(seq), seq) for seq in product(model.labels, repeat=len(toks))),
-                   reverse=True)
+    every = sorted(
+        ((score(seq), seq) for seq in product(model.labels, repeat=len(toks))), reverse=True
+    )
     best = model.nbest(toks, 12)
     assert [tuple(lab) for lab, _ in best] == [seq for _, seq in every[:12]]
     assert [s for _, s in best] == pytest.approx([s for s, _ in every[:12]])
@@ -174,9 +183,25 @@ def test_missing_and_corrupt_model_files_are_clear_errors(tmp_path):
     bad.write_text("not a model\n")
     with pytest.raises(MarcoError, match="not a crfsuite model"):
         CrfModel.load(bad)
-    run = subprocess.run([sys.executable, "-m", "marco_asp.cli", "follow", "--map", "maps/demo.yaml",
-                          "--start", "1", "turn left", "--front-end", "crf", "--crf-model",
-                          str(bad)], capture_output=True, text=True)
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "marco_asp.cli",
+            "follow",
+            "--map",
+            "maps/demo.yaml",
+            "--start",
+            "1",
+            "turn left",
+            "--front-end",
+            "crf",
+            "--crf-model",
+            str(bad),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert run.returncode == 2
     assert run.stderr.strip().count("\n") == 0 and "not a crfsuite model" in run.stderr
 
@@ -184,12 +209,16 @@ def test_missing_and_corrupt_model_files_are_clear_errors(tmp_path):
 def test_rule_baseline_reads_sides_ordinals_and_a_final_landmark():
     def spans(text):
         toks = sentence_tokens(text)
-        return [(c.action, " ".join(t.word for t in toks[c.start:c.end]))
-                for c in chunks(baseline_labels(toks))]
+        return [
+            (c.action, " ".join(t.word for t in toks[c.start : c.end]))
+            for c in chunks(baseline_labels(toks))
+        ]
 
     assert spans("take the second left") == [("TAKE_LEFT", "take the second left")]
-    assert spans("turn right, then walk to the lamp") == [("TURN_RIGHT", "turn right"),
-                                                          ("TRAVEL_UNTIL", "walk to the lamp")]
+    assert spans("turn right, then walk to the lamp") == [
+        ("TURN_RIGHT", "turn right"),
+        ("TRAVEL_UNTIL", "walk to the lamp"),
+    ]
     # "end" three tokens before "left": go to the end, then turn onto the left
     assert spans("go to the end and turn left") == [("TAKE_LEFT", "turn left")]
 
@@ -204,13 +233,16 @@ def test_exact_and_overlap_match():
     assert s["overlap"]["precision"] == pytest.approx(2 / 3) and s["overlap"]["recall"] == 1.0
 
 
-@pytest.mark.parametrize("text, action, end", [
-    ("walk past the lamp", "TRAVEL_UNTIL", MZ),            # just past L (2,0): Z
-    ("walk forward two alleys", "TRAVEL_UNTIL", MZ),       # side halls at B and Z
-    ("walk to the second intersection", "TRAVEL_UNTIL", MZ),
-    ("walk forward two blocks to the lamp", "TRAVEL_COUNT", (2, 0)),
-    ("walk to the end of the hall", "TRAVEL_END", (5, 0)),
-])
+@pytest.mark.parametrize(
+    "text, action, end",
+    [
+        ("walk past the lamp", "TRAVEL_UNTIL", MZ),  # just past L (2,0): Z
+        ("walk forward two alleys", "TRAVEL_UNTIL", MZ),  # side halls at B and Z
+        ("walk to the second intersection", "TRAVEL_UNTIL", MZ),
+        ("walk forward two blocks to the lamp", "TRAVEL_COUNT", (2, 0)),
+        ("walk to the end of the hall", "TRAVEL_END", (5, 0)),
+    ],
+)
 def test_label_arguments_come_from_the_chunk(text, action, end):
     toks = sentence_tokens(text)
     labels = bio(len(toks), [(action, 0, len(toks))])
@@ -230,30 +262,48 @@ _MAP_XML = """<map name="Tiny" xplus="90" xminus="270" yminus="0" yplus="180">
 #  (0,0) --blue-- (1,0) lamp --blue-- (2,0)
 #                   | wood
 #                 (1,1)
-_SENTENCES = [("walk forward one block", "[(0, 0, 90), (1, 0, 90)]"),
-              ("turn right", "[(1, 0, 90), (1, 0, 180)]"),
-              ("go to the lamp and turn right", "[(0, 0, 90), (1, 0, 90), (1, 0, 180)]"),
-              ("walk forward two blocks", "[(0, 0, 90), (1, 0, 90), (2, 0, 90)]"),
-              ("turn left", "[(1, 1, 0), (1, 1, 270)]")]
+_SENTENCES = [
+    ("walk forward one block", "[(0, 0, 90), (1, 0, 90)]"),
+    ("turn right", "[(1, 0, 90), (1, 0, 180)]"),
+    ("go to the lamp and turn right", "[(0, 0, 90), (1, 0, 90), (1, 0, 180)]"),
+    ("walk forward two blocks", "[(0, 0, 90), (1, 0, 90), (2, 0, 90)]"),
+    ("turn left", "[(1, 1, 0), (1, 1, 270)]"),
+]
 
 
 def test_train_crf_command_on_invented_sentences(tmp_path):
     (tmp_path / "maps").mkdir()
     (tmp_path / "maps" / "map-tiny.xml").write_text(_MAP_XML)
-    body = "".join(f'<example id="1-{i}" map="Tiny"><instruction filename="Cleaned-ABC_Tiny0_1_2_Dirs_1.txt">'
-                   f"{text}</instruction><path>{path}</path></example>\n"
-                   for i, (text, path) in enumerate(_SENTENCES, 1))
+    body = "".join(
+        f'<example id="1-{i}" map="Tiny"><instruction filename="Cleaned-ABC_Tiny0_1_2_Dirs_1.txt">'
+        f"{text}</instruction><path>{path}</path></example>\n"
+        for i, (text, path) in enumerate(_SENTENCES, 1)
+    )
     corpus = tmp_path / "SingleSentence.tiny.xml"
     corpus.write_text(f"<examples>\n{body}</examples>\n")
     out = tmp_path / "tiny.crfsuite"
-    run = subprocess.run([sys.executable, "-m", "marco_asp.cli", "train-crf", str(corpus),
-                          "-o", str(out)], capture_output=True, text=True)
+    run = subprocess.run(
+        [sys.executable, "-m", "marco_asp.cli", "train-crf", str(corpus), "-o", str(out)],
+        capture_output=True,
+        text=True,
+    )
     assert run.returncode == 0, run.stderr
     assert "trained on 5 sentences" in run.stdout and out.is_file()
     toks = sentence_tokens("turn right")
     assert chunks(CrfModel.load(out).tag(toks))[0].action == "TURN_RIGHT"
-    missing = subprocess.run([sys.executable, "-m", "marco_asp.cli", "train-crf", str(corpus),
-                              "-o", str(tmp_path / "no" / "m.crfsuite")], capture_output=True, text=True)
+    missing = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "marco_asp.cli",
+            "train-crf",
+            str(corpus),
+            "-o",
+            str(tmp_path / "no" / "m.crfsuite"),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert missing.returncode == 2 and "does not exist" in missing.stderr
 
 
@@ -261,16 +311,36 @@ def test_compare_table_shows_every_front_end_and_what_inference_adds():
     from marco_asp.experiments.front_ends import format_text
 
     m = {"exact": {"f1": 0.5}, "overlap": {"f1": 0.75}}
-    row = {"test_map": "l", "annotated": 1, "sentences": 2, "follow_through": 0.5,
-           "single_full": 0.6, "single_n": 10, "single_inference_gain": 0.1,
-           "single_ablation_n": 10, "paragraph_full": 0.3, "paragraph_n": 5,
-           "paragraph_inference_gain": -0.2, "paragraph_ablation_n": 2}
-    result = {"consistency": {"grid": {"sentences": 2, "consistent": 1},
-                              "l": {"sentences": 2, "consistent": 1}},
-              "rows": [dict(row, front_end="grammar", trained_on=None),
-                       dict(row, front_end="crf", trained_on="grid", match=m, match_viterbi=m),
-                       dict(row, front_end="baseline", trained_on=None,
-                            match={"exact": None, "overlap": {"f1": 0.25}})]}
+    row = {
+        "test_map": "l",
+        "annotated": 1,
+        "sentences": 2,
+        "follow_through": 0.5,
+        "single_full": 0.6,
+        "single_n": 10,
+        "single_inference_gain": 0.1,
+        "single_ablation_n": 10,
+        "paragraph_full": 0.3,
+        "paragraph_n": 5,
+        "paragraph_inference_gain": -0.2,
+        "paragraph_ablation_n": 2,
+    }
+    result = {
+        "consistency": {
+            "grid": {"sentences": 2, "consistent": 1},
+            "l": {"sentences": 2, "consistent": 1},
+        },
+        "rows": [
+            dict(row, front_end="grammar", trained_on=None),
+            dict(row, front_end="crf", trained_on="grid", match=m, match_viterbi=m),
+            dict(
+                row,
+                front_end="baseline",
+                trained_on=None,
+                match={"exact": None, "overlap": {"f1": 0.25}},
+            ),
+        ],
+    }
     text = format_text(result)
     assert "crf (trained on grid)" in text and "60.0% (10) +10.0" in text and "25.0%" in text
     assert "30.0% (5) -20.0 [first 2]" in text
@@ -288,10 +358,18 @@ def test_stopped_runs_counts_the_runs_flagged_stopped_not_their_messages():
         return {"details": {"stopped": stopped}, "error": error}
 
     # the flag decides, whatever the message says
-    report = {"items": [{"runs": [run(False), run(True)]},
-                        {"runs": [run(True, "no plan: no plan found within 10 s"),
-                                  run(False, "no plan: the time limit is not what ended it"),
-                                  {"details": {}, "error": None}]}]}
+    report = {
+        "items": [
+            {"runs": [run(False), run(True)]},
+            {
+                "runs": [
+                    run(True, "no plan: no plan found within 10 s"),
+                    run(False, "no plan: the time limit is not what ended it"),
+                    {"details": {}, "error": None},
+                ]
+            },
+        ]
+    }
     assert stopped_runs(report) == 2
 
 
@@ -302,8 +380,9 @@ def test_a_run_the_time_limit_cut_is_flagged_stopped_and_a_finished_one_is_not(t
     rules = tmp_path / "rules"
     rules.mkdir()
     (rules / "pigeons.lp").write_text(PIGEONS, encoding="utf-8")
-    (rules / "variants.yaml").write_text("full: {base: full}\nhard: {base: full, add: [pigeons]}\n",
-                                         encoding="utf-8")
+    (rules / "variants.yaml").write_text(
+        "full: {base: full}\nhard: {base: full, add: [pigeons]}\n", encoding="utf-8"
+    )
     m = comb()
     start = Pose(next(iter(sorted(m.places))), 90)
     for variant, stopped in (("full", False), ("hard", True)):
@@ -313,8 +392,13 @@ def test_a_run_the_time_limit_cut_is_flagged_stopped_and_a_finished_one_is_not(t
         assert (outcome.error is None) is not stopped
 
 
-@pytest.mark.parametrize("variant, end", [("full", Pose(MB, 180)),            # implicit travel to B
-                                          ("explicit_only", Pose(MA, 180))])  # turns where it is
+@pytest.mark.parametrize(
+    "variant, end",
+    [
+        ("full", Pose(MB, 180)),  # implicit travel to B
+        ("explicit_only", Pose(MA, 180)),
+    ],
+)  # turns where it is
 def test_ablation_variants_apply_to_a_tagging_front_end(variant, end):
     from marco_asp.followers.asp import AspFollower
 

@@ -32,8 +32,15 @@ def paragraphs(corpus_dir):
 
 def _items(paragraphs, maps_dir, limit=LIMIT, **how):
     options = how.pop("options", {"cache": False})
-    return evaluate_files(paragraphs, str(maps_dir), follower="asp", config=options,
-                          limit=limit, progress=False, **how)["items"]
+    return evaluate_files(
+        paragraphs,
+        str(maps_dir),
+        follower="asp",
+        config=options,
+        limit=limit,
+        progress=False,
+        **how,
+    )["items"]
 
 
 @pytest.fixture(scope="module")
@@ -52,8 +59,9 @@ def test_a_local_dask_cluster_gives_the_items_of_the_local_pool(reference, parag
     assert comparable(_items(paragraphs, maps_dir, cluster="local:2")) == reference
 
 
-def test_a_warm_cache_gives_the_items_of_a_cold_one(reference, paragraphs, maps_dir,
-                                                    monkeypatch, tmp_path):
+def test_a_warm_cache_gives_the_items_of_a_cold_one(
+    reference, paragraphs, maps_dir, monkeypatch, tmp_path
+):
     monkeypatch.setenv("MARCO_ASP_CACHE", str(tmp_path / "cache"))
     cold = _items(paragraphs, maps_dir, jobs=2, options={})
     warm = _items(paragraphs, maps_dir, jobs=1, options={})
@@ -61,21 +69,32 @@ def test_a_warm_cache_gives_the_items_of_a_cold_one(reference, paragraphs, maps_
     assert comparable(warm) == reference
 
 
-def test_rule_files_written_in_another_order_give_the_same_items(reference, paragraphs,
-                                                                 maps_dir, tmp_path):
+def test_rule_files_written_in_another_order_give_the_same_items(
+    reference, paragraphs, maps_dir, tmp_path
+):
     rules = reversed_rules(tmp_path / "rules")
     items = _items(paragraphs, maps_dir, jobs=2, options={"cache": False, "rules": str(rules)})
     assert comparable(items) == reference
 
 
 def test_without_the_canonical_choice_those_rule_files_would_follow_other_plans(
-        corpus_dir, grid_map, tmp_path, monkeypatch):
+    corpus_dir, grid_map, tmp_path, monkeypatch
+):
     # clingo's first optimal model instead of the canonical one: the same sample's ties
     # fall differently under the reordered rules (this is why the tests above can fail)
-    monkeypatch.setattr(grounding_module, "CLINGO_ARGS", [
-        a for a in grounding_module.CLINGO_ARGS if a != "--project=show"])
-    monkeypatch.setattr(grounding_module, "CLINGO_ARGS", [
-        "--opt-mode=opt" if a.startswith("--opt-mode") else a for a in grounding_module.CLINGO_ARGS])
+    monkeypatch.setattr(
+        grounding_module,
+        "CLINGO_ARGS",
+        [a for a in grounding_module.CLINGO_ARGS if a != "--project=show"],
+    )
+    monkeypatch.setattr(
+        grounding_module,
+        "CLINGO_ARGS",
+        [
+            "--opt-mode=opt" if a.startswith("--opt-mode") else a
+            for a in grounding_module.CLINGO_ARGS
+        ],
+    )
     from marco_asp.world.corpus import load_corpus
 
     plain = Planner(grid_map)

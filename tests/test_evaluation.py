@@ -97,22 +97,33 @@ def test_gold_turns_from_any_start_heading(small_files, maps_dir):
     assert all(it["success"] == 1.0 for it in items.values())
     runs = items["2"]["runs"]
     assert [[a["action"] for a in r["actions"]] for r in runs] == [
-        ["right", "right", "forward"], ["right", "forward"], ["forward"], ["left", "forward"]]
+        ["right", "right", "forward"],
+        ["right", "forward"],
+        ["forward"],
+        ["left", "forward"],
+    ]
     assert runs[0]["actions"][0]["from"] == [3, 5, 0]
 
 
 def test_gold_replay_is_legal_over_the_dev_corpus(corpus_dir, maps_dir):
     sail = corpus_dir / "sail"
-    files = [sail / f for f in ("SingleSentence.grid.xml", "SingleSentence.l.xml",
-                                "Paragraph.grid.xml", "Paragraph.l.xml")]
+    files = [
+        sail / f
+        for f in (
+            "SingleSentence.grid.xml",
+            "SingleSentence.l.xml",
+            "Paragraph.grid.xml",
+            "Paragraph.l.xml",
+        )
+    ]
     files += sorted((corpus_dir / "oracle").glob("*.ccgsettrc"))
     report = evaluate_files(files, maps_dir, follower="gold", jobs=2)
     singles = [it for it in report["items"] if it["task"] == "single"]
     assert len(singles) == 874 + 1070
-    assert all(it["success"] == 1.0 and not any(r["error"] for r in it["runs"])
-               for it in singles)
-    errors = {(it["file"], it["id"]) for it in report["items"]
-              if any(r["error"] for r in it["runs"])}
+    assert all(it["success"] == 1.0 and not any(r["error"] for r in it["runs"]) for it in singles)
+    errors = {
+        (it["file"], it["id"]) for it in report["items"] if any(r["error"] for r in it["runs"])
+    }
     # the one known glitch: L path 807 moves north while its heading says east
     assert errors == {(str(sail / "Paragraph.l.xml"), "807")}
     for it in report["items"]:
@@ -132,21 +143,54 @@ def test_gold_replay_is_legal_over_the_dev_corpus(corpus_dir, maps_dir):
 
 def test_report_keys(small_files, maps_dir):
     singles, paragraphs = small_files
-    report = evaluate_files([singles, paragraphs], maps_dir, follower="gold",
-                            config={"mode": "joint"}, jobs=1)
-    assert list(report) == ["follower", "options", "files", "run", "summary", "by_director",
-                            "by_rating", "crashed", "timing", "items"]
+    report = evaluate_files(
+        [singles, paragraphs], maps_dir, follower="gold", config={"mode": "joint"}, jobs=1
+    )
+    assert list(report) == [
+        "follower",
+        "options",
+        "files",
+        "run",
+        "summary",
+        "by_director",
+        "by_rating",
+        "crashed",
+        "timing",
+        "items",
+    ]
     assert report["follower"] == "gold" and report["options"] == {"mode": "joint"}
     assert report["files"] == [str(singles), str(paragraphs)]
     assert set(report["timing"]) == {"wall_s", "single", "paragraph"}
     assert set(report["timing"]["single"]) == {"median_ms", "p95_ms", "n"}
     assert report["timing"]["single"]["n"] == 4 + 1 + 4
     item = report["items"][0]
-    assert set(item) == {"id", "task", "map", "director", "file", "text", "rating",
-                         "human_success", "start", "target", "success", "gold_path", "runs"}
+    assert set(item) == {
+        "id",
+        "task",
+        "map",
+        "director",
+        "file",
+        "text",
+        "rating",
+        "human_success",
+        "start",
+        "target",
+        "success",
+        "gold_path",
+        "runs",
+    }
     assert item["start"] == [3, 5, -1] and item["gold_path"] == [[3, 5, -1], [3, 5, 180]]
-    assert set(item["runs"][0]) == {"start", "final", "success", "declared", "error",
-                                    "error_kind", "actions", "details", "ms"}
+    assert set(item["runs"][0]) == {
+        "start",
+        "final",
+        "success",
+        "declared",
+        "error",
+        "error_kind",
+        "actions",
+        "details",
+        "ms",
+    }
     assert set(item["runs"][0]["actions"][0]) == {"action", "from", "implicit", "sentence"}
     assert set(report["summary"][0]) == {"task", "map", "n", "success"}
     assert set(report["by_director"][0]) == {"task", "map", "director", "n", "success"}
@@ -154,15 +198,19 @@ def test_report_keys(small_files, maps_dir):
 
 
 def test_oracle_rating_rows(corpus_dir, maps_dir):
-    report = evaluate_files([corpus_dir / "oracle" / "dev-fold0.ccgsettrc"], maps_dir,
-                            follower="stay", jobs=1)
+    report = evaluate_files(
+        [corpus_dir / "oracle" / "dev-fold0.ccgsettrc"], maps_dir, follower="stay", jobs=1
+    )
     rows = [r for r in report["by_rating"] if r["map"] == "all"]
     assert sum(r["n"] for r in rows) == 46
-    assert [r["bin"] for r in rows] == sorted((r["bin"] for r in rows),
-                                              key=["1-2.5", "2.5-3.5", "3.5-5", "5-6"].index)
+    assert [r["bin"] for r in rows] == sorted(
+        (r["bin"] for r in rows), key=["1-2.5", "2.5-3.5", "3.5-5", "5-6"].index
+    )
     for r in rows:
         sel = [it for it in report["items"] if rating_bin(it["rating"]) == r["bin"]]
-        assert r["human_success"] == pytest.approx(sum(it["human_success"] for it in sel) / len(sel))
+        assert r["human_success"] == pytest.approx(
+            sum(it["human_success"] for it in sel) / len(sel)
+        )
 
 
 def test_summary_rows_on_hand_made_items():
@@ -170,20 +218,48 @@ def test_summary_rows_on_hand_made_items():
         {"task": "single", "map": "grid", "director": "EDA", "success": 1.0},
         {"task": "single", "map": "l", "director": "EDA", "success": 0.0},
         {"task": "single", "map": "l", "director": "KLS", "success": 0.5},
-        {"task": "paragraph", "map": "l", "director": "KLS", "success": 1.0,
-         "rating": 5.5, "human_success": 0.8},
+        {
+            "task": "paragraph",
+            "map": "l",
+            "director": "KLS",
+            "success": 1.0,
+            "rating": 5.5,
+            "human_success": 0.8,
+        },
     ]
     rows = summary_rows(items)
     summary = {(r["task"], r["map"]): (r["n"], r["success"]) for r in rows["summary"]}
-    assert summary == {("single", "grid"): (1, 1.0), ("single", "l"): (2, 0.25),
-                       ("single", "all"): (3, 0.5), ("paragraph", "l"): (1, 1.0),
-                       ("paragraph", "all"): (1, 1.0)}
-    eda = {r["map"]: r["success"] for r in rows["by_director"]
-           if r["task"] == "single" and r["director"] == "EDA"}
+    assert summary == {
+        ("single", "grid"): (1, 1.0),
+        ("single", "l"): (2, 0.25),
+        ("single", "all"): (3, 0.5),
+        ("paragraph", "l"): (1, 1.0),
+        ("paragraph", "all"): (1, 1.0),
+    }
+    eda = {
+        r["map"]: r["success"]
+        for r in rows["by_director"]
+        if r["task"] == "single" and r["director"] == "EDA"
+    }
     assert eda == {"grid": 1.0, "l": 0.0, "all": 0.5}
     assert rows["by_rating"] == [
-        {"task": "paragraph", "map": "l", "bin": "5-6", "n": 1, "success": 1.0, "human_success": 0.8},
-        {"task": "paragraph", "map": "all", "bin": "5-6", "n": 1, "success": 1.0, "human_success": 0.8}]
+        {
+            "task": "paragraph",
+            "map": "l",
+            "bin": "5-6",
+            "n": 1,
+            "success": 1.0,
+            "human_success": 0.8,
+        },
+        {
+            "task": "paragraph",
+            "map": "all",
+            "bin": "5-6",
+            "n": 1,
+            "success": 1.0,
+            "human_success": 0.8,
+        },
+    ]
 
 
 class CrashyFollower(TaskFollower):
@@ -203,8 +279,9 @@ class CrashyFollower(TaskFollower):
 def test_follower_exception_is_recorded_not_fatal(small_files, maps_dir, monkeypatch, jobs):
     monkeypatch.setitem(registry.FOLLOWERS, "crashy", f"{__name__}:CrashyFollower")
     singles, paragraphs = small_files
-    report = evaluate_files([singles, paragraphs], maps_dir, follower="crashy",
-                            config={"mode": "stepwise"}, jobs=jobs)
+    report = evaluate_files(
+        [singles, paragraphs], maps_dir, follower="crashy", config={"mode": "stepwise"}, jobs=jobs
+    )
     runs = {r["start"][2]: r for r in _items(report)["1"]["runs"]}
     assert runs[90]["error"] == "RuntimeError: boom" and runs[90]["success"] is False
     assert "not an Outcome" in runs[180]["error"] and runs[180]["success"] is False
@@ -213,16 +290,30 @@ def test_follower_exception_is_recorded_not_fatal(small_files, maps_dir, monkeyp
     assert _items(report)["1"]["success"] == 0.5
 
 
-def test_crashed_runs_are_counted_and_evaluate_exits_3(small_files, maps_dir, monkeypatch,
-                                                       tmp_path, capsys):
+def test_crashed_runs_are_counted_and_evaluate_exits_3(
+    small_files, maps_dir, monkeypatch, tmp_path, capsys
+):
     """A run on which the follower crashed is a failure in the tables (not an
     instruction followed badly) and is counted apart; the report is still written, and
     the exit status says something went wrong."""
     monkeypatch.setitem(registry.FOLLOWERS, "crashy", f"{__name__}:CrashyFollower")
     singles, paragraphs = small_files
     out_json = tmp_path / "r.json"
-    code = main(["evaluate", str(singles), str(paragraphs), "--maps", str(maps_dir),
-                 "--follower", "crashy", "--jobs", "1", "--json", str(out_json)])
+    code = main(
+        [
+            "evaluate",
+            str(singles),
+            str(paragraphs),
+            "--maps",
+            str(maps_dir),
+            "--follower",
+            "crashy",
+            "--jobs",
+            "1",
+            "--json",
+            str(out_json),
+        ]
+    )
     captured = capsys.readouterr()
     report = json.loads(out_json.read_text())
     crashes = [r for it in report["items"] for r in it["runs"] if r["error_kind"] == "crash"]
@@ -230,16 +321,30 @@ def test_crashed_runs_are_counted_and_evaluate_exits_3(small_files, maps_dir, mo
     assert code == 3
     assert f"{len(crashes)} run(s) crashed" in captured.err
     assert f"{len(crashes)} of them a crash" in captured.out
-    assert [line for line in captured.err.splitlines() if "crash" in line] == \
-        [f"marco-asp evaluate: {len(crashes)} run(s) crashed (the follower failed with an error;"
-         " they count as failures in the tables, and the report lists them)"]
+    assert [line for line in captured.err.splitlines() if "crash" in line] == [
+        f"marco-asp evaluate: {len(crashes)} run(s) crashed (the follower failed with an error;"
+        " they count as failures in the tables, and the report lists them)"
+    ]
     assert "Traceback" not in captured.err
 
 
 def test_runs_that_find_no_plan_are_not_crashes(small_files, maps_dir, tmp_path):
     singles, paragraphs = small_files
-    code = main(["evaluate", str(singles), str(paragraphs), "--maps", str(maps_dir),
-                 "--follower", "stay", "--jobs", "1", "--json", str(tmp_path / "r.json")])
+    code = main(
+        [
+            "evaluate",
+            str(singles),
+            str(paragraphs),
+            "--maps",
+            str(maps_dir),
+            "--follower",
+            "stay",
+            "--jobs",
+            "1",
+            "--json",
+            str(tmp_path / "r.json"),
+        ]
+    )
     assert code == 0
     assert json.loads((tmp_path / "r.json").read_text())["crashed"] == 0
 
@@ -255,18 +360,38 @@ def test_follower_registry(monkeypatch):
 
 def test_limit(corpus_dir, maps_dir):
     sail = corpus_dir / "sail"
-    report = evaluate_files([sail / "Paragraph.grid.xml", sail / "SingleSentence.l.xml"],
-                            maps_dir, limit=3, jobs=1)
+    report = evaluate_files(
+        [sail / "Paragraph.grid.xml", sail / "SingleSentence.l.xml"], maps_dir, limit=3, jobs=1
+    )
     assert [it["id"] for it in report["items"]] == ["2", "13", "20", "3-1", "11-1", "11-2"]
 
 
 def test_cli_writes_reports(small_files, maps_dir, tmp_path, capsys):
     singles, paragraphs = small_files
     out_json, out_md = tmp_path / "r.json", tmp_path / "r.md"
-    code = main(["evaluate", str(singles), str(paragraphs), "--maps", str(maps_dir),
-                 "--follower", "gold", "--jobs", "1", "--json", str(out_json),
-                 "--markdown", str(out_md), "--without", "a", "--without", "b",
-                 "--time-limit", "5"])
+    code = main(
+        [
+            "evaluate",
+            str(singles),
+            str(paragraphs),
+            "--maps",
+            str(maps_dir),
+            "--follower",
+            "gold",
+            "--jobs",
+            "1",
+            "--json",
+            str(out_json),
+            "--markdown",
+            str(out_md),
+            "--without",
+            "a",
+            "--without",
+            "b",
+            "--time-limit",
+            "5",
+        ]
+    )
     assert code == 0
     printed = capsys.readouterr().out
     assert "single sentences by map" in printed and "paragraphs by director" in printed
@@ -282,10 +407,23 @@ def test_cli_bad_input_is_one_line(tmp_path, maps_dir):
     bad = tmp_path / "Paragraph.bad.xml"
     bad.write_text("<examples><example id='1'>")
     out_json = tmp_path / "r.json"
-    proc = subprocess.run([sys.executable, "-m", "marco_asp.cli", "evaluate", str(bad),
-                           "--maps", str(maps_dir), "--json", str(out_json)],
-                          capture_output=True, text=True, timeout=60,
-                          cwd=Path(__file__).resolve().parents[1])
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "marco_asp.cli",
+            "evaluate",
+            str(bad),
+            "--maps",
+            str(maps_dir),
+            "--json",
+            str(out_json),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=Path(__file__).resolve().parents[1],
+    )
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
     assert str(bad) in proc.stderr
@@ -302,14 +440,25 @@ def test_progress_only_when_asked(small_files, maps_dir, capsys):
 
 def test_cli_report_into_missing_folder(small_files, maps_dir, tmp_path, capsys):
     singles, _ = small_files
-    code = main(["evaluate", str(singles), "--maps", str(maps_dir), "--jobs", "1",
-                 "--json", str(tmp_path / "nowhere" / "r.json")])
+    code = main(
+        [
+            "evaluate",
+            str(singles),
+            "--maps",
+            str(maps_dir),
+            "--jobs",
+            "1",
+            "--json",
+            str(tmp_path / "nowhere" / "r.json"),
+        ]
+    )
     assert code == 2
     assert "nowhere" in capsys.readouterr().err
 
 
-def test_progress_off_a_terminal_is_a_periodic_line_with_rate_and_eta(small_files, maps_dir,
-                                                                      capsys, monkeypatch):
+def test_progress_off_a_terminal_is_a_periodic_line_with_rate_and_eta(
+    small_files, maps_dir, capsys, monkeypatch
+):
     import marco_asp.experiments.evaluation as evaluation
 
     monkeypatch.setattr(evaluation, "PROGRESS_EVERY_S", 0.0)
@@ -348,5 +497,9 @@ def test_runs_are_grouped_in_order_without_splitting_an_instruction():
     runs = [(0, 0), (0, 90), (1, 0), (2, 0), (2, 90), (2, 180), (2, 270), (3, 0), (4, 0)]
     groups = group_runs(runs, lambda index: 2 if index < 3 else 1)
     assert [run for group in groups for run in group] == runs
-    assert groups == [[(0, 0), (0, 90)], [(1, 0), (2, 0), (2, 90), (2, 180), (2, 270)],
-                      [(3, 0)], [(4, 0)]]
+    assert groups == [
+        [(0, 0), (0, 90)],
+        [(1, 0), (2, 0), (2, 90), (2, 180), (2, 270)],
+        [(3, 0)],
+        [(4, 0)],
+    ]

@@ -56,16 +56,24 @@ def check_reproduces(plan: Plan, start: Pose):
 
 
 INSTRUCTIONS = {
-    "implicit travel": (one_step("turn", "direction(K,right). pre(K,v(1,1,1)).",
-                                 {1: "sees(V,obj(easel),here)."}), Pose(MA, 90)),
-    "implicit turn": (one_step("travel", "path(K,v(1,1,1)).", {1: "sees(V,floor(wood),front)."}),
-                      Pose(MB, 90)),
-    "explore": (one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),front)."}),
-                Pose(MA, 90)),
+    "implicit travel": (
+        one_step("turn", "direction(K,right). pre(K,v(1,1,1)).", {1: "sees(V,obj(easel),here)."}),
+        Pose(MA, 90),
+    ),
+    "implicit turn": (
+        one_step("travel", "path(K,v(1,1,1)).", {1: "sees(V,floor(wood),front)."}),
+        Pose(MB, 90),
+    ),
+    "explore": (
+        one_step("turn", "until(K,v(1,1,1)).", {1: "sees(V,obj(chair),front)."}),
+        Pose(MA, 90),
+    ),
     "travel back": (one_step("travel", "direction(K,back). count(K,2)."), Pose(MB, 270)),
-    "two sentences": (one_step("travel", "count(K,2).") +
-                      "sentence(2). reading(2,1,0). step(s(2,1,1),turn). "
-                      "direction(s(2,1,1),around).\n", Pose(MA, 90)),
+    "two sentences": (
+        one_step("travel", "count(K,2).") + "sentence(2). reading(2,1,0). step(s(2,1,1),turn). "
+        "direction(s(2,1,1),around).\n",
+        Pose(MA, 90),
+    ),
 }
 
 
@@ -78,24 +86,28 @@ def test_actions_reproduce_the_plans_poses(planner, name):
 def test_implicit_travel_actions_are_marked(planner):
     facts, start = INSTRUCTIONS["implicit travel"]
     ex = execute(MAP, planner.solve(facts, start), start)
-    assert [(a["action"], a["implicit"]) for a in ex.actions] == \
-        [("forward", "implicit_travel")] * 3 + [("right", None)]
+    assert [(a["action"], a["implicit"]) for a in ex.actions] == [
+        ("forward", "implicit_travel")
+    ] * 3 + [("right", None)]
     assert ex.final == Pose(MZ, 180)
 
 
 def test_implicit_turn_actions_are_marked(planner):
     facts, start = INSTRUCTIONS["implicit turn"]
     ex = execute(MAP, planner.solve(facts, start), start)
-    assert [(a["action"], a["implicit"]) for a in ex.actions] == \
-        [("right", "implicit_turn"), ("forward", None)]
+    assert [(a["action"], a["implicit"]) for a in ex.actions] == [
+        ("right", "implicit_turn"),
+        ("forward", None),
+    ]
     assert ex.final == Pose(MG, 180)
 
 
 def test_explore_actions_are_marked(planner):
     facts, start = INSTRUCTIONS["explore"]
     ex = execute(MAP, planner.solve(facts, start), start)
-    assert [(a["action"], a["implicit"]) for a in ex.actions] == \
-        [("forward", "explore")] * 3 + [("right", None)]
+    assert [(a["action"], a["implicit"]) for a in ex.actions] == [("forward", "explore")] * 3 + [
+        ("right", None)
+    ]
 
 
 def test_travel_back_turns_around_then_goes(planner):
@@ -106,8 +118,10 @@ def test_travel_back_turns_around_then_goes(planner):
 
 
 def test_verify_and_declare_are_actions(planner):
-    facts = one_step("verify", "expect(K,v(1,1,1)).", {1: "sees(V,path,front)."}) + \
-        "sentence(2). reading(2,1,0). step(s(2,1,1),declare). goal(s(2,1,1),2).\n"
+    facts = (
+        one_step("verify", "expect(K,v(1,1,1)).", {1: "sees(V,path,front)."})
+        + "sentence(2). reading(2,1,0). step(s(2,1,1),declare). goal(s(2,1,1),2).\n"
+    )
     ex = execute(MAP, planner.solve(facts, Pose(MA, 90)), Pose(MA, 90))
     assert [(a["action"], a["sentence"]) for a in ex.actions] == [("verify", 1), ("declare", 2)]
     assert ex.declared and ex.final == Pose(MA, 90)
@@ -119,11 +133,13 @@ def test_each_verify_is_checked_with_its_own_views_only(planner, monkeypatch):
     A facing east holds, an easel at A does not."""
     from marco_asp.replay import checker
 
-    facts = (one_step("verify", "expect(K,v(1,1,1)).", {1: "sees(V,path,front)."})
-             + "sentence(2). reading(2,1,0). step(s(2,1,1),verify). expect(s(2,1,1),v(2,1,1)).\n"
-               "view(v(2,1,1)). sees(v(2,1,1),obj(easel),here).\n"
-             + "sentence(3). reading(3,1,0). step(s(3,1,1),travel). path(s(3,1,1),v(3,1,1)).\n"
-               "view(v(3,1,1)). sees(v(3,1,1),floor(wood),front).\n")
+    facts = (
+        one_step("verify", "expect(K,v(1,1,1)).", {1: "sees(V,path,front)."})
+        + "sentence(2). reading(2,1,0). step(s(2,1,1),verify). expect(s(2,1,1),v(2,1,1)).\n"
+        "view(v(2,1,1)). sees(v(2,1,1),obj(easel),here).\n"
+        + "sentence(3). reading(3,1,0). step(s(3,1,1),travel). path(s(3,1,1),v(3,1,1)).\n"
+        "view(v(3,1,1)). sees(v(3,1,1),floor(wood),front).\n"
+    )
     handed = []
     real = checker.views_holding
 
@@ -158,15 +174,25 @@ def test_moves_between_poses():
 
 # -- inconsistent plans give an error, never an exception ------------------------------------
 
+
 def _step(term, kind, begin, mid, end, direction=None, inferred=None) -> StepPlan:
-    return StepPlan(step=StepId.from_symbol(clingo.parse_term(term)), kind=kind, direction=direction,
-                    begin=begin, mid=mid, end=end, inferred=inferred)
+    return StepPlan(
+        step=StepId.from_symbol(clingo.parse_term(term)),
+        kind=kind,
+        direction=direction,
+        begin=begin,
+        mid=mid,
+        end=end,
+        inferred=inferred,
+    )
 
 
 def test_a_plan_through_a_wall_is_an_error():
     # two segments south of B: G is a dead end, the second segment does not exist
-    plan = Plan(status="optimal", steps=[
-        _step("s(1,1,1)", "travel", Pose(MB, 180), Pose(MB, 180), Pose((1, 2), 180))])
+    plan = Plan(
+        status="optimal",
+        steps=[_step("s(1,1,1)", "travel", Pose(MB, 180), Pose(MB, 180), Pose((1, 2), 180))],
+    )
     ex = execute(MAP, plan, Pose(MB, 180))
     assert ex.error is not None and ex.error.startswith("illegal plan:")
     assert "wall" in ex.error
@@ -174,23 +200,39 @@ def test_a_plan_through_a_wall_is_an_error():
 
 
 def test_a_plan_whose_steps_do_not_join_is_an_error():
-    plan = Plan(status="optimal", steps=[
-        _step("s(1,1,1)", "travel", Pose(MA, 90), Pose(MA, 90), Pose(MB, 90)),
-        _step("s(2,1,1)", "turn", Pose(MZ, 90), Pose(MZ, 90), Pose(MZ, 180), "right")])
+    plan = Plan(
+        status="optimal",
+        steps=[
+            _step("s(1,1,1)", "travel", Pose(MA, 90), Pose(MA, 90), Pose(MB, 90)),
+            _step("s(2,1,1)", "turn", Pose(MZ, 90), Pose(MZ, 90), Pose(MZ, 180), "right"),
+        ],
+    )
     ex = execute(MAP, plan, Pose(MA, 90))
     assert ex.error is not None and "s(2,1,1) begins at" in ex.error
     assert ex.final == Pose(MB, 90)
 
 
 def test_a_plan_from_another_start_is_an_error():
-    plan = Plan(status="optimal", steps=[
-        _step("s(1,1,1)", "turn", Pose(MB, 90), Pose(MB, 90), Pose(MB, 180), "right")])
+    plan = Plan(
+        status="optimal",
+        steps=[_step("s(1,1,1)", "turn", Pose(MB, 90), Pose(MB, 90), Pose(MB, 180), "right")],
+    )
     assert "begins at" in execute(MAP, plan, Pose(MA, 90)).error
 
 
 def test_a_diagonal_move_is_an_error():
-    plan = Plan(status="optimal", steps=[
-        _step("s(1,1,1)", "travel", Pose(MA, 90), Pose(MG, 90), Pose(MG, 90),
-              inferred="implicit_travel")])
+    plan = Plan(
+        status="optimal",
+        steps=[
+            _step(
+                "s(1,1,1)",
+                "travel",
+                Pose(MA, 90),
+                Pose(MG, 90),
+                Pose(MG, 90),
+                inferred="implicit_travel",
+            )
+        ],
+    )
     ex = execute(MAP, plan, Pose(MA, 90))
     assert ex.error is not None and "diagonal" in ex.error

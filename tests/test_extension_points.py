@@ -33,7 +33,7 @@ SEE_THE_LAMP = one_step("verify", "expect(K,v(1,1,1)).", {1: "sees(V,obj(lamp),f
 def _example_files() -> tuple[str, str]:
     """The module and the variants.yaml of the page's worked example."""
     text = DOC.read_text(encoding="utf-8")
-    part = text[text.index("### A new module, start to end"):]
+    part = text[text.index("### A new module, start to end") :]
     blocks = re.findall(r"```\n(.*?)```", part, re.DOTALL)
     return blocks[0], blocks[1]
 
@@ -47,8 +47,11 @@ def rules(tmp_path):
 
 
 def _hall():
-    return make_map("lamp hall", {(0, 0): "lamp", (1, 0): None, (2, 0): None},
-                    [((0, 0), (1, 0), "blue", None), ((1, 0), (2, 0), "blue", None)])
+    return make_map(
+        "lamp hall",
+        {(0, 0): "lamp", (1, 0): None, (2, 0): None},
+        [((0, 0), (1, 0), "blue", None), ((1, 0), (2, 0), "blue", None)],
+    )
 
 
 def test_the_example_module_header_says_what_it_reads_and_defines(rules):
@@ -70,8 +73,10 @@ def test_with_the_module_the_follower_looks_round_and_the_replay_agrees(rules):
     assert st.inferred == "look_round" and st.unmet == [] and st.mid == Pose((2, 0), 270)
     ex = execute(m, plan, Pose((2, 0), 90), SEE_THE_LAMP)
     assert ex.error is None
-    assert [a["implicit"] for a in ex.actions if a["action"] in ("left", "right")] == \
-        ["look_round", "look_round"]
+    assert [a["implicit"] for a in ex.actions if a["action"] in ("left", "right")] == [
+        "look_round",
+        "look_round",
+    ]
 
 
 def test_with_the_module_no_look_round_where_the_check_already_holds(rules):

@@ -13,8 +13,13 @@ from marco_asp.errors import MarcoError
 from marco_asp.solving import facts as F
 
 #: a sample value for each field type (What gets each of its kinds in turn)
-WHATS = [F.Obj("chair"), F.Floor("blue"), F.Pic("fish"), F.Thing("intersection"),
-         F.Between(F.Obj("lamp"), F.Thing("end"))]
+WHATS = [
+    F.Obj("chair"),
+    F.Floor("blue"),
+    F.Pic("fish"),
+    F.Thing("intersection"),
+    F.Between(F.Obj("lamp"), F.Thing("end")),
+]
 
 
 def sample(tp, i: int):
@@ -51,12 +56,15 @@ def test_a_symbol_outside_the_schema_is_refused():
         F.decode(clingo.parse_term("step(1,turn)"))
 
 
-@pytest.mark.parametrize("text, problem", [
-    ("sentence(1). teleport(3).", "line 1: teleport(3): no predicate teleport/1"),
-    ("sentence(1).\nreading(1,1,C) :- cost(C).", "line 2: not a fact"),
-    ("sees(v(1,1,1),floor(F),front).", "not a ground fact"),
-    ("sentence(1", "syntax error"),
-])
+@pytest.mark.parametrize(
+    "text, problem",
+    [
+        ("sentence(1). teleport(3).", "line 1: teleport(3): no predicate teleport/1"),
+        ("sentence(1).\nreading(1,1,C) :- cost(C).", "line 2: not a fact"),
+        ("sees(v(1,1,1),floor(F),front).", "not a ground fact"),
+        ("sentence(1", "syntax error"),
+    ],
+)
 def test_hand_written_facts_are_checked(text, problem):
     with pytest.raises(MarcoError, match=problem.replace("(", r"\(").replace(")", r"\)")):
         F.from_text(text)

@@ -47,12 +47,16 @@ def test_follow_with_a_heading_that_needs_an_implicit_turn(capsys):
 
 
 def test_follow_start_as_a_place(capsys):
-    rc, out, _ = follow(capsys, "--map", "maps/demo.yaml", "--start", "7,0", "--heading", "270", TEXT)
+    rc, out, _ = follow(
+        capsys, "--map", "maps/demo.yaml", "--start", "7,0", "--heading", "270", TEXT
+    )
     assert rc == 0 and "final pose: (3, 0, 180)" in out
 
 
 def test_follow_stepwise_mode(capsys):
-    rc, out, _ = follow(capsys, "--map", "maps/demo.yaml", "--start", "1", "--mode", "stepwise", TEXT)
+    rc, out, _ = follow(
+        capsys, "--map", "maps/demo.yaml", "--start", "1", "--mode", "stepwise", TEXT
+    )
     assert rc == 0 and "final pose: (3, 0, 180)" in out
 
 
@@ -67,12 +71,14 @@ def one_line_error(rc, out, err, *words):
 
 
 def test_bad_map_path(capsys):
-    one_line_error(*follow(capsys, "--map", "maps/nosuch.yaml", "--start", "1", TEXT),
-                   "maps/nosuch.yaml")
+    one_line_error(
+        *follow(capsys, "--map", "maps/nosuch.yaml", "--start", "1", TEXT), "maps/nosuch.yaml"
+    )
 
 
-@pytest.mark.parametrize("start, word", [("9", "no named position 9"), ("9,9", "no place at 9,9"),
-                                         ("north", "'north'")])
+@pytest.mark.parametrize(
+    "start, word", [("9", "no named position 9"), ("9,9", "no place at 9,9"), ("north", "'north'")]
+)
 def test_bad_start(capsys, start, word):
     rc, out, err = follow(capsys, "--map", "maps/demo.yaml", "--start", start, TEXT)
     one_line_error(rc, out, err, word)
@@ -80,15 +86,30 @@ def test_bad_start(capsys, start, word):
 
 
 def test_unknown_variant(capsys):
-    one_line_error(*follow(capsys, "--map", "maps/demo.yaml", "--start", "1",
-                           "--variant", "fullest", TEXT), "fullest")
+    one_line_error(
+        *follow(capsys, "--map", "maps/demo.yaml", "--start", "1", "--variant", "fullest", TEXT),
+        "fullest",
+    )
 
 
 def test_unknown_module_to_leave_out(capsys):
-    one_line_error(*follow(capsys, "--map", "maps/demo.yaml", "--start", "1",
-                           "--without", "telepathy", TEXT), "--without telepathy")
+    one_line_error(
+        *follow(capsys, "--map", "maps/demo.yaml", "--start", "1", "--without", "telepathy", TEXT),
+        "--without telepathy",
+    )
 
 
 def test_rules_folder_that_does_not_exist(capsys, tmp_path):
-    one_line_error(*follow(capsys, "--map", "maps/demo.yaml", "--start", "1",
-                           "--rules", str(tmp_path / "nope"), TEXT), "not a folder")
+    one_line_error(
+        *follow(
+            capsys,
+            "--map",
+            "maps/demo.yaml",
+            "--start",
+            "1",
+            "--rules",
+            str(tmp_path / "nope"),
+            TEXT,
+        ),
+        "not a folder",
+    )

@@ -34,31 +34,45 @@ from hypothesis import strategies as st
 from marco_asp.errors import MarcoError
 
 PROFILE = os.environ.get("MARCO_ASP_FUZZ", "ci")
-_COUNTS = {"ci": {"text": 30, "map": 150, "corpus": 150, "cli": 25},
-           "long": {"text": 600, "map": 3000, "corpus": 3000, "cli": 300}}
+_COUNTS = {
+    "ci": {"text": 30, "map": 150, "corpus": 150, "cli": 25},
+    "long": {"text": 600, "map": 3000, "corpus": 3000, "cli": 300},
+}
 #: a generous bound per example (the machine may be shared); the follower's own time
 #: limit for a text is 2 s
 BOUND_S = 20.0
 MAX_ERROR_CHARS = 400
 
-MAP_YAML = ("name: fuzz\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
-            "  - {at: [2, 0], object: lamp}\n  - {at: [1, 1], object: chair}\nsegments:\n"
-            "  - {from: [0, 0], to: [1, 0], floor: blue}\n"
-            "  - {from: [1, 0], to: [2, 0], floor: brick}\n"
-            "  - {from: [1, 0], to: [1, 1], floor: grass}\n")
+MAP_YAML = (
+    "name: fuzz\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
+    "  - {at: [2, 0], object: lamp}\n  - {at: [1, 1], object: chair}\nsegments:\n"
+    "  - {from: [0, 0], to: [1, 0], floor: blue}\n"
+    "  - {from: [1, 0], to: [2, 0], floor: brick}\n"
+    "  - {from: [1, 0], to: [1, 1], floor: grass}\n"
+)
 
 _STATS: dict[str, dict] = {}
 
 
 def _examples(prop: str) -> int:
-    return int(os.environ.get("MARCO_ASP_FUZZ_EXAMPLES") or _COUNTS.get(PROFILE, _COUNTS["ci"])[prop])
+    return int(
+        os.environ.get("MARCO_ASP_FUZZ_EXAMPLES") or _COUNTS.get(PROFILE, _COUNTS["ci"])[prop]
+    )
 
 
 def _settings(prop: str):
-    return settings(max_examples=_examples(prop), derandomize=PROFILE == "ci", deadline=None,
-                    database=None, print_blob=True,
-                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
-                                           HealthCheck.data_too_large])
+    return settings(
+        max_examples=_examples(prop),
+        derandomize=PROFILE == "ci",
+        deadline=None,
+        database=None,
+        print_blob=True,
+        suppress_health_check=[
+            HealthCheck.too_slow,
+            HealthCheck.filter_too_much,
+            HealthCheck.data_too_large,
+        ],
+    )
 
 
 class _Watch:
@@ -88,8 +102,11 @@ def _one_line(exc: MarcoError) -> None:
 
 
 def _tree(folder: Path) -> dict[str, tuple[int, int]]:
-    return {str(p.relative_to(folder)): (p.stat().st_size, p.stat().st_mtime_ns)
-            for p in folder.rglob("*") if p.is_file()}
+    return {
+        str(p.relative_to(folder)): (p.stat().st_size, p.stat().st_mtime_ns)
+        for p in folder.rglob("*")
+        if p.is_file()
+    }
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -97,28 +114,111 @@ def _report():
     yield
     path = os.environ.get("MARCO_ASP_FUZZ_REPORT")
     if path:
-        peak = {"self_max_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
-                "children_max_rss_mb": round(
-                    resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1)}
-        Path(path).write_text(json.dumps({"profile": PROFILE, "properties": _STATS, **peak},
-                                         indent=1) + "\n", encoding="utf-8")
+        peak = {
+            "self_max_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
+            "children_max_rss_mb": round(
+                resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1
+            ),
+        }
+        Path(path).write_text(
+            json.dumps({"profile": PROFILE, "properties": _STATS, **peak}, indent=1) + "\n",
+            encoding="utf-8",
+        )
 
 
 # -- instruction text ------------------------------------------------------------------
 
-_WORDS = ["turn", "left", "right", "go", "forward", "walk", "down", "the", "blue", "brick",
-          "grass", "hall", "to", "lamp", "chair", "and", "then", "until", "you", "see",
-          "face", "around", "two", "3", "times", "this", "is", "position", "1", "past",
-          "intersection", "end", "at", "so", "that", "of", "take", "a", "corner", "back",
-          "blocks", "second", "after", "before", "not", "never", "with", "on", "your"]
-_NASTY = [":-", "#script (python)", "#end.", "%", "%*", "*%", ".", ",", "(", ")", "\"",
-          "'", "\\", "\x00", "\x1b[31m", "\u202e", "é", "ß", "日本", "🙂", "\t", "\n", "\r",
-          "not", "#show", "X", "_", "1e309", "-0", "99999999999999999999", "¬", "‐"]
+_WORDS = [
+    "turn",
+    "left",
+    "right",
+    "go",
+    "forward",
+    "walk",
+    "down",
+    "the",
+    "blue",
+    "brick",
+    "grass",
+    "hall",
+    "to",
+    "lamp",
+    "chair",
+    "and",
+    "then",
+    "until",
+    "you",
+    "see",
+    "face",
+    "around",
+    "two",
+    "3",
+    "times",
+    "this",
+    "is",
+    "position",
+    "1",
+    "past",
+    "intersection",
+    "end",
+    "at",
+    "so",
+    "that",
+    "of",
+    "take",
+    "a",
+    "corner",
+    "back",
+    "blocks",
+    "second",
+    "after",
+    "before",
+    "not",
+    "never",
+    "with",
+    "on",
+    "your",
+]
+_NASTY = [
+    ":-",
+    "#script (python)",
+    "#end.",
+    "%",
+    "%*",
+    "*%",
+    ".",
+    ",",
+    "(",
+    ")",
+    '"',
+    "'",
+    "\\",
+    "\x00",
+    "\x1b[31m",
+    "\u202e",
+    "é",
+    "ß",
+    "日本",
+    "🙂",
+    "\t",
+    "\n",
+    "\r",
+    "not",
+    "#show",
+    "X",
+    "_",
+    "1e309",
+    "-0",
+    "99999999999999999999",
+    "¬",
+    "‐",
+]
 
 _texts = st.one_of(
     st.lists(st.sampled_from(_WORDS + _NASTY), max_size=60).map(" ".join),
     st.lists(st.sampled_from(_WORDS), min_size=1, max_size=12).map(
-        lambda ws: (" ".join(ws) + ". ") * 3),
+        lambda ws: (" ".join(ws) + ". ") * 3
+    ),
     st.text(max_size=300),
 )
 
@@ -158,12 +258,20 @@ def test_fuzz_instruction_text_gives_a_walk_or_one_error_line(follower_on_map, t
 
 # -- maps --------------------------------------------------------------------------------
 
-_scalars = st.one_of(st.integers(-5, 5), st.integers(), st.floats(allow_nan=True),
-                     st.booleans(), st.none(), st.text(max_size=8),
-                     st.sampled_from(["blue", "grass", "lamp", "chair", "fish", "1,2", "[]"]))
-_coords = st.one_of(st.lists(_scalars, max_size=3),
-                    st.tuples(st.integers(-3, 3), st.integers(-3, 3)).map(list),
-                    _scalars)
+_scalars = st.one_of(
+    st.integers(-5, 5),
+    st.integers(),
+    st.floats(allow_nan=True),
+    st.booleans(),
+    st.none(),
+    st.text(max_size=8),
+    st.sampled_from(["blue", "grass", "lamp", "chair", "fish", "1,2", "[]"]),
+)
+_coords = st.one_of(
+    st.lists(_scalars, max_size=3),
+    st.tuples(st.integers(-3, 3), st.integers(-3, 3)).map(list),
+    _scalars,
+)
 
 
 def _yaml_value(v) -> str:
@@ -194,15 +302,23 @@ def _map_texts(draw) -> str:
         text = MAP_YAML
         for _ in range(draw(st.integers(1, 4))):
             i = draw(st.integers(0, len(text) - 1))
-            text = text[:i] + draw(st.sampled_from(list("[]{}:,-&*!%#'\"\n 09x."))) + text[i + 1:]
+            text = text[:i] + draw(st.sampled_from(list("[]{}:,-&*!%#'\"\n 09x."))) + text[i + 1 :]
         return text
     if kind == 2:  # YAML features: anchors, aliases, tags, deep nesting
         depth = draw(st.integers(1, 200))
-        return draw(st.sampled_from([
-            "a: &x [1, 2]\nb: *x\n", "name: !!python/object:os.system x\n",
-            "name: " + "[" * depth + "]" * depth + "\n", "--- \n...\n", "name: x\n---\nname: y\n",
-            "places: !!binary aGVsbG8=\n", "? [a]\n: b\n",
-        ]))
+        return draw(
+            st.sampled_from(
+                [
+                    "a: &x [1, 2]\nb: *x\n",
+                    "name: !!python/object:os.system x\n",
+                    "name: " + "[" * depth + "]" * depth + "\n",
+                    "--- \n...\n",
+                    "name: x\n---\nname: y\n",
+                    "places: !!binary aGVsbG8=\n",
+                    "? [a]\n: b\n",
+                ]
+            )
+        )
     return draw(st.text(max_size=200))
 
 
@@ -234,12 +350,19 @@ def test_fuzz_map_files_load_or_fail_in_one_line(text, suffix):
 
 # -- corpus entries ------------------------------------------------------------------
 
-_attr = st.one_of(st.sampled_from(["fuzz", "FUZZ", "../fuzz", "/etc/passwd", "", "fuzz ", "a/b",
-                                   "nowhere", "fu\x00zz"]), st.text(max_size=10))
+_attr = st.one_of(
+    st.sampled_from(
+        ["fuzz", "FUZZ", "../fuzz", "/etc/passwd", "", "fuzz ", "a/b", "nowhere", "fu\x00zz"]
+    ),
+    st.text(max_size=10),
+)
 _path_text = st.one_of(
-    st.lists(st.tuples(st.integers(-2, 3), st.integers(-2, 3),
-                       st.sampled_from([0, 90, 180, 270, -1, 45, 360])),
-             max_size=6).map(lambda ps: "[" + ", ".join(f"({x}, {y}, {h})" for x, y, h in ps) + "]"),
+    st.lists(
+        st.tuples(
+            st.integers(-2, 3), st.integers(-2, 3), st.sampled_from([0, 90, 180, 270, -1, 45, 360])
+        ),
+        max_size=6,
+    ).map(lambda ps: "[" + ", ".join(f"({x}, {y}, {h})" for x, y, h in ps) + "]"),
     st.text(max_size=30),
     st.just("[(0, 0, 90), (1, 0, 90)]"),
     st.just("[(0, 0, 99999999999999999999999)]"),
@@ -247,8 +370,7 @@ _path_text = st.one_of(
 
 
 def _xml_escape(s: str) -> str:
-    return (s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
-            .replace('"', "&quot;"))
+    return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace('"', "&quot;")
 
 
 @st.composite
@@ -256,20 +378,26 @@ def _corpus_texts(draw) -> tuple[str, str]:
     kind = draw(st.sampled_from(["SingleSentence", "Paragraph"]))
     entries = []
     for i in range(draw(st.integers(0, 3))):
-        attrs = {"id": draw(st.one_of(st.just(f"{i}-1"), st.text(max_size=5))),
-                 "map": draw(_attr)}
+        attrs = {"id": draw(st.one_of(st.just(f"{i}-1"), st.text(max_size=5))), "map": draw(_attr)}
         if kind == "Paragraph":
             attrs["start"] = draw(st.one_of(st.just("(0, 0)"), st.text(max_size=8)))
-            attrs["end"] = draw(st.one_of(st.just("(2, 0)"), st.just("(9, 9)"), st.text(max_size=8)))
+            attrs["end"] = draw(
+                st.one_of(st.just("(2, 0)"), st.just("(9, 9)"), st.text(max_size=8))
+            )
         text = draw(st.one_of(st.just("turn left"), st.text(max_size=40)))
         a = " ".join(f'{k}="{_xml_escape(v)}"' for k, v in attrs.items())
-        entries.append(f"<example {a}><instruction>{_xml_escape(text)}</instruction>"
-                       f"<path>{_xml_escape(draw(_path_text))}</path></example>")
+        entries.append(
+            f"<example {a}><instruction>{_xml_escape(text)}</instruction>"
+            f"<path>{_xml_escape(draw(_path_text))}</path></example>"
+        )
     body = "<examples>" + "".join(entries) + "</examples>"
     if draw(st.booleans()):
         i = draw(st.integers(0, len(body)))
-        body = body[:i] + draw(st.sampled_from(["<", ">", "&", "\"", "<!DOCTYPE x [<!ENTITY a 'b'>]>",
-                                               ""])) + body[i:]
+        body = (
+            body[:i]
+            + draw(st.sampled_from(["<", ">", "&", '"', "<!DOCTYPE x [<!ENTITY a 'b'>]>", ""]))
+            + body[i:]
+        )
     return kind, body
 
 
@@ -300,8 +428,11 @@ def test_fuzz_corpus_entries_load_or_fail_in_one_line(corpus):
 
 
 @_settings("cli")
-@given(map_text=_map_texts(), trace=st.text(max_size=40),
-       out_name=st.sampled_from(["out.svg", "sub/out.svg", "m.yaml", "-"]))
+@given(
+    map_text=_map_texts(),
+    trace=st.text(max_size=40),
+    out_name=st.sampled_from(["out.svg", "sub/out.svg", "m.yaml", "-"]),
+)
 # found by the long profile: a line break in the trace made the error two lines
 @example(map_text="", trace="0\n0", out_name="out.svg")
 @example(map_text="", trace="-:", out_name="out.svg")

@@ -34,12 +34,15 @@ def until_of(text):
 
 # -- "until it intersects with X": the hall met ends the travel -----------------------
 
+
 def test_until_it_intersects_with_a_hall_stops_where_that_hall_opens(on_comb):
     text = "go down the blue hall until it intersects with the wood hall"
     assert until_of(text) == (("sees", "floor(wood)", "side"),)
     assert follow(on_comb, text, Pose(MA, 90)).final == Pose(MB, 90)
     # "crosses" without "with" says the same
-    assert until_of("follow the blue hall until it crosses the wood") == (("sees", "floor(wood)", "side"),)
+    assert until_of("follow the blue hall until it crosses the wood") == (
+        ("sees", "floor(wood)", "side"),
+    )
 
 
 def test_what_the_meeting_place_has_is_part_of_the_condition(on_comb):
@@ -51,11 +54,16 @@ def test_what_the_meeting_place_has_is_part_of_the_condition(on_comb):
 
 def test_a_meeting_said_of_you_is_not_a_hall_met(on_comb):
     # "until you meet the easel": the follower arrives at the easel (no hall met)
-    assert until_of("go down the blue hall until you meet the easel") == (("sees", "obj(easel)", "here"),)
-    assert follow(on_comb, "go down the blue hall until you meet the easel", Pose(MA, 90)).final == Pose(MZ, 90)
+    assert until_of("go down the blue hall until you meet the easel") == (
+        ("sees", "obj(easel)", "here"),
+    )
+    assert follow(
+        on_comb, "go down the blue hall until you meet the easel", Pose(MA, 90)
+    ).final == Pose(MZ, 90)
 
 
 # -- "until you look to the right and see X": X on that side --------------------------
+
 
 def test_look_to_a_side_and_see_names_that_side(on_comb):
     text = "go down the blue hall until you can look to the right and see a wood hall"
@@ -74,6 +82,7 @@ def test_a_look_and_see_without_a_condition_word_is_no_travel_condition():
 
 # -- "the hall where you can see X" is the hall with X ----------------------------------
 
+
 def test_where_you_see_describes_the_hall_named(on_comb):
     text = "face the blue hall where you can see an easel"
     turn = steps_of(text)[0][0]
@@ -90,6 +99,7 @@ def test_where_you_see_after_a_turn_stays_a_condition():
 
 
 # -- pictures on the walls of a hall ----------------------------------------------------
+
 
 def test_the_walls_pictures_hang_on_are_not_a_wall_to_face(on_hook):
     text = "turn to face the blue hall with the towers on both sides of the walls"
@@ -111,7 +121,9 @@ def test_the_nearest_pictures_are_those_in_front(on_hook):
 
 def test_a_wall_is_still_a_wall_without_pictures():
     assert steps_of("face the wall")[0][0][1]["until"] == (("sees", "wall", "front"),)
-    assert ("sees", "wall", "back") in steps_of("turn so that the wall is behind you")[0][0][1]["until"]
+    assert ("sees", "wall", "back") in steps_of("turn so that the wall is behind you")[0][0][1][
+        "until"
+    ]
 
 
 def test_what_is_said_after_a_coordinated_phrase_is_said_of_it(on_hook):
@@ -123,13 +135,16 @@ def test_what_is_said_after_a_coordinated_phrase_is_said_of_it(on_hook):
 
 # -- an object to one side: seen down the corridor that way -------------------------------
 
+
 def test_until_an_object_is_on_your_right_looks_down_the_side_hall(on_comb):
     text = "walk down the blue hall until the chair is on your right"
     assert until_of(text) == (("sees", "obj(chair)", "right"),)
     # the chair stands at H, down the side hall south of Z: facing east it is on the right
     assert follow(on_comb, text, Pose(MA, 90)).final == Pose(MZ, 90)
     # "you see a chair on the left" names the other side: walking west it is on the left
-    assert until_of("keep going until you see a chair on the left") == (("sees", "obj(chair)", "left"),)
+    assert until_of("keep going until you see a chair on the left") == (
+        ("sees", "obj(chair)", "left"),
+    )
 
 
 def test_an_object_said_aside_in_a_description_is_not_checked():
@@ -142,6 +157,7 @@ def test_an_object_said_aside_in_a_description_is_not_checked():
 # On HOOK, facing 0 at C the hall ends (wall ahead) and one can only go left (the blue
 # hall to B) or right (the brick hall to D): a T.
 
+
 def test_the_ways_one_can_go_onto_a_hall_are_that_hall_to_a_side(on_hook):
     text = "go all the way until the end where you can only turn right or left onto a blue path"
     assert until_of(text) == (("sees", "tee", "here"), ("sees", "floor(blue)", "side"))
@@ -151,21 +167,24 @@ def test_the_ways_one_can_go_onto_a_hall_are_that_hall_to_a_side(on_hook):
 def test_when_you_can_only_go_left_or_right_you_are_there(on_hook):
     text = "when you can either turn only right or left onto a brick path, you are at position 4"
     steps = steps_of(text)[0]
-    assert steps == [("declare", {"pre": (("sees", "tee", "here"), ("sees", "floor(brick)", "side")),
-                                  "goal": 4})]
+    assert steps == [
+        ("declare", {"pre": (("sees", "tee", "here"), ("sees", "floor(brick)", "side")), "goal": 4})
+    ]
     plan = follow(on_hook, text, Pose(F, 0))
     assert plan.final == Pose(C, 0) and plan.declared
 
 
 def test_the_verb_inside_a_when_clause_is_the_conditions_own():
     # "when you are at the lamp, turn left": where to turn, not a check made first
-    assert steps_of("when you are at the lamp, turn left")[0] == \
-        [("turn", {"direction": "left", "pre": (("sees", "obj(lamp)", "here"),)})]
+    assert steps_of("when you are at the lamp, turn left")[0] == [
+        ("turn", {"direction": "left", "pre": (("sees", "obj(lamp)", "here"),)})
+    ]
     # said as a statement it stays a check
     assert [k for k, _ in steps_of("you are at the lamp. turn left.")[0]] == ["verify"]
 
 
 # -- away from an object; the longer end of a hall ----------------------------------------
+
 
 def test_away_from_an_object_leaves_it_behind(on_comb):
     text = "go one space away from the easel"
@@ -176,21 +195,31 @@ def test_away_from_an_object_leaves_it_behind(on_comb):
 
 def test_to_the_longer_end_of_the_hall_starts_facing_that_way():
     from asp_maps import BM, BW, BX, BZ, branch
+
     planner = Planner(branch(), without=STRICT)
     steps = steps_of("go to the longer end of the hallway")[0]
-    assert steps == [("travel", {"toward": (("sees", "long", "front"),), "until": (("sees", "end", "here"),)})]
+    assert steps == [
+        ("travel", {"toward": (("sees", "long", "front"),), "until": (("sees", "end", "here"),)})
+    ]
     # at M the hall runs 3 segments east and 1 west; at X 3 west and 1 east.  (At M the
     # one-segment branch south is as short as the way west: "the shorter end" has two
     # equally good plans there, so it is asked at X, where the hall has no branch.)
-    assert follow(planner, "go to the longer end of the hallway", Pose(BM, 270)).final == Pose(BZ, 90)
-    assert follow(planner, "go to the shorter end of the hallway", Pose(BX, 270)).final == Pose(BZ, 90)
-    assert follow(planner, "go to the longer end of the hallway", Pose(BX, 90)).final == Pose(BW, 270)
+    assert follow(planner, "go to the longer end of the hallway", Pose(BM, 270)).final == Pose(
+        BZ, 90
+    )
+    assert follow(planner, "go to the shorter end of the hallway", Pose(BX, 270)).final == Pose(
+        BZ, 90
+    )
+    assert follow(planner, "go to the longer end of the hallway", Pose(BX, 90)).final == Pose(
+        BW, 270
+    )
     # "the end of the hall" with no length said has no way of its own
     assert "toward" not in steps_of("go to the end of the hallway")[0][0][1]
 
 
 def test_a_hall_faced_with_no_floor_of_a_kind_is_not_that_floor():
     from asp_maps import CX, cross
+
     planner = Planner(cross(), without=STRICT)
     view = steps_of("face the hall with no wood floor")[0][0][1]["until"]
     assert view == (("unsees", "floor(wood)", "front"),)
@@ -202,9 +231,13 @@ def test_a_hall_faced_with_no_floor_of_a_kind_is_not_that_floor():
 
 
 def test_a_distance_said_with_a_side_goes_that_way(on_comb):
-    assert steps_of("then two movements to the right")[0] == \
-        [("turn", {"direction": "right"}), ("travel", {"count": 2})]
+    assert steps_of("then two movements to the right")[0] == [
+        ("turn", {"direction": "right"}),
+        ("travel", {"count": 2}),
+    ]
     # at A facing north (a wall), one movement to the right is the segment east to B
     assert follow(on_comb, "one movement to the right", Pose(MA, 0)).final == Pose(MB, 90)
     # where something is ("the lamp is two blocks to your right") makes no turn
-    assert not any(k == "turn" for k, _ in (steps_of("the lamp is two blocks to your right")[0] or []))
+    assert not any(
+        k == "turn" for k, _ in (steps_of("the lamp is two blocks to your right")[0] or [])
+    )

@@ -10,9 +10,21 @@ CORPUS = Path(__file__).resolve().parents[1].parent / "shared" / "corpus" / "sai
 
 def test_coverage_json_on_single_sentences(tmp_path):
     out_json = tmp_path / "c.json"
-    res = subprocess.run([sys.executable, "-m", "marco_asp.cli", "coverage",
-                          str(CORPUS / "SingleSentence.grid.xml"), str(CORPUS / "SingleSentence.l.xml"),
-                          "--json", str(out_json)], capture_output=True, text=True, timeout=120)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "marco_asp.cli",
+            "coverage",
+            str(CORPUS / "SingleSentence.grid.xml"),
+            str(CORPUS / "SingleSentence.l.xml"),
+            "--json",
+            str(out_json),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert res.returncode == 0, res.stderr
     data = json.loads(out_json.read_text())
     assert {"sentences", "with_cas", "coverage", "unknown_words", "gaps"} <= set(data)
@@ -22,8 +34,20 @@ def test_coverage_json_on_single_sentences(tmp_path):
 
 
 def test_coverage_missing_file_is_one_line_error(tmp_path):
-    res = subprocess.run([sys.executable, "-m", "marco_asp.cli", "coverage", str(tmp_path / "nope.xml"),
-                          "--json", str(tmp_path / "c.json")], capture_output=True, text=True, timeout=60)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "marco_asp.cli",
+            "coverage",
+            str(tmp_path / "nope.xml"),
+            "--json",
+            str(tmp_path / "c.json"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert res.returncode != 0
     assert "Traceback" not in res.stderr and len(res.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "c.json").exists()

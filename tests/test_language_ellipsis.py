@@ -29,6 +29,7 @@ def kinds(text):
 
 # -- ellipsis: a verb-less phrase continues the verb before -----------------------------
 
+
 def test_then_a_bare_place_continues_the_travel(planner):
     assert kinds("walk to the lamp, then the chair") == [["travel", "travel"]]
     assert follow(planner, "walk to the lamp, then the chair", Pose(A, 90)).final == Pose(D, 90)
@@ -46,13 +47,14 @@ def test_a_description_after_then_is_not_a_travel():
 
 # -- coordination: two verbs, one goal -------------------------------------------------------
 
+
 def test_turn_and_walk_to_the_chair_turns_to_face_it_first(planner):
     steps = steps_of("turn and walk to the chair")[0]
     assert steps[0] == ("turn", {"until": (("sees", "obj(chair)", "ahead"),)})
     assert steps[1][0] == "travel"
     plan = follow(planner, "turn and walk to the chair", Pose(B, 270))
     assert plan.final == Pose(D, 90)
-    assert plan.steps[0].kind == "turn" and plan.steps[0].inferred is None   # said, not inferred
+    assert plan.steps[0].kind == "turn" and plan.steps[0].inferred is None  # said, not inferred
 
 
 def test_turn_and_walk_without_a_goal_makes_no_turn_of_its_own():
@@ -60,6 +62,7 @@ def test_turn_and_walk_without_a_goal_makes_no_turn_of_its_own():
 
 
 # -- reference: "this hall" is the hall just described ---------------------------------------
+
 
 def test_this_hall_is_the_hall_described_before(planner):
     text = "go down the blue hall to the grass hall. turn right into this hall."
@@ -80,12 +83,15 @@ def test_this_hall_off_to_one_side_needs_the_turn(planner):
 
 def test_this_hall_after_an_object_stays_the_hall_one_is_in():
     # the last thing mentioned is the chair: "this hall" names no floor
-    facts = parse_text("go down the blue hall to the chair. follow this hall to the end.").facts_text()
+    facts = parse_text(
+        "go down the blue hall to the chair. follow this hall to the end."
+    ).facts_text()
     second = [line for line in facts.splitlines() if line.startswith("sees(v(2,")]
     assert second == ["sees(v(2,1,1),end,here)."]
 
 
 # -- "that intersection": the one just reached, or where the path turned onto opens -----------
+
 
 def test_at_that_intersection_turn_onto_a_path_is_where_that_path_opens(planner):
     steps = steps_of("take a left onto the grass hall at that intersection")[0]
@@ -107,10 +113,19 @@ def test_at_that_intersection_stop_stops_where_one_is(planner):
 
 # -- a colour or material alone names the hall with that floor ---------------------------------
 
+
 def test_a_colour_alone_is_the_hall_of_that_floor(planner):
     assert steps_of("take the blue to the grass")[0] == [
-        ("travel", {"path": (("sees", "floor(blue)", "front"),),
-                    "until": (("sees", "floor(grass)", "side"),)})]
+        (
+            "travel",
+            {
+                "path": (("sees", "floor(blue)", "front"),),
+                "until": (("sees", "floor(grass)", "side"),),
+            },
+        )
+    ]
     assert follow(planner, "take the blue to the grass", Pose(A, 90)).final == Pose(C, 90)
     # before an object the colour describes the object, not a hall
-    assert steps_of("go to the blue lamp")[0] == [("travel", {"until": (("sees", "obj(lamp)", "here"),)})]
+    assert steps_of("go to the blue lamp")[0] == [
+        ("travel", {"until": (("sees", "obj(lamp)", "here"),)})
+    ]

@@ -21,7 +21,11 @@ def test_a_place_looked_for_has_its_floors_on_any_side():
     [steps] = steps_of("search for the corner where the wood and the blue floors meet")
     kind, args = steps[0]
     assert kind == "find"
-    assert ("sees", "floor(wood)", "any") in args["until"] and ("sees", "floor(blue)", "any") in args["until"]
+    assert ("sees", "floor(wood)", "any") in args["until"] and (
+        "sees",
+        "floor(blue)",
+        "any",
+    ) in args["until"]
 
 
 def test_until_you_find_still_ends_a_travel():
@@ -33,8 +37,12 @@ def test_it_is_at_a_place_is_the_goal_described():
     [steps] = steps_of("it is at the intersection of the brick and the wood halls, with a sofa")
     kind, args = steps[0]
     assert kind == "find" and args["described"] is True
-    assert {("sees", "intersection", "here"), ("sees", "obj(sofa)", "here"),
-            ("sees", "floor(brick)", "any"), ("sees", "floor(wood)", "any")} <= set(args["until"])
+    assert {
+        ("sees", "intersection", "here"),
+        ("sees", "obj(sofa)", "here"),
+        ("sees", "floor(brick)", "any"),
+        ("sees", "floor(wood)", "any"),
+    } <= set(args["until"])
     [steps] = steps_of("it's where the stone hall crosses a hall with a lamp")
     assert steps[0][0] == "find" and ("sees", "obj(lamp)", "here") in steps[0][1]["until"]
 
@@ -46,8 +54,10 @@ def test_a_place_alone_is_the_goal_described():
 
 def test_position_has_an_object_is_found_there_then_declared():
     [steps] = steps_of("position 4 has a lamp")
-    assert steps == [("find", {"until": (("sees", "obj(lamp)", "here"),), "described": True}),
-                     ("declare", {"goal": 4})]
+    assert steps == [
+        ("find", {"until": (("sees", "obj(lamp)", "here"),), "described": True}),
+        ("declare", {"goal": 4}),
+    ]
 
 
 def test_descriptions_that_are_not_the_goal_stay_checks():

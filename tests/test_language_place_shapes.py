@@ -21,10 +21,13 @@ from marco_asp.world.simulator import Pose
 
 # -- the long and the short way of a hall --------------------------------------------
 
+
 def test_the_longer_end_of_the_hall_is_the_way_it_runs_further(on_branch):
     # at X the hall runs three segments west and one east
     assert follow(on_branch, "face the longer end of the hall", Pose(BX, 90)).final == Pose(BX, 270)
-    assert follow(on_branch, "face the shorter end of the hall", Pose(BX, 270)).final == Pose(BX, 90)
+    assert follow(on_branch, "face the shorter end of the hall", Pose(BX, 270)).final == Pose(
+        BX, 90
+    )
     # at M, facing the branch (a wall behind), the longer end is the hall's east way
     assert follow(on_branch, "face the longer end of the hall", Pose(BM, 180)).final == Pose(BM, 90)
 
@@ -40,13 +43,14 @@ def test_going_down_the_longer_end_starts_facing_it(on_branch):
 def test_a_short_alley_to_the_right_is_the_branch(on_branch):
     facts = parse_text("to your right is a short alley").facts_text()
     assert "sees(v(1,1,1),short,right)." in facts
-    at_m = on_branch.solve(facts, Pose(BM, 90))        # the branch is on the right
+    at_m = on_branch.solve(facts, Pose(BM, 90))  # the branch is on the right
     assert at_m.steps[0].unmet == []
     facing_west = on_branch.solve(facts, Pose(BM, 270))  # right is a wall
     assert facing_west.steps[0].unmet == ["expect"]
 
 
 # -- a dead end seen down a side corridor ------------------------------------------------
+
 
 def test_until_there_is_a_dead_end_to_your_right(on_branch):
     plan = follow(on_branch, "walk until there is a dead end to your right", Pose(BW, 90))
@@ -66,23 +70,27 @@ def test_you_can_go_left_or_towards_a_dead_end(on_branch):
 
 # -- a T named by the ways one can go ---------------------------------------------------
 
+
 def test_at_the_end_you_can_only_go_left_or_right_is_checked_at_the_end(on_hook):
     steps = steps_of("at the end of the hall, you can only go left or right")[0]
-    assert steps == [("verify", {"expect": (("sees", "tee", "here"),),
-                                 "pre": (("sees", "end", "here"),)})]
+    assert steps == [
+        ("verify", {"expect": (("sees", "tee", "here"),), "pre": (("sees", "end", "here"),)})
+    ]
     # from the sofa (F) facing north the hall ends at C, a T
-    assert follow(on_hook, "at the end of the hall, you can only go left or right",
-                  Pose(F, 0)).final == Pose(C, 0)
+    assert follow(
+        on_hook, "at the end of the hall, you can only go left or right", Pose(F, 0)
+    ).final == Pose(C, 0)
     # without a place named the ways are those where the follower stands: no move
     assert follow(on_hook, "you can only go left or right", Pose(F, 0)).final == Pose(F, 0)
 
 
 # -- inside a hall; between two things -----------------------------------------------------
 
+
 def test_position_in_the_middle_of_the_hall(on_branch):
     text = "position 2 is in the middle of the hall"
-    assert follow(on_branch, text, Pose(BW, 90)).final == Pose(BM, 90)   # W is its end
-    assert follow(on_branch, text, Pose(BN, 90)).final == Pose(BN, 90)   # already inside
+    assert follow(on_branch, text, Pose(BW, 90)).final == Pose(BM, 90)  # W is its end
+    assert follow(on_branch, text, Pose(BN, 90)).final == Pose(BN, 90)  # already inside
 
 
 def test_until_you_get_between_the_lamp_and_the_chair(on_branch):
@@ -101,4 +109,6 @@ def test_an_intersection_with_a_dead_end_has_a_dead_end_branch(on_branch):
     assert ("sees", "deadend", "side") in steps_of(text)[0][0][1]["until"]
     assert follow(on_branch, text, Pose(BZ, 270)).final == Pose(BM, 270)
     # "a dead end" said alone is the place itself: walking west from N, W
-    assert follow(on_branch, "walk until you reach a dead end", Pose(BN, 270)).final == Pose(BW, 270)
+    assert follow(on_branch, "walk until you reach a dead end", Pose(BN, 270)).final == Pose(
+        BW, 270
+    )

@@ -11,12 +11,25 @@ from marco_asp.errors import MarcoError
 from marco_asp.language import lexicon, parse_text
 
 
-@pytest.mark.parametrize("text", [
-    "", "   ", ".", "!!!???", "\x00\x01\x02 turn left \x7f", "<b>turn</b> <i>left</i>",
-    "caf\u00e9 \u2192 tourner \u00e0 gauche \u65e5\u672c", "&amp; &#12; turn right",
-    "1234567890", "left left left left", "the the the", "and and then , , ,",
-    "a" * 5000, "turn " * 3000,
-])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "",
+        "   ",
+        ".",
+        "!!!???",
+        "\x00\x01\x02 turn left \x7f",
+        "<b>turn</b> <i>left</i>",
+        "caf\u00e9 \u2192 tourner \u00e0 gauche \u65e5\u672c",
+        "&amp; &#12; turn right",
+        "1234567890",
+        "left left left left",
+        "the the the",
+        "and and then , , ,",
+        "a" * 5000,
+        "turn " * 3000,
+    ],
+)
 def test_any_text_gives_a_result(text):
     result = parse_text(text)
     facts = result.facts_text()
@@ -26,8 +39,15 @@ def test_any_text_gives_a_result(text):
         assert sm.readings or sm.error
 
 
-@pytest.mark.parametrize("text", ["99999999999999999999", "walk 99999999999999999999 blocks",
-                                  "this is position 1001", "take the 5000th right"])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "99999999999999999999",
+        "walk 99999999999999999999 blocks",
+        "this is position 1001",
+        "take the 5000th right",
+    ],
+)
 def test_a_number_beyond_any_map_is_reported_not_modelled(text):
     """A count or position above MAX_NUMBER (more than any map has places; beyond 2**31
     clingo has no integer, and the solver failed with OverflowError) is an unknown word:
@@ -37,8 +57,11 @@ def test_a_number_beyond_any_map_is_reported_not_modelled(text):
     result = parse_text(text)
     number = next(w for w in text.split() if w[0].isdigit())
     assert any(number in w for w in result.warnings)
-    assert all(sym.type != sym.type.Number or sym.number <= 1000
-               for fact in symbols(as_facts(result)) for sym in fact.arguments)
+    assert all(
+        sym.type != sym.type.Number or sym.number <= 1000
+        for fact in symbols(as_facts(result))
+        for sym in fact.arguments
+    )
 
 
 def test_numbers_up_to_the_bound_are_read():
@@ -109,7 +132,7 @@ def test_spelling_repair_in_context(monkeypatch):
         facts = parse_text("walk to the second intesection and face the aesal").facts_text()
         assert "count(s(1,1,1),2)." in facts
         assert "sees(v(1,1,1),intersection,here)." in facts
-        assert "sees(v(1,1,2),obj(easel),ahead)." in facts   # "aesal" is in the lexicon
+        assert "sees(v(1,1,2),obj(easel),ahead)." in facts  # "aesal" is in the lexicon
         facts = parse_text("move to the easle conataining lampl").facts_text()
         assert "sees(v(1,1,1),obj(easel),here)." in facts
     finally:
@@ -122,13 +145,19 @@ def test_without_helpers_unknown_words_are_reported(monkeypatch):
     try:
         result = parse_text("turn lfet and walk forward once")
         assert "lfet" in result.sentences[0].unknown
-        assert "step(s(1,1,1),travel)." in result.facts_text() or "step(s(1,1,2),travel)." in result.facts_text()
+        assert (
+            "step(s(1,1,1),travel)." in result.facts_text()
+            or "step(s(1,1,2),travel)." in result.facts_text()
+        )
     finally:
         lexicon._resolve_unknown.cache_clear()
 
 
 def test_inflections_are_normalised():
-    assert parse_text("walking forward twice").facts_text() == parse_text("walk forward twice").facts_text()
+    assert (
+        parse_text("walking forward twice").facts_text()
+        == parse_text("walk forward twice").facts_text()
+    )
     assert "obj(sofa)" in parse_text("go to the sofas").facts_text()
 
 
@@ -144,8 +173,12 @@ def test_bad_lexicon_file_is_one_clear_error(tmp_path):
 
 
 def test_parse_command_prints_tokens_frames_and_facts():
-    out = subprocess.run([sys.executable, "-m", "marco_asp.cli", "parse", "turn left at the chair"],
-                         capture_output=True, text=True, timeout=60)
+    out = subprocess.run(
+        [sys.executable, "-m", "marco_asp.cli", "parse", "turn left at the chair"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert out.returncode == 0, out.stderr
     assert "tokens:" in out.stdout and "frames:" in out.stdout
     assert "direction(s(1,1,1),left)." in out.stdout and "obj(chair)" in out.stdout

@@ -7,7 +7,7 @@ def test_the_least_recently_used_entry_goes_first():
     cache = LRU(2)
     cache.put("a", 1)
     cache.put("b", 2)
-    assert cache.get("a") == 1      # a use: b is now the least recent
+    assert cache.get("a") == 1  # a use: b is now the least recent
     cache.put("c", 3)
     assert "b" not in cache and cache.get("a") == 1 and cache.get("c") == 3
     assert len(cache) == 2

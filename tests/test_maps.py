@@ -45,30 +45,60 @@ YAML_CASES = {
     "unknown picture": ("picture: fish", "picture: cat", ["segments[0]", "unknown picture 'cat'"]),
     "unknown object": ("object: lamp", "object: table", ["places[1]", "unknown object 'table'"]),
     "missing place": ("to: [1, 1]", "to: [1, 9]", ["segments[1]", "missing place 1,9"]),
-    "duplicate place": ("{at: [1, 1], position: 2}", "{at: [1, 0]}",
-                        ["places[2]", "duplicate place 1,0"]),
-    "not one step": ("from: [1, 0], to: [1, 1]", "from: [0, 0], to: [1, 1]",
-                     ["segments[1]", "not one grid step"]),
-    "syntax error": ("- {at: [0, 0], position: 1}", "- {at: [0, 0, position: 1}",
-                     ["line 3", "YAML syntax error"]),
+    "duplicate place": (
+        "{at: [1, 1], position: 2}",
+        "{at: [1, 0]}",
+        ["places[2]", "duplicate place 1,0"],
+    ),
+    "not one step": (
+        "from: [1, 0], to: [1, 1]",
+        "from: [0, 0], to: [1, 1]",
+        ["segments[1]", "not one grid step"],
+    ),
+    "syntax error": (
+        "- {at: [0, 0], position: 1}",
+        "- {at: [0, 0, position: 1}",
+        ["line 3", "YAML syntax error"],
+    ),
     "boolean position": ("position: 2", "position: true", ["places[2]", "position must be"]),
 }
 
 XML_CASES = {
-    "unknown floor": ('floor="wood"', 'floor="carpet"',
-                      ["<edge node1='1,0' node2='1,1'>", "unknown floor 'carpet'"]),
-    "unknown picture": ('wall="fish"', 'wall="cat"',
-                        ["<edge node1='0,0' node2='1,0'>", "unknown picture 'cat'"]),
-    "unknown object": ('item="lamp"', 'item="table"',
-                       ["<node x='1' y='0'>", "unknown object 'table'"]),
-    "missing place": ('node2="1,1"', 'node2="1,9"',
-                      ["<edge node1='1,0' node2='1,9'>", "missing place 1,9"]),
-    "duplicate place": ('<node x="1" y="1" id="2" item="" />', '<node x="1" y="0" item="" />',
-                        ["<node x='1' y='0'>", "duplicate place 1,0"]),
-    "not one step": ('node1="1,0" node2="1,1"', 'node1="0,0" node2="1,1"',
-                     ["<edge node1='0,0' node2='1,1'>", "not one grid step"]),
-    "syntax error": ('<node x="1" y="0" item="lamp" />', '<node x="1" y="0" item="lamp">',
-                     ["XML syntax error", "line"]),
+    "unknown floor": (
+        'floor="wood"',
+        'floor="carpet"',
+        ["<edge node1='1,0' node2='1,1'>", "unknown floor 'carpet'"],
+    ),
+    "unknown picture": (
+        'wall="fish"',
+        'wall="cat"',
+        ["<edge node1='0,0' node2='1,0'>", "unknown picture 'cat'"],
+    ),
+    "unknown object": (
+        'item="lamp"',
+        'item="table"',
+        ["<node x='1' y='0'>", "unknown object 'table'"],
+    ),
+    "missing place": (
+        'node2="1,1"',
+        'node2="1,9"',
+        ["<edge node1='1,0' node2='1,9'>", "missing place 1,9"],
+    ),
+    "duplicate place": (
+        '<node x="1" y="1" id="2" item="" />',
+        '<node x="1" y="0" item="" />',
+        ["<node x='1' y='0'>", "duplicate place 1,0"],
+    ),
+    "not one step": (
+        'node1="1,0" node2="1,1"',
+        'node1="0,0" node2="1,1"',
+        ["<edge node1='0,0' node2='1,1'>", "not one grid step"],
+    ),
+    "syntax error": (
+        '<node x="1" y="0" item="lamp" />',
+        '<node x="1" y="0" item="lamp">',
+        ["XML syntax error", "line"],
+    ),
 }
 
 
@@ -136,8 +166,9 @@ def _assert_cli_error(capsys, argv: list[str], must_contain: list[str]) -> str:
 def test_import_map_rejects_malformed_xml_and_writes_nothing(tmp_path, capsys, case):
     path = _malformed(tmp_path, GOOD_XML, XML_CASES[case], ".xml")
     out = tmp_path / "out.yaml"
-    _assert_cli_error(capsys, ["import-map", str(path), "-o", str(out)],
-                      [str(path)] + XML_CASES[case][2])
+    _assert_cli_error(
+        capsys, ["import-map", str(path), "-o", str(out)], [str(path)] + XML_CASES[case][2]
+    )
     assert not out.exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.xml"]  # no temp file left
 
@@ -146,11 +177,13 @@ def test_import_map_rejects_malformed_xml_and_writes_nothing(tmp_path, capsys, c
 def test_commands_reject_malformed_yaml_and_write_nothing(tmp_path, capsys, case):
     path = _malformed(tmp_path, GOOD_YAML, YAML_CASES[case], ".yaml")
     out = tmp_path / "out.svg"
-    _assert_cli_error(capsys, ["render", "--map", str(path), "-o", str(out)],
-                      [str(path)] + YAML_CASES[case][2])
+    _assert_cli_error(
+        capsys, ["render", "--map", str(path), "-o", str(out)], [str(path)] + YAML_CASES[case][2]
+    )
     assert not out.exists()
-    _assert_cli_error(capsys, ["view", "--map", str(path), "--at", "1", "--heading", "90"],
-                      YAML_CASES[case][2])
+    _assert_cli_error(
+        capsys, ["view", "--map", str(path), "--at", "1", "--heading", "90"], YAML_CASES[case][2]
+    )
 
 
 def test_import_map_failure_keeps_an_existing_output(tmp_path, capsys):
@@ -169,8 +202,9 @@ def test_import_map_refuses_a_non_xml_source(tmp_path, capsys):
 
 def test_import_map_into_missing_directory_is_one_line(tmp_path, capsys):
     src = _write(tmp_path, "t.xml", GOOD_XML)
-    _assert_cli_error(capsys, ["import-map", str(src), "-o", str(tmp_path / "no" / "x.yaml")],
-                      ["cannot write"])
+    _assert_cli_error(
+        capsys, ["import-map", str(src), "-o", str(tmp_path / "no" / "x.yaml")], ["cannot write"]
+    )
 
 
 @pytest.mark.parametrize("fixture, places, segments", [("grid_map", 28, 40), ("l_map", 34, 40)])
@@ -221,8 +255,11 @@ def test_resolve_place(tmp_path):
     assert m.resolve_place("2") == (1, 1)
     assert m.resolve_place("1,0") == (1, 0)
     assert m.resolve_place("(1, 0)") == (1, 0)
-    for bad, words in [("9", "no named position 9"), ("5,5", "no place at 5,5"),
-                       ("north", "neither a named position")]:
+    for bad, words in [
+        ("9", "no named position 9"),
+        ("5,5", "no place at 5,5"),
+        ("north", "neither a named position"),
+    ]:
         with pytest.raises(MapError, match=words):
             m.resolve_place(bad)
 
@@ -277,6 +314,9 @@ def test_import_map_output_is_an_ordinary_file(tmp_path, capsys, maps_dir):
     umask = os.umask(0)
     os.umask(umask)
     assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # not mkstemp's private 0600
-    _assert_cli_error(capsys, ["import-map", str(maps_dir / "map-grid.xml"), "-o", str(tmp_path)],
-                      ["cannot write"])
+    _assert_cli_error(
+        capsys,
+        ["import-map", str(maps_dir / "map-grid.xml"), "-o", str(tmp_path)],
+        ["cannot write"],
+    )
     assert sorted(p.name for p in tmp_path.iterdir()) == ["grid.yaml"]

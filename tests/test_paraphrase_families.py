@@ -17,9 +17,12 @@ from marco_asp.solving.planner import Planner
 from marco_asp.world.maps import find_map
 from marco_asp.world.simulator import Pose
 
-CASES = [pytest.param(family.name, where, text, id=f"{family.name}|{where.map}|{text}")
-         for family in ALL for where in (family.drawn, family.development)
-         for text in where.members]
+CASES = [
+    pytest.param(family.name, where, text, id=f"{family.name}|{where.map}|{text}")
+    for family in ALL
+    for where in (family.drawn, family.development)
+    for text in where.members
+]
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +56,7 @@ def test_a_member_ends_where_its_family_does(planners, family: str, where: Where
     plan = planners(where.map).solve(parse_text(text), Pose((x, y), h))
     assert plan.ok, f"{text!r}: {plan.reason}"
     final = (plan.final.place[0], plan.final.place[1], plan.final.heading)
-    assert final[:len(where.end)] == tuple(where.end), f"{text!r} on {where.map}: {final}"
+    assert final[: len(where.end)] == tuple(where.end), f"{text!r} on {where.map}: {final}"
 
 
 def test_docs_families_md_is_written_from_the_suite():

@@ -48,13 +48,17 @@ def _traces(root: ET.Element) -> list[ET.Element]:
 def test_map_only_svg_is_valid_and_complete(demo):
     root = ET.fromstring(render_svg(demo))
     assert root.tag == "{http://www.w3.org/2000/svg}svg"
-    floors = [el for el in root.iter("{http://www.w3.org/2000/svg}line")
-              if (el.get("class") or "").startswith("floor-")]
+    floors = [
+        el
+        for el in root.iter("{http://www.w3.org/2000/svg}line")
+        if (el.get("class") or "").startswith("floor-")
+    ]
     assert len(floors) == len(demo.segments) == 33
     blue = [el for el in floors if el.get("class") == "floor-blue"]
     assert len(blue) == 6
     assert len(root.findall(".//s:g[@class='picture']", NS)) >= sum(
-        1 for s in demo.segments.values() if s.picture)
+        1 for s in demo.segments.values() if s.picture
+    )
     texts = [t.text for t in root.iter("{http://www.w3.org/2000/svg}text")]
     for floor in FLOORS:  # the legend names all eight floors
         assert floor in texts
@@ -112,25 +116,34 @@ def test_a_trace_off_the_map_is_an_error(demo):
         render_svg(demo, [Trace([(7, 0, 270), (9, 9, 90)], label="gold")])
 
 
-@pytest.mark.parametrize("text, poses, label", [
-    ("7,0,270;6,0,270", [(7, 0, 270), (6, 0, 270)], ""),
-    ("7,0; 6,0,270 ;", [(7, 0, -1), (6, 0, 270)], ""),
-    ("gold: [(3, 5, -1), (3, 5, 180), (3, 6, 180)]", [(3, 5, -1), (3, 5, 180), (3, 6, 180)],
-     "gold"),
-    ("[(3, 5), (3, 6, 180)]", [(3, 5, -1), (3, 6, 180)], ""),
-])
+@pytest.mark.parametrize(
+    "text, poses, label",
+    [
+        ("7,0,270;6,0,270", [(7, 0, 270), (6, 0, 270)], ""),
+        ("7,0; 6,0,270 ;", [(7, 0, -1), (6, 0, 270)], ""),
+        (
+            "gold: [(3, 5, -1), (3, 5, 180), (3, 6, 180)]",
+            [(3, 5, -1), (3, 5, 180), (3, 6, 180)],
+            "gold",
+        ),
+        ("[(3, 5), (3, 6, 180)]", [(3, 5, -1), (3, 6, 180)], ""),
+    ],
+)
 def test_parse_trace(text, poses, label):
     t = parse_trace(text)
     assert t.poses == poses and t.label == label
 
 
-@pytest.mark.parametrize("text, words", [
-    ("7,0,270;6,x", "pose 2 '6,x'"),
-    ("7,0,45", "heading 45"),
-    ("7", "pose 1 '7'"),
-    ("", "no poses"),
-    ("[(3, 5, 0), junk]", "cannot read poses"),
-])
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ("7,0,270;6,x", "pose 2 '6,x'"),
+        ("7,0,45", "heading 45"),
+        ("7", "pose 1 '7'"),
+        ("", "no poses"),
+        ("[(3, 5, 0), junk]", "cannot read poses"),
+    ],
+)
 def test_parse_trace_errors(text, words):
     with pytest.raises(MarcoError, match=words) as err:
         parse_trace(text, where="--trace 1")
@@ -139,11 +152,27 @@ def test_parse_trace_errors(text, words):
 
 def test_render_command_writes_svg(tmp_path, capsys):
     routes = tmp_path / "routes.txt"
-    routes.write_text("# gold and follower\n\ngold: 7,0,270;6,0,270\n"
-                      "[(7, 0, 270), (6, 0, 270), (5, 0, 270)]\n", encoding="utf-8")
+    routes.write_text(
+        "# gold and follower\n\ngold: 7,0,270;6,0,270\n[(7, 0, 270), (6, 0, 270), (5, 0, 270)]\n",
+        encoding="utf-8",
+    )
     out = tmp_path / "out.svg"
-    assert main(["render", "--map", str(DEMO), "--trace", "7,0,270;3,0,270;3,0,180",
-                 "--trace-file", str(routes), "-o", str(out)]) == 0
+    assert (
+        main(
+            [
+                "render",
+                "--map",
+                str(DEMO),
+                "--trace",
+                "7,0,270;3,0,270;3,0,180",
+                "--trace-file",
+                str(routes),
+                "-o",
+                str(out),
+            ]
+        )
+        == 0
+    )
     assert "3 route(s)" in capsys.readouterr().out
     root = ET.parse(out).getroot()
     routes_drawn = [t.find("s:polyline[@class='route']", NS) for t in _traces(root)]
@@ -156,17 +185,32 @@ def test_render_command_writes_svg(tmp_path, capsys):
 
 def test_render_command_on_a_sail_map(tmp_path, maps_dir):
     out = tmp_path / "grid.svg"
-    assert main(["render", "--map", str(maps_dir / "map-grid.xml"),
-                 "--trace", "[(3, 5, -1), (3, 5, 180), (3, 6, 180)]", "-o", str(out)]) == 0
+    assert (
+        main(
+            [
+                "render",
+                "--map",
+                str(maps_dir / "map-grid.xml"),
+                "--trace",
+                "[(3, 5, -1), (3, 5, 180), (3, 6, 180)]",
+                "-o",
+                str(out),
+            ]
+        )
+        == 0
+    )
     root = ET.parse(out).getroot()
     assert len(_traces(root)) == 1
 
 
-@pytest.mark.parametrize("extra, words", [
-    (["--trace", "7,0,270;6,0,44"], "--trace 1: pose 2"),
-    (["--trace", "7,0,270;9,9,0"], "no place 9,9"),
-    (["--trace-file", "MISSING"], "cannot read"),
-])
+@pytest.mark.parametrize(
+    "extra, words",
+    [
+        (["--trace", "7,0,270;6,0,44"], "--trace 1: pose 2"),
+        (["--trace", "7,0,270;9,9,0"], "no place 9,9"),
+        (["--trace-file", "MISSING"], "cannot read"),
+    ],
+)
 def test_render_command_errors_write_nothing(tmp_path, capsys, extra, words):
     extra = [str(tmp_path / "missing.txt") if e == "MISSING" else e for e in extra]
     out = tmp_path / "out.svg"
@@ -179,8 +223,20 @@ def test_render_command_errors_write_nothing(tmp_path, capsys, extra, words):
 def test_render_command_trace_file_error_names_the_line(tmp_path, capsys):
     routes = tmp_path / "routes.txt"
     routes.write_text("7,0,270\n\n7,0,270;6,0,bad\n", encoding="utf-8")
-    assert main(["render", "--map", str(DEMO), "--trace-file", str(routes),
-                 "-o", str(tmp_path / "o.svg")]) == 2
+    assert (
+        main(
+            [
+                "render",
+                "--map",
+                str(DEMO),
+                "--trace-file",
+                str(routes),
+                "-o",
+                str(tmp_path / "o.svg"),
+            ]
+        )
+        == 2
+    )
     assert f"{routes}:3: pose 2" in capsys.readouterr().err
     assert not (tmp_path / "o.svg").exists()
 
@@ -239,8 +295,21 @@ def test_roles_keep_their_colours(demo):
 
 def test_render_command_colours_by_label_and_reports_illegal_moves(tmp_path, capsys):
     out = tmp_path / "r.svg"
-    rc = main(["render", "--map", str(DEMO), "--trace", "gold: 7,0,270;6,0,270",
-               "--trace", "follower: 7,0,270;6,0,270;6,3,180", "--target", "4", "-o", str(out)])
+    rc = main(
+        [
+            "render",
+            "--map",
+            str(DEMO),
+            "--trace",
+            "gold: 7,0,270;6,0,270",
+            "--trace",
+            "follower: 7,0,270;6,0,270;6,3,180",
+            "--target",
+            "4",
+            "-o",
+            str(out),
+        ]
+    )
     assert rc == 0
     err = capsys.readouterr().err
     assert "illegal move in follower" in err
@@ -259,8 +328,12 @@ def test_every_place_dot_names_its_place(demo):
 
 
 def test_marks_tag_a_place_and_halo_a_leg(demo):
-    turn = Mark(places=[(7, 0)], text="implicit_turn", title="turned before the travel",
-                data={"module": "implicit_turn"})
+    turn = Mark(
+        places=[(7, 0)],
+        text="implicit_turn",
+        title="turned before the travel",
+        data={"module": "implicit_turn"},
+    )
     walk = Mark(places=[(5, 0), (5, 1), (5, 2)], text="find", data={"module": "find"})
     unmet = Mark(places=[(3, 0)], text="unmet: path", kind="unmet")
     root = ET.fromstring(render_svg(demo, [Trace(README_ROUTE)], marks=[turn, walk, unmet]))
@@ -270,16 +343,21 @@ def test_marks_tag_a_place_and_halo_a_leg(demo):
     assert tags[0].find("s:title", NS).text == "turned before the travel"
     assert "implicit_turn" in [t.text for t in tags[0].iter("{http://www.w3.org/2000/svg}text")]
     (leg,) = root.findall(".//s:polyline[@class='mark-leg']", NS)
-    assert _points(leg) == [(MARGIN_X + 5 * CELL, TOP_Y + 0 * CELL),
-                            (MARGIN_X + 5 * CELL, TOP_Y + 1 * CELL),
-                            (MARGIN_X + 5 * CELL, TOP_Y + 2 * CELL)]
+    assert _points(leg) == [
+        (MARGIN_X + 5 * CELL, TOP_Y + 0 * CELL),
+        (MARGIN_X + 5 * CELL, TOP_Y + 1 * CELL),
+        (MARGIN_X + 5 * CELL, TOP_Y + 2 * CELL),
+    ]
     # the halo lies under the route, the tags above it
-    order = [el.get("class") for el in root.iter() if el.get("class") in ("mark-leg", "route",
-                                                                        "marks")]
+    order = [
+        el.get("class") for el in root.iter() if el.get("class") in ("mark-leg", "route", "marks")
+    ]
     assert order == ["mark-leg", "route", "marks"]
     # the legend explains the kinds drawn, and only those
-    legend = [t.text for t in root.find(".//s:g[@class='legend']", NS).iter(
-        "{http://www.w3.org/2000/svg}text")]
+    legend = [
+        t.text
+        for t in root.find(".//s:g[@class='legend']", NS).iter("{http://www.w3.org/2000/svg}text")
+    ]
     assert "implicit action (module)" in legend and "condition not met" in legend
     assert "skipped step" not in legend
 

@@ -15,13 +15,22 @@ def _act(action, x, y, h, implicit=None, sentence=None):
     return {"action": action, "from": [x, y, h], "implicit": implicit, "sentence": sentence}
 
 
-def _run(final, actions=(), success=False, error=None, start=(0, 0, 90), error_kind=None,
-         **details):
+def _run(
+    final, actions=(), success=False, error=None, start=(0, 0, 90), error_kind=None, **details
+):
     if error and error_kind is None:
         error_kind = "no_plan" if error.startswith("no plan") else "crash"
-    return {"start": list(start), "final": list(final), "success": success, "declared": False,
-            "error": error, "error_kind": error_kind, "actions": list(actions),
-            "details": details, "ms": 1.0}
+    return {
+        "start": list(start),
+        "final": list(final),
+        "success": success,
+        "declared": False,
+        "error": error,
+        "error_kind": error_kind,
+        "actions": list(actions),
+        "details": details,
+        "ms": 1.0,
+    }
 
 
 def test_outcome_kinds():
@@ -29,14 +38,17 @@ def test_outcome_kinds():
     single = {"task": "single", "target": [1, 0, 90], "start": [0, 0, 90]}
     moved = [_act("forward", 0, 0, 90)]
     assert rp.failure_kinds(para, _run([0, 0, 90], error="no plan: unsatisfiable")) == ["no plan"]
-    assert rp.failure_kinds(para, _run([0, 0, 90], error="travel into a wall at (0, 0, 0)",
-                                       error_kind="illegal")) == ["illegal move"]
+    assert rp.failure_kinds(
+        para, _run([0, 0, 90], error="travel into a wall at (0, 0, 0)", error_kind="illegal")
+    ) == ["illegal move"]
     # the kind is the run's data, not its words
-    assert rp.failure_kinds(para, _run([0, 0, 90], error="no plan, says the text",
-                                       error_kind="crash")) == ["error"]
+    assert rp.failure_kinds(
+        para, _run([0, 0, 90], error="no plan, says the text", error_kind="crash")
+    ) == ["error"]
     assert rp.failure_kinds(para, _run([0, 0, 90], error="KeyError: 'x'")) == ["error"]
-    assert rp.failure_kinds(single, _run([1, 0, 0], moved + [_act("left", 1, 0, 90)])) \
-        == ["right place, wrong heading"]
+    assert rp.failure_kinds(single, _run([1, 0, 0], moved + [_act("left", 1, 0, 90)])) == [
+        "right place, wrong heading"
+    ]
     assert rp.failure_kinds(para, _run([0, 0, 0], [_act("left", 0, 0, 90)])) == ["stayed"]
     # went 0,0 -> 1,0 -> 2,0 (the target) -> 3,0
     through = [_act("forward", 0, 0, 90), _act("forward", 1, 0, 90), _act("forward", 2, 0, 90)]
@@ -46,31 +58,71 @@ def test_outcome_kinds():
 
 def test_symptom_kinds_follow_the_outcome():
     para = {"task": "paragraph", "target": [2, 0]}
-    kinds = rp.failure_kinds(para, _run([1, 0, 90], [_act("forward", 0, 0, 90)],
-                                        skipped=["sentence 2"], unmet=["view(lamp)"]))
+    kinds = rp.failure_kinds(
+        para,
+        _run([1, 0, 90], [_act("forward", 0, 0, 90)], skipped=["sentence 2"], unmet=["view(lamp)"]),
+    )
     assert kinds == ["wrong place", "skipped step", "unmet condition"]
 
 
 def _report():
     items = [
-        {"id": "A<1>", "task": "paragraph", "map": "grid", "director": "EDA", "file": "x",
-         "text": "go to the <lamp> & stop", "rating": 4.0, "human_success": 1.0,
-         "start": [0, 11, -1], "target": [0, 9], "success": 0.5,
-         "gold_path": [[0, 11, -1], [0, 11, 0], [0, 10, 0], [0, 9, 0]],
-         "runs": [
-             _run([0, 9, 0], [_act("forward", 0, 11, 0), _act("forward", 0, 10, 0)],
-                  success=True, start=(0, 11, 0)),
-             _run([0, 11, 90], [_act("right", 0, 11, 0, implicit="infer_turn", sentence=0)],
-                  start=(0, 11, 0), facts="verb(1,go).\ngoal(1,lamp).",
-                  plan=["turn(1,right) % implicit: infer_turn"]),
-         ]},
-        {"id": "B", "task": "paragraph", "map": "l", "director": "KXP", "file": "x",
-         "text": "walk", "rating": None, "human_success": None, "start": [24, 21, -1],
-         "target": [21, 23], "success": 0.0, "gold_path": [],
-         "runs": [_run([24, 21, 0], error="no plan: <unsat>", start=(24, 21, 0))]},
-        {"id": "C", "task": "paragraph", "map": "l", "director": "KXP", "file": "x",
-         "text": "fine", "start": [24, 21, -1], "target": [24, 21], "success": 1.0,
-         "runs": [_run([24, 21, 0], success=True, start=(24, 21, 0))]},
+        {
+            "id": "A<1>",
+            "task": "paragraph",
+            "map": "grid",
+            "director": "EDA",
+            "file": "x",
+            "text": "go to the <lamp> & stop",
+            "rating": 4.0,
+            "human_success": 1.0,
+            "start": [0, 11, -1],
+            "target": [0, 9],
+            "success": 0.5,
+            "gold_path": [[0, 11, -1], [0, 11, 0], [0, 10, 0], [0, 9, 0]],
+            "runs": [
+                _run(
+                    [0, 9, 0],
+                    [_act("forward", 0, 11, 0), _act("forward", 0, 10, 0)],
+                    success=True,
+                    start=(0, 11, 0),
+                ),
+                _run(
+                    [0, 11, 90],
+                    [_act("right", 0, 11, 0, implicit="infer_turn", sentence=0)],
+                    start=(0, 11, 0),
+                    facts="verb(1,go).\ngoal(1,lamp).",
+                    plan=["turn(1,right) % implicit: infer_turn"],
+                ),
+            ],
+        },
+        {
+            "id": "B",
+            "task": "paragraph",
+            "map": "l",
+            "director": "KXP",
+            "file": "x",
+            "text": "walk",
+            "rating": None,
+            "human_success": None,
+            "start": [24, 21, -1],
+            "target": [21, 23],
+            "success": 0.0,
+            "gold_path": [],
+            "runs": [_run([24, 21, 0], error="no plan: <unsat>", start=(24, 21, 0))],
+        },
+        {
+            "id": "C",
+            "task": "paragraph",
+            "map": "l",
+            "director": "KXP",
+            "file": "x",
+            "text": "fine",
+            "start": [24, 21, -1],
+            "target": [24, 21],
+            "success": 1.0,
+            "runs": [_run([24, 21, 0], success=True, start=(24, 21, 0))],
+        },
     ]
     return {"follower": "asp", "options": {"variant": "full"}, "files": ["x"], "items": items}
 
@@ -116,8 +168,25 @@ def test_picture_limit(tmp_path, maps_dir):
 def test_command_on_a_real_evaluation_run(tmp_path, corpus_dir, maps_dir, capsys):
     run_json = tmp_path / "stay.json"
     oracle = corpus_dir / "oracle" / "dev-fold2.ccgsettrc"
-    assert main(["evaluate", str(oracle), "--maps", str(maps_dir), "--follower", "stay",
-                 "--limit", "6", "--jobs", "1", "--json", str(run_json)]) == 0
+    assert (
+        main(
+            [
+                "evaluate",
+                str(oracle),
+                "--maps",
+                str(maps_dir),
+                "--follower",
+                "stay",
+                "--limit",
+                "6",
+                "--jobs",
+                "1",
+                "--json",
+                str(run_json),
+            ]
+        )
+        == 0
+    )
     assert main(["report", str(run_json), "-o", str(tmp_path / "out")]) == 0
     page = (tmp_path / "out" / "index.html").read_text()
     data = json.loads(run_json.read_text())
@@ -129,14 +198,19 @@ def test_command_on_a_real_evaluation_run(tmp_path, corpus_dir, maps_dir, capsys
     capsys.readouterr()
 
 
-@pytest.mark.parametrize("content, message", [
-    (None, "cannot read"),
-    ("{not json", "not JSON"),
-    ('{"follower": "asp"}', "not an evaluation report"),
-    ('{"items": [{"id": "x", "map": "grid"}]}', "items[0]: missing 'runs'"),
-    ('{"items": [{"id": "x", "map": "grid", "runs": [{"success": false, "final": [1, 2]}]}]}',
-     "runs[0].final"),
-])
+@pytest.mark.parametrize(
+    "content, message",
+    [
+        (None, "cannot read"),
+        ("{not json", "not JSON"),
+        ('{"follower": "asp"}', "not an evaluation report"),
+        ('{"items": [{"id": "x", "map": "grid"}]}', "items[0]: missing 'runs'"),
+        (
+            '{"items": [{"id": "x", "map": "grid", "runs": [{"success": false, "final": [1, 2]}]}]}',
+            "runs[0].final",
+        ),
+    ],
+)
 def test_bad_input_is_one_line_and_writes_nothing(tmp_path, content, message, capsys):
     path = tmp_path / "run.json"
     if content is not None:
@@ -161,11 +235,18 @@ def test_unknown_map_and_bad_maps_dir(tmp_path, maps_dir, capsys):
 
 def test_first_move_off_the_gold_route():
     item = {"gold_path": [[0, 0, 90], [1, 0, 90], [1, 0, 180], [1, 1, 180]]}
-    on = _run([1, 1, 180], [_act("forward", 0, 0, 90, sentence=1), _act("right", 1, 0, 90),
-                            _act("forward", 1, 0, 180, sentence=2)])
+    on = _run(
+        [1, 1, 180],
+        [
+            _act("forward", 0, 0, 90, sentence=1),
+            _act("right", 1, 0, 90),
+            _act("forward", 1, 0, 180, sentence=2),
+        ],
+    )
     assert rp.off_route_sentence(item, on) is None
-    off = _run([2, 0, 90], [_act("forward", 0, 0, 90, sentence=1),
-                            _act("forward", 1, 0, 90, sentence=2)])
+    off = _run(
+        [2, 0, 90], [_act("forward", 0, 0, 90, sentence=1), _act("forward", 1, 0, 90, sentence=2)]
+    )
     assert rp.off_route_sentence(item, off) == (2, [1, 0])
     assert rp.off_route_sentence({"gold_path": []}, off) is None
 
@@ -174,15 +255,34 @@ def _four_headings_item(plans):
     """A paragraph run from the four start headings at (0, 11); ``plans`` per heading."""
     runs = []
     for h, plan in zip((0, 90, 180, 270), plans):
-        actions = ([_act("left", 0, 11, h, implicit="implicit_turn")] if h != 0 else []) + \
-            [_act("forward", 0, 11, 0), _act("forward", 0, 10, 0)]
-        runs.append(_run([0, 9, 0], actions, start=(0, 11, h), plan=plan,
-                         unmet=["s(2,1,1):path"], skipped=["s(3,1,1)"],
-                         warnings=["sentence 3: dropped 'by the sofa'"]))
-    return {"id": "P", "task": "paragraph", "map": "grid", "director": "EDA", "file": "x",
-            "text": "go on. then go on.", "start": [0, 11, -1], "target": [0, 8],
-            "success": 0.0, "gold_path": [[0, 11, 0], [0, 10, 0], [0, 9, 0], [0, 8, 0]],
-            "runs": runs}
+        actions = ([_act("left", 0, 11, h, implicit="implicit_turn")] if h != 0 else []) + [
+            _act("forward", 0, 11, 0),
+            _act("forward", 0, 10, 0),
+        ]
+        runs.append(
+            _run(
+                [0, 9, 0],
+                actions,
+                start=(0, 11, h),
+                plan=plan,
+                unmet=["s(2,1,1):path"],
+                skipped=["s(3,1,1)"],
+                warnings=["sentence 3: dropped 'by the sofa'"],
+            )
+        )
+    return {
+        "id": "P",
+        "task": "paragraph",
+        "map": "grid",
+        "director": "EDA",
+        "file": "x",
+        "text": "go on. then go on.",
+        "start": [0, 11, -1],
+        "target": [0, 8],
+        "success": 0.0,
+        "gold_path": [[0, 11, 0], [0, 10, 0], [0, 9, 0], [0, 8, 0]],
+        "runs": runs,
+    }
 
 
 def _plan_from(h):
@@ -207,7 +307,8 @@ def test_the_start_headings_of_one_instruction_share_a_block(maps_dir):
 
 def test_a_heading_whose_plan_differs_shows_only_the_difference(maps_dir):
     plans = [_plan_from(h) for h in (0, 90, 180)] + [
-        ["sentence 1 (reading 1): go on", "  travel: (0, 11, 270) -> (0, 10, 270)  (relaxed)"]]
+        ["sentence 1 (reading 1): go on", "  travel: (0, 11, 270) -> (0, 10, 270)  (relaxed)"]
+    ]
     item = _four_headings_item(plans)
     page = rp.build_html({"follower": "asp", "files": [], "items": [item]}, maps_dir)
     assert page.count('<div class="run">') == 2

@@ -22,10 +22,14 @@ import pytest
 from marco_asp import ASP_DIR
 from marco_asp.cli import main
 
-TINY_YAML = ("name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0], object: lamp}\n"
-             "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n")
-CORPUS = ('<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
-          '<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n')
+TINY_YAML = (
+    "name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0], object: lamp}\n"
+    "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n"
+)
+CORPUS = (
+    '<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
+    "<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n"
+)
 
 
 @pytest.fixture
@@ -38,8 +42,24 @@ def tiny(tmp_path):
 
 def _evaluate(folder: Path, corpus: Path, *extra) -> dict:
     out = folder / "r.json"
-    assert main(["evaluate", str(corpus), "--maps", str(folder), "--follower", "asp",
-                 "--jobs", "1", "--json", str(out), *extra]) == 0
+    assert (
+        main(
+            [
+                "evaluate",
+                str(corpus),
+                "--maps",
+                str(folder),
+                "--follower",
+                "asp",
+                "--jobs",
+                "1",
+                "--json",
+                str(out),
+                *extra,
+            ]
+        )
+        == 0
+    )
     return json.loads(out.read_text(encoding="utf-8"))
 
 
@@ -58,8 +78,7 @@ def _one_error_line(capsys) -> str:
 # -- 4: the cache is an optimisation ----------------------------------------------------
 
 
-def test_cache_entries_rewritten_as_empty_objects_are_misses_and_are_repaired(
-        tiny, monkeypatch):
+def test_cache_entries_rewritten_as_empty_objects_are_misses_and_are_repaired(tiny, monkeypatch):
     folder, corpus = tiny
     cache = folder / "cache"
     monkeypatch.setenv("MARCO_ASP_CACHE", str(cache))
@@ -106,22 +125,38 @@ def test_a_full_disk_under_the_cache_is_a_warning_and_the_run_goes_on(tiny, monk
 # -- 6: broken rules stop the command before the first run ------------------------------
 
 
-@pytest.mark.parametrize("files, message", [
-    ({"prefer.lp": "a :- b.\nfoo(X :- .\n"}, "prefer.lp: line 2"),
-    ({"variants.yaml": "full:\n  modules: 5\n"}, "modules must be a list"),
-    ({"world.lp": (ASP_DIR / "world.lp").read_text(encoding="utf-8") + "\n:- place(P).\n"},
-     "unsatisfiable"),
-])
+@pytest.mark.parametrize(
+    "files, message",
+    [
+        ({"prefer.lp": "a :- b.\nfoo(X :- .\n"}, "prefer.lp: line 2"),
+        ({"variants.yaml": "full:\n  modules: 5\n"}, "modules must be a list"),
+        (
+            {"world.lp": (ASP_DIR / "world.lp").read_text(encoding="utf-8") + "\n:- place(P).\n"},
+            "unsatisfiable",
+        ),
+    ],
+)
 @pytest.mark.parametrize("command", ["evaluate", "ablate"])
 def test_a_broken_rules_folder_is_one_error_before_the_first_run(
-        tiny, capsys, files, message, command):
+    tiny, capsys, files, message, command
+):
     folder, corpus = tiny
     rules = folder / "rules"
     rules.mkdir()
     for name, text in files.items():
         (rules / name).write_text(text, encoding="utf-8")
-    argv = [command, str(corpus), "--maps", str(folder), "--rules", str(rules), "--jobs", "1",
-            "--json", str(folder / "out.json")]
+    argv = [
+        command,
+        str(corpus),
+        "--maps",
+        str(folder),
+        "--rules",
+        str(rules),
+        "--jobs",
+        "1",
+        "--json",
+        str(folder / "out.json"),
+    ]
     if command == "evaluate":
         argv += ["--follower", "asp"]
     else:
@@ -141,10 +176,26 @@ def test_ablate_checks_every_variant_before_running_the_first(tiny, capsys, monk
     folder, corpus = tiny
     rules = folder / "rules"
     rules.mkdir()
-    (rules / "variants.yaml").write_text("late:\n  modules: [world, perception, missing]\n",
-                                         encoding="utf-8")
-    assert main(["ablate", str(corpus), "--maps", str(folder), "--rules", str(rules),
-                 "--variants", "full,late", "--jobs", "1"]) == 2
+    (rules / "variants.yaml").write_text(
+        "late:\n  modules: [world, perception, missing]\n", encoding="utf-8"
+    )
+    assert (
+        main(
+            [
+                "ablate",
+                str(corpus),
+                "--maps",
+                str(folder),
+                "--rules",
+                str(rules),
+                "--variants",
+                "full,late",
+                "--jobs",
+                "1",
+            ]
+        )
+        == 2
+    )
     err = _one_error_line(capsys)
     assert "missing" in err and "variant full" not in err
 
@@ -155,9 +206,25 @@ def test_an_unsatisfiable_static_world_is_an_error_for_follow(tiny, capsys):
     rules.mkdir()
     (rules / "perception.lp").write_text(
         (ASP_DIR / "perception.lp").read_text(encoding="utf-8") + "\n:- heading(H).\n",
-        encoding="utf-8")
-    assert main(["follow", "--map", str(folder / "tiny.yaml"), "--start", "1",
-                 "--heading", "90", "--rules", str(rules), "turn left"]) == 2
+        encoding="utf-8",
+    )
+    assert (
+        main(
+            [
+                "follow",
+                "--map",
+                str(folder / "tiny.yaml"),
+                "--start",
+                "1",
+                "--heading",
+                "90",
+                "--rules",
+                str(rules),
+                "turn left",
+            ]
+        )
+        == 2
+    )
     assert "world is unsatisfiable" in _one_error_line(capsys)
 
 
@@ -171,8 +238,16 @@ def test_the_time_limit_must_be_positive_and_finite(tiny, capsys, value, command
     if command == "follow":
         argv = ["follow", "--map", str(folder / "tiny.yaml"), "--start", "1", "turn left"]
     else:
-        argv = ["evaluate", str(corpus), "--maps", str(folder), "--follower", "asp",
-                "--json", str(folder / "r.json")]
+        argv = [
+            "evaluate",
+            str(corpus),
+            "--maps",
+            str(folder),
+            "--follower",
+            "asp",
+            "--json",
+            str(folder / "r.json"),
+        ]
     assert main(argv + [f"--time-limit={value}"]) == 2
     assert "--time-limit must be a positive number" in _one_error_line(capsys)
     assert not (folder / "r.json").exists()
@@ -210,15 +285,39 @@ def test_killing_evaluate_ends_its_pool_workers(tmp_path, sig):
     (tmp_path / "tiny.yaml").write_text(TINY_YAML, encoding="utf-8")
     corpus = tmp_path / "SingleSentence.tiny.xml"
     # enough runs that the pool is still busy when the kill comes
-    corpus.write_text("<examples>" + "".join(
-        f'<example id="1-{i}" map="tiny"><instruction>turn left {"and turn right " * (i % 7)}'
-        '</instruction><path>[(0, 0, -1), (0, 0, 0)]</path></example>' for i in range(400))
-        + "</examples>", encoding="utf-8")
-    env = {**os.environ, "MARCO_ASP_CACHE": "off",
-           "PYTHONPATH": str(Path(marco_asp.__file__).resolve().parents[1])}
-    proc = subprocess.Popen([sys.executable, "-m", "marco_asp.cli", "evaluate", str(corpus),
-                             "--maps", str(tmp_path), "--follower", "asp", "--jobs", "2"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
+    corpus.write_text(
+        "<examples>"
+        + "".join(
+            f'<example id="1-{i}" map="tiny"><instruction>turn left {"and turn right " * (i % 7)}'
+            "</instruction><path>[(0, 0, -1), (0, 0, 0)]</path></example>"
+            for i in range(400)
+        )
+        + "</examples>",
+        encoding="utf-8",
+    )
+    env = {
+        **os.environ,
+        "MARCO_ASP_CACHE": "off",
+        "PYTHONPATH": str(Path(marco_asp.__file__).resolve().parents[1]),
+    }
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "marco_asp.cli",
+            "evaluate",
+            str(corpus),
+            "--maps",
+            str(tmp_path),
+            "--follower",
+            "asp",
+            "--jobs",
+            "2",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        env=env,
+    )
     try:
         deadline = time.monotonic() + 60
         workers: set[int] = set()

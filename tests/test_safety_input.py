@@ -12,8 +12,10 @@ import pytest
 from marco_asp.cli import main
 from marco_asp.errors import MarcoError
 
-TINY_YAML = ("name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
-             "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n")
+TINY_YAML = (
+    "name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
+    "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n"
+)
 
 
 def _write(tmp_path: Path, name: str, text: str | bytes) -> Path:
@@ -67,9 +69,16 @@ def test_rendering_a_map_spanning_10_to_the_8_is_small(tmp_path):
     from marco_asp.replay.render import render_svg
     from marco_asp.world.maps import load_map
 
-    m = load_map(_write(tmp_path, "wide.yaml", (
-        "name: wide\nplaces:\n  - {at: [0, 0]}\n  - {at: [1, 0]}\n  - {at: [100000000, 0]}\n"
-        "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n")))
+    m = load_map(
+        _write(
+            tmp_path,
+            "wide.yaml",
+            (
+                "name: wide\nplaces:\n  - {at: [0, 0]}\n  - {at: [1, 0]}\n  - {at: [100000000, 0]}\n"
+                "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n"
+            ),
+        )
+    )
     # drawn by its places, not allocated by its coordinate span (which ran out of memory)
     svg = render_svg(m)
     assert len(svg) < 100_000
@@ -78,7 +87,7 @@ def test_rendering_a_map_spanning_10_to_the_8_is_small(tmp_path):
 def test_a_map_above_the_size_bound_is_one_error(tmp_path, capsys):
     from marco_asp.io.limits import MAX_PLACES
 
-    n = int(MAX_PLACES ** 0.5) + 2  # an n x n grid of places, no segments
+    n = int(MAX_PLACES**0.5) + 2  # an n x n grid of places, no segments
     places = "".join(f"  - {{at: [{x}, {y}]}}\n" for x in range(n) for y in range(n))
     big = _write(tmp_path, "big.yaml", f"name: big\nplaces:\n{places}segments: []\n")
     err = _cli_error(capsys, ["view", "--map", str(big), "--at", "0,0", "--heading", "0"])
@@ -99,9 +108,14 @@ def test_a_file_over_the_size_cap_is_refused_unread(tmp_path, capsys):
 def test_map_names_in_corpus_files_are_plain_names(tmp_path, name):
     from marco_asp.world.corpus import load_corpus
 
-    corpus = _write(tmp_path, "SingleSentence.x.xml", (
-        f'<examples><example id="1-1" map="{name}"><instruction>turn left</instruction>'
-        '<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>'))
+    corpus = _write(
+        tmp_path,
+        "SingleSentence.x.xml",
+        (
+            f'<examples><example id="1-1" map="{name}"><instruction>turn left</instruction>'
+            "<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>"
+        ),
+    )
     with pytest.raises(MarcoError, match="not a plain map name"):
         load_corpus(corpus)
 
@@ -113,12 +127,15 @@ def test_find_map_refuses_a_path(tmp_path):
         find_map("../maps/demo", tmp_path)
 
 
-@pytest.mark.parametrize("at, message", [
-    ("[4294967300, 0]", "out of range"),
-    ("[1.5, 0]", "bad coordinates"),
-    ("[true, 0]", "bad coordinates"),
-    ("['1e3', 0]", "bad coordinates"),
-])
+@pytest.mark.parametrize(
+    "at, message",
+    [
+        ("[4294967300, 0]", "out of range"),
+        ("[1.5, 0]", "bad coordinates"),
+        ("[true, 0]", "bad coordinates"),
+        ("['1e3', 0]", "bad coordinates"),
+    ],
+)
 def test_map_coordinates_are_32_bit_integers(tmp_path, at, message):
     from marco_asp.world.maps import load_map
 
@@ -137,9 +154,14 @@ def test_xml_coordinates_beyond_32_bits_are_refused(tmp_path):
 
 def _tiny_corpus(tmp_path, path: str, kind: str = "SingleSentence", end: str = "") -> Path:
     _write(tmp_path, "tiny.yaml", TINY_YAML)
-    return _write(tmp_path, f"{kind}.tiny.xml", (
-        f'<examples><example id="1-1" map="tiny" {end}><instruction>go forward</instruction>'
-        f'<path>{path}</path></example></examples>'))
+    return _write(
+        tmp_path,
+        f"{kind}.tiny.xml",
+        (
+            f'<examples><example id="1-1" map="tiny" {end}><instruction>go forward</instruction>'
+            f"<path>{path}</path></example></examples>"
+        ),
+    )
 
 
 def test_a_gold_path_with_an_illegal_step_is_refused(tmp_path, capsys):
@@ -152,8 +174,9 @@ def test_a_gold_path_with_an_illegal_step_is_refused(tmp_path, capsys):
 
 
 def test_a_paragraph_end_off_the_map_is_refused(tmp_path, capsys):
-    corpus = _tiny_corpus(tmp_path, "[(0, 0, 90), (1, 0, 90)]", kind="Paragraph",
-                          end='start="(0, 0)" end="(7, 7)"')
+    corpus = _tiny_corpus(
+        tmp_path, "[(0, 0, 90), (1, 0, 90)]", kind="Paragraph", end='start="(0, 0)" end="(7, 7)"'
+    )
     err = _cli_error(capsys, ["evaluate", str(corpus), "--maps", str(tmp_path)])
     assert "end (7, 7) is not a place" in err
 
@@ -167,8 +190,21 @@ def test_a_non_utf8_map_or_rule_file_is_one_error_line(tmp_path, capsys):
     _write(rules, "extra.lp", b"% caf\xe9\n")
     _write(rules, "variants.yaml", "full: {base: full, add: [extra]}\n")  # a new module
     good = _write(tmp_path, "good.yaml", TINY_YAML)
-    err = _cli_error(capsys, ["follow", "--map", str(good), "--start", "1", "--heading", "90",
-                              "--rules", str(rules), "turn left"])
+    err = _cli_error(
+        capsys,
+        [
+            "follow",
+            "--map",
+            str(good),
+            "--start",
+            "1",
+            "--heading",
+            "90",
+            "--rules",
+            str(rules),
+            "turn left",
+        ],
+    )
     assert "extra.lp" in err and "not UTF-8" in err
 
 
@@ -200,8 +236,21 @@ def test_a_script_block_in_a_rule_file_is_refused_by_name(tmp_path, capsys):
     _write(rules, "extra.lp", "% runs Python\n#script (python)\nimport os\n#end.\n")
     _write(rules, "variants.yaml", "full: {base: full, add: [extra]}\n")  # a new module
     good = _write(tmp_path, "good.yaml", TINY_YAML)
-    err = _cli_error(capsys, ["follow", "--map", str(good), "--start", "1", "--heading", "90",
-                              "--rules", str(rules), "turn left"])
+    err = _cli_error(
+        capsys,
+        [
+            "follow",
+            "--map",
+            str(good),
+            "--start",
+            "1",
+            "--heading",
+            "90",
+            "--rules",
+            str(rules),
+            "turn left",
+        ],
+    )
     assert "extra.lp: line 2: #script blocks are not allowed" in err
 
 
@@ -212,8 +261,13 @@ def test_a_commented_out_script_is_not_refused():
 
 
 def test_an_unknown_map_names_its_corpus_file_and_entry(tmp_path, capsys):
-    corpus = _write(tmp_path, "SingleSentence.x.xml", (
-        '<examples><example id="9-3" map="nowhere"><instruction>turn left</instruction>'
-        '<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>'))
+    corpus = _write(
+        tmp_path,
+        "SingleSentence.x.xml",
+        (
+            '<examples><example id="9-3" map="nowhere"><instruction>turn left</instruction>'
+            "<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>"
+        ),
+    )
     err = _cli_error(capsys, ["evaluate", str(corpus), "--maps", str(tmp_path)])
     assert "SingleSentence.x.xml: entry 9-3" in err and "no map named 'nowhere'" in err

@@ -19,8 +19,10 @@ from marco_asp.io.atomic import write_text
 REPO = Path(__file__).resolve().parents[1]
 DEMO = REPO / "maps" / "demo.yaml"
 # a two-place SAIL map:  (0,0) --blue-- (1,0)
-TINY_XML = ('<map name="tiny"><node x="0" y="0" id="1"/><node x="1" y="0" item="lamp"/>'
-            '<edge node1="0,0" node2="1,0" floor="blue"/></map>\n')
+TINY_XML = (
+    '<map name="tiny"><node x="0" y="0" id="1"/><node x="1" y="0" item="lamp"/>'
+    '<edge node1="0,0" node2="1,0" floor="blue"/></map>\n'
+)
 
 
 def _env() -> dict:
@@ -72,9 +74,14 @@ def test_a_character_device_is_written_through(tmp_path):
 
 
 def test_an_output_named_dash_goes_to_stdout(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "marco_asp.cli", "render", "--map", str(DEMO),
-                          "-o", "-"], capture_output=True, text=True, env=_env(), cwd=tmp_path,
-                         timeout=60)
+    out = subprocess.run(
+        [sys.executable, "-m", "marco_asp.cli", "render", "--map", str(DEMO), "-o", "-"],
+        capture_output=True,
+        text=True,
+        env=_env(),
+        cwd=tmp_path,
+        timeout=60,
+    )
     assert out.returncode == 0, out.stderr
     assert "<svg" in out.stdout and out.stdout.rstrip().endswith("</svg>")
     assert "-: map Demo" in out.stderr  # the summary moves out of the way
@@ -113,13 +120,31 @@ def test_a_map_without_places_leaves_the_old_output_alone(tmp_path, capsys):
     assert out.read_text(encoding="utf-8") == "precious\n"
 
 
-@pytest.mark.parametrize("argv_of", [
-    lambda d: ["coverage", str(d / "c.xml"), "--json", str(d / "no" / "c.json")],
-    lambda d: ["evaluate", str(d / "c.xml"), "--maps", str(d), "--json", str(d / "no" / "e.json")],
-    lambda d: ["render", "--map", str(DEMO), "-o", str(d / "no" / "r.svg")],
-    lambda d: ["follow", "--map", str(DEMO), "--start", "1", "turn left",
-               "--render", str(d / "no" / "f.svg")],
-])
+@pytest.mark.parametrize(
+    "argv_of",
+    [
+        lambda d: ["coverage", str(d / "c.xml"), "--json", str(d / "no" / "c.json")],
+        lambda d: [
+            "evaluate",
+            str(d / "c.xml"),
+            "--maps",
+            str(d),
+            "--json",
+            str(d / "no" / "e.json"),
+        ],
+        lambda d: ["render", "--map", str(DEMO), "-o", str(d / "no" / "r.svg")],
+        lambda d: [
+            "follow",
+            "--map",
+            str(DEMO),
+            "--start",
+            "1",
+            "turn left",
+            "--render",
+            str(d / "no" / "f.svg"),
+        ],
+    ],
+)
 def test_output_folders_are_checked_before_the_work(tmp_path, capsys, argv_of):
     # the corpus file is bad on purpose: the output check must come first
     (tmp_path / "c.xml").write_text("<examples>", encoding="utf-8")
@@ -151,18 +176,27 @@ def test_an_unwritable_folder_is_refused_before_the_work(tmp_path):
         ro.chmod(0o700)
 
 
-SAIL_CORPUS = ('<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
-               '<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n')
+SAIL_CORPUS = (
+    '<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
+    "<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n"
+)
 
 
 def test_a_closed_stdout_keeps_the_json_and_says_so(tmp_path):
     (tmp_path / "map-tiny.xml").write_text(TINY_XML, encoding="utf-8")
     corpus = tmp_path / "SingleSentence.tiny.xml"
     corpus.write_text(SAIL_CORPUS, encoding="utf-8")
-    cmd = (f"{sys.executable} -m marco_asp.cli evaluate {corpus} --maps {tmp_path}"
-           f" --follower stay --jobs 1 --json {tmp_path / 'r.json'} | (exit 0)")
-    out = subprocess.run(["bash", "-c", "set -o pipefail; " + cmd], capture_output=True,
-                         text=True, env=_env(), timeout=60)
+    cmd = (
+        f"{sys.executable} -m marco_asp.cli evaluate {corpus} --maps {tmp_path}"
+        f" --follower stay --jobs 1 --json {tmp_path / 'r.json'} | (exit 0)"
+    )
+    out = subprocess.run(
+        ["bash", "-c", "set -o pipefail; " + cmd],
+        capture_output=True,
+        text=True,
+        env=_env(),
+        timeout=60,
+    )
     assert "Traceback" not in out.stderr and "BrokenPipe" not in out.stderr, out.stderr
     assert (tmp_path / "r.json").is_file()  # the file output is not lost
     assert out.returncode == 141, (out.returncode, out.stderr)
@@ -180,10 +214,24 @@ def test_in_process_a_broken_stdout_is_exit_141_not_a_traceback(tmp_path, capsys
     (tmp_path / "map-tiny.xml").write_text(TINY_XML, encoding="utf-8")
     corpus = tmp_path / "SingleSentence.tiny.xml"
     corpus.write_text(SAIL_CORPUS, encoding="utf-8")
-    monkeypatch.setattr("marco_asp.io.atomic._stdout_closed",
-                        lambda: __import__("marco_asp.io.atomic").io.atomic._LOST.__setitem__(0, True))
+    monkeypatch.setattr(
+        "marco_asp.io.atomic._stdout_closed",
+        lambda: __import__("marco_asp.io.atomic").io.atomic._LOST.__setitem__(0, True),
+    )
     monkeypatch.setattr(sys, "stdout", Closed())
-    rc = main(["evaluate", str(corpus), "--maps", str(tmp_path), "--follower", "stay",
-               "--jobs", "1", "--json", str(tmp_path / "r.json")])
+    rc = main(
+        [
+            "evaluate",
+            str(corpus),
+            "--maps",
+            str(tmp_path),
+            "--follower",
+            "stay",
+            "--jobs",
+            "1",
+            "--json",
+            str(tmp_path / "r.json"),
+        ]
+    )
     assert rc == 141
     assert (tmp_path / "r.json").is_file()

@@ -31,12 +31,16 @@ MODULES = sorted(ASP_DIR.glob("*.lp"))
 
 # -- what a module reads and defines, by clingo's parser ------------------------------
 
+
 def _signature(term):
     """(name, arity) of an atom's term, or None (comparisons, tuples, numbers)."""
     if term.ast_type == ast.ASTType.Function and term.name:
         return [(term.name, len(term.arguments))]
-    if term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == SymbolType.Function \
-            and term.symbol.name:
+    if (
+        term.ast_type == ast.ASTType.SymbolicTerm
+        and term.symbol.type == SymbolType.Function
+        and term.symbol.name
+    ):
         return [(term.symbol.name, len(term.symbol.arguments))]
     if term.ast_type == ast.ASTType.Pool:
         return [s for t in term.arguments for s in (_signature(t) or [])]
@@ -55,14 +59,14 @@ def _walk(node, role: str, out: set) -> None:
             _walk(c, "reads", out)
         return
     if t in (ast.ASTType.HeadAggregateElement, ast.ASTType.BodyAggregateElement):
-        for c in ([node.condition] if t == ast.ASTType.HeadAggregateElement else node.condition):
+        for c in [node.condition] if t == ast.ASTType.HeadAggregateElement else node.condition:
             _walk(c, role if t == ast.ASTType.HeadAggregateElement else "reads", out)
         return
     for key in node.child_keys:
         child = getattr(node, key)
         if child is None:
             continue
-        for c in ([child] if hasattr(child, "ast_type") else list(child)):
+        for c in [child] if hasattr(child, "ast_type") else list(child):
             _walk(c, role, out)
 
 
@@ -86,15 +90,16 @@ def _uses(path: Path) -> dict[str, frozenset]:
             for lit in stm.body:
                 _walk(lit, "reads", out)
             if t == ast.ASTType.ShowTerm:
-                for sig in _signature(stm.term) or []:   # #show do(K,main,P,H) : ...
+                for sig in _signature(stm.term) or []:  # #show do(K,main,P,H) : ...
                     out.add(("shows", sig))
-        elif t == ast.ASTType.ShowSignature and stm.name:   # #show chosen/2: shows what it reads
+        elif t == ast.ASTType.ShowSignature and stm.name:  # #show chosen/2: shows what it reads
             out.add(("reads", (stm.name, stm.arity)))
             out.add(("shows", (stm.name, stm.arity)))
 
     ast.parse_files([str(path)], visit)
-    return {role: frozenset(s for r, s in out if r == role)
-            for role in ("reads", "defines", "shows")}
+    return {
+        role: frozenset(s for r, s in out if r == role) for role in ("reads", "defines", "shows")
+    }
 
 
 def uses(path: Path) -> tuple[set, set]:
@@ -105,8 +110,14 @@ def uses(path: Path) -> tuple[set, set]:
 
 #: the extension points: predicates that several modules define, each adding what it
 #: models (docs/facts.md, "Extension points"); any other predicate has one defining module
-EXTENSION_POINTS = {("offer_implicit", 6), ("offer_main", 6), ("penalty", 3),
-                    ("part_holds", 5), ("unmet", 2), ("travel_dist", 2)}
+EXTENSION_POINTS = {
+    ("offer_implicit", 6),
+    ("offer_main", 6),
+    ("penalty", 3),
+    ("part_holds", 5),
+    ("unmet", 2),
+    ("travel_dist", 2),
+}
 
 
 def interface(path: Path, read_elsewhere: set) -> dict[str, set]:
@@ -116,10 +127,15 @@ def interface(path: Path, read_elsewhere: set) -> dict[str, set]:
     for itself alone) and Shows."""
     u = _uses(path)
     reads, defines = u["reads"], u["defines"]
-    public = {s for s in defines
-              if s in read_elsewhere or s in F.PREDICATES or s in EXTENSION_POINTS}
-    return {"Reads": {s for s in reads if s not in defines or s in EXTENSION_POINTS},
-            "Defines": public, "Helpers": defines - public, "Shows": u["shows"]}
+    public = {
+        s for s in defines if s in read_elsewhere or s in F.PREDICATES or s in EXTENSION_POINTS
+    }
+    return {
+        "Reads": {s for s in reads if s not in defines or s in EXTENSION_POINTS},
+        "Defines": public,
+        "Helpers": defines - public,
+        "Shows": u["shows"],
+    }
 
 
 def _readers() -> dict:
@@ -167,7 +183,7 @@ def header(path: Path) -> dict[str, set]:
         label = re.match(r"([A-Z]\w*):", line)
         if label:
             current = label.group(1) if label.group(1) in SECTIONS else None
-            line = line[label.end():]
+            line = line[label.end() :]
         elif not line.strip():
             current = None
         if current:
@@ -188,19 +204,26 @@ def test_a_module_header_says_exactly_what_it_reads_defines_and_shows(path):
     for section in SECTIONS:
         missing, extra = want[section] - said[section], said[section] - want[section]
         assert not missing and not extra, (
-            f"{path.name}: {section}: missing {_named(missing)}, "
-            f"listed but not so {_named(extra)}")
+            f"{path.name}: {section}: missing {_named(missing)}, listed but not so {_named(extra)}"
+        )
 
 
 def test_the_header_check_finds_a_name_missing_from_a_section(tmp_path):
     # a drawn module: its header forgets f/1, which the rule reads, and ends Helpers at the
     # blank line (e/1 after it is prose, not a section)
     path = tmp_path / "m.lp"
-    path.write_text("%*\nm.lp -- a test.\nReads:   a/1,\n         b(X,Y).\nDefines: c(X) (a thing)."
-                    "\nHelpers: d/0.\n\nNotes: e/1 is not in a section.\n*%\n"
-                    "c(X) :- a(X), b(X,_), f(X).\nd :- c(1).\n", encoding="utf-8")
-    assert header(path) == {"Reads": {("a", 1), ("b", 2)}, "Defines": {("c", 1)},
-                            "Helpers": {("d", 0)}, "Shows": set()}
+    path.write_text(
+        "%*\nm.lp -- a test.\nReads:   a/1,\n         b(X,Y).\nDefines: c(X) (a thing)."
+        "\nHelpers: d/0.\n\nNotes: e/1 is not in a section.\n*%\n"
+        "c(X) :- a(X), b(X,_), f(X).\nd :- c(1).\n",
+        encoding="utf-8",
+    )
+    assert header(path) == {
+        "Reads": {("a", 1), ("b", 2)},
+        "Defines": {("c", 1)},
+        "Helpers": {("d", 0)},
+        "Shows": set(),
+    }
     want = interface(path, read_elsewhere={("c", 1)})
     assert want["Reads"] - header(path)["Reads"] == {("f", 1)}
     assert want["Defines"] == {("c", 1)} and want["Helpers"] == {("d", 0)}
@@ -211,8 +234,11 @@ def test_a_predicate_defined_by_two_modules_is_an_extension_point():
     for path in MODULES:
         for sig in _uses(path)["defines"]:
             by.setdefault(sig, []).append(path.name)
-    shared = {f"{n}/{a}": mods for (n, a), mods in by.items()
-              if len(mods) > 1 and (n, a) not in EXTENSION_POINTS}
+    shared = {
+        f"{n}/{a}": mods
+        for (n, a), mods in by.items()
+        if len(mods) > 1 and (n, a) not in EXTENSION_POINTS
+    }
     assert not shared, f"defined by several modules, but not an extension point: {shared}"
 
 
@@ -251,7 +277,7 @@ def _doc_signatures(text: str | None = None) -> set:
 
 def test_docs_list_exactly_the_extension_points():
     part = _doc_parts()[1]
-    table = part[part.index("### The extension points"):part.index("**`offer_implicit")]
+    table = part[part.index("### The extension points") : part.index("**`offer_implicit")]
     listed = {(n, a) for n, a, _ in _doc_signatures(table)}
     assert listed == EXTENSION_POINTS, f"docs/facts.md's extension points: {_named(listed)}"
 
@@ -259,7 +285,7 @@ def test_docs_list_exactly_the_extension_points():
 def test_docs_list_what_a_module_may_read_as_the_modules_define_it():
     # every predicate of "What a module may read" is defined by the module the row names
     part = _doc_parts()[1]
-    table = part[part.index("### What a module may read"):part.index("A module must not")]
+    table = part[part.index("### What a module may read") : part.index("A module must not")]
     for line in table.splitlines():
         if not line.startswith("| `"):
             continue
@@ -280,7 +306,9 @@ def test_docs_list_no_predicate_the_layer_does_not_declare():
     for name, arity, line in _doc_signatures():
         if (name, arity) in F.PREDICATES or (name in whats) or name in F.WHERES:
             continue
-        pytest.fail(f"docs/facts.md lists `{name}/{arity}`, which marco_asp/solving/facts/ does not declare: {line}")
+        pytest.fail(
+            f"docs/facts.md lists `{name}/{arity}`, which marco_asp/solving/facts/ does not declare: {line}"
+        )
 
 
 def test_docs_write_each_predicate_as_the_layer_does():

@@ -29,8 +29,9 @@ def test_pose_rejects_a_bad_heading():
         Pose((0, 0), 45)
 
 
-@pytest.mark.parametrize("heading, left, right", [(0, 270, 90), (90, 0, 180),
-                                                  (180, 90, 270), (270, 180, 0)])
+@pytest.mark.parametrize(
+    "heading, left, right", [(0, 270, 90), (90, 0, 180), (180, 90, 270), (270, 180, 0)]
+)
 def test_turning(grid_map, heading, left, right):
     pose = Pose((1, 6), heading)
     assert step(grid_map, pose, "left") == Pose((1, 6), left)
@@ -42,22 +43,28 @@ def test_turning(grid_map, heading, left, right):
     assert p == pose
 
 
-@pytest.mark.parametrize("start, heading, end", [
-    ((1, 6), 180, (1, 7)),  # down the brick hall (y+1)
-    ((1, 6), 0, (1, 5)),  # up (y-1)
-    ((1, 6), 90, (2, 6)),  # along the flower hall (x+1)
-    ((1, 6), 270, (0, 6)),
-])
+@pytest.mark.parametrize(
+    "start, heading, end",
+    [
+        ((1, 6), 180, (1, 7)),  # down the brick hall (y+1)
+        ((1, 6), 0, (1, 5)),  # up (y-1)
+        ((1, 6), 90, (2, 6)),  # along the flower hall (x+1)
+        ((1, 6), 270, (0, 6)),
+    ],
+)
 def test_legal_travel(grid_map, start, heading, end):
     assert step(grid_map, Pose(start, heading), "forward") == Pose(end, heading)
 
 
-@pytest.mark.parametrize("start, heading", [
-    ((1, 10), 180),  # no edge 1,10 - 1,11 in map-grid.xml
-    ((0, 5), 0),  # north edge of the map
-    ((0, 5), 270),  # west edge
-    ((3, 7), 90),  # 4,7 exists but no edge 3,7 - 4,7
-])
+@pytest.mark.parametrize(
+    "start, heading",
+    [
+        ((1, 10), 180),  # no edge 1,10 - 1,11 in map-grid.xml
+        ((0, 5), 0),  # north edge of the map
+        ((0, 5), 270),  # west edge
+        ((3, 7), 90),  # 4,7 exists but no edge 3,7 - 4,7
+    ],
+)
 def test_travel_into_a_wall_is_illegal(grid_map, start, heading):
     with pytest.raises(IllegalMove, match="wall"):
         step(grid_map, Pose(start, heading), "forward")
@@ -74,8 +81,10 @@ def test_verify_and_declare_keep_the_pose_and_unknown_actions_fail(grid_map):
 def test_view_on_grid_checked_by_hand(grid_map):
     """From position 1 (1,6) facing 180, down the brick hall (map-grid.xml by hand)."""
     v = view(grid_map, Pose((1, 6), 180))
-    rows = [(pv.distance, pv.place, pv.object, pv.left, pv.right, pv.floor_ahead,
-             pv.picture_ahead) for pv in v.places]
+    rows = [
+        (pv.distance, pv.place, pv.object, pv.left, pv.right, pv.floor_ahead, pv.picture_ahead)
+        for pv in v.places
+    ]
     # facing 180 (y+1), left is 90 (x+1) and right is 270 (x-1)
     assert rows == [
         (0, (1, 6), "easel", "flower", "flower", "brick", "fish"),
@@ -112,17 +121,20 @@ def test_view_text_is_readable(grid_map):
     assert lines[2][col:].startswith("easel") and lines[3][col:].startswith("lamp")
 
 
-@pytest.mark.parametrize("a, b, expected", [
-    (Pose((1, 6), 0), Pose((1, 6), 90), ["right"]),
-    (Pose((1, 6), 0), Pose((1, 6), 270), ["left"]),
-    (Pose((1, 6), 90), Pose((1, 6), 270), ["right", "right"]),
-    (Pose((1, 6), 90), Pose((1, 6), 90), []),
-    (Pose((1, 6), 180), Pose((1, 7), 180), ["forward"]),
-    (Pose((1, 6), 180), Pose((1, 5), 180), None),  # backwards
-    (Pose((1, 6), 90), Pose((1, 7), 180), None),  # move and turn at once
-    (Pose((1, 6), 180), Pose((1, 8), 180), None),  # two places
-    (Pose((1, 10), 180), Pose((1, 11), 180), None),  # through a wall
-])
+@pytest.mark.parametrize(
+    "a, b, expected",
+    [
+        (Pose((1, 6), 0), Pose((1, 6), 90), ["right"]),
+        (Pose((1, 6), 0), Pose((1, 6), 270), ["left"]),
+        (Pose((1, 6), 90), Pose((1, 6), 270), ["right", "right"]),
+        (Pose((1, 6), 90), Pose((1, 6), 90), []),
+        (Pose((1, 6), 180), Pose((1, 7), 180), ["forward"]),
+        (Pose((1, 6), 180), Pose((1, 5), 180), None),  # backwards
+        (Pose((1, 6), 90), Pose((1, 7), 180), None),  # move and turn at once
+        (Pose((1, 6), 180), Pose((1, 8), 180), None),  # two places
+        (Pose((1, 10), 180), Pose((1, 11), 180), None),  # through a wall
+    ],
+)
 def test_actions_between(grid_map, a, b, expected):
     assert actions_between(grid_map, a, b) == expected
 
@@ -175,12 +187,15 @@ def test_view_command_on_the_demo_map(capsys):
     assert "sofa" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("argv, words", [
-    (["--at", "1", "--heading", "45"], "--heading '45'"),
-    (["--at", "1", "--heading", "north"], "--heading 'north'"),
-    (["--at", "8", "--heading", "0"], "no named position 8"),
-    (["--at", "9,9", "--heading", "0"], "no place at 9,9"),
-])
+@pytest.mark.parametrize(
+    "argv, words",
+    [
+        (["--at", "1", "--heading", "45"], "--heading '45'"),
+        (["--at", "1", "--heading", "north"], "--heading 'north'"),
+        (["--at", "8", "--heading", "0"], "no named position 8"),
+        (["--at", "9,9", "--heading", "0"], "no place at 9,9"),
+    ],
+)
 def test_view_command_rejects_bad_poses(capsys, argv, words):
     assert main(["view", "--map", str(DEMO)] + argv) == 2
     err = capsys.readouterr().err

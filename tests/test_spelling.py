@@ -12,15 +12,17 @@ from marco_asp.language import spelling, wordnet
 from marco_asp.language.spelling import FUNCTION_WORDS, SpellingRepairer, repair
 
 # Concept and function words a route-instruction lexicon would have.
-VOCABULARY = frozenset("""
+VOCABULARY = frozenset(
+    """
 easel intersection hallway alley alleyway containing butterfly position forward until
 the to with when turn floor blue lamp toward another pictures segments black hall wall
 one take times
-""".split())
+""".split()
+)
 
 # Misspellings that directors really typed in the SAIL corpus, with what they meant.
 CORPUS_MISSPELLINGS = {
-    "aesal": "easel",            # one swap plus one slip, 5 letters
+    "aesal": "easel",  # one swap plus one slip, 5 letters
     "intesection": "intersection",
     "interesection": "intersection",
     "intersectino": "intersection",
@@ -34,7 +36,7 @@ CORPUS_MISSPELLINGS = {
     "foward": "forward",
     "unitl": "until",
     "unti": "until",
-    "teh": "the",                # 3 letters, but a single swap
+    "teh": "the",  # 3 letters, but a single swap
     "whne": "when",
     "wiht": "with",
     "tunr": "turn",
@@ -86,10 +88,16 @@ def test_corpus_misspellings_are_real_and_repaired(tokens, with_wordnet):
     assert repaired == CORPUS_MISSPELLINGS
 
 
-@pytest.mark.parametrize("typo, meant", [
-    ("easle", "easel"), ("hallwary", "hallway"), ("allyway", "alleyway"),
-    ("blakc", "black"), ("Aesal", "easel"),
-])
+@pytest.mark.parametrize(
+    "typo, meant",
+    [
+        ("easle", "easel"),
+        ("hallwary", "hallway"),
+        ("allyway", "alleyway"),
+        ("blakc", "black"),
+        ("Aesal", "easel"),
+    ],
+)
 def test_other_typical_slips(typo, meant, with_wordnet):
     assert repair(typo, VOCABULARY) == meant
 
@@ -133,31 +141,33 @@ def test_short_words_only_swaps(with_wordnet):
     vocabulary = {"the", "hall", "to", "left"}
     assert repair("teh", vocabulary) == "the"
     assert repair("ot", vocabulary) == "to"
-    assert repair("hal", vocabulary) is None   # an insertion, not a swap
+    assert repair("hal", vocabulary) is None  # an insertion, not a swap
     assert repair("lft", vocabulary) is None
     assert repair("th", vocabulary) is None
 
 
 def test_distance_limit_scales_with_length():
     anything_goes = SpellingRepairer(
-        {"floor", "position", "intersection", "easel"}, is_real_word=lambda w: False)
-    assert anything_goes.repair("flor") == "floor"           # 4 letters, distance 1
-    assert anything_goes.repair("flxxr") is None             # 5 letters, distance 2
-    assert anything_goes.repair("aesal") == "easel"          # 5 letters, swap + 1
-    assert anything_goes.repair("postition") == "position"   # 9 letters, distance 2
-    assert anything_goes.repair("positxxxn") is None         # distance 3
-    assert anything_goes.repair("intrsctn") is None          # distance 4
+        {"floor", "position", "intersection", "easel"}, is_real_word=lambda w: False
+    )
+    assert anything_goes.repair("flor") == "floor"  # 4 letters, distance 1
+    assert anything_goes.repair("flxxr") is None  # 5 letters, distance 2
+    assert anything_goes.repair("aesal") == "easel"  # 5 letters, swap + 1
+    assert anything_goes.repair("postition") == "position"  # 9 letters, distance 2
+    assert anything_goes.repair("positxxxn") is None  # distance 3
+    assert anything_goes.repair("intrsctn") is None  # distance 4
 
 
 def test_first_letter_guard():
     anything_goes = SpellingRepairer({"beyond", "easel"}, is_real_word=lambda w: False)
-    assert anything_goes.repair("second") is None   # distance 2, other first letter
+    assert anything_goes.repair("second") is None  # distance 2, other first letter
     assert anything_goes.repair("aesal") == "easel"  # first two letters swapped
 
 
 def test_ties_break_by_prefix_then_length_else_none():
     anything_goes = lambda vocabulary: SpellingRepairer(  # noqa: E731
-        vocabulary, is_real_word=lambda w: False)
+        vocabulary, is_real_word=lambda w: False
+    )
     # "oine": one (delete i, shares "o") beats line (substitute, shares nothing).
     assert anything_goes({"one", "line"}).repair("oine") == "one"
     # "towars": toward and towards both distance 1 and share "towar": same length wins.
@@ -186,8 +196,9 @@ def test_whole_corpus_changes_no_vocabulary_word(tokens, with_wordnet):
     # (how fast: scripts/bench_language.py)
     counts = Counter(tokens)
     # A vocabulary as a lexicon would have it: the corpus' frequent real words.
-    vocabulary = frozenset(w for w, n in counts.items()
-                           if n >= 5 and (w in FUNCTION_WORDS or wordnet.known_word(w)))
+    vocabulary = frozenset(
+        w for w, n in counts.items() if n >= 5 and (w in FUNCTION_WORDS or wordnet.known_word(w))
+    )
     repairer = SpellingRepairer(vocabulary)
     repaired = [repairer.repair(token) for token in tokens]
     changes = {t: r for t, r in zip(tokens, repaired) if r is not None and r != t}

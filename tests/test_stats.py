@@ -29,7 +29,8 @@ def test_binomial_matches_scipy():
     for n in (1, 2, 7, 20, 61):
         for k in range(n + 1):
             assert stats.binom_two_sided_half(k, n) == pytest.approx(
-                binomtest(k, n, 0.5).pvalue, rel=1e-9), (k, n)
+                binomtest(k, n, 0.5).pvalue, rel=1e-9
+            ), (k, n)
 
 
 def test_large_n_does_not_underflow():
@@ -47,8 +48,10 @@ def _enumerate_p(diffs):
     """Reference: the sign-flip p-value by listing all 2^n sign patterns (exact fractions)."""
     diffs = [Fraction(d) for d in diffs]
     observed = abs(sum(diffs))
-    hits = sum(abs(sum(s * d for s, d in zip(signs, diffs))) >= observed
-               for signs in itertools.product((1, -1), repeat=len(diffs)))
+    hits = sum(
+        abs(sum(s * d for s, d in zip(signs, diffs))) >= observed
+        for signs in itertools.product((1, -1), repeat=len(diffs))
+    )
     return hits / 2 ** len(diffs)
 
 
@@ -75,16 +78,18 @@ def test_sign_flip_with_one_magnitude_is_the_sign_test():
     assert stats.sign_flip_p(diffs) == pytest.approx(158 / 4096)
     assert stats.sign_flip_p(diffs) == pytest.approx(binomtest(2, 12, 0.5).pvalue, rel=1e-12)
     # quarters all of one size are the same sign test
-    assert stats.sign_flip_p([Fraction(-1, 4)] * 10 + [Fraction(1, 4)] * 2) == \
-        pytest.approx(158 / 4096)
+    assert stats.sign_flip_p([Fraction(-1, 4)] * 10 + [Fraction(1, 4)] * 2) == pytest.approx(
+        158 / 4096
+    )
 
 
 def test_sign_flip_by_hand():
     # differences -1 and -3/4: sums of the four sign patterns are +-7/4, +-1/4; |T| = 7/4
     assert stats.sign_flip_p([-1, Fraction(-3, 4)]) == pytest.approx(0.5)
     # -1, -1/2, +1/4: |T| = 5/4; patterns reaching |sum| >= 5/4: (+-)(1 + 1/2 - 1/4)... 4 of 8
-    assert stats.sign_flip_p([-1, Fraction(-1, 2), Fraction(1, 4)]) == \
-        pytest.approx(_enumerate_p([-1, Fraction(-1, 2), Fraction(1, 4)]))
+    assert stats.sign_flip_p([-1, Fraction(-1, 2), Fraction(1, 4)]) == pytest.approx(
+        _enumerate_p([-1, Fraction(-1, 2), Fraction(1, 4)])
+    )
     assert stats.sign_flip_p([]) == 1.0 and stats.sign_flip_p([0, 0]) == 1.0
     assert stats.sign_flip_p([Fraction(1, 2), Fraction(-1, 2)]) == 1.0
 
@@ -100,11 +105,16 @@ def test_sign_flip_matches_enumeration_and_scipy_on_small_samples():
         n = rng.randint(6, 10)
         base = [Fraction(rng.randint(0, 4), 4) for _ in range(n)]
         var = [Fraction(rng.randint(0, 4), 4) for _ in range(n)]
-        ref = permutation_test(([float(v) for v in var], [float(b) for b in base]),
-                               lambda x, y: sum(x) - sum(y), permutation_type="samples",
-                               n_resamples=2 ** n, alternative="two-sided")
-        assert stats.sign_flip_p([v - b for v, b in zip(var, base)]) == \
-            pytest.approx(ref.pvalue, rel=1e-9)
+        ref = permutation_test(
+            ([float(v) for v in var], [float(b) for b in base]),
+            lambda x, y: sum(x) - sum(y),
+            permutation_type="samples",
+            n_resamples=2**n,
+            alternative="two-sided",
+        )
+        assert stats.sign_flip_p([v - b for v, b in zip(var, base)]) == pytest.approx(
+            ref.pvalue, rel=1e-9
+        )
 
 
 def test_sign_flip_large_samples_are_exact_and_tiny():
@@ -127,10 +137,18 @@ def test_sign_flip_copes_with_thousands_of_instructions():
 
 
 def test_paired_test_pairs_instructions_and_counts_wins():
-    base = {("f", "a", (1, 1, -1)): Fraction(1), ("f", "b", (1, 1, -1)): Fraction(1, 4),
-            ("f", "c", (1, 1, -1)): Fraction(1, 2), ("f", "only-base", (1, 1, -1)): Fraction(1)}
-    var = {("f", "a", (1, 1, -1)): Fraction(1, 2), ("f", "b", (1, 1, -1)): Fraction(1),
-           ("f", "c", (1, 1, -1)): Fraction(1, 2), ("f", "only-var", (1, 1, -1)): Fraction(0)}
+    base = {
+        ("f", "a", (1, 1, -1)): Fraction(1),
+        ("f", "b", (1, 1, -1)): Fraction(1, 4),
+        ("f", "c", (1, 1, -1)): Fraction(1, 2),
+        ("f", "only-base", (1, 1, -1)): Fraction(1),
+    }
+    var = {
+        ("f", "a", (1, 1, -1)): Fraction(1, 2),
+        ("f", "b", (1, 1, -1)): Fraction(1),
+        ("f", "c", (1, 1, -1)): Fraction(1, 2),
+        ("f", "only-var", (1, 1, -1)): Fraction(0),
+    }
     t = stats.paired_test(var, base)
     assert (t["unit"], t["n"], t["won"], t["lost"], t["tied"]) == ("instruction", 3, 1, 1, 1)
     assert t["mean_difference"] == pytest.approx((-0.5 + 0.75) / 3)
@@ -140,12 +158,22 @@ def test_paired_test_pairs_instructions_and_counts_wins():
 
 
 def test_instruction_outcomes_are_exact_means_over_headings():
-    report = {"items": [
-        {"file": "/some/dir/x.xml", "id": "1", "start": [1, 2, -1],
-         "runs": [{"start": [1, 2, 0], "success": True}, {"start": [1, 2, 90], "success": False},
-                  {"start": [1, 2, 180], "success": True}, {"start": [1, 2, 270], "success": True}]},
-        {"file": "y.xml", "id": "1", "start": [1, 2, 0], "runs": [{"success": 1}]},
-    ]}
+    report = {
+        "items": [
+            {
+                "file": "/some/dir/x.xml",
+                "id": "1",
+                "start": [1, 2, -1],
+                "runs": [
+                    {"start": [1, 2, 0], "success": True},
+                    {"start": [1, 2, 90], "success": False},
+                    {"start": [1, 2, 180], "success": True},
+                    {"start": [1, 2, 270], "success": True},
+                ],
+            },
+            {"file": "y.xml", "id": "1", "start": [1, 2, 0], "runs": [{"success": 1}]},
+        ]
+    }
     out = stats.instruction_outcomes(report)
     assert out == {("x.xml", "1", (1, 2, -1)): Fraction(3, 4), ("y.xml", "1", (1, 2, 0)): 1}
 

@@ -66,12 +66,16 @@ def drawn_end(driver, side: str = "a") -> tuple[int, int, int]:
     svg = find(driver, f"#result-{side} .map svg")
     route = svg.find_element(*_by("polyline.route"))
     ex, ey = points(route)[-1]
-    (place,) = [c.get_attribute("data-place") for c in svg.find_elements(*_by("circle[data-place]"))
-                if (float(c.get_attribute("cx")), float(c.get_attribute("cy"))) == (ex, ey)]
+    (place,) = [
+        c.get_attribute("data-place")
+        for c in svg.find_elements(*_by("circle[data-place]"))
+        if (float(c.get_attribute("cx")), float(c.get_attribute("cy"))) == (ex, ey)
+    ]
     tip = points(svg.find_element(*_by("g.trace-marks polygon.end")))[0]
     dx, dy = tip[0] - ex, tip[1] - ey
     heading = {(0, -1): 0, (1, 0): 90, (0, 1): 180, (-1, 0): 270}[
-        ((dx > 0) - (dx < 0), (dy > 0) - (dy < 0))]
+        ((dx > 0) - (dx < 0), (dy > 0) - (dy < 0))
+    ]
     x, y = map(int, place.split(","))
     return x, y, heading
 
@@ -128,8 +132,9 @@ def test_switching_a_module_off_changes_the_route(driver, base_url):
 
 
 def test_the_url_gives_the_same_route_again(driver, base_url):
-    driver.get(base_url + f"?map=demo&start=1&heading=90&text={TEXT}"
-                          "&compare=1&b_without=infer_turn")
+    driver.get(
+        base_url + f"?map=demo&start=1&heading=90&text={TEXT}&compare=1&b_without=infer_turn"
+    )
     route_a, route_b = route_of(driver, "a"), route_of(driver, "b")
     assert route_a != route_b
     url = driver.current_url

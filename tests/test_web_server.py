@@ -75,8 +75,10 @@ def get(client, **params):
 
 
 def errors(page: str) -> list[str]:
-    return [html.unescape(re.sub(r"<[^>]+>", "", e)).strip()
-            for e in re.findall(r'<p class="error">(.*?)</p>', page, flags=re.DOTALL)]
+    return [
+        html.unescape(re.sub(r"<[^>]+>", "", e)).strip()
+        for e in re.findall(r'<p class="error">(.*?)</p>', page, flags=re.DOTALL)
+    ]
 
 
 def route_points(page: str, side: str = "a") -> list[str]:
@@ -86,10 +88,11 @@ def route_points(page: str, side: str = "a") -> list[str]:
 
 
 def final(page: str, side: str = "a") -> str:
-    return re.search(fr'id="result-{side}"[^>]*data-final="([^"]+)"', page).group(1)
+    return re.search(rf'id="result-{side}"[^>]*data-final="([^"]+)"', page).group(1)
 
 
 # -- following ----------------------------------------------------------------------
+
 
 def test_the_page_without_a_text_draws_the_map_to_pick_a_start(client):
     status, page = get(client)
@@ -131,14 +134,22 @@ def test_switching_a_module_off_changes_the_route(client):
 
 def test_an_implicit_walk_is_drawn_along_the_legs_it_walked(client):
     # from position 1 facing west, the lamp is four places ahead: an implicit travel
-    _, page = get(client, start="1", heading="270",
-                  text="Turn left at the lamp. Go to the end of the hall.")
+    _, page = get(
+        client, start="1", heading="270", text="Turn left at the lamp. Go to the end of the hall."
+    )
     svg = page.split('id="result-a"', 1)[1].split("</svg>", 1)[0]
-    leg = re.search(r'<g class="mark" data-kind="implicit" data-module="implicit_travel">'
-                    r'<title>[^<]*</title><polyline class="mark-leg" points="([^"]+)"', svg)
+    leg = re.search(
+        r'<g class="mark" data-kind="implicit" data-module="implicit_travel">'
+        r'<title>[^<]*</title><polyline class="mark-leg" points="([^"]+)"',
+        svg,
+    )
     assert leg, "no halo for the implicit travel"
-    dots = {(cx, cy): place for cx, cy, place in
-            re.findall(r'<circle cx="([\d.]+)" cy="([\d.]+)"[^>]*data-place="([^"]+)"', svg)}
+    dots = {
+        (cx, cy): place
+        for cx, cy, place in re.findall(
+            r'<circle cx="([\d.]+)" cy="([\d.]+)"[^>]*data-place="([^"]+)"', svg
+        )
+    }
     walked = [dots[tuple(p.split(","))] for p in leg.group(1).split()]
     assert walked == ["7,0", "6,0", "5,0", "4,0", "3,0"]
     assert "sentence 1, step 1: implicit_travel inferred (7, 0, 270) -&gt; (3, 0, 270)" in page
@@ -150,36 +161,65 @@ def test_a_variant_switches_modules_off(client):
 
 
 def test_the_heading_unknown_search_matches_follow_on_the_command_line(client):
-    status, page = get(client, start="1", heading="unknown", text=TEXT,
-                       without="infer_turn")
+    status, page = get(client, start="1", heading="unknown", text=TEXT, without="infer_turn")
     assert status == 200
-    cli = subprocess.run([sys.executable, "-m", "marco_asp", "follow", "--map", "demo",
-                          "--start", "1", "--without", "infer_turn", "--json", "-", TEXT],
-                         check=False, capture_output=True, text=True, cwd=REPO_ROOT,
-                         env={"PYTHONPATH": str(REPO_ROOT), "PATH": "/usr/bin:/bin",
-                              "MARCO_ASP_CACHE": "off", "MARCO_ASP_MALLOC": "system"})
+    cli = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "marco_asp",
+            "follow",
+            "--map",
+            "demo",
+            "--start",
+            "1",
+            "--without",
+            "infer_turn",
+            "--json",
+            "-",
+            TEXT,
+        ],
+        check=False,
+        capture_output=True,
+        text=True,
+        cwd=REPO_ROOT,
+        env={
+            "PYTHONPATH": str(REPO_ROOT),
+            "PATH": "/usr/bin:/bin",
+            "MARCO_ASP_CACHE": "off",
+            "MARCO_ASP_MALLOC": "system",
+        },
+    )
     record = json.loads(cli.stdout)
     assert final(page) == ",".join(map(str, record["outcome"]["final"]))
     assert f"start heading {record['start']['chosen_heading']} (unknown" in page
     # the four headings were tried, and the table says which one was kept
-    assert page.count("<tr class=\"chosen\">") == 1
+    assert page.count('<tr class="chosen">') == 1
     assert all(f"<td>{h}</td>" in page for h in (0, 90, 180, 270))
 
 
 def test_two_settings_side_by_side(client):
-    status, page = get(client, start="1", heading="0", text=TEXT, compare="1",
-                       b_without="infer_turn")
+    status, page = get(
+        client, start="1", heading="0", text=TEXT, compare="1", b_without="infer_turn"
+    )
     assert status == 200
     assert final(page, "a") == "3,0,180" and final(page, "b") == "7,0,270"
     assert "The two settings walk different routes." in page
-    _, same = get(client, start="1", heading="0", text=TEXT, compare="1",
-                  b_without="explore")
+    _, same = get(client, start="1", heading="0", text=TEXT, compare="1", b_without="explore")
     assert "Both settings walk the same route." in same
 
 
 def test_the_link_on_the_page_reproduces_the_state_and_the_route(client):
-    _, page = get(client, start="1", heading="90", text=TEXT, without=["find", "explore"],
-                  compare="1", b_variant="explicit_only", b_mode="stepwise")
+    _, page = get(
+        client,
+        start="1",
+        heading="90",
+        text=TEXT,
+        without=["find", "explore"],
+        compare="1",
+        b_variant="explicit_only",
+        b_mode="stepwise",
+    )
     link = re.search(r'<a id="link" href="([^"]+)"', page).group(1).replace("&amp;", "&")
     query = parse_qs(urlsplit(link).query)
     assert query["without"] == ["find", "explore"] and query["b_mode"] == ["stepwise"]
@@ -192,9 +232,15 @@ def test_the_link_on_the_page_reproduces_the_state_and_the_route(client):
 def test_state_round_trips_through_its_query():
     from werkzeug.datastructures import MultiDict
 
-    state = PageState(map="tee", start="1", heading=270, text="turn left & go",
-                      a=Setting("full", ("find", "explore"), "stepwise"), compare=True,
-                      b=Setting("explicit_only"))
+    state = PageState(
+        map="tee",
+        start="1",
+        heading=270,
+        text="turn left & go",
+        a=Setting("full", ("find", "explore"), "stepwise"),
+        compare=True,
+        b=Setting("explicit_only"),
+    )
     assert parse_state(MultiDict(parse_qsl(state.query()))) == state
     assert parse_state(MultiDict()) == PageState()
 
@@ -214,25 +260,29 @@ def test_nothing_to_follow_and_no_route_are_results_not_errors(client):
 
 # -- bad requests: a clear message, status 400, and the server goes on --------------
 
-@pytest.mark.parametrize("params, words", [
-    ({"map": "atlantis"}, "no map named 'atlantis'"),
-    ({"map": "../secret"}, "is not a map name"),
-    ({"map": "../../../../etc/passwd"}, "is not a map name"),
-    ({"map": "/etc/passwd"}, "is not a map name"),
-    ({"map": "tee.yaml"}, "is not a map name"),
-    ({"map": "broken"}, "broken.yaml"),
-    ({"start": "99", "text": TEXT}, "no named position 99"),
-    ({"start": "40,40", "text": TEXT}, "no place at 40,40"),
-    ({"start": "x" * 500, "text": TEXT}, "neither a named position nor a place"),
-    ({"text": TEXT}, "choose a start"),
-    ({"heading": "45"}, "heading '45' is not one of 0, 90, 180, 270"),
-    ({"variant": "fastest"}, "unknown variant 'fastest'"),
-    ({"without": "implicit_turn"}, "implicit_turn: no such module"),
-    ({"compare": "1", "b_without": "nope"}, "setting B: --without nope: no such module"),
-    ({"mode": "sideways"}, "mode 'sideways' is not one of joint, stepwise"),
-    ({"witout": "infer_turn"}, "unknown URL parameter 'witout'"),
-    ({"map": ["demo", "tee"]}, "map is given 2 times"),
-])
+
+@pytest.mark.parametrize(
+    "params, words",
+    [
+        ({"map": "atlantis"}, "no map named 'atlantis'"),
+        ({"map": "../secret"}, "is not a map name"),
+        ({"map": "../../../../etc/passwd"}, "is not a map name"),
+        ({"map": "/etc/passwd"}, "is not a map name"),
+        ({"map": "tee.yaml"}, "is not a map name"),
+        ({"map": "broken"}, "broken.yaml"),
+        ({"start": "99", "text": TEXT}, "no named position 99"),
+        ({"start": "40,40", "text": TEXT}, "no place at 40,40"),
+        ({"start": "x" * 500, "text": TEXT}, "neither a named position nor a place"),
+        ({"text": TEXT}, "choose a start"),
+        ({"heading": "45"}, "heading '45' is not one of 0, 90, 180, 270"),
+        ({"variant": "fastest"}, "unknown variant 'fastest'"),
+        ({"without": "implicit_turn"}, "implicit_turn: no such module"),
+        ({"compare": "1", "b_without": "nope"}, "setting B: --without nope: no such module"),
+        ({"mode": "sideways"}, "mode 'sideways' is not one of joint, stepwise"),
+        ({"witout": "infer_turn"}, "unknown URL parameter 'witout'"),
+        ({"map": ["demo", "tee"]}, "map is given 2 times"),
+    ],
+)
 def test_bad_requests_get_a_message(client, params, words):
     status, page = get(client, **params)
     assert status == 400
@@ -324,10 +374,13 @@ def test_the_command_serves_until_it_is_stopped():
     import signal
     import urllib.request
 
-    proc = subprocess.Popen([sys.executable, "-m", "marco_asp", "serve", "--port", "0"],
-                            stderr=subprocess.PIPE, text=True, cwd=REPO_ROOT,
-                            env={"PYTHONPATH": str(REPO_ROOT), "PATH": "/usr/bin:/bin",
-                                 "MARCO_ASP_CACHE": "off"})
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "marco_asp", "serve", "--port", "0"],
+        stderr=subprocess.PIPE,
+        text=True,
+        cwd=REPO_ROOT,
+        env={"PYTHONPATH": str(REPO_ROOT), "PATH": "/usr/bin:/bin", "MARCO_ASP_CACHE": "off"},
+    )
     try:
         first = proc.stderr.readline()
         url = re.search(r"(http://127\.0\.0\.1:\d+/)", first).group(1)

@@ -19,10 +19,16 @@ from marco_asp.language.wordnet import WordNetUnavailableWarning, nearest_concep
 
 # Lexicon words -> concepts, as the SAIL lexicon would have them.
 CONCEPTS = {
-    **{w: w for w in """barstool chair easel hatrack lamp sofa blue brick concrete
+    **{
+        w: w
+        for w in """barstool chair easel hatrack lamp sofa blue brick concrete
         flower grass gravel wood yellow butterfly fish tower hall hallway corridor alley
-        intersection corner wall end turn go walk face stop""".split()},
-    "couch": "sofa", "stool": "barstool", "coat rack": "hatrack", "rug": "carpet",
+        intersection corner wall end turn go walk face stop""".split()
+    },
+    "couch": "sofa",
+    "stool": "barstool",
+    "coat rack": "hatrack",
+    "rug": "carpet",
 }
 
 
@@ -30,7 +36,8 @@ CONCEPTS = {
 def installed():
     wordnet.reset()
     assert wordnet_setup.source_complete(), (
-        f"WordNet missing in {wordnet_setup.DEBIAN_WORDNET_DIR}: run scripts/setup.sh")
+        f"WordNet missing in {wordnet_setup.DEBIAN_WORDNET_DIR}: run scripts/setup.sh"
+    )
     assert wordnet.available()
     yield
     wordnet.reset()
@@ -48,26 +55,30 @@ def missing(monkeypatch, tmp_path):
 
 # --- nearest concept ---------------------------------------------------------------
 
-@pytest.mark.parametrize("word, concept", [
-    ("futon", "sofa"),       # the paper's example: futon -> mattress, part of a bed,
-                             # of which a couch is a kind
-    ("couch", "sofa"),       # a lexicon word maps to its concept directly
-    ("couches", "sofa"),     # ... in any inflection
-    ("loveseat", "sofa"),    # a kind of sofa
-    ("armchair", "chair"),
-    ("lantern", "lamp"),
-    ("steeple", "tower"),
-    ("sunflower", "flower"),
-    ("bricks", "brick"),
-    ("cement", "concrete"),
-    ("daisy", "flower"),
-    ("moth", "butterfly"),   # a sibling under lepidopteran
-    ("wooden", "wood"),      # adjective -> similar adjective -> its noun
-    ("grassy", "grass"),
-    ("stroll", "walk"),
-    ("pivot", "turn"),
-    ("halt", "stop"),
-])
+
+@pytest.mark.parametrize(
+    "word, concept",
+    [
+        ("futon", "sofa"),  # the paper's example: futon -> mattress, part of a bed,
+        # of which a couch is a kind
+        ("couch", "sofa"),  # a lexicon word maps to its concept directly
+        ("couches", "sofa"),  # ... in any inflection
+        ("loveseat", "sofa"),  # a kind of sofa
+        ("armchair", "chair"),
+        ("lantern", "lamp"),
+        ("steeple", "tower"),
+        ("sunflower", "flower"),
+        ("bricks", "brick"),
+        ("cement", "concrete"),
+        ("daisy", "flower"),
+        ("moth", "butterfly"),  # a sibling under lepidopteran
+        ("wooden", "wood"),  # adjective -> similar adjective -> its noun
+        ("grassy", "grass"),
+        ("stroll", "walk"),
+        ("pivot", "turn"),
+        ("halt", "stop"),
+    ],
+)
 def test_nearest_concept(word, concept, installed):
     assert nearest_concept(word, CONCEPTS) == concept
 
@@ -81,10 +92,21 @@ def test_stool_reaches_barstool_both_ways(installed):
     assert nearest_concept("footstool", {"barstool": "barstool", "lamp": "lamp"}) is None
 
 
-@pytest.mark.parametrize("word", [
-    "sky", "idea", "banana", "dog", "music", "table", "window", "tree", "quickly",
-    "xyzzy",
-])
+@pytest.mark.parametrize(
+    "word",
+    [
+        "sky",
+        "idea",
+        "banana",
+        "dog",
+        "music",
+        "table",
+        "window",
+        "tree",
+        "quickly",
+        "xyzzy",
+    ],
+)
 def test_unrelated_words_map_to_nothing(word, installed):
     assert nearest_concept(word, CONCEPTS) is None
 
@@ -98,8 +120,8 @@ def test_part_of_speech_hint(installed):
     # Read as a verb "head" leads to going; read as a noun to nothing near.
     assert nearest_concept("head", CONCEPTS, pos="n") is None
     assert nearest_concept("proceed", CONCEPTS, pos="v") == "go"
-    assert wordnet.readings("dog") == ["n"]          # its verb sense is rare
-    assert wordnet.readings("rose") == ["n"]         # not read as the past of "rise"
+    assert wordnet.readings("dog") == ["n"]  # its verb sense is rare
+    assert wordnet.readings("rose") == ["n"]  # not read as the past of "rise"
     assert wordnet.readings("walked") == ["v"]
 
 
@@ -119,6 +141,7 @@ def test_known_word_uses_inflections(installed):
 
 
 # --- without WordNet --------------------------------------------------------------
+
 
 def test_missing_wordnet_warns_once_and_returns_none(missing):
     with warnings.catch_warnings(record=True) as caught:
@@ -183,6 +206,7 @@ def test_unreadable_data_switches_off_without_crash(monkeypatch, tmp_path):
 
 
 # --- set-up ----------------------------------------------------------------------
+
 
 def test_lexnames_match_the_wordnet_documentation():
     lines = wordnet_setup.lexnames_text().splitlines()
@@ -267,8 +291,9 @@ def test_the_readme_wordnet_example_needs_no_lexicon_entry(word, installed, tmp_
 def test_divan_is_in_no_lexicon_file():
     from marco_asp import LEXICON_DIR
 
-    assert not any("divan" in p.read_text(encoding="utf-8").lower()
-                   for p in LEXICON_DIR.glob("*.yaml"))
+    assert not any(
+        "divan" in p.read_text(encoding="utf-8").lower() for p in LEXICON_DIR.glob("*.yaml")
+    )
 
 
 def test_the_reader_loads_the_same_indexes_as_nltks_own_stream(installed):

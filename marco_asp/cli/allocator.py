@@ -25,9 +25,13 @@ from pathlib import Path
 #: the environment variable that switches it off (``system``)
 SWITCH = "MARCO_ASP_MALLOC"
 #: where Debian, Fedora and a local build put the library
-CANDIDATES = ("/usr/lib/x86_64-linux-gnu/libjemalloc.so.2", "/usr/lib/aarch64-linux-gnu/libjemalloc.so.2",
-              "/usr/lib64/libjemalloc.so.2", "/usr/lib/libjemalloc.so.2",
-              "/usr/local/lib/libjemalloc.so.2")
+CANDIDATES = (
+    "/usr/lib/x86_64-linux-gnu/libjemalloc.so.2",
+    "/usr/lib/aarch64-linux-gnu/libjemalloc.so.2",
+    "/usr/lib64/libjemalloc.so.2",
+    "/usr/lib/libjemalloc.so.2",
+    "/usr/local/lib/libjemalloc.so.2",
+)
 
 
 def library() -> str | None:

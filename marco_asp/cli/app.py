@@ -38,31 +38,52 @@ EXIT_CODES = """exit status:
 #: of --help.  A command's module (with the stages it runs: clingo, nltk) is imported
 #: only when that command runs, so that ``marco-asp --help`` stays quick.
 COMMANDS = {
-    "follow": ("follow", "follow a route instruction on a map: print the plan, the final pose"
-                         " and the goal"),
-    "evaluate": ("evaluate", "score a follower on corpus files (SAIL .xml, Oracle .ccgsettrc)"
-                             " by the standard protocol"),
-    "ablate": ("ablate", "run rule-module variants over corpus files: success by rating bin,"
-                         " paired test vs full"),
-    "compare": ("compare", "compare two evaluation runs instruction by instruction: won/lost,"
-                           " paired exact test"),
-    "report": ("report", "write DIR/index.html listing the failed runs of an evaluation JSON"
-                         " report"),
-    "parse": ("parse", "show the tokens, frames, steps and facts the language front end makes"
-                       " of TEXT"),
-    "coverage": ("coverage", "run the language front end over corpus files and report its"
-                             " coverage"),
+    "follow": (
+        "follow",
+        "follow a route instruction on a map: print the plan, the final pose and the goal",
+    ),
+    "evaluate": (
+        "evaluate",
+        "score a follower on corpus files (SAIL .xml, Oracle .ccgsettrc) by the standard protocol",
+    ),
+    "ablate": (
+        "ablate",
+        "run rule-module variants over corpus files: success by rating bin, paired test vs full",
+    ),
+    "compare": (
+        "compare",
+        "compare two evaluation runs instruction by instruction: won/lost, paired exact test",
+    ),
+    "report": (
+        "report",
+        "write DIR/index.html listing the failed runs of an evaluation JSON report",
+    ),
+    "parse": (
+        "parse",
+        "show the tokens, frames, steps and facts the language front end makes of TEXT",
+    ),
+    "coverage": (
+        "coverage",
+        "run the language front end over corpus files and report its coverage",
+    ),
     "view": ("view", "print what the follower sees from a pose (MARCO's perception model)"),
     "render": ("render", "draw a map (and routes on it) as an SVG picture"),
     "import-map": ("import_map", "convert a SAIL XML map to the project's YAML map format"),
-    "train-crf": ("train_crf", "train the CRF action tagger on SingleSentence files (labels"
-                               " derived from gold paths)"),
-    "compare-front-ends": ("compare_front_ends", "train the CRF on one development map, test"
-                                                 " on the other (both ways), and table it"
-                                                 " against the rule grammar and the rule"
-                                                 " baseline"),
-    "serve": ("serve", "serve a local web page: follow an instruction on a drawn map, switch"
-                       " modules off, compare"),
+    "train-crf": (
+        "train_crf",
+        "train the CRF action tagger on SingleSentence files (labels derived from gold paths)",
+    ),
+    "compare-front-ends": (
+        "compare_front_ends",
+        "train the CRF on one development map, test"
+        " on the other (both ways), and table it"
+        " against the rule grammar and the rule"
+        " baseline",
+    ),
+    "serve": (
+        "serve",
+        "serve a local web page: follow an instruction on a drawn map, switch modules off, compare",
+    ),
 }
 
 #: commands that ground and solve many programs (many texts, or a long text's chain of
@@ -78,14 +99,20 @@ def build_parser(commands: Iterable[str] | None = None) -> argparse.ArgumentPars
     parser = argparse.ArgumentParser(
         prog="marco-asp",
         description="Follow route instructions with an answer-set planner (MARCO rebuilt).",
-        epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=EXIT_CODES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("--version", action="version", version=f"marco-asp {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     wanted = set(COMMANDS if commands is None else commands)
     for name, (module_name, help_line) in COMMANDS.items():
-        p = sub.add_parser(name, help=help_line, description=help_line, epilog=EXIT_CODES,
-                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        p = sub.add_parser(
+            name,
+            help=help_line,
+            description=help_line,
+            epilog=EXIT_CODES,
+            formatter_class=argparse.RawDescriptionHelpFormatter,
+        )
         if name not in wanted:
             continue
         module = importlib.import_module(f"{__package__}.commands.{module_name}")
@@ -135,8 +162,9 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdout = saved
         _restore(previous)
     if stdout_lost():
-        print("marco-asp: standard output was closed: what was printed there is lost",
-              file=sys.stderr)
+        print(
+            "marco-asp: standard output was closed: what was printed there is lost", file=sys.stderr
+        )
         return 141  # what a shell reports for a writer ended by SIGPIPE
     return status
 

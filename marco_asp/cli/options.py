@@ -15,40 +15,80 @@ from ..language.frontend import FRONT_ENDS
 from ..solving.planner import DEFAULT_TIME_LIMIT
 
 #: the arguments of the group that become options of the config, by argparse dest
-CONFIG_OPTIONS = ("variant", "without", "rules", "mode", "time_limit", "clingo_args",
-                  "front_end", "crf_model")
+CONFIG_OPTIONS = (
+    "variant",
+    "without",
+    "rules",
+    "mode",
+    "time_limit",
+    "clingo_args",
+    "front_end",
+    "crf_model",
+)
 
 
-def add_follower_options(parser: argparse.ArgumentParser, *, variant: bool = True,
-                         cache: bool = True) -> None:
+def add_follower_options(
+    parser: argparse.ArgumentParser, *, variant: bool = True, cache: bool = True
+) -> None:
     """The follower option group: rule modules (``--variant`` and ``--without`` unless
     ``variant`` is False: ablate runs its own variants), ``--rules``, ``--mode``,
     ``--time-limit``, ``--clingo-arg``, ``--no-cache`` (unless ``cache`` is False: follow
     never caches) and the front end (``--front-end``, ``--crf-model``)."""
     group = parser.add_argument_group("follower options")
     if variant:
-        group.add_argument("--variant", metavar="NAME",
-                           help="named set of rule modules (asp/variants.yaml; default full)")
-        group.add_argument("--without", action="append", metavar="MODULE",
-                           help="leave a rule module out (repeatable)")
+        group.add_argument(
+            "--variant",
+            metavar="NAME",
+            help="named set of rule modules (asp/variants.yaml; default full)",
+        )
+        group.add_argument(
+            "--without",
+            action="append",
+            metavar="MODULE",
+            help="leave a rule module out (repeatable)",
+        )
     group.add_argument("--rules", metavar="DIR", help="folder of (edited) rule modules")
-    group.add_argument("--mode", choices=MODES,
-                       help="planning mode: joint (a whole text at once, the default) or"
-                            " stepwise (sentence by sentence)")
-    group.add_argument("--time-limit", type=float, metavar="SECONDS", dest="time_limit",
-                       help="time limit for grounding and solving a text, per start heading"
-                            f" (default {DEFAULT_TIME_LIMIT:g})")
-    group.add_argument("--clingo-arg", action="append", metavar="ARG", dest="clingo_args",
-                       help="an option passed to clingo, e.g. --clingo-arg=--opt-strategy=bb"
-                            " (repeatable)")
+    group.add_argument(
+        "--mode",
+        choices=MODES,
+        help="planning mode: joint (a whole text at once, the default) or"
+        " stepwise (sentence by sentence)",
+    )
+    group.add_argument(
+        "--time-limit",
+        type=float,
+        metavar="SECONDS",
+        dest="time_limit",
+        help="time limit for grounding and solving a text, per start heading"
+        f" (default {DEFAULT_TIME_LIMIT:g})",
+    )
+    group.add_argument(
+        "--clingo-arg",
+        action="append",
+        metavar="ARG",
+        dest="clingo_args",
+        help="an option passed to clingo, e.g. --clingo-arg=--opt-strategy=bb (repeatable)",
+    )
     if cache:
-        group.add_argument("--no-cache", action="store_true", dest="no_cache",
-                           help="recompute every run (ignore and do not fill the result cache)")
-    group.add_argument("--front-end", choices=FRONT_ENDS, dest="front_end",
-                       help="how the text is read: the rule grammar (default), the CRF"
-                            " tagger or the tagging rule baseline (docs/crf.md)")
-    group.add_argument("--crf-model", metavar="PATH", dest="crf_model",
-                       help="model file for --front-end crf (marco-asp train-crf)")
+        group.add_argument(
+            "--no-cache",
+            action="store_true",
+            dest="no_cache",
+            help="recompute every run (ignore and do not fill the result cache)",
+        )
+    group.add_argument(
+        "--front-end",
+        choices=FRONT_ENDS,
+        dest="front_end",
+        help="how the text is read: the rule grammar (default), the CRF"
+        " tagger or the tagging rule baseline (docs/crf.md)",
+    )
+    group.add_argument(
+        "--crf-model",
+        metavar="PATH",
+        dest="crf_model",
+        help="model file for --front-end crf (marco-asp train-crf)",
+    )
 
 
 def follower_config(args: argparse.Namespace, **fixed) -> FollowerConfig:

@@ -32,5 +32,10 @@ def announce_user_modules(files, rules_dir) -> None:
     """Say on stderr which loaded modules came from the user's --rules folder."""
     mine = user_modules(files, rules_dir)
     if rules_dir is not None:
-        note(f"note: --rules {rules_dir}: " + (", ".join(f"{f.name} ({what})" for f, what in mine)
-                                              or "no module of this variant comes from there"))
+        note(
+            f"note: --rules {rules_dir}: "
+            + (
+                ", ".join(f"{f.name} ({what})" for f, what in mine)
+                or "no module of this variant comes from there"
+            )
+        )

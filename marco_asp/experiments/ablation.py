@@ -38,8 +38,9 @@ def _bins_present(items: Sequence[Mapping]) -> list[str]:
     return [b for b in BINS if b in present]
 
 
-def _cell(variant: str, bin_name: str, values: Sequence[float], ratings: Sequence[float],
-          runs: int) -> dict:
+def _cell(
+    variant: str, bin_name: str, values: Sequence[float], ratings: Sequence[float], runs: int
+) -> dict:
     return {
         "variant": variant,
         "bin": bin_name,
@@ -78,18 +79,28 @@ def ablation_table(reports: Mapping[str, Mapping], baseline: str | None = None) 
     if human_items:
         for b in [ALL, *bins]:
             sel = [it for it in human_items if b == ALL or rating_bin(it.get("rating")) == b]
-            rows.append(_cell(HUMAN, b, [float(it["human_success"]) for it in sel],
-                              [it["rating"] for it in sel if it.get("rating") is not None],
-                              0))
+            rows.append(
+                _cell(
+                    HUMAN,
+                    b,
+                    [float(it["human_success"]) for it in sel],
+                    [it["rating"] for it in sel if it.get("rating") is not None],
+                    0,
+                )
+            )
     for name in names:
         items = list(reports[name].get("items", ()))
         outcomes = stats.instruction_outcomes(reports[name])
         for b in [ALL, *bins]:
             sel = [it for it in items if b == ALL or rating_bin(it.get("rating")) == b]
             keys = [stats.item_key(it) for it in sel]
-            row = _cell(name, b, [float(it.get("success") or 0.0) for it in sel],
-                        [it["rating"] for it in sel if it.get("rating") is not None],
-                        sum(len(it.get("runs", ())) for it in sel))
+            row = _cell(
+                name,
+                b,
+                [float(it.get("success") or 0.0) for it in sel],
+                [it["rating"] for it in sel if it.get("rating") is not None],
+                sum(len(it.get("runs", ())) for it in sel),
+            )
             if name != baseline:
                 test = stats.paired_test(outcomes, base_outcomes, keys)
                 row["p"] = test["p"]
@@ -147,25 +158,32 @@ def table_cells(rows: Sequence[Mapping]) -> tuple[list[str], list[list[str]]]:
     return header, body
 
 
-NOTE = ("success over instructions (each the mean over its start headings), n in brackets; "
-        "p: exact sign-flip test of the per-instruction differences against the baseline, "
-        "* p < 0.05")
+NOTE = (
+    "success over instructions (each the mean over its start headings), n in brackets; "
+    "p: exact sign-flip test of the per-instruction differences against the baseline, "
+    "* p < 0.05"
+)
 
 
 def format_text(rows: Sequence[Mapping]) -> str:
     header, body = table_cells(rows)
     widths = [max(len(r[i]) for r in [header, *body]) for i in range(len(header))]
-    lines = ["  ".join(c.ljust(w) if i == 0 else c.rjust(w)
-                       for i, (c, w) in enumerate(zip(r, widths))).rstrip()
-             for r in [header, *body]]
+    lines = [
+        "  ".join(
+            c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths))
+        ).rstrip()
+        for r in [header, *body]
+    ]
     lines.insert(1, "  ".join("-" * w for w in widths))
     return "\n".join(lines + ["", NOTE]) + "\n"
 
 
 def format_markdown(rows: Sequence[Mapping]) -> str:
     header, body = table_cells(rows)
-    lines = ["| " + " | ".join(header) + " |",
-             "|" + "|".join(["---"] + ["---:"] * (len(header) - 1)) + "|"]
+    lines = [
+        "| " + " | ".join(header) + " |",
+        "|" + "|".join(["---"] + ["---:"] * (len(header) - 1)) + "|",
+    ]
     lines += ["| " + " | ".join(r) + " |" for r in body]
     return "\n".join(lines + ["", NOTE]) + "\n"
 
@@ -201,15 +219,26 @@ def known_variants(rules: str | None = None) -> list[str]:
 
 
 def _summary_of(report: Mapping) -> dict:
-    return {k: report[k] for k in ("options", "run", "summary", "by_director", "by_rating",
-                                   "timing", "cluster") if k in report}
+    return {
+        k: report[k]
+        for k in ("options", "run", "summary", "by_director", "by_rating", "timing", "cluster")
+        if k in report
+    }
 
 
-def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
-                 jobs: int | None = None, limit: int | None = None, rules: str | None = None,
-                 follower: str = "asp", progress: Callable[[str], None] | None = None,
-                 keep_reports: bool = False, config: FollowerConfig | Mapping | None = None,
-                 cluster: str | None = None) -> dict:
+def run_ablation(
+    paths: Sequence[str],
+    maps_dir: str,
+    variants: Sequence[str],
+    jobs: int | None = None,
+    limit: int | None = None,
+    rules: str | None = None,
+    follower: str = "asp",
+    progress: Callable[[str], None] | None = None,
+    keep_reports: bool = False,
+    config: FollowerConfig | Mapping | None = None,
+    cluster: str | None = None,
+) -> dict:
     """Evaluate each variant (one after the other, each with the whole process pool, or
     with the whole Dask ``cluster``: one connection, or one LocalCluster, for them all).
 
@@ -235,9 +264,15 @@ def run_ablation(paths: Sequence[str], maps_dir: str, variants: Sequence[str],
         for i, name in enumerate(variants, 1):
             if progress:
                 progress(f"variant {name} ({i}/{len(variants)})")
-            reports[name] = evaluate_files(list(paths), maps_dir, follower=follower,
-                                           config=config_of(name), jobs=jobs, limit=limit,
-                                           cluster=cluster)
+            reports[name] = evaluate_files(
+                list(paths),
+                maps_dir,
+                follower=follower,
+                config=config_of(name),
+                jobs=jobs,
+                limit=limit,
+                cluster=cluster,
+            )
     baseline = "full" if "full" in reports else list(reports)[0]
     result = {
         "follower": follower,

@@ -59,8 +59,9 @@ def _import_distributed():
     try:
         import distributed
     except ImportError:
-        raise MarcoError("--cluster needs Dask distributed: pip install 'marco-asp[cluster]'")\
-            from None
+        raise MarcoError(
+            "--cluster needs Dask distributed: pip install 'marco-asp[cluster]'"
+        ) from None
     return distributed
 
 
@@ -76,8 +77,11 @@ def _files_of(path: Path) -> list[Path]:
     """The files of a path option that a follower reads: a folder's rule modules
     (``*.lp``) and ``variants.yaml``, or the one file."""
     if path.is_dir():
-        return sorted(p for p in path.iterdir()
-                      if p.is_file() and (p.suffix == ".lp" or p.name == "variants.yaml"))
+        return sorted(
+            p
+            for p in path.iterdir()
+            if p.is_file() and (p.suffix == ".lp" or p.name == "variants.yaml")
+        )
     return [path]
 
 
@@ -98,11 +102,15 @@ def pack_files(config: FollowerConfig) -> dict:
             continue
         path = Path(value).resolve()
         try:
-            packed[key] = (path.is_dir(), str(path),
-                           [(p.name, p.read_bytes()) for p in _files_of(path)])
+            packed[key] = (
+                path.is_dir(),
+                str(path),
+                [(p.name, p.read_bytes()) for p in _files_of(path)],
+            )
         except OSError as exc:
-            raise MarcoError(f"--{key.replace('_', '-')} {value}: cannot read "
-                             f"{exc.filename}: {exc.strerror}") from None
+            raise MarcoError(
+                f"--{key.replace('_', '-')} {value}: cannot read {exc.filename}: {exc.strerror}"
+            ) from None
     return packed
 
 
@@ -144,18 +152,24 @@ def fingerprint() -> dict:
     rule modules, the front end's code and lexicon, the engine's code, whether WordNet
     is there, clingo's version.  A worker whose fingerprint differs from the client's
     would give other results, so it refuses to run."""
-    return {"rule modules": tree_digest(["*.lp", "variants.yaml"], ASP_DIR),
-            "front end": front_end_version(), "engine": engine_version(),
-            "WordNet": wordnet_available(), "clingo": clingo.__version__}
+    return {
+        "rule modules": tree_digest(["*.lp", "variants.yaml"], ASP_DIR),
+        "front end": front_end_version(),
+        "engine": engine_version(),
+        "WordNet": wordnet_available(),
+        "clingo": clingo.__version__,
+    }
 
 
 def check_fingerprint(client_side: dict) -> None:
     mine = fingerprint()
     differ = [k for k in client_side if mine.get(k) != client_side[k]]
     if differ:
-        raise MarcoError(f"--cluster: worker on {socket.gethostname()} has another "
-                         f"marco_asp than the client (differs: {', '.join(differ)}): "
-                         "install the same version, lexicon and WordNet data on every worker")
+        raise MarcoError(
+            f"--cluster: worker on {socket.gethostname()} has another "
+            f"marco_asp than the client (differs: {', '.join(differ)}): "
+            "install the same version, lexicon and WordNet data on every worker"
+        )
 
 
 def _run_batch(token: str, shared: tuple, batch: Sequence[tuple[int, int]]) -> list:
@@ -225,8 +239,12 @@ LOCAL_CONFIG = {
 }
 
 #: modules the forkserver imports once, so that its forked workers start with them
-PRELOAD = ["distributed", "marco_asp.experiments.cluster", "marco_asp.experiments.evaluation",
-           "marco_asp.followers.asp"]
+PRELOAD = [
+    "distributed",
+    "marco_asp.experiments.cluster",
+    "marco_asp.experiments.evaluation",
+    "marco_asp.followers.asp",
+]
 
 
 def _local_cluster(distributed, workers: int):
@@ -241,10 +259,15 @@ def _local_cluster(distributed, workers: int):
         if context.get_start_method() == "forkserver":
             context.set_forkserver_preload(PRELOAD)  # no effect once the server runs
         return distributed.LocalCluster(
-            n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
             # the scheduler's HTTP server (no dashboard: bokeh is not a dependency) on a
             # free loopback port, not on 8787 of every interface
-            dashboard_address="127.0.0.1:0", silence_logs=logging.CRITICAL)
+            dashboard_address="127.0.0.1:0",
+            silence_logs=logging.CRITICAL,
+        )
 
 
 class Cluster:
@@ -272,8 +295,10 @@ class Cluster:
                 self.client = distributed.Client(self.address, timeout="20s")
         except (OSError, TimeoutError) as exc:
             self.__exit__(None, None, None)
-            raise MarcoError(f"--cluster {self.address}: cannot reach a Dask scheduler "
-                             f"({type(exc).__name__}: {exc})") from None
+            raise MarcoError(
+                f"--cluster {self.address}: cannot reach a Dask scheduler "
+                f"({type(exc).__name__}: {exc})"
+            ) from None
         return self
 
     def __exit__(self, *exc) -> None:
@@ -286,15 +311,16 @@ class Cluster:
     def workers(self) -> int:
         return len(self.client.scheduler_info(n_workers=-1)["workers"])
 
-    def run(self, init_args: tuple, runs: Sequence[tuple[int, int]],
-            record: dict) -> Iterator[tuple[int, dict]]:
+    def run(
+        self, init_args: tuple, runs: Sequence[tuple[int, int]], record: dict
+    ) -> Iterator[tuple[int, dict]]:
         """Yield (index, run record) as batches finish; fills ``record`` with the cluster's
         address, workers and the number of batches and runs that were retried."""
         distributed = _import_distributed()
         client = self.client
         workers = max(1, self.workers())
         size = max(1, min(16, len(runs) // (workers * 8)))
-        batches = [list(runs[i:i + size]) for i in range(0, len(runs), size)]
+        batches = [list(runs[i : i + size]) for i in range(0, len(runs), size)]
         token = uuid.uuid4().hex
         since = time.time()
         # distinct key prefixes put the inputs and the batches in separate task groups:
@@ -315,9 +341,14 @@ class Cluster:
             client.replicate([shared], n=workers)
         # one graph for all the batches (client.map), so that the scheduler sees the
         # whole group at once
-        futures = client.map(_run_batch, [token] * len(batches), [shared] * len(batches),
-                             batches, key=[f"marco-runs-{token}-{n}" for n in range(len(batches))],
-                             pure=False)
+        futures = client.map(
+            _run_batch,
+            [token] * len(batches),
+            [shared] * len(batches),
+            batches,
+            key=[f"marco-runs-{token}-{n}" for n in range(len(batches))],
+            pure=False,
+        )
         keys = [f.key for f in futures]
         sizes = {f.key: len(b) for f, b in zip(futures, batches)}
         try:
@@ -325,11 +356,14 @@ class Cluster:
                 try:
                     results = future.result()
                 except distributed.client.FutureCancelledError as exc:
-                    raise MarcoError(f"--cluster {self.address}: a batch was cancelled ({exc})")\
-                        from None
+                    raise MarcoError(
+                        f"--cluster {self.address}: a batch was cancelled ({exc})"
+                    ) from None
                 except distributed.KilledWorker as exc:
-                    raise MarcoError(f"--cluster {self.address}: a batch of runs killed every "
-                                     f"worker it was given to ({exc})") from None
+                    raise MarcoError(
+                        f"--cluster {self.address}: a batch of runs killed every "
+                        f"worker it was given to ({exc})"
+                    ) from None
                 future.release()  # the result is here now: a later lost worker need not redo it
                 yield from results
             futures.clear()
@@ -338,8 +372,13 @@ class Cluster:
             for f in futures:
                 f.cancel()
             del shared
-        record.update({
-            "address": self.address, "workers": workers, "batches": len(batches),
-            "lost_workers": lost["workers"], "retried_batches": len(lost["retried"]),
-            "retried_runs": sum(sizes[k] for k in lost["retried"]),
-        })
+        record.update(
+            {
+                "address": self.address,
+                "workers": workers,
+                "batches": len(batches),
+                "lost_workers": lost["workers"],
+                "retried_batches": len(lost["retried"]),
+                "retried_runs": sum(sizes[k] for k in lost["retried"]),
+            }
+        )

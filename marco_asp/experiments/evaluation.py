@@ -30,7 +30,6 @@ The protocol is :mod:`.protocol`, the running of runs :mod:`.runs` (a local proc
 pool, or Dask: :mod:`.cluster`), the tables :mod:`.tables`.
 """
 
-
 from __future__ import annotations
 
 import json
@@ -65,8 +64,14 @@ class _Progress:
         self.t0 = self.last = time.monotonic()
         self.bar = None
         if enabled and sys.stderr.isatty():
-            self.bar = tqdm(total=total, desc=label, unit="run", file=sys.stderr,
-                            dynamic_ncols=True, smoothing=0.1)
+            self.bar = tqdm(
+                total=total,
+                desc=label,
+                unit="run",
+                file=sys.stderr,
+                dynamic_ncols=True,
+                smoothing=0.1,
+            )
 
     def tick(self) -> None:
         self.done += 1
@@ -83,9 +88,11 @@ class _Progress:
         rate = self.done / elapsed if elapsed > 0 else 0.0
         left = (self.total - self.done) / rate if rate > 0 else None
         eta = tqdm.format_interval(left) if left is not None else "?"
-        return (f"{self.label}: {self.done}/{self.total} runs"
-                f" ({100 * self.done / max(self.total, 1):.0f}%), {rate:.2f} runs/s,"
-                f" {tqdm.format_interval(elapsed)} elapsed, ETA {eta}")
+        return (
+            f"{self.label}: {self.done}/{self.total} runs"
+            f" ({100 * self.done / max(self.total, 1):.0f}%), {rate:.2f} runs/s,"
+            f" {tqdm.format_interval(elapsed)} elapsed, ETA {eta}"
+        )
 
     def close(self) -> None:
         if self.bar is not None:
@@ -97,8 +104,14 @@ class _Progress:
 PLAIN_GROUP = 16
 
 
-def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
-             record: dict, follower_object=None):
+def _execute(
+    init_args: tuple,
+    runs: list[tuple[int, int]],
+    jobs: int,
+    cluster,
+    record: dict,
+    follower_object=None,
+):
     """The one choice of executor: yield (index, run record) for every run, unordered.
 
     ``cluster`` (an address or an open :class:`marco_asp.cluster.Cluster`): Dask;
@@ -132,10 +145,16 @@ def _execute(init_args: tuple, runs: list[tuple[int, int]], jobs: int, cluster,
                 yield from done
 
 
-def evaluate_files(paths, maps_dir, follower: str = "stay",
-                   config: FollowerConfig | Mapping | None = None,
-                   jobs: int | None = None, limit: int | None = None,
-                   progress: bool | None = None, cluster=None) -> dict:
+def evaluate_files(
+    paths,
+    maps_dir,
+    follower: str = "stay",
+    config: FollowerConfig | Mapping | None = None,
+    jobs: int | None = None,
+    limit: int | None = None,
+    progress: bool | None = None,
+    cluster=None,
+) -> dict:
     """Evaluate ``follower`` on the corpus files ``paths``; returns the JSON report.
 
     ``config``: the follower's configuration (or its options by name); ``cluster``: run
@@ -169,8 +188,9 @@ def evaluate_files(paths, maps_dir, follower: str = "stay",
     init_args = (follower, run_config, instructions, maps)
     cluster_record: dict = {}
     try:
-        for index, run in _execute(init_args, runs, jobs, cluster, cluster_record,
-                                   first if run_config is config else None):
+        for index, run in _execute(
+            init_args, runs, jobs, cluster, cluster_record, first if run_config is config else None
+        ):
             results[index].append(run)
             bar.tick()
     finally:
@@ -179,17 +199,27 @@ def evaluate_files(paths, maps_dir, follower: str = "stay",
     items = []
     for i, ins in enumerate(instructions):
         item_runs = sorted(results[i], key=lambda r: r["start"][2])
-        items.append({
-            "id": ins.id, "task": ins.kind, "map": ins.map, "director": ins.director,
-            "file": ins.source, "text": ins.text, "rating": ins.rating,
-            "human_success": ins.human_success,
-            "start": [ins.start[0], ins.start[1],
-                      -1 if ins.start_heading is None else ins.start_heading],
-            "target": target_of(ins),
-            "success": sum(r["success"] for r in item_runs) / len(item_runs),
-            "gold_path": [list(p) for p in ins.path],
-            "runs": item_runs,
-        })
+        items.append(
+            {
+                "id": ins.id,
+                "task": ins.kind,
+                "map": ins.map,
+                "director": ins.director,
+                "file": ins.source,
+                "text": ins.text,
+                "rating": ins.rating,
+                "human_success": ins.human_success,
+                "start": [
+                    ins.start[0],
+                    ins.start[1],
+                    -1 if ins.start_heading is None else ins.start_heading,
+                ],
+                "target": target_of(ins),
+                "success": sum(r["success"] for r in item_runs) / len(item_runs),
+                "gold_path": [list(p) for p in ins.path],
+                "runs": item_runs,
+            }
+        )
     report = {"follower": follower, "options": config.options(), "files": paths, "run": record}
     report.update(summary_rows(items))
     report["crashed"] = crashed_runs(items)
@@ -197,8 +227,11 @@ def evaluate_files(paths, maps_dir, follower: str = "stay",
     for task in TASKS:
         ms = [r["ms"] for it in items if it["task"] == task for r in it["runs"]]
         if ms:
-            report["timing"][task] = {"median_ms": round(statistics.median(ms), 3),
-                                      "p95_ms": round(_percentile(ms, 95), 3), "n": len(ms)}
+            report["timing"][task] = {
+                "median_ms": round(statistics.median(ms), 3),
+                "p95_ms": round(_percentile(ms, 95), 3),
+                "n": len(ms),
+            }
             stages = stage_times([r for it in items if it["task"] == task for r in it["runs"]])
             if stages:
                 report["timing"][task]["stages"] = stages
@@ -213,12 +246,17 @@ def stage_times(runs: list[dict]) -> dict:
     per run (ms), from the runs' ``details`` (followers that report them)."""
     out = {}
     for stage in STAGES:
-        values = [r["details"][f"{stage}_ms"] for r in runs
-                  if isinstance((r.get("details") or {}).get(f"{stage}_ms"), (int, float))]
+        values = [
+            r["details"][f"{stage}_ms"]
+            for r in runs
+            if isinstance((r.get("details") or {}).get(f"{stage}_ms"), (int, float))
+        ]
         if values:
-            out[stage] = {"total_s": round(sum(values) / 1000, 3),
-                          "median_ms": round(statistics.median(values), 3),
-                          "p95_ms": round(_percentile(values, 95), 3)}
+            out[stage] = {
+                "total_s": round(sum(values) / 1000, 3),
+                "median_ms": round(statistics.median(values), 3),
+                "p95_ms": round(_percentile(values, 95), 3),
+            }
     return out
 
 

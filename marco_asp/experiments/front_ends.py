@@ -64,10 +64,13 @@ def _derivation_digest(singles: dict) -> str:
     the rule modules, the lexicon and the corpus files."""
     h = hashlib.sha256()
     here = Path(derive.__file__).parent
-    files = [here / f"{n}.py" for n in ("derive", "steps", "inventory", "tokens")] + \
-        [Path(instructions.__file__)] + \
-        sorted(ASP_DIR.glob("*.lp")) + \
-        sorted(LEXICON_DIR.glob("*.yaml")) + [Path(singles[m]) for m in MAPS]
+    files = (
+        [here / f"{n}.py" for n in ("derive", "steps", "inventory", "tokens")]
+        + [Path(instructions.__file__)]
+        + sorted(ASP_DIR.glob("*.lp"))
+        + sorted(LEXICON_DIR.glob("*.yaml"))
+        + [Path(singles[m]) for m in MAPS]
+    )
     for f in files:
         h.update(f.name.encode() + b"\0" + f.read_bytes())
     return h.hexdigest()
@@ -102,19 +105,42 @@ def derived_sets(singles: dict, maps: Path, limit=None, progress=print, store=No
             ok = set(known[m])
         else:
             planner = Planner(find_map(m, maps))
-            ok = {d.instruction.id for d in data
-                  if consistent(planner, d.tokens, d.labels, d.instruction.path)}
-        progress(f"{m}: derived labels of {len(data)} sentences, {len(ok)} consistent "
-                 "with their gold path")
+            ok = {
+                d.instruction.id
+                for d in data
+                if consistent(planner, d.tokens, d.labels, d.instruction.path)
+            }
+        progress(
+            f"{m}: derived labels of {len(data)} sentences, {len(ok)} consistent "
+            "with their gold path"
+        )
         out[m] = {"data": data, "consistent": ok}
     if saved:
-        write_text(saved, json.dumps({"digest": digest, "limit": limit, "consistent":
-                                      {m: sorted(out[m]["consistent"]) for m in MAPS}}) + "\n")
+        write_text(
+            saved,
+            json.dumps(
+                {
+                    "digest": digest,
+                    "limit": limit,
+                    "consistent": {m: sorted(out[m]["consistent"]) for m in MAPS},
+                }
+            )
+            + "\n",
+        )
     return out
 
 
-def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, progress,
-              reuse_only: bool = False):
+def _evaluate(
+    path,
+    maps,
+    options,
+    jobs,
+    limit,
+    store: Path | None,
+    name: str,
+    progress,
+    reuse_only: bool = False,
+):
     saved = store / f"{name}.json" if store else None
     if saved and saved.exists():
         report = json.loads(saved.read_text())
@@ -125,8 +151,15 @@ def _evaluate(path, maps, options, jobs, limit, store: Path | None, name: str, p
         progress(f"{name}: not in the store, left out")
         return None
     progress(f"{name}: evaluating")
-    report = evaluate_files([str(path)], str(maps), follower="asp", config=options,
-                            jobs=jobs, limit=limit, progress=False)
+    report = evaluate_files(
+        [str(path)],
+        str(maps),
+        follower="asp",
+        config=options,
+        jobs=jobs,
+        limit=limit,
+        progress=False,
+    )
     if saved:
         write_text(saved, report_json(report))
     return report
@@ -162,16 +195,26 @@ def _own_start_runs(report, data) -> dict:
 def _first(report: dict, n: int) -> dict:
     """The report restricted to its first ``n`` items (what ``--limit n`` would run)."""
     items = report["items"][:n]
-    out = {k: v for k, v in report.items() if k not in ("items", "summary", "by_director",
-                                                            "by_rating")}
+    out = {
+        k: v for k, v in report.items() if k not in ("items", "summary", "by_director", "by_rating")
+    }
     out.update(summary_rows(items))
     out["items"] = items
     return out
 
 
-def compare(corpus, jobs=None, limit=None, store=None, progress=print,
-            variants=VARIANTS, paragraph_limit=None, ablation_limit=None,
-            reuse_only=False, time_limit=None) -> dict:
+def compare(
+    corpus,
+    jobs=None,
+    limit=None,
+    store=None,
+    progress=print,
+    variants=VARIANTS,
+    paragraph_limit=None,
+    ablation_limit=None,
+    reuse_only=False,
+    time_limit=None,
+) -> dict:
     corpus = Path(corpus)
     singles, paragraphs, maps = _files(corpus)
     store = Path(store) if store else None
@@ -188,6 +231,7 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
             continue
         train(((d.tokens, d.labels) for d in sets[m]["data"]), models[m])
         progress(f"trained the CRF on {m}: {models[m]}")
+
     def options(fe: str, test: str, variant: str, task: str) -> dict:
         opts = {} if fe == "grammar" else {"front_end": fe}
         if fe == "crf":
@@ -202,8 +246,15 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
     def how_many(task: str, variant: str) -> int | None:
         """The first how many items a run takes (None: all)."""
         ablation = ablation_limit.get(task) if isinstance(ablation_limit, dict) else ablation_limit
-        caps = [c for c in (limit, paragraph_limit if task == "paragraph" else None,
-                            ablation if variant != "full" else None) if c is not None]
+        caps = [
+            c
+            for c in (
+                limit,
+                paragraph_limit if task == "paragraph" else None,
+                ablation if variant != "full" else None,
+            )
+            if c is not None
+        ]
         return min(caps) if caps else None
 
     # every full-rules run first, so that the main figures come before the ablation's
@@ -217,16 +268,29 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                     n = how_many(task, variant)
                     if n is not None and n != limit:
                         whole = store / f"{name}.json" if store else None
-                        if whole and whole.exists() and \
-                                json.loads(whole.read_text()).get("options") == opts:
+                        if (
+                            whole
+                            and whole.exists()
+                            and json.loads(whole.read_text()).get("options") == opts
+                        ):
                             # the first n items of a stored whole run: the same runs
                             reports[name] = _first(json.loads(whole.read_text()), n)
                             continue
-                        report = _evaluate(files[test], maps, opts, jobs, n, store,
-                                           f"{name}-first{n}", progress, reuse_only)
+                        report = _evaluate(
+                            files[test],
+                            maps,
+                            opts,
+                            jobs,
+                            n,
+                            store,
+                            f"{name}-first{n}",
+                            progress,
+                            reuse_only,
+                        )
                     else:
-                        report = _evaluate(files[test], maps, opts, jobs, n, store, name,
-                                           progress, reuse_only)
+                        report = _evaluate(
+                            files[test], maps, opts, jobs, n, store, name, progress, reuse_only
+                        )
                     if report is not None:
                         reports[name] = report
     rows = []
@@ -235,9 +299,13 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
         ok = sets[test]["consistent"]
         annotated = [d for d in data if d.instruction.id in ok]
         for fe in FRONT_ENDS:
-            row = {"test_map": test, "front_end": fe,
-                   "trained_on": _other(test) if fe == "crf" else None,
-                   "annotated": len(annotated), "sentences": len(data)}
+            row = {
+                "test_map": test,
+                "front_end": fe,
+                "trained_on": _other(test) if fe == "crf" else None,
+                "annotated": len(annotated),
+                "sentences": len(data),
+            }
             for task in ("single", "paragraph"):
                 full = reports.get(f"{fe}-{test}-{task}-full")
                 row[f"{task}_full"] = _success(full) if full else None
@@ -259,8 +327,10 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                 rows.append(row)
                 continue
             runs = _own_start_runs(reports[f"{fe}-{test}-single-full"], annotated)
-            reached = [tuple(runs[d.instruction.id]["final"][:2]) == tuple(d.instruction.path[-1][:2])
-                       for d in annotated]
+            reached = [
+                tuple(runs[d.instruction.id]["final"][:2]) == tuple(d.instruction.path[-1][:2])
+                for d in annotated
+            ]
             row["follow_through"] = sum(reached) / len(reached) if reached else 0.0
             if fe == "crf":
                 tagger = CrfFrontEnd(models[_other(test)])
@@ -277,15 +347,24 @@ def compare(corpus, jobs=None, limit=None, store=None, progress=print,
                 row["match"] = match_scores(decoded)
                 row["match_viterbi"] = match_scores(viterbi)
             elif fe == "baseline":
-                row["match"] = match_scores((d.labels, baseline_labels(d.tokens))
-                                            for d in annotated)
+                row["match"] = match_scores(
+                    (d.labels, baseline_labels(d.tokens)) for d in annotated
+                )
                 row["match"]["exact"] = None
             rows.append(row)
-    consistency = {m: {"sentences": len(sets[m]["data"]), "consistent": len(sets[m]["consistent"])}
-                   for m in MAPS}
-    return {"consistency": consistency, "rows": rows, "limit": limit,
-            "paragraph_limit": paragraph_limit, "ablation_limit": ablation_limit,
-            "variants": list(variants), "time_limit": time_limit}
+    consistency = {
+        m: {"sentences": len(sets[m]["data"]), "consistent": len(sets[m]["consistent"])}
+        for m in MAPS
+    }
+    return {
+        "consistency": consistency,
+        "rows": rows,
+        "limit": limit,
+        "paragraph_limit": paragraph_limit,
+        "ablation_limit": ablation_limit,
+        "variants": list(variants),
+        "time_limit": time_limit,
+    }
 
 
 def _pct(x) -> str:
@@ -304,43 +383,72 @@ def _gain(row: dict, task: str) -> str:
 
 
 def table_rows(result: dict) -> tuple[list[str], list[list[str]]]:
-    header = ["test map", "front end", "exact F1", "overlap F1", "follow-through",
-              "single (n) +inference", "paragraph (n) +inference"]
+    header = [
+        "test map",
+        "front end",
+        "exact F1",
+        "overlap F1",
+        "follow-through",
+        "single (n) +inference",
+        "paragraph (n) +inference",
+    ]
     body = []
     for r in result["rows"]:
         match = r.get("match") or {}
         exact = match.get("exact")
         overlap = match.get("overlap")
         name = r["front_end"] + (f" (trained on {r['trained_on']})" if r["trained_on"] else "")
-        body.append([r["test_map"], name, _pct(exact["f1"]) if exact else "-",
-                     _pct(overlap["f1"]) if overlap else "-", _pct(r["follow_through"]),
-                     _gain(r, "single"), _gain(r, "paragraph")])
+        body.append(
+            [
+                r["test_map"],
+                name,
+                _pct(exact["f1"]) if exact else "-",
+                _pct(overlap["f1"]) if overlap else "-",
+                _pct(r["follow_through"]),
+                _gain(r, "single"),
+                _gain(r, "paragraph"),
+            ]
+        )
     return header, body
 
 
 def _notes(result: dict) -> list[str]:
     c = result["consistency"]
-    lines = ["derived labels consistent with their gold path: "
-             + ", ".join(f"{m} {c[m]['consistent']}/{c[m]['sentences']}" for m in MAPS)
-             + " (match and follow-through are measured on these)",
-             "+inference: success with the full rules minus with explicit actions only"
-             " (variant explicit_only), in points, on the items the explicit-only run took"]
+    lines = [
+        "derived labels consistent with their gold path: "
+        + ", ".join(f"{m} {c[m]['consistent']}/{c[m]['sentences']}" for m in MAPS)
+        + " (match and follow-through are measured on these)",
+        "+inference: success with the full rules minus with explicit actions only"
+        " (variant explicit_only), in points, on the items the explicit-only run took",
+    ]
     if result.get("paragraph_limit") is not None:
-        lines.append(f"paragraphs: the first {result['paragraph_limit']} of each map's file, "
-                     "for every front end")
-    stopped = [f"{r['test_map']} {r['front_end']} {task} {r[f'{task}_stopped']}"
-               + (f" (+{r[f'{task}_ablation_stopped']} explicit-only)"
-                  if r.get(f"{task}_ablation_stopped") else "")
-               for r in result["rows"] for task in ("single", "paragraph")
-               if r.get(f"{task}_stopped") or r.get(f"{task}_ablation_stopped")]
+        lines.append(
+            f"paragraphs: the first {result['paragraph_limit']} of each map's file, "
+            "for every front end"
+        )
+    stopped = [
+        f"{r['test_map']} {r['front_end']} {task} {r[f'{task}_stopped']}"
+        + (
+            f" (+{r[f'{task}_ablation_stopped']} explicit-only)"
+            if r.get(f"{task}_ablation_stopped")
+            else ""
+        )
+        for r in result["rows"]
+        for task in ("single", "paragraph")
+        if r.get(f"{task}_stopped") or r.get(f"{task}_ablation_stopped")
+    ]
     limit = result.get("time_limit")
-    lines.append(f"runs stopped by the time limit ({'%g s' % limit if limit else 'the default'}"
-                 f", wall clock): " + (", ".join(stopped) if stopped else "none"))
+    lines.append(
+        f"runs stopped by the time limit ({'%g s' % limit if limit else 'the default'}"
+        f", wall clock): " + (", ".join(stopped) if stopped else "none")
+    )
     for r in result["rows"]:
         if r.get("match_viterbi"):
             v = r["match_viterbi"]
-            lines.append(f"{r['test_map']} crf without the map (Viterbi best): exact F1 "
-                         f"{_pct(v['exact']['f1'])}, overlap F1 {_pct(v['overlap']['f1'])}")
+            lines.append(
+                f"{r['test_map']} crf without the map (Viterbi best): exact F1 "
+                f"{_pct(v['exact']['f1'])}, overlap F1 {_pct(v['overlap']['f1'])}"
+            )
     return lines
 
 

@@ -16,13 +16,16 @@ from ..package import PROJECT_ROOT
 
 # -- reading the run ---------------------------------------------------------------
 
+
 def load_run(path: str | Path) -> dict:
     """Read and check an evaluation JSON report; MarcoError naming file and item if not one."""
     path = Path(path)
     data = load_json(read_text(path, "report"), path)
     if not isinstance(data, dict) or not isinstance(data.get("items"), list):
-        raise MarcoError(f"{path}: not an evaluation report (no 'items' list; "
-                         "an ablation's per-variant runs come from ablate --save-runs)")
+        raise MarcoError(
+            f"{path}: not an evaluation report (no 'items' list; "
+            "an ablation's per-variant runs come from ablate --save-runs)"
+        )
     for i, item in enumerate(data["items"]):
         where = f"{path}: items[{i}]"
         if not isinstance(item, dict):
@@ -37,16 +40,21 @@ def load_run(path: str | Path) -> dict:
                 raise MarcoError(f"{where} ({item['id']}): runs[{j}]: want success and final")
             for k, a in enumerate(run.get("actions") or ()):
                 if not isinstance(a, dict) or not is_pose(a.get("from")):
-                    raise MarcoError(f"{where} ({item['id']}): runs[{j}].actions[{k}]:"
-                                     " want {action, from: [x, y, h], ...}")
+                    raise MarcoError(
+                        f"{where} ({item['id']}): runs[{j}].actions[{k}]:"
+                        " want {action, from: [x, y, h], ...}"
+                    )
             if not is_pose(run["final"]):
                 raise MarcoError(f"{where} ({item['id']}): runs[{j}].final is not [x, y, h]")
     return data
 
 
 def is_pose(value) -> bool:
-    return (isinstance(value, list) and len(value) == 3
-            and all(isinstance(v, int) and not isinstance(v, bool) for v in value))
+    return (
+        isinstance(value, list)
+        and len(value) == 3
+        and all(isinstance(v, int) and not isinstance(v, bool) for v in value)
+    )
 
 
 def resolve_maps_dir(report: Mapping, given: str | Path | None) -> Path:
@@ -60,16 +68,21 @@ def resolve_maps_dir(report: Mapping, given: str | Path | None) -> Path:
     for f in report.get("files") or ():
         p = Path(str(f))
         candidates += [p.parent / "maps", p.parent.parent / "sail" / "maps"]
-    candidates += [Path("../shared/corpus/sail/maps"),
-                   PROJECT_ROOT.parent / "shared" / "corpus" / "sail" / "maps"]
+    candidates += [
+        Path("../shared/corpus/sail/maps"),
+        PROJECT_ROOT.parent / "shared" / "corpus" / "sail" / "maps",
+    ]
     for d in candidates:
         if d.is_dir():
             return d
-    raise MarcoError("no maps folder found beside the report's corpus files or in "
-                     "../shared/corpus/sail/maps: give --maps DIR")
+    raise MarcoError(
+        "no maps folder found beside the report's corpus files or in "
+        "../shared/corpus/sail/maps: give --maps DIR"
+    )
 
 
 # -- pieces of a page -----------------------------------------------------------------
+
 
 def escape(value) -> str:
     return html.escape("" if value is None else str(value), quote=True)
@@ -105,17 +118,22 @@ def actions_table(run: Mapping) -> str:
         mark = f'<span class="tag imp">implicit: {escape(implicit)}</span>' if implicit else ""
         sent = "" if a.get("sentence") is None else escape(a["sentence"])
         step = f"<td>{escape(a.get('step'))}</td>" if with_step else ""
-        rows.append(f"<tr{cls}><td>{i}</td><td>{escape(a.get('action'))}</td>"
-                    f"<td>{escape(pose_text(a.get('from')))}</td><td>{sent}</td>{step}<td>{mark}</td></tr>")
+        rows.append(
+            f"<tr{cls}><td>{i}</td><td>{escape(a.get('action'))}</td>"
+            f"<td>{escape(pose_text(a.get('from')))}</td><td>{sent}</td>{step}<td>{mark}</td></tr>"
+        )
     head = "<th>step</th>" if with_step else ""
-    return ('<table class="acts"><thead><tr><th>#</th><th>action</th><th>from</th>'
-            f"<th>sentence</th>{head}<th></th></tr></thead><tbody>" + "".join(rows)
-            + "</tbody></table>")
+    return (
+        '<table class="acts"><thead><tr><th>#</th><th>action</th><th>from</th>'
+        f"<th>sentence</th>{head}<th></th></tr></thead><tbody>" + "".join(rows) + "</tbody></table>"
+    )
 
 
 def run_plan_lines(run: Mapping) -> list[str]:
-    return [p if isinstance(p, str) else json.dumps(p)
-            for p in (run.get("details") or {}).get("plan") or ()]
+    return [
+        p if isinstance(p, str) else json.dumps(p)
+        for p in (run.get("details") or {}).get("plan") or ()
+    ]
 
 
 def plan_pre(lines: list[str]) -> str:

@@ -41,8 +41,17 @@ def _stars(ax, xs, tops, flags, color) -> None:
     the same marker, from the same per-instruction test, as the table's cells."""
     for x, top, flag in zip(xs, tops, flags):
         if flag:
-            ax.annotate("*", (x, top), textcoords="offset points", xytext=(0, 1),
-                        ha="center", va="bottom", color=color, fontsize=13, fontweight="bold")
+            ax.annotate(
+                "*",
+                (x, top),
+                textcoords="offset points",
+                xytext=(0, 1),
+                ha="center",
+                va="bottom",
+                color=color,
+                fontsize=13,
+                fontweight="bold",
+            )
 
 
 def _bin_counts(ax, rows: Sequence[Mapping]) -> None:
@@ -54,8 +63,16 @@ def _bin_counts(ax, rows: Sequence[Mapping]) -> None:
             continue
         ns = list(dict.fromkeys(r["n"] for r in cells))
         x = sum(_x(r) for r in cells) / len(cells)
-        ax.annotate("n=" + "/".join(map(str, ns)), (x, 108), textcoords="offset points",
-                    xytext=(0, -2), ha="center", va="top", fontsize=8, color="0.3")
+        ax.annotate(
+            "n=" + "/".join(map(str, ns)),
+            (x, 108),
+            textcoords="offset points",
+            xytext=(0, -2),
+            ha="center",
+            va="top",
+            fontsize=8,
+            color="0.3",
+        )
 
 
 def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None = None) -> Path:
@@ -77,20 +94,29 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
                 # a small sideways dodge per series keeps equal lines and bars apart
                 dodge = 0.04 * (k - (len(series) - 1) / 2)
                 pts = sorted(
-                    (_x(r) + dodge, 100 * r["success"], 100 * (r["se"] or 0.0),
-                     bool(r.get("significant")))
-                    for r in rs if r["bin"] in BINS and r["n"])
+                    (
+                        _x(r) + dodge,
+                        100 * r["success"],
+                        100 * (r["se"] or 0.0),
+                        bool(r.get("significant")),
+                    )
+                    for r in rs
+                    if r["bin"] in BINS and r["n"]
+                )
                 if not pts:
                     continue
                 xs, ys, es, stars = zip(*pts)
-                style = dict(color="black", linestyle="--", marker="s") if name == HUMAN \
+                style = (
+                    dict(color="black", linestyle="--", marker="s")
+                    if name == HUMAN
                     else dict(marker="o")
-                line = ax.errorbar(xs, ys, yerr=es, capsize=3, label=name, clip_on=False,
-                                   **style)
+                )
+                line = ax.errorbar(xs, ys, yerr=es, capsize=3, label=name, clip_on=False, **style)
                 _stars(ax, xs, [y + e for y, e in zip(ys, es)], stars, line[0].get_color())
             _bin_counts(ax, rows)
-            ax.set_xlabel("mean human rating of the instructions (bin mean);"
-                          " n = instructions in the bin")
+            ax.set_xlabel(
+                "mean human rating of the instructions (bin mean); n = instructions in the bin"
+            )
             ax.set_xlim(1, 6)
             for edge in [high for _, _, high in RATING_BINS][:-1]:
                 ax.axvline(edge, color="0.85", linewidth=0.8, zorder=0)
@@ -99,14 +125,31 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
             alls = [next(r for r in series[n] if r["bin"] == ALL) for n in names]
             ys = [100 * (r["success"] or 0) for r in alls]
             es = [100 * (r["se"] or 0) for r in alls]
-            ax.bar(range(len(names)), ys, yerr=es, capsize=4,
-                   color=["0.4" if n == HUMAN else "C0" for n in names])
+            ax.bar(
+                range(len(names)),
+                ys,
+                yerr=es,
+                capsize=4,
+                color=["0.4" if n == HUMAN else "C0" for n in names],
+            )
             for k, r in enumerate(alls):  # n on each bar, also on a bar of height 0
-                ax.annotate(f"n={r['n']}", (k, 0), textcoords="offset points", xytext=(0, 3),
-                            ha="center", va="bottom", fontsize=8, color="white" if ys[k] > 8
-                            else "black")
-            _stars(ax, range(len(names)), [y + e for y, e in zip(ys, es)],
-                   [bool(r.get("significant")) for r in alls], "black")
+                ax.annotate(
+                    f"n={r['n']}",
+                    (k, 0),
+                    textcoords="offset points",
+                    xytext=(0, 3),
+                    ha="center",
+                    va="bottom",
+                    fontsize=8,
+                    color="white" if ys[k] > 8 else "black",
+                )
+            _stars(
+                ax,
+                range(len(names)),
+                [y + e for y, e in zip(ys, es)],
+                [bool(r.get("significant")) for r in alls],
+                "black",
+            )
             ax.set_xticks(range(len(names)), names, rotation=20, ha="right")
             ax.set_xlabel("variant (no ratings in these files: overall success)")
         ax.set_ylabel("success (%)")
@@ -114,9 +157,13 @@ def plot_ablation(rows: Sequence[Mapping], path: str | Path, title: str | None =
         ax.set_ylim(-6, 108)
         ax.axhline(0, color="0.6", linewidth=0.8, zorder=0)
         ax.grid(axis="y", color="0.9")
-        ax.set_title(title or ("Success by instruction rating" if rated else "Overall success")
-                     + "\nerror bars: standard error over instructions;"
-                     " * paired test against the baseline, p < 0.05", fontsize="medium")
+        ax.set_title(
+            title
+            or ("Success by instruction rating" if rated else "Overall success")
+            + "\nerror bars: standard error over instructions;"
+            " * paired test against the baseline, p < 0.05",
+            fontsize="medium",
+        )
         if rated:
             # lower right: success grows with the rating, so that corner stays empty
             ax.legend(loc="lower right", fontsize="small", framealpha=0.9)

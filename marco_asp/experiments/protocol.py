@@ -80,6 +80,7 @@ def load_instructions(paths, maps_dir, limit) -> tuple[list[Instruction], dict[s
 def check_on_map(ins: Instruction, m: Map) -> None:
     """An entry's start, end and gold path must lie on its map, and the gold path must
     move only along segments: else scoring against it means nothing."""
+
     def fail(what: str):
         raise CorpusError(f"{ins.source}: entry {ins.id}: {what} (map {ins.map})")
 
@@ -90,5 +91,9 @@ def check_on_map(ins: Instruction, m: Map) -> None:
     for i, pose in enumerate(ins.path):
         if pose[:2] not in m.places:
             fail(f"gold path pose {i} {pose} is not on the map")
-        if i and pose[:2] != ins.path[i - 1][:2] and m.segment(ins.path[i - 1][:2], pose[:2]) is None:
+        if (
+            i
+            and pose[:2] != ins.path[i - 1][:2]
+            and m.segment(ins.path[i - 1][:2], pose[:2]) is None
+        ):
             fail(f"gold path step {i} {ins.path[i - 1]} -> {pose} does not follow a segment")

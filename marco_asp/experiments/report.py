@@ -91,8 +91,12 @@ def failure_kinds(item: Mapping, run: Mapping) -> list[str]:
     if error:
         # the kind the run carries (followers.ERROR_KINDS), never the message's words
         kinds.append({"no_plan": NO_PLAN, "illegal": ILLEGAL}.get(run.get("error_kind"), ERROR))
-    elif (item.get("task") == "single" and len(target) == 3
-          and final[:2] == tuple(target[:2]) and final[2] != target[2]):
+    elif (
+        item.get("task") == "single"
+        and len(target) == 3
+        and final[:2] == tuple(target[:2])
+        and final[2] != target[2]
+    ):
         kinds.append(WRONG_HEADING)
     elif not moved and final[:2] == start[:2]:
         kinds.append(STAYED)
@@ -168,9 +172,12 @@ def _plan_without_start(plan: list, run: Mapping) -> list[str]:
     start = run.get("start")
     for i, text in enumerate(lines[:2]):
         body = text.strip()
-        if start and body.startswith("[implicit_turn]") and \
-                body.split("]", 1)[1].strip().startswith(pose_text(start)):
-            lines = lines[:i] + lines[i + 1:]
+        if (
+            start
+            and body.startswith("[implicit_turn]")
+            and body.split("]", 1)[1].strip().startswith(pose_text(start))
+        ):
+            lines = lines[:i] + lines[i + 1 :]
             break
     for i, text in enumerate(lines):
         if "->" in text:
@@ -186,11 +193,17 @@ def run_groups(failed) -> list[tuple[list, list]]:
     groups: dict[tuple, list] = {}
     for run, kinds in failed:
         details = run.get("details") or {}
-        key = (json.dumps(_plan_without_start(details.get("plan") or [], run)),
-               tuple(run["final"]), run.get("error"), tuple(kinds))
+        key = (
+            json.dumps(_plan_without_start(details.get("plan") or [], run)),
+            tuple(run["final"]),
+            run.get("error"),
+            tuple(kinds),
+        )
         groups.setdefault(key, []).append((run, kinds))
-    return [([(r.get("start") or [None, None, "?"])[2] for r, _k in members], members)
-            for members in groups.values()]
+    return [
+        ([(r.get("start") or [None, None, "?"])[2] for r, _k in members], members)
+        for members in groups.values()
+    ]
 
 
 def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
@@ -205,14 +218,24 @@ def _picture(item: Mapping, failed, maps: dict, maps_dir: Path) -> str:
     for n, (headings, members) in enumerate(run_groups(failed)):
         # short: the legend keeps about 22 characters
         label = "follower from " + ",".join(str(h) for h in headings)
-        traces.append(role_trace(walked_poses(members[0][0]), "follower", label=label,
-                                 dash=DASHES[n % len(DASHES)]))
+        traces.append(
+            role_trace(
+                walked_poses(members[0][0]), "follower", label=label, dash=DASHES[n % len(DASHES)]
+            )
+        )
     target = item.get("target")
     target = tuple(target) if target and tuple(target[:2]) in maps[name].places else None
     # every failed run's start heading gets its arrow, not only the drawn walks'
     starts = [tuple(r["start"]) for r, _k in failed if is_pose(r.get("start"))]
-    return inline_svg(render_svg(maps[name], traces, target=target, starts=starts or None,
-                                  title=f"{item['id']} on {maps[name].name}"))
+    return inline_svg(
+        render_svg(
+            maps[name],
+            traces,
+            target=target,
+            starts=starts or None,
+            title=f"{item['id']} on {maps[name].name}",
+        )
+    )
 
 
 def _plan(run: Mapping) -> str:
@@ -226,9 +249,13 @@ def _plan_difference(base: list[str], other: list[str]) -> str:
     changed = [d for d in difflib.ndiff(base, other) if d[:2] in ("- ", "+ ")]
     if not changed:
         return '<p class="muted">same plan</p>'
-    return "<pre>" + "\n".join(
-        f'<span class="{"del" if d[0] == "-" else "ins"}">{escape(d)}</span>' for d in changed) \
+    return (
+        "<pre>"
+        + "\n".join(
+            f'<span class="{"del" if d[0] == "-" else "ins"}">{escape(d)}</span>' for d in changed
+        )
         + "</pre>"
+    )
 
 
 def _list_block(title: str, values, words=None) -> str:
@@ -245,8 +272,9 @@ def _list_block(title: str, values, words=None) -> str:
 
 
 def _headings(headings) -> str:
-    return ("start heading " if len(headings) == 1 else "start headings ") + \
-        ", ".join(str(h) for h in headings)
+    return ("start heading " if len(headings) == 1 else "start headings ") + ", ".join(
+        str(h) for h in headings
+    )
 
 
 def _group_block(n: int, item: Mapping, headings, members, base_plan) -> str:
@@ -266,24 +294,33 @@ def _group_block(n: int, item: Mapping, headings, members, base_plan) -> str:
     if n == 0 or not lines:
         plan = _plan(run)
     else:
-        plan = ('<div class="plan"><b>plan, where it differs from the first block</b>'
-                + _plan_difference(base_plan or [], lines) + "</div>")
+        plan = (
+            '<div class="plan"><b>plan, where it differs from the first block</b>'
+            + _plan_difference(base_plan or [], lines)
+            + "</div>"
+        )
     acts = "".join(
         f"<details><summary>actions from heading {escape((r.get('start') or [0, 0, '?'])[2])}"
         f" ({len(r.get('actions') or [])})</summary>{actions_table(r)}</details>"
-        for r, _k in members)
+        for r, _k in members
+    )
     # the line style of this block's walk in the picture (DASHES: solid, dashed, ...)
     style = ("solid", "dashed", "dotted", "double")[n % len(DASHES)]
     swatch = f'<span class="swatch" style="border-top:3px {style} {FOLLOWER_COLOR}"></span>'
     start = run.get("start") or [None, None]
-    return (f'<div class="run"><div class="runhead">{swatch} {escape(_headings(headings))}'
-            f' at {escape(pose_text(start[:2]))} &rarr; final {escape(pose_text(run.get("final")))} {tags}'
-            f'{" <span class=muted>(declared goal)</span>" if run.get("declared") else ""}'
-            f"</div>{err}{off_txt}"
-            + '<div class="rundetail">' + plan + "</div>" + acts
-            + _list_block("skipped steps", details.get("skipped"), step_words)
-            + _list_block("conditions that did not hold", details.get("unmet"), unmet_words)
-            + "</div>")
+    return (
+        f'<div class="run"><div class="runhead">{swatch} {escape(_headings(headings))}'
+        f" at {escape(pose_text(start[:2]))} &rarr; final {escape(pose_text(run.get('final')))} {tags}"
+        f"{' <span class=muted>(declared goal)</span>' if run.get('declared') else ''}"
+        f"</div>{err}{off_txt}"
+        + '<div class="rundetail">'
+        + plan
+        + "</div>"
+        + acts
+        + _list_block("skipped steps", details.get("skipped"), step_words)
+        + _list_block("conditions that did not hold", details.get("unmet"), unmet_words)
+        + "</div>"
+    )
 
 
 def _item_block(item: Mapping, failed, picture: str | None) -> str:
@@ -291,36 +328,52 @@ def _item_block(item: Mapping, failed, picture: str | None) -> str:
     # the start headings of one instruction in one block where their runs agree
     groups = run_groups(failed)
     base = run_plan_lines(groups[0][1][0][0]) if groups else None
-    warnings = list(dict.fromkeys(w for run, _k in failed
-                                  for w in (run.get("details") or {}).get("warnings") or ()))
+    warnings = list(
+        dict.fromkeys(
+            w for run, _k in failed for w in (run.get("details") or {}).get("warnings") or ()
+        )
+    )
     facts = None
     for run, _k in failed:
         facts = (run.get("details") or {}).get("facts") or facts
     rating = item.get("rating")
-    meta = [f"{escape(item.get('task', ''))}", f"map {escape(item['map'])}",
-            f"director {escape(item.get('director', ''))}",
-            f"start {escape(pose_text(item.get('start')))}", f"target {escape(pose_text(item.get('target')))}",
-            f"success {100 * float(item.get('success') or 0):.0f}%"]
+    meta = [
+        f"{escape(item.get('task', ''))}",
+        f"map {escape(item['map'])}",
+        f"director {escape(item.get('director', ''))}",
+        f"start {escape(pose_text(item.get('start')))}",
+        f"target {escape(pose_text(item.get('target')))}",
+        f"success {100 * float(item.get('success') or 0):.0f}%",
+    ]
     if rating is not None:
         meta.append(f"rating {float(rating):.2f}")
     if item.get("human_success") is not None:
         meta.append(f"humans {100 * float(item['human_success']):.0f}%")
-    facts_html = (f'<details><summary>facts</summary><pre>{escape(facts)}</pre></details>'
-                  if facts else '<p class="muted">no facts recorded</p>')
+    facts_html = (
+        f"<details><summary>facts</summary><pre>{escape(facts)}</pre></details>"
+        if facts
+        else '<p class="muted">no facts recorded</p>'
+    )
     if picture is not None:
-        pic = ('<details class="map"><summary>map: gold path (black), follower (red; a line'
-               ' style per block), start (green ring, an arrow per heading), target (purple'
-               f' rings)</summary><template>{picture}</template></details>')
+        pic = (
+            '<details class="map"><summary>map: gold path (black), follower (red; a line'
+            " style per block), start (green ring, an arrow per heading), target (purple"
+            f" rings)</summary><template>{picture}</template></details>"
+        )
     else:
         pic = '<p class="muted">map not drawn (picture limit; see --max-pictures)</p>'
-    return (f'<section class="item" data-director="{escape(item.get("director", ""))}"'
-            f' data-map="{escape(item["map"])}" data-kinds="{escape("|".join(kinds))}">'
-            f'<h3>{escape(item["id"])}</h3><div class="meta">{" &middot; ".join(meta)}</div>'
-            f'<blockquote>{escape(item.get("text", ""))}</blockquote>{facts_html}'
-            + "".join(_group_block(n, item, hs, members, base)
-                      for n, (hs, members) in enumerate(groups))
-            + _list_block("warnings (the same text, so the same for every run)", warnings)
-            + pic + "</section>")
+    return (
+        f'<section class="item" data-director="{escape(item.get("director", ""))}"'
+        f' data-map="{escape(item["map"])}" data-kinds="{escape("|".join(kinds))}">'
+        f'<h3>{escape(item["id"])}</h3><div class="meta">{" &middot; ".join(meta)}</div>'
+        f"<blockquote>{escape(item.get('text', ''))}</blockquote>{facts_html}"
+        + "".join(
+            _group_block(n, item, hs, members, base) for n, (hs, members) in enumerate(groups)
+        )
+        + _list_block("warnings (the same text, so the same for every run)", warnings)
+        + pic
+        + "</section>"
+    )
 
 
 JS = """
@@ -373,12 +426,18 @@ JS = """
 
 def _select(ident: str, label: str, values: Sequence[str]) -> str:
     opts = "".join(f'<option value="{escape(v)}">{escape(v)}</option>' for v in values)
-    return (f'<label>{escape(label)} <select id="{ident}"><option value="">all</option>'
-            f"{opts}</select></label> ")
+    return (
+        f'<label>{escape(label)} <select id="{ident}"><option value="">all</option>'
+        f"{opts}</select></label> "
+    )
 
 
-def build_html(report: Mapping, maps_dir: Path, source: str = "",
-               max_pictures: int | None = DEFAULT_MAX_PICTURES) -> str:
+def build_html(
+    report: Mapping,
+    maps_dir: Path,
+    source: str = "",
+    max_pictures: int | None = DEFAULT_MAX_PICTURES,
+) -> str:
     """The whole page as text."""
     failed = failures(report)
     n_runs = sum(len(it["runs"]) for it in report.get("items", ()))
@@ -387,47 +446,69 @@ def build_html(report: Mapping, maps_dir: Path, source: str = "",
     maps: dict = {}
     blocks = []
     for i, (item, fr) in enumerate(failed):
-        pic = _picture(item, fr, maps, maps_dir) if max_pictures is None or i < max_pictures \
-            else None
+        pic = (
+            _picture(item, fr, maps, maps_dir) if max_pictures is None or i < max_pictures else None
+        )
         blocks.append(_item_block(item, fr, pic))
     rows = "".join(
         f'<tr><td><a data-kind="{escape(k)}">{escape(k)}</a></td><td class="num">{r}</td>'
         f'<td class="num">{100 * r / n_failed:.1f}%</td><td class="num">{it}</td>'
         f'<td class="muted">{escape(KIND_HELP.get(k, ""))}</td></tr>'
-        for k, r, it in counts)
+        for k, r, it in counts
+    )
     directors = sorted({str(it.get("director", "")) for it, _ in failed})
     map_names = sorted({str(it["map"]) for it, _ in failed})
     kinds = [k for k, _r, _i in counts]
     options = report.get("options") or {}
     title = f"Failures of {report.get('follower', '?')}" + (
-        f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
+        f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else ""
+    )
     files = ", ".join(str(f) for f in report.get("files") or ())
-    summary = (f"<p>{n_failed} failed runs of {n_runs}, in {len(failed)} of "
-               f"{len(report.get('items', ()))} instructions. Source: {escape(source)}; corpus: "
-               f"{escape(files)}.</p>")
-    kinds_table = ("<table id=kinds><thead><tr><th>failure kind</th><th>runs</th>"
-                   "<th>share of failed runs</th><th>instructions</th><th>meaning</th></tr>"
-                   f"</thead><tbody>{rows}</tbody></table>"
-                   '<p class="muted">A run has one outcome kind and may have symptoms '
-                   "(skipped step, unmet condition), so shares can add up to more than 100%."
-                   " Click a kind to filter.</p>") if counts else "<p>No failures.</p>"
-    filters = ('<div id="filters">' + _select("f-director", "director", directors)
-               + _select("f-map", "map", map_names) + _select("f-kind", "failure kind", kinds)
-               + f' <span class="muted">showing <span id="shown">{len(failed)}</span> of '
-               f"{len(failed)} instructions</span></div>")
-    return ("<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8>"
-            f"<title>{escape(title)}</title><style>{CSS}</style></head><body>"
-            f"<h1>{escape(title)}</h1>{summary}<h2>Most frequent failure kinds</h2>{kinds_table}"
-            f"{filters}" + "\n".join(blocks) + f"<script>{JS}</script></body></html>\n")
+    summary = (
+        f"<p>{n_failed} failed runs of {n_runs}, in {len(failed)} of "
+        f"{len(report.get('items', ()))} instructions. Source: {escape(source)}; corpus: "
+        f"{escape(files)}.</p>"
+    )
+    kinds_table = (
+        (
+            "<table id=kinds><thead><tr><th>failure kind</th><th>runs</th>"
+            "<th>share of failed runs</th><th>instructions</th><th>meaning</th></tr>"
+            f"</thead><tbody>{rows}</tbody></table>"
+            '<p class="muted">A run has one outcome kind and may have symptoms '
+            "(skipped step, unmet condition), so shares can add up to more than 100%."
+            " Click a kind to filter.</p>"
+        )
+        if counts
+        else "<p>No failures.</p>"
+    )
+    filters = (
+        '<div id="filters">'
+        + _select("f-director", "director", directors)
+        + _select("f-map", "map", map_names)
+        + _select("f-kind", "failure kind", kinds)
+        + f' <span class="muted">showing <span id="shown">{len(failed)}</span> of '
+        f"{len(failed)} instructions</span></div>"
+    )
+    return (
+        "<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8>"
+        f"<title>{escape(title)}</title><style>{CSS}</style></head><body>"
+        f"<h1>{escape(title)}</h1>{summary}<h2>Most frequent failure kinds</h2>{kinds_table}"
+        f"{filters}" + "\n".join(blocks) + f"<script>{JS}</script></body></html>\n"
+    )
 
 
-def write_report(run_path: str | Path, out_dir: str | Path, maps_dir: str | Path | None = None,
-                 max_pictures: int | None = DEFAULT_MAX_PICTURES) -> Path:
+def write_report(
+    run_path: str | Path,
+    out_dir: str | Path,
+    maps_dir: str | Path | None = None,
+    max_pictures: int | None = DEFAULT_MAX_PICTURES,
+) -> Path:
     """Read ``run_path`` and write ``out_dir/index.html`` (atomically); returns its path."""
     report = load_run(run_path)
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise MarcoError(f"-o {out_dir}: exists and is not a folder")
-    page = build_html(report, resolve_maps_dir(report, maps_dir), source=str(run_path),
-                      max_pictures=max_pictures)
+    page = build_html(
+        report, resolve_maps_dir(report, maps_dir), source=str(run_path), max_pictures=max_pictures
+    )
     return write_text(out / "index.html", page)

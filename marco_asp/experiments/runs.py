@@ -30,12 +30,20 @@ STAGES = ("parse", "ground", "solve", "replay")
 _STATE: dict = {}
 
 
-def make_state(follower: str, config: FollowerConfig, instructions: list[Instruction],
-                maps: dict[str, Map], follower_object=None) -> dict:
+def make_state(
+    follower: str,
+    config: FollowerConfig,
+    instructions: list[Instruction],
+    maps: dict[str, Map],
+    follower_object=None,
+) -> dict:
     """What a worker keeps between runs: its follower (with its per-map groundings),
     the instructions and the maps."""
-    return {"follower": follower_object or get_follower(follower, config),
-            "instructions": instructions, "maps": maps}
+    return {
+        "follower": follower_object or get_follower(follower, config),
+        "instructions": instructions,
+        "maps": maps,
+    }
 
 
 def init_worker(*init_args, follower_object=None) -> None:
@@ -109,11 +117,17 @@ def run_group(jobs: list[tuple[int, int]], state: dict | None = None) -> list[tu
     except Exception:  # noqa: BLE001 - one broken group: each run on its own
         return [run_one(job, state) for job in jobs]
     total = (time.perf_counter() - t0) * 1000.0
-    own = [sum(float(o.details.get(f"{stage}_ms", 0.0)) for stage in STAGES)
-           if hasattr(o, "details") else 0.0 for o in outcomes]
+    own = [
+        sum(float(o.details.get(f"{stage}_ms", 0.0)) for stage in STAGES)
+        if hasattr(o, "details")
+        else 0.0
+        for o in outcomes
+    ]
     rest = max(0.0, total - sum(own)) / len(jobs)
-    return [record_run(job[0], task, outcome, ms + rest)
-            for job, task, outcome, ms in zip(jobs, tasks, outcomes, own)]
+    return [
+        record_run(job[0], task, outcome, ms + rest)
+        for job, task, outcome, ms in zip(jobs, tasks, outcomes, own)
+    ]
 
 
 def record_run(index: int, task, outcome, ms: float) -> tuple[int, dict]:
@@ -121,11 +135,15 @@ def record_run(index: int, task, outcome, ms: float) -> tuple[int, dict]:
     ins, start = task.instruction, task.start
     crashed = False
     if not isinstance(outcome, BaseException) and (
-            not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose)):
+        not isinstance(outcome, Outcome) or not isinstance(outcome.final, Pose)
+    ):
         outcome = TypeError(f"follow() returned {type(outcome).__name__}, not an Outcome")
     if isinstance(outcome, BaseException):
         # a crash is a failure even where the start happens to be the target
-        outcome, crashed = Outcome(final=start, error=exception_line(outcome), error_kind="crash"), True
+        outcome, crashed = (
+            Outcome(final=start, error=exception_line(outcome), error_kind="crash"),
+            True,
+        )
     return index, {
         "start": _pose_list(start),
         "final": _pose_list(outcome.final),

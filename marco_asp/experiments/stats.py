@@ -54,8 +54,11 @@ def item_key(item: Mapping) -> ItemKey:
     """Key of a report item: the file's *name* (runs made from other folders still pair),
     the item id and the start pose (x, y, heading or -1)."""
     start = item.get("start")
-    return (Path(str(item.get("file"))).name, item.get("id"),
-            tuple(start) if start is not None else None)
+    return (
+        Path(str(item.get("file"))).name,
+        item.get("id"),
+        tuple(start) if start is not None else None,
+    )
 
 
 def item_success(item: Mapping) -> Fraction:
@@ -100,11 +103,14 @@ def sign_flip_p(diffs: Iterable[Fraction | int]) -> float:
         dist = np.convolve(dist, spread)
         total += a * m
     # symmetric about 0: P(|T| >= t) = 2 P(T >= t) for t > 0
-    return float(min(1.0, 2.0 * dist[total + observed:].sum()))
+    return float(min(1.0, 2.0 * dist[total + observed :].sum()))
 
 
-def paired_test(variant: Mapping[ItemKey, Fraction], baseline: Mapping[ItemKey, Fraction],
-                keys: Iterable[ItemKey] | None = None) -> dict:
+def paired_test(
+    variant: Mapping[ItemKey, Fraction],
+    baseline: Mapping[ItemKey, Fraction],
+    keys: Iterable[ItemKey] | None = None,
+) -> dict:
     """The exact sign-flip test of ``variant`` against ``baseline`` over their common
     instructions (``keys`` restricts them, e.g. to one rating bin).
 

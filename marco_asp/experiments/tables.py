@@ -29,16 +29,28 @@ def summary_rows(items: list[dict]) -> dict:
 
         for m in maps:
             sel = pick(task_items, m)
-            summary.append({"task": task, "map": m, "n": len(sel),
-                            "success": _mean(it["success"] for it in sel)})
+            summary.append(
+                {
+                    "task": task,
+                    "map": m,
+                    "n": len(sel),
+                    "success": _mean(it["success"] for it in sel),
+                }
+            )
         for director in sorted({it["director"] for it in task_items}):
             d_items = [it for it in task_items if it["director"] == director]
             for m in maps:
                 sel = pick(d_items, m)
                 if sel:
-                    by_director.append({"task": task, "map": m, "director": director,
-                                        "n": len(sel),
-                                        "success": _mean(it["success"] for it in sel)})
+                    by_director.append(
+                        {
+                            "task": task,
+                            "map": m,
+                            "director": director,
+                            "n": len(sel),
+                            "success": _mean(it["success"] for it in sel),
+                        }
+                    )
         rated = [it for it in task_items if rating_bin(it.get("rating")) is not None]
         for name, _, _ in RATING_BINS:
             b_items = [it for it in rated if rating_bin(it["rating"]) == name]
@@ -46,9 +58,16 @@ def summary_rows(items: list[dict]) -> dict:
                 sel = pick(b_items, m)
                 if sel:
                     hs = [it["human_success"] for it in sel if it.get("human_success") is not None]
-                    by_rating.append({"task": task, "map": m, "bin": name, "n": len(sel),
-                                      "success": _mean(it["success"] for it in sel),
-                                      "human_success": _mean(hs) if hs else None})
+                    by_rating.append(
+                        {
+                            "task": task,
+                            "map": m,
+                            "bin": name,
+                            "n": len(sel),
+                            "success": _mean(it["success"] for it in sel),
+                            "human_success": _mean(hs) if hs else None,
+                        }
+                    )
     return {"summary": summary, "by_director": by_director, "by_rating": by_rating}
 
 
@@ -64,8 +83,13 @@ def _tables(report: dict) -> list[tuple[str, list[str], list[list[str]]]]:
         if not rows:
             continue
         title = TASK_TITLES[task]
-        tables.append((f"{title} by map", ["map", "n", "success"],
-                       [[r["map"], str(r["n"]), _pct(r["success"])] for r in rows]))
+        tables.append(
+            (
+                f"{title} by map",
+                ["map", "n", "success"],
+                [[r["map"], str(r["n"]), _pct(r["success"])] for r in rows],
+            )
+        )
         maps = [r["map"] for r in rows]
         d_rows = [r for r in report["by_director"] if r["task"] == task]
         cells = {(r["director"], r["map"]): r for r in d_rows}
@@ -80,24 +104,37 @@ def _tables(report: dict) -> list[tuple[str, list[str], list[list[str]]]]:
         tables.append((f"{title} by director: success (n)", ["director"] + maps, body))
         b_rows = [r for r in report["by_rating"] if r["task"] == task and r["map"] == "all"]
         if b_rows:
-            tables.append((f"{title} by mean human rating (x < rating <= y)",
-                           ["rating", "n", "success", "human success"],
-                           [[r["bin"], str(r["n"]), _pct(r["success"]),
-                             _pct(r["human_success"])] for r in b_rows]))
+            tables.append(
+                (
+                    f"{title} by mean human rating (x < rating <= y)",
+                    ["rating", "n", "success", "human success"],
+                    [
+                        [r["bin"], str(r["n"]), _pct(r["success"]), _pct(r["human_success"])]
+                        for r in b_rows
+                    ],
+                )
+            )
     return tables
 
 
 def format_tables(report: dict) -> str:
-    out = [f"follower {report['follower']}"
-           + (f" {json.dumps(report['options'], sort_keys=True)}" if report["options"] else "")
-           + f", {len(report['items'])} instructions, {report['timing']['wall_s']:.1f} s"]
+    out = [
+        f"follower {report['follower']}"
+        + (f" {json.dumps(report['options'], sort_keys=True)}" if report["options"] else "")
+        + f", {len(report['items'])} instructions, {report['timing']['wall_s']:.1f} s"
+    ]
     for title, header, rows in _tables(report):
         widths = [max(len(str(c)) for c in col) for col in zip(header, *rows)]
         out.append("")
         out.append(title)
         for line in [header] + rows:
-            out.append("  " + "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
-                                         for i, (c, w) in enumerate(zip(line, widths))))
+            out.append(
+                "  "
+                + "  ".join(
+                    c.ljust(w) if i == 0 else c.rjust(w)
+                    for i, (c, w) in enumerate(zip(line, widths))
+                )
+            )
     if report.get("cluster"):
         out += ["", cluster_line(report["cluster"])]
     out += _error_lines(report)
@@ -106,9 +143,11 @@ def format_tables(report: dict) -> str:
 
 def cluster_line(c: dict) -> str:
     """Where the runs ran and how many a lost worker made Dask run again."""
-    return (f"cluster {c['address']}: {c['workers']} workers, {c['batches']} batches; "
-            f"{c['lost_workers']} worker(s) lost, {c['retried_batches']} batches "
-            f"({c['retried_runs']} runs) retried")
+    return (
+        f"cluster {c['address']}: {c['workers']} workers, {c['batches']} batches; "
+        f"{c['lost_workers']} worker(s) lost, {c['retried_batches']} batches "
+        f"({c['retried_runs']} runs) retried"
+    )
 
 
 def crashed_runs(items) -> int:
@@ -119,8 +158,10 @@ def crashed_runs(items) -> int:
 
 def crash_note(crashed: int, command: str = "evaluate") -> str:
     """The line a command prints on stderr (and exits 3 with) when runs crashed."""
-    return (f"marco-asp {command}: {crashed} run(s) crashed (the follower failed with an error;"
-            " they count as failures in the tables, and the report lists them)")
+    return (
+        f"marco-asp {command}: {crashed} run(s) crashed (the follower failed with an error;"
+        " they count as failures in the tables, and the report lists them)"
+    )
 
 
 def _error_lines(report: dict, shown: int = 10) -> list[str]:
@@ -129,13 +170,19 @@ def _error_lines(report: dict, shown: int = 10) -> list[str]:
     if not errors:
         return []
     crashed = crashed_runs(report["items"])
-    lines = ["", f"{errors} run(s) ended with an error" + (f", {crashed} of them a crash" if crashed else "")
-             + " (all are in the JSON report's runs):"]
+    lines = [
+        "",
+        f"{errors} run(s) ended with an error"
+        + (f", {crashed} of them a crash" if crashed else "")
+        + " (all are in the JSON report's runs):",
+    ]
     failed = [it for it in report["items"] if any(r["error"] for r in it["runs"])]
     for it in failed[:shown]:
         runs = [r for r in it["runs"] if r["error"]]
-        lines.append(f"  {it['task']} {it['map']} {it['id']} ({len(runs)} of {len(it['runs'])}"
-                     f" runs): {runs[0]['error']}")
+        lines.append(
+            f"  {it['task']} {it['map']} {it['id']} ({len(runs)} of {len(it['runs'])}"
+            f" runs): {runs[0]['error']}"
+        )
     if len(failed) > shown:
         lines.append(f"  ... and {len(failed) - shown} more item(s)")
     return lines
@@ -147,9 +194,12 @@ def format_markdown(report: dict) -> str:
         out += [f"Options: `{json.dumps(report['options'], sort_keys=True)}`", ""]
     out += ["Files: " + ", ".join(f"`{f}`" for f in report["files"]), ""]
     for title, header, rows in _tables(report):
-        out += [f"## {title[0].upper()}{title[1:]}", "",
-                "| " + " | ".join(header) + " |",
-                "|" + "|".join("---" if i == 0 else "---:" for i in range(len(header))) + "|"]
+        out += [
+            f"## {title[0].upper()}{title[1:]}",
+            "",
+            "| " + " | ".join(header) + " |",
+            "|" + "|".join("---" if i == 0 else "---:" for i in range(len(header))) + "|",
+        ]
         out += ["| " + " | ".join(line) + " |" for line in rows]
         out.append("")
     return "\n".join(out)

@@ -7,5 +7,14 @@ from .config import FollowerConfig
 from .interface import ERROR_KINDS, Outcome, Task, TaskFollower, action_record
 from .registry import FOLLOWER_NAMES, FOLLOWERS, get_follower
 
-__all__ = ["ERROR_KINDS", "FOLLOWERS", "FOLLOWER_NAMES", "FollowerConfig", "Outcome", "Task",
-           "TaskFollower", "action_record", "get_follower"]
+__all__ = [
+    "ERROR_KINDS",
+    "FOLLOWERS",
+    "FOLLOWER_NAMES",
+    "FollowerConfig",
+    "Outcome",
+    "Task",
+    "TaskFollower",
+    "action_record",
+    "get_follower",
+]

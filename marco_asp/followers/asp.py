@@ -52,7 +52,9 @@ def plan_lines(plan: Plan, sentences: dict[int, str] | None = None) -> list[str]
             flags.append("relaxed")
         if st.unmet:
             flags.append("unmet: " + ", ".join(st.unmet))
-        lines.append(f"  {what}: {st.mid} -> {st.end}" + (f"  ({'; '.join(flags)})" if flags else ""))
+        lines.append(
+            f"  {what}: {st.mid} -> {st.end}" + (f"  ({'; '.join(flags)})" if flags else "")
+        )
     return lines
 
 
@@ -71,10 +73,13 @@ class AspFollower(TaskFollower):
         key = m.source or m.name
         if key not in self._planners:
             c = self.config
-            self._planners[key] = Planner(m, files=c.rule_files(), time_limit=c.time_limit,
-                                          clingo_args=c.clingo_args,
-                                          **({"ground_cache": STEPWISE_GROUND_CACHE}
-                                             if c.mode == "stepwise" else {}))
+            self._planners[key] = Planner(
+                m,
+                files=c.rule_files(),
+                time_limit=c.time_limit,
+                clingo_args=c.clingo_args,
+                **({"ground_cache": STEPWISE_GROUND_CACHE} if c.mode == "stepwise" else {}),
+            )
         return self._planners[key]
 
     def prepare(self, maps) -> None:
@@ -127,8 +132,9 @@ class AspFollower(TaskFollower):
         for pid, group in waiting.items():
             planner = planners[pid]
             try:
-                batch = self._solver(planner).solve_batch([(facts, tasks[i].start)
-                                                           for i, _k, _p, facts, _ms in group])
+                batch = self._solver(planner).solve_batch(
+                    [(facts, tasks[i].start) for i, _k, _p, facts, _ms in group]
+                )
             except Exception:  # noqa: BLE001 - the batch is only a shortcut
                 batch = BatchResult.given_back(len(group))
             for (i, key, parsed, facts, parse_ms), plan in zip(group, batch.plans):
@@ -140,14 +146,16 @@ class AspFollower(TaskFollower):
                         batched = 0
                     else:
                         batched = len(group)
-                    out[i] = self._finish(planner, parsed, facts, tasks[i].start, key,
-                                          parse_ms, plan, batched)
+                    out[i] = self._finish(
+                        planner, parsed, facts, tasks[i].start, key, parse_ms, plan, batched
+                    )
                 except Exception as exc:  # noqa: BLE001
                     out[i] = exc
         return out
 
-    def _finish(self, planner, parsed, facts, start, key, parse_ms, plan=None,
-                batched=0) -> Outcome:
+    def _finish(
+        self, planner, parsed, facts, start, key, parse_ms, plan=None, batched=0
+    ) -> Outcome:
         """Plan (unless ``plan`` came from a batch), replay, and cache one text."""
         if plan is None:
             plan = self.solve(planner, facts, start)
@@ -165,8 +173,13 @@ class AspFollower(TaskFollower):
         key = None
         if self.cache is not None:
             # the map's digest is the planner's, made once per map (not once per run)
-            key = self.cache.run_key(text=text, map=planner.map_digest, start=task.start,
-                                     rule_files=planner.files, **self.config.cache_key_parts())
+            key = self.cache.run_key(
+                text=text,
+                map=planner.map_digest,
+                start=task.start,
+                rule_files=planner.files,
+                **self.config.cache_key_parts(),
+            )
             hit = self.cache.get(key)
             if hit is not None:
                 try:
@@ -231,19 +244,33 @@ class AspFollower(TaskFollower):
             "ties_complete": plan.ties_complete,
         }
         if not plan.ok:
-            return Outcome(final=start, error=f"no plan: {plan.reason}", details=details,
-                           error_kind="no_plan", start=start, plan=plan)
+            return Outcome(
+                final=start,
+                error=f"no plan: {plan.reason}",
+                details=details,
+                error_kind="no_plan",
+                start=start,
+                plan=plan,
+            )
         t0 = time.perf_counter()
         ex = execute(planner.map, plan, start, parsed, planner.files)
         details["replay_ms"] = round((time.perf_counter() - t0) * 1000, 2)
         details["verified"] = ex.verified
-        return Outcome(final=ex.final, actions=ex.actions, declared=ex.declared,
-                       error=ex.error, details=details, error_kind=ex.error_kind,
-                       start=start, plan=plan)
+        return Outcome(
+            final=ex.final,
+            actions=ex.actions,
+            declared=ex.declared,
+            error=ex.error,
+            details=details,
+            error_kind=ex.error_kind,
+            start=start,
+            plan=plan,
+        )
 
     # -- one text on one map, the heading maybe unknown (the command line, the API) --------
-    def plan_from(self, planner: Planner, facts, place, heading: int | None = None,
-                  tried: list | None = None) -> tuple[Pose, Plan]:
+    def plan_from(
+        self, planner: Planner, facts, place, heading: int | None = None, tried: list | None = None
+    ) -> tuple[Pose, Plan]:
         """The plan of the instruction ``facts`` from ``place``, and the start pose it
         begins at: facing ``heading``; or, where the heading is unknown (None), facing
         the way that fits the text best: each of the four headings is tried, the best
@@ -285,9 +312,13 @@ def instruction_text(ins) -> str:
 
 
 def outcome_to_dict(o: Outcome) -> dict:
-    return {"final": [o.final.place[0], o.final.place[1], o.final.heading],
-            "actions": o.actions, "declared": o.declared, "error": o.error,
-            "details": o.details}
+    return {
+        "final": [o.final.place[0], o.final.place[1], o.final.heading],
+        "actions": o.actions,
+        "declared": o.declared,
+        "error": o.error,
+        "details": o.details,
+    }
 
 
 def outcome_from_dict(d: dict) -> Outcome:
@@ -298,12 +329,18 @@ def outcome_from_dict(d: dict) -> Outcome:
         error, details = d["error"], d["details"]
     except (KeyError, TypeError):
         raise ValueError("not a stored outcome") from None
-    if not (isinstance(final, list) and len(final) == 3
-            and all(isinstance(v, int) and not isinstance(v, bool) for v in final)
-            and isinstance(actions, list) and all(isinstance(a, dict) for a in actions)
-            and isinstance(declared, bool) and isinstance(details, dict)
-            and (error is None or isinstance(error, str))):
+    if not (
+        isinstance(final, list)
+        and len(final) == 3
+        and all(isinstance(v, int) and not isinstance(v, bool) for v in final)
+        and isinstance(actions, list)
+        and all(isinstance(a, dict) for a in actions)
+        and isinstance(declared, bool)
+        and isinstance(details, dict)
+        and (error is None or isinstance(error, str))
+    ):
         raise ValueError("not a stored outcome")
     x, y, h = final
-    return Outcome(final=Pose((x, y), h), actions=actions, declared=declared,
-                   error=error, details=details)
+    return Outcome(
+        final=Pose((x, y), h), actions=actions, declared=declared, error=error, details=details
+    )

@@ -33,9 +33,11 @@ class GoldFollower(TaskFollower):
         # runs all four) is turned to first, as the path's own first step.
         first = path[0]
         if (first[0], first[1]) != task.start.place:
-            return Outcome(final=sim.pose, error=f"gold path starts at {first[:2]}, "
-                                                 f"not at the run's start {task.start.place}",
-                           error_kind="illegal")
+            return Outcome(
+                final=sim.pose,
+                error=f"gold path starts at {first[:2]}, not at the run's start {task.start.place}",
+                error_kind="illegal",
+            )
         begin = 1 if first[2] == -1 else 0
         for i, (x, y, h) in enumerate(path[begin:], begin):
             nxt = Pose((x, y), h)
@@ -45,17 +47,21 @@ class GoldFollower(TaskFollower):
                 # path 807 moves north while its heading says east): stop and say so
                 # rather than invent moves
                 prev = path[i - 1] if i else _pose_tuple(task.start)
-                return Outcome(final=sim.pose, actions=actions,
-                               error=f"gold path step {i}: {tuple(prev)} -> {(x, y, h)} "
-                                     f"is not a legal action from {sim.pose}",
-                               error_kind="illegal")
+                return Outcome(
+                    final=sim.pose,
+                    actions=actions,
+                    error=f"gold path step {i}: {tuple(prev)} -> {(x, y, h)} "
+                    f"is not a legal action from {sim.pose}",
+                    error_kind="illegal",
+                )
             for move in moves:
                 actions.append(action_record(move, sim.pose))
                 try:
                     sim.do(move)
                 except IllegalMove as exc:  # pragma: no cover - actions_between checks
-                    return Outcome(final=sim.pose, actions=actions, error=str(exc),
-                                   error_kind="illegal")
+                    return Outcome(
+                        final=sim.pose, actions=actions, error=str(exc), error_kind="illegal"
+                    )
         return Outcome(final=sim.pose, actions=actions)
 
 

@@ -51,9 +51,14 @@ LEXICON_GLOBS = ("**/*.yaml",)
 #: the Python side of a run after the facts: map facts, solving (the fact layer, rules,
 #: grounding, planner, canonical choice, windows, batch, bounded solving), executing,
 #: scoring
-ENGINE_GLOBS = ("marco_asp/solving/**/*.py", "marco_asp/replay/executor.py",
-                "marco_asp/replay/checker.py", "marco_asp/world/simulator.py", "marco_asp/world/maps.py",
-                "marco_asp/followers/**/*.py")
+ENGINE_GLOBS = (
+    "marco_asp/solving/**/*.py",
+    "marco_asp/replay/executor.py",
+    "marco_asp/replay/checker.py",
+    "marco_asp/world/simulator.py",
+    "marco_asp/world/maps.py",
+    "marco_asp/followers/**/*.py",
+)
 
 
 _DIGESTS: dict[str, tuple[tuple[int, int], str]] = {}
@@ -157,8 +162,9 @@ class ResultCache:
         text = json.dumps(payload, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
         return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
-    def run_key(self, *, text: str, map, start, mode: str | None, rule_files: Iterable,
-                **extra) -> str:
+    def run_key(
+        self, *, text: str, map, start, mode: str | None, rule_files: Iterable, **extra
+    ) -> str:
         """The key of one follower run: everything that can change its result.
 
         ``map`` is a Map or its digest (``Planner.map_digest``, computed once per map);
@@ -167,9 +173,17 @@ class ResultCache:
         is part of the key; ``extra`` holds any further option that changes results
         (e.g. solver limits).
         """
-        return self.key(text=text, map=map, start=start, mode=mode,
-                        rules=[Path(f) for f in rule_files], wordnet=wordnet_available(),
-                        front_end=front_end_version(), engine=engine_version(), **extra)
+        return self.key(
+            text=text,
+            map=map,
+            start=start,
+            mode=mode,
+            rules=[Path(f) for f in rule_files],
+            wordnet=wordnet_available(),
+            front_end=front_end_version(),
+            engine=engine_version(),
+            **extra,
+        )
 
     # -- storage ---------------------------------------------------------------------
     def _path(self, key: str) -> Path:
@@ -204,8 +218,10 @@ class ResultCache:
 
     def disable(self, why: str) -> None:
         self.broken = True
-        _warn_once(f"marco-asp: warning: result cache {self.directory} cannot be written"
-                   f" ({why}); running without it")
+        _warn_once(
+            f"marco-asp: warning: result cache {self.directory} cannot be written"
+            f" ({why}); running without it"
+        )
 
     def writable(self) -> bool:
         """Probe the cache folder once (for the main process, before workers start):
@@ -239,7 +255,11 @@ class ResultCache:
         if not self.directory.is_dir():
             return
         for sub in list(self.directory.iterdir()):
-            if sub.is_dir() and len(sub.name) == 2 and all(c in "0123456789abcdef" for c in sub.name):
+            if (
+                sub.is_dir()
+                and len(sub.name) == 2
+                and all(c in "0123456789abcdef" for c in sub.name)
+            ):
                 shutil.rmtree(sub, ignore_errors=True)
 
 

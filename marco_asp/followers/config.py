@@ -70,21 +70,29 @@ class FollowerConfig:
         check_time_limit(self.time_limit)
         check_front_end(self.front_end)
         if not self.given:  # built directly: the options that differ from the defaults
-            object.__setattr__(self, "given", tuple(
-                f.name for f in dataclasses.fields(self)
-                if f.name != "given" and getattr(self, f.name) != f.default))
+            object.__setattr__(
+                self,
+                "given",
+                tuple(
+                    f.name
+                    for f in dataclasses.fields(self)
+                    if f.name != "given" and getattr(self, f.name) != f.default
+                ),
+            )
 
     @classmethod
-    def from_options(cls, options: Mapping | None = None, *, ignore_unknown: bool = False,
-                     **more) -> FollowerConfig:
+    def from_options(
+        cls, options: Mapping | None = None, *, ignore_unknown: bool = False, **more
+    ) -> FollowerConfig:
         """A config from options by name (``options`` and keyword arguments): None, an
         empty list or "" leaves an option unset.  An unknown name is a MarcoError naming
         it, unless ``ignore_unknown`` (one command line serves every follower)."""
         given = {**(options or {}), **more}
         unknown = [k for k in given if k not in OPTIONS]
         if unknown and not ignore_unknown:
-            raise MarcoError(f"unknown follower option {trim(unknown[0])} "
-                             f"(known: {', '.join(OPTIONS)})")
+            raise MarcoError(
+                f"unknown follower option {trim(unknown[0])} (known: {', '.join(OPTIONS)})"
+            )
         return cls().replace(**{k: v for k, v in given.items() if k in OPTIONS})
 
     def replace(self, **changes) -> FollowerConfig:
@@ -103,15 +111,18 @@ class FollowerConfig:
 
     def options(self) -> dict:
         """The options that were given, JSON-ready (lists for sequences), in order."""
-        return {name: list(v) if isinstance(v := getattr(self, name), tuple) else v
-                for name in self.given}
+        return {
+            name: list(v) if isinstance(v := getattr(self, name), tuple) else v
+            for name in self.given
+        }
 
     # -- what follows from it ----------------------------------------------------------
     def rule_files(self) -> list[Path]:
         """The rule files a solve loads, in load order: the variant's modules (after
         ``without`` and ``rules``), then those the front end brings."""
-        return module_files(self.variant, self.without, self.rules) + \
-            [ASP_DIR / f"{m}.lp" for m in front_end_modules(self.front_end)]
+        return module_files(self.variant, self.without, self.rules) + [
+            ASP_DIR / f"{m}.lp" for m in front_end_modules(self.front_end)
+        ]
 
     @property
     def cacheable(self) -> bool:
@@ -122,8 +133,11 @@ class FollowerConfig:
     def cache_key_parts(self) -> dict:
         """What a run's cache key takes from the configuration, besides the rule files'
         contents: the mode, the time limit and clingo's options (when any)."""
-        return {"mode": self.mode, "time_limit": self.time_limit,
-                **({"clingo_args": list(self.clingo_args)} if self.clingo_args else {})}
+        return {
+            "mode": self.mode,
+            "time_limit": self.time_limit,
+            **({"clingo_args": list(self.clingo_args)} if self.clingo_args else {}),
+        }
 
     def provenance(self, follower: str = "asp") -> dict:
         """What a run's JSON records about how it was made, so that a figure can be
@@ -132,23 +146,27 @@ class FollowerConfig:
         their digests, the mode, the time limit, clingo's options, the cache, the front
         end."""
         git = git_commit()
-        record = {"version": __version__,
-                  "git_commit": git["commit"] if git else None,
-                  "git_dirty": git["dirty"] if git else None,
-                  "follower": follower}
+        record = {
+            "version": __version__,
+            "git_commit": git["commit"] if git else None,
+            "git_dirty": git["dirty"] if git else None,
+            "follower": follower,
+        }
         if follower == "asp":
-            record.update({
-                "variant": self.variant,
-                "without": list(self.without),
-                "rules": self.rules,
-                "modules": module_records(self.rule_files(), self.rules),
-                "mode": self.mode,
-                "time_limit": self.time_limit,
-                "clingo_args": list(self.clingo_args),
-                "cache": self._cache_in_use(),
-                "front_end": self.front_end,
-                "crf_model": self.crf_model,
-            })
+            record.update(
+                {
+                    "variant": self.variant,
+                    "without": list(self.without),
+                    "rules": self.rules,
+                    "modules": module_records(self.rule_files(), self.rules),
+                    "mode": self.mode,
+                    "time_limit": self.time_limit,
+                    "clingo_args": list(self.clingo_args),
+                    "cache": self._cache_in_use(),
+                    "front_end": self.front_end,
+                    "crf_model": self.crf_model,
+                }
+            )
         return record
 
     def _cache_in_use(self) -> str:
@@ -186,13 +204,20 @@ def git_commit() -> dict | None:
     if not (PROJECT_ROOT / ".git").exists():
         return None
     try:
-        sha = subprocess.run(["git", "-C", str(PROJECT_ROOT), "rev-parse", "HEAD"],
-                             capture_output=True, text=True, timeout=10)
+        sha = subprocess.run(
+            ["git", "-C", str(PROJECT_ROOT), "rev-parse", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
         if sha.returncode != 0:
             return None
-        status = subprocess.run(["git", "-C", str(PROJECT_ROOT), "status", "--porcelain",
-                                 "--untracked-files=no"], capture_output=True, text=True,
-                                timeout=10)
+        status = subprocess.run(
+            ["git", "-C", str(PROJECT_ROOT), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
     except (OSError, subprocess.SubprocessError):
         return None
     return {"commit": sha.stdout.strip(), "dirty": bool(status.stdout.strip())}
@@ -202,7 +227,13 @@ def module_records(files: Iterable, rules_dir: str | Path | None = None) -> list
     """What a run's JSON says about its rule modules: name, file, sha256, origin."""
     files = list(files)
     mine = {Path(f) for f, _ in user_modules(files, rules_dir)}
-    return [{"module": Path(f).stem, "file": str(f),
-             # the cache key's digest: each file read once
-             "sha256": file_digest(f),
-             "from": "rules folder" if Path(f) in mine else "shipped"} for f in files]
+    return [
+        {
+            "module": Path(f).stem,
+            "file": str(f),
+            # the cache key's digest: each file read once
+            "sha256": file_digest(f),
+            "from": "rules folder" if Path(f) in mine else "shipped",
+        }
+        for f in files
+    ]

@@ -64,12 +64,17 @@ class Outcome:
         """The outcome as JSON: start and final pose ([x, y, heading]), success, the goal
         declared, the error, the actions, the Verify checks and the plan
         (:func:`plan_json`)."""
-        return {"start": pose_json(self.start) if self.start is not None else None,
-                "final": pose_json(self.final), "success": self.success,
-                "declared": self.declared, "error": self.error, "error_kind": self.error_kind,
-                "actions": self.actions, "verified": self.details.get("verified"),
-                "plan": plan_json(self.plan, self.cost_by_level) if self.plan is not None
-                else None}
+        return {
+            "start": pose_json(self.start) if self.start is not None else None,
+            "final": pose_json(self.final),
+            "success": self.success,
+            "declared": self.declared,
+            "error": self.error,
+            "error_kind": self.error_kind,
+            "actions": self.actions,
+            "verified": self.details.get("verified"),
+            "plan": plan_json(self.plan, self.cost_by_level) if self.plan is not None else None,
+        }
 
 
 def pose_json(pose: Pose) -> list[int]:
@@ -82,19 +87,33 @@ def plan_json(plan: Plan, cost_by_level: dict[str, int] | None = None) -> dict:
     level name where known), the number of equally good plans and the steps."""
     if not plan.ok:
         return {"status": plan.status, "reason": plan.reason}
-    return {"status": plan.status, "cost": plan.cost, "cost_by_level": dict(cost_by_level or {}),
-            "optimal_plans": plan.optimal_plans, "ties_complete": plan.ties_complete,
-            "steps": [step_json(st) for st in plan.steps]}
+    return {
+        "status": plan.status,
+        "cost": plan.cost,
+        "cost_by_level": dict(cost_by_level or {}),
+        "optimal_plans": plan.optimal_plans,
+        "ties_complete": plan.ties_complete,
+        "steps": [step_json(st) for st in plan.steps],
+    }
 
 
 def step_json(st: StepPlan) -> dict:
     """One step of a plan as JSON: its term, sentence, reading, kind and direction, the
     poses it begins at, reaches after its implicit phase and ends at, and its flags."""
-    return {"step": st.term, "sentence": st.sentence, "reading": st.reading, "kind": st.kind,
-            "direction": st.direction, "begin": pose_json(st.begin),
-            "after_implicit": pose_json(st.mid), "end": pose_json(st.end),
-            "inferred": st.inferred, "skipped": st.skipped, "relaxed": st.relaxed,
-            "unmet": list(st.unmet)}
+    return {
+        "step": st.term,
+        "sentence": st.sentence,
+        "reading": st.reading,
+        "kind": st.kind,
+        "direction": st.direction,
+        "begin": pose_json(st.begin),
+        "after_implicit": pose_json(st.mid),
+        "end": pose_json(st.end),
+        "inferred": st.inferred,
+        "skipped": st.skipped,
+        "relaxed": st.relaxed,
+        "unmet": list(st.unmet),
+    }
 
 
 class TaskFollower:
@@ -138,8 +157,13 @@ class TaskFollower:
         each map) once, before the first run: MarcoError in one line if something does."""
 
 
-def action_record(action: str, pose: Pose, implicit: str | None = None,
-                  sentence: int | None = None) -> dict:
+def action_record(
+    action: str, pose: Pose, implicit: str | None = None, sentence: int | None = None
+) -> dict:
     """One entry of :attr:`Outcome.actions`."""
-    return {"action": action, "from": [pose.place[0], pose.place[1], pose.heading],
-            "implicit": implicit, "sentence": sentence}
+    return {
+        "action": action,
+        "from": [pose.place[0], pose.place[1], pose.heading],
+        "implicit": implicit,
+        "sentence": sentence,
+    }

@@ -56,8 +56,9 @@ def trim(value, limit: int = 40) -> str:
 
 def _size_error(path, kind: str, size: int) -> MarcoError:
     cap = MAX_BYTES[kind]
-    return MarcoError(f"{path}: {size / MB:.1f} MB is larger than the {cap / MB:g} MB"
-                      f" allowed for a {kind} file")
+    return MarcoError(
+        f"{path}: {size / MB:.1f} MB is larger than the {cap / MB:g} MB allowed for a {kind} file"
+    )
 
 
 def read_bytes(path: str | Path, kind: str) -> bytes:
@@ -85,7 +86,7 @@ def decode(data: bytes, path) -> str:
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        line = data[:exc.start].count(b"\n") + 1
+        line = data[: exc.start].count(b"\n") + 1
         raise MarcoError(f"{path}: line {line}: not UTF-8 text (byte {exc.start})") from None
 
 
@@ -106,13 +107,16 @@ def _check_events(text: str, source) -> None:
     depth = 0
     for event in yaml.parse(text, Loader=_FAST or yaml.SafeLoader):
         if isinstance(event, yaml.AliasEvent):
-            raise MarcoError(f"{source}: line {event.start_mark.line + 1}: YAML aliases"
-                             " (*name) are not allowed")
+            raise MarcoError(
+                f"{source}: line {event.start_mark.line + 1}: YAML aliases (*name) are not allowed"
+            )
         if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
             depth += 1
             if depth > MAX_DEPTH:
-                raise MarcoError(f"{source}: line {event.start_mark.line + 1}: YAML nested"
-                                 f" more than {MAX_DEPTH} deep")
+                raise MarcoError(
+                    f"{source}: line {event.start_mark.line + 1}: YAML nested"
+                    f" more than {MAX_DEPTH} deep"
+                )
         elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
             depth -= 1
 

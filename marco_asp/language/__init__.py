@@ -22,5 +22,15 @@ from .frontend import FRONT_ENDS, FrontEnd, GrammarFrontEnd, get_front_end  # no
 from .instructions import ParseResult, Reading, Sentence, Step, View  # noqa: E402
 from .modeler import parse_text  # noqa: E402
 
-__all__ = ["FRONT_ENDS", "FrontEnd", "GrammarFrontEnd", "ParseResult", "Reading", "Sentence",
-           "Step", "View", "get_front_end", "parse_text"]
+__all__ = [
+    "FRONT_ENDS",
+    "FrontEnd",
+    "GrammarFrontEnd",
+    "ParseResult",
+    "Reading",
+    "Sentence",
+    "Step",
+    "View",
+    "get_front_end",
+    "parse_text",
+]

@@ -31,9 +31,19 @@ _REFERABLE = {"OBJ", "PATH", "FLOOR", "FLOORN", "PLACE", "PIC", "PICN"}
 #: which handler models a clause, by its (said or implied) verb.  "find", "locate",
 #: "look for" are words of ``search`` in the lexicon: a find step (asp/find_goal.lp)
 #: walks to where the place described is.
-_VERB_CLASS = {"turn": "turn", "face": "turn", "go": "travel", "follow": "travel",
-               "take": "travel", "reach": "travel", "place": "travel", None: "travel",
-               "see": "verify", "stop": "declare", "search": "find"}
+_VERB_CLASS = {
+    "turn": "turn",
+    "face": "turn",
+    "go": "travel",
+    "follow": "travel",
+    "take": "travel",
+    "reach": "travel",
+    "place": "travel",
+    None: "travel",
+    "see": "verify",
+    "stop": "declare",
+    "search": "find",
+}
 
 
 @dataclass
@@ -42,14 +52,14 @@ class _Clause:
 
     frame: ClauseFrame
     verb: str | None
-    pre_args: list            # arguments of a verb-less clause before ("at the chair, ...")
-    rest: list                # the clause frames after this one in the sentence
-    args: list                # the arguments without back-to and pre-conditions
-    all_args: list            # ... with the pre-conditions
-    pre: View | None          # where the step begins ("at the corner, turn left")
-    dirs: list                # DirPhrase
-    turn_dirs: list           # the dirs that turn: left, right, around
-    steps: list               # steps already made (from "with your back to the wall")
+    pre_args: list  # arguments of a verb-less clause before ("at the chair, ...")
+    rest: list  # the clause frames after this one in the sentence
+    args: list  # the arguments without back-to and pre-conditions
+    all_args: list  # ... with the pre-conditions
+    pre: View | None  # where the step begins ("at the corner, turn left")
+    dirs: list  # DirPhrase
+    turn_dirs: list  # the dirs that turn: left, right, around
+    steps: list  # steps already made (from "with your back to the wall")
 
 
 class ReadingBuilder:
@@ -60,7 +70,7 @@ class ReadingBuilder:
         #: "referent": the last object, path or place mentioned (this or an earlier
         #: sentence), what "it" / "there" / "that" stand for
         self.context = context if context is not None else {}
-        self.turn_only_first = False   # set when reading 1 only turns, reading 2 travels
+        self.turn_only_first = False  # set when reading 1 only turns, reading 2 travels
 
     def drop(self, what: str) -> None:
         if what and what not in self.model.dropped:
@@ -80,7 +90,7 @@ class ReadingBuilder:
                 continue
             self.continue_travel(f, same_sentence=i > 0)
             self.resolve_references(f)
-            new, variant = self.clause(f, pending_pre, frames[i + 1:])
+            new, variant = self.clause(f, pending_pre, frames[i + 1 :])
             self.remember(f)
             self.remember_travel(f)
             pending_pre = []
@@ -117,13 +127,30 @@ class ReadingBuilder:
         grey hall. then the rose hall." goes down the rose hall.  A phrase that says
         "is", "you", a side or a direction is a description or a turn, not this."""
         last = self.context.get("travel")
-        if last is None or f.verb is not None or f.be or f.decl or f.you or f.pos is not None \
-                or f.dirs or f.end or f.times or f.bare_num is not None or not f.args:
+        if (
+            last is None
+            or f.verb is not None
+            or f.be
+            or f.decl
+            or f.you
+            or f.pos is not None
+            or f.dirs
+            or f.end
+            or f.times
+            or f.bare_num is not None
+            or not f.args
+        ):
             return
         if not (f.after_then or same_sentence):
             return
-        if not all(a.prep is None and is_np(a) and not a.np.where and not a.np.neg
-                   and a.np.headcat in ("OBJ", "PATH", "FLOOR", "FLOORN", "PLACE") for a in f.args):
+        if not all(
+            a.prep is None
+            and is_np(a)
+            and not a.np.where
+            and not a.np.neg
+            and a.np.headcat in ("OBJ", "PATH", "FLOOR", "FLOORN", "PLACE")
+            for a in f.args
+        ):
             return
         f.verb, f.args[0].prep = last
 
@@ -132,9 +159,13 @@ class ReadingBuilder:
         "it" / "there" (also from clauses that gave no step: "an alley to your left.")."""
         for a in f.args:
             np = a.np
-            if np.kind == "np" and not np.neg and np.headcat in _REFERABLE \
-                    and not (np.headcat == "PLACE" and np.head in ("wall", "end", "place")) \
-                    and not (np.headcat == "FLOORN" and not np.floors and not np.attached):
+            if (
+                np.kind == "np"
+                and not np.neg
+                and np.headcat in _REFERABLE
+                and not (np.headcat == "PLACE" and np.head in ("wall", "end", "place"))
+                and not (np.headcat == "FLOORN" and not np.floors and not np.attached)
+            ):
                 self.context["referent"] = np
 
     def resolve_references(self, f: ClauseFrame) -> None:
@@ -160,12 +191,15 @@ class ReadingBuilder:
             else:
                 np = replace(ref, words=a.np.words, attached=list(ref.attached))
             if a.prep is None and f.verb == "go":
-                a.prep = "to"      # "go there"
+                a.prep = "to"  # "go there"
             if a.prep is None and np.headcat == "OBJ":
-                a.prep = "to"      # "take it" of an object: go to it
+                a.prep = "to"  # "take it" of an object: go to it
             where = np.where
-            if where in ("left", "right") and np.headcat in ("PATH", "FLOOR", "FLOORN") \
-                    and not any(d.dir in ("left", "right", "around") for d in f.dirs):
+            if (
+                where in ("left", "right")
+                and np.headcat in ("PATH", "FLOOR", "FLOORN")
+                and not any(d.dir in ("left", "right", "around") for d in f.dirs)
+            ):
                 # the path was on one side: taking it is a turn that way first
                 f.dirs.append(DirPhrase(dir=where, words=np.words))
                 np.where = None
@@ -173,14 +207,30 @@ class ReadingBuilder:
 
     @staticmethod
     def where_that_path_opens(args: list[Arg], pre: View | None, turn_dirs: list) -> View | None:
-        """"take a left onto the red brick at that intersection": the intersection meant
+        """ "take a left onto the red brick at that intersection": the intersection meant
         is the one where the path turned onto opens on that side."""
-        if pre is None or not turn_dirs or turn_dirs[0].dir not in ("left", "right") or not any(
-                a.prep in PRE and is_np(a) and a.np.this and a.np.headcat == "PLACE"
-                and not (a.np.floors or a.np.objs or a.np.attached) for a in args):
+        if (
+            pre is None
+            or not turn_dirs
+            or turn_dirs[0].dir not in ("left", "right")
+            or not any(
+                a.prep in PRE
+                and is_np(a)
+                and a.np.this
+                and a.np.headcat == "PLACE"
+                and not (a.np.floors or a.np.objs or a.np.attached)
+                for a in args
+            )
+        ):
             return pre
-        floors = [fl for a in args if a.prep in ("onto", "into", "on") and is_np(a)
-                  for p in [a.np] + a.np.attached if p.kind == "np" for fl in p.floors]
+        floors = [
+            fl
+            for a in args
+            if a.prep in ("onto", "into", "on") and is_np(a)
+            for p in [a.np] + a.np.attached
+            if p.kind == "np"
+            for fl in p.floors
+        ]
         side = turn_dirs[0].dir
         return make_view(pre.atoms + tuple(("sees", Floor(fl), side) for fl in floors))
 
@@ -188,12 +238,26 @@ class ReadingBuilder:
     def names_described_hall(np: Phrase, ref: Phrase) -> bool:
         """Whether ``np`` is a bare "this/that hall" and the referent a hall described by
         its floor or pictures (what else would "this" point at)."""
-        if np.kind != "np" or not np.this or np.headcat != "PATH" or np.floors or np.pics \
-                or np.objs or np.attached or np.size or np.ord or np.num:
+        if (
+            np.kind != "np"
+            or not np.this
+            or np.headcat != "PATH"
+            or np.floors
+            or np.pics
+            or np.objs
+            or np.attached
+            or np.size
+            or np.ord
+            or np.num
+        ):
             return False
         parts = [ref] + [w for w in ref.attached if w.kind == "np"]
-        return ref.kind == "np" and ref.headcat in ("PATH", "FLOOR", "FLOORN") \
-            and not ref.objs and any(p.floors or p.pics for p in parts)
+        return (
+            ref.kind == "np"
+            and ref.headcat in ("PATH", "FLOOR", "FLOORN")
+            and not ref.objs
+            and any(p.floors or p.pics for p in parts)
+        )
 
     # -- one clause -> steps (and maybe an alternative list for the whole clause) -----
     def clause(self, f: ClauseFrame, pre_args: list[Arg], rest: list[ClauseFrame]):
@@ -202,8 +266,18 @@ class ReadingBuilder:
         back-to turns, the pre-condition, the turning directions); then one handler per
         verb class (turn, travel, verify, declare) models the rest."""
         args = list(pre_args) + f.args
-        c = _Clause(frame=f, verb=f.verb, pre_args=pre_args, rest=rest, args=[], all_args=[],
-                    pre=None, dirs=list(f.dirs), turn_dirs=[], steps=[])
+        c = _Clause(
+            frame=f,
+            verb=f.verb,
+            pre_args=pre_args,
+            rest=rest,
+            args=[],
+            all_args=[],
+            pre=None,
+            dirs=list(f.dirs),
+            turn_dirs=[],
+            steps=[],
+        )
         # "with your back to the wall", "place your back against the wall"
         for a in args:
             if a.prep == "backto":
@@ -224,15 +298,19 @@ class ReadingBuilder:
         if c.verb is None and (c.turn_dirs and not f.be):
             c.verb = "take"
         if c.verb is None and fragment_travel(f, c.args):
-            c.verb = "go"   # "grassy hall to blue hall", "down the red hall till you hit ..."
+            c.verb = "go"  # "grassy hall to blue hall", "down the red hall till you hit ..."
         if f.decl or f.pos is not None or c.verb == "stop":
             return self.declare_clause(c)
         # "there is a bench two segments farther down the hall", "the lamp will be ahead":
         # a clause with "is/will be" and no verb describes a view, even with a distance
         # or "farther" in it; only a turn direction makes it an action ("then left")
         seen = any(is_np(a) and a.np.headcat != "UNIT" for a in c.args)
-        descriptive = c.verb is None and not f.times and not f.end and \
-            (not c.dirs or (f.be and not c.turn_dirs and seen))
+        descriptive = (
+            c.verb is None
+            and not f.times
+            and not f.end
+            and (not c.dirs or (f.be and not c.turn_dirs and seen))
+        )
         if descriptive or (c.verb == "reach" and f.be):
             return self.verify_clause(c)
         verb_class = _VERB_CLASS.get(c.verb)
@@ -242,16 +320,18 @@ class ReadingBuilder:
             return self.turn_clause(c)
         if verb_class == "travel":
             if c.verb == "take" and c.turn_dirs:
-                return self.take_turn_clause(c)   # "take the second left"
+                return self.take_turn_clause(c)  # "take the second left"
             return self.travel_clause(c)
         self.drop(f.words)
         return c.steps, None
 
     def back_to(self, np: Phrase, steps: list[Step]) -> None:
-        """"with your back to the wall / the easel / the T": a turn until that is behind."""
+        """ "with your back to the wall / the easel / the T": a turn until that is behind."""
         v = view_of(np, "back")
         if np.kind == "np" and np.objs:
-            steps.append(Step("turn", {"away": View(tuple(("sees", Obj(o), "ahead") for o in np.objs))}))
+            steps.append(
+                Step("turn", {"away": View(tuple(("sees", Obj(o), "ahead") for o in np.objs))})
+            )
         elif v is not None:
             steps.append(Step("turn", {"until": v}))
         elif np.kind == "np" and np.headcat == "PLACE" and np.head in BACK_TO_PLACE:
@@ -262,7 +342,7 @@ class ReadingBuilder:
 
     # -- verify ----------------------------------------------------------------------
     def verify_sides(self, c: _Clause):
-        """"to your left is gray floor", "to your left and right should be blue carpet":
+        """ "to your left is gray floor", "to your left and right should be blue carpet":
         a description of the side paths here, not a turn."""
         sides = list(dict.fromkeys(d.dir for d in c.turn_dirs if d.dir in ("left", "right")))
         placed = []
@@ -275,7 +355,7 @@ class ReadingBuilder:
         return self.verify_step(c, verify_view(placed, [], c.frame.verb))
 
     def verify_clause(self, c: _Clause):
-        """"you should see a chair", "there is a bench two segments farther", "the lamp
+        """ "you should see a chair", "there is a bench two segments farther", "the lamp
         will be ahead": a description of the view, checked where the follower is.  The
         ways one can go ("at the end of the hall you can only go left or right") are
         those of the place named: the check is made there."""
@@ -294,16 +374,21 @@ class ReadingBuilder:
 
     # -- declare ---------------------------------------------------------------------
     def declare_clause(self, c: _Clause):
-        """"this is position 5", "stop at the chair", "the next intersection is 7": a
+        """ "this is position 5", "stop at the chair", "the next intersection is 7": a
         declare-goal, after the travel the clause implies."""
         f, verb, steps, args, pre = c.frame, c.verb, c.steps, c.args, c.pre
-        already_there = all(is_np(a) and a.np.this for a in list(c.pre_args) + f.args if a.prep in PRE)
+        already_there = all(
+            is_np(a) and a.np.this for a in list(c.pre_args) + f.args if a.prep in PRE
+        )
         if verb == "stop" and pre is not None and not f.be and not already_there:
             # "stop at the chair": travel until the chair, then declare
             args = args + [Arg("until", a.np) for a in list(c.pre_args) + f.args if a.prep in PRE]
             pre = None
-        travel = self.travel(f, args, c.dirs) if (verb == "stop" and has_goal(args)) \
-            or (verb in ("go", "follow") and args) else None
+        travel = (
+            self.travel(f, args, c.dirs)
+            if (verb == "stop" and has_goal(args)) or (verb in ("go", "follow") and args)
+            else None
+        )
         subject = place_ahead(args) if verb is None and travel is None else None
         if subject is not None:
             # "the next intersection is position 7", "the end of this hall is 5", "one
@@ -311,11 +396,17 @@ class ReadingBuilder:
             np = subject.np
             as_goal = [Arg(None if np.headcat == "UNIT" else "to", np)]
             at_args = [a for a in c.all_args if a.prep == "at"]
-            if pre is not None and at_args and len(at_args) == len([a for a in c.all_args if a.prep in PRE]):
+            if (
+                pre is not None
+                and at_args
+                and len(at_args) == len([a for a in c.all_args if a.prep in PRE])
+            ):
                 # "the first intersection at the black": the place is described, not a start
                 as_goal += [Arg("to", a.np) for a in at_args]
                 pre = None
-            travel = self.travel(f, as_goal + [a for a in args if a is not subject and a.prep == "past"], [])
+            travel = self.travel(
+                f, as_goal + [a for a in args if a is not subject and a.prep == "past"], []
+            )
             n = count_of(np)
             if n and "until" in travel.args and np.headcat != "UNIT":
                 travel.args["count"] = n
@@ -343,12 +434,14 @@ class ReadingBuilder:
         """What a place looked for looks like: the objects there, the floors and
         pictures of its paths, its kind ("the corner of the yellow and the grass
         floors"); the walls that pictures are on are no place of their own."""
-        return self.view_from([a for a in args if is_np(a)
-                               and not (a.np.headcat == "PLACE" and a.np.head == "wall")],
-                              LOCATIVE, "find")
+        return self.view_from(
+            [a for a in args if is_np(a) and not (a.np.headcat == "PLACE" and a.np.head == "wall")],
+            LOCATIVE,
+            "find",
+        )
 
     def find_clause(self, c: _Clause):
-        """"find the hall with fish on the walls", "look for the grassy hall": walk to
+        """ "find the hall with fish on the walls", "look for the grassy hall": walk to
         where the description holds (or stay where it already does).  A phrase before
         the verb ("at the corner, look for the lamp") says where to start; every phrase
         of the clause itself describes the place looked for."""
@@ -363,7 +456,7 @@ class ReadingBuilder:
         return c.steps + [s], None
 
     def described_goal(self, c: _Clause):
-        """"it is at the corner of the yellow and the grass floors", "it's where the
+        """ "it is at the corner of the yellow and the grass floors", "it's where the
         grassy hall meets a hall with a lamp", "position 1 has a bench": where the goal
         is, said instead of a route: a described find (searched for when nothing moves
         after it), and the goal declared there.  Only the goal ("it" opening the
@@ -401,10 +494,12 @@ class ReadingBuilder:
         return self.turn_direction_clause(c)
 
     def face_clause(self, c: _Clause):
-        """"face the blue hall", "turn so that the wall is behind you", "face away from
+        """ "face the blue hall", "turn so that the wall is behind you", "face away from
         the dead end": a turn until a view holds."""
         f, steps, args = c.frame, c.steps, c.args
-        target = self.view_from(args, {None, "to", "toward", "so", "facing", "into", "onto", "along", "on"}, "face")
+        target = self.view_from(
+            args, {None, "to", "toward", "so", "facing", "into", "onto", "along", "on"}, "face"
+        )
         if c.verb == "turn" and target is None:
             if any(d.dir == "back" for d in c.dirs):
                 steps.append(Step("turn", {"direction": "around"}))
@@ -414,13 +509,22 @@ class ReadingBuilder:
                 face = self.shared_goal(c.rest[0])
                 if face is not None:
                     steps.append(Step("turn", {"until": face}))
-            elif not steps:   # "turn so that your back is to the wall" gave its step
+            elif not steps:  # "turn so that your back is to the wall" gave its step
                 self.drop(f.words)
             return steps, None
         away = away_view(args)
-        if target is None and away is not None and any(
-                a.prep == "away" and is_np(a) and a.np.headcat == "PLACE"
-                and a.np.head in BACK_TO_PLACE and not a.np.size for a in args):
+        if (
+            target is None
+            and away is not None
+            and any(
+                a.prep == "away"
+                and is_np(a)
+                and a.np.headcat == "PLACE"
+                and a.np.head in BACK_TO_PLACE
+                and not a.np.size
+                for a in args
+            )
+        ):
             # "face away from the dead end": the way out, the end's wall behind
             target = View((("sees", Thing("path"), "front"), ("sees", Thing("wall"), "back")))
             away = None if not any(isinstance(at[1], (Obj, Floor)) for at in away.atoms) else away
@@ -432,7 +536,9 @@ class ReadingBuilder:
             s.args["away"] = away
         if c.turn_dirs:
             # "face left to the wall": a turn by direction, the view a check after it
-            s.args = {"direction": c.turn_dirs[0].dir} | ({"post": target} if target is not None else {})
+            s.args = {"direction": c.turn_dirs[0].dir} | (
+                {"post": target} if target is not None else {}
+            )
         if c.pre is not None:
             s.args["pre"] = c.pre
         steps.append(s)
@@ -442,11 +548,17 @@ class ReadingBuilder:
     def shared_goal(travel: ClauseFrame) -> View | None:
         """What a bare "turn" coordinated with a travel should face: the travel's path
         ("turn and walk down the brick hall"), else its goal ("... to the lamp")."""
-        path = [(a, "face") for a in travel.args
-                if is_np(a) and a.prep in ("along", "on", None, "into", "onto")]
+        path = [
+            (a, "face")
+            for a in travel.args
+            if is_np(a) and a.prep in ("along", "on", None, "into", "onto")
+        ]
         # a goal or a landmark on the way is seen somewhere down the corridor faced
-        goal = [(a, "toward") for a in travel.args
-                if is_np(a) and a.prep in ("to", "until", "toward", "past")]
+        goal = [
+            (a, "toward")
+            for a in travel.args
+            if is_np(a) and a.prep in ("to", "until", "toward", "past")
+        ]
         for a, role in path + goal:
             v = view_of(a.np, role)
             if v is not None:
@@ -454,7 +566,7 @@ class ReadingBuilder:
         return None
 
     def turn_direction_clause(self, c: _Clause):
-        """"turn left", "at the second intersection turn right", "turn left to face the
+        """ "turn left", "at the second intersection turn right", "turn left to face the
         lamp" (a second reading also travels along what it faces: "turn left onto the
         blue hall")."""
         f, steps, args, pre = c.frame, c.steps, c.args, c.pre
@@ -473,21 +585,25 @@ class ReadingBuilder:
         if post is not None and travel_args:
             path = self.view_from(travel_args, {"into", "onto", "along", "on"}, "path")
             if path is not None:
-                variant = [Step("turn", {k: v for k, v in s.args.items() if k != "post"}),
-                           Step("travel", {"path": path})]
+                variant = [
+                    Step("turn", {k: v for k, v in s.args.items() if k != "post"}),
+                    Step("travel", {"path": path}),
+                ]
         for extra in c.turn_dirs[1:]:
             steps.append(Step("turn", {"direction": extra.dir}))
         return steps, variant
 
     def take_turn_clause(self, c: _Clause):
-        """"take the second left", "take a right onto the blue path", "left": travel to
+        """ "take the second left", "take a right onto the blue path", "left": travel to
         the N-th side path, turn, and travel on when the clause says how far."""
         f, steps, args, pre = c.frame, c.steps, c.args, c.pre
         variant = None
         d = c.turn_dirs[0]
         n = d.ord or d.num
         if n and n > 0:
-            steps.append(Step("travel", {"count": n, "until": View((("sees", Thing("path"), d.dir),))}))
+            steps.append(
+                Step("travel", {"count": n, "until": View((("sees", Thing("path"), d.dir),))})
+            )
             if pre is not None:
                 steps[-1].args["pre"] = pre
                 pre = None
@@ -495,7 +611,11 @@ class ReadingBuilder:
         if pre is not None:
             s.args["pre"] = pre
         steps.append(s)
-        travel = self.travel(f, args, [x for x in c.dirs if x is not d]) if args or f.times or f.end else None
+        travel = (
+            self.travel(f, args, [x for x in c.dirs if x is not d])
+            if args or f.times or f.end
+            else None
+        )
         if travel is not None:
             steps.append(travel)
             turn_only = turn_onto(s, travel)
@@ -508,7 +628,7 @@ class ReadingBuilder:
 
     # -- travel ----------------------------------------------------------------------
     def travel_clause(self, c: _Clause):
-        """"go down the blue hall to the lamp", "go left onto the red brick", "take the
+        """ "go down the blue hall to the lamp", "go left onto the red brick", "take the
         black path towards the brick intersection" (a first reading only faces it)."""
         f, steps, args, pre, turn_dirs = c.frame, c.steps, c.args, c.pre, c.turn_dirs
         if c.verb == "place" and not args and not c.dirs:
@@ -535,13 +655,18 @@ class ReadingBuilder:
             if turn_only is not None:
                 self.turn_only_first = True
                 return steps[:-2] + turn_only, steps
-        if not turn_dirs and "toward" in travel.args \
-                and not any(k in travel.args for k in ("count", "past", "direction")) \
-                and ("until" not in travel.args or travel.toward_goal):
+        if (
+            not turn_dirs
+            and "toward" in travel.args
+            and not any(k in travel.args for k in ("count", "past", "direction"))
+            and ("until" not in travel.args or travel.toward_goal)
+        ):
             # "take the black path towards the brick intersection", "go towards the
             # coat rack": often only the orientation, the distance comes next
             atoms = travel.args["path"].atoms if "path" in travel.args else ()
-            face = Step("turn", {"until": View(tuple(dict.fromkeys(atoms + travel.args["toward"].atoms)))})
+            face = Step(
+                "turn", {"until": View(tuple(dict.fromkeys(atoms + travel.args["toward"].atoms)))}
+            )
             if pre is not None:
                 face.args["pre"] = pre
             self.turn_only_first = True

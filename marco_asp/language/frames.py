@@ -35,7 +35,7 @@ class _Tok(Phrase):
 
 @dataclass(eq=False)
 class _Side(Phrase):
-    """"to your left", "behind you": a side said of the phrase before it."""
+    """ "to your left", "behind you": a side said of the phrase before it."""
 
     kind = "side"
     where: str = ""
@@ -78,7 +78,7 @@ def _np_frame(tokens: list[Token]) -> NounPhrase:
                 f.kinds.append(f.head)
             f.head, f.headcat = t.concept, t.cat
     if f.headcat == "PLACE":
-        f.kinds = []    # only kinds said of a hall ("dead end branch") are kept
+        f.kinds = []  # only kinds said of a hall ("dead end branch") are kept
     if f.headcat == "POSN":
         f.pos = f.num if f.num is not None else f.ord
     # "black easel": a colour word before an object describes the object, not a floor
@@ -145,7 +145,11 @@ def _starts_clause(items: list, j: int) -> bool:
         return True
     if _is_tok(c, "PRON") and c.concept == "you":
         return True
-    if c.kind == "dirp" and c.dir != "back" and (j + 1 >= len(items) or not _is_tok(items[j + 1], "CONJ")):
+    if (
+        c.kind == "dirp"
+        and c.dir != "back"
+        and (j + 1 >= len(items) or not _is_tok(items[j + 1], "CONJ"))
+    ):
         return True
     if _is_tok(c, "DET", "PRON") and j + 1 < len(items) and _is_tok(items[j + 1], "BE"):
         return True
@@ -167,11 +171,17 @@ def _split(items: list) -> list[list]:
     subordinate = False
     for j, c in enumerate(items):
         if _is_tok(c, "COMMA", "CONJ"):
-            side_pair = (c.concept != "then" and j > 0 and items[j - 1].kind == "pp"
-                         and items[j - 1].obj is not None and items[j - 1].obj.kind == "side"
-                         and j + 1 < len(items) and items[j + 1].kind == "dirp")
+            side_pair = (
+                c.concept != "then"
+                and j > 0
+                and items[j - 1].kind == "pp"
+                and items[j - 1].obj is not None
+                and items[j - 1].obj.kind == "side"
+                and j + 1 < len(items)
+                and items[j + 1].kind == "dirp"
+            )
             if side_pair:
-                cur.append(c)   # "to your left and right (should be ...)": one place, two sides
+                cur.append(c)  # "to your left and right (should be ...)": one place, two sides
                 continue
             if c.concept == "then" or _starts_clause(items, j + 1):
                 if cur and not (len(cur) == 1 and _is_tok(cur[0], "CONJ")):
@@ -202,12 +212,12 @@ def _clause_frame(items: list) -> ClauseFrame:
         f.after_then = True
         items = items[1:]
         f.words = " ".join(c.words for c in items)
-    prep = None          # a condition word waiting for its object
-    cond_you = None      # the word opening "until/when/where you ...", up to its object
-    tee = None           # the ways one can go, just said ("... left or right onto X")
+    prep = None  # a condition word waiting for its object
+    cond_you = None  # the word opening "until/when/where you ...", up to its object
+    tee = None  # the ways one can go, just said ("... left or right onto X")
     last_np = None
-    last_with = None     # the noun phrase just attached with "with/containing/of", if any
-    coord = None         # an object or pictures just coordinated ("... and the towers")
+    last_with = None  # the noun phrase just attached with "with/containing/of", if any
+    coord = None  # an object or pictures just coordinated ("... and the towers")
     for c in items:
         k = c.kind
         prev_with, last_with = last_with, None
@@ -215,11 +225,11 @@ def _clause_frame(items: list) -> ClauseFrame:
         prev_tee, tee = tee, None
         prev_cond, cond_you = cond_you, None
         if _is_tok(c, "BE", "FILL", "MOD", "VERB"):
-            cond_you = prev_cond   # "when you can either turn only ...": still the condition
+            cond_you = prev_cond  # "when you can either turn only ...": still the condition
         if _is_tok(c, "DET", "FILL", "MOD"):
-            last_with = prev_with   # words that do not end the phrase
+            last_with = prev_with  # words that do not end the phrase
         if _is_tok(c, "DET", "FILL", "MOD", "BE"):
-            coord = prev_coord      # "... and the towers are (behind you)"
+            coord = prev_coord  # "... and the towers are (behind you)"
         if k == "tok":
             cat, concept = c.cat, c.concept
             if cat == "VERB":
@@ -233,7 +243,7 @@ def _clause_frame(items: list) -> ClauseFrame:
                 prep = concept
             elif cat == "BE":
                 if prev_cond is None or prep is None:
-                    f.be = True   # ("when you are at the lamp": the condition's own verb)
+                    f.be = True  # ("when you are at the lamp": the condition's own verb)
             elif cat == "PRON":
                 if concept == "you":
                     f.you = True
@@ -249,9 +259,12 @@ def _clause_frame(items: list) -> ClauseFrame:
             elif cat == "DECL":
                 f.decl = True
             elif cat == "TEEPHRASE":
-                if prep == "when" and prev_cond == "where" and (
-                        f.end or any(a.prep in ("to", "until", "into") for a in f.args)):
-                    prep = "to"   # "all the way to the end where you can only go left or right"
+                if (
+                    prep == "when"
+                    and prev_cond == "where"
+                    and (f.end or any(a.prep in ("to", "until", "into") for a in f.args))
+                ):
+                    prep = "to"  # "all the way to the end where you can only go left or right"
                 tee = _tee_np()
                 f.args.append(Arg(prep, tee))
                 prep = None
@@ -265,7 +278,7 @@ def _clause_frame(items: list) -> ClauseFrame:
                 if prep is None and f.pos is None and f.args and f.args[-1].np.headcat == "POSN":
                     f.args[-1].np.pos = int(concept)
                 elif prep is None and f.verb is None:
-                    f.bare_num = int(concept)   # "the end of this hall is 5", "3 is at ..."
+                    f.bare_num = int(concept)  # "the end of this hall is 5", "3 is at ..."
                     f.num_first = c is items[0]
                 else:
                     f.dropped.append(c.words)
@@ -282,8 +295,14 @@ def _clause_frame(items: list) -> ClauseFrame:
                 last_np.attached.append(c)
                 prep, last_with = None, c
                 continue
-            if prep is None and last_np is not None and f.args and f.args[-1].np is last_np \
-                    and items and _coordinated(items, c):
+            if (
+                prep is None
+                and last_np is not None
+                and f.args
+                and f.args[-1].np is last_np
+                and items
+                and _coordinated(items, c)
+            ):
                 last_np.attached.append(c)
                 if c.objs or _pictures(c):
                     # where it is, said next, is said of it ("the hall with fish and an
@@ -309,29 +328,48 @@ def _clause_frame(items: list) -> ClauseFrame:
             p = c.preps[-1] if c.preps else prep
             if obj is None:
                 continue
-            if obj.kind == "side" and obj.where == "side" and any(
-                    _pictures(x) for x in (prev_with, prev_coord, last_np)):
+            if (
+                obj.kind == "side"
+                and obj.where == "side"
+                and any(_pictures(x) for x in (prev_with, prev_coord, last_np))
+            ):
                 # "the hall with towers on both sides", "fish on either side": pictures
                 # line both walls of the corridor; the side says nothing more
                 last_with = prev_with
                 continue
-            if obj.kind == "np" and prev_tee is not None and p in ("onto", "into", "to", "toward") \
-                    and obj.headcat in ("PATH", "FLOOR", "FLOORN"):
-                prev_tee.attached.append(obj)   # "... only go left or right onto a blue path"
+            if (
+                obj.kind == "np"
+                and prev_tee is not None
+                and p in ("onto", "into", "to", "toward")
+                and obj.headcat in ("PATH", "FLOOR", "FLOORN")
+            ):
+                prev_tee.attached.append(obj)  # "... only go left or right onto a blue path"
                 continue
-            if obj.kind == "side" and prev_coord is not None and prev_coord.where is None \
-                    and obj.where != "side":
-                prev_coord.where = obj.where   # "the fish ahead and the towers behind you"
+            if (
+                obj.kind == "side"
+                and prev_coord is not None
+                and prev_coord.where is None
+                and obj.where != "side"
+            ):
+                prev_coord.where = obj.where  # "the fish ahead and the towers behind you"
                 continue
-            if obj.kind == "side" and obj.where in ("left", "right") and last_np is not None \
-                    and last_np.headcat == "UNIT" and prev_with is None:
+            if (
+                obj.kind == "side"
+                and obj.where in ("left", "right")
+                and last_np is not None
+                and last_np.headcat == "UNIT"
+                and prev_with is None
+            ):
                 # "two movements to the right": a distance said with a side goes that way
                 f.dirs.append(DirPhrase(dir=obj.where, words=c.words, side=True))
                 continue
             if obj.kind == "side":
                 target = last_np
-                if prev_with is not None and prev_with.where is None \
-                        and (obj.where == "back" or prev_with.headcat == "PATH"):
+                if (
+                    prev_with is not None
+                    and prev_with.where is None
+                    and (obj.where == "back" or prev_with.headcat == "PATH")
+                ):
                     # "the hall with the end containing the easel at your back", "in the
                     # middle, with a dead end branch to the left": the side is said of the
                     # thing just described (behind, or a hall off to one side)
@@ -348,11 +386,19 @@ def _clause_frame(items: list) -> ClauseFrame:
                 f.decl, f.pos = True, obj.pos if obj.pos is not None else f.pos
                 continue
             if _is_tok(obj, "NUM") and p == "at":
-                f.pos_at = int(obj.concept)   # "you are at 6": a named position
+                f.pos_at = int(obj.concept)  # "you are at 6": a named position
                 continue
-            if obj.kind == "np" and p in ("on", "of") and obj.headcat == "PLACE" \
-                    and obj.head == "wall" and not obj.floors and any(
-                        _pictures(x) for x in [prev_with, last_np] + (last_np.attached if last_np else [])):
+            if (
+                obj.kind == "np"
+                and p in ("on", "of")
+                and obj.headcat == "PLACE"
+                and obj.head == "wall"
+                and not obj.floors
+                and any(
+                    _pictures(x)
+                    for x in [prev_with, last_np] + (last_np.attached if last_np else [])
+                )
+            ):
                 # "the pictures of towers on the walls", "fish on either side of the
                 # walls": the walls the pictures hang on, not a wall to face
                 last_with, coord = prev_with, prev_coord
@@ -361,16 +407,25 @@ def _clause_frame(items: list) -> ClauseFrame:
                 last_np.attached.append(obj)
                 last_with = obj
                 continue
-            if obj.kind == "np" and p == "at" and (prev_with or prev_coord) is not None \
-                    and obj.headcat == "PLACE" and obj.head == "end":
+            if (
+                obj.kind == "np"
+                and p == "at"
+                and (prev_with or prev_coord) is not None
+                and obj.headcat == "PLACE"
+                and obj.head == "end"
+            ):
                 prev_with = prev_with or prev_coord
                 # "the black hallway with the easel at the end of it": where the easel
                 # stands along the hall, not a place to go to first
                 prev_with.attached.append(obj)
                 last_with = prev_with
                 continue
-            if p == "when" and c.words.split()[0] == "where" and obj.kind == "np" \
-                    and (f.end or any(a.prep in ("to", "until", "into") for a in f.args)):
+            if (
+                p == "when"
+                and c.words.split()[0] == "where"
+                and obj.kind == "np"
+                and (f.end or any(a.prep in ("to", "until", "into") for a in f.args))
+            ):
                 # "all the way to the end of the hall where the green and yellow paths
                 # meet": the where-clause describes the goal just named
                 p = "to"
@@ -378,8 +433,9 @@ def _clause_frame(items: list) -> ClauseFrame:
                 f.dirs.append(obj)
                 continue
             if obj.kind == "tok":
-                if obj.cat == "PRON" and (obj.concept == "you" or
-                                          (obj.words == "there" and p == "until")):
+                if obj.cat == "PRON" and (
+                    obj.concept == "you" or (obj.words == "there" and p == "until")
+                ):
                     # "until you ...", "until there is a dead end": the condition's object follows
                     prep = p
                     cond_you = c.words.split()[0] if obj.concept == "you" else None
@@ -393,7 +449,7 @@ def _clause_frame(items: list) -> ClauseFrame:
                 last_np = obj
             prep = None
     if f.bare_num is not None and (f.be or f.num_first) and f.pos is None and not f.decl:
-        f.decl, f.pos = True, f.bare_num   # a bare number beside "is": a position
+        f.decl, f.pos = True, f.bare_num  # a bare number beside "is": a position
     if f.pos_at is not None and f.verb is None:
         f.decl, f.pos = True, f.pos_at
     return f
@@ -417,8 +473,21 @@ def _tee_np() -> NounPhrase:
 
 
 #: the words of a noun phrase (what is seen after "see")
-_NP_CATS = {"DET", "ORD", "NUM", "MOD", "NEG", "FLOOR", "FLOORN", "PATH", "PLACE", "OBJ",
-            "PIC", "PICN", "UNIT"}
+_NP_CATS = {
+    "DET",
+    "ORD",
+    "NUM",
+    "MOD",
+    "NEG",
+    "FLOOR",
+    "FLOORN",
+    "PATH",
+    "PLACE",
+    "OBJ",
+    "PIC",
+    "PICN",
+    "UNIT",
+}
 #: condition words that a meeting of halls or a look to one side can follow
 _MEET_PREPS = {"until", "when", "to"}
 #: the categories that end a noun phrase (what a relative clause can describe)
@@ -447,23 +516,34 @@ def _condition_idioms(tokens: list[Token]) -> list[Token]:
             continue
         nxt = out[i + 1]
         # "until it intersects (with) X" -> "until X"
-        if nxt.cat == "PRON" and nxt.concept == "it" and nxt.word == "it" \
-                and i + 2 < len(out) and _is_sense(out[i + 2], "MEET"):
+        if (
+            nxt.cat == "PRON"
+            and nxt.concept == "it"
+            and nxt.word == "it"
+            and i + 2 < len(out)
+            and _is_sense(out[i + 2], "MEET")
+        ):
             j = i + 3
             if j < len(out) and out[j].cat == "PREP" and out[j].concept == "with":
                 j += 1
-            del out[i + 1:j]
+            del out[i + 1 : j]
             i += 1
             continue
         # "the corridor where you (can) see an easel" -> "the corridor with an easel": a
         # relative clause describing the noun before it
-        if nxt.cat == "PRON" and nxt.concept == "you" and t.concept == "when" and t.word == "where" \
-                and i > 0 and out[i - 1].cat in _HEADS:
+        if (
+            nxt.cat == "PRON"
+            and nxt.concept == "you"
+            and t.concept == "when"
+            and t.word == "where"
+            and i > 0
+            and out[i - 1].cat in _HEADS
+        ):
             j = i + 2
             while j < len(out) and out[j].cat == "BE":
                 j += 1
             if j < len(out) and out[j].cat == "VERB" and out[j].concept == "see":
-                out[i:j + 1] = [Token(t.word, "PREP", "with", t.source)]
+                out[i : j + 1] = [Token(t.word, "PREP", "with", t.source)]
                 i += 1
                 continue
         # "until you (can) look <side> and see X" -> "until you see X <side>"
@@ -471,18 +551,25 @@ def _condition_idioms(tokens: list[Token]) -> list[Token]:
             j = i + 2
             while j < len(out) and out[j].cat == "BE":
                 j += 1
-            if j + 3 < len(out) and out[j].cat == "VERB" and out[j].concept == "face" \
-                    and out[j + 1].cat in ("SIDE", "DIR") and out[j + 1].concept in ("left", "right") \
-                    and out[j + 2].cat == "CONJ" and out[j + 2].concept == "and" \
-                    and out[j + 3].cat == "VERB" and out[j + 3].concept == "see":
+            if (
+                j + 3 < len(out)
+                and out[j].cat == "VERB"
+                and out[j].concept == "face"
+                and out[j + 1].cat in ("SIDE", "DIR")
+                and out[j + 1].concept in ("left", "right")
+                and out[j + 2].cat == "CONJ"
+                and out[j + 2].concept == "and"
+                and out[j + 3].cat == "VERB"
+                and out[j + 3].concept == "see"
+            ):
                 side = out[j + 1]
                 k = j + 4
                 while k < len(out) and out[k].cat in _NP_CATS:
                     k += 1
                 if k > j + 4:
-                    seen = out[j + 4:k]
+                    seen = out[j + 4 : k]
                     where = Token(side.word, "SIDE", side.concept, side.source)
-                    out[i + 2:k] = [out[j + 3]] + seen + [where]
+                    out[i + 2 : k] = [out[j + 3]] + seen + [where]
                     i += 1
                     continue
         i += 1

@@ -75,7 +75,8 @@ def get_front_end(name: str = "grammar", crf_model=None) -> FrontEnd:
         return BaselineFrontEnd()
     if name == "crf":
         if not crf_model:
-            raise MarcoError("--front-end crf needs --crf-model PATH (train one with "
-                             "marco-asp train-crf)")
+            raise MarcoError(
+                "--front-end crf needs --crf-model PATH (train one with marco-asp train-crf)"
+            )
         return CrfFrontEnd(crf_model)
     return GrammarFrontEnd()

@@ -29,21 +29,31 @@ class View:
     def __post_init__(self):
         for atom in self.atoms:
             if not isinstance(atom[1], What):
-                raise TypeError(f"a view's What is a marco_asp.solving.facts.What (Thing, Obj, Floor, ...),"
-                                f" not {atom[1]!r}")
+                raise TypeError(
+                    f"a view's What is a marco_asp.solving.facts.What (Thing, Obj, Floor, ...),"
+                    f" not {atom[1]!r}"
+                )
 
     def describe(self) -> str:
         parts = []
         for pol, what, where in self.atoms:
-            w = {Obj: lambda: what.o, Floor: lambda: f"floor {what.f}", Pic: lambda: f"picture {what.w}",
-                 Thing: lambda: what.thing, Between: lambda: str(what)}[type(what)]()
-            parts.append(("not " if pol == "unsees" else "") + f"{w} {'at ' if where in ('here',) else 'on ' if where in ('left', 'right', 'side', 'back') else ''}{where}")
+            w = {
+                Obj: lambda: what.o,
+                Floor: lambda: f"floor {what.f}",
+                Pic: lambda: f"picture {what.w}",
+                Thing: lambda: what.thing,
+                Between: lambda: str(what),
+            }[type(what)]()
+            parts.append(
+                ("not " if pol == "unsees" else "")
+                + f"{w} {'at ' if where in ('here',) else 'on ' if where in ('left', 'right', 'side', 'back') else ''}{where}"
+            )
         return "[" + ", ".join(parts) + "]"
 
 
 @dataclass
 class Step:
-    kind: str                       # turn | travel | verify | declare | find
+    kind: str  # turn | travel | verify | declare | find
     args: dict = field(default_factory=dict)
     #: a travel whose end is only the place it goes towards ("take the path towards the
     #: brick intersection"): a reading that only turns to face it remains
@@ -64,8 +74,11 @@ class Step:
             words.append("round the corners")
         for key in ("pre", "path", "toward", "past", "away", "until", "post", "expect"):
             if key in a:
-                nth = f" (the {_ordinal(count)} place where it holds)" \
-                    if count is not None and key == counted else ""
+                nth = (
+                    f" (the {_ordinal(count)} place where it holds)"
+                    if count is not None and key == counted
+                    else ""
+                )
                 words.append(f"{key} {a[key].describe()}{nth}")
         if "goal" in a:
             words.append(f"goal {a['goal']}")
@@ -136,10 +149,12 @@ class ParseResult:
                                 j += 1
                                 V = F.ViewId(S, r, j)
                                 self._lines.append([F.VIEW_ARGS[key](K, V), F.View(V)])
-                                self._lines += [[_POLARITY[pol](V, what, where)]
-                                                for pol, what, where in value.atoms]
+                                self._lines += [
+                                    [_POLARITY[pol](V, what, where)]
+                                    for pol, what, where in value.atoms
+                                ]
                             elif value is True:
-                                self._lines.append([_FLAG_ARGS[key](K)])   # winding(K)
+                                self._lines.append([_FLAG_ARGS[key](K)])  # winding(K)
                             else:
                                 self._lines.append([_VALUE_ARGS[key](K, value)])
         return self._lines

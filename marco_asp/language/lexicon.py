@@ -24,8 +24,17 @@ from .text import digit_value, tokenize
 
 #: files in lookup priority: when one phrase has senses in several files, the first wins
 #: unless a context rule in :func:`tag` says otherwise
-FILE_ORDER = ("conditions", "directions", "numbers", "verbs", "objects", "floors",
-              "pictures", "structures", "function_words")
+FILE_ORDER = (
+    "conditions",
+    "directions",
+    "numbers",
+    "verbs",
+    "objects",
+    "floors",
+    "pictures",
+    "structures",
+    "function_words",
+)
 #: categories whose words WordNet may map unknown words onto (content words only:
 #: mapping an unknown word onto "the" or "and" would only add noise)
 WORDNET_CATEGORIES = ("FLOOR", "OBJ", "PIC", "PATH", "PLACE", "UNIT", "VERB")
@@ -41,9 +50,9 @@ class Sense:
 class Token:
     """One tagged token (or multi-word phrase) of a sentence."""
 
-    word: str              # the word(s) as written (normalised)
-    cat: str               # category: FLOOR, OBJ, VERB, PREP, ... or UNK
-    concept: str           # concept id within the category ("blue", "turn", "2")
+    word: str  # the word(s) as written (normalised)
+    cat: str  # category: FLOOR, OBJ, VERB, PREP, ... or UNK
+    concept: str  # concept id within the category ("blue", "turn", "2")
     source: str = "lexicon"  # lexicon | inflection | spelling | wordnet | digits | unknown
     senses: tuple = ()
 
@@ -72,7 +81,11 @@ class Lexicon:
         except (OSError, yaml.YAMLError) as exc:
             raise MarcoError(f"{path}: cannot read lexicon file: {str(exc).splitlines()[0]}")
         for n, doc in enumerate(docs, 1):
-            if not isinstance(doc, dict) or "category" not in doc or not isinstance(doc.get("concepts"), dict):
+            if (
+                not isinstance(doc, dict)
+                or "category" not in doc
+                or not isinstance(doc.get("concepts"), dict)
+            ):
                 raise MarcoError(f"{path}: document {n} needs 'category' and a 'concepts' mapping")
             cat = str(doc["category"])
             for concept, phrases in doc["concepts"].items():
@@ -83,8 +96,10 @@ class Lexicon:
                 for phrase in phrases:
                     if not isinstance(phrase, (str, int)) or isinstance(phrase, bool):
                         # YAML reads a bare on/off/yes/no as a boolean: it must be quoted
-                        raise MarcoError(f"{path}: {cat}/{concept}: phrase {phrase!r} is not a "
-                                         f"string (quote words like \"on\", \"no\")")
+                        raise MarcoError(
+                            f"{path}: {cat}/{concept}: phrase {phrase!r} is not a "
+                            f'string (quote words like "on", "no")'
+                        )
                     words = tuple(tokenize(str(phrase)))
                     if not words:
                         raise MarcoError(f"{path}: {cat}/{concept}: empty phrase {phrase!r}")
@@ -120,9 +135,9 @@ def _inflections(word: str):
             base = word[: -len(suffix)]
             yield base
             if suffix in ("ed", "ing") and len(base) > 2 and base[-1] == base[-2]:
-                yield base[:-1]          # "stopped" -> "stop"
+                yield base[:-1]  # "stopped" -> "stop"
             if suffix in ("ed", "ing", "er"):
-                yield base + "e"         # "moving" -> "move"
+                yield base + "e"  # "moving" -> "move"
 
 
 @functools.lru_cache(maxsize=1)
@@ -209,8 +224,10 @@ def tag(words: list[str], lexicon: Lexicon | None = None) -> list[Token]:
             continue
         match = None
         for n in range(min(lex.max_len, len(norm) - i), 0, -1):
-            seq = tuple(x for x, _ in norm[i:i + n])
-            if seq in lex.phrases and all(s not in ("unknown", "wordnet") for _, s in norm[i:i + n]):
+            seq = tuple(x for x, _ in norm[i : i + n])
+            if seq in lex.phrases and all(
+                s not in ("unknown", "wordnet") for _, s in norm[i : i + n]
+            ):
                 match = (n, seq, lex.phrases[seq])
                 break
         if match is None:  # a word known only inside phrases ("coat" without "rack")
@@ -218,9 +235,16 @@ def tag(words: list[str], lexicon: Lexicon | None = None) -> list[Token]:
             i += 1
             continue
         n, seq, senses = match
-        written = " ".join(words[i:i + n])
-        tokens.append(Token(written, senses[0].cat, senses[0].concept,
-                            source if n == 1 else "lexicon", tuple(senses)))
+        written = " ".join(words[i : i + n])
+        tokens.append(
+            Token(
+                written,
+                senses[0].cat,
+                senses[0].concept,
+                source if n == 1 else "lexicon",
+                tuple(senses),
+            )
+        )
         i += n
     _disambiguate(tokens)
     return tokens
@@ -246,7 +270,13 @@ def _disambiguate(tokens: list[Token]) -> None:
         w = tok.word
         if w == "one":
             # "one segment", "position one" are counts; "the blue one" is a pronoun
-            if (nxt and nxt.cat in _NOMINAL) or (prev and prev.cat == "POSN") or nxt is None and prev and prev.cat == "BE":
+            if (
+                (nxt and nxt.cat in _NOMINAL)
+                or (prev and prev.cat == "POSN")
+                or nxt is None
+                and prev
+                and prev.cat == "BE"
+            ):
                 _sense(tok, "NUM")
             else:
                 _sense(tok, "PRON")

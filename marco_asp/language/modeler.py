@@ -17,7 +17,7 @@ from .text import split_sentences, tokenize
 
 
 def _prefer_travel_unless_next_travels(sm: Sentence, nxt: Sentence) -> None:
-    """"take the black path towards the brick intersection. this will be position 3": an
+    """ "take the black path towards the brick intersection. this will be position 3": an
     open-ended turn-or-travel sentence travels when the next sentence does not (the
     look-ahead for a travel's termination); followed by a travel ("... follow it to the
     end") or by nothing, turning only stays preferred."""

@@ -32,41 +32,46 @@ class Phrase:
             v = getattr(self, f.name)
             if v in (None, [], False, "") or f.name == "words":
                 continue
-            out[f.name] = [x.as_dict() if isinstance(x, Phrase) else x for x in v] \
-                if isinstance(v, list) else v
+            out[f.name] = (
+                [x.as_dict() if isinstance(x, Phrase) else x for x in v]
+                if isinstance(v, list)
+                else v
+            )
         return out
 
 
 @dataclass(eq=False)
 class NounPhrase(Phrase):
-    """"the second red brick hall to your left": head ``path``/PATH, floors [brick], ord 2,
+    """ "the second red brick hall to your left": head ``path``/PATH, floors [brick], ord 2,
     where left.  Compared by identity: two mentions of the same words are two phrases."""
 
     kind = "np"
     head: str | None = None
-    headcat: str | None = None           # FLOORN, PATH, PLACE, OBJ, PICN, UNIT, POSN, FLOOR, PIC
+    headcat: str | None = None  # FLOORN, PATH, PLACE, OBJ, PICN, UNIT, POSN, FLOOR, PIC
     floors: list = field(default_factory=list)
     objs: list = field(default_factory=list)
     pics: list = field(default_factory=list)
     ord: int | None = None
     num: int | None = None
-    where: str | None = None             # front, left, right, back, side ("to your left")
+    where: str | None = None  # front, left, right, back, side ("to your left")
     #: phrases attached with "with/of/containing" or coordinated by "and"
     attached: list = field(default_factory=list)
-    neg: bool = False                    # "no furniture"
-    pos: int | None = None               # "position 5": the number named
+    neg: bool = False  # "no furniture"
+    pos: int | None = None  # "position 5": the number named
     words: str = ""
-    also: list = field(default_factory=list)   # further sides ("on your right and back")
-    size: str | None = None              # "long" / "short": "the longer end", "a short alley"
-    winding: bool = False                # "the winding hall": it turns corner after corner
-    kinds: list = field(default_factory=list)  # kinds of place said of another head ("a dead end branch")
-    this: bool = False                   # said with "this/that": "this hall", "that intersection"
-    options: bool = False                # the ways one can go: "you can only go left or right"
+    also: list = field(default_factory=list)  # further sides ("on your right and back")
+    size: str | None = None  # "long" / "short": "the longer end", "a short alley"
+    winding: bool = False  # "the winding hall": it turns corner after corner
+    kinds: list = field(
+        default_factory=list
+    )  # kinds of place said of another head ("a dead end branch")
+    this: bool = False  # said with "this/that": "this hall", "that intersection"
+    options: bool = False  # the ways one can go: "you can only go left or right"
 
 
 @dataclass(eq=False)
 class Pronoun(Phrase):
-    """"it", "there", "that": resolved by the modeler to the last thing mentioned."""
+    """ "it", "there", "that": resolved by the modeler to the last thing mentioned."""
 
     kind = "pron"
     words: str = ""
@@ -81,7 +86,7 @@ class DirPhrase(Phrase):
     ord: int | None = None
     num: int | None = None
     words: str = ""
-    side: bool = False    # said as a place ("to your left is ..."), not as a direction word
+    side: bool = False  # said as a place ("to your left is ..."), not as a direction word
 
 
 @dataclass(eq=False)
@@ -97,20 +102,20 @@ class Arg:
 class ClauseFrame:
     verb: str | None = None
     verb_word: str | None = None
-    dirs: list = field(default_factory=list)     # DirPhrase
-    times: int | None = None                     # "twice", "three times"
-    args: list = field(default_factory=list)     # Arg
-    be: bool = False                             # "is", "should be"
-    you: bool = False                            # "you" said (not a description of a place)
+    dirs: list = field(default_factory=list)  # DirPhrase
+    times: int | None = None  # "twice", "three times"
+    args: list = field(default_factory=list)  # Arg
+    be: bool = False  # "is", "should be"
+    you: bool = False  # "you" said (not a description of a place)
     neg: bool = False
-    decl: bool = False                           # "this is ...", "you are at ..."
-    end: bool = False                            # "to the end", "as far as you can"
-    whole: bool = False                          # "as far as it will go": round its corners
-    pos: int | None = None                       # the position number named
-    bare_num: int | None = None                  # a number with no noun ("the end of this hall is 5")
-    num_first: bool = False                      # ... said first ("3 is at ...")
-    pos_at: int | None = None                    # "you are at 6"
-    after_then: bool = False                     # said after "then" ("..., then the lamp")
+    decl: bool = False  # "this is ...", "you are at ..."
+    end: bool = False  # "to the end", "as far as you can"
+    whole: bool = False  # "as far as it will go": round its corners
+    pos: int | None = None  # the position number named
+    bare_num: int | None = None  # a number with no noun ("the end of this hall is 5")
+    num_first: bool = False  # ... said first ("3 is at ...")
+    pos_at: int | None = None  # "you are at 6"
+    after_then: bool = False  # said after "then" ("..., then the lamp")
     dropped: list = field(default_factory=list)  # words no slot took
     words: str = ""
 

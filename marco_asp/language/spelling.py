@@ -36,7 +36,8 @@ from . import wordnet
 
 # Closed-class English words that WordNet (nouns, verbs, adjectives, adverbs only) does
 # not list, and contractions: all real words, so never misspellings of something else.
-FUNCTION_WORDS = frozenset("""
+FUNCTION_WORDS = frozenset(
+    """
 a about above across after afterwards again against ago ahead all almost along alongside
 already also although always am among amongst an and another any anybody anyone
 anything anyway anywhere are around as at away back be because been before beforehand
@@ -58,7 +59,8 @@ ain't aren't can't couldn't didn't doesn't don't hadn't hasn't haven't he'd he'l
 i'd i'll i'm i've isn't it'd it'll it's let's she'd she'll she's shouldn't that'll
 that's there'd there'll there's they'd they'll they're they've wasn't we'd we'll we're
 we've weren't what's where's who's won't wouldn't you'd you'll you're you've
-""".split())
+""".split()
+)
 
 # Regular inflections: a vocabulary word plus one of these is a real word form.
 _INFLECTIONS = ("s", "es", "ed", "d", "ing", "er", "est", "ly", "'s")
@@ -85,7 +87,7 @@ def _deletions(word: str, depth: int) -> set[str]:
     found = {word}
     layer = {word}
     for _ in range(depth):
-        layer = {w[:i] + w[i + 1:] for w in layer for i in range(len(w))}
+        layer = {w[:i] + w[i + 1 :] for w in layer for i in range(len(w))}
         found |= layer
     return found
 
@@ -101,8 +103,9 @@ class SpellingRepairer:
 
     MAX_DELETIONS = 2  # the largest edit distance any length is allowed
 
-    def __init__(self, vocabulary: Iterable[str],
-                 is_real_word: Callable[[str], bool] | None = None):
+    def __init__(
+        self, vocabulary: Iterable[str], is_real_word: Callable[[str], bool] | None = None
+    ):
         self._spelling: dict[str, str] = {}  # lower case -> the vocabulary's spelling
         for entry in vocabulary:
             self._spelling.setdefault(entry.lower(), entry)
@@ -142,16 +145,23 @@ class SpellingRepairer:
         vocabulary word; lower tuples are likelier repairs."""
         length = len(token)
         depth = 1 if length <= 3 else self.MAX_DELETIONS
-        nearby = {w for variant in _deletions(token, depth)
-                  for w in self._by_deletion.get(variant, ())}
+        nearby = {
+            w for variant in _deletions(token, depth) for w in self._by_deletion.get(variant, ())
+        }
         found = []
         for candidate in nearby:
             distance = edit_distance(token, candidate, transpositions=True)
             if not self._allowed(token, candidate, distance):
                 continue
-            found.append((distance, -_common_prefix(token, candidate),
-                          int(token[0] != candidate[0]), abs(len(candidate) - length),
-                          candidate))
+            found.append(
+                (
+                    distance,
+                    -_common_prefix(token, candidate),
+                    int(token[0] != candidate[0]),
+                    abs(len(candidate) - length),
+                    candidate,
+                )
+            )
         return found
 
     @staticmethod
@@ -159,8 +169,9 @@ class SpellingRepairer:
         length = len(token)
         if length <= 3:
             # Only one swap of adjacent letters: "teh" -> the, but "hal" is no "hall".
-            return (distance == 1 and len(candidate) == length
-                    and edit_distance(token, candidate) == 2)
+            return (
+                distance == 1 and len(candidate) == length and edit_distance(token, candidate) == 2
+            )
         if distance >= 2 and token[0] != candidate[0] and token[:2] != candidate[1::-1]:
             # Slips in the first letter are rare: at distance 2 a different first
             # letter is allowed only as a swap of the first two ("aesal" -> easel);
@@ -171,8 +182,7 @@ class SpellingRepairer:
             return True
         # One swap plus one more slip, for 4-5 letters: a swap saves an edit over
         # plain Levenshtein distance.
-        return (length <= 5 and distance == limit + 1
-                and edit_distance(token, candidate) > distance)
+        return length <= 5 and distance == limit + 1 and edit_distance(token, candidate) > distance
 
     def _default_is_real_word(self, token: str) -> bool:
         if token in FUNCTION_WORDS:
@@ -180,8 +190,10 @@ class SpellingRepairer:
         known = _wordnet_knows(token)
         if known is not None:
             return known
-        return any(token.endswith(ending) and token[: -len(ending)] in self.vocabulary
-                   for ending in _INFLECTIONS)
+        return any(
+            token.endswith(ending) and token[: -len(ending)] in self.vocabulary
+            for ending in _INFLECTIONS
+        )
 
 
 @lru_cache(maxsize=16)

@@ -23,8 +23,10 @@ _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f]")
 #: sentence ends: . ! ? ; and line breaks (commas stay inside: they join clauses)
 #: (a full stop before a digit ends a sentence too, "take the 1st rt. 1st lft", except
 #: after an abbreviation: "pos. 5", "no. 5")
-_SENTENCE_END = re.compile(r"[!?;]+|\.+(?!\s*\d)"
-                           r"|(?<![Pp]os)(?<![Nn]o)(?<![Nn]um)(?<![Pp]t)(?<!\d)\.+(?=\s*\d)|[\r\n]+")
+_SENTENCE_END = re.compile(
+    r"[!?;]+|\.+(?!\s*\d)"
+    r"|(?<![Pp]os)(?<![Nn]o)(?<![Nn]um)(?<![Pp]t)(?<!\d)\.+(?=\s*\d)|[\r\n]+"
+)
 _TOKEN = re.compile(r"\d+(?:st|nd|rd|th)?|[a-z]+|,")
 _CONTRACTIONS = [
     (re.compile(r"\b(\w+)n't\b"), r"\1 not"),

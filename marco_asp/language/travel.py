@@ -22,8 +22,9 @@ from .views import (
 )
 
 
-def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],
-                drop: Callable[[str], None]) -> Step:
+def travel_step(
+    f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase], drop: Callable[[str], None]
+) -> Step:
     """The travel a clause asks for: its direction, its distance or count, what ends
     it (``until``), the hall it goes along (``path``), what it passes, goes toward or
     away from; ``drop`` is told each phrase that no slot takes."""
@@ -32,11 +33,14 @@ def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],
         s.args["direction"] = "back"
     distance = f.times
     until_atoms, count = [], None
-    toward_goal = []   # until atoms that come only from "towards the X intersection"
+    toward_goal = []  # until atoms that come only from "towards the X intersection"
     # "until you can (either) go left or towards a dead end": the ways one can go
     # where the travel ends
-    options = [a.np.dir for a in args if a.prep in ("until", "when") and a.np.kind == "dirp"
-               and a.np.dir in ("left", "right")]
+    options = [
+        a.np.dir
+        for a in args
+        if a.prep in ("until", "when") and a.np.kind == "dirp" and a.np.dir in ("left", "right")
+    ]
     until_atoms += [("sees", Thing("path"), d) for d in options]
     for a in args:
         np, prep = a.np, a.prep
@@ -60,9 +64,17 @@ def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],
             count = count_of(np)
             until_atoms.append(("sees", Thing("path"), where_of(np, "side")))
             continue
-        if prep in UNTIL and np.headcat == "PLACE" and np.head == "end" and not np.floors \
-                and not np.objs and (np.attached or np.size) \
-                and all(w.kind == "np" and w.headcat in ("PATH", "FLOORN", "FLOOR") for w in np.attached):
+        if (
+            prep in UNTIL
+            and np.headcat == "PLACE"
+            and np.head == "end"
+            and not np.floors
+            and not np.objs
+            and (np.attached or np.size)
+            and all(
+                w.kind == "np" and w.headcat in ("PATH", "FLOORN", "FLOOR") for w in np.attached
+            )
+        ):
             # "to the end of the blue hall": the hall named is the one travelled, to its
             # end; "to the longer end (of the hall)": the travel starts facing that way
             if np.attached:
@@ -72,17 +84,31 @@ def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],
                     s.args["path"] = v
             if np.size:
                 toward = s.args.get("toward")
-                s.args["toward"] = make_view((toward.atoms if toward else ()) + (("sees", Thing(np.size), "front"),))
+                s.args["toward"] = make_view(
+                    (toward.atoms if toward else ()) + (("sees", Thing(np.size), "front"),)
+                )
             until_atoms.append(("sees", Thing("end"), "here"))
             continue
         if prep in UNTIL or (prep is None and f.verb == "reach"):
-            if np.headcat == "PATH" and not np.floors and not np.pics and not np.attached \
-                    and not np.ord and np.where is None:
+            if (
+                np.headcat == "PATH"
+                and not np.floors
+                and not np.pics
+                and not np.attached
+                and not np.ord
+                and np.where is None
+            ):
                 if prep in ("into", "onto"):
                     continue
-                until_atoms.append(("sees", Thing("end"), "here"))  # "to the end of the hall" / "to the hall's end"
+                until_atoms.append(
+                    ("sees", Thing("end"), "here")
+                )  # "to the end of the hall" / "to the hall's end"
                 continue
-            role = "path" if prep in ("onto", "into") and np.headcat in ("PATH", "FLOORN", "FLOOR") else "until"
+            role = (
+                "path"
+                if prep in ("onto", "into") and np.headcat in ("PATH", "FLOORN", "FLOOR")
+                else "until"
+            )
             v = view_of(np, role)
             if v is None:
                 drop(np.words)
@@ -97,11 +123,13 @@ def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],
         elif prep in ("along", "on", None, "from"):
             v = view_of(np, "path")
             if np.winding and prep != "from":
-                s.args["winding"] = True   # "down the winding hall": round its corners
+                s.args["winding"] = True  # "down the winding hall": round its corners
             if np.size and prep != "from":
                 # "go down the longer end of the hall": the travel starts facing that way
                 toward = s.args.get("toward")
-                s.args["toward"] = make_view((toward.atoms if toward else ()) + (("sees", Thing(np.size), "front"),))
+                s.args["toward"] = make_view(
+                    (toward.atoms if toward else ()) + (("sees", Thing(np.size), "front"),)
+                )
             if v is not None and prep != "from":
                 s.args["path"] = v
             elif v is None and np.headcat not in ("PATH",) and not np.size:
@@ -114,8 +142,12 @@ def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],
             v = view_of(np, "toward")
             if v is not None:
                 s.args["toward"] = v
-            if np.headcat == "PLACE" and np.head in ("intersection", "corner", "tee") \
-                    and (np.floors or np.attached) and f.verb in ("take", "follow", "go"):
+            if (
+                np.headcat == "PLACE"
+                and np.head in ("intersection", "corner", "tee")
+                and (np.floors or np.attached)
+                and f.verb in ("take", "follow", "go")
+            ):
                 # "take the wood path towards the red brick intersection": a place named
                 # by its crossing path is where the travel goes ("once here, ...")
                 u = view_of(np, "until")
@@ -135,13 +167,15 @@ def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],
     if f.end and not until_atoms:
         until_atoms.append(("sees", Thing("end"), "here"))
     if f.whole:
-        s.args["winding"] = True   # "follow this for as far as it will go": the hall, round its corners
+        s.args["winding"] = (
+            True  # "follow this for as far as it will go": the hall, round its corners
+        )
     view = make_view(until_atoms)
     s.toward_goal = bool(toward_goal) and len(toward_goal) == len(until_atoms)
     if distance and not count:
         s.args["count"] = distance
         if view is not None:
-            s.args["post"] = view   # "one segment to the intersection": a distance, then a check
+            s.args["post"] = view  # "one segment to the intersection": a distance, then a check
     elif view is not None:
         s.args["until"] = view
         if count:
@@ -149,26 +183,30 @@ def travel_step(f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase],
     return s
 
 
-
 def turn_onto(turn: Step, travel: Step) -> list[Step] | None:
-    """"take a right onto the blue path", "go left onto the red brick" with no end
+    """ "take a right onto the blue path", "go left onto the red brick" with no end
     given: the reading that only turns (so that the path is in front), the distance
     coming in the next sentence; None when the travel has an end of its own.  (Also
     for "take a left down the red hall": measured, excluding "down" loses more
     single sentences than it wins.)"""
-    if any(k in travel.args for k in ("until", "count", "past", "toward", "direction")) \
-            or "path" not in travel.args:
+    if (
+        any(k in travel.args for k in ("until", "count", "past", "toward", "direction"))
+        or "path" not in travel.args
+    ):
         return None
     return [Step("turn", dict(turn.args) | {"post": travel.args["path"]})]
 
+
 def split_past(travel: Step) -> list[Step]:
-    """"walk one alley past the chair": the count starts at the landmark, so first a
+    """ "walk one alley past the chair": the count starts at the landmark, so first a
     travel to it (returned), then ``travel`` (changed in place) counts on from there."""
     # only a count of places ("one alley", "two intersections"): "two segments,
     # passing the bench" is a distance with the bench on the way
     if "past" not in travel.args or "count" not in travel.args or "until" not in travel.args:
         return []
-    first = Step("travel", {k: v for k, v in travel.args.items() if k in ("path", "pre", "direction")})
+    first = Step(
+        "travel", {k: v for k, v in travel.args.items() if k in ("path", "pre", "direction")}
+    )
     first.args["until"] = travel.args.pop("past")
     travel.args.pop("pre", None)
     travel.args.pop("direction", None)
@@ -190,10 +228,12 @@ def fragment_travel(f: ClauseFrame, args: list[Arg]) -> bool:
         np = a.np
         if a.prep not in (None, "along", "on", "until", "to", "into", "onto", "toward", "past"):
             return False
-        if a.prep is None and (np.headcat not in ("PATH", "FLOOR", "FLOORN")
-                               or np.objs or np.where):
-            return False   # "the chair to the left of the hall": a description
+        if a.prep is None and (
+            np.headcat not in ("PATH", "FLOOR", "FLOORN") or np.objs or np.where
+        ):
+            return False  # "the chair to the left of the hall": a description
     return True
+
 
 def place_ahead(args: list[Arg]) -> Arg | None:
     """The subject of "X is position N" when X names a place further on: counted or
@@ -204,11 +244,16 @@ def place_ahead(args: list[Arg]) -> Arg | None:
             continue
         if np.headcat == "PLACE" and np.head == "end":
             return a
-        if np.headcat in ("PLACE", "UNIT") and np.head not in ("wall", "place") \
-                and (np.ord or np.num) and (np.ord or 0) >= 0:
+        if (
+            np.headcat in ("PLACE", "UNIT")
+            and np.head not in ("wall", "place")
+            and (np.ord or np.num)
+            and (np.ord or 0) >= 0
+        ):
             return a
         return None
     return None
+
 
 def has_goal(args: list[Arg]) -> bool:
     return any(a.prep in UNTIL | {"at"} for a in args)

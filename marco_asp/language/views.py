@@ -22,12 +22,24 @@ UNTIL = {"until", "to", "into", "onto", "before"}
 #: pink area", "where the halls meet", "with an easel", "between the sofa and the lamp")
 LOCATIVE = {None, "at", "on", "when", "with", "between", "near", "to"}
 #: "your back against the T / the dead end / the end of the hall": what that puts behind
-BACK_TO_PLACE = {"tee": (("sees", Thing("wall"), "back"), ("sees", Thing("path"), "left"), ("sees", Thing("path"), "right")),
-                  "deadend": (("sees", Thing("wall"), "back"), ("sees", Thing("path"), "front")),
-                  "end": (("sees", Thing("wall"), "back"),),
-                  "wall": (("sees", Thing("wall"), "back"),)}
-STRUCT_AT_HERE = {"intersection": "intersection", "corner": "corner", "deadend": "deadend",
-                   "tee": "tee", "end": "end", "middle": "middle"}
+BACK_TO_PLACE = {
+    "tee": (
+        ("sees", Thing("wall"), "back"),
+        ("sees", Thing("path"), "left"),
+        ("sees", Thing("path"), "right"),
+    ),
+    "deadend": (("sees", Thing("wall"), "back"), ("sees", Thing("path"), "front")),
+    "end": (("sees", Thing("wall"), "back"),),
+    "wall": (("sees", Thing("wall"), "back"),),
+}
+STRUCT_AT_HERE = {
+    "intersection": "intersection",
+    "corner": "corner",
+    "deadend": "deadend",
+    "tee": "tee",
+    "end": "end",
+    "middle": "middle",
+}
 #: the roles in which an object said to one side or behind is looked for there (what
 #: ends a travel or a turn, or where a step starts); a description in passing is not
 _ASIDE_ROLES = {"until", "pre", "face", "post"}
@@ -37,7 +49,9 @@ _SIZE_WHERE = {"back": "back", "until": "side", "pre": "side", "verify": "any", 
 
 
 def where_of(np: Phrase, default: str) -> str:
-    return {"front": "front", "left": "left", "right": "right", "side": "side", "back": "back"}.get(np.where, default)
+    return {"front": "front", "left": "left", "right": "right", "side": "side", "back": "back"}.get(
+        np.where, default
+    )
 
 
 def view_of(np: Phrase | None, role: str) -> View | None:
@@ -50,8 +64,9 @@ def view_of(np: Phrase | None, role: str) -> View | None:
     if np.headcat in ("PICN", "FLOORN") and np.where:
         # "the pics of towers are to your back": the pictures named in the of-phrase
         # are where the head noun is said to be
-        parts = [np] + [replace(w, where=np.where) if w is not np and not w.where else w
-                        for w in parts[1:]]
+        parts = [np] + [
+            replace(w, where=np.where) if w is not np and not w.where else w for w in parts[1:]
+        ]
     floors = [f for p in parts for f in p.floors]
     several_floors = len(set(floors)) > 1
     for p in parts:
@@ -61,17 +76,30 @@ def view_of(np: Phrase | None, role: str) -> View | None:
                 # "face the fish hall with no pink floors": not that floor down the hall
                 atoms += [("unsees", Floor(fl), "front") for fl in p.floors]
             continue  # "no furniture", "empty": not modelled (a wrong guess misleads)
-        if role == "verify" and p.objs and any(q.where in ("left", "right", "back", "side") for q in parts):
+        if (
+            role == "verify"
+            and p.objs
+            and any(q.where in ("left", "right", "back", "side") for q in parts)
+        ):
             continue  # "the bench ... should be to your left": an object off to the side is not a Where
         aside = p.where in ("left", "right", "back", "side")
-        if p.objs and aside and (role not in _ASIDE_ROLES or (p.where == "back" and role in ("face", "post"))):
+        if (
+            p.objs
+            and aside
+            and (role not in _ASIDE_ROLES or (p.where == "back" and role in ("face", "post")))
+        ):
             # "the hatrack behind you" said in passing is not checked; behind after a
             # turn is the turn's away view (away_view)
             continue
         for o in p.objs:
             # away from an object: it is behind, down the corridor (not where one stands)
-            where = {"toward": "ahead", "face": "ahead", "away": "front", "see": "ahead",
-                     "far": "front"}.get(role, "here")
+            where = {
+                "toward": "ahead",
+                "face": "ahead",
+                "away": "front",
+                "see": "ahead",
+                "far": "front",
+            }.get(role, "here")
             if p.where == "front":
                 where = "ahead"  # "the chair is in front of you": somewhere down the corridor
             elif aside:
@@ -87,7 +115,13 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             atoms.append(("sees", Thing(p.size), where_of(p, _SIZE_WHERE.get(role, "front"))))
         if headcat == "PATH" and "deadend" in p.kinds:
             # "a dead end branch to the left": the side hall ends in a dead end
-            atoms.append(("sees", Thing("deadend"), where_of(p, "front" if role in ("path", "face", "post") else "side")))
+            atoms.append(
+                (
+                    "sees",
+                    Thing("deadend"),
+                    where_of(p, "front" if role in ("path", "face", "post") else "side"),
+                )
+            )
         if role == "path" and headcat not in ("PATH", "FLOORN", "FLOOR", "PIC", "PICN"):
             continue  # only a corridor's floor or pictures describe a path to follow
         if role in ("toward", "away", "far") and headcat == "PLACE":
@@ -98,27 +132,51 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             # "the intersection", or seen down a side corridor: "a dead end to your left";
             # a kind of place said of another ("an intersection with a dead end") is one
             # of its side halls
-            side = p.where if p.where in ("left", "right", "back", "side") else \
-                "side" if p is not np and np.headcat == "PLACE" and np.head in STRUCT_AT_HERE \
-                and p.head != np.head else "here"
+            side = (
+                p.where
+                if p.where in ("left", "right", "back", "side")
+                else "side"
+                if p is not np
+                and np.headcat == "PLACE"
+                and np.head in STRUCT_AT_HERE
+                and p.head != np.head
+                else "here"
+            )
             atoms.append(("sees", Thing(STRUCT_AT_HERE[head]), side))
-        elif headcat == "PLACE" and head == "wall" and role != "back" \
-                and any(q.pics or q.headcat == "PICN" for q in parts):
+        elif (
+            headcat == "PLACE"
+            and head == "wall"
+            and role != "back"
+            and any(q.pics or q.headcat == "PICN" for q in parts)
+        ):
             pass  # "face the walls with the tower pictures": the corridor they line
         elif headcat == "PLACE" and head == "wall":
             default = {"back": "back", "face": "front", "post": "front"}.get(role, "front")
             atoms.append(("sees", Thing("wall"), where_of(p, default)))
             for extra in p.also:
                 atoms.append(("sees", Thing("wall"), extra))
-        floor_default = {"path": "front", "face": "front", "post": "front", "until": "side",
-                         "pre": "side", "past": "side", "toward": "ahead", "away": "ahead",
-                         "verify": "any", "see": "any", "back": "back", "far": "ahead"}.get(role, "any")
+        floor_default = {
+            "path": "front",
+            "face": "front",
+            "post": "front",
+            "until": "side",
+            "pre": "side",
+            "past": "side",
+            "toward": "ahead",
+            "away": "ahead",
+            "verify": "any",
+            "see": "any",
+            "back": "back",
+            "far": "ahead",
+        }.get(role, "any")
         if several_floors and role in ("until", "pre", "verify", "see", "past"):
             floor_default = "any"
         # a hall looked for is found when the follower faces down it ("look for the
         # blue hall"); a place looked for has its floors on any side ("the corner of the
         # yellow and the grass floors")
-        looked_down = role == "find" and np.headcat in ("PATH", "FLOOR", "FLOORN") and not several_floors
+        looked_down = (
+            role == "find" and np.headcat in ("PATH", "FLOOR", "FLOORN") and not several_floors
+        )
         if looked_down:
             floor_default = "front"
         for fl in p.floors:
@@ -127,19 +185,31 @@ def view_of(np: Phrase | None, role: str) -> View | None:
         # hall with the towers"); pictures faced themselves ("face the butterflies") or
         # the nearest ("the immediate tower pictures") are in front; a path followed
         # has them on its first segment
-        pic_default = "front" if role in ("path", "post") or looked_down \
-            or (role == "face" and (p.ord == 1 or np.ord == 1 or np.headcat in ("PIC", "PICN"))) \
-            else "any" if role == "find" else "ahead"
+        pic_default = (
+            "front"
+            if role in ("path", "post")
+            or looked_down
+            or (role == "face" and (p.ord == 1 or np.ord == 1 or np.headcat in ("PIC", "PICN")))
+            else "any"
+            if role == "find"
+            else "ahead"
+        )
         for pic in p.pics:
             atoms.append(("sees", Pic(pic), where_of(p, pic_default)))
-        if headcat == "PATH" and not p.floors and not p.pics and p is np and role in ("until", "pre", "verify", "see") \
-                and (p.ord or p.num or p.where in ("left", "right", "side")):
+        if (
+            headcat == "PATH"
+            and not p.floors
+            and not p.pics
+            and p is np
+            and role in ("until", "pre", "verify", "see")
+            and (p.ord or p.num or p.where in ("left", "right", "side"))
+        ):
             atoms.append(("sees", Thing("path"), where_of(p, "side")))
     return make_view(atoms)
 
 
 def between_view(np: Phrase) -> View | None:
-    """"between the bench and the lamp", "between two intersections": one each way along
+    """ "between the bench and the lamp", "between two intersections": one each way along
     the hall from here (asp/shapes.lp); None unless two objects or kinds of place are
     named."""
     if np.kind != "np":
@@ -168,6 +238,7 @@ def make_view(atoms) -> View | None:
 
 # -- clauses -> steps ------------------------------------------------------------------
 
+
 def count_of(np: Phrase) -> int | None:
     n = np.ord or np.num
     return n if n and n > 0 else None
@@ -175,6 +246,7 @@ def count_of(np: Phrase) -> int | None:
 
 def is_np(a: Arg) -> bool:
     return a.np.kind == "np"
+
 
 def away_view(args: list[Arg]) -> View | None:
     """What should be behind after a turn: "away from the easel", and objects said
@@ -201,18 +273,24 @@ def verify_view(args: list[Arg], dirs: list[DirPhrase], verb: str | None) -> Vie
     atoms = []
     # "two segments farther down the hall", "straight ahead", "at the end of the hall":
     # the thing described is down the corridor, not here
-    far = any(is_np(a) and a.np.headcat == "UNIT" for a in args) \
-        or any(d.dir == "forward" for d in dirs) \
-        or any(a.prep == "along" and is_np(a) and a.np.headcat == "PATH" for a in args) \
+    far = (
+        any(is_np(a) and a.np.headcat == "UNIT" for a in args)
+        or any(d.dir == "forward" for d in dirs)
+        or any(a.prep == "along" and is_np(a) and a.np.headcat == "PATH" for a in args)
         or any(is_np(a) and a.np.where == "front" for a in args)
-    at_end = [a for a in args if a.prep in PRE and is_np(a) and a.np.head == "end"
-              and a.np.headcat == "PLACE"]
+    )
+    at_end = [
+        a
+        for a in args
+        if a.prep in PRE and is_np(a) and a.np.head == "end" and a.np.headcat == "PLACE"
+    ]
     off = any(a.np.where in ("left", "right", "back", "side") for a in args)
     # "one block away from an easel", "one intersection past the lamp": the object is
     # elsewhere, a check here would mislead
-    off = off or any(a.prep in ("past", "after", "before", "away", "from") or
-                     (is_np(a) and a.np.ord)
-                     for a in args)
+    off = off or any(
+        a.prep in ("past", "after", "before", "away", "from") or (is_np(a) and a.np.ord)
+        for a in args
+    )
     for a in args:
         if off and is_np(a) and a.np.objs:
             continue  # "the bench ... should be to your left": an object off to the side is not a Where

@@ -57,10 +57,27 @@ furniture), siblings under a specific one are alike (a futon's bed is a couch's)
 
 # Morphy's rules of detachment (WordNet's morph(7WN)), as used by nltk's reader.
 _SUFFIXES = {
-    "noun": (("s", ""), ("ses", "s"), ("ves", "f"), ("xes", "x"), ("zes", "z"),
-             ("ches", "ch"), ("shes", "sh"), ("men", "man"), ("ies", "y")),
-    "verb": (("s", ""), ("ies", "y"), ("es", "e"), ("es", ""), ("ed", "e"), ("ed", ""),
-             ("ing", "e"), ("ing", "")),
+    "noun": (
+        ("s", ""),
+        ("ses", "s"),
+        ("ves", "f"),
+        ("xes", "x"),
+        ("zes", "z"),
+        ("ches", "ch"),
+        ("shes", "sh"),
+        ("men", "man"),
+        ("ies", "y"),
+    ),
+    "verb": (
+        ("s", ""),
+        ("ies", "y"),
+        ("es", "e"),
+        ("es", ""),
+        ("ed", "e"),
+        ("ed", ""),
+        ("ing", "e"),
+        ("ing", ""),
+    ),
     "adj": (("er", ""), ("est", ""), ("er", "e"), ("est", "e")),
     "adv": (),
 }
@@ -92,9 +109,15 @@ def _nltk_paths() -> list[str]:
     paths = [os.path.expanduser(d) for d in os.environ.get("NLTK_DATA", "").split(os.pathsep) if d]
     if "APPENGINE_RUNTIME" not in os.environ and os.path.expanduser("~/") != "~/":
         paths.append(os.path.expanduser("~/nltk_data"))
-    paths += [os.path.join(sys.prefix, "nltk_data"), os.path.join(sys.prefix, "share", "nltk_data"),
-              os.path.join(sys.prefix, "lib", "nltk_data"), "/usr/share/nltk_data",
-              "/usr/local/share/nltk_data", "/usr/lib/nltk_data", "/usr/local/lib/nltk_data"]
+    paths += [
+        os.path.join(sys.prefix, "nltk_data"),
+        os.path.join(sys.prefix, "share", "nltk_data"),
+        os.path.join(sys.prefix, "lib", "nltk_data"),
+        "/usr/share/nltk_data",
+        "/usr/local/share/nltk_data",
+        "/usr/lib/nltk_data",
+        "/usr/local/lib/nltk_data",
+    ]
     return paths
 
 
@@ -117,8 +140,11 @@ def _locate() -> Path | None:
             _root = None
         else:
             _root = next(
-                (Path(p) / "corpora" / "wordnet" for p in _nltk_paths()
-                 if _usable_dir(Path(p) / "corpora" / "wordnet")),
+                (
+                    Path(p) / "corpora" / "wordnet"
+                    for p in _nltk_paths()
+                    if _usable_dir(Path(p) / "corpora" / "wordnet")
+                ),
                 None,
             )
             if _root is None and source_complete(_debian_dir()):
@@ -156,7 +182,13 @@ def reset() -> None:
     global _root, _located, _warned, _lemmas, _exceptions, _reader
     with _lock:
         _root, _located, _warned, _lemmas, _exceptions, _reader = (
-            None, False, False, None, None, None)
+            None,
+            False,
+            False,
+            None,
+            None,
+            None,
+        )
         _concept_cache.clear()
         _readings.cache_clear()
 
@@ -172,6 +204,7 @@ def data_dir() -> Path | None:
 
 
 # --- cheap word list: is this a word WordNet knows? -------------------------------
+
 
 def _load_word_lists() -> None:
     global _lemmas, _exceptions
@@ -231,6 +264,7 @@ def known_word(word: str) -> bool:
 
 # --- nearest concept ------------------------------------------------------------
 
+
 def reader():
     """nltk's WordNetCorpusReader over the located data, loaded once; None if missing."""
     global _reader, _root
@@ -269,8 +303,12 @@ def _neighbours(synset, descended: bool):
     -> wood).
     """
     if not descended:
-        for nxt in (synset.hypernyms() + synset.instance_hypernyms()
-                    + synset.part_holonyms() + synset.substance_holonyms()):
+        for nxt in (
+            synset.hypernyms()
+            + synset.instance_hypernyms()
+            + synset.part_holonyms()
+            + synset.substance_holonyms()
+        ):
             yield nxt, False
         if synset.pos() in "as":
             for nxt in synset.similar_tos():
@@ -290,8 +328,9 @@ def _main_sense(wn, lemma_name: str, synset) -> bool:
     commonly read as ("bear" in "bear left" is a verb: a dog is no bear).
     """
     pos = "a" if synset.pos() == "s" else synset.pos()
-    return (synset in wn.synsets(lemma_name, pos)[:CONCEPT_SENSES]
-            and pos in _readings(_key(lemma_name)))
+    return synset in wn.synsets(lemma_name, pos)[:CONCEPT_SENSES] and pos in _readings(
+        _key(lemma_name)
+    )
 
 
 def readings(word: str) -> list[str]:
@@ -319,15 +358,20 @@ def _readings(form: str) -> tuple[str, ...]:
         if name not in wanted:
             continue
         lemmas = {lemma for lemma, p in forms if p == name and (lemma == form or not exact)}
-        counts[pos] = sum(sense.count() for lemma in lemmas
-                          for sense in wn.lemmas(lemma, pos) if sense.name().lower() == lemma)
+        counts[pos] = sum(
+            sense.count()
+            for lemma in lemmas
+            for sense in wn.lemmas(lemma, pos)
+            if sense.name().lower() == lemma
+        )
     top = max(counts.values(), default=0)
     keep = [pos for pos, n in counts.items() if 4 * n >= top]
     return tuple(sorted(keep, key=lambda pos: -counts[pos]))  # stable: n, a, v
 
 
-def concept_candidates(word: str, concept_words: Mapping[str, str], pos: str,
-                       max_distance: int = MAX_DISTANCE) -> list[tuple[str, int, int]]:
+def concept_candidates(
+    word: str, concept_words: Mapping[str, str], pos: str, max_distance: int = MAX_DISTANCE
+) -> list[tuple[str, int, int]]:
     """Concepts reachable from ``word`` read as ``pos`` within ``max_distance`` steps.
 
     Returns (concept, distance, sense) triples, nearest first, where ``sense`` numbers
@@ -350,8 +394,7 @@ def concept_candidates(word: str, concept_words: Mapping[str, str], pos: str,
         for synset, _, sense in frontier:
             for name in synset.lemma_names():
                 concept = index.get(name.lower())
-                if (concept is not None and concept not in results
-                        and _main_sense(wn, name, synset)):
+                if concept is not None and concept not in results and _main_sense(wn, name, synset):
                     results[concept] = (distance, sense)
         if distance == max_distance:
             break
@@ -366,8 +409,9 @@ def concept_candidates(word: str, concept_words: Mapping[str, str], pos: str,
     return [(concept, distance, sense) for concept, (distance, sense) in ranked]
 
 
-def nearest_concept(word: str, concept_words: Mapping[str, str],
-                    pos: str | None = None) -> str | None:
+def nearest_concept(
+    word: str, concept_words: Mapping[str, str], pos: str | None = None
+) -> str | None:
     """The concept of ``concept_words`` nearest to ``word`` through WordNet, or None.
 
     ``pos`` ("n", "a" or "v") says how the caller's grammar reads the word; by default

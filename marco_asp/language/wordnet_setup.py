@@ -29,24 +29,68 @@ DEBIAN_LICENSE = Path("/usr/share/doc/wordnet-base/copyright")
 # index.sense comes from the separate wordnet-sense-index package and is only needed for
 # sense-key look-ups, so it is optional.
 REQUIRED_FILES = (
-    "data.adj", "data.adv", "data.noun", "data.verb",
-    "index.adj", "index.adv", "index.noun", "index.verb",
-    "adj.exc", "adv.exc", "noun.exc", "verb.exc",
+    "data.adj",
+    "data.adv",
+    "data.noun",
+    "data.verb",
+    "index.adj",
+    "index.adv",
+    "index.noun",
+    "index.verb",
+    "adj.exc",
+    "adv.exc",
+    "noun.exc",
+    "verb.exc",
 )
 OPTIONAL_FILES = ("index.sense", "cntlist.rev")
 
 # WordNet 3.0's 45 lexicographer files (lexnames(5WN)): number, name, syntactic category
 # (1 noun, 2 verb, 3 adjective, 4 adverb).  The data files refer to them by number only.
 LEXNAMES = (
-    "adj.all", "adj.pert", "adv.all", "noun.Tops", "noun.act", "noun.animal",
-    "noun.artifact", "noun.attribute", "noun.body", "noun.cognition",
-    "noun.communication", "noun.event", "noun.feeling", "noun.food", "noun.group",
-    "noun.location", "noun.motive", "noun.object", "noun.person", "noun.phenomenon",
-    "noun.plant", "noun.possession", "noun.process", "noun.quantity", "noun.relation",
-    "noun.shape", "noun.state", "noun.substance", "noun.time", "verb.body",
-    "verb.change", "verb.cognition", "verb.communication", "verb.competition",
-    "verb.consumption", "verb.contact", "verb.creation", "verb.emotion", "verb.motion",
-    "verb.perception", "verb.possession", "verb.social", "verb.stative", "verb.weather",
+    "adj.all",
+    "adj.pert",
+    "adv.all",
+    "noun.Tops",
+    "noun.act",
+    "noun.animal",
+    "noun.artifact",
+    "noun.attribute",
+    "noun.body",
+    "noun.cognition",
+    "noun.communication",
+    "noun.event",
+    "noun.feeling",
+    "noun.food",
+    "noun.group",
+    "noun.location",
+    "noun.motive",
+    "noun.object",
+    "noun.person",
+    "noun.phenomenon",
+    "noun.plant",
+    "noun.possession",
+    "noun.process",
+    "noun.quantity",
+    "noun.relation",
+    "noun.shape",
+    "noun.state",
+    "noun.substance",
+    "noun.time",
+    "verb.body",
+    "verb.change",
+    "verb.cognition",
+    "verb.communication",
+    "verb.competition",
+    "verb.consumption",
+    "verb.contact",
+    "verb.creation",
+    "verb.emotion",
+    "verb.motion",
+    "verb.perception",
+    "verb.possession",
+    "verb.social",
+    "verb.stative",
+    "verb.weather",
     "adj.ppl",
 )
 _CATEGORY = {"noun": 1, "verb": 2, "adj": 3, "adv": 4}
@@ -139,7 +183,9 @@ def load_reader(root: Path):
 #: WordNet files nltk's reader reads from start to end, once, when it loads
 SEQUENTIAL_FILES = frozenset(
     [f"index.{pos}" for pos in ("noun", "verb", "adj", "adv")]
-    + [f"{pos}.exc" for pos in ("noun", "verb", "adj", "adv")] + ["lexnames"])
+    + [f"{pos}.exc" for pos in ("noun", "verb", "adj", "adv")]
+    + ["lexnames"]
+)
 
 
 def _reader_class():
@@ -185,12 +231,17 @@ def main(argv: list[str] | None = None) -> int:
         if not reader.synsets("dog"):
             raise RuntimeError("no synsets for 'dog'")
     except (OSError, RuntimeError, ValueError, LookupError) as exc:
-        print(f"wordnet_setup: warning: WordNet in {target} unusable ({exc}): "
-              "WordNet fallback stays off", file=sys.stderr)
+        print(
+            f"wordnet_setup: warning: WordNet in {target} unusable ({exc}): "
+            "WordNet fallback stays off",
+            file=sys.stderr,
+        )
         return 0
     what = f"wrote {', '.join(written)}" if written else "already in place"
-    print(f"wordnet_setup: WordNet 3.0 from {source} in {target}: {what}; verified (dog: "
-          f"{len(reader.synsets('dog'))} synsets)")
+    print(
+        f"wordnet_setup: WordNet 3.0 from {source} in {target}: {what}; verified (dog: "
+        f"{len(reader.synsets('dog'))} synsets)"
+    )
     return 0
 
 

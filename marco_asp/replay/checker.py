@@ -21,8 +21,9 @@ from ..world.maps import HEADINGS, Map
 from ..world.simulator import Pose, View, left_of, right_of, view
 
 
-def _dirsee(out: list, place, heading: int, rel: str, floor: str | None,
-            picture: str | None) -> None:
+def _dirsee(
+    out: list, place, heading: int, rel: str, floor: str | None, picture: str | None
+) -> None:
     p = F.Place.of(place)
     if floor is None:
         out.append(F.DirSee(p, heading, rel, F.Thing("wall")))
@@ -39,8 +40,12 @@ def place_facts(m: Map, pose: Pose) -> list[F.Term]:
     left", "between the lamp and the chair"), and the relative directions."""
     out: list[F.Term] = []
     for h in HEADINGS:
-        for rel, h2 in (("front", h), ("left", left_of(h)), ("right", right_of(h)),
-                        ("back", (h + 180) % 360)):
+        for rel, h2 in (
+            ("front", h),
+            ("left", left_of(h)),
+            ("right", right_of(h)),
+            ("back", (h + 180) % 360),
+        ):
             out.append(F.Rel(h, rel, h2))
     for h in HEADINGS:
         out += perception_facts(m, view(m, Pose(pose.place, h)))
@@ -72,8 +77,11 @@ def perception_facts(m: Map, v: View) -> list[F.Term]:
             # the segment the view came along
             _dirsee(out, pv.place, h, "back", previous.floor_ahead, previous.picture_ahead)
             back_open = True
-        open_dirs = {d for d, x in (("front", pv.floor_ahead), ("left", pv.left),
-                                    ("right", pv.right)) if x is not None}
+        open_dirs = {
+            d
+            for d, x in (("front", pv.floor_ahead), ("left", pv.left), ("right", pv.right))
+            if x is not None
+        }
         if back_open:
             open_dirs.add("back")
         kinds = []
@@ -120,8 +128,10 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
     are used (default: the shipped views.lp and shapes.lp).  Each view description
     holds or not by its own atoms (views.lp), so each is judged once per perception,
     rule content and atoms (_VERDICTS); only views not judged before are grounded."""
-    files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or \
-        [ASP_DIR / "views.lp", ASP_DIR / "shapes.lp"]
+    files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or [
+        ASP_DIR / "views.lp",
+        ASP_DIR / "shapes.lp",
+    ]
     if not any(f.stem == "defined" for f in files):
         files = [ASP_DIR / "defined.lp"] + files
     rules = [rule_file(f) for f in files]
@@ -154,7 +164,11 @@ def _ground_holding(perceived, pose: Pose, view_facts, rules) -> set[F.ViewId]:
     with ctl.solve(yield_=True) as handle:
         for model in handle:
             for sym in model.symbols(atoms=True):
-                if sym.name == "holds" and len(sym.arguments) == 3 and sym.arguments[1] == p \
-                        and sym.arguments[2].number == pose.heading:
+                if (
+                    sym.name == "holds"
+                    and len(sym.arguments) == 3
+                    and sym.arguments[1] == p
+                    and sym.arguments[2].number == pose.heading
+                ):
                     held.add(F.ViewId.from_symbol(sym.arguments[0]))
     return held

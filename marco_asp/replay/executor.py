@@ -104,8 +104,13 @@ def check_verifies(m: Map, plan: Plan, facts, modules=None) -> list[dict]:
             continue
         mine = [f for v in dict.fromkeys(expected[st.step]) for f in view_facts.get(v, [])]
         held = checker.views_holding(m, st.end, mine, modules)
-        results.append({"step": st.term, "pose": str(st.end),
-                        "holds": all(v in held for v in expected[st.step])})
+        results.append(
+            {
+                "step": st.term,
+                "pose": str(st.end),
+                "holds": all(v in held for v in expected[st.step]),
+            }
+        )
     return results
 
 
@@ -120,21 +125,31 @@ def execute(m: Map, plan: Plan, start: Pose, facts=None, modules=None) -> Execut
         for act in actions:
             frm = sim.pose
             sim.do(act)
-            out.actions.append({"action": act, "from": [frm.place[0], frm.place[1], frm.heading],
-                                "implicit": implicit, "sentence": step.sentence,
-                                "step": term})
+            out.actions.append(
+                {
+                    "action": act,
+                    "from": [frm.place[0], frm.place[1], frm.heading],
+                    "implicit": implicit,
+                    "sentence": step.sentence,
+                    "step": term,
+                }
+            )
 
     try:
         for step in plan.steps:
             if sim.pose != step.begin:
-                raise IllegalMove(f"step {step.term} begins at {step.begin}, follower is at {sim.pose}")
+                raise IllegalMove(
+                    f"step {step.term} begins at {step.begin}, follower is at {sim.pose}"
+                )
             # a search (find) and a winding hall followed walk a route; every other phase
             # is a turn or a straight travel
             walk = m if step.inferred in ("find", "winding") else None
             run(moves(step.begin, step.mid, m=walk), step, step.inferred)
             direction = step.direction if step.kind == "turn" else None
             # a find step's own move is a search too (asp/find_goal.lp)
-            run(moves(step.mid, step.end, direction, m if step.kind == "find" else None), step, None)
+            run(
+                moves(step.mid, step.end, direction, m if step.kind == "find" else None), step, None
+            )
             if step.kind == "verify":
                 run(["verify"], step, None)
             elif step.kind == "declare":
@@ -150,7 +165,8 @@ def execute(m: Map, plan: Plan, start: Pose, facts=None, modules=None) -> Execut
         believed = {st.term: "expect" not in st.unmet for st in plan.steps}
         wrong = [v["step"] for v in out.verified if v["holds"] != believed.get(v["step"])]
         if wrong:
-            out.error = ("perception mismatch: planner and simulator disagree on "
-                         f"verify {', '.join(wrong)}")
+            out.error = (
+                f"perception mismatch: planner and simulator disagree on verify {', '.join(wrong)}"
+            )
             out.error_kind = "mismatch"
     return out

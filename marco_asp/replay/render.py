@@ -39,18 +39,18 @@ FLOOR_COLORS = {
 PICTURE_LETTERS = {"butterfly": "B", "fish": "F", "tower": "T"}
 #: one colour per role in every picture (none is a floor colour)
 ROLE_COLORS = {
-    "gold": "#111111",      # the gold path (what the director meant)
+    "gold": "#111111",  # the gold path (what the director meant)
     "follower": "#d62728",  # the follower's walk
-    "start": "#1f9e89",     # the start pose and its heading(s)
-    "target": "#8e44ad",    # the place the route should reach
-    "error": "#ff1493",     # an illegal move (a leg no segment joins)
+    "start": "#1f9e89",  # the start pose and its heading(s)
+    "target": "#8e44ad",  # the place the route should reach
+    "error": "#ff1493",  # an illegal move (a leg no segment joins)
 }
 #: one colour per kind of note on a route (Mark.kind): tags and halos, none a floor colour
 MARK_COLORS = {
     "implicit": "#e65100",  # an implicit action, tagged with the module that inferred it
-    "unmet": "#ad1457",     # a condition of the step that did not hold
-    "relaxed": "#5d4037",   # a travel that stopped elsewhere than it was told
-    "skipped": "#616161",   # a step left out
+    "unmet": "#ad1457",  # a condition of the step that did not hold
+    "relaxed": "#5d4037",  # a travel that stopped elsewhere than it was told
+    "skipped": "#616161",  # a step left out
 }
 #: colours for further traces that the caller did not colour (no role, no floor colour)
 TRACE_PALETTE = ("#ff7f0e", "#1f3fbf", "#17becf", "#7f7f00", "#8c564b", "#bcbd22")
@@ -98,8 +98,9 @@ class Mark:
 
 def role_trace(poses, role: str, label: str = "", dash: str = "") -> Trace:
     """A trace in its role's colour (gold or follower)."""
-    return Trace(poses=list(poses), label=label or role, color=ROLE_COLORS[role], role=role,
-                 dash=dash)
+    return Trace(
+        poses=list(poses), label=label or role, color=ROLE_COLORS[role], role=role, dash=dash
+    )
 
 
 def illegal_moves(m: Map, t: Trace) -> list[tuple[int, tuple[int, int], tuple[int, int]]]:
@@ -115,9 +116,12 @@ def illegal_moves(m: Map, t: Trace) -> list[tuple[int, tuple[int, int], tuple[in
 
 def illegal_move_lines(m: Map, traces: Sequence[Trace]) -> list[str]:
     """One line per illegal move of ``traces``: what the picture lists as errors."""
-    return [f"illegal move in {t.label or f'trace {n}'}: pose {i}, {a[0]},{a[1]} -> {b[0]},{b[1]}"
-            f" (no segment joins them)"
-            for n, t in enumerate(traces, 1) for i, a, b in illegal_moves(m, t)]
+    return [
+        f"illegal move in {t.label or f'trace {n}'}: pose {i}, {a[0]},{a[1]} -> {b[0]},{b[1]}"
+        f" (no segment joins them)"
+        for n, t in enumerate(traces, 1)
+        for i, a, b in illegal_moves(m, t)
+    ]
 
 
 # -- parsing traces given on the command line ---------------------------------------
@@ -137,8 +141,9 @@ def parse_trace(text: str, where: str = "trace", color: str = TRACE_PALETTE[0]) 
     if "(" in body:
         found = _TUPLE.findall(body)
         if not found or _TUPLE.sub("", body).strip("[] ,\t") != "":
-            raise MarcoError(f"{where}: cannot read poses in {trim(text.strip())}"
-                             " (want [(x, y, heading), ...])")
+            raise MarcoError(
+                f"{where}: cannot read poses in {trim(text.strip())} (want [(x, y, heading), ...])"
+            )
         items = [[a, b] + ([c] if c else []) for a, b, c in found]
     else:
         items = [[v.strip() for v in part.split(",")] for part in body.split(";") if part.strip()]
@@ -150,11 +155,14 @@ def parse_trace(text: str, where: str = "trace", color: str = TRACE_PALETTE[0]) 
             x, y = int(parts[0]), int(parts[1])
             h = int(parts[2]) if len(parts) == 3 else UNKNOWN_HEADING
         except ValueError:
-            raise MarcoError(f"{where}: pose {i} {trim(','.join(parts))}: want x,y or x,y,heading")\
-                from None
+            raise MarcoError(
+                f"{where}: pose {i} {trim(','.join(parts))}: want x,y or x,y,heading"
+            ) from None
         if h not in HEADINGS and h != UNKNOWN_HEADING:
-            raise MarcoError(f"{where}: pose {i} {trim(','.join(parts))}: heading {h} is not one of"
-                             f" {', '.join(map(str, HEADINGS))} (or -1 for unknown)")
+            raise MarcoError(
+                f"{where}: pose {i} {trim(','.join(parts))}: heading {h} is not one of"
+                f" {', '.join(map(str, HEADINGS))} (or -1 for unknown)"
+            )
         poses.append((x, y, h))
     if not poses:
         raise MarcoError(f"{where}: no poses")
@@ -183,18 +191,29 @@ def _f(v: float) -> str:
     return f"{v:.1f}".rstrip("0").rstrip(".")
 
 
-def _text(x: float, y: float, s: str, size: int = 11, anchor: str = "start",
-          weight: str = "normal", fill: str = "#222") -> str:
-    return (f'<text x="{_f(x)}" y="{_f(y)}" font-size="{size}" text-anchor="{anchor}"'
-            f' font-weight="{weight}" fill="{fill}">{escape(s)}</text>')
+def _text(
+    x: float,
+    y: float,
+    s: str,
+    size: int = 11,
+    anchor: str = "start",
+    weight: str = "normal",
+    fill: str = "#222",
+) -> str:
+    return (
+        f'<text x="{_f(x)}" y="{_f(y)}" font-size="{size}" text-anchor="{anchor}"'
+        f' font-weight="{weight}" fill="{fill}">{escape(s)}</text>'
+    )
 
 
 def _picture_tag(x: float, y: float, letter: str, name: str) -> str:
-    return (f'<g class="picture"><title>{escape(name)}</title>'
-            f'<rect x="{_f(x - 7)}" y="{_f(y - 7)}" width="14" height="14" rx="3"'
-            f' fill="#fffdf2" stroke="#555" stroke-width="1"/>'
-            + _text(x, y + 3.8, letter, size=10, anchor="middle", weight="bold", fill="#333")
-            + "</g>")
+    return (
+        f'<g class="picture"><title>{escape(name)}</title>'
+        f'<rect x="{_f(x - 7)}" y="{_f(y - 7)}" width="14" height="14" rx="3"'
+        f' fill="#fffdf2" stroke="#555" stroke-width="1"/>'
+        + _text(x, y + 3.8, letter, size=10, anchor="middle", weight="bold", fill="#333")
+        + "</g>"
+    )
 
 
 def _diamond(x: float, y: float, r: float = 5) -> str:
@@ -207,9 +226,11 @@ def _triangle(x: float, y: float, heading: int, base: float, tip: float, half: f
     ``base`` pixels out, ``half`` wide each side, its tip ``tip`` pixels out."""
     dx, dy = STEP[heading]
     px_, py_ = -dy, dx  # perpendicular
-    corners = ((x + dx * tip, y + dy * tip),
-               (x + dx * base + px_ * half, y + dy * base + py_ * half),
-               (x + dx * base - px_ * half, y + dy * base - py_ * half))
+    corners = (
+        (x + dx * tip, y + dy * tip),
+        (x + dx * base + px_ * half, y + dy * base + py_ * half),
+        (x + dx * base - px_ * half, y + dy * base - py_ * half),
+    )
     return " ".join(f"{_f(a)},{_f(b)}" for a, b in corners)
 
 
@@ -217,7 +238,9 @@ def _arrow(x: float, y: float, heading: int, color_attr: str) -> str:
     """A triangle just ahead of (x, y) pointing along ``heading``, leaving the place's
     position disc visible (colour: a quoted attribute)."""
     pts = _triangle(x, y, heading, 11, 24, 7)
-    return f'<polygon class="end" points="{pts}" fill={color_attr} stroke="#fff" stroke-width="1.5"/>'
+    return (
+        f'<polygon class="end" points="{pts}" fill={color_attr} stroke="#fff" stroke-width="1.5"/>'
+    )
 
 
 def _end_mark(t: Trace, end: tuple[float, float]) -> str:
@@ -241,16 +264,19 @@ def _start_mark(cx: float, cy: float, place, headings) -> str:
     c = quoteattr(ROLE_COLORS["start"])
     known = sorted({h for h in headings if h in HEADINGS})
     what = ", ".join(map(str, known)) if known else "unknown"
-    parts = [f'<g class="start"><title>start at {place[0]},{place[1]}, heading {what}</title>',
-             f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="17" fill="none" stroke="#fff"'
-             ' stroke-width="6"/>',
-             f'<circle class="start-ring" cx="{_f(cx)}" cy="{_f(cy)}" r="17" fill="none"'
-             f' stroke={c} stroke-width="3.5"/>']
+    parts = [
+        f'<g class="start"><title>start at {place[0]},{place[1]}, heading {what}</title>',
+        f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="17" fill="none" stroke="#fff" stroke-width="6"/>',
+        f'<circle class="start-ring" cx="{_f(cx)}" cy="{_f(cy)}" r="17" fill="none"'
+        f' stroke={c} stroke-width="3.5"/>',
+    ]
     for h in known:
         # the arrow sits on the ring, pointing out along the heading
         pts = _triangle(cx, cy, h, 17, 30, 7)
-        parts.append(f'<polygon class="start-heading" data-heading="{h}" points="{pts}"'
-                     f' fill={c} stroke="#fff" stroke-width="1.5"/>')
+        parts.append(
+            f'<polygon class="start-heading" data-heading="{h}" points="{pts}"'
+            f' fill={c} stroke="#fff" stroke-width="1.5"/>'
+        )
     return "".join(parts) + "</g>"
 
 
@@ -261,17 +287,24 @@ def _target_mark(cx: float, cy: float, target) -> str:
     what = f", heading {h}" if h in HEADINGS else ""
     parts = [f'<g class="target"><title>target {target[0]},{target[1]}{what}</title>']
     for r in (21, 27):
-        parts.append(f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="{r}" fill="none" stroke={c}'
-                     ' stroke-width="2.5" stroke-dasharray="5 3"/>')
+        parts.append(
+            f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="{r}" fill="none" stroke={c}'
+            ' stroke-width="2.5" stroke-dasharray="5 3"/>'
+        )
     if h in HEADINGS:
-        parts.append(f'<polygon class="target-heading" points="{_triangle(cx, cy, h, 27, 38, 6)}"'
-                     f' fill={c}/>')
+        parts.append(
+            f'<polygon class="target-heading" points="{_triangle(cx, cy, h, 27, 38, 6)}" fill={c}/>'
+        )
     return "".join(parts) + "</g>"
 
 
 #: what each kind of mark means, in the legend
-MARK_WORDS = {"implicit": "implicit action (module)", "unmet": "condition not met",
-              "relaxed": "relaxed travel", "skipped": "skipped step"}
+MARK_WORDS = {
+    "implicit": "implicit action (module)",
+    "unmet": "condition not met",
+    "relaxed": "relaxed travel",
+    "skipped": "skipped step",
+}
 assert set(MARK_WORDS) == set(MARK_COLORS)
 
 TAG_H = 15  # height of a mark's tag (pixels)
@@ -281,10 +314,11 @@ def _tag(x: float, y: float, text: str, color: str, anchor: str = "end") -> str:
     """A small rounded tag reading ``text``, its ``anchor`` edge at x, centred on y."""
     w = 7 + 6.2 * len(text)
     left = {"end": x - w, "middle": x - w / 2}.get(anchor, x)
-    return (f'<rect x="{_f(left)}" y="{_f(y - TAG_H / 2)}" width="{_f(w)}" height="{TAG_H}"'
-            f' rx="4" fill="#fff" stroke="{color}" stroke-width="1.5"/>'
-            + _text(left + w / 2, y + 3.8, text, size=10, anchor="middle", weight="bold",
-                    fill=color))
+    return (
+        f'<rect x="{_f(left)}" y="{_f(y - TAG_H / 2)}" width="{_f(w)}" height="{TAG_H}"'
+        f' rx="4" fill="#fff" stroke="{color}" stroke-width="1.5"/>'
+        + _text(left + w / 2, y + 3.8, text, size=10, anchor="middle", weight="bold", fill=color)
+    )
 
 
 def _mark_attrs(mark: Mark) -> str:
@@ -295,10 +329,12 @@ def _mark_attrs(mark: Mark) -> str:
 def _mark_leg(cv: _Canvas, mark: Mark) -> str:
     """The leg of an implicit walk: a wide translucent halo along its places."""
     pts = " ".join(f"{_f(a)},{_f(b)}" for a, b in (cv.px(*p) for p in mark.places))
-    return (f'<g {_mark_attrs(mark)}><title>{escape(mark.title or mark.text)}</title>'
-            f'<polyline class="mark-leg" points="{pts}" fill="none"'
-            f' stroke="{MARK_COLORS[mark.kind]}" stroke-width="22" stroke-linejoin="round"'
-            ' stroke-linecap="round" opacity="0.55"/></g>')
+    return (
+        f"<g {_mark_attrs(mark)}><title>{escape(mark.title or mark.text)}</title>"
+        f'<polyline class="mark-leg" points="{pts}" fill="none"'
+        f' stroke="{MARK_COLORS[mark.kind]}" stroke-width="22" stroke-linejoin="round"'
+        ' stroke-linecap="round" opacity="0.55"/></g>'
+    )
 
 
 def _mark_tags(cv: _Canvas, marks: Sequence[Mark]) -> str:
@@ -312,15 +348,19 @@ def _mark_tags(cv: _Canvas, marks: Sequence[Mark]) -> str:
         stacked[place] = row + 1
         cx, cy = cv.px(*place)
         dy = (21 + (row // 2) * (TAG_H + 3)) * (-1 if row % 2 == 0 else 1)
-        out.append(f'<g {_mark_attrs(mark)}><title>{escape(mark.title or mark.text)}</title>'
-                   + _tag(cx - 13, cy + dy, mark.text, MARK_COLORS[mark.kind]) + "</g>")
+        out.append(
+            f"<g {_mark_attrs(mark)}><title>{escape(mark.title or mark.text)}</title>"
+            + _tag(cx - 13, cy + dy, mark.text, MARK_COLORS[mark.kind])
+            + "</g>"
+        )
     return "".join(out) + "</g>"
 
 
 def _check_mark(m: Map, mark: Mark) -> None:
     if mark.kind not in MARK_COLORS:
-        raise MarcoError(f"mark {trim(mark.text)}: kind {trim(mark.kind)} is not one of"
-                         f" {', '.join(MARK_COLORS)}")
+        raise MarcoError(
+            f"mark {trim(mark.text)}: kind {trim(mark.kind)} is not one of {', '.join(MARK_COLORS)}"
+        )
     if not mark.places:
         raise MarcoError(f"mark {trim(mark.text)}: no place")
     for x, y in mark.places:
@@ -337,13 +377,21 @@ def _check_trace(m: Map, t: Trace, number: int) -> None:
         if (x, y) not in m.places:
             raise MarcoError(f"{name}: pose {i} ({x}, {y}, {h}): no place {x},{y} on map {m.name}")
         if h not in HEADINGS and h != UNKNOWN_HEADING:
-            raise MarcoError(f"{name}: pose {i} ({x}, {y}, {h}): heading {h} is not one of"
-                             f" {', '.join(map(str, HEADINGS))} (or -1)")
+            raise MarcoError(
+                f"{name}: pose {i} ({x}, {y}, {h}): heading {h} is not one of"
+                f" {', '.join(map(str, HEADINGS))} (or -1)"
+            )
 
 
-def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
-               target=None, show_start: bool = True, starts=None,
-               marks: Sequence[Mark] = ()) -> str:
+def render_svg(
+    m: Map,
+    traces: Sequence[Trace] = (),
+    title: str | None = None,
+    target=None,
+    show_start: bool = True,
+    starts=None,
+    marks: Sequence[Mark] = (),
+) -> str:
     """The map ``m`` with ``traces`` drawn on it, as an SVG document (text).
 
     ``target`` (x, y) or (x, y, heading) marks the place the route should reach; the
@@ -354,7 +402,9 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     for n, t in enumerate(traces, 1):
         _check_trace(m, t, n)
     if target is not None and tuple(target[:2]) not in m.places:
-        raise MarcoError(f"target {tuple(target)}: no place {target[0]},{target[1]} on map {m.name}")
+        raise MarcoError(
+            f"target {tuple(target)}: no place {target[0]},{target[1]} on map {m.name}"
+        )
     for mark in marks:
         _check_mark(m, mark)
     errors = illegal_move_lines(m, traces)
@@ -367,21 +417,27 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     segs = sorted(m.segments.values(), key=lambda s: (min(s.a, s.b), max(s.a, s.b)))
     for s in segs:
         (ax, ay), (bx, by) = cv.px(*s.a), cv.px(*s.b)
-        out.append(f'<line x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}" y2="{_f(by)}"'
-                   ' stroke="#444" stroke-width="15"/>')
+        out.append(
+            f'<line x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}" y2="{_f(by)}"'
+            ' stroke="#444" stroke-width="15"/>'
+        )
     for s in segs:
         (ax, ay), (bx, by) = cv.px(*s.a), cv.px(*s.b)
-        out.append(f'<line class="floor-{s.floor}" x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}"'
-                   f' y2="{_f(by)}" stroke="{FLOOR_COLORS[s.floor]}" stroke-width="12">'
-                   f'<title>{escape(s.floor)} floor</title></line>')
+        out.append(
+            f'<line class="floor-{s.floor}" x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}"'
+            f' y2="{_f(by)}" stroke="{FLOOR_COLORS[s.floor]}" stroke-width="12">'
+            f"<title>{escape(s.floor)} floor</title></line>"
+        )
     out.append("</g>")
 
     # places as small dots where halls meet
     out.append('<g class="places">')
-    for (x, y) in sorted(m.places):
+    for x, y in sorted(m.places):
         cx, cy = cv.px(x, y)
-        out.append(f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="3.5" fill="#fff" stroke="#333"'
-                   f' stroke-width="1" data-place="{x},{y}"><title>{x},{y}</title></circle>')
+        out.append(
+            f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="3.5" fill="#fff" stroke="#333"'
+            f' stroke-width="1" data-place="{x},{y}"><title>{x},{y}</title></circle>'
+        )
     out.append("</g>")
 
     # wall pictures: a tag beside the middle of the segment (above a horizontal one,
@@ -405,9 +461,12 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
         if not obj:
             continue
         cx, cy = cv.px(x, y)
-        out.append(f'<g class="object"><title>{escape(obj)} at {x},{y}</title>'
-                   + _diamond(cx + 15, cy + 15)
-                   + _text(cx + 23, cy + 19, obj, size=11, fill="#111") + "</g>")
+        out.append(
+            f'<g class="object"><title>{escape(obj)} at {x},{y}</title>'
+            + _diamond(cx + 15, cy + 15)
+            + _text(cx + 23, cy + 19, obj, size=11, fill="#111")
+            + "</g>"
+        )
     out.append("</g>")
 
     # the target under the routes: they end inside its rings
@@ -434,20 +493,34 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
         dash = f' stroke-dasharray="{t.dash}"' if t.dash else ""
         role = f' data-role="{escape(t.role)}"' if t.role else ""
         out.append(f'<g class="trace"{role}><title>{escape(name)}</title>')
-        out.append(f'<polyline points="{ptxt}" fill="none" stroke="#fff" stroke-width="7"'
-                   ' stroke-linejoin="round" stroke-linecap="round" opacity="0.85"/>')
-        out.append(f'<polyline class="route" points="{ptxt}" fill="none" stroke={quoteattr(t.color)}'
-                   f' stroke-width="3.5" stroke-linejoin="round" stroke-linecap="round"{dash}/>')
+        out.append(
+            f'<polyline points="{ptxt}" fill="none" stroke="#fff" stroke-width="7"'
+            ' stroke-linejoin="round" stroke-linecap="round" opacity="0.85"/>'
+        )
+        out.append(
+            f'<polyline class="route" points="{ptxt}" fill="none" stroke={quoteattr(t.color)}'
+            f' stroke-width="3.5" stroke-linejoin="round" stroke-linecap="round"{dash}/>'
+        )
         for _k, a, b in illegal_moves(m, t):
             (ax, ay), (bx, by) = cv.px(*a), cv.px(*b)
             ax, ay, bx, by = ax + off, ay + off, bx + off, by + off
             mx, my = (ax + bx) / 2, (ay + by) / 2
-            out.append(f'<g class="illegal"><title>illegal move: {a[0]},{a[1]} -> {b[0]},{b[1]}'
-                       f' (no segment)</title><line x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}"'
-                       f' y2="{_f(by)}" stroke="{ROLE_COLORS["error"]}" stroke-width="5"'
-                       ' stroke-dasharray="3 5" stroke-linecap="round"/>'
-                       + _text(mx, my + 6, "\u2715", size=18, anchor="middle", weight="bold",
-                               fill=ROLE_COLORS["error"]) + "</g>")
+            out.append(
+                f'<g class="illegal"><title>illegal move: {a[0]},{a[1]} -> {b[0]},{b[1]}'
+                f' (no segment)</title><line x1="{_f(ax)}" y1="{_f(ay)}" x2="{_f(bx)}"'
+                f' y2="{_f(by)}" stroke="{ROLE_COLORS["error"]}" stroke-width="5"'
+                ' stroke-dasharray="3 5" stroke-linecap="round"/>'
+                + _text(
+                    mx,
+                    my + 6,
+                    "\u2715",
+                    size=18,
+                    anchor="middle",
+                    weight="bold",
+                    fill=ROLE_COLORS["error"],
+                )
+                + "</g>"
+            )
         out.append("</g>")
         end_marks.append(_end_mark(t, pts[-1]))
         starts.setdefault(tuple(t.poses[0][:2]), []).append(t.poses[0][2])
@@ -457,12 +530,14 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     out.append('<g class="positions">')
     for pid, (x, y) in sorted(m.positions.items()):
         cx, cy = cv.px(x, y)
-        out.append(f'<g class="position" data-place="{x},{y}">'
-                   f'<title>position {pid} at {x},{y}</title>'
-                   f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="11" fill="#1b1b1b" stroke="#fff"'
-                   f' stroke-width="2"/>'
-                   + _text(cx, cy + 4.5, str(pid), size=13, anchor="middle", weight="bold",
-                           fill="#fff") + "</g>")
+        out.append(
+            f'<g class="position" data-place="{x},{y}">'
+            f"<title>position {pid} at {x},{y}</title>"
+            f'<circle cx="{_f(cx)}" cy="{_f(cy)}" r="11" fill="#1b1b1b" stroke="#fff"'
+            f' stroke-width="2"/>'
+            + _text(cx, cy + 4.5, str(pid), size=13, anchor="middle", weight="bold", fill="#fff")
+            + "</g>"
+        )
     out.append("</g>")
     if starts_given is not None:
         starts = {}
@@ -488,9 +563,15 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
         out.append(_text(6, cy + 3.5, f"y={y}", size=10, fill="#888"))
     out.append("</g>")
 
-    legend, legend_h = _legend(cv.map_w + 10, TOP + 10, traces, target is not None,
-                               show_start and bool(traces), bool(errors),
-                               sorted({mk.kind for mk in marks}, key=list(MARK_COLORS).index))
+    legend, legend_h = _legend(
+        cv.map_w + 10,
+        TOP + 10,
+        traces,
+        target is not None,
+        show_start and bool(traces),
+        bool(errors),
+        sorted({mk.kind for mk in marks}, key=list(MARK_COLORS).index),
+    )
     out.append(legend)
 
     width = cv.map_w + LEGEND_W
@@ -498,12 +579,22 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     if errors:  # listed under the map, in the error colour
         out.append('<g class="errors">')
         row = height + 4
-        out.append(_text(12, row, f"Errors ({len(errors)})", size=13, weight="bold",
-                         fill=ROLE_COLORS["error"]))
+        out.append(
+            _text(
+                12,
+                row,
+                f"Errors ({len(errors)})",
+                size=13,
+                weight="bold",
+                fill=ROLE_COLORS["error"],
+            )
+        )
         for line in errors:
             row += 17
-            out.append(f'<text class="error" x="12" y="{_f(row)}" font-size="12"'
-                       f' fill="{ROLE_COLORS["error"]}">{escape(line)}</text>')
+            out.append(
+                f'<text class="error" x="12" y="{_f(row)}" font-size="12"'
+                f' fill="{ROLE_COLORS["error"]}">{escape(line)}</text>'
+            )
         out.append("</g>")
         height = row + 12
     heading_title = title if title is not None else f"map {m.name}"
@@ -518,9 +609,15 @@ def render_svg(m: Map, traces: Sequence[Trace] = (), title: str | None = None,
     return "\n".join(head + out + ["</svg>"]) + "\n"
 
 
-def _legend(x: float, y: float, traces: Sequence[Trace], has_target: bool = False,
-            has_start: bool = False, has_errors: bool = False,
-            mark_kinds: Sequence[str] = ()) -> tuple[str, float]:
+def _legend(
+    x: float,
+    y: float,
+    traces: Sequence[Trace],
+    has_target: bool = False,
+    has_start: bool = False,
+    has_errors: bool = False,
+    mark_kinds: Sequence[str] = (),
+) -> tuple[str, float]:
     """The legend block at (x, y) and its height."""
     out = ['<g class="legend">']
     row = y
@@ -534,10 +631,14 @@ def _legend(x: float, y: float, traces: Sequence[Trace], has_target: bool = Fals
     heading("Floors")
     for floor in FLOORS:
         row += 17
-        out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
-                   ' stroke="#444" stroke-width="12" stroke-linecap="round"/>')
-        out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
-                   f' stroke="{FLOOR_COLORS[floor]}" stroke-width="9" stroke-linecap="round"/>')
+        out.append(
+            f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
+            ' stroke="#444" stroke-width="12" stroke-linecap="round"/>'
+        )
+        out.append(
+            f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
+            f' stroke="{FLOOR_COLORS[floor]}" stroke-width="9" stroke-linecap="round"/>'
+        )
         out.append(_text(x + 40, row, floor))
     heading("Wall pictures")
     for pic in PICTURES:
@@ -546,24 +647,29 @@ def _legend(x: float, y: float, traces: Sequence[Trace], has_target: bool = Fals
         out.append(_text(x + 40, row, pic))
     heading("Marks")
     row += 21
-    out.append(f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="9" fill="#1b1b1b"/>'
-               + _text(x + 14, row, "n", size=11, anchor="middle", weight="bold", fill="#fff")
-               + _text(x + 40, row, "named position"))
+    out.append(
+        f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="9" fill="#1b1b1b"/>'
+        + _text(x + 14, row, "n", size=11, anchor="middle", weight="bold", fill="#fff")
+        + _text(x + 40, row, "named position")
+    )
     row += 19
     out.append(_diamond(x + 14, row - 4) + _text(x + 40, row, "object"))
     if has_start:
         row += 22
         c = ROLE_COLORS["start"]
-        out.append(f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="8" fill="none" stroke="{c}"'
-                   f' stroke-width="3"/><polygon points="{_f(x + 28)},{_f(row - 4)}'
-                   f' {_f(x + 21)},{_f(row - 9)} {_f(x + 21)},{_f(row + 1)}" fill="{c}"/>'
-                   + _text(x + 40, row, "start, arrow = heading"))
+        out.append(
+            f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="8" fill="none" stroke="{c}"'
+            f' stroke-width="3"/><polygon points="{_f(x + 28)},{_f(row - 4)}'
+            f' {_f(x + 21)},{_f(row - 9)} {_f(x + 21)},{_f(row + 1)}" fill="{c}"/>'
+            + _text(x + 40, row, "start, arrow = heading")
+        )
     if has_target:
         row += 22
         c = ROLE_COLORS["target"]
-        out.append(f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="9" fill="none" stroke="{c}"'
-                   f' stroke-width="2.5" stroke-dasharray="5 3"/>'
-                   + _text(x + 40, row, "target place"))
+        out.append(
+            f'<circle cx="{_f(x + 14)}" cy="{_f(row - 4)}" r="9" fill="none" stroke="{c}"'
+            f' stroke-width="2.5" stroke-dasharray="5 3"/>' + _text(x + 40, row, "target place")
+        )
     row += 19
     out.append(_text(x, row, "up = heading 0, right = 90", size=10, fill="#555"))
     if traces:
@@ -573,26 +679,31 @@ def _legend(x: float, y: float, traces: Sequence[Trace], has_target: bool = Fals
             name = t.label or f"trace {i + 1}"
             c = quoteattr(t.color)
             dash = f' stroke-dasharray="{t.dash}"' if t.dash else ""
-            out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
-                       f' stroke={c} stroke-width="3.5"{dash}/>')
+            out.append(
+                f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}" y2="{_f(row - 4)}"'
+                f' stroke={c} stroke-width="3.5"{dash}/>'
+            )
             out.append(_text(x + 40, row, _shorten(name, 26)))
         row += 19
         out.append(_text(x, row, "end: arrow = heading, square = ?", size=10, fill="#555"))
         if has_errors:
             row += 19
-            out.append(f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}"'
-                       f' y2="{_f(row - 4)}" stroke="{ROLE_COLORS["error"]}" stroke-width="5"'
-                       ' stroke-dasharray="3 5"/>' + _text(x + 40, row, "illegal move"))
+            out.append(
+                f'<line x1="{_f(x)}" y1="{_f(row - 4)}" x2="{_f(x + 28)}"'
+                f' y2="{_f(row - 4)}" stroke="{ROLE_COLORS["error"]}" stroke-width="5"'
+                ' stroke-dasharray="3 5"/>' + _text(x + 40, row, "illegal move")
+            )
     if mark_kinds:
         heading("Notes on the route")
         for kind in mark_kinds:
             row += 20
-            out.append(_tag(x + 14, row - 4, kind[:3], MARK_COLORS[kind], anchor="middle")
-                       + _text(x + 40, row, MARK_WORDS[kind]))
+            out.append(
+                _tag(x + 14, row - 4, kind[:3], MARK_COLORS[kind], anchor="middle")
+                + _text(x + 40, row, MARK_WORDS[kind])
+            )
     out.append("</g>")
     return "\n".join(out), row - y
 
 
 def _shorten(s: str, n: int) -> str:
     return s if len(s) <= n else s[: n - 1] + "\u2026"
-

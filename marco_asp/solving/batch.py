@@ -105,7 +105,9 @@ class _HeadCheck(ast.Transformer):
 
 
 def _atom(name: str, args) -> ast.AST:
-    return ast.Literal(_AT, ast.Sign.NoSign, ast.SymbolicAtom(ast.Function(_AT, name, list(args), 0)))
+    return ast.Literal(
+        _AT, ast.Sign.NoSign, ast.SymbolicAtom(ast.Function(_AT, name, list(args), 0))
+    )
 
 
 def _plain(name: str, arity: int, variables) -> ast.AST:
@@ -119,8 +121,10 @@ def tagged_statements(rules, static: set) -> list:
     :class:`Unbatchable` on a construct it does not model."""
     tag, heads = _Tag(static), _HeadCheck(static)
     in_text = _atom("batch_text", [_TEXT])
-    out = [ast.ShowSignature(_AT, "batch_shown", 2, True),
-           ast.ShowSignature(_AT, "batch_cost", 4, True)]
+    out = [
+        ast.ShowSignature(_AT, "batch_shown", 2, True),
+        ast.ShowSignature(_AT, "batch_cost", 4, True),
+    ]
     ast.parse_string(CHECK, out.append)
     for rf in rules:
         for stm in rf.statements:
@@ -135,7 +139,11 @@ def tagged_statements(rules, static: set) -> list:
                 out.append(new.update(terms=[_TEXT] + list(new.terms), body=body))
                 # the element itself, so that each text's cost can be summed
                 element = ast.Function(_AT, "", list(stm.terms), 0)
-                out.append(ast.Rule(_AT, _atom("batch_cost", [_TEXT, stm.priority, stm.weight, element]), body))
+                out.append(
+                    ast.Rule(
+                        _AT, _atom("batch_cost", [_TEXT, stm.priority, stm.weight, element]), body
+                    )
+                )
             elif kind == ast.ASTType.ShowSignature:
                 if not stm.name:  # "#show." hides what is not shown
                     out.append(stm)
@@ -143,11 +151,26 @@ def tagged_statements(rules, static: set) -> list:
                 if (stm.name, stm.arity) in static:
                     raise Unbatchable(f"#show of the static predicate {stm.name}/{stm.arity}")
                 xs = [ast.Variable(_AT, f"BATCH_X{i}") for i in range(stm.arity)]
-                body = [tag(ast.Literal(_AT, ast.Sign.NoSign, ast.SymbolicAtom(_plain(stm.name, stm.arity, xs)))), in_text]
-                out.append(ast.Rule(_AT, _atom("batch_shown", [_TEXT, _plain(stm.name, stm.arity, xs)]), body))
+                body = [
+                    tag(
+                        ast.Literal(
+                            _AT, ast.Sign.NoSign, ast.SymbolicAtom(_plain(stm.name, stm.arity, xs))
+                        )
+                    ),
+                    in_text,
+                ]
+                out.append(
+                    ast.Rule(
+                        _AT, _atom("batch_shown", [_TEXT, _plain(stm.name, stm.arity, xs)]), body
+                    )
+                )
             elif kind == ast.ASTType.ShowTerm:
                 new = tag(stm)
-                out.append(ast.Rule(_AT, _atom("batch_shown", [_TEXT, stm.term]), list(new.body) + [in_text]))
+                out.append(
+                    ast.Rule(
+                        _AT, _atom("batch_shown", [_TEXT, stm.term]), list(new.body) + [in_text]
+                    )
+                )
             elif kind == ast.ASTType.Program:
                 if stm.name != "base" or stm.parameters:
                     raise Unbatchable(f"the program part #program {stm.name}")
@@ -202,8 +225,9 @@ class Batcher:
         static = {(s.name, len(s.arguments)) for s in planner.static_facts.symbols}
         try:
             #: the dynamic modules transformed, as one rule file for ground_program
-            self.program = RuleFile(Path("<batch>"), "", tuple(
-                tagged_statements(planner.dynamic_rules, static)))
+            self.program = RuleFile(
+                Path("<batch>"), "", tuple(tagged_statements(planner.dynamic_rules, static))
+            )
         except Unbatchable as exc:
             self.program, self.why_not = None, str(exc)
         else:
@@ -219,8 +243,11 @@ class Batcher:
     def solve(self, jobs, deadline: float) -> BatchResult:
         """Plans for ``jobs`` (instruction symbols, start Pose): a Plan where the text's
         optimal plan is unique, None where it must be planned alone."""
-        if not self.usable or len(jobs) < 2 or any(start.place not in self.planner.map.places
-                                                   for _symbols, start in jobs):
+        if (
+            not self.usable
+            or len(jobs) < 2
+            or any(start.place not in self.planner.map.places for _symbols, start in jobs)
+        ):
             return BatchResult.given_back(len(jobs))  # alone, an off-map start is an error
         if not self.warned:
             self.warned = True
@@ -236,8 +263,13 @@ class Batcher:
             facts.append(clingo.Function("batch_text", [clingo.Number(n)]))
             begin = F.Start(F.Place.of(start.place), start.heading).symbol()
             facts.extend(_tagged(n, s) for s in (*symbols, begin))
-        ctl = ground_program([self.planner.static_facts, Facts(facts)], [self.program], (),
-                             self.planner.clingo_args, quiet=True)
+        ctl = ground_program(
+            [self.planner.static_facts, Facts(facts)],
+            [self.program],
+            (),
+            self.planner.clingo_args,
+            quiet=True,
+        )
         t1 = time.perf_counter()
 
         def shares() -> tuple[float, float]:
@@ -289,8 +321,9 @@ class Batcher:
         return best[0]
 
     @staticmethod
-    def _tied(ctl, levels: dict[int, dict[int, int]], shown: set, count: int,
-              deadline: float) -> set | None:
+    def _tied(
+        ctl, levels: dict[int, dict[int, int]], shown: set, count: int, deadline: float
+    ) -> set | None:
         """The texts with another optimal plan: a model in which a text's shown atoms
         differ while its cost stays its optimum, looked for until there is none.
 

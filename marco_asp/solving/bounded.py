@@ -172,15 +172,21 @@ class SolverProcess:
         if kind == "plan":
             return value
         if kind == "timeout":
-            return Plan(status="no plan", final=start, stopped=True,
-                        reason=f"grounding and solving did not end within the time"
-                               f" limit of {limit:g} s")
+            return Plan(
+                status="no plan",
+                final=start,
+                stopped=True,
+                reason=f"grounding and solving did not end within the time limit of {limit:g} s",
+            )
         if kind == "died":
             return Plan(status="no plan", final=start, reason="the solver process died")
         if kind == "memory":
-            return Plan(status="no plan", final=start, stopped=True,
-                        reason=f"grounding exceeded the ground-size guard"
-                               f" ({MEMORY_BUDGET >> 20} MB)")
+            return Plan(
+                status="no plan",
+                final=start,
+                stopped=True,
+                reason=f"grounding exceeded the ground-size guard ({MEMORY_BUDGET >> 20} MB)",
+            )
         if kind == "error":
             raise MarcoError(value)
         raise RuntimeError(value)

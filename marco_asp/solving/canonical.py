@@ -35,8 +35,17 @@ from ..world.simulator import Pose
 #: the unit step ahead for each heading (maps.py: 0 moves to y-1, 90 to x+1, ...)
 _AHEAD = {0: (0, -1), 90: (1, 0), 180: (0, 1), 270: (-1, 0)}
 #: where a move goes, seen from the pose it starts at: (sign ahead, sign to the right)
-_WHERE = {(0, 0): 0, (1, 0): 1, (0, 1): 2, (0, -1): 3, (-1, 0): 4,
-          (1, 1): 5, (1, -1): 6, (-1, 1): 7, (-1, -1): 8}
+_WHERE = {
+    (0, 0): 0,
+    (1, 0): 1,
+    (0, 1): 2,
+    (0, -1): 3,
+    (-1, 0): 4,
+    (1, 1): 5,
+    (1, -1): 6,
+    (-1, 1): 7,
+    (-1, -1): 8,
+}
 #: the heading a move ends with, turned from the heading it started with
 _TURN = {0: 0, 90: 1, 270: 2, 180: 3}
 
@@ -53,8 +62,12 @@ def move_key(a: Pose, b: Pose) -> tuple[int, int, int, int]:
     fx, fy = _AHEAD[a.heading]
     rx, ry = _AHEAD[(a.heading + 90) % 360]
     ahead, right = dx * fx + dy * fy, dx * rx + dy * ry
-    return (_WHERE[(_sign(ahead), _sign(right))], abs(ahead) + abs(right), abs(ahead),
-            _TURN[(b.heading - a.heading) % 360])
+    return (
+        _WHERE[(_sign(ahead), _sign(right))],
+        abs(ahead) + abs(right),
+        abs(ahead),
+        _TURN[(b.heading - a.heading) % 360],
+    )
 
 
 def walk_key(start: Pose, poses: Iterable[Pose]) -> tuple:

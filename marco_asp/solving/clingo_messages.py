@@ -33,8 +33,10 @@ def culprit(parts: list[tuple[str, str]], args: list[str] | None = None) -> str 
     Unsafe variables and similar errors belong to one rule, so grounding each part
     alone (cheap: alone, a module has no facts to instantiate) finds its file."""
     for name, text in parts:
-        ctl = clingo.Control(["-Wnone"] + [a for a in (args or []) if a.startswith("--const")],
-                             logger=lambda code, message: None)
+        ctl = clingo.Control(
+            ["-Wnone"] + [a for a in (args or []) if a.startswith("--const")],
+            logger=lambda code, message: None,
+        )
         try:
             ctl.add("base", [], text)
             ctl.ground([("base", [])])

@@ -36,8 +36,13 @@ from .rules import check_syntax, rule_text
 # optimal model projected on the shown atoms (the plans), so that the planner can take
 # the canonical one (:mod:`marco_asp.solving.canonical`); on the development corpus this costs
 # nothing measurable (one paragraph run in nine has more than one optimal plan).
-CLINGO_ARGS = ["--opt-mode=optN", "--project=show", "--opt-strategy=usc,oll",
-               "-Wno-operation-undefined", "--models=0"]
+CLINGO_ARGS = [
+    "--opt-mode=optN",
+    "--project=show",
+    "--opt-strategy=usc,oll",
+    "-Wno-operation-undefined",
+    "--models=0",
+]
 
 #: clingo's warnings already shown in this process
 _SHOWN: set[str] = set()
@@ -66,6 +71,7 @@ class _Messages:
 
 
 # -- rule files, parsed once --------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class RuleFile:
@@ -103,7 +109,7 @@ def rule_file(path) -> RuleFile:
             # name the file and its lines
             ast.parse_files([str(path)], statements.append, logger=msgs, message_limit=20)
         except RuntimeError:
-            check_syntax([path])   # the one-line "FILE: line N: ..." of a syntax error
+            check_syntax([path])  # the one-line "FILE: line N: ..." of a syntax error
             raise MarcoError(f"{path}: {msgs.first_error()}") from None
         _PARSED[key] = RuleFile(path, digest, tuple(statements))
     _BY_STAT[str(path)] = (stamp, _PARSED[key])
@@ -129,15 +135,33 @@ class Facts:
 
     def __init__(self, symbols):
         self.symbols = tuple(symbols)
-        self.statement = None if not self.symbols else ast.Rule(
-            FACTS_AT, ast.Literal(FACTS_AT, ast.Sign.NoSign, ast.SymbolicAtom(
-                ast.Pool(FACTS_AT, [ast.SymbolicTerm(FACTS_AT, sym) for sym in self.symbols]))), [])
+        self.statement = (
+            None
+            if not self.symbols
+            else ast.Rule(
+                FACTS_AT,
+                ast.Literal(
+                    FACTS_AT,
+                    ast.Sign.NoSign,
+                    ast.SymbolicAtom(
+                        ast.Pool(
+                            FACTS_AT, [ast.SymbolicTerm(FACTS_AT, sym) for sym in self.symbols]
+                        )
+                    ),
+                ),
+                [],
+            )
+        )
 
 
 def external(sym: clingo.Symbol):
     """The statement ``#external sym.`` (initially false)."""
-    return ast.External(FACTS_AT, ast.SymbolicAtom(ast.SymbolicTerm(FACTS_AT, sym)), [],
-                        ast.SymbolicTerm(FACTS_AT, clingo.Function("false")))
+    return ast.External(
+        FACTS_AT,
+        ast.SymbolicAtom(ast.SymbolicTerm(FACTS_AT, sym)),
+        [],
+        ast.SymbolicTerm(FACTS_AT, clingo.Function("false")),
+    )
 
 
 def ground_program(facts, rules, externals=(), clingo_args=(), quiet=False) -> clingo.Control:
@@ -150,7 +174,9 @@ def ground_program(facts, rules, externals=(), clingo_args=(), quiet=False) -> c
     try:
         ctl = clingo.Control(CLINGO_ARGS + list(clingo_args), logger=msgs, message_limit=20)
     except RuntimeError as exc:
-        raise MarcoError(f"--clingo-arg {' '.join(clingo_args)}: clingo refuses it: {exc}") from None
+        raise MarcoError(
+            f"--clingo-arg {' '.join(clingo_args)}: clingo refuses it: {exc}"
+        ) from None
     with ast.ProgramBuilder(ctl) as builder:
         for part in facts:
             if part.statement is not None:
@@ -189,6 +215,7 @@ def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_arg
     once per map, rule content and clingo options."""
     key = (digest, rules_digest(files), tuple(clingo_args))
     if key not in _STATIC_CACHE:
+
         def ground_and_solve() -> tuple | None:
             ctl = ground_program([Facts(map_symbols)], files, clingo_args=clingo_args)
             with ctl.solve(yield_=True) as handle:
@@ -199,7 +226,9 @@ def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_arg
         # in a thread, so that Ctrl-C is honoured while clingo grounds a large map
         atoms = interruptible(ground_and_solve)
         if atoms is None:  # an empty world would give "optimal" empty plans: say so
-            raise MarcoError(f"the static modules ({', '.join(f.path.name for f in files)}) have no"
-                             f" answer set on map {map_name}: the world is unsatisfiable")
+            raise MarcoError(
+                f"the static modules ({', '.join(f.path.name for f in files)}) have no"
+                f" answer set on map {map_name}: the world is unsatisfiable"
+            )
         _STATIC_CACHE[key] = Facts(atoms)
     return _STATIC_CACHE[key]

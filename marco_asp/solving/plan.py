@@ -100,7 +100,7 @@ def read_plan(symbols, start: Pose) -> Plan:
     for sym in symbols:
         cls = F.PREDICATES.get((sym.name, len(sym.arguments)))
         if cls is None:
-            continue   # an atom an added module shows for its own reasons
+            continue  # an atom an added module shows for its own reasons
         fact = cls.from_symbol(sym)
         if isinstance(fact, F.Chosen):
             chosen[fact.s] = fact.r
@@ -128,15 +128,28 @@ def read_plan(symbols, start: Pose) -> Plan:
     steps = []
     for k, kind in kinds.items():
         begin = begins.get(k, start)
-        steps.append(StepPlan(
-            step=k, kind=kind, direction=dirs.get(k),
-            begin=begin, mid=mids.get(k, begin), end=ends.get(k, begin),
-            inferred=inferred.get(k), skipped=k in skipped, relaxed=k in relaxed,
-            unmet=sorted(unmet.get(k, [])),
-        ))
+        steps.append(
+            StepPlan(
+                step=k,
+                kind=kind,
+                direction=dirs.get(k),
+                begin=begin,
+                mid=mids.get(k, begin),
+                end=ends.get(k, begin),
+                inferred=inferred.get(k),
+                skipped=k in skipped,
+                relaxed=k in relaxed,
+                unmet=sorted(unmet.get(k, [])),
+            )
+        )
     steps.sort(key=lambda st: (st.sentence, st.index))
-    return Plan(status="optimal", steps=steps, chosen=chosen, declared=declared,
-                final=final or (steps[-1].end if steps else start))
+    return Plan(
+        status="optimal",
+        steps=steps,
+        chosen=chosen,
+        declared=declared,
+        final=final or (steps[-1].end if steps else start),
+    )
 
 
 @dataclass

@@ -46,17 +46,29 @@ MAX_TIED = 1000
 class Planner:
     """Plans instructions on one map with one set of rule modules."""
 
-    def __init__(self, m: Map, variant: str = "full", without=(), rules_dir=None,
-                 time_limit: float = DEFAULT_TIME_LIMIT, ground_cache: int = 8, extra_files=(),
-                 clingo_args=(), files=None):
+    def __init__(
+        self,
+        m: Map,
+        variant: str = "full",
+        without=(),
+        rules_dir=None,
+        time_limit: float = DEFAULT_TIME_LIMIT,
+        ground_cache: int = 8,
+        extra_files=(),
+        clingo_args=(),
+        files=None,
+    ):
         self.map = m
         #: options passed through to clingo (--clingo-arg), after the planner's own
         self.clingo_args = tuple(clingo_args or ())
         # the rule files in load order: ``files`` as given (a follower's configuration
         # says them), else the variant's after ``without`` and ``rules_dir``, then
         # ``extra_files`` (modules a front end brings: the CRF's crf_decode.lp)
-        self.files = list(files) if files is not None else \
-            module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
+        self.files = (
+            list(files)
+            if files is not None
+            else module_files(variant, tuple(without or ()), rules_dir) + list(extra_files)
+        )
         self.static_files = [f for f in self.files if f.stem in STATIC_MODULES]
         self.dynamic_files = [f for f in self.files if f.stem not in STATIC_MODULES]
         rules = [rule_file(f) for f in self.files]
@@ -70,8 +82,9 @@ class Planner:
         map_symbols = F.symbols(F.map_facts(m))
         #: digest of the map's facts, for cache keys
         self.map_digest = map_digest(map_symbols)
-        self.static_facts = static_atoms(map_symbols, self.map_digest, self.static_rules, m.name,
-                                    self.clingo_args)
+        self.static_facts = static_atoms(
+            map_symbols, self.map_digest, self.static_rules, m.name, self.clingo_args
+        )
         #: recent groundings: (instruction symbols, start place) -> Control.  One
         #: grounding serves the four start headings (the start is an external); which
         #: headings it solved before does not matter: the plan is the canonical one
@@ -90,8 +103,12 @@ class Planner:
             return hit, 0.0
         t0 = time.perf_counter()
         p = F.Place.of(start.place)
-        ctl = ground_program([self.static_facts, Facts(fact_symbols)], self.dynamic_rules,
-                             [F.Start(p, h).symbol() for h in HEADINGS], self.clingo_args)
+        ctl = ground_program(
+            [self.static_facts, Facts(fact_symbols)],
+            self.dynamic_rules,
+            [F.Start(p, h).symbol() for h in HEADINGS],
+            self.clingo_args,
+        )
         self._grounded.put(key, ctl)
         return ctl, (time.perf_counter() - t0) * 1000
 
@@ -118,14 +135,24 @@ class Planner:
         facts = F.as_facts(facts)
         by_sentence = split_by_sentence(facts)
         if mode == "stepwise":
-            return solve_chain(list(by_sentence.items()), start, deadline, self.time_limit,
-                               lambda s, part, pose, dl: self._solve_one(part, pose, dl))
+            return solve_chain(
+                list(by_sentence.items()),
+                start,
+                deadline,
+                self.time_limit,
+                lambda s, part, pose, dl: self._solve_one(part, pose, dl),
+            )
         if fits_jointly(by_sentence):
             return self._solve_one(facts, start, deadline)
         if start.place not in self.map.places:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
-        return solve_chain(long_text_windows(by_sentence), start, deadline, self.time_limit,
-                           lambda s, part, pose, dl: solve_window(self, s, part, pose, dl))
+        return solve_chain(
+            long_text_windows(by_sentence),
+            start,
+            deadline,
+            self.time_limit,
+            lambda s, part, pose, dl: solve_window(self, s, part, pose, dl),
+        )
 
     def solve_batch(self, jobs):
         """Plans for ``jobs`` (instruction facts, start Pose) of one sentence each,
@@ -135,15 +162,21 @@ class Planner:
         if self._batcher is None:
             self._batcher = Batcher(self)
         deadline = time.perf_counter() + self.time_limit
-        return self._batcher.solve([(tuple(F.symbols(F.as_facts(f))), s) for f, s in jobs], deadline)
+        return self._batcher.solve(
+            [(tuple(F.symbols(F.as_facts(f))), s) for f, s in jobs], deadline
+        )
 
     def solve_from(self, symbols, start: Pose, deadline: float) -> Plan:
         """One solve of the instruction facts ``symbols`` from the one pose ``start``, a
         fact: grounded for this solve only (a long text's window, windows.solve_window)."""
         t0 = time.perf_counter()
         begin = F.Start(F.Place.of(start.place), start.heading).symbol()
-        ctl = ground_program([self.static_facts, Facts(list(symbols) + [begin])], self.dynamic_rules,
-                             (), self.clingo_args)
+        ctl = ground_program(
+            [self.static_facts, Facts(list(symbols) + [begin])],
+            self.dynamic_rules,
+            (),
+            self.clingo_args,
+        )
         return self._search(ctl, start, deadline, (time.perf_counter() - t0) * 1000)
 
     def _solve_one(self, facts: list[F.Term], start: Pose, deadline: float | None = None) -> Plan:
@@ -167,7 +200,7 @@ class Planner:
             last[:] = [list(model.cost), symbols]
             if model.optimality_proven:
                 optimal.setdefault(frozenset(symbols), (list(model.cost), symbols))
-                return len(optimal) < MAX_TIED   # False stops the enumeration
+                return len(optimal) < MAX_TIED  # False stops the enumeration
             return True
 
         t0 = time.perf_counter()
@@ -179,17 +212,28 @@ class Planner:
             result = handle.get()
         solve_ms = (time.perf_counter() - t0) * 1000
         if not last:
-            reason = ("the instruction cannot be carried out from this pose with these rules"
-                      if result.unsatisfiable else f"no plan found within {self.time_limit:g} s")
-            return Plan(status="no plan", reason=reason, final=start, timed_out=not finished,
-                        ground_ms=ground_ms, solve_ms=solve_ms)
+            reason = (
+                "the instruction cannot be carried out from this pose with these rules"
+                if result.unsatisfiable
+                else f"no plan found within {self.time_limit:g} s"
+            )
+            return Plan(
+                status="no plan",
+                reason=reason,
+                final=start,
+                timed_out=not finished,
+                ground_ms=ground_ms,
+                solve_ms=solve_ms,
+            )
         exhausted = finished and result.exhausted
         if not optimal and exhausted:
             # an optimisation mode that does not enumerate (a --clingo-arg): the last
             # model of an exhausted search is optimal
             optimal[frozenset(last[1])] = (last[0], last[1])
         if optimal:
-            plans = [(cost, read_plan(symbols, start), symbols) for cost, symbols in optimal.values()]
+            plans = [
+                (cost, read_plan(symbols, start), symbols) for cost, symbols in optimal.values()
+            ]
             cost, plan, _ = min(plans, key=lambda c: plan_key(start, walk(c[1]), c[2]))
             plan.status = "optimal"
             plan.optimal_plans = len(plans)

@@ -39,10 +39,12 @@ def _read_variants(path: Path) -> dict:
             raise MarcoError(f"{where}: want modules: [...] or base: NAME")
         for key in ("modules", "add", "without"):
             value = entry.get(key)
-            if value is not None and not (isinstance(value, list)
-                                          and all(isinstance(v, str) for v in value)):
-                raise MarcoError(f"{where}: {key} must be a list of module names,"
-                                 f" not {trim(value)}")
+            if value is not None and not (
+                isinstance(value, list) and all(isinstance(v, str) for v in value)
+            ):
+                raise MarcoError(
+                    f"{where}: {key} must be a list of module names, not {trim(value)}"
+                )
         if "base" in entry and not isinstance(entry["base"], str):
             raise MarcoError(f"{where}: base must be a variant name, not {trim(entry['base'])}")
     return data
@@ -96,7 +98,9 @@ def shipped_modules() -> list[str]:
     return sorted(p.stem for p in ASP_DIR.glob("*.lp"))
 
 
-def module_files(variant: str = "full", without=(), rules_dir: str | Path | None = None) -> list[Path]:
+def module_files(
+    variant: str = "full", without=(), rules_dir: str | Path | None = None
+) -> list[Path]:
     """The rule files of a variant, in load order, after --without and --rules."""
     variants = load_variants(rules_dir)
     if variant not in variants:
@@ -114,7 +118,9 @@ def module_files(variant: str = "full", without=(), rules_dir: str | Path | None
             known.add(p.stem)
     for name in without:
         if name not in known:
-            raise MarcoError(f"--without {name}: no such module (known: {', '.join(sorted(known))})")
+            raise MarcoError(
+                f"--without {name}: no such module (known: {', '.join(sorted(known))})"
+            )
     modules = [m for m in modules if m not in set(without)]
     files = []
     for name in modules:
@@ -133,11 +139,18 @@ def unlisted_module_error(path: Path, modules: list[str]) -> str:
     """One line for a rules-folder file that replaces no module and no variant names."""
     close = difflib.get_close_matches(path.stem, modules, n=1, cutoff=0.6)
     nearest = difflib.get_close_matches(path.stem, modules, n=1, cutoff=0.0)
-    hint = (f"; did you mean {close[0]}.lp?" if close
-            else f"; the nearest module is {nearest[0]}.lp" if nearest else "")
-    return (f"{path}: matches no rule module and is not listed in "
-            f"{path.parent / 'variants.yaml'}{hint} (a new module must be named by a variant"
-            f" there, e.g. 'full: {{base: full, add: [{path.stem}]}}')")
+    hint = (
+        f"; did you mean {close[0]}.lp?"
+        if close
+        else f"; the nearest module is {nearest[0]}.lp"
+        if nearest
+        else ""
+    )
+    return (
+        f"{path}: matches no rule module and is not listed in "
+        f"{path.parent / 'variants.yaml'}{hint} (a new module must be named by a variant"
+        f" there, e.g. 'full: {{base: full, add: [{path.stem}]}}')"
+    )
 
 
 def user_modules(files, rules_dir: str | Path | None) -> list[tuple[Path, str]]:
@@ -147,8 +160,11 @@ def user_modules(files, rules_dir: str | Path | None) -> list[tuple[Path, str]]:
         return []
     rdir = Path(rules_dir).resolve()
     shipped = set(shipped_modules())
-    return [(Path(f), "replaces the shipped module" if Path(f).stem in shipped else "new module")
-            for f in files if Path(f).resolve().parent == rdir]
+    return [
+        (Path(f), "replaces the shipped module" if Path(f).stem in shipped else "new module")
+        for f in files
+        if Path(f).resolve().parent == rdir
+    ]
 
 
 #: a line of prefer.lp naming an optimisation level: "% level 2 penalty: ..."
@@ -180,7 +196,7 @@ def named_cost(cost, files) -> list[tuple[str, int]]:
 
 
 def cost_text(cost, files) -> str:
-    """"penalty 0, distance 4, turns 1" for clingo's cost [0, 4, 1]."""
+    """ "penalty 0, distance 4, turns 1" for clingo's cost [0, 4, 1]."""
     return ", ".join(f"{name} {value}" for name, value in named_cost(cost, files))
 
 
@@ -200,7 +216,7 @@ def rule_text(path: str | Path) -> str:
     text = read_text(path, "rules")
     m = _SCRIPT_RE.search(_strip_comments(text))
     if m:
-        line = text[:m.start()].count("\n") + 1
+        line = text[: m.start()].count("\n") + 1
         raise MarcoError(f"{path}: line {line}: #script blocks are not allowed in rule modules")
     return text
 
@@ -216,8 +232,9 @@ def check_syntax(files) -> None:
     ...`` for the first error, so a broken ``--rules`` folder stops a command at once."""
     for path in files:
         lines: list[str] = []
-        ctl = clingo.Control(["-Wnone"], logger=lambda code, msg: lines.append(msg.strip()),
-                             message_limit=5)
+        ctl = clingo.Control(
+            ["-Wnone"], logger=lambda code, msg: lines.append(msg.strip()), message_limit=5
+        )
         try:
             ctl.add("base", [], rule_text(path))
         except RuntimeError:

@@ -62,12 +62,17 @@ def split_by_sentence(facts) -> dict[int, list[F.Term]]:
 
 def _steps(part: list[F.Term], kinds=None) -> int:
     """The steps among a sentence's facts (only those of ``kinds``, when given)."""
-    return sum(1 for fact in part if isinstance(fact, F.Step) and (kinds is None or fact.kind in kinds))
+    return sum(
+        1 for fact in part if isinstance(fact, F.Step) and (kinds is None or fact.kind in kinds)
+    )
 
 
-def sentence_windows(by_sentence: dict[int, list[F.Term]], max_steps: int = JOINT_STEPS,
-                     max_sentences: int = JOINT_SENTENCES,
-                     kinds=None) -> list[tuple[int, list[F.Term]]]:
+def sentence_windows(
+    by_sentence: dict[int, list[F.Term]],
+    max_steps: int = JOINT_STEPS,
+    max_sentences: int = JOINT_SENTENCES,
+    kinds=None,
+) -> list[tuple[int, list[F.Term]]]:
     """Consecutive sentences grouped into windows: (first sentence, facts) each.
 
     A sentence's steps count towards ``max_steps``: all of them, or with ``kinds`` only
@@ -128,12 +133,13 @@ def shift(term, by: int):
 def _shift_plan(plan, by: int):
     """A copy of ``plan`` with its steps' and choices' sentence numbers moved by ``by``."""
     steps = [dataclasses.replace(st, step=shift(st.step, by)) for st in plan.steps]
-    return dataclasses.replace(plan, steps=steps,
-                               chosen={s + by: r for s, r in plan.chosen.items()},
-                               cost=list(plan.cost))
+    return dataclasses.replace(
+        plan, steps=steps, chosen={s + by: r for s, r in plan.chosen.items()}, cost=list(plan.cost)
+    )
 
 
 # -- the chain ---------------------------------------------------------------------------
+
 
 def solve_window(planner, first: int, part: list[F.Term], start, deadline: float):
     """One window's plan from ``start``: numbered from 1, solved (or remembered)."""
@@ -182,7 +188,9 @@ def solve_chain(parts, start, deadline: float, time_limit: float, solve_part):
         plan.chosen.update(sub.chosen)
         plan.declared = plan.declared or sub.declared
         if sub.cost:
-            plan.cost = [a + b for a, b in zip(plan.cost, sub.cost)] if plan.cost else list(sub.cost)
+            plan.cost = (
+                [a + b for a, b in zip(plan.cost, sub.cost)] if plan.cost else list(sub.cost)
+            )
         pose = sub.final
     plan.final = pose
     return plan

@@ -30,12 +30,17 @@ def implicit_leg(result: dict, step: str) -> list[tuple[int, int]]:
     """The places the implicit actions of ``step`` walk through (one place for a turn in
     place): where each starts, then where the last one ends."""
     poses = walk(result)
-    mine = [i for i, a in enumerate(result.get("actions", []))
-            if a.get("step") == step and a.get("implicit")]
+    mine = [
+        i
+        for i, a in enumerate(result.get("actions", []))
+        if a.get("step") == step and a.get("implicit")
+    ]
     if not mine:
         return []
-    return _dedup([(poses[i][0], poses[i][1]) for i in mine]
-                  + [(poses[mine[-1] + 1][0], poses[mine[-1] + 1][1])])
+    return _dedup(
+        [(poses[i][0], poses[i][1]) for i in mine]
+        + [(poses[mine[-1] + 1][0], poses[mine[-1] + 1][1])]
+    )
 
 
 def note_marks(result: dict) -> list[Mark]:
@@ -49,8 +54,9 @@ def note_marks(result: dict) -> list[Mark]:
         if n["kind"] == "implicit":
             places = implicit_leg(result, n["step"]) or places
             data = {"module": n["what"]}
-        marks.append(Mark(places=places, text=n["what"], kind=n["kind"], title=n["text"],
-                          data=data))
+        marks.append(
+            Mark(places=places, text=n["what"], kind=n["kind"], title=n["text"], data=data)
+        )
     return marks
 
 
@@ -61,16 +67,18 @@ def route_svg(m: Map, result: dict, title: str = "") -> str:
     if poses:
         x, y, h = result["final"]
         head += f": ends at ({x}, {y}, {h})"
-        svg = render_svg(m, [role_trace(poses, "follower", label="route")], title=head,
-                         marks=note_marks(result))
+        svg = render_svg(
+            m, [role_trace(poses, "follower", label="route")], title=head, marks=note_marks(result)
+        )
         return inline(svg)
     return map_svg(m, result["start"], result.get("chosen_heading"), head)
 
 
 def map_svg(m: Map, start=None, heading: int | None = None, title: str = "") -> str:
     """The map alone (the start marked if given), to pick a start on."""
-    starts = [tuple(start) + (heading if heading in HEADINGS else UNKNOWN_HEADING,)] \
-        if start else None
+    starts = (
+        [tuple(start) + (heading if heading in HEADINGS else UNKNOWN_HEADING,)] if start else None
+    )
     return inline(render_svg(m, [], title=title or f"map {m.name}", starts=starts))
 
 

@@ -53,8 +53,10 @@ class MapShelf:
         folder has it."""
         low = str(name).lower()
         if not MAP_NAME_RE.fullmatch(low):
-            raise MarcoError(f"map {trim(name)} is not a map name (letters, digits, - and _;"
-                             f" known: {', '.join(self.names())})")
+            raise MarcoError(
+                f"map {trim(name)} is not a map name (letters, digits, - and _;"
+                f" known: {', '.join(self.names())})"
+            )
         for folder in self.folders:
             try:
                 path = find_map_file(low, folder)
@@ -67,7 +69,6 @@ class MapShelf:
                 self._loaded[key] = load_map(path)
             return self._loaded[key]
         raise MarcoError(f"no map named {trim(name)} (known: {', '.join(self.names())})")
-
 
 
 def _findable(name: str, folder: Path) -> bool:

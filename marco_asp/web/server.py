@@ -25,8 +25,11 @@ from .state import MODES, PageState, parse_state
 log = logging.getLogger(__name__)
 
 
-def create_app(maps_dir: str | Path | None = None, rules_dir: str | Path | None = None,
-               time_limit: float = 10.0) -> Flask:
+def create_app(
+    maps_dir: str | Path | None = None,
+    rules_dir: str | Path | None = None,
+    time_limit: float = 10.0,
+) -> Flask:
     """The page for the shipped maps and ``maps_dir``'s, with the rules of ``rules_dir``
     (None: the shipped ones) and ``time_limit`` seconds per start heading.  A bad
     folder or time limit raises MarcoError here, before anything is served."""
@@ -58,18 +61,27 @@ def create_app(maps_dir: str | Path | None = None, rules_dir: str | Path | None 
             errors.append(one_line(str(exc)))
         if m is not None and state.text.strip() and not errors:
             if place is None:
-                errors.append("start: choose a start: click a place on the map, or type a"
-                              " position number (1) or a place (7,0)")
+                errors.append(
+                    "start: choose a start: click a place on the map, or type a"
+                    " position number (1) or a place (7,0)"
+                )
             else:
                 results = _follow_sides(adapter, m, place, state, errors)
         status = 400 if errors else 200
         return render_template(
-            "page.html", state=state, errors=errors, results=results,
+            "page.html",
+            state=state,
+            errors=errors,
+            results=results,
             map_svg=None if m is None or results else map_svg(m, place, state.heading),
-            map_names=shelf.names(), variants=adapter.variants(),
-            modules=adapter.modules(), modes=MODES, link=url_for("page") + "?" + state.query(),
+            map_names=shelf.names(),
+            variants=adapter.variants(),
+            modules=adapter.modules(),
+            modes=MODES,
+            link=url_for("page") + "?" + state.query(),
             same_route=_same_route(results),
-            page_data={"variants": adapter.variants()}), status
+            page_data={"variants": adapter.variants()},
+        ), status
 
     return app
 
@@ -97,8 +109,9 @@ def listen(app: Flask, host: str, port: int):
         return make_server(host, sock.getsockname()[1], app, threaded=True, fd=sock.fileno())
 
 
-def _follow_sides(adapter: FollowAdapter, m: Map, place, state: PageState,
-                  errors: list[str]) -> list[dict]:
+def _follow_sides(
+    adapter: FollowAdapter, m: Map, place, state: PageState, errors: list[str]
+) -> list[dict]:
     """The result of each side; an error on one side is a message, the other side's
     result is still shown."""
     results = []
@@ -111,8 +124,10 @@ def _follow_sides(adapter: FollowAdapter, m: Map, place, state: PageState,
             continue
         except Exception as exc:
             log.exception("following failed")
-            errors.append(_side(state, side) + f"internal error: {type(exc).__name__}:"
-                          f" {one_line(str(exc))[:300]}")
+            errors.append(
+                _side(state, side) + f"internal error: {type(exc).__name__}:"
+                f" {one_line(str(exc))[:300]}"
+            )
             continue
         result["side"] = side
         results.append(result)
@@ -127,7 +142,7 @@ def _start_place(m: Map, state: PageState) -> tuple[int, int]:
     except MarcoError as exc:
         message = str(exc)
         if m.source and message.startswith(f"{m.source}: "):
-            message = message[len(m.source) + 2:]
+            message = message[len(m.source) + 2 :]
         raise MarcoError(f"start {state.start} on map {state.map}: {message}") from None
 
 
@@ -140,13 +155,16 @@ def _same_route(results: list[dict]) -> bool | None:
     if len(results) != 2:
         return None
     a, b = results
-    return (a["final"], [x["from"] for x in a["actions"]]) == \
-        (b["final"], [x["from"] for x in b["actions"]])
+    return (a["final"], [x["from"] for x in a["actions"]]) == (
+        b["final"],
+        [x["from"] for x in b["actions"]],
+    )
 
 
 def _fallback_state(args) -> PageState:
     """The state to show with a request error: what can be read of the map and text,
     so that the form keeps what was typed."""
+
     def one(key: str, default: str = "") -> str:
         values = args.getlist(key)
         return values[0][:100_000] if values else default

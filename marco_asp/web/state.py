@@ -31,8 +31,17 @@ from ..world.maps import HEADINGS
 
 MODES = ("joint", "stepwise")
 #: parameters taking one value, and their defaults
-SINGLE = {"map": "demo", "start": "", "heading": "unknown", "text": "", "variant": "full",
-          "mode": "joint", "compare": "", "b_variant": "full", "b_mode": "joint"}
+SINGLE = {
+    "map": "demo",
+    "start": "",
+    "heading": "unknown",
+    "text": "",
+    "variant": "full",
+    "mode": "joint",
+    "compare": "",
+    "b_variant": "full",
+    "b_mode": "joint",
+}
 #: parameters that may repeat
 MULTI = ("without", "b_without")
 #: longest start accepted ("12,34" or a position number: far less)
@@ -50,7 +59,7 @@ class Setting:
     mode: str = "joint"
 
     def label(self) -> str:
-        """"full", "full without infer_turn", "explicit_only, stepwise"."""
+        """ "full", "full without infer_turn", "explicit_only, stepwise"."""
         text = self.variant + (" without " + ", ".join(self.without) if self.without else "")
         return text + (f", {self.mode}" if self.mode != "joint" else "")
 
@@ -102,27 +111,35 @@ def parse_state(args) -> PageState:
     parameter and what is wrong with it."""
     for key in args:
         if key not in SINGLE and key not in MULTI:
-            raise MarcoError(f"unknown URL parameter {trim(key)} (known: "
-                             f"{', '.join(list(SINGLE) + list(MULTI))})")
+            raise MarcoError(
+                f"unknown URL parameter {trim(key)} (known: "
+                f"{', '.join(list(SINGLE) + list(MULTI))})"
+            )
     values = {}
     for key, default in SINGLE.items():
         given = args.getlist(key)
         if len(given) > 1:
-            raise MarcoError(f"URL parameter {key} is given {len(given)} times; it takes one"
-                             " value")
+            raise MarcoError(f"URL parameter {key} is given {len(given)} times; it takes one value")
         values[key] = given[0] if given else default
     text = values["text"]
     size = len(text.encode("utf-8", "surrogatepass"))
     if size > MAX_BYTES["text"]:
-        raise MarcoError(f"text: {size} bytes is longer than the {MAX_BYTES['text']} allowed"
-                         " for an instruction text")
+        raise MarcoError(
+            f"text: {size} bytes is longer than the {MAX_BYTES['text']} allowed"
+            " for an instruction text"
+        )
     start = values["start"].strip()
     if len(start) > MAX_START:
         raise MarcoError(f"start {trim(start)} is neither a named position nor a place 'x,y'")
-    return PageState(map=values["map"].strip() or "demo", start=start,
-                     heading=_heading(values["heading"]), text=text,
-                     a=_setting(args, values, ""), compare=_flag(values["compare"]),
-                     b=_setting(args, values, "b_"))
+    return PageState(
+        map=values["map"].strip() or "demo",
+        start=start,
+        heading=_heading(values["heading"]),
+        text=text,
+        a=_setting(args, values, ""),
+        compare=_flag(values["compare"]),
+        b=_setting(args, values, "b_"),
+    )
 
 
 def _heading(value: str) -> int | None:
@@ -131,8 +148,9 @@ def _heading(value: str) -> int | None:
         return None
     if v.lstrip("-").isdigit() and len(v) < 5 and int(v) in HEADINGS:
         return int(v)
-    raise MarcoError(f"heading {trim(value)} is not one of {', '.join(map(str, HEADINGS))}"
-                     " or unknown")
+    raise MarcoError(
+        f"heading {trim(value)} is not one of {', '.join(map(str, HEADINGS))} or unknown"
+    )
 
 
 def _flag(value: str) -> bool:

@@ -24,8 +24,10 @@ GoldPose = tuple[int, int, int]
 
 #: director, map, start and end position from a SAIL / Oracle name such as
 #: "Cleaned-WLH_Grid0_4_7_Dirs_1.txt" or "WLH_L0_5_4_Dirs_1"
-_NAME_RE = re.compile(r"^(?:Cleaned-)?(?P<director>[A-Za-z]+)_(?P<map>[A-Za-z]+)\d*"
-                      r"_(?P<start>\d+)_(?P<end>\d+)_")
+_NAME_RE = re.compile(
+    r"^(?:Cleaned-)?(?P<director>[A-Za-z]+)_(?P<map>[A-Za-z]+)\d*"
+    r"_(?P<start>\d+)_(?P<end>\d+)_"
+)
 _TUPLE_RE = re.compile(r"\(\s*(-?\d{1,12})\s*,\s*(-?\d{1,12})\s*(?:,\s*(-?\d{1,12})\s*)?\)")
 
 
@@ -103,13 +105,14 @@ class _Entry:
         pos = 0
         # walk the list tuple by tuple so that junk between tuples is caught too
         for m in _TUPLE_RE.finditer(inner):
-            gap = inner[pos:m.start()].strip()
+            gap = inner[pos : m.start()].strip()
             if gap not in ("", ","):
                 self.fail(f"bad {what}: unexpected {gap[:20]!r}")
             if m.group(3) is None:
                 self.fail(f"bad {what}: pose {m.group(0)} has no heading")
-            poses.append(self.pose(int(m.group(1)), int(m.group(2)), int(m.group(3)),
-                                   len(poses), what))
+            poses.append(
+                self.pose(int(m.group(1)), int(m.group(2)), int(m.group(3)), len(poses), what)
+            )
             pos = m.end()
         if inner[pos:].strip() not in ("", ","):
             self.fail(f"bad {what}: unexpected {inner[pos:].strip()[:20]!r}")
@@ -121,8 +124,10 @@ class _Entry:
         x, y = self.coordinate(x, what), self.coordinate(y, what)
         # -1 (unknown heading) is legal only where the follower has not looked yet
         if h not in HEADINGS and not (h == -1 and index == 0):
-            self.fail(f"{what} pose {index} ({x}, {y}, {h}): heading must be one of "
-                      f"{', '.join(map(str, HEADINGS))}" + (" or -1" if index == 0 else ""))
+            self.fail(
+                f"{what} pose {index} ({x}, {y}, {h}): heading must be one of "
+                f"{', '.join(map(str, HEADINGS))}" + (" or -1" if index == 0 else "")
+            )
         return (x, y, h)
 
 
@@ -185,12 +190,25 @@ def load_sail(path: str | Path) -> list[Instruction]:
             start, end = first[:2], last[:2]
             end_heading = None if last[2] == -1 else last[2]
         text = _norm(ins.text)
-        out.append(Instruction(
-            id=entry_id, kind=kind, map=map_name, director=director, text=text,
-            start=start, start_heading=None if first[2] == -1 else first[2],
-            end=end, end_heading=end_heading, path=poses, source=source,
-            filename=filename, start_position=spos, end_position=epos, sentences=[text],
-        ))
+        out.append(
+            Instruction(
+                id=entry_id,
+                kind=kind,
+                map=map_name,
+                director=director,
+                text=text,
+                start=start,
+                start_heading=None if first[2] == -1 else first[2],
+                end=end,
+                end_heading=end_heading,
+                path=poses,
+                source=source,
+                filename=filename,
+                start_position=spos,
+                end_position=epos,
+                sentences=[text],
+            )
+        )
     return out
 
 
@@ -299,15 +317,28 @@ def load_oracle(path: str | Path, maps_dir: str | Path | None = None) -> list[In
             sentences.append(text)
             implicit.append(acts)
         director, _, _ = parse_name(name)
-        out.append(Instruction(
-            id=name, kind="paragraph", map=map_name, director=director,
-            text=" ".join(sentences), start=poses[0][:2],
-            start_heading=None if poses[0][2] == -1 else poses[0][2],
-            end=m.positions[epos], end_heading=None, path=poses, source=source,
-            filename=name, rating=_mean(e, fields, "directionRating"),
-            human_success=_mean(e, fields, "targetFound"),
-            start_position=spos, end_position=epos, sentences=sentences, implicit=implicit,
-        ))
+        out.append(
+            Instruction(
+                id=name,
+                kind="paragraph",
+                map=map_name,
+                director=director,
+                text=" ".join(sentences),
+                start=poses[0][:2],
+                start_heading=None if poses[0][2] == -1 else poses[0][2],
+                end=m.positions[epos],
+                end_heading=None,
+                path=poses,
+                source=source,
+                filename=name,
+                rating=_mean(e, fields, "directionRating"),
+                human_success=_mean(e, fields, "targetFound"),
+                start_position=spos,
+                end_position=epos,
+                sentences=sentences,
+                implicit=implicit,
+            )
+        )
     return out
 
 

@@ -90,8 +90,10 @@ class Map:
             if len(parts) == 1:
                 pid = int(parts[0])
                 if pid not in self.positions:
-                    raise MapError(f"{self.source or self.name}: no named position {pid}"
-                                   f" (known: {', '.join(map(str, sorted(self.positions)))})")
+                    raise MapError(
+                        f"{self.source or self.name}: no named position {pid}"
+                        f" (known: {', '.join(map(str, sorted(self.positions)))})"
+                    )
                 return self.positions[pid]
             if len(parts) == 2:
                 place = (int(parts[0]), int(parts[1]))
@@ -133,14 +135,20 @@ class Map:
         # flow style per entry keeps the file readable: one place / segment a line
         # safe_dump quotes a name that YAML would misread (e.g. one with ': ')
         name = yaml.safe_dump(data["name"], default_style=None).strip().removesuffix("...").strip()
-        lines = [f"name: {name}",
-                 "# headings: 0 -> y-1, 90 -> x+1, 180 -> y+1, 270 -> x-1 (see maps/README.md)",
-                 "places:"]
-        lines += ["  - " + yaml.safe_dump(p, default_flow_style=True, sort_keys=False).strip()
-                  for p in data["places"]]
+        lines = [
+            f"name: {name}",
+            "# headings: 0 -> y-1, 90 -> x+1, 180 -> y+1, 270 -> x-1 (see maps/README.md)",
+            "places:",
+        ]
+        lines += [
+            "  - " + yaml.safe_dump(p, default_flow_style=True, sort_keys=False).strip()
+            for p in data["places"]
+        ]
         lines.append("segments:")
-        lines += ["  - " + yaml.safe_dump(s, default_flow_style=True, sort_keys=False).strip()
-                  for s in data["segments"]]
+        lines += [
+            "  - " + yaml.safe_dump(s, default_flow_style=True, sort_keys=False).strip()
+            for s in data["segments"]
+        ]
         return "\n".join(lines) + "\n"
 
 
@@ -165,7 +173,9 @@ class _Builder:
         if obj is not None and obj not in OBJECTS:
             self.fail(where, f"unknown object {trim(obj)} (known: {', '.join(OBJECTS)})")
         if position is not None and not 0 <= position < MAX_COORDINATE:
-            self.fail(where, f"named position {trim(position)} out of range (0 to {MAX_COORDINATE - 1})")
+            self.fail(
+                where, f"named position {trim(position)} out of range (0 to {MAX_COORDINATE - 1})"
+            )
         self.map.places[place] = obj
         if position is not None:
             if position in self.map.positions:
@@ -217,8 +227,11 @@ def _xy(value, where: str, b: _Builder) -> Place:
             raise ValueError
         return (x, y)
     except OverflowError:
-        b.fail(where, f"coordinates {trim(value)} out of range (want integers of magnitude"
-                      f" below {MAX_COORDINATE})")
+        b.fail(
+            where,
+            f"coordinates {trim(value)} out of range (want integers of magnitude"
+            f" below {MAX_COORDINATE})",
+        )
     except (TypeError, ValueError):
         b.fail(where, f"bad coordinates {trim(value)} (want integers x,y)")
     raise AssertionError("unreachable")
@@ -226,6 +239,7 @@ def _xy(value, where: str, b: _Builder) -> Place:
 
 def _map_errors(fn):
     """Errors from the shared readers (limits.py) become MapErrors."""
+
     def wrapper(*args, **kwargs):
         try:
             return fn(*args, **kwargs)
@@ -233,6 +247,7 @@ def _map_errors(fn):
             raise
         except MarcoError as exc:
             raise MapError(str(exc)) from None
+
     wrapper.__name__, wrapper.__doc__ = fn.__name__, fn.__doc__
     return wrapper
 
@@ -280,8 +295,9 @@ def parse_yaml_map(text: str, path: str | Path) -> Map:
         picture = entry.get("picture") or None
         if not isinstance(entry["floor"], str) or not (picture is None or isinstance(picture, str)):
             b.fail(where, "floor and picture must be names")
-        b.add_segment(where, _xy(entry["from"], where, b), _xy(entry["to"], where, b),
-                      entry["floor"], picture)
+        b.add_segment(
+            where, _xy(entry["from"], where, b), _xy(entry["to"], where, b), entry["floor"], picture
+        )
     return b.map
 
 
@@ -308,8 +324,13 @@ def load_xml_map(path: str | Path) -> Map:
         b.add_place(where, place, node.get("item") or None, position)
     for edge in root.iter("edge"):
         where = f"<edge node1={edge.get('node1')!r} node2={edge.get('node2')!r}>"
-        b.add_segment(where, _xy(edge.get("node1"), where, b), _xy(edge.get("node2"), where, b),
-                      edge.get("floor") or "", edge.get("wall") or None)
+        b.add_segment(
+            where,
+            _xy(edge.get("node1"), where, b),
+            _xy(edge.get("node2"), where, b),
+            edge.get("floor") or "",
+            edge.get("wall") or None,
+        )
     if not b.map.places:
         raise MapError(f"{source}: no <node> elements: a map without places")
     return b.map
@@ -324,8 +345,10 @@ def load_map(path: str | Path) -> Map:
     path = shipped_map(path) or path
     suffix = Path(path).suffix.lower()
     if not suffix and not Path(path).exists():
-        raise MapError(f"{path}: no such map file, nor a shipped map"
-                       f" (shipped: {', '.join(shipped_map_names())})")
+        raise MapError(
+            f"{path}: no such map file, nor a shipped map"
+            f" (shipped: {', '.join(shipped_map_names())})"
+        )
     if suffix in (".yaml", ".yml"):
         return load_yaml_map(path)
     if suffix == ".xml":

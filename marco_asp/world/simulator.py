@@ -99,17 +99,26 @@ class View:
     def text(self) -> str:
         """A readable rendering for ``marco-asp view``: one aligned row per place."""
         h = self.pose.heading
-        lines = [f"view from {self.pose.place[0]},{self.pose.place[1]} facing {h}"
-                 f" ({DIRECTION_NAMES[h]}); left is {left_of(h)}, right is {right_of(h)}"]
+        lines = [
+            f"view from {self.pose.place[0]},{self.pose.place[1]} facing {h}"
+            f" ({DIRECTION_NAMES[h]}); left is {left_of(h)}, right is {right_of(h)}"
+        ]
         rows = [("", "place", "object", "left", "right", "ahead")]
         for pv in self.places:
             if pv.floor_ahead:
                 ahead = f"{pv.floor_ahead} floor, {pv.picture_ahead or 'no'} picture"
             else:
                 ahead = "wall (end of the view)"
-            rows.append(("here" if pv.distance == 0 else f"+{pv.distance}",
-                         f"{pv.place[0]},{pv.place[1]}", pv.object or "-",
-                         pv.left or "wall", pv.right or "wall", ahead))
+            rows.append(
+                (
+                    "here" if pv.distance == 0 else f"+{pv.distance}",
+                    f"{pv.place[0]},{pv.place[1]}",
+                    pv.object or "-",
+                    pv.left or "wall",
+                    pv.right or "wall",
+                    ahead,
+                )
+            )
         widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
         for r in rows:
             lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(r, widths)) + "  " + r[-1])
@@ -132,12 +141,17 @@ def view(m: Map, pose: Pose) -> View:
     while place is not None and place not in seen:
         seen.add(place)
         seg = m.segment_towards(place, h)
-        places.append(PlaceView(
-            distance=d, place=place, object=m.object_at(place),
-            left=_floor(m, place, left_of(h)), right=_floor(m, place, right_of(h)),
-            floor_ahead=seg.floor if seg else None,
-            picture_ahead=seg.picture if seg else None,
-        ))
+        places.append(
+            PlaceView(
+                distance=d,
+                place=place,
+                object=m.object_at(place),
+                left=_floor(m, place, left_of(h)),
+                right=_floor(m, place, right_of(h)),
+                floor_ahead=seg.floor if seg else None,
+                picture_ahead=seg.picture if seg else None,
+            )
+        )
         place = m.neighbour(place, h)
         d += 1
     return View(pose=pose, places=tuple(places), behind=_floor(m, pose.place, (h + 180) % 360))

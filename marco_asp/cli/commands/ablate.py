@@ -21,26 +21,54 @@ from ..options import add_follower_options, follower_config
 
 def add_arguments(parser) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE", help="corpus files (.xml, .ccgsettrc)")
-    parser.add_argument("--maps", required=True, metavar="DIR",
-                        help="folder with the maps (map-grid.xml, map-l.xml, ...)")
-    parser.add_argument("--variants", metavar="A,B,...",
-                        help="variants to run (default: full, no_implicit_travel, no_implicit_turn,"
-                             " explicit_only); '+A,B' runs the defaults plus A and B")
-    parser.add_argument("--jobs", type=int, default=None, metavar="N",
-                        help="parallel worker processes per variant (default: number of cores)")
-    parser.add_argument("--cluster", metavar="ADDRESS",
-                        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
-                             " local:N starts N workers on this machine (extra [cluster])")
-    parser.add_argument("--limit", type=int, default=None, metavar="N",
-                        help="only the first N instructions of each file (quick runs)")
+    parser.add_argument(
+        "--maps",
+        required=True,
+        metavar="DIR",
+        help="folder with the maps (map-grid.xml, map-l.xml, ...)",
+    )
+    parser.add_argument(
+        "--variants",
+        metavar="A,B,...",
+        help="variants to run (default: full, no_implicit_travel, no_implicit_turn,"
+        " explicit_only); '+A,B' runs the defaults plus A and B",
+    )
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=None,
+        metavar="N",
+        help="parallel worker processes per variant (default: number of cores)",
+    )
+    parser.add_argument(
+        "--cluster",
+        metavar="ADDRESS",
+        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+        " local:N starts N workers on this machine (extra [cluster])",
+    )
+    parser.add_argument(
+        "--limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="only the first N instructions of each file (quick runs)",
+    )
     parser.add_argument("--json", metavar="PATH", help="write table, significance and summaries")
     parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
     parser.add_argument("--plot", metavar="PATH.png", help="success against rating, per variant")
-    parser.add_argument("--save-runs", metavar="DIR", dest="save_runs",
-                        help="also write each variant's full evaluation report to DIR/VARIANT.json"
-                             " (input for marco-asp report)")
-    parser.add_argument("--follower", default="asp", metavar="NAME",
-                        help="follower to ablate (default: asp; stay/gold ignore variants)")
+    parser.add_argument(
+        "--save-runs",
+        metavar="DIR",
+        dest="save_runs",
+        help="also write each variant's full evaluation report to DIR/VARIANT.json"
+        " (input for marco-asp report)",
+    )
+    parser.add_argument(
+        "--follower",
+        default="asp",
+        metavar="NAME",
+        help="follower to ablate (default: asp; stay/gold ignore variants)",
+    )
     # the variants come from --variants, every other follower option from the group
     add_follower_options(parser, variant=False)
 
@@ -68,9 +96,19 @@ def run(args) -> int:
     def progress(msg: str) -> None:
         print(f"ablate: {msg}", file=sys.stderr, flush=True)
 
-    result = run_ablation(args.files, args.maps, variants, jobs=args.jobs, limit=args.limit,
-                          rules=args.rules, follower=args.follower, progress=progress,
-                          keep_reports=bool(args.save_runs), config=config, cluster=args.cluster)
+    result = run_ablation(
+        args.files,
+        args.maps,
+        variants,
+        jobs=args.jobs,
+        limit=args.limit,
+        rules=args.rules,
+        follower=args.follower,
+        progress=progress,
+        keep_reports=bool(args.save_runs),
+        config=config,
+        cluster=args.cluster,
+    )
     full_reports = result.pop("full_reports", None)
     print(format_text(result["table"]), end="")
     if full_reports:
@@ -83,7 +121,11 @@ def run(args) -> int:
     if args.plot:
         plot_ablation(result["table"], args.plot)
     if result["crashed"]:  # the results are written, but something went wrong
-        print(crash_note(sum(result["crashed"].values()), "ablate") + ": "
-              + ", ".join(f"{name} {n}" for name, n in result["crashed"].items()), file=sys.stderr)
+        print(
+            crash_note(sum(result["crashed"].values()), "ablate")
+            + ": "
+            + ", ".join(f"{name} {n}" for name, n in result["crashed"].items()),
+            file=sys.stderr,
+        )
         return 3
     return 0

@@ -12,17 +12,34 @@ from ...io.atomic import write_json, write_text
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("base", metavar="BASE.json", help="evaluation report of the baseline"
-                        " (evaluate --json, or ablate --save-runs DIR/VARIANT.json)")
+    parser.add_argument(
+        "base",
+        metavar="BASE.json",
+        help="evaluation report of the baseline"
+        " (evaluate --json, or ablate --save-runs DIR/VARIANT.json)",
+    )
     parser.add_argument("new", metavar="NEW.json", help="evaluation report of the change")
     parser.add_argument("--markdown", metavar="PATH", help="write the comparison as Markdown")
     parser.add_argument("--json", metavar="PATH", help="write the comparison as JSON")
-    parser.add_argument("--html", metavar="DIR", help="write DIR/index.html: the won and lost"
-                        " instructions, base and new plans side by side on the map")
-    parser.add_argument("--maps", metavar="DIR", help="maps for --html (default: beside the"
-                        " report's corpus files, else ../shared/corpus/sail/maps)")
-    parser.add_argument("--shown", type=int, default=20, metavar="N",
-                        help="won/lost instructions listed on the terminal (default 20)")
+    parser.add_argument(
+        "--html",
+        metavar="DIR",
+        help="write DIR/index.html: the won and lost"
+        " instructions, base and new plans side by side on the map",
+    )
+    parser.add_argument(
+        "--maps",
+        metavar="DIR",
+        help="maps for --html (default: beside the"
+        " report's corpus files, else ../shared/corpus/sail/maps)",
+    )
+    parser.add_argument(
+        "--shown",
+        type=int,
+        default=20,
+        metavar="N",
+        help="won/lost instructions listed on the terminal (default 20)",
+    )
 
 
 def run(args) -> int:

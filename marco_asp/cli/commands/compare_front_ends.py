@@ -14,30 +14,65 @@ from ...io.limits import check_time_limit
 
 def add_arguments(parser) -> None:
     parser.add_argument("corpus", metavar="CORPUS", help="the corpus folder (with sail/)")
-    parser.add_argument("--jobs", type=int, default=None, metavar="N",
-                        help="parallel worker processes (default: number of cores)")
-    parser.add_argument("--limit", type=int, default=None, metavar="N",
-                        help="only the first N instructions of each file (quick runs)")
-    parser.add_argument("--paragraph-limit", type=int, default=None, metavar="N",
-                        dest="paragraph_limit",
-                        help="only the first N paragraphs of each map (for every front end)")
-    parser.add_argument("--ablation-limit", default=None, metavar="N[,M]", dest="ablation_limit",
-                        help="the explicit-only runs take only the first N single sentences"
-                             " (and M paragraphs, default N) of each file; inference's gain"
-                             " is measured on those items")
-    parser.add_argument("--reuse-only", action="store_true", dest="reuse_only",
-                        help="table only what --store already holds; run nothing new")
-    parser.add_argument("--store", metavar="DIR",
-                        help="keep the models, the consistent-label sets and every evaluation"
-                             " report in DIR, and reuse what is already there (a report when"
-                             " its options match; delete DIR after changing the code)")
-    parser.add_argument("--without-ablation", action="store_true", dest="without_ablation",
-                        help="full rules only: leave out the explicit-only runs (the"
-                             " '+inference' figures)")
-    parser.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
-                        dest="time_limit",
-                        help="per run, for every front end (default: the follower's); a"
-                             " wall-clock limit, so a loaded machine stops more runs")
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=None,
+        metavar="N",
+        help="parallel worker processes (default: number of cores)",
+    )
+    parser.add_argument(
+        "--limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="only the first N instructions of each file (quick runs)",
+    )
+    parser.add_argument(
+        "--paragraph-limit",
+        type=int,
+        default=None,
+        metavar="N",
+        dest="paragraph_limit",
+        help="only the first N paragraphs of each map (for every front end)",
+    )
+    parser.add_argument(
+        "--ablation-limit",
+        default=None,
+        metavar="N[,M]",
+        dest="ablation_limit",
+        help="the explicit-only runs take only the first N single sentences"
+        " (and M paragraphs, default N) of each file; inference's gain"
+        " is measured on those items",
+    )
+    parser.add_argument(
+        "--reuse-only",
+        action="store_true",
+        dest="reuse_only",
+        help="table only what --store already holds; run nothing new",
+    )
+    parser.add_argument(
+        "--store",
+        metavar="DIR",
+        help="keep the models, the consistent-label sets and every evaluation"
+        " report in DIR, and reuse what is already there (a report when"
+        " its options match; delete DIR after changing the code)",
+    )
+    parser.add_argument(
+        "--without-ablation",
+        action="store_true",
+        dest="without_ablation",
+        help="full rules only: leave out the explicit-only runs (the '+inference' figures)",
+    )
+    parser.add_argument(
+        "--time-limit",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        dest="time_limit",
+        help="per run, for every front end (default: the follower's); a"
+        " wall-clock limit, so a loaded machine stops more runs",
+    )
     parser.add_argument("--json", metavar="PATH", help="write the table's figures as JSON")
     parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
 
@@ -65,10 +100,18 @@ def run(args) -> int:
         ablation = {"single": parts[0], "paragraph": parts[-1]}
     if args.reuse_only and not args.store:
         raise MarcoError("--reuse-only needs --store DIR")
-    result = compare(args.corpus, jobs=args.jobs, limit=args.limit, store=args.store,
-                     progress=progress, variants=variants, paragraph_limit=args.paragraph_limit,
-                     ablation_limit=ablation, reuse_only=args.reuse_only,
-                     time_limit=args.time_limit)
+    result = compare(
+        args.corpus,
+        jobs=args.jobs,
+        limit=args.limit,
+        store=args.store,
+        progress=progress,
+        variants=variants,
+        paragraph_limit=args.paragraph_limit,
+        ablation_limit=ablation,
+        reuse_only=args.reuse_only,
+        time_limit=args.time_limit,
+    )
     print(format_text(result), end="")
     if args.json:
         write_text(args.json, json.dumps(result, indent=1) + "\n")

@@ -14,11 +14,18 @@ from ..outputs import write_json_output
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("files", nargs="+", metavar="FILE",
-                        help="SAIL XML or Oracle corpus files ('-' reads one from stdin)")
-    parser.add_argument("--json", metavar="PATH",
-                        help="also write the figures as JSON to PATH ('-' for stdout)")
-    parser.add_argument("--top", type=int, default=15, help="how many unknown words and gaps to list")
+    parser.add_argument(
+        "files",
+        nargs="+",
+        metavar="FILE",
+        help="SAIL XML or Oracle corpus files ('-' reads one from stdin)",
+    )
+    parser.add_argument(
+        "--json", metavar="PATH", help="also write the figures as JSON to PATH ('-' for stdout)"
+    )
+    parser.add_argument(
+        "--top", type=int, default=15, help="how many unknown words and gaps to list"
+    )
 
 
 def measure(texts: list[str], top: int = 15) -> dict:
@@ -63,8 +70,11 @@ def run(args) -> int:
     print(f"sentences: {figures['sentences']}", file=out)
     print(f"with at least one compound action specification: {figures['with_cas']}", file=out)
     print(f"coverage: {figures['coverage']:.4f}", file=out)
-    print("unknown words: " + (", ".join(f"{w} ({n})" for w, n in figures["unknown_words"].items())
-                               or "none"), file=out)
+    print(
+        "unknown words: "
+        + (", ".join(f"{w} ({n})" for w, n in figures["unknown_words"].items()) or "none"),
+        file=out,
+    )
     print("most frequent dropped constituents:", file=out)
     for g, n in figures["gaps"].items():
         print(f"  {n:4d}  {g}", file=out)
@@ -72,6 +82,5 @@ def run(args) -> int:
     for g, n in figures["skipped_shapes"].items():
         print(f"  {n:4d}  {g}", file=out)
     if args.json:
-        write_json_output(args.json, {"version": __version__, "files": list(args.files),
-                                      **figures})
+        write_json_output(args.json, {"version": __version__, "files": list(args.files), **figures})
     return 0

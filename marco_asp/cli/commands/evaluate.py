@@ -15,22 +15,45 @@ from ..outputs import announce_user_modules, write_text_atomic
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("files", nargs="+", metavar="FILE",
-                        help="corpus files (.xml, .ccgsettrc; '-' reads one from stdin)")
-    parser.add_argument("--maps", required=True, metavar="DIR",
-                        help="folder with the maps (map-grid.xml, map-l.xml, ...)")
-    parser.add_argument("--follower", default="asp", metavar="NAME",
-                        help="asp, stay or gold (default: asp)")
-    parser.add_argument("--jobs", type=int, default=None, metavar="N",
-                        help="parallel worker processes (default: number of cores)")
-    parser.add_argument("--cluster", metavar="ADDRESS",
-                        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
-                             " local:N starts N workers on this machine (extra [cluster])")
-    parser.add_argument("--json", metavar="PATH",
-                        help="write the full report as JSON ('-' for stdout)")
+    parser.add_argument(
+        "files",
+        nargs="+",
+        metavar="FILE",
+        help="corpus files (.xml, .ccgsettrc; '-' reads one from stdin)",
+    )
+    parser.add_argument(
+        "--maps",
+        required=True,
+        metavar="DIR",
+        help="folder with the maps (map-grid.xml, map-l.xml, ...)",
+    )
+    parser.add_argument(
+        "--follower", default="asp", metavar="NAME", help="asp, stay or gold (default: asp)"
+    )
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=None,
+        metavar="N",
+        help="parallel worker processes (default: number of cores)",
+    )
+    parser.add_argument(
+        "--cluster",
+        metavar="ADDRESS",
+        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+        " local:N starts N workers on this machine (extra [cluster])",
+    )
+    parser.add_argument(
+        "--json", metavar="PATH", help="write the full report as JSON ('-' for stdout)"
+    )
     parser.add_argument("--markdown", metavar="PATH", help="write the tables as Markdown")
-    parser.add_argument("--limit", type=int, default=None, metavar="N",
-                        help="only the first N instructions of each file (quick runs)")
+    parser.add_argument(
+        "--limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="only the first N instructions of each file (quick runs)",
+    )
     add_follower_options(parser)
 
 
@@ -46,11 +69,19 @@ def run(args) -> int:
     if args.follower == "asp":
         announce_user_modules(config.rule_files(), args.rules)
     with scratch_folder() as scratch:
-        report = evaluate_files(corpus_paths(args.files, scratch), args.maps,
-                                follower=args.follower, config=config, jobs=args.jobs,
-                                limit=args.limit, cluster=args.cluster)
+        report = evaluate_files(
+            corpus_paths(args.files, scratch),
+            args.maps,
+            follower=args.follower,
+            config=config,
+            jobs=args.jobs,
+            limit=args.limit,
+            cluster=args.cluster,
+        )
     # the tables are the result, unless stdout carries the JSON
-    print(format_tables(report), file=sys.stderr if "-" in (args.json, args.markdown) else sys.stdout)
+    print(
+        format_tables(report), file=sys.stderr if "-" in (args.json, args.markdown) else sys.stdout
+    )
     if args.json:
         write_text_atomic(args.json, report_json(report))
     if args.markdown:

@@ -22,21 +22,31 @@ def _epilog() -> str:
     def para(text: str, indent: str = "  ", hang: str = "  ") -> str:
         return textwrap.fill(text, 88, initial_indent=indent, subsequent_indent=indent + hang)
 
-    lines = ["reading the plan:",
-             para("plan (optimal, cost penalty 0, distance 4, turns 1): the cost clingo"
-                  " minimised, by the levels of asp/prefer.lp, most important first:"
-                  " penalty = points for what the plan fails to honour or had to infer"
-                  " (unmet conditions, implicit actions, relaxed or skipped steps) plus the"
-                  " readings' costs; distance = segments travelled by explicit travel steps;"
-                  " turns = phases that change heading."),
-             "  marks on a plan line:"]
+    lines = [
+        "reading the plan:",
+        para(
+            "plan (optimal, cost penalty 0, distance 4, turns 1): the cost clingo"
+            " minimised, by the levels of asp/prefer.lp, most important first:"
+            " penalty = points for what the plan fails to honour or had to infer"
+            " (unmet conditions, implicit actions, relaxed or skipped steps) plus the"
+            " readings' costs; distance = segments travelled by explicit travel steps;"
+            " turns = phases that change heading."
+        ),
+        "  marks on a plan line:",
+    ]
     for mark, text in MARKERS.items():
-        lines.append(textwrap.fill(text, 88, initial_indent=f"    {mark:17s} ",
-                                   subsequent_indent=" " * 22))
-    lines += ["", "output:",
-              para("the plan on stdout, notes and warnings on stderr; with --json - only the"
-                   " JSON goes to stdout, with --facts only the facts (the plan then goes to"
-                   " stderr).")]
+        lines.append(
+            textwrap.fill(text, 88, initial_indent=f"    {mark:17s} ", subsequent_indent=" " * 22)
+        )
+    lines += [
+        "",
+        "output:",
+        para(
+            "the plan on stdout, notes and warnings on stderr; with --json - only the"
+            " JSON goes to stdout, with --facts only the facts (the plan then goes to"
+            " stderr)."
+        ),
+    ]
     return "\n".join(lines)
 
 
@@ -45,18 +55,30 @@ EPILOG = _epilog()
 
 def add_arguments(parser) -> None:
     parser.add_argument("text", metavar="TEXT", help="the route instruction ('-' reads stdin)")
-    parser.add_argument("--map", required=True, metavar="MAP",
-                        help="map file (.yaml or SAIL .xml) or a shipped map's name (demo)")
-    parser.add_argument("--start", required=True, metavar="POS",
-                        help="named position (4) or place (3,5)")
-    parser.add_argument("--heading", type=int, choices=HEADINGS,  # the one heading table
-                        help="start heading; unknown when left out: the follower looks"
-                             " around and starts facing the way that fits the text best")
-    parser.add_argument("--facts", action="store_true",
-                        help="print the facts passed to clingo (on stdout; the plan goes to"
-                             " stderr)")
-    parser.add_argument("--json", metavar="PATH",
-                        help="write the run as JSON to PATH ('-' for stdout)")
+    parser.add_argument(
+        "--map",
+        required=True,
+        metavar="MAP",
+        help="map file (.yaml or SAIL .xml) or a shipped map's name (demo)",
+    )
+    parser.add_argument(
+        "--start", required=True, metavar="POS", help="named position (4) or place (3,5)"
+    )
+    parser.add_argument(
+        "--heading",
+        type=int,
+        choices=HEADINGS,  # the one heading table
+        help="start heading; unknown when left out: the follower looks"
+        " around and starts facing the way that fits the text best",
+    )
+    parser.add_argument(
+        "--facts",
+        action="store_true",
+        help="print the facts passed to clingo (on stdout; the plan goes to stderr)",
+    )
+    parser.add_argument(
+        "--json", metavar="PATH", help="write the run as JSON to PATH ('-' for stdout)"
+    )
     parser.add_argument("--render", metavar="OUT.svg", help="draw the walk on the map")
     # one text, followed once: no result cache
     add_follower_options(parser, cache=False)
@@ -77,8 +99,13 @@ def run(args) -> int:
     def say(line: str = "") -> None:
         print(line, file=out)
 
-    record = {"run": config.provenance("asp"), "map": m.name, "map_file": m.source,
-              "text": text, "start": {"place": list(place), "heading": args.heading}}
+    record = {
+        "run": config.provenance("asp"),
+        "map": m.name,
+        "map_file": m.source,
+        "text": text,
+        "start": {"place": list(place), "heading": args.heading},
+    }
 
     def finish(rc: int, **fields) -> int:
         record.update(fields)
@@ -94,15 +121,24 @@ def run(args) -> int:
         facts_out = sys.stderr if args.json == "-" else sys.stdout
         print("% facts passed to clingo: the instruction facts (docs/facts.md) ...", file=facts_out)
         print(parsed.facts_text().rstrip(), file=facts_out)
-        print("% ... the start pose, start(P,H), an external set per start heading, and the map",
-              file=facts_out)
-        print("% facts, from which world.lp and perception.lp are grounded once per map",
-              file=facts_out)
+        print(
+            "% ... the start pose, start(P,H), an external set per start heading, and the map",
+            file=facts_out,
+        )
+        print(
+            "% facts, from which world.lp and perception.lp are grounded once per map",
+            file=facts_out,
+        )
         print(facts_text(map_facts(m)).rstrip(), file=facts_out)
     if not any(r.steps for sm in parsed.sentences for r in sm.readings):
-        note("marco-asp: nothing to follow: " + (
-            "the text is empty" if not text.strip()
-            else "no sentence of the text gives a step to carry out"))
+        note(
+            "marco-asp: nothing to follow: "
+            + (
+                "the text is empty"
+                if not text.strip()
+                else "no sentence of the text gives a step to carry out"
+            )
+        )
         return finish(1, plan=None, outcome=None)
     # the follower interface: plan (the best start heading where it is unknown), replay
     outcome = follower.follow_from(m, parsed, place, args.heading)
@@ -111,8 +147,9 @@ def run(args) -> int:
     announce_user_modules(planner.files, args.rules)
     record["start"]["chosen_heading"] = start.heading
     if args.heading is None:
-        note(f"note: start heading unknown: starting at {start}, the heading that fits the"
-             " text best")
+        note(
+            f"note: start heading unknown: starting at {start}, the heading that fits the text best"
+        )
     if not plan.ok:
         note(f"marco-asp: no plan: {plan.reason}")
         return finish(1, plan=plan_json(plan), outcome=None)
@@ -123,8 +160,12 @@ def run(args) -> int:
     say(f"plan ({plan.status}, cost {cost_text(plan.cost, planner.files)}):")
     for line in outcome.details["plan"]:
         say(line)
-    say("actions: " + " ".join(
-        a["action"] + (f"[{a['implicit']}]" if a["implicit"] else "") for a in outcome.actions))
+    say(
+        "actions: "
+        + " ".join(
+            a["action"] + (f"[{a['implicit']}]" if a["implicit"] else "") for a in outcome.actions
+        )
+    )
     where = m.position_of(outcome.final.place)
     say(f"final pose: {outcome.final}" + (f" (position {where})" if where else ""))
     say("goal declared" if outcome.declared else "goal not declared")
@@ -132,10 +173,19 @@ def run(args) -> int:
         note(f"marco-asp: error while carrying out the plan: {outcome.error}")
     if args.render:
         poses = [tuple(a["from"]) for a in outcome.actions] + [tuple(pose_json(outcome.final))]
-        write_text_atomic(args.render, render_svg(m, [role_trace(poses, "follower")],
-                                                  title=text[:80]))
+        write_text_atomic(
+            args.render, render_svg(m, [role_trace(poses, "follower")], title=text[:80])
+        )
         note(f"wrote {args.render}")
-    return finish(0 if not outcome.error else 1, plan=plan_record, outcome={
-        "actions": outcome.actions, "final": pose_json(outcome.final),
-        "position": where, "declared": outcome.declared, "error": outcome.error,
-        "verified": outcome.details.get("verified")})
+    return finish(
+        0 if not outcome.error else 1,
+        plan=plan_record,
+        outcome={
+            "actions": outcome.actions,
+            "final": pose_json(outcome.final),
+            "position": where,
+            "declared": outcome.declared,
+            "error": outcome.error,
+            "verified": outcome.details.get("verified"),
+        },
+    )

@@ -12,8 +12,13 @@ from ..outputs import write_text_atomic
 
 def add_arguments(parser) -> None:
     parser.add_argument("source", metavar="FILE.xml", help="SAIL map (e.g. map-grid.xml)")
-    parser.add_argument("-o", "--output", metavar="FILE.yaml", required=True,
-                        help="YAML file to write (replaced atomically)")
+    parser.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE.yaml",
+        required=True,
+        help="YAML file to write (replaced atomically)",
+    )
 
 
 def run(args) -> int:
@@ -29,7 +34,9 @@ def run(args) -> int:
         raise MapError(f"{args.output}: converted map does not read back the same as {args.source}")
     write_text_atomic(args.output, text)
     # with -o - the map itself is on stdout: the summary goes to stderr
-    print(f"{args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"
-          f" {len(m.positions)} named positions",
-          file=sys.stderr if is_stdout(args.output) else sys.stdout)
+    print(
+        f"{args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"
+        f" {len(m.positions)} named positions",
+        file=sys.stderr if is_stdout(args.output) else sys.stdout,
+    )
     return 0

@@ -12,11 +12,13 @@ from ..outputs import write_json_output
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("text", nargs="+", help="instruction text (several words are joined;"
-                                                " '-' reads stdin)")
+    parser.add_argument(
+        "text", nargs="+", help="instruction text (several words are joined; '-' reads stdin)"
+    )
     parser.add_argument("--facts-only", action="store_true", help="print only the ASP facts")
-    parser.add_argument("--json", metavar="PATH",
-                        help="write the parse as JSON to PATH ('-' for stdout)")
+    parser.add_argument(
+        "--json", metavar="PATH", help="write the parse as JSON to PATH ('-' for stdout)"
+    )
 
 
 def _frame_text(frame, indent: str = "    ") -> str:
@@ -27,16 +29,23 @@ def _frame_text(frame, indent: str = "    ") -> str:
 def parse_record(result) -> dict:
     """The JSON of a parse: per sentence its tokens, readings (steps) and what was left."""
     return {
-        "sentences": [{
-            "index": sm.index, "text": sm.text,
-            "tokens": [{"word": t.word, "cat": t.cat, "concept": t.concept, "source": t.source}
-                       for t in sm.tokens],
-            "readings": [{"cost": r.cost, "steps": [s.describe() for s in r.steps]}
-                         for r in sm.readings],
-            "skipped": sm.error or None,
-            "dropped": list(sm.dropped),
-            "unknown": list(sm.unknown),
-        } for sm in result.sentences],
+        "sentences": [
+            {
+                "index": sm.index,
+                "text": sm.text,
+                "tokens": [
+                    {"word": t.word, "cat": t.cat, "concept": t.concept, "source": t.source}
+                    for t in sm.tokens
+                ],
+                "readings": [
+                    {"cost": r.cost, "steps": [s.describe() for s in r.steps]} for r in sm.readings
+                ],
+                "skipped": sm.error or None,
+                "dropped": list(sm.dropped),
+                "unknown": list(sm.unknown),
+            }
+            for sm in result.sentences
+        ],
         "facts": result.facts_text(),
         "warnings": list(result.warnings),
     }
@@ -70,10 +79,20 @@ def run(args) -> int:
         print("facts:", file=out)
         print(result.facts_text(), end="", file=out)
     if args.json:
-        write_json_output(args.json, {"version": __version__, "text": text,
-                                      **parse_record(result), "exit_status": 0 if steps else 1})
+        write_json_output(
+            args.json,
+            {
+                "version": __version__,
+                "text": text,
+                **parse_record(result),
+                "exit_status": 0 if steps else 1,
+            },
+        )
     if not steps:
-        print("marco-asp: nothing to follow: " + ("the text is empty" if not text.strip() else
-              "no sentence of the text gives a step"), file=sys.stderr)
+        print(
+            "marco-asp: nothing to follow: "
+            + ("the text is empty" if not text.strip() else "no sentence of the text gives a step"),
+            file=sys.stderr,
+        )
         return 1
     return 0

@@ -20,22 +20,42 @@ from .view import parse_heading
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--map", required=True, metavar="M",
-                        help="map file: project .yaml or SAIL .xml")
-    parser.add_argument("--trace", action="append", default=[], metavar="POSES",
-                        help="a route 'x,y,h;x,y,h;...' (heading optional, -1 = unknown),"
-                             " or SAIL's '[(x, y, h), ...]'; 'LABEL: ...' names it (a label"
-                             " starting 'gold' or 'follower' takes that role's colour);"
-                             " repeatable")
-    parser.add_argument("--trace-file", action="append", default=[], metavar="FILE",
-                        help="a file with one route per line in the --trace syntax"
-                             " (blank lines and # comments ignored); repeatable")
-    parser.add_argument("--target", metavar="X,Y[,H]", default=None,
-                        help="mark the place the route should reach: a named position (4)"
-                             " or a place x,y, with x,y,h where the heading counts")
+    parser.add_argument(
+        "--map", required=True, metavar="M", help="map file: project .yaml or SAIL .xml"
+    )
+    parser.add_argument(
+        "--trace",
+        action="append",
+        default=[],
+        metavar="POSES",
+        help="a route 'x,y,h;x,y,h;...' (heading optional, -1 = unknown),"
+        " or SAIL's '[(x, y, h), ...]'; 'LABEL: ...' names it (a label"
+        " starting 'gold' or 'follower' takes that role's colour);"
+        " repeatable",
+    )
+    parser.add_argument(
+        "--trace-file",
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="a file with one route per line in the --trace syntax"
+        " (blank lines and # comments ignored); repeatable",
+    )
+    parser.add_argument(
+        "--target",
+        metavar="X,Y[,H]",
+        default=None,
+        help="mark the place the route should reach: a named position (4)"
+        " or a place x,y, with x,y,h where the heading counts",
+    )
     parser.add_argument("--title", default=None, help="title above the map (default: map name)")
-    parser.add_argument("-o", "--output", required=True, metavar="OUT.svg",
-                        help="SVG file to write (replaced atomically)")
+    parser.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="OUT.svg",
+        help="SVG file to write (replaced atomically)",
+    )
 
 
 def read_trace_file(path: str) -> list[tuple[str, str]]:
@@ -47,8 +67,11 @@ def read_trace_file(path: str) -> list[tuple[str, str]]:
         raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
     except UnicodeDecodeError:
         raise MarcoError(f"{path}: not a UTF-8 text file") from None
-    found = [(f"{path}:{n}", line) for n, line in enumerate(lines, 1)
-             if line.strip() and not line.lstrip().startswith("#")]
+    found = [
+        (f"{path}:{n}", line)
+        for n, line in enumerate(lines, 1)
+        if line.strip() and not line.lstrip().startswith("#")
+    ]
     if not found:
         raise MarcoError(f"{path}: no routes in the file")
     return found
@@ -78,16 +101,19 @@ def run(args) -> int:
     m = load_map(args.map)
     target = None
     if args.target:
-        head, _, h = args.target.rpartition(",") if args.target.count(",") == 2 else (
-            args.target, "", "")
+        head, _, h = (
+            args.target.rpartition(",") if args.target.count(",") == 2 else (args.target, "", "")
+        )
         target = tuple(m.resolve_place(head))
         if h:
             target += (parse_heading(h),)
     svg = render_svg(m, traces, title=args.title, target=target)  # raises before writing
     write_text_atomic(args.output, svg)
     # with -o - the picture itself is on stdout: the summary goes to stderr
-    print(f"{args.output}: map {m.name}, {len(traces)} route(s)",
-          file=sys.stderr if is_stdout(args.output) else sys.stdout)
+    print(
+        f"{args.output}: map {m.name}, {len(traces)} route(s)",
+        file=sys.stderr if is_stdout(args.output) else sys.stdout,
+    )
     for line in illegal_move_lines(m, traces):  # drawn in the picture, and said here
         print(f"marco-asp: error: {line}", file=sys.stderr)
     return 0

@@ -10,16 +10,32 @@ from ...io.atomic import check_output
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("run", metavar="RUN.json",
-                        help="JSON report of marco-asp evaluate --json (or ablate --save-runs)")
-    parser.add_argument("-o", "--output", required=True, metavar="DIR",
-                        help="folder for index.html (made if missing)")
-    parser.add_argument("--maps", metavar="DIR",
-                        help="folder with the maps (default: beside the report's corpus files,"
-                             " else ../shared/corpus/sail/maps)")
-    parser.add_argument("--max-pictures", type=int, default=None, dest="max_pictures",
-                        metavar="N", help="draw the map for the first N failed instructions"
-                                          " only (default 500; 0 for none)")
+    parser.add_argument(
+        "run",
+        metavar="RUN.json",
+        help="JSON report of marco-asp evaluate --json (or ablate --save-runs)",
+    )
+    parser.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="DIR",
+        help="folder for index.html (made if missing)",
+    )
+    parser.add_argument(
+        "--maps",
+        metavar="DIR",
+        help="folder with the maps (default: beside the report's corpus files,"
+        " else ../shared/corpus/sail/maps)",
+    )
+    parser.add_argument(
+        "--max-pictures",
+        type=int,
+        default=None,
+        dest="max_pictures",
+        metavar="N",
+        help="draw the map for the first N failed instructions only (default 500; 0 for none)",
+    )
 
 
 def run(args) -> int:

@@ -16,18 +16,32 @@ Ctrl-C stops the server."""
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--host", default="127.0.0.1",
-                        help="address to listen on (default 127.0.0.1: this machine only)")
+    parser.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="address to listen on (default 127.0.0.1: this machine only)",
+    )
     parser.add_argument("--port", type=int, default=8000, help="port (default 8000; 0: any free)")
-    parser.add_argument("--maps", metavar="DIR",
-                        help="a folder of more maps (map-NAME.xml, NAME.yaml), offered by name")
-    parser.add_argument("--rules", metavar="DIR",
-                        help="folder of edited rule modules, as for follow (read again when"
-                             " a file changes)")
-    parser.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT, dest="time_limit",
-                        metavar="SECONDS", help="time limit for grounding and solving a text,"
-                                                f" per start heading (default {DEFAULT_TIME_LIMIT:g},"
-                                                " as follow)")
+    parser.add_argument(
+        "--maps",
+        metavar="DIR",
+        help="a folder of more maps (map-NAME.xml, NAME.yaml), offered by name",
+    )
+    parser.add_argument(
+        "--rules",
+        metavar="DIR",
+        help="folder of edited rule modules, as for follow (read again when a file changes)",
+    )
+    parser.add_argument(
+        "--time-limit",
+        type=float,
+        default=DEFAULT_TIME_LIMIT,
+        dest="time_limit",
+        metavar="SECONDS",
+        help="time limit for grounding and solving a text,"
+        f" per start heading (default {DEFAULT_TIME_LIMIT:g},"
+        " as follow)",
+    )
 
 
 def run(args) -> int:
@@ -35,8 +49,11 @@ def run(args) -> int:
 
     app = create_app(maps_dir=args.maps, rules_dir=args.rules, time_limit=args.time_limit)
     server = listen(app, args.host, args.port)
-    print(f"marco-asp serve: http://{args.host}:{server.port}/ (Ctrl-C stops it)",
-          file=sys.stderr, flush=True)
+    print(
+        f"marco-asp serve: http://{args.host}:{server.port}/ (Ctrl-C stops it)",
+        file=sys.stderr,
+        flush=True,
+    )
     # served from a thread while this one waits: werkzeug's serve_forever swallows
     # KeyboardInterrupt, and Ctrl-C (130) and kill (143) must end the command as
     # everywhere else (marco_asp/cli/app.py)

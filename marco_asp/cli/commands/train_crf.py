@@ -14,10 +14,19 @@ from ...language.tagging.model import train
 
 def add_arguments(parser) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE", help="SingleSentence .xml files")
-    parser.add_argument("-o", "--output", required=True, metavar="MODEL",
-                        help="where to write the model (e.g. model.crfsuite)")
-    parser.add_argument("--maps", default=None, metavar="DIR",
-                        help="folder with the maps (default: sail/maps beside the files)")
+    parser.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="MODEL",
+        help="where to write the model (e.g. model.crfsuite)",
+    )
+    parser.add_argument(
+        "--maps",
+        default=None,
+        metavar="DIR",
+        help="folder with the maps (default: sail/maps beside the files)",
+    )
 
 
 def run(args) -> int:
@@ -33,7 +42,10 @@ def run(args) -> int:
     train(((d.tokens, d.labels) for d in data), out)
     t2 = time.perf_counter()
     counts = Counter(c.action for d in data for c in chunks(d.labels))
-    print(f"trained on {len(data)} sentences ({sum(counts.values())} action chunks: "
-          + ", ".join(f"{a} {n}" for a, n in counts.most_common()) + ")")
+    print(
+        f"trained on {len(data)} sentences ({sum(counts.values())} action chunks: "
+        + ", ".join(f"{a} {n}" for a, n in counts.most_common())
+        + ")"
+    )
     print(f"labels derived in {t1 - t0:.1f} s, CRF trained in {t2 - t1:.1f} s; wrote {out}")
     return 0

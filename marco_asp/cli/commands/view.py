@@ -14,14 +14,21 @@ from ..outputs import write_json_output
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--map", required=True, metavar="M",
-                        help="map file: project .yaml or SAIL .xml")
-    parser.add_argument("--at", required=True, metavar="PLACE",
-                        help="a named position (4) or a place x,y (3,5)")
-    parser.add_argument("--heading", required=True, metavar="H",
-                        help="0 (towards y-1), 90 (x+1), 180 (y+1) or 270 (x-1)")
-    parser.add_argument("--json", metavar="PATH",
-                        help="write the view as JSON to PATH ('-' for stdout)")
+    parser.add_argument(
+        "--map", required=True, metavar="M", help="map file: project .yaml or SAIL .xml"
+    )
+    parser.add_argument(
+        "--at", required=True, metavar="PLACE", help="a named position (4) or a place x,y (3,5)"
+    )
+    parser.add_argument(
+        "--heading",
+        required=True,
+        metavar="H",
+        help="0 (towards y-1), 90 (x+1), 180 (y+1) or 270 (x-1)",
+    )
+    parser.add_argument(
+        "--json", metavar="PATH", help="write the view as JSON to PATH ('-' for stdout)"
+    )
 
 
 def parse_heading(text: str) -> int:
@@ -46,9 +53,17 @@ def run(args) -> int:
     print(f"map {m.name}" + (f", named position {pid}" if pid is not None else ""), file=out)
     print(seen.text(), file=out)
     if args.json:
-        write_json_output(args.json, {
-            "version": __version__, "map": m.name, "map_file": m.source,
-            "at": list(place), "heading": heading, "position": pid,
-            "places": [dataclasses.asdict(pv) for pv in seen.places],
-            "behind": seen.behind})
+        write_json_output(
+            args.json,
+            {
+                "version": __version__,
+                "map": m.name,
+                "map_file": m.source,
+                "at": list(place),
+                "heading": heading,
+                "position": pid,
+                "places": [dataclasses.asdict(pv) for pv in seen.places],
+                "behind": seen.behind,
+            },
+        )
     return 0

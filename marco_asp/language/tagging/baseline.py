@@ -42,7 +42,8 @@ def _ordinal_or_end(t: Tok) -> bool:
 
 def _landmark(t: Tok) -> bool:
     return t.cat in ("OBJ", "FLOOR", "PIC") or (
-        t.cat == "PLACE" and t.concept in ("intersection", "corner", "deadend", "tee", "end"))
+        t.cat == "PLACE" and t.concept in ("intersection", "corner", "deadend", "tee", "end")
+    )
 
 
 def baseline_spans(tokens: list[Tok]) -> list[tuple[str, int, int]]:
@@ -52,7 +53,7 @@ def baseline_spans(tokens: list[Tok]) -> list[tuple[str, int, int]]:
         mention = next((i for i in range(s, e) if _side(tokens[i])), None)
         if mention is not None:
             side = _side(tokens[mention]).upper()
-            near = tokens[max(0, mention - NEAR):mention + NEAR + 1]
+            near = tokens[max(0, mention - NEAR) : mention + NEAR + 1]
             kind = "TAKE" if any(_ordinal_or_end(t) for t in near) else "TURN"
             spans.append((f"{kind}_{side}", s, e))
         elif n == len(cl) - 1 and any(_landmark(t) for t in tokens[s:e]):

@@ -47,9 +47,9 @@ _TRAVEL_VERBS = ("go", "follow", "reach")
 
 @dataclass(frozen=True)
 class GoldAction:
-    kind: str           # orient | turn | travel
+    kind: str  # orient | turn | travel
     arg: object = None  # turn: left/right/around; travel: k segments
-    end: tuple = ()     # pose (x, y, h) after the action
+    end: tuple = ()  # pose (x, y, h) after the action
 
 
 def gold_actions(path) -> list[GoldAction]:
@@ -73,8 +73,11 @@ def gold_actions(path) -> list[GoldAction]:
                 j += 1
             diff = (poses[j][2] - a[2]) % 360
             if diff:
-                out.append(GoldAction("turn", {90: "right", 180: "around", 270: "left"}[diff],
-                                      tuple(poses[j])))
+                out.append(
+                    GoldAction(
+                        "turn", {90: "right", 180: "around", 270: "left"}[diff], tuple(poses[j])
+                    )
+                )
             i = j
         else:
             j = i
@@ -86,6 +89,7 @@ def gold_actions(path) -> list[GoldAction]:
 
 
 # -- clauses ---------------------------------------------------------------------------
+
 
 def clauses(tokens: list[Tok]) -> list[tuple[int, int]]:
     """(start, end) token spans of the clauses; commas and conjunctions lie outside."""
@@ -120,15 +124,21 @@ def _direction(toks) -> str | None:
 
 
 def _landmarked(toks) -> bool:
-    return any(t.cat in ("OBJ", "FLOOR", "PIC") or
-               (t.cat == "PLACE" and t.concept in ("intersection", "corner", "deadend", "tee", "end"))
-               for t in toks)
+    return any(
+        t.cat in ("OBJ", "FLOOR", "PIC")
+        or (t.cat == "PLACE" and t.concept in ("intersection", "corner", "deadend", "tee", "end"))
+        for t in toks
+    )
 
 
 def _travel_cue(toks) -> bool:
-    return (any(t.cat == "VERB" and t.concept in _TRAVEL_VERBS for t in toks)
-            or _has(toks, "DIR", "forward") or _has(toks, "UNIT") or _has(toks, "ENDPHRASE")
-            or (_has(toks, "VERB", "take") and _has(toks, "PATH") and _direction(toks) is None))
+    return (
+        any(t.cat == "VERB" and t.concept in _TRAVEL_VERBS for t in toks)
+        or _has(toks, "DIR", "forward")
+        or _has(toks, "UNIT")
+        or _has(toks, "ENDPHRASE")
+        or (_has(toks, "VERB", "take") and _has(toks, "PATH") and _direction(toks) is None)
+    )
 
 
 def _face_cue(toks) -> bool:
@@ -145,8 +155,9 @@ def _count_of(toks) -> int | None:
 
 
 def _ordinal_or_end(toks) -> bool:
-    return (any(t.cat == "ORD" for t in toks) or _has(toks, "PLACE", "end")
-            or _has(toks, "ENDPHRASE"))
+    return (
+        any(t.cat == "ORD" for t in toks) or _has(toks, "PLACE", "end") or _has(toks, "ENDPHRASE")
+    )
 
 
 def _travel_label(toks, action: GoldAction, m: Map | None) -> str:
@@ -160,8 +171,10 @@ def _travel_label(toks, action: GoldAction, m: Map | None) -> str:
         if m.neighbour((x, y), h) is None:
             return "TRAVEL_END"
     rest, passed = split_past(toks)
-    if landmark(split_goal(rest)[1], facing=False) is not None or \
-            landmark(passed, facing=False) is not None:
+    if (
+        landmark(split_goal(rest)[1], facing=False) is not None
+        or landmark(passed, facing=False) is not None
+    ):
         return "TRAVEL_UNTIL"
     if n == action.arg:
         return "TRAVEL_COUNT"
@@ -198,8 +211,12 @@ def derive_spans(tokens: list[Tok], path, m: Map | None = None) -> list[tuple[st
                 out.append((1, [(_TURN_WORDS[d], s, e)]))
                 nxt = gold[i + 1] if i + 1 < len(gold) else None
                 cut = _split_at_prep((s, e), tokens)
-                if nxt is not None and nxt.kind == "travel" and cut is not None \
-                        and (_travel_cue(tokens[cut:e]) or _landmarked(tokens[cut:e])):
+                if (
+                    nxt is not None
+                    and nxt.kind == "travel"
+                    and cut is not None
+                    and (_travel_cue(tokens[cut:e]) or _landmarked(tokens[cut:e]))
+                ):
                     label = _travel_label(tokens[cut:e], nxt, m)
                     out.append((2, [(_TURN_WORDS[d], s, cut), (label, cut, e)]))
             elif d is None and _face_cue(toks):
@@ -209,11 +226,15 @@ def derive_spans(tokens: list[Tok], path, m: Map | None = None) -> list[tuple[st
                 out.append((1, [("FACE", s, e)]))
         elif g.kind == "travel":
             nxt = gold[i + 1] if i + 1 < len(gold) else None
-            if nxt is not None and nxt.kind == "turn" and nxt.arg == d and d != "around" \
-                    and _ordinal_or_end(toks):
+            if (
+                nxt is not None
+                and nxt.kind == "turn"
+                and nxt.arg == d
+                and d != "around"
+                and _ordinal_or_end(toks)
+            ):
                 out.append((2, [(f"TAKE_{d.upper()}", s, e)]))
-            if d is None and (_travel_cue(toks) or
-                              (_landmarked(toks) and _has(toks, "PREP"))):
+            if d is None and (_travel_cue(toks) or (_landmarked(toks) and _has(toks, "PREP"))):
                 out.append((1, [(_travel_label(toks, g, m), s, e)]))
         return out
 
@@ -234,8 +255,9 @@ def derive_spans(tokens: list[Tok], path, m: Map | None = None) -> list[tuple[st
     # a sentence that moves nowhere may still declare the goal
     for s, e in spans:
         toks = tokens[s:e]
-        if (_has(toks, "DECL") or _has(toks, "POSN")) and \
-                not any(a < e and s < b for _, a, b in result):
+        if (_has(toks, "DECL") or _has(toks, "POSN")) and not any(
+            a < e and s < b for _, a, b in result
+        ):
             result.append(("GOAL", s, e))
     return sorted(result, key=lambda c: c[1])
 
@@ -256,7 +278,7 @@ def start_pose(path) -> Pose:
 
 @dataclass
 class LabelledSentence:
-    instruction: object          # the corpus Instruction (single sentence)
+    instruction: object  # the corpus Instruction (single sentence)
     tokens: list
     labels: list
 
@@ -268,8 +290,10 @@ def labelled_corpus(paths, maps_dir) -> list[LabelledSentence]:
     for p in paths:
         for ins in load_corpus(p, maps_dir):
             if ins.kind != "single":
-                raise MarcoError(f"{p}: entry {ins.id}: not a single sentence "
-                                 f"(labels are derived from SingleSentence files)")
+                raise MarcoError(
+                    f"{p}: entry {ins.id}: not a single sentence "
+                    f"(labels are derived from SingleSentence files)"
+                )
             if ins.map not in maps:
                 maps[ins.map] = find_map(ins.map, maps_dir)
             tokens, labels = derive_labels(ins.text, ins.path, maps[ins.map])

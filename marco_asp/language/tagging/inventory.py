@@ -28,8 +28,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-ACTIONS = ("TURN_LEFT", "TURN_RIGHT", "TURN_AROUND", "FACE", "TAKE_LEFT", "TAKE_RIGHT",
-           "TRAVEL_COUNT", "TRAVEL_END", "TRAVEL_UNTIL", "TRAVEL", "GOAL")
+ACTIONS = (
+    "TURN_LEFT",
+    "TURN_RIGHT",
+    "TURN_AROUND",
+    "FACE",
+    "TAKE_LEFT",
+    "TAKE_RIGHT",
+    "TRAVEL_COUNT",
+    "TRAVEL_END",
+    "TRAVEL_UNTIL",
+    "TRAVEL",
+    "GOAL",
+)
 OUTSIDE = "O"
 LABELS = (OUTSIDE,) + tuple(f"{p}-{a}" for a in ACTIONS for p in ("B", "I"))
 

@@ -20,8 +20,7 @@ from .features import sentence_features
 from .tokens import Tok
 
 #: L1/L2 regularisation and iterations (crfsuite's L-BFGS); defaults of CRF chunkers
-TRAIN_PARAMS = {"c1": 0.1, "c2": 0.01, "max_iterations": 100,
-                "feature.possible_transitions": True}
+TRAIN_PARAMS = {"c1": 0.1, "c2": 0.01, "max_iterations": 100, "feature.possible_transitions": True}
 
 
 def train(examples, path: str | Path, params: dict | None = None) -> "CrfModel":
@@ -57,14 +56,15 @@ class CrfModel:
         self.path = path
         info = tagger.info()
         self.labels = list(tagger.labels())
-        self.transitions = dict(info.transitions)        # (from, to) -> weight
-        self.state = defaultdict(dict)                    # attribute -> {label: weight}
+        self.transitions = dict(info.transitions)  # (from, to) -> weight
+        self.state = defaultdict(dict)  # attribute -> {label: weight}
         for (attr, label), w in info.state_features.items():
             self.state[attr][label] = w
         self._label_index = {y: i for i, y in enumerate(self.labels)}
         #: _trans[j][i]: the weight of the transition labels[j] -> labels[i]
-        self._trans = [[self.transitions.get((a, b), 0.0) for b in self.labels]
-                       for a in self.labels]
+        self._trans = [
+            [self.transitions.get((a, b), 0.0) for b in self.labels] for a in self.labels
+        ]
 
     @classmethod
     def load(cls, path: str | Path) -> "CrfModel":

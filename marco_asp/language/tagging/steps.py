@@ -26,9 +26,18 @@ from .tokens import Tok
 #: lexicon PLACE concepts that are kinds of place the views understand
 _STRUCTURES = ("intersection", "corner", "deadend", "tee", "end")
 #: words after which a chunk names where it ends or what it looks for
-_GOAL_WORDS = {("PREP", "until"), ("PREP", "to"), ("PREP", "into"), ("PREP", "at"),
-               ("PREP", "when"), ("PREP", "toward"), ("PREP", "onto"),
-               ("VERB", "reach"), ("VERB", "see"), ("VERB", "face")}
+_GOAL_WORDS = {
+    ("PREP", "until"),
+    ("PREP", "to"),
+    ("PREP", "into"),
+    ("PREP", "at"),
+    ("PREP", "when"),
+    ("PREP", "toward"),
+    ("PREP", "onto"),
+    ("VERB", "reach"),
+    ("VERB", "see"),
+    ("VERB", "face"),
+}
 
 
 def _count(toks: list[Tok]) -> int | None:
@@ -41,8 +50,12 @@ def _count(toks: list[Tok]) -> int | None:
 
 
 def _says_end(toks: list[Tok]) -> bool:
-    return any((t.cat == "PLACE" and t.concept == "end") or t.cat == "ENDPHRASE"
-               or (t.cat == "ORD" and t.concept == "-1") for t in toks)
+    return any(
+        (t.cat == "PLACE" and t.concept == "end")
+        or t.cat == "ENDPHRASE"
+        or (t.cat == "ORD" and t.concept == "-1")
+        for t in toks
+    )
 
 
 def split_goal(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
@@ -53,14 +66,20 @@ def split_goal(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
             cut = i
     if cut is None:
         return [], toks
-    return toks[:cut], toks[cut + 1:]
+    return toks[:cut], toks[cut + 1 :]
 
 
 def landmark(toks: list[Tok], facing: bool) -> View | None:
     atoms = []
     for i, t in enumerate(toks):
-        side = next((u.concept for u in toks[i + 1:i + 4]
-                     if u.cat in ("SIDE", "DIR") and u.concept in ("left", "right")), None)
+        side = next(
+            (
+                u.concept
+                for u in toks[i + 1 : i + 4]
+                if u.cat in ("SIDE", "DIR") and u.concept in ("left", "right")
+            ),
+            None,
+        )
         if t.cat == "OBJ":
             atoms.append(("sees", F.Obj(t.concept), "front" if facing else "here"))
         elif t.cat == "FLOOR":
@@ -77,8 +96,9 @@ def landmark(toks: list[Tok], facing: bool) -> View | None:
 
 
 def _path(toks: list[Tok]) -> View | None:
-    floors = tuple(dict.fromkeys(("sees", F.Floor(t.concept), "front")
-                                 for t in toks if t.cat == "FLOOR"))
+    floors = tuple(
+        dict.fromkeys(("sees", F.Floor(t.concept), "front") for t in toks if t.cat == "FLOOR")
+    )
     return View(floors) if floors else None
 
 
@@ -88,13 +108,15 @@ def split_past(toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
     start = next((i for i, t in enumerate(toks) if (t.cat, t.concept) == ("PREP", "past")), None)
     if start is None:
         return toks, []
-    end = next((i for i in range(start + 1, len(toks)) if (toks[i].cat, toks[i].concept)
-                in _GOAL_WORDS), len(toks))
-    return toks[:start] + toks[end:], toks[start + 1:end]
+    end = next(
+        (i for i in range(start + 1, len(toks)) if (toks[i].cat, toks[i].concept) in _GOAL_WORDS),
+        len(toks),
+    )
+    return toks[:start] + toks[end:], toks[start + 1 : end]
 
 
 def _until_count(toks: list[Tok]) -> int | None:
-    """"the second intersection", "two alleys": an ordinal, or a number before a hall or
+    """ "the second intersection", "two alleys": an ordinal, or a number before a hall or
     a kind of place, counts the places where the view holds (a number of segments,
     "two blocks to the lamp", does not)."""
     for i, t in enumerate(toks):
@@ -159,5 +181,5 @@ def label_steps(tokens: list[Tok], labels: list[str]) -> list[Step]:
     """The compound action specifications of a labelled sentence, chunk by chunk."""
     steps: list[Step] = []
     for c in chunks(labels):
-        steps += chunk_steps(c.action, tokens[c.start:c.end])
+        steps += chunk_steps(c.action, tokens[c.start : c.end])
     return steps

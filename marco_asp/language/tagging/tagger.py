@@ -45,19 +45,28 @@ def _key(steps: list[Step]) -> tuple:
     return tuple((s.kind, tuple(sorted((k, repr(v)) for k, v in s.args.items()))) for s in steps)
 
 
-def labelled_sentence(index: int, text: str, tokens: list[Tok],
-                      labellings: list[tuple[list[str], int]]) -> Sentence:
+def labelled_sentence(
+    index: int, text: str, tokens: list[Tok], labellings: list[tuple[list[str], int]]
+) -> Sentence:
     """The sentence ``index`` with one reading per labelling ((labels, cost) each, in
     order): the steps its labels ask for."""
-    return Sentence(index, text, list(tokens),
-                    readings=[Reading(cost, _steps_or_noop(tokens, labels))
-                              for labels, cost in labellings])
+    return Sentence(
+        index,
+        text,
+        list(tokens),
+        readings=[Reading(cost, _steps_or_noop(tokens, labels)) for labels, cost in labellings],
+    )
 
 
 def labelled_result(sentences) -> ParseResult:
     """The parse of [(tokens, [(labels, cost), ...]), ...] (sentences numbered from 1)."""
-    return ParseResult([labelled_sentence(i, "", toks, list(labellings))
-                        for i, (toks, labellings) in enumerate(sentences, 1)], [])
+    return ParseResult(
+        [
+            labelled_sentence(i, "", toks, list(labellings))
+            for i, (toks, labellings) in enumerate(sentences, 1)
+        ],
+        [],
+    )
 
 
 def distinct(tokens: list[Tok], scored, n: int = NBEST) -> list[tuple[list[str], int]]:

@@ -21,9 +21,9 @@ CONTENT_CATEGORIES = ("FLOOR", "OBJ", "PIC")
 
 @dataclass(frozen=True)
 class Tok:
-    word: str      # as written (a phrase keeps its spaces)
-    cat: str       # lexicon category (FLOOR, DIR, VERB, ... UNK)
-    concept: str   # concept id within the category ("brick", "left", "go")
+    word: str  # as written (a phrase keeps its spaces)
+    cat: str  # lexicon category (FLOOR, DIR, VERB, ... UNK)
+    concept: str  # concept id within the category ("brick", "left", "go")
 
     @property
     def lexclass(self) -> str:

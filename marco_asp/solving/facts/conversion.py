@@ -17,10 +17,14 @@ from .terms import PREDICATES, FactError, Term
 
 def decode(sym: clingo.Symbol) -> Term:
     """The fact a symbol of a declared predicate stands for."""
-    cls = PREDICATES.get((sym.name, len(sym.arguments))) if sym.type == SymbolType.Function else None
+    cls = (
+        PREDICATES.get((sym.name, len(sym.arguments))) if sym.type == SymbolType.Function else None
+    )
     if cls is None:
-        raise FactError(f"{sym}: no predicate {sym.name}/{len(sym.arguments) if sym.type == SymbolType.Function else 0} "
-                        "in the fact schema (docs/facts.md)")
+        raise FactError(
+            f"{sym}: no predicate {sym.name}/{len(sym.arguments) if sym.type == SymbolType.Function else 0} "
+            "in the fact schema (docs/facts.md)"
+        )
     try:
         return cls.from_symbol(sym)
     except FactError as exc:
@@ -68,7 +72,9 @@ def from_text(text: str, where: str = "facts") -> list[Term]:
             problems.append(f"{where}: line {stm.location.begin.line}: {exc}")
 
     try:
-        ast.parse_string(text, add, logger=lambda code, msg: problems.append(f"{where}: {msg.strip()}"))
+        ast.parse_string(
+            text, add, logger=lambda code, msg: problems.append(f"{where}: {msg.strip()}")
+        )
     except RuntimeError:
         pass
     if problems:

@@ -7,6 +7,7 @@ from .terms import StepId, Term, ViewId, What, term
 
 # -- instruction facts ---------------------------------------------------------------------------
 
+
 @term("sentence", "instruction")
 class Sentence(Term):
     """sentence S exists (also for sentences with no model: they are skipped)"""
@@ -146,7 +147,9 @@ class Expect(ViewArg):
 
 
 #: step argument name -> its view-argument class
-VIEW_ARGS: dict[str, type] = {c.name: c for c in (Until, Path, Past, Toward, Away, Pre, Post, Expect)}
+VIEW_ARGS: dict[str, type] = {
+    c.name: c for c in (Until, Path, Past, Toward, Away, Pre, Post, Expect)
+}
 
 
 @term("view", "instruction")

@@ -9,6 +9,7 @@ from .terms import Place, Term, term
 
 # -- map facts -------------------------------------------------------------------------------
 
+
 @term("place", "map")
 class IsPlace(Term):
     """P is a place of the map"""
@@ -91,6 +92,7 @@ def map_facts(m: Map) -> list[Term]:
 
 
 # -- start facts -------------------------------------------------------------------------------
+
 
 @term("start", "start")
 class Start(Term):

@@ -7,6 +7,7 @@ from .terms import Place, Term, What, term
 
 # -- perception atoms ---------------------------------------------------------------------------
 
+
 @term("pose", "perception")
 class PoseAt(Term):
     """(P,H) is a pose (perception.lp: every place and heading; the checker: the pose judged)"""

@@ -7,6 +7,7 @@ from .terms import Place, StepId, Term, term
 
 # -- plan atoms ------------------------------------------------------------------------------------
 
+
 @term("chosen", "plan")
 class Chosen(Term):
     """reading R was chosen for sentence S"""

@@ -37,7 +37,7 @@ GROUPS = {
     "start": "Start facts (an external atom of the planner: one grounding serves four start headings)",
     "instruction": "Instruction facts (made by the language front end)",
     "perception": "Perception atoms (defined by `asp/perception.lp` from the map facts; "
-                  "made by `marco_asp/replay/checker.py` from the simulator's own view)",
+    "made by `marco_asp/replay/checker.py` from the simulator's own view)",
     "plan": "Plan atoms (shown by `asp/show.lp`, read by `marco_asp/solving/planner.py`)",
 }
 
@@ -50,6 +50,7 @@ class FactError(MarcoError):
 
 
 # -- the machinery ----------------------------------------------------------------------
+
 
 def _const_symbol(value: str) -> clingo.Symbol:
     return Function(value)
@@ -91,7 +92,11 @@ class Term:
     @classmethod
     def from_symbol(cls, sym: clingo.Symbol):
         codecs = cls._codecs
-        if sym.type != SymbolType.Function or sym.name != cls.name or len(sym.arguments) != len(codecs):
+        if (
+            sym.type != SymbolType.Function
+            or sym.name != cls.name
+            or len(sym.arguments) != len(codecs)
+        ):
             raise FactError(f"{sym} is not {cls.signature()}")
         return cls(*[frm(a) for (_, _, frm), a in zip(codecs, sym.arguments)])
 
@@ -141,6 +146,7 @@ def term(name: str, group: str | None = None) -> typing.Callable[[T], T]:
 
 # -- terms --------------------------------------------------------------------------------
 
+
 @term("p")
 class Place(Term):
     x: int
@@ -180,7 +186,7 @@ class What(Term):
 
     @classmethod
     def from_symbol(cls, sym: clingo.Symbol) -> What:
-        if cls is not What:   # a kind of What reads its own form
+        if cls is not What:  # a kind of What reads its own form
             return super().from_symbol(sym)
         if sym.type == SymbolType.Function and not sym.arguments:
             return Thing(sym.name)
@@ -229,5 +235,15 @@ class Thing(What):
 
 
 _WHAT: dict[str, type[What]] = {"obj": Obj, "floor": Floor, "pic": Pic, "between": Between}
-THINGS = ("path", "wall", "intersection", "corner", "deadend", "tee", "end", "middle", "long", "short")
-
+THINGS = (
+    "path",
+    "wall",
+    "intersection",
+    "corner",
+    "deadend",
+    "tee",
+    "end",
+    "middle",
+    "long",
+    "short",
+)
