@@ -208,14 +208,31 @@ def test_a_non_utf8_map_or_rule_file_is_one_error_line(tmp_path, capsys):
     assert "extra.lp" in err and "not UTF-8" in err
 
 
-def test_deeply_nested_yaml_or_json_is_one_error_line(tmp_path, capsys):
-    deep = _write(tmp_path, "deep.yaml", "a: " + "[" * 20_000 + "]" * 20_000 + "\n")
-    err = _cli_error(capsys, ["view", "--map", str(deep), "--at", "0,0", "--heading", "0"])
-    assert "nested" in err
+@pytest.mark.parametrize("depth", [65, 20_000])
+def test_deeply_nested_yaml_or_json_is_one_error_line(tmp_path, capsys, depth):
+    """Checked by behaviour (exit 2, one line naming the file, nothing written), not by
+    wording: PyYAML 6.0.5's libyaml refuses 20,000 levels with its own message before
+    limits.py's depth check sees them, 6.0.3's lets the check speak."""
+    deep = _write(tmp_path, "m.yaml", "a: " + "[" * depth + "]" * depth + "\n")
+    out = tmp_path / "v.json"
+    err = _cli_error(
+        capsys, ["view", "--map", str(deep), "--at", "0,0", "--heading", "0", "--json", str(out)]
+    )
+    assert str(deep) in err and not out.exists()
     report = _write(tmp_path, "r.json", "[" * 100_000 + "]" * 100_000)
     err = _cli_error(capsys, ["report", str(report), "-o", str(tmp_path / "out")])
-    assert "nested too deeply" in err
+    assert str(report) in err
     assert not (tmp_path / "out").exists()
+
+
+def test_yaml_nesting_over_the_limit_is_refused_by_the_depth_check(tmp_path):
+    """65 levels: well inside libyaml's own limit, so the refusal is limits.py's."""
+    from marco_asp.io.limits import MAX_DEPTH, load_yaml
+
+    text = "a: " + "[" * (MAX_DEPTH + 1) + "]" * (MAX_DEPTH + 1) + "\n"
+    with pytest.raises(MarcoError, match=f"m.yaml: line 1: YAML nested more than {MAX_DEPTH}"):
+        load_yaml(text, "m.yaml")
+    assert load_yaml("a: " + "[" * (MAX_DEPTH - 1) + "]" * (MAX_DEPTH - 1), "m.yaml")
 
 
 def test_coverage_json_into_a_missing_folder_fails_before_the_work(tmp_path, capsys, monkeypatch):
