@@ -13,6 +13,9 @@ Models:  the CRF front end gives each sentence its n best labellings as readings
 Reads:   active/1, main_move/6 (steps.lp).
 Defines: no predicate; a #minimize of illegal steps (priority 3).
 Helpers: illegal(K)  step K of the chosen labelling cannot be carried out as labelled.
+
+The level it adds, as `follow` names the cost vector (above prefer.lp's three):
+level 3 illegal: steps of the chosen labelling that cannot be carried out as labelled
 *%
 
 illegal(K) :- active(K), main_move(K,_,_,_,_,skip).

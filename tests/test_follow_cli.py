@@ -113,3 +113,51 @@ def test_rules_folder_that_does_not_exist(capsys, tmp_path):
         ),
         "not a folder",
     )
+
+
+# -- the tagging front ends (docs/crf.md) ------------------------------------------------
+
+#: a CRF's training set, invented: (sentence, its action chunks as (label, first, end))
+CRF_TRAINING = [
+    ("turn left", [("TURN_LEFT", 0, 2)]),
+    ("turn right", [("TURN_RIGHT", 0, 2)]),
+    ("walk forward two blocks", [("TRAVEL_COUNT", 0, 4)]),
+    ("turn left and walk forward one block", [("TURN_LEFT", 0, 2), ("TRAVEL_COUNT", 3, 7)]),
+]
+
+
+@pytest.mark.parametrize("front_end", ["crf", "baseline"])
+def test_follow_reads_with_a_tagging_front_end(capsys, tmp_path, front_end):
+    """follow reads the text with the CRF or the rule baseline as evaluate does (it
+    crashed on the tagger's sentences, which have no readings of their own), and names
+    the cost levels, the decoder's included.  Demo map: at position 1 (7,0), the east
+    end of the blue hall, facing north, "turn left" faces down the hall (270)."""
+    from marco_asp.language.tagging.inventory import bio
+    from marco_asp.language.tagging.model import train
+    from marco_asp.language.tagging.tokens import sentence_tokens
+
+    model = []
+    if front_end == "crf":
+        examples = []
+        for text, spans in CRF_TRAINING:
+            toks = sentence_tokens(text)
+            examples.append((toks, bio(len(toks), spans)))
+        train(examples, tmp_path / "m.crfsuite")
+        model = ["--crf-model", str(tmp_path / "m.crfsuite")]
+    rc, out, err = follow(
+        capsys,
+        "--map",
+        "demo",
+        "--start",
+        "1",
+        "--heading",
+        "0",
+        "--front-end",
+        front_end,
+        *model,
+        "turn left",
+    )
+    assert rc == 0, err
+    assert "final pose: (7, 0, 270) (position 1)" in out
+    assert "cost illegal 0, penalty 0, distance 0, turns 1" in out
+    assert "Traceback" not in err
