@@ -161,3 +161,39 @@ def test_follow_reads_with_a_tagging_front_end(capsys, tmp_path, front_end):
     assert "final pose: (7, 0, 270) (position 1)" in out
     assert "cost illegal 0, penalty 0, distance 0, turns 1" in out
     assert "Traceback" not in err
+
+
+# -- clingo's options --------------------------------------------------------------------
+
+
+def test_the_clingo_arg_example_of_the_help_works(capsys):
+    """The example of ``follow --help`` (clingo refused it: the planner's own
+    --opt-strategy was given too) changes the search, not the plan."""
+    import argparse
+    import re
+
+    from marco_asp.cli.options import add_follower_options
+
+    parser = argparse.ArgumentParser()
+    add_follower_options(parser)
+    (help_text,) = [a.help for a in parser._actions if a.dest == "clingo_args"]
+    example = re.search(r"e\.g\. (--clingo-arg=\S+)", help_text).group(1)
+    assert example == "--clingo-arg=--opt-strategy=bb"
+    base = follow(capsys, "--map", "demo", "--start", "1", "--heading", "270", TEXT)
+    rc, out, err = follow(
+        capsys, "--map", "demo", "--start", "1", "--heading", "270", example, TEXT
+    )
+    assert rc == 0, err
+    assert out == base[1]
+
+
+def test_a_users_clingo_option_replaces_the_planners_of_that_name():
+    from marco_asp.solving.grounding import CLINGO_ARGS, clingo_options
+
+    assert "--opt-strategy=usc,oll" in CLINGO_ARGS
+    mine = clingo_options(["--opt-strategy=bb", "-n", "1", "-Wnone"])
+    assert "--opt-strategy=usc,oll" not in mine and "--models=0" not in mine
+    assert mine[-4:] == ["--opt-strategy=bb", "-n", "1", "-Wnone"]
+    # the warning switches add up: the planner's stays
+    assert "-Wno-operation-undefined" in mine
+    assert clingo_options() == CLINGO_ARGS

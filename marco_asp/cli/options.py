@@ -67,7 +67,8 @@ def add_follower_options(
         action="append",
         metavar="ARG",
         dest="clingo_args",
-        help="an option passed to clingo, e.g. --clingo-arg=--opt-strategy=bb (repeatable)",
+        help="an option passed to clingo, in place of the planner's own of that name,"
+        " e.g. --clingo-arg=--opt-strategy=bb (repeatable)",
     )
     if cache:
         group.add_argument(

@@ -44,6 +44,30 @@ CLINGO_ARGS = [
     "--models=0",
 ]
 
+#: options that clingo takes more than once, adding up (``-W``: the warnings switched
+#: off): a user's is added to the planner's, not put in its place
+_COMPOSING = ("-W", "--warn")
+#: a short spelling of one of the planner's options
+_ALIASES = {"-n": "--models"}
+
+
+def _option_name(arg: str) -> str:
+    """``--opt-strategy=bb`` -> ``--opt-strategy``; ``-n5`` -> ``--models``; ``-Wnone`` -> ``-W``."""
+    if arg.startswith("--"):
+        return arg.split("=", 1)[0]
+    return _ALIASES.get(arg[:2], arg[:2])
+
+
+def clingo_options(user=()) -> list[str]:
+    """The options of a Control: the planner's (:data:`CLINGO_ARGS`), then the user's
+    (``--clingo-arg``).  A user's option replaces the planner's of the same name:
+    clingo refuses most options given twice, and what the user asks for wins
+    (``--clingo-arg=--opt-strategy=bb`` searches model-guided instead of core-guided)."""
+    user = list(user)
+    replaced = {_option_name(a) for a in user} - set(_COMPOSING)
+    return [a for a in CLINGO_ARGS if _option_name(a) not in replaced] + user
+
+
 #: clingo's warnings already shown in this process
 _SHOWN: set[str] = set()
 
@@ -172,7 +196,7 @@ def ground_program(facts, rules, externals=(), clingo_args=(), quiet=False) -> c
     whose messages would not name them as the user wrote them)."""
     msgs = _Messages(quiet)
     try:
-        ctl = clingo.Control(CLINGO_ARGS + list(clingo_args), logger=msgs, message_limit=20)
+        ctl = clingo.Control(clingo_options(clingo_args), logger=msgs, message_limit=20)
     except RuntimeError as exc:
         raise MarcoError(
             f"--clingo-arg {' '.join(clingo_args)}: clingo refuses it: {exc}"
