@@ -1,8 +1,10 @@
 """Shared fixtures: the read-only development corpus and its maps.
 
 The corpus lives outside the repository (``../shared/corpus`` from the repo root) and
-must never be copied in.  Tests that need it fail loudly when it is missing rather than
-being skipped silently, since every developer machine and CI has it.
+must never be copied in.  A clone without it still runs the suite: every test that needs
+the corpus takes it through the ``corpus_dir`` fixture (or the maps fixtures built on
+it), which skips the test, saying where the corpus was looked for, when it is absent.
+The rest of the suite uses invented sentences on small drawn maps and runs anywhere.
 """
 
 from __future__ import annotations
@@ -14,6 +16,14 @@ import pytest
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 CORPUS_DIR = REPO_ROOT.parent / "shared" / "corpus"
+
+
+def need_corpus() -> Path:
+    """The corpus folder, or skip the calling test, saying why, when it is absent: what
+    the ``corpus_dir`` fixture returns, for tests that reach the corpus otherwise too."""
+    if not (CORPUS_DIR / "sail").is_dir():
+        pytest.skip(f"needs the SAIL corpus at {CORPUS_DIR} (beside the checkout): absent")
+    return CORPUS_DIR
 
 
 @pytest.fixture(scope="session", autouse=True)
@@ -32,9 +42,9 @@ def private_cache(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def corpus_dir() -> Path:
-    """``../shared/corpus`` (holds ``sail/`` and ``oracle/``)."""
-    assert CORPUS_DIR.is_dir(), f"corpus not found at {CORPUS_DIR}"
-    return CORPUS_DIR
+    """``../shared/corpus`` (holds ``sail/`` and ``oracle/``); the test is skipped, with
+    the reason, where the corpus is absent."""
+    return need_corpus()
 
 
 @pytest.fixture(scope="session")

@@ -8,6 +8,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import pytest
+
 REPO_ROOT = Path(__file__).resolve().parents[1]
 SETUP = "bash scripts/setup.sh && "
 
@@ -59,3 +61,14 @@ def test_setup_installs_the_checkout_with_the_test_extra_into_the_active_python(
     # `python3 -m pip`, not a fixed interpreter: inside .ci/run's venv that is the venv's
     text = (REPO_ROOT / "scripts" / "setup.sh").read_text(encoding="utf-8")
     assert re.search(r"^python3 -m pip install .*-e '\.\[test\]'", text, re.M)
+
+
+def test_a_test_that_needs_the_corpus_skips_with_a_reason_where_it_is_absent(tmp_path, monkeypatch):
+    """A clone without ../shared/corpus passes with skips (it failed with "corpus not
+    found"); the reason says where the corpus was looked for."""
+    import conftest
+
+    monkeypatch.setattr(conftest, "CORPUS_DIR", tmp_path / "shared" / "corpus")
+    with pytest.raises(pytest.skip.Exception) as skipped:
+        conftest.need_corpus()
+    assert f"needs the SAIL corpus at {tmp_path}" in str(skipped.value)

@@ -3,12 +3,10 @@
 import json
 import subprocess
 import sys
-from pathlib import Path
-
-CORPUS = Path(__file__).resolve().parents[1].parent / "shared" / "corpus" / "sail"
 
 
-def test_coverage_json_on_single_sentences(tmp_path):
+def test_coverage_json_on_single_sentences(tmp_path, corpus_dir):
+    sail = corpus_dir / "sail"
     out_json = tmp_path / "c.json"
     res = subprocess.run(
         [
@@ -16,8 +14,8 @@ def test_coverage_json_on_single_sentences(tmp_path):
             "-m",
             "marco_asp.cli",
             "coverage",
-            str(CORPUS / "SingleSentence.grid.xml"),
-            str(CORPUS / "SingleSentence.l.xml"),
+            str(sail / "SingleSentence.grid.xml"),
+            str(sail / "SingleSentence.l.xml"),
             "--json",
             str(out_json),
         ],
