@@ -197,3 +197,60 @@ def test_a_users_clingo_option_replaces_the_planners_of_that_name():
     # the warning switches add up: the planner's stays
     assert "-Wno-operation-undefined" in mine
     assert clingo_options() == CLINGO_ARGS
+
+
+# -- clingo's messages -------------------------------------------------------------------
+
+
+def _follow_process(*args, cwd=REPO_ROOT):
+    """follow in a process of its own: clingo's messages are shown once per process, and
+    the planner's solving child writes to the real stderr."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, PYTHONPATH=str(REPO_ROOT))
+    return subprocess.run(
+        [sys.executable, "-m", "marco_asp", "follow", *args],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+def test_clingo_info_about_the_shipped_modules_is_collected_not_shown():
+    """Without cas_travel.lp, cas_conditions.lp and recover.lp read travel_heading/3,
+    which no rule then defines: clingo's info messages (six lines on stderr before) are
+    kept, not printed."""
+    from marco_asp.language import parse_text
+    from marco_asp.solving import grounding
+    from marco_asp.solving.planner import Planner
+    from marco_asp.world.maps import load_map
+    from marco_asp.world.simulator import Pose
+
+    done = _follow_process(
+        "--map", "demo", "--start", "1", "--heading", "270", "--without", "cas_travel", "go on"
+    )
+    assert done.returncode == 0, done.stderr
+    assert "clingo" not in done.stderr and "info:" not in done.stderr, done.stderr
+    Planner(load_map("demo"), without=("cas_travel",)).solve(parse_text("go on"), Pose((7, 0), 270))
+    assert any("travel_heading(K,H,T)" in m for m in grounding.clingo_messages())
+
+
+def test_clingo_info_about_a_users_module_is_shown_once(tmp_path):
+    """An atom that no rule defines, in the user's own module, is most often a typo."""
+    rules = tmp_path / "my_rules"
+    rules.mkdir()
+    (rules / "variants.yaml").write_text("full: {base: full, add: [mine]}\n")
+    (rules / "mine.lp").write_text(
+        "% mine.lp -- a test module: a penalty for a travel that reads a misspelt atom\n"
+        "penalty(K,mine,1) :- step(K,travel), trvael(K).\n"
+    )
+    done = _follow_process(
+        "--map", "demo", "--start", "1", "--heading", "270", "--rules", str(rules), "go on"
+    )
+    assert done.returncode == 0, done.stderr
+    shown = [ln for ln in done.stderr.splitlines() if "info: atom does not occur" in ln]
+    assert len(shown) == 1 and "mine.lp:2:" in shown[0], done.stderr

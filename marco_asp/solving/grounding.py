@@ -13,6 +13,7 @@ program builder; nothing is formatted as text and parsed again on the way.
 from __future__ import annotations
 
 import hashlib
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,14 +22,15 @@ import clingo
 from clingo import ast
 
 from ..errors import MarcoError
+from ..package import ASP_DIR
 from .bounded import interruptible
 from .clingo_messages import explain
 from .rules import check_syntax, rule_text
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
 # the default model-guided search (measured on the slowest corpus paragraphs).  clingo's
-# warnings stay on (an atom no rule defines is a typo or a missing module; the planner
-# shows each once), except "operation undefined": cas_travel.lp's best_stop takes the
+# warnings stay on (the planner shows each once; its info messages, about atoms no rule
+# defines, only for a user's module: _Messages), except "operation undefined": cas_travel.lp's best_stop takes the
 # #min of a set the grounder cannot yet know to be non-empty, so a ground instance with
 # #sup exists that no model can make true, and clingo says so for every travel.
 #
@@ -70,11 +72,41 @@ def clingo_options(user=()) -> list[str]:
 
 #: clingo's warnings already shown in this process
 _SHOWN: set[str] = set()
+#: clingo's info messages about the shipped modules, collected here instead of shown
+#: (at most MAX_COLLECTED, each once): "atom does not occur in any rule head" and "no
+#: atoms over signature" say which predicates a variant leaves undefined
+#: (explicit_only, --without), which the modules allow for (defined.lp), not that
+#: anything is wrong.  One about a user's file (--rules DIR) is shown: there an atom
+#: no rule defines is most often a typo.
+_COLLECTED: list[str] = []
+MAX_COLLECTED = 200
+#: where a clingo message says it is: "FILE:LINE:COL[-...]: LEVEL: ..."
+_WHERE = re.compile(r"^(?P<file>.+?):\d+:\d+(?:-[\d:]+)?: (?P<level>info|warning|error):")
+
+
+def clingo_messages() -> list[str]:
+    """The info messages clingo gave in this process about the shipped modules, not shown."""
+    return list(_COLLECTED)
+
+
+def _is_info(code, message: str) -> bool:
+    where = _WHERE.match(message)
+    return code == clingo.MessageCode.AtomUndefined or bool(where and where["level"] == "info")
+
+
+def _about_a_users_file(message: str) -> bool:
+    """Whether the message names a rule file outside the shipped modules' folder."""
+    where = _WHERE.match(message)
+    if not where:
+        return False
+    path = Path(where["file"])
+    return path.is_file() and path.resolve().parent != ASP_DIR.resolve()
 
 
 class _Messages:
     """Collects clingo's messages so that a rule-file error becomes one clear line; a
-    warning (not an error) is shown on stderr, once per process."""
+    warning (not an error) is shown on stderr, once per process, and an info message
+    only when it is about a user's file (else it is collected: clingo_messages)."""
 
     def __init__(self, quiet: bool = False):
         self.lines: list[str] = []
@@ -83,9 +115,14 @@ class _Messages:
     def __call__(self, code, message):
         message = message.strip()
         self.lines.append(message)
-        if not self.quiet and "error" not in message and message not in _SHOWN:
-            _SHOWN.add(message)
-            print(f"marco-asp: clingo: {message}", file=sys.stderr, flush=True)
+        if self.quiet or "error" in message or message in _SHOWN:
+            return
+        _SHOWN.add(message)
+        if _is_info(code, message) and not _about_a_users_file(message):
+            if len(_COLLECTED) < MAX_COLLECTED:
+                _COLLECTED.append(message)
+            return
+        print(f"marco-asp: clingo: {message}", file=sys.stderr, flush=True)
 
     def first_error(self) -> str:
         for line in self.lines:
