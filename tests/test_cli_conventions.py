@@ -234,3 +234,31 @@ def test_one_line_escapes_control_characters_and_keeps_the_rest():
     from marco_asp.errors import one_line
 
     assert one_line("a\nb\tc\x00 é 日本 ") == "a\\nb\\tc\\x00 é 日本"
+
+
+def test_json_to_stdout_is_the_json_alone_on_compare_ablate_and_compare_front_ends(
+    tmp_path, capsys
+):
+    """They printed their text table on stdout before the JSON (tests/tiny_corpus.py's
+    invented corpus; the walk of every command is tests/test_cli_channels.py)."""
+    import json
+
+    from tiny_corpus import write_corpus
+
+    sail = write_corpus(tmp_path / "corpus", ("grid", "l")) / "sail"
+    single = [str(sail / "SingleSentence.grid.xml"), "--maps", str(sail / "maps"), "--jobs", "1"]
+    for follower in ("stay", "gold"):
+        argv = ["evaluate", *single, "--follower", follower, "--json", str(tmp_path / follower)]
+        assert main(argv) == 0
+    runs = {
+        "compare": ["compare", str(tmp_path / "stay"), str(tmp_path / "gold")],
+        "ablate": ["ablate", *single, "--follower", "gold", "--variants", "full"],
+        "compare-front-ends": ["compare-front-ends", str(tmp_path / "corpus"), "--reuse-only"]
+        + ["--store", str(tmp_path / "store"), "--without-ablation", "--jobs", "1"],
+    }
+    for command, argv in runs.items():
+        capsys.readouterr()
+        rc, out, err = run_cli(capsys, *argv, "--json", "-")
+        assert rc == 0, (command, err)
+        assert isinstance(json.loads(out), dict), command  # the JSON alone
+        assert err.strip(), command  # the table went to stderr

@@ -8,7 +8,8 @@ import json
 import sys
 from pathlib import Path
 
-from ..io.atomic import write_text
+from ..errors import MarcoError
+from ..io.atomic import is_stdout, write_text
 from ..solving.rules import user_modules
 
 
@@ -21,6 +22,20 @@ def write_text_atomic(path: str | Path, text: str) -> None:
 def write_json_output(path: str | Path, data) -> None:
     """``--json PATH``: the JSON of a run, indented, to PATH or (``-``) stdout."""
     write_text_atomic(path, json.dumps(data, indent=1, ensure_ascii=False, default=str) + "\n")
+
+
+def result_stream(**outputs):
+    """Where a command prints its text result (a table, the plan): stdout, unless one of
+    its file ``outputs`` (by option name: ``json=args.json``) is ``-``; stdout then
+    carries that output alone, so that it can be parsed, and the text goes to stderr.
+    Two outputs both on stdout could not be told apart: bad input."""
+    on_stdout = [name for name, path in outputs.items() if path is not None and is_stdout(path)]
+    if len(on_stdout) > 1:
+        raise MarcoError(
+            " and ".join(f"--{n.replace('_', '-')} -" for n in on_stdout)
+            + ": only one output can go to stdout"
+        )
+    return sys.stderr if on_stdout else sys.stdout
 
 
 def note(text: str) -> None:

@@ -17,6 +17,7 @@ from ...experiments.plot import plot_ablation
 from ...experiments.tables import crash_note
 from ...io.atomic import check_output, write_json, write_text
 from ..options import add_follower_options, follower_config
+from ..outputs import result_stream
 
 
 def add_arguments(parser) -> None:
@@ -89,6 +90,8 @@ def run(args) -> int:
     for opt in ("json", "markdown", "plot"):
         check_output(getattr(args, opt), f"--{opt}", inputs=args.files)
     check_output(args.save_runs, "--save-runs", folder=True)
+    # the table is the result, unless stdout carries the JSON (or the Markdown)
+    out = result_stream(json=args.json, markdown=args.markdown)
     config = follower_config(args)
     known = known_variants(args.rules) if args.follower == "asp" else None
     variants = parse_variants(args.variants, known)
@@ -110,7 +113,7 @@ def run(args) -> int:
         cluster=args.cluster,
     )
     full_reports = result.pop("full_reports", None)
-    print(format_text(result["table"]), end="")
+    print(format_text(result["table"]), end="", file=out)
     if full_reports:
         for name, report in full_reports.items():
             write_json(Path(args.save_runs) / f"{name}.json", report)

@@ -9,6 +9,7 @@ from ...errors import MarcoError
 from ...experiments.compare import compare_reports, format_markdown, format_text, write_html
 from ...experiments.pages import load_run
 from ...io.atomic import write_json, write_text
+from ..outputs import note, result_stream
 
 
 def add_arguments(parser) -> None:
@@ -47,13 +48,15 @@ def run(args) -> int:
         value = getattr(args, opt)
         if value and not Path(value).resolve().parent.is_dir():
             raise MarcoError(f"--{opt} {value}: folder {Path(value).parent} does not exist")
+    # the comparison is the result, unless stdout carries the JSON (or the Markdown)
+    out = result_stream(json=args.json, markdown=args.markdown)
     base, new = load_run(args.base), load_run(args.new)
     result = compare_reports(base, new, args.base, args.new)
-    print(format_text(result, shown=max(0, args.shown)), end="")
+    print(format_text(result, shown=max(0, args.shown)), end="", file=out)
     if args.json:
         write_json(args.json, result)
     if args.markdown:
         write_text(args.markdown, format_markdown(result))
     if args.html:
-        print(f"wrote {write_html(result, base, new, args.html, args.maps)}")
+        note(f"wrote {write_html(result, base, new, args.html, args.maps)}")
     return 0

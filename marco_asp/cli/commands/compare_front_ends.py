@@ -10,6 +10,7 @@ from ...errors import MarcoError
 from ...experiments.front_ends import compare, format_markdown, format_text
 from ...io.atomic import write_text
 from ...io.limits import check_time_limit
+from ..outputs import result_stream
 
 
 def add_arguments(parser) -> None:
@@ -84,6 +85,8 @@ def run(args) -> int:
     for out in (args.json, args.markdown):
         if out and not Path(out).resolve().parent.is_dir():
             raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
+    # the table is the result, unless stdout carries the JSON (or the Markdown)
+    stream = result_stream(json=args.json, markdown=args.markdown)
 
     def progress(msg: str) -> None:
         print(f"compare-front-ends: {msg}", file=sys.stderr, flush=True)
@@ -112,7 +115,7 @@ def run(args) -> int:
         reuse_only=args.reuse_only,
         time_limit=args.time_limit,
     )
-    print(format_text(result), end="")
+    print(format_text(result), end="", file=stream)
     if args.json:
         write_text(args.json, json.dumps(result, indent=1) + "\n")
     if args.markdown:

@@ -11,7 +11,7 @@ from ...experiments.tables import crash_note, format_markdown, format_tables
 from ...io.atomic import check_output
 from ..inputs import corpus_paths, scratch_folder
 from ..options import add_follower_options, follower_config
-from ..outputs import announce_user_modules, write_text_atomic
+from ..outputs import announce_user_modules, result_stream, write_text_atomic
 
 
 def add_arguments(parser) -> None:
@@ -66,6 +66,8 @@ def run(args) -> int:
     # outputs are checked before the (possibly long) run, not after it
     check_output(args.json, "--json", inputs=args.files)
     check_output(args.markdown, "--markdown", inputs=args.files)
+    # the tables are the result, unless stdout carries the JSON (or the Markdown)
+    out = result_stream(json=args.json, markdown=args.markdown)
     if args.follower == "asp":
         announce_user_modules(config.rule_files(), args.rules)
     with scratch_folder() as scratch:
@@ -78,10 +80,7 @@ def run(args) -> int:
             limit=args.limit,
             cluster=args.cluster,
         )
-    # the tables are the result, unless stdout carries the JSON
-    print(
-        format_tables(report), file=sys.stderr if "-" in (args.json, args.markdown) else sys.stdout
-    )
+    print(format_tables(report), file=out)
     if args.json:
         write_text_atomic(args.json, report_json(report))
     if args.markdown:

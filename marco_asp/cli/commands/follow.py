@@ -15,7 +15,13 @@ from ...solving.rules import cost_text
 from ...world.maps import HEADINGS, load_map
 from ..inputs import text_argument
 from ..options import add_follower_options, follower_config
-from ..outputs import announce_user_modules, note, write_json_output, write_text_atomic
+from ..outputs import (
+    announce_user_modules,
+    note,
+    result_stream,
+    write_json_output,
+    write_text_atomic,
+)
 
 
 def _epilog() -> str:
@@ -93,8 +99,10 @@ def run(args) -> int:
     place = m.resolve_place(args.start)
     follower = AspFollower(config)
     planner = follower.planner(m)  # the rule files are read (a broken one said) first
-    # stdout carries one thing: the JSON (--json -), else the facts (--facts), else the plan
-    out = sys.stderr if args.json == "-" or args.facts else sys.stdout
+    # stdout carries one thing: the JSON (--json -) or the picture (--render -), else the
+    # facts (--facts), else the plan
+    facts_out = result_stream(json=args.json, render=args.render)
+    out = sys.stderr if args.facts else facts_out
 
     def say(line: str = "") -> None:
         print(line, file=out)
@@ -118,7 +126,6 @@ def run(args) -> int:
     for warning in parsed.warnings:
         note(f"note: {warning}")
     if args.facts:
-        facts_out = sys.stderr if args.json == "-" else sys.stdout
         print("% facts passed to clingo: the instruction facts (docs/facts.md) ...", file=facts_out)
         print(parsed.facts_text().rstrip(), file=facts_out)
         print(
