@@ -150,6 +150,7 @@ def test_report_keys(small_files, maps_dir):
         "follower",
         "options",
         "files",
+        "maps",
         "run",
         "summary",
         "by_director",
@@ -160,6 +161,7 @@ def test_report_keys(small_files, maps_dir):
     ]
     assert report["follower"] == "gold" and report["options"] == {"mode": "joint"}
     assert report["files"] == [str(singles), str(paragraphs)]
+    assert report["maps"] == str(maps_dir)
     assert set(report["timing"]) == {"wall_s", "single", "paragraph"}
     assert set(report["timing"]["single"]) == {"median_ms", "p95_ms", "n"}
     assert report["timing"]["single"]["n"] == 4 + 1 + 4

@@ -321,3 +321,30 @@ def test_a_heading_whose_plan_differs_shows_only_the_difference(maps_dir):
 
 def test_plan_text_wraps():
     assert "white-space:pre-wrap" in rp.CSS
+
+
+def test_report_and_compare_html_of_a_run_made_in_another_folder(tmp_path, monkeypatch, capsys):
+    """An evaluation run from its corpus folder with relative paths is read from another
+    folder: its JSON records the corpus files and the maps folder absolute (report and
+    compare --html said "no maps folder found", or took another corpus's map)."""
+    from tiny_corpus import write_corpus
+
+    made = write_corpus(tmp_path / "made", ("tiny",))
+    monkeypatch.chdir(made)
+    for follower in ("stay", "gold"):
+        args = ["sail/SingleSentence.tiny.xml", "--maps", "sail/maps", "--jobs", "1"]
+        assert main(["evaluate", *args, "--follower", follower, "--json", f"{follower}.json"]) == 0
+    data = json.loads((made / "stay.json").read_text())
+    assert data["files"] == [str(made / "sail" / "SingleSentence.tiny.xml")]
+    assert data["maps"] == str(made / "sail" / "maps")
+    assert all(it["file"] == data["files"][0] for it in data["items"])
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    capsys.readouterr()
+    assert main(["report", str(made / "stay.json"), "-o", "page"]) == 0, capsys.readouterr().err
+    # the stay follower fails every sentence: each is drawn on the tiny map
+    assert "<svg" in (elsewhere / "page" / "index.html").read_text()
+    rc = main(["compare", str(made / "stay.json"), str(made / "gold.json"), "--html", "cmp"])
+    assert rc == 0, capsys.readouterr().err
+    assert "<svg" in (elsewhere / "cmp" / "index.html").read_text()

@@ -15,6 +15,7 @@ reports; :func:`run_ablation` runs the evaluations.
 from __future__ import annotations
 
 import contextlib
+import os
 from collections.abc import Callable, Mapping, Sequence
 
 from ..errors import MarcoError
@@ -276,7 +277,7 @@ def run_ablation(
     baseline = "full" if "full" in reports else list(reports)[0]
     result = {
         "follower": follower,
-        "files": [str(p) for p in paths],
+        "files": [os.path.abspath(p) for p in paths],
         "variants": list(variants),
         "baseline": baseline,
         "table": ablation_table(reports, baseline),

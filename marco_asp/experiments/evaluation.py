@@ -10,7 +10,8 @@ Protocol (``../shared/corpus/README.md``):
 
 :func:`evaluate_files` returns the JSON report that ``marco-asp evaluate --json`` writes::
 
-    {"follower": NAME, "options": {...}, "files": [PATH, ...],
+    {"follower": NAME, "options": {...}, "files": [PATH, ...], "maps": DIR,
+     (paths absolute: the report is read from other folders: report, compare --html)
      "summary":     [{"task", "map", "n", "success"}, ...],        map "grid" | "l" | "all"
      "by_director": [{"task", "map", "director", "n", "success"}, ...],
      "by_rating":   [{"task", "map", "bin", "n", "success", "human_success"}, ...],
@@ -205,7 +206,7 @@ def evaluate_files(
                 "task": ins.kind,
                 "map": ins.map,
                 "director": ins.director,
-                "file": ins.source,
+                "file": os.path.abspath(ins.source),
                 "text": ins.text,
                 "rating": ins.rating,
                 "human_success": ins.human_success,
@@ -220,7 +221,13 @@ def evaluate_files(
                 "runs": item_runs,
             }
         )
-    report = {"follower": follower, "options": config.options(), "files": paths, "run": record}
+    report = {
+        "follower": follower,
+        "options": config.options(),
+        "files": [os.path.abspath(p) for p in paths],
+        "maps": os.path.abspath(maps_dir),
+        "run": record,
+    }
     report.update(summary_rows(items))
     report["crashed"] = crashed_runs(items)
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 3)}

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import tempfile
 from pathlib import Path
 
@@ -235,7 +236,8 @@ def compare(
     def options(fe: str, test: str, variant: str, task: str) -> dict:
         opts = {} if fe == "grammar" else {"front_end": fe}
         if fe == "crf":
-            opts["crf_model"] = str(models[_other(test)])
+            # absolute, as a report records it (a stored report is reused when they match)
+            opts["crf_model"] = os.path.abspath(models[_other(test)])
         opts["variant"] = variant
         if time_limit is not None:
             opts["time_limit"] = time_limit

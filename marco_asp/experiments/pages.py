@@ -58,13 +58,14 @@ def is_pose(value) -> bool:
 
 
 def resolve_maps_dir(report: Mapping, given: str | Path | None) -> Path:
-    """``--maps`` if given; else beside the report's corpus files; else the shared corpus."""
+    """``--maps`` if given; else the report's own maps folder (an evaluation's JSON records
+    it); else beside the report's corpus files; else the shared corpus."""
     if given is not None:
         d = Path(given)
         if not d.is_dir():
             raise MarcoError(f"--maps {given}: no such folder")
         return d
-    candidates = []
+    candidates = [Path(str(report["maps"]))] if report.get("maps") else []
     for f in report.get("files") or ():
         p = Path(str(f))
         candidates += [p.parent / "maps", p.parent.parent / "sail" / "maps"]

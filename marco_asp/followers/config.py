@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import os
 import subprocess
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -110,9 +111,10 @@ class FollowerConfig:
         return dataclasses.replace(self, **values, given=tuple(given))
 
     def options(self) -> dict:
-        """The options that were given, JSON-ready (lists for sequences), in order."""
+        """The options that were given, JSON-ready (lists for sequences, paths absolute:
+        a report is read from other folders), in order."""
         return {
-            name: list(v) if isinstance(v := getattr(self, name), tuple) else v
+            name: list(v) if isinstance(v := getattr(self, name), tuple) else _absolute(name, v)
             for name in self.given
         }
 
@@ -157,14 +159,14 @@ class FollowerConfig:
                 {
                     "variant": self.variant,
                     "without": list(self.without),
-                    "rules": self.rules,
+                    "rules": _absolute("rules", self.rules),
                     "modules": module_records(self.rule_files(), self.rules),
                     "mode": self.mode,
                     "time_limit": self.time_limit,
                     "clingo_args": list(self.clingo_args),
                     "cache": self._cache_in_use(),
                     "front_end": self.front_end,
-                    "crf_model": self.crf_model,
+                    "crf_model": _absolute("crf_model", self.crf_model),
                 }
             )
         return record
@@ -180,6 +182,11 @@ class FollowerConfig:
 _DEFAULTS = {f.name: f.default for f in dataclasses.fields(FollowerConfig)}
 #: the names of the options, in the order of the fields
 OPTIONS = tuple(name for name in _DEFAULTS if name != "given")
+
+
+def _absolute(name: str, value):
+    """A path option's value as a run's JSON records it: absolute (else as it is)."""
+    return os.path.abspath(value) if name in ("rules", "crf_model") and value else value
 
 
 def _typed(name: str, value):
@@ -230,7 +237,7 @@ def module_records(files: Iterable, rules_dir: str | Path | None = None) -> list
     return [
         {
             "module": Path(f).stem,
-            "file": str(f),
+            "file": os.path.abspath(f),
             # the cache key's digest: each file read once
             "sha256": file_digest(f),
             "from": "rules folder" if Path(f) in mine else "shipped",

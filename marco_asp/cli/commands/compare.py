@@ -31,8 +31,8 @@ def add_arguments(parser) -> None:
     parser.add_argument(
         "--maps",
         metavar="DIR",
-        help="maps for --html (default: beside the"
-        " report's corpus files, else ../shared/corpus/sail/maps)",
+        help="maps for --html (default: the runs', which their JSON records;"
+        " else beside their corpus files, else ../shared/corpus/sail/maps)",
     )
     parser.add_argument(
         "--shown",

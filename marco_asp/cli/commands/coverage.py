@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from collections import Counter
 
@@ -82,5 +83,6 @@ def run(args) -> int:
     for g, n in figures["skipped_shapes"].items():
         print(f"  {n:4d}  {g}", file=out)
     if args.json:
-        write_json_output(args.json, {"version": __version__, "files": list(args.files), **figures})
+        files = [f if f == "-" else os.path.abspath(f) for f in args.files]
+        write_json_output(args.json, {"version": __version__, "files": files, **figures})
     return 0

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 import textwrap
 
@@ -110,7 +111,7 @@ def run(args) -> int:
     record = {
         "run": config.provenance("asp"),
         "map": m.name,
-        "map_file": m.source,
+        "map_file": os.path.abspath(m.source) if m.source else None,
         "text": text,
         "start": {"place": list(place), "heading": args.heading},
     }

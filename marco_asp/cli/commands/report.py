@@ -25,8 +25,8 @@ def add_arguments(parser) -> None:
     parser.add_argument(
         "--maps",
         metavar="DIR",
-        help="folder with the maps (default: beside the report's corpus files,"
-        " else ../shared/corpus/sail/maps)",
+        help="folder with the maps (default: the run's, which its JSON records;"
+        " else beside its corpus files, else ../shared/corpus/sail/maps)",
     )
     parser.add_argument(
         "--max-pictures",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import os
 import sys
 
 from ...errors import MarcoError
@@ -58,7 +59,7 @@ def run(args) -> int:
             {
                 "version": __version__,
                 "map": m.name,
-                "map_file": m.source,
+                "map_file": os.path.abspath(m.source) if m.source else None,
                 "at": list(place),
                 "heading": heading,
                 "position": pid,
