@@ -104,7 +104,7 @@ def test_skipped_sentence_still_gets_sentence_fact_and_warning():
     assert "sentence(2)." in result.facts_text()
     assert "step(s(3,1,1),travel)." in result.facts_text()
     assert any("sentence 2 skipped" in w for w in result.warnings)
-    assert any("unknown word 'blorp'" in w for w in result.warnings)
+    assert "sentence 2: unknown words 'blorp', 'zzzt', 'quux' (dropped)" in result.warnings
 
 
 def test_unmodelled_constituent_is_dropped_and_rest_kept():
@@ -183,3 +183,18 @@ def test_parse_command_prints_tokens_frames_and_facts():
     assert "tokens:" in out.stdout and "frames:" in out.stdout
     assert "direction(s(1,1,1),left)." in out.stdout and "obj(chair)" in out.stdout
     assert "Traceback" not in out.stderr
+
+
+def test_an_unknown_word_is_reported_once():
+    """An unknown word was said twice or three times: as dropped, as unknown, and inside
+    a longer dropped constituent.  Now each is in one warning, with what was dropped."""
+    result = parse_text("Walk to the blorfy zanquat. Hello there. Blorp zzzt quux.")
+    for word in ("blorfy", "zanquat", "hello", "blorp", "zzzt", "quux"):
+        said = [w for w in result.warnings if f"'{word}'" in w]
+        assert len(said) == 1, (word, result.warnings)
+    assert "sentence 1: unknown word 'blorfy' (dropped)" in result.warnings
+    assert (
+        "sentence 2: dropped unmodelled constituent 'hello there' (unknown word 'hello')"
+        in result.warnings
+    )
+    assert "sentence 3: unknown words 'blorp', 'zzzt', 'quux' (dropped)" in result.warnings

@@ -60,8 +60,31 @@ def parse_text(text) -> ParseResult:
         sentences.append(sm)
         if sm.error:
             warnings.append(f"sentence {n} skipped ({sm.error}): {piece[:80]!r}")
-        for d in sm.dropped:
-            warnings.append(f"sentence {n}: dropped unmodelled constituent {d!r}")
-        for u in sm.unknown:
-            warnings.append(f"sentence {n}: unknown word {u!r}")
+        warnings += _word_warnings(n, sm.dropped, sm.unknown)
     return ParseResult(sentences, warnings)
+
+
+def _word_warnings(n: int, dropped, unknown) -> list[str]:
+    """What a sentence left out, each word said once: a dropped constituent names the
+    unknown words in it, a constituent inside a longer dropped one is not said again,
+    and an unknown word that was all of a dropped constituent is said as unknown."""
+    lines = []
+    told: set[str] = set()
+    phrases = list(dict.fromkeys(dropped))
+    for d in phrases:
+        words = d.lower().split()
+        if any(d != o and f" {d.lower()} " in f" {o.lower()} " for o in phrases):
+            continue  # part of a longer dropped constituent, said with it
+        new = [u for u in dict.fromkeys(unknown) if u.lower() in words and u not in told]
+        told.update(new)
+        said = f"unknown word{'s' if len(new) > 1 else ''} {', '.join(map(repr, new))}"
+        if words == [u.lower() for u in new]:
+            lines.append(f"sentence {n}: {said} (dropped)")
+        elif new:
+            lines.append(f"sentence {n}: dropped unmodelled constituent {d!r} ({said})")
+        else:
+            lines.append(f"sentence {n}: dropped unmodelled constituent {d!r}")
+    for u in dict.fromkeys(unknown):
+        if u not in told:
+            lines.append(f"sentence {n}: unknown word {u!r}")
+    return lines
