@@ -254,3 +254,15 @@ def test_clingo_info_about_a_users_module_is_shown_once(tmp_path):
     assert done.returncode == 0, done.stderr
     shown = [ln for ln in done.stderr.splitlines() if "info: atom does not occur" in ln]
     assert len(shown) == 1 and "mine.lp:2:" in shown[0], done.stderr
+
+
+def test_a_relaxed_travel_says_how_far_it_walks(capsys):
+    """Demo map: from position 2 (0,5) facing north the grass hall ends after 2 segments
+    at the corner (0,3); "five blocks" is relaxed there.  The cost's distance level is 0
+    (a relaxed travel is charged in the penalty), the plan line says the 2 segments."""
+    rc, out, err = follow(
+        capsys, "--map", "demo", "--start", "2", "--heading", "0", "go forward five blocks"
+    )
+    assert rc == 0, err
+    assert "  travel: (0, 5, 0) -> (0, 3, 0), 2 segments  (relaxed)" in out.splitlines()
+    assert "actions: forward forward" in out

@@ -13,7 +13,7 @@ from __future__ import annotations
 import time
 
 from ..language.frontend import get_front_end
-from ..replay.executor import execute
+from ..replay.executor import execute, segments
 from ..solving import facts as F
 from ..solving.bounded import SolverProcess
 from ..solving.plan import BatchResult, Plan
@@ -33,8 +33,17 @@ from .interface import Outcome, Task, TaskFollower
 STEPWISE_GROUND_CACHE = 64
 
 
-def plan_lines(plan: Plan, sentences: dict[int, str] | None = None) -> list[str]:
-    """The plan, readably: per sentence its steps, with implicit phases marked."""
+def plan_lines(
+    plan: Plan, sentences: dict[int, str] | None = None, m: Map | None = None
+) -> list[str]:
+    """The plan, readably: per sentence its steps, with implicit phases marked; given the
+    map, each move says how many segments it walks (a relaxed travel's too, which the
+    cost's distance level leaves to its penalty)."""
+
+    def walked(st, phase: str) -> str:
+        n = segments(st, phase, m) if m is not None else None
+        return f", {n} segment{'' if n == 1 else 's'}" if n else ""
+
     lines: list[str] = []
     current = None
     for st in plan.steps:
@@ -43,7 +52,7 @@ def plan_lines(plan: Plan, sentences: dict[int, str] | None = None) -> list[str]
             text = (sentences or {}).get(st.sentence, "")
             lines.append(f"sentence {st.sentence} (reading {st.reading}): {text}".rstrip(": "))
         if st.inferred:
-            lines.append(f"  [{st.inferred}] {st.begin} -> {st.mid}")
+            lines.append(f"  [{st.inferred}] {st.begin} -> {st.mid}{walked(st, 'implicit')}")
         what = st.kind + (f" {st.direction}" if st.direction else "")
         flags = []
         if st.skipped:
@@ -53,7 +62,8 @@ def plan_lines(plan: Plan, sentences: dict[int, str] | None = None) -> list[str]
         if st.unmet:
             flags.append("unmet: " + ", ".join(st.unmet))
         lines.append(
-            f"  {what}: {st.mid} -> {st.end}" + (f"  ({'; '.join(flags)})" if flags else "")
+            f"  {what}: {st.mid} -> {st.end}{walked(st, 'main')}"
+            + (f"  ({'; '.join(flags)})" if flags else "")
         )
     return lines
 
@@ -225,7 +235,7 @@ class AspFollower(TaskFollower):
         details = {
             "facts": parsed.facts_text(),
             "status": plan.status,
-            "plan": plan_lines(plan, sentences),
+            "plan": plan_lines(plan, sentences, planner.map),
             "skipped": [st.term for st in plan.steps if st.skipped],
             "unmet": [f"{st.term}:{c}" for st in plan.steps for c in st.unmet],
             "inferred": [f"{st.term}:{st.inferred}" for st in plan.steps if st.inferred],

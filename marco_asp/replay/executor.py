@@ -70,6 +70,25 @@ def moves(a: Pose, b: Pose, direction: str | None = None, m: Map | None = None) 
     return turns(a.heading, travel) + ["forward"] * (abs(dx) + abs(dy)) + turns(travel, b.heading)
 
 
+def phase_moves(step: StepPlan, phase: str, m: Map) -> list[str]:
+    """The simple actions of one phase of ``step`` as the executor walks them: the
+    implicit phase (begin -> mid) walks a route for a search (find) or a winding hall;
+    the step's own phase (mid -> end) turns the way a turn says, and a find step's is a
+    search too (asp/find_goal.lp); every other phase is a turn or a straight travel."""
+    if phase == "implicit":
+        return moves(step.begin, step.mid, m=m if step.inferred in ("find", "winding") else None)
+    direction = step.direction if step.kind == "turn" else None
+    return moves(step.mid, step.end, direction, m if step.kind == "find" else None)
+
+
+def segments(step: StepPlan, phase: str, m: Map) -> int | None:
+    """How many segments a phase of ``step`` walks (None: no legal way, said by execute)."""
+    try:
+        return phase_moves(step, phase, m).count("forward")
+    except IllegalMove:
+        return None
+
+
 @dataclass
 class Execution:
     final: Pose
@@ -141,15 +160,8 @@ def execute(m: Map, plan: Plan, start: Pose, facts=None, modules=None) -> Execut
                 raise IllegalMove(
                     f"step {step.term} begins at {step.begin}, follower is at {sim.pose}"
                 )
-            # a search (find) and a winding hall followed walk a route; every other phase
-            # is a turn or a straight travel
-            walk = m if step.inferred in ("find", "winding") else None
-            run(moves(step.begin, step.mid, m=walk), step, step.inferred)
-            direction = step.direction if step.kind == "turn" else None
-            # a find step's own move is a search too (asp/find_goal.lp)
-            run(
-                moves(step.mid, step.end, direction, m if step.kind == "find" else None), step, None
-            )
+            run(phase_moves(step, "implicit", m), step, step.inferred)
+            run(phase_moves(step, "main", m), step, None)
             if step.kind == "verify":
                 run(["verify"], step, None)
             elif step.kind == "declare":

@@ -130,7 +130,7 @@ class FollowAdapter:
             "cost_text": cost_text(plan.cost, planner.files),
             "optimal_plans": plan.optimal_plans,
             "ties_complete": plan.ties_complete,
-            "lines": plan_lines(plan, sentences),
+            "lines": plan_lines(plan, sentences, m),
             "steps": [_step(st) for st in plan.steps],
         }
         if not plan.steps:

@@ -36,8 +36,10 @@ def _epilog() -> str:
             " minimised, by the levels of asp/prefer.lp, most important first:"
             " penalty = points for what the plan fails to honour or had to infer"
             " (unmet conditions, implicit actions, relaxed or skipped steps) plus the"
-            " readings' costs; distance = segments travelled by explicit travel steps;"
-            " turns = phases that change heading."
+            " readings' costs; distance = segments travelled by explicit travel and"
+            " find steps that went as told (a relaxed travel's are charged in its"
+            " penalty instead); turns = phases that change heading.  Each move of the"
+            " plan says how many segments it walks: 'travel: P -> Q, 2 segments'."
         ),
         "  marks on a plan line:",
     ]
