@@ -351,6 +351,24 @@ def test_compare_table_shows_every_front_end_and_what_inference_adds():
     assert "(20 s, wall clock): l crf paragraph 3 (+1 explicit-only)" in format_text(result)
 
 
+def test_compare_table_without_ablation_has_no_inference_columns():
+    """--without-ablation runs the full rules only: no empty '+inference' columns, no
+    note explaining them."""
+    from marco_asp.experiments.front_ends import format_markdown, format_text
+
+    row = {"test_map": "l", "front_end": "grammar", "trained_on": None, "follow_through": 0.5}
+    row.update(single_full=0.6, single_n=10, paragraph_full=0.3, paragraph_n=5)
+    result = {
+        "consistency": {m: {"sentences": 2, "consistent": 1} for m in ("grid", "l")},
+        "rows": [row],
+        "variants": ["full"],
+    }
+    for table in (format_text(result), format_markdown(result)):
+        assert "inference" not in table and "single (n)" in table and "60.0% (10)" in table
+    result["variants"] = ["full", "explicit_only"]
+    assert "single (n) +inference" in format_text(result)
+
+
 def test_stopped_runs_counts_the_runs_flagged_stopped_not_their_messages():
     from marco_asp.experiments.front_ends import stopped_runs
 

@@ -384,15 +384,22 @@ def _gain(row: dict, task: str) -> str:
     return text + f" {100 * gain:+.1f}" + ("" if n == row[f"{task}_n"] else f" [first {n}]")
 
 
+def _ablated(result: dict) -> bool:
+    """Whether the explicit-only runs were made (not --without-ablation): the
+    '+inference' figures exist."""
+    return "explicit_only" in result.get("variants", VARIANTS)
+
+
 def table_rows(result: dict) -> tuple[list[str], list[list[str]]]:
+    gain = " +inference" if _ablated(result) else ""
     header = [
         "test map",
         "front end",
         "exact F1",
         "overlap F1",
         "follow-through",
-        "single (n) +inference",
-        "paragraph (n) +inference",
+        f"single (n){gain}",
+        f"paragraph (n){gain}",
     ]
     body = []
     for r in result["rows"]:
@@ -420,9 +427,12 @@ def _notes(result: dict) -> list[str]:
         "derived labels consistent with their gold path: "
         + ", ".join(f"{m} {c[m]['consistent']}/{c[m]['sentences']}" for m in MAPS)
         + " (match and follow-through are measured on these)",
-        "+inference: success with the full rules minus with explicit actions only"
-        " (variant explicit_only), in points, on the items the explicit-only run took",
     ]
+    if _ablated(result):
+        lines.append(
+            "+inference: success with the full rules minus with explicit actions only"
+            " (variant explicit_only), in points, on the items the explicit-only run took"
+        )
     if result.get("paragraph_limit") is not None:
         lines.append(
             f"paragraphs: the first {result['paragraph_limit']} of each map's file, "
