@@ -288,7 +288,8 @@ def test_train_crf_command_on_invented_sentences(tmp_path):
         text=True,
     )
     assert run.returncode == 0, run.stderr
-    assert "trained on 5 sentences" in run.stdout and out.is_file()
+    # the model is the result; what is said about it is a note on stderr
+    assert run.stdout == "" and "trained on 5 sentences" in run.stderr and out.is_file()
     toks = sentence_tokens("turn right")
     assert chunks(CrfModel.load(out).tag(toks))[0].action == "TURN_RIGHT"
     missing = subprocess.run(

@@ -232,7 +232,8 @@ def test_import_map_round_trip(tmp_path, capsys, maps_dir, name):
     src = maps_dir / f"map-{name}.xml"
     out = tmp_path / f"{name}.yaml"
     assert main(["import-map", str(src), "-o", str(out)]) == 0
-    assert "segments" in capsys.readouterr().out
+    said = capsys.readouterr()  # the map file is the result, the summary a note
+    assert said.out == "" and f"wrote {out}: " in said.err and "segments" in said.err
     original, back = load_map(src), load_yaml_map(out)
     assert back.name == original.name
     assert back.places == original.places  # places and their objects
@@ -314,6 +315,7 @@ def test_import_map_output_is_an_ordinary_file(tmp_path, capsys, maps_dir):
     umask = os.umask(0)
     os.umask(umask)
     assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # not mkstemp's private 0600
+    capsys.readouterr()
     _assert_cli_error(
         capsys,
         ["import-map", str(maps_dir / "map-grid.xml"), "-o", str(tmp_path)],

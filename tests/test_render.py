@@ -164,7 +164,7 @@ def test_render_command_writes_svg(tmp_path, capsys):
                 "--map",
                 str(DEMO),
                 "--trace",
-                "7,0,270;3,0,270;3,0,180",
+                "7,0,270;6,0,270;5,0,270;4,0,270;3,0,270;3,0,180",
                 "--trace-file",
                 str(routes),
                 "-o",
@@ -173,7 +173,9 @@ def test_render_command_writes_svg(tmp_path, capsys):
         )
         == 0
     )
-    assert "3 route(s)" in capsys.readouterr().out
+    said = capsys.readouterr()
+    # the picture is the result, the summary a note
+    assert said.out == "" and f"wrote {out}: map" in said.err and "3 route(s)" in said.err
     root = ET.parse(out).getroot()
     routes_drawn = [t.find("s:polyline[@class='route']", NS) for t in _traces(root)]
     assert len(routes_drawn) == 3
@@ -310,9 +312,11 @@ def test_render_command_colours_by_label_and_reports_illegal_moves(tmp_path, cap
             str(out),
         ]
     )
-    assert rc == 0
+    # a route through a wall is bad input (exit 2, one line); it is drawn all the same
+    assert rc == 2
     err = capsys.readouterr().err
-    assert "illegal move in follower" in err
+    (error,) = [ln for ln in err.splitlines() if ln.startswith("marco-asp: error: ")]
+    assert "illegal move in follower: pose 2, 6,0 -> 6,3" in error
     root = ET.fromstring(out.read_text())
     strokes = [t.find("s:polyline[@class='route']", NS).get("stroke") for t in _traces(root)]
     assert strokes == [ROLE_COLORS["gold"], ROLE_COLORS["follower"]]

@@ -28,8 +28,9 @@ from .allocator import use_fast_allocator
 #: what the exit status means (printed at the end of every --help)
 EXIT_CODES = """exit status:
   0  done: a plan was found and carried out (follow), the command's output is written
-  1  nothing to follow (an empty text, no steps), or no plan
-  2  bad input: an unreadable or malformed file, option or value (one line on stderr)
+  1  nothing to follow (an empty text, no steps; evaluate, ablate: --limit 0), or no plan
+  2  bad input: an unreadable or malformed file, option or value (one line on stderr;
+     render: a route through a wall, drawn in the picture all the same)
   3  some runs crashed (evaluate, ablate): the follower failed with an error; the
      results are written and count them as failures
   130 interrupted (Ctrl-C); 143 terminated (kill); 141 standard output was closed"""

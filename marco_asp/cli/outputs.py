@@ -38,6 +38,15 @@ def result_stream(**outputs):
     return sys.stderr if on_stdout else sys.stdout
 
 
+def nothing_to_evaluate(limit) -> bool:
+    """``--limit 0`` takes no instruction: nothing to evaluate, which is exit status 1 as
+    nothing to follow is (said in one line; no report written)."""
+    if limit != 0:
+        return False
+    note("marco-asp: nothing to evaluate: --limit 0 takes no instruction")
+    return True
+
+
 def note(text: str) -> None:
     """A note, warning or error line on stderr (stdout carries the results)."""
     print(text, file=sys.stderr)

@@ -17,7 +17,7 @@ from ...experiments.plot import plot_ablation
 from ...experiments.tables import crash_note
 from ...io.atomic import check_output, write_json, write_text
 from ..options import add_follower_options, follower_config
-from ..outputs import result_stream
+from ..outputs import nothing_to_evaluate, result_stream
 
 
 def add_arguments(parser) -> None:
@@ -95,6 +95,8 @@ def run(args) -> int:
     config = follower_config(args)
     known = known_variants(args.rules) if args.follower == "asp" else None
     variants = parse_variants(args.variants, known)
+    if nothing_to_evaluate(args.limit):
+        return 1
 
     def progress(msg: str) -> None:
         print(f"ablate: {msg}", file=sys.stderr, flush=True)

@@ -11,7 +11,12 @@ from ...experiments.tables import crash_note, format_markdown, format_tables
 from ...io.atomic import check_output
 from ..inputs import corpus_paths, scratch_folder
 from ..options import add_follower_options, follower_config
-from ..outputs import announce_user_modules, result_stream, write_text_atomic
+from ..outputs import (
+    announce_user_modules,
+    nothing_to_evaluate,
+    result_stream,
+    write_text_atomic,
+)
 
 
 def add_arguments(parser) -> None:
@@ -68,6 +73,8 @@ def run(args) -> int:
     check_output(args.markdown, "--markdown", inputs=args.files)
     # the tables are the result, unless stdout carries the JSON (or the Markdown)
     out = result_stream(json=args.json, markdown=args.markdown)
+    if nothing_to_evaluate(args.limit):
+        return 1
     if args.follower == "asp":
         announce_user_modules(config.rule_files(), args.rules)
     with scratch_folder() as scratch:

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import sys
-
 from ...errors import MapError
-from ...io.atomic import check_output, is_stdout
+from ...io.atomic import check_output
 from ...world.maps import load_xml_map, parse_yaml_map
-from ..outputs import write_text_atomic
+from ..outputs import note, write_text_atomic
 
 
 def add_arguments(parser) -> None:
@@ -33,10 +31,9 @@ def run(args) -> int:
     if (back.places, back.positions, back.segments) != (m.places, m.positions, m.segments):
         raise MapError(f"{args.output}: converted map does not read back the same as {args.source}")
     write_text_atomic(args.output, text)
-    # with -o - the map itself is on stdout: the summary goes to stderr
-    print(
-        f"{args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"
-        f" {len(m.positions)} named positions",
-        file=sys.stderr if is_stdout(args.output) else sys.stdout,
+    # the map file is the result: what is said about it is a note
+    note(
+        f"wrote {args.output}: {m.name}, {len(m.places)} places, {len(m.segments)} segments,"
+        f" {len(m.positions)} named positions"
     )
     return 0

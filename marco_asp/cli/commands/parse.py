@@ -59,7 +59,9 @@ def run(args) -> int:
     out = sys.stderr if args.json == "-" else sys.stdout
     for w in result.warnings:
         print(f"warning: {w}", file=sys.stderr)
-    if args.facts_only:
+    if not result.sentences:
+        pass  # an empty text: nothing to show, said below (the facts would be none)
+    elif args.facts_only:
         print(result.facts_text(), end="", file=out)
     else:
         for sm in result.sentences:

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import sys
-
 from ...errors import MarcoError
-from ...io.atomic import check_output, is_stdout
+from ...io.atomic import check_output
 from ...replay.render import (
     DASHES,
     ROLE_COLORS,
@@ -15,7 +13,7 @@ from ...replay.render import (
     render_svg,
 )
 from ...world.maps import load_map
-from ..outputs import write_text_atomic
+from ..outputs import note, write_text_atomic
 from .view import parse_heading
 
 
@@ -109,11 +107,13 @@ def run(args) -> int:
             target += (parse_heading(h),)
     svg = render_svg(m, traces, title=args.title, target=target)  # raises before writing
     write_text_atomic(args.output, svg)
-    # with -o - the picture itself is on stdout: the summary goes to stderr
-    print(
-        f"{args.output}: map {m.name}, {len(traces)} route(s)",
-        file=sys.stderr if is_stdout(args.output) else sys.stdout,
-    )
-    for line in illegal_move_lines(m, traces):  # drawn in the picture, and said here
-        print(f"marco-asp: error: {line}", file=sys.stderr)
+    illegal = illegal_move_lines(m, traces)
+    if illegal:
+        # a route through a wall is bad input: said in one line (exit 2), and drawn
+        # dashed pink in the picture, which is written all the same: it shows where
+        more = f", and {len(illegal) - 1} more" if len(illegal) > 1 else ""
+        note(f"marco-asp: error: {illegal[0]}{more}; drawn in {args.output}")
+        return 2
+    # the picture is the result: what is said about it is a note
+    note(f"wrote {args.output}: map {m.name}, {len(traces)} route(s)")
     return 0

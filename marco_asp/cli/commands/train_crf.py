@@ -10,6 +10,7 @@ from ...errors import MarcoError
 from ...language.tagging.derive import labelled_corpus
 from ...language.tagging.inventory import chunks
 from ...language.tagging.model import train
+from ..outputs import note
 
 
 def add_arguments(parser) -> None:
@@ -42,10 +43,10 @@ def run(args) -> int:
     train(((d.tokens, d.labels) for d in data), out)
     t2 = time.perf_counter()
     counts = Counter(c.action for d in data for c in chunks(d.labels))
-    print(
-        f"trained on {len(data)} sentences ({sum(counts.values())} action chunks: "
+    # the model file is the result: what is said about it is a note
+    note(
+        f"wrote {out}: trained on {len(data)} sentences ({sum(counts.values())} action chunks: "
         + ", ".join(f"{a} {n}" for a, n in counts.most_common())
-        + ")"
+        + f"); labels derived in {t1 - t0:.1f} s, CRF trained in {t2 - t1:.1f} s"
     )
-    print(f"labels derived in {t1 - t0:.1f} s, CRF trained in {t2 - t1:.1f} s; wrote {out}")
     return 0
