@@ -1,7 +1,8 @@
 """The CRF front end (marco_asp/crf, asp/crf_decode.lp): labels derived from gold paths,
 the map-constrained decoding, the model file, the rule baseline.
 
-Every test uses invented sentences on COMB (tests/asp_maps.py):
+Every test uses invented sentences on COMB (tests/asp_maps.py; the train-crf command
+those of tests/tiny_corpus.py, on its own small map):
 
         x=0       x=1       x=2       x=3       x=4       x=5
  y=0    A ------- B ------- L ------- Z ------- o ------- F
@@ -251,36 +252,11 @@ def test_label_arguments_come_from_the_chunk(text, action, end):
     assert plan.final == Pose(end, 90)
 
 
-_MAP_XML = """<map name="Tiny" xplus="90" xminus="270" yminus="0" yplus="180">
-  <node x="0" y="0" item="" /> <node x="1" y="0" item="lamp" /> <node x="2" y="0" item="" />
-  <node x="1" y="1" item="" />
-  <edge node1="0,0" node2="1,0" wall="" floor="blue" />
-  <edge node1="1,0" node2="2,0" wall="" floor="blue" />
-  <edge node1="1,0" node2="1,1" wall="" floor="wood" />
-</map>
-"""
-#  (0,0) --blue-- (1,0) lamp --blue-- (2,0)
-#                   | wood
-#                 (1,1)
-_SENTENCES = [
-    ("walk forward one block", "[(0, 0, 90), (1, 0, 90)]"),
-    ("turn right", "[(1, 0, 90), (1, 0, 180)]"),
-    ("go to the lamp and turn right", "[(0, 0, 90), (1, 0, 90), (1, 0, 180)]"),
-    ("walk forward two blocks", "[(0, 0, 90), (1, 0, 90), (2, 0, 90)]"),
-    ("turn left", "[(1, 1, 0), (1, 1, 270)]"),
-]
-
-
 def test_train_crf_command_on_invented_sentences(tmp_path):
-    (tmp_path / "maps").mkdir()
-    (tmp_path / "maps" / "map-tiny.xml").write_text(_MAP_XML)
-    body = "".join(
-        f'<example id="1-{i}" map="Tiny"><instruction filename="Cleaned-ABC_Tiny0_1_2_Dirs_1.txt">'
-        f"{text}</instruction><path>{path}</path></example>\n"
-        for i, (text, path) in enumerate(_SENTENCES, 1)
-    )
-    corpus = tmp_path / "SingleSentence.tiny.xml"
-    corpus.write_text(f"<examples>\n{body}</examples>\n")
+    from tiny_corpus import write_corpus
+
+    # tests/tiny_corpus.py: five sentences on a map of four places, maps beside the file
+    corpus = write_corpus(tmp_path, ("tiny",)) / "sail" / "SingleSentence.tiny.xml"
     out = tmp_path / "tiny.crfsuite"
     run = subprocess.run(
         [sys.executable, "-m", "marco_asp.cli", "train-crf", str(corpus), "-o", str(out)],
