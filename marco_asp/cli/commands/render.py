@@ -26,7 +26,8 @@ def add_arguments(parser) -> None:
         action="append",
         default=[],
         metavar="POSES",
-        help="a route 'x,y,h;x,y,h;...' (heading optional, -1 = unknown),"
+        help="a route 'x,y,h;x,y,h;...', a segment or a turn from pose to pose (heading"
+        " optional, -1 = unknown; a leg no segment joins is drawn and is an error),"
         " or SAIL's '[(x, y, h), ...]'; 'LABEL: ...' names it (a label"
         " starting 'gold' or 'follower' takes that role's colour);"
         " repeatable",
