@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 import textwrap
 
@@ -15,7 +16,13 @@ from ...solving.rules import cost_text
 from ...world.maps import HEADINGS, load_map
 from ..inputs import text_argument
 from ..options import add_follower_options, follower_config
-from ..outputs import announce_user_modules, note, write_json_output, write_text_atomic
+from ..outputs import (
+    announce_user_modules,
+    note,
+    result_stream,
+    write_json_output,
+    write_text_atomic,
+)
 
 
 def _epilog() -> str:
@@ -29,8 +36,10 @@ def _epilog() -> str:
             " minimised, by the levels of asp/prefer.lp, most important first:"
             " penalty = points for what the plan fails to honour or had to infer"
             " (unmet conditions, implicit actions, relaxed or skipped steps) plus the"
-            " readings' costs; distance = segments travelled by explicit travel steps;"
-            " turns = phases that change heading."
+            " readings' costs; distance = segments travelled by explicit travel and"
+            " find steps that went as told (a relaxed travel's are charged in its"
+            " penalty instead); turns = phases that change heading.  Each move of the"
+            " plan says how many segments it walks: 'travel: P -> Q, 2 segments'."
         ),
         "  marks on a plan line:",
     ]
@@ -93,8 +102,10 @@ def run(args) -> int:
     place = m.resolve_place(args.start)
     follower = AspFollower(config)
     planner = follower.planner(m)  # the rule files are read (a broken one said) first
-    # stdout carries one thing: the JSON (--json -), else the facts (--facts), else the plan
-    out = sys.stderr if args.json == "-" or args.facts else sys.stdout
+    # stdout carries one thing: the JSON (--json -) or the picture (--render -), else the
+    # facts (--facts), else the plan
+    facts_out = result_stream(json=args.json, render=args.render)
+    out = sys.stderr if args.facts else facts_out
 
     def say(line: str = "") -> None:
         print(line, file=out)
@@ -102,7 +113,7 @@ def run(args) -> int:
     record = {
         "run": config.provenance("asp"),
         "map": m.name,
-        "map_file": m.source,
+        "map_file": os.path.abspath(m.source) if m.source else None,
         "text": text,
         "start": {"place": list(place), "heading": args.heading},
     }
@@ -118,7 +129,6 @@ def run(args) -> int:
     for warning in parsed.warnings:
         note(f"note: {warning}")
     if args.facts:
-        facts_out = sys.stderr if args.json == "-" else sys.stdout
         print("% facts passed to clingo: the instruction facts (docs/facts.md) ...", file=facts_out)
         print(parsed.facts_text().rstrip(), file=facts_out)
         print(
