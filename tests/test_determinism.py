@@ -23,6 +23,9 @@ from test_canonical import _key, reversed_rules
 
 #: the first Grid paragraphs: 160 runs, of which a few dozen are tied
 LIMIT = 40
+#: seconds per solve: ample, so that a loaded machine does not cut a search short (a plan
+#: "best found in time" is not the canonical one, and this is not a test of the limit)
+TIME_LIMIT = 120
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +34,7 @@ def paragraphs(corpus_dir):
 
 
 def _items(paragraphs, maps_dir, limit=LIMIT, **how):
-    options = how.pop("options", {"cache": False})
+    options = {"time_limit": TIME_LIMIT, **how.pop("options", {"cache": False})}
     return evaluate_files(
         paragraphs,
         str(maps_dir),
