@@ -21,7 +21,9 @@ import threading
 from collections.abc import Iterable
 
 from ..errors import MarcoError, one_line
-from ..io.atomic import guard_stdout, stdout_lost
+from ..io.atomic import flush_stdout, guard_stdout, stdout_lost, stdout_open
+from ..io.guard import guard_outputs
+from ..io.limits import cap_jobs
 from ..package import __version__
 from .allocator import use_fast_allocator
 
@@ -119,7 +121,7 @@ def build_parser(commands: Iterable[str] | None = None) -> argparse.ArgumentPars
         epilog = getattr(module, "EPILOG", "")
         p.epilog = (epilog + "\n\n" if epilog else "") + EXIT_CODES
         module.add_arguments(p)
-        p.set_defaults(_run=module.run)
+        p.set_defaults(_run=module.run, _io_paths=module.io_paths)
     return parser
 
 
@@ -130,6 +132,12 @@ def command_of(argv: list[str]) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    if not stdout_open():
+        print(
+            "marco-asp: error: standard output is closed; give it a file or /dev/null",
+            file=sys.stderr,
+        )
+        return 2
     words = sys.argv[1:] if argv is None else argv
     command = command_of(words)
     if argv is None and command in BATCH_COMMANDS and not {"-h", "--help"} & set(words):
@@ -145,7 +153,12 @@ def main(argv: list[str] | None = None) -> int:
     guard_stdout()  # a closed stdout (`| head`) must not cost the file outputs
     previous = _terminate_as_interrupt()
     try:
+        if getattr(args, "jobs", None) is not None:
+            args.jobs = cap_jobs(args.jobs)
+        # before any work: no output over an input, no two outputs on one path
+        guard_outputs(*args._io_paths(args))
         status = int(args._run(args) or 0)
+        flush_stdout()  # a full disk behind stdout is said here, in one line
     except MarcoError as exc:
         print(f"marco-asp: error: {one_line(str(exc))}", file=sys.stderr)
         status = 2

@@ -169,18 +169,55 @@ def _write_stdout(data: bytes) -> None:
         out.flush()
     except BrokenPipeError:
         _stdout_closed()
+    except OSError as exc:
+        raise _stdout_failed(exc) from None
 
 
 def _stdout_closed() -> None:
     """Standard output's reader has gone: send the rest to /dev/null (so that Python's
     flush at exit does not fail too) and remember it for the exit status."""
     _LOST[0] = True
+    _discard_stdout()
+
+
+def _discard_stdout() -> None:
+    """Point the stdout descriptor at /dev/null, and drop what Python still buffers."""
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.__stdout__.fileno())
         os.close(devnull)
     except (OSError, AttributeError, ValueError):
         pass
+
+
+def stdout_open() -> bool:
+    """Whether standard output is open (``>&-`` closes it: Python then has no
+    sys.stdout, and the next file opened would take its descriptor)."""
+    if sys.stdout is None:
+        return False
+    try:
+        fd = sys.stdout.fileno()
+    except (OSError, ValueError, AttributeError):
+        return True  # no descriptor of its own (a test's StringIO): open
+    try:
+        os.fstat(fd)
+    except OSError:
+        return False
+    return True
+
+
+def flush_stdout() -> None:
+    """Flush standard output now, so that a failed write (``>/dev/full``) is one error
+    line from the command rather than a traceback at exit."""
+    if sys.stdout is not None:
+        sys.stdout.flush()
+
+
+def _stdout_failed(exc: OSError):
+    """A write to standard output failed (not a closed pipe: a full disk, an I/O
+    error): the rest goes to /dev/null, and the command ends with one error line."""
+    _discard_stdout()
+    return MarcoError(f"standard output: cannot write: {exc.strerror or exc}")
 
 
 def stdout_lost() -> bool:
@@ -202,6 +239,8 @@ class _GuardedStdout(io.TextIOBase):
         except BrokenPipeError:
             _stdout_closed()
             return len(s)
+        except OSError as exc:
+            raise _stdout_failed(exc) from None
 
     def flush(self):
         if _LOST[0]:
@@ -210,6 +249,8 @@ class _GuardedStdout(io.TextIOBase):
             self._inner.flush()
         except BrokenPipeError:
             _stdout_closed()
+        except OSError as exc:
+            raise _stdout_failed(exc) from None
 
     @property
     def buffer(self):

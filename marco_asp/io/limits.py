@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import sys
 from pathlib import Path
 
 import yaml
@@ -158,3 +159,27 @@ def check_time_limit(value, option: str = "--time-limit") -> None:
         ok = False
     if not ok:
         raise MarcoError(f"{option} must be a positive number of seconds, not {trim(value)}")
+
+
+def available_cpus() -> int:
+    """The CPUs this process may run on (its affinity mask, else the machine's count)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def cap_jobs(jobs: int, option: str = "--jobs") -> int:
+    """``--jobs N``: at least 1, and at most the CPUs here (more processes than CPUs
+    only share them, and each holds a solver: 37 processes took 1.85 GB for a
+    12-item run), with a note on stderr when it is lowered."""
+    if jobs < 1:
+        raise MarcoError(f"{option} must be at least 1, not {jobs}")
+    cpus = available_cpus()
+    if jobs > cpus:
+        print(
+            f"marco-asp: note: {option} {jobs}: using {cpus}, the number of CPUs here",
+            file=sys.stderr,
+        )
+        return cpus
+    return jobs

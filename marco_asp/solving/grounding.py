@@ -23,7 +23,7 @@ from clingo import ast
 from ..errors import MarcoError
 from .bounded import interruptible
 from .clingo_messages import explain
-from .rules import check_syntax, rule_text
+from .rules import check_syntax, included_files, rule_text
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
 # the default model-guided search (measured on the slowest corpus paragraphs).  clingo's
@@ -80,26 +80,44 @@ class RuleFile:
     path: Path
     digest: str
     statements: tuple
+    #: the files it ``#include``s (rules.included_files), whose changes it follows too
+    includes: tuple[Path, ...] = ()
 
 
 _PARSED: dict[tuple[str, str], RuleFile] = {}
-_BY_STAT: dict[str, tuple[tuple[int, int], RuleFile]] = {}
+_BY_STAT: dict[str, tuple[tuple, RuleFile]] = {}
+
+
+def _stamp(paths) -> tuple:
+    """(modification time, size) of each file: a change to any of them is a new parse."""
+    out = []
+    for p in paths:
+        st = Path(p).stat()
+        out.append((st.st_mtime_ns, st.st_size))
+    return tuple(out)
 
 
 def rule_file(path) -> RuleFile:
     """The rule file at ``path``, parsed (once per process for each content; the file
     is read again only when its size or modification time changes)."""
     path = Path(path)
+    hit = _BY_STAT.get(str(path))
     try:
-        st = path.stat()
+        if hit is not None and hit[0] == _stamp([path, *hit[1].includes]):
+            return hit[1]
+        _stamp([path])
     except OSError as exc:
         raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
-    stamp = (st.st_mtime_ns, st.st_size)
-    hit = _BY_STAT.get(str(path))
-    if hit is not None and hit[0] == stamp:
-        return hit[1]
     text = rule_text(path)
-    digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    includes = tuple(included_files(path))
+    h = hashlib.sha256(text.encode("utf-8"))
+    for inc in includes:  # an edited #include'd file is a new parse, and a new digest
+        h.update(b"\0" + rule_text(inc).encode("utf-8"))
+    digest = h.hexdigest()
+    try:
+        stamp = _stamp([path, *includes])
+    except OSError as exc:
+        raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
     key = (str(path), digest)
     if key not in _PARSED:
         msgs = _Messages()
@@ -111,7 +129,7 @@ def rule_file(path) -> RuleFile:
         except RuntimeError:
             check_syntax([path])  # the one-line "FILE: line N: ..." of a syntax error
             raise MarcoError(f"{path}: {msgs.first_error()}") from None
-        _PARSED[key] = RuleFile(path, digest, tuple(statements))
+        _PARSED[key] = RuleFile(path, digest, tuple(statements), includes)
     _BY_STAT[str(path)] = (stamp, _PARSED[key])
     return _PARSED[key]
 

@@ -221,6 +221,49 @@ def rule_text(path: str | Path) -> str:
     return text
 
 
+_INCLUDE_RE = re.compile(r'#include\s*"([^"\n]*)"\s*\.')
+#: how many files an ``#include`` closure may hold (a loop of includes ends at the first
+#: repeat; this bounds a chain of distinct files)
+MAX_INCLUDED = 256
+
+
+def included_files(path: str | Path) -> list[Path]:
+    """The files ``path`` brings in by ``#include "FILE".``, and what they include, in
+    order of first inclusion (without ``path`` itself).  A name is resolved as clingo
+    does: from the current folder first, then beside the including file.  Each is read
+    through :func:`rule_text` (size cap, no ``#script``); a missing one is clingo's
+    error, said when the file is parsed."""
+    found: list[Path] = []
+    seen = {Path(path).resolve()}
+    todo = [Path(path)]
+    while todo:
+        current = todo.pop(0)
+        text = _strip_comments(rule_text(current))
+        for name in _INCLUDE_RE.findall(text):
+            target = next((c for c in (Path(name), current.parent / name) if c.is_file()), None)
+            if target is None or target.resolve() in seen:
+                continue
+            if len(found) >= MAX_INCLUDED:
+                raise MarcoError(f"{current}: more than {MAX_INCLUDED} files #include'd")
+            seen.add(target.resolve())
+            found.append(target)
+            todo.append(target)
+    return found
+
+
+def rule_closure(files) -> list[Path]:
+    """``files`` and every file they ``#include`` (each once, in load order): what a
+    solve with them actually reads."""
+    out: list[Path] = []
+    seen: set[Path] = set()
+    for f in files:
+        for p in [Path(f), *included_files(f)]:
+            if p.resolve() not in seen:
+                seen.add(p.resolve())
+                out.append(p)
+    return out
+
+
 def _strip_comments(text: str) -> str:
     """The text with %-comments blanked (same length and lines, so offsets still match)."""
     out = re.sub(r"%\*.*?\*%", lambda m: re.sub(r"[^\n]", " ", m.group(0)), text, flags=re.DOTALL)

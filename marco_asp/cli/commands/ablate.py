@@ -15,7 +15,8 @@ from ...experiments.ablation import (
 )
 from ...experiments.plot import plot_ablation
 from ...experiments.tables import crash_note
-from ...io.atomic import check_output, write_json, write_text
+from ...io.atomic import write_json, write_text
+from .. import paths
 from ..options import add_follower_options, follower_config
 
 
@@ -73,6 +74,13 @@ def add_arguments(parser) -> None:
     add_follower_options(parser, variant=False)
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    inputs = paths.files("corpus file", args.files) + paths.folder("map", args.maps)
+    outputs = paths.outputs(args, "json", "markdown", "plot", folders={"save_runs": ["*.json"]})
+    return outputs, inputs + paths.rule_inputs(args)
+
+
 def run(args) -> int:
     if not Path(args.maps).is_dir():
         raise MarcoError(f"--maps {args.maps}: no such folder")
@@ -85,10 +93,6 @@ def run(args) -> int:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.plot and not args.plot.lower().endswith(".png"):
         raise MarcoError(f"--plot {args.plot}: want a .png path")
-    # check outputs before hours of solving, not after
-    for opt in ("json", "markdown", "plot"):
-        check_output(getattr(args, opt), f"--{opt}", inputs=args.files)
-    check_output(args.save_runs, "--save-runs", folder=True)
     config = follower_config(args)
     known = known_variants(args.rules) if args.follower == "asp" else None
     variants = parse_variants(args.variants, known)

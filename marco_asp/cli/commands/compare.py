@@ -3,12 +3,10 @@ instruction, with the paired test that ``ablate`` uses."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from ...errors import MarcoError
 from ...experiments.compare import compare_reports, format_markdown, format_text, write_html
 from ...experiments.pages import load_run
 from ...io.atomic import write_json, write_text
+from .. import paths
 
 
 def add_arguments(parser) -> None:
@@ -42,11 +40,13 @@ def add_arguments(parser) -> None:
     )
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    inputs = paths.files("report", [args.base, args.new]) + paths.folder("map", args.maps)
+    return paths.outputs(args, "json", "markdown", folders={"html": ["index.html"]}), inputs
+
+
 def run(args) -> int:
-    for opt in ("json", "markdown"):
-        value = getattr(args, opt)
-        if value and not Path(value).resolve().parent.is_dir():
-            raise MarcoError(f"--{opt} {value}: folder {Path(value).parent} does not exist")
     base, new = load_run(args.base), load_run(args.new)
     result = compare_reports(base, new, args.base, args.new)
     print(format_text(result, shown=max(0, args.shown)), end="")

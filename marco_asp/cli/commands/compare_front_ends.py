@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import json
 import sys
-from pathlib import Path
 
 from ...errors import MarcoError
 from ...experiments.front_ends import compare, format_markdown, format_text
 from ...io.atomic import write_text
 from ...io.limits import check_time_limit
+from .. import paths
 
 
 def add_arguments(parser) -> None:
@@ -77,13 +77,18 @@ def add_arguments(parser) -> None:
     parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input (the
+    corpus folder's files; --store is read and written by design)."""
+    return paths.outputs(args, "json", "markdown"), paths.folder(
+        "corpus file", args.corpus, recursive=True
+    )
+
+
 def run(args) -> int:
     check_time_limit(args.time_limit)
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
-    for out in (args.json, args.markdown):
-        if out and not Path(out).resolve().parent.is_dir():
-            raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
 
     def progress(msg: str) -> None:
         print(f"compare-front-ends: {msg}", file=sys.stderr, flush=True)

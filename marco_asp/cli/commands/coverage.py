@@ -5,10 +5,10 @@ from __future__ import annotations
 import sys
 from collections import Counter
 
-from ...io.atomic import check_output
 from ...language import parse_text
 from ...package import __version__
 from ...world.corpus import load_corpus
+from .. import paths
 from ..inputs import corpus_paths, scratch_folder
 from ..outputs import write_json_output
 
@@ -58,8 +58,12 @@ def _shape(sm) -> str:
     return " ".join(t.cat for t in sm.tokens) or "(empty)"
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    return paths.outputs(args, "json"), paths.files("corpus file", args.files)
+
+
 def run(args) -> int:
-    check_output(args.json, "--json", inputs=args.files)  # before the work, not after
     texts = []
     with scratch_folder() as scratch:
         for path in corpus_paths(args.files, scratch):

@@ -8,7 +8,7 @@ from pathlib import Path
 from ...errors import MarcoError
 from ...experiments.evaluation import evaluate_files, report_json
 from ...experiments.tables import crash_note, format_markdown, format_tables
-from ...io.atomic import check_output
+from .. import paths
 from ..inputs import corpus_paths, scratch_folder
 from ..options import add_follower_options, follower_config
 from ..outputs import announce_user_modules, write_text_atomic
@@ -57,15 +57,18 @@ def add_arguments(parser) -> None:
     add_follower_options(parser)
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    inputs = paths.files("corpus file", args.files) + paths.folder("map", args.maps)
+    return paths.outputs(args, "json", "markdown"), inputs + paths.rule_inputs(args)
+
+
 def run(args) -> int:
     if not Path(args.maps).is_dir():
         raise MarcoError(f"--maps {args.maps}: no such folder")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     config = follower_config(args)
-    # outputs are checked before the (possibly long) run, not after it
-    check_output(args.json, "--json", inputs=args.files)
-    check_output(args.markdown, "--markdown", inputs=args.files)
     if args.follower == "asp":
         announce_user_modules(config.rule_files(), args.rules)
     with scratch_folder() as scratch:

@@ -7,12 +7,12 @@ import textwrap
 
 from ...followers.asp import AspFollower
 from ...followers.interface import plan_json, pose_json
-from ...io.atomic import check_output
 from ...replay.render import render_svg, role_trace
 from ...solving.explain import MARKERS
 from ...solving.facts import facts_text, map_facts
 from ...solving.rules import cost_text
 from ...world.maps import HEADINGS, load_map
+from .. import paths
 from ..inputs import text_argument
 from ..options import add_follower_options, follower_config
 from ..outputs import announce_user_modules, note, write_json_output, write_text_atomic
@@ -84,10 +84,15 @@ def add_arguments(parser) -> None:
     add_follower_options(parser, cache=False)
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    return paths.outputs(args, "json", "render"), paths.map_input(args.map) + paths.rule_inputs(
+        args
+    )
+
+
 def run(args) -> int:
     config = follower_config(args, cache=False)
-    check_output(args.json, "--json", inputs=[args.map])
-    check_output(args.render, "--render", inputs=[args.map])
     text = text_argument(args.text)
     m = load_map(args.map)
     place = m.resolve_place(args.start)

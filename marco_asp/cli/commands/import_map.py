@@ -5,8 +5,9 @@ from __future__ import annotations
 import sys
 
 from ...errors import MapError
-from ...io.atomic import check_output, is_stdout
+from ...io.atomic import is_stdout
 from ...world.maps import load_xml_map, parse_yaml_map
+from .. import paths
 from ..outputs import write_text_atomic
 
 
@@ -21,10 +22,14 @@ def add_arguments(parser) -> None:
     )
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    return paths.outputs(args, "output"), paths.files("map", [args.source])
+
+
 def run(args) -> int:
     if not str(args.source).lower().endswith(".xml"):
         raise MapError(f"{args.source}: import-map reads SAIL .xml maps")
-    check_output(args.output, "-o", inputs=[args.source])
     m = load_xml_map(args.source)
     text = m.to_yaml()
     # read the text back before writing it: an import that does not round-trip is a bug,

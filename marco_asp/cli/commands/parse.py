@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import sys
 
-from ...io.atomic import check_output
 from ...language import parse_text
 from ...package import __version__
+from .. import paths
 from ..inputs import text_argument
 from ..outputs import write_json_output
 
@@ -51,8 +51,12 @@ def parse_record(result) -> dict:
     }
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the text is no file."""
+    return paths.outputs(args, "json"), []
+
+
 def run(args) -> int:
-    check_output(args.json, "--json", inputs=())
     text = text_argument(args.text[0]) if args.text == ["-"] else " ".join(args.text)
     result = parse_text(text)
     steps = any(r.steps for sm in result.sentences for r in sm.readings)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 
 from ...errors import MarcoError
-from ...io.atomic import check_output, is_stdout
+from ...io.atomic import is_stdout
 from ...replay.render import (
     DASHES,
     ROLE_COLORS,
@@ -15,6 +15,7 @@ from ...replay.render import (
     render_svg,
 )
 from ...world.maps import load_map
+from .. import paths
 from ..outputs import write_text_atomic
 from .view import parse_heading
 
@@ -77,8 +78,13 @@ def read_trace_file(path: str) -> list[tuple[str, str]]:
     return found
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    inputs = paths.map_input(args.map) + paths.files("trace file", args.trace_file)
+    return paths.outputs(args, "output"), inputs
+
+
 def run(args) -> int:
-    check_output(args.output, "-o", inputs=[args.map, *args.trace_file])
 
     sources = [(f"--trace {i}", text) for i, text in enumerate(args.trace, 1)]
     for path in args.trace_file:

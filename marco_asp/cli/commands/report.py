@@ -6,7 +6,7 @@ import sys
 
 from ...errors import MarcoError
 from ...experiments.report import DEFAULT_MAX_PICTURES, write_report
-from ...io.atomic import check_output
+from .. import paths
 
 
 def add_arguments(parser) -> None:
@@ -38,8 +38,14 @@ def add_arguments(parser) -> None:
     )
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the page written in the folder,
+    the report read, the maps."""
+    inputs = paths.files("report", [args.run]) + paths.folder("map", args.maps)
+    return paths.outputs(args, folders={"output": ["index.html"]}), inputs
+
+
 def run(args) -> int:
-    check_output(args.output, "-o", folder=True)
 
     limit = DEFAULT_MAX_PICTURES if args.max_pictures is None else args.max_pictures
     if limit < 0:

@@ -44,6 +44,11 @@ def add_arguments(parser) -> None:
     )
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): serve writes no file."""
+    return [], []
+
+
 def run(args) -> int:
     check_time_limit(args.time_limit)
 

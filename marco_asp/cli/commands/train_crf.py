@@ -10,6 +10,7 @@ from ...errors import MarcoError
 from ...language.tagging.derive import labelled_corpus
 from ...language.tagging.inventory import chunks
 from ...language.tagging.model import train
+from .. import paths
 
 
 def add_arguments(parser) -> None:
@@ -27,6 +28,18 @@ def add_arguments(parser) -> None:
         metavar="DIR",
         help="folder with the maps (default: sail/maps beside the files)",
     )
+
+
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the model, the corpus and maps."""
+    return paths.outputs(args, "output"), paths.files("corpus file", args.files) + paths.folder(
+        "map", _maps(args)
+    )
+
+
+def _maps(args) -> str:
+    """The maps folder: --maps, else sail/maps beside the first file."""
+    return args.maps or str(Path(args.files[0]).resolve().parent / "maps")
 
 
 def run(args) -> int:

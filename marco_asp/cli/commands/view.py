@@ -6,10 +6,10 @@ import dataclasses
 import sys
 
 from ...errors import MarcoError
-from ...io.atomic import check_output
 from ...package import __version__
 from ...world.maps import HEADINGS, load_map
 from ...world.simulator import Pose, view
+from .. import paths
 from ..outputs import write_json_output
 
 
@@ -42,8 +42,12 @@ def parse_heading(text: str) -> int:
     return h
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    return paths.outputs(args, "json"), paths.map_input(args.map)
+
+
 def run(args) -> int:
-    check_output(args.json, "--json", inputs=[args.map])
     heading = parse_heading(args.heading)
     m = load_map(args.map)
     place = m.resolve_place(args.at)
