@@ -112,10 +112,10 @@ def test_a_full_disk_under_the_cache_is_a_warning_and_the_run_goes_on(tiny, monk
     folder, corpus = tiny
     monkeypatch.setenv("MARCO_ASP_CACHE", str(folder / "cache"))
 
-    def full(path, data, parents=True):
-        raise MarcoError(f"{path}: cannot write: No space left on device")
+    def full(self, key, data):
+        raise MarcoError(f"{key}: cannot write: No space left on device")
 
-    monkeypatch.setattr(cache_module, "write_bytes", full)
+    monkeypatch.setattr(cache_module.ResultCache, "_store", full)
     monkeypatch.setattr(cache_module, "_WARNED", set())
     assert _success(_evaluate(folder, corpus)) == 1.0
     err = capsys.readouterr().err

@@ -25,6 +25,7 @@ from ..world.simulator import Pose
 from .cache import default_cache
 from .config import FollowerConfig
 from .interface import Outcome, Task, TaskFollower
+from .stored import outcome_from_dict, outcome_to_dict
 
 #: grounded sentences a stepwise planner keeps: a paragraph's later sentences are
 #: grounded once per place they start from, and the runs from the other start headings
@@ -173,19 +174,19 @@ class AspFollower(TaskFollower):
         key = None
         if self.cache is not None:
             # the map's digest is the planner's, made once per map (not once per run)
+            # the rules by the planner's digest: their contents and all they #include
             key = self.cache.run_key(
                 text=text,
                 map=planner.map_digest,
                 start=task.start,
                 rule_files=planner.files,
+                rules_closure=planner.rules_digest,
                 **self.config.cache_key_parts(),
             )
-            hit = self.cache.get(key)
+            # an entry that fails the schema is a miss; the put after the run repairs it
+            hit = self.cache.get(key, outcome_from_dict)
             if hit is not None:
-                try:
-                    return key, outcome_from_dict(hit)
-                except ValueError:
-                    pass  # a bad entry is a miss; the put after the run repairs it
+                return key, hit
         return key, None
 
     def parse(self, text: str):
@@ -309,38 +310,3 @@ def instruction_text(ins) -> str:
     if len(ins.sentences) > 1:
         return ". ".join(s.strip().rstrip(".") for s in ins.sentences) + "."
     return ins.text
-
-
-def outcome_to_dict(o: Outcome) -> dict:
-    return {
-        "final": [o.final.place[0], o.final.place[1], o.final.heading],
-        "actions": o.actions,
-        "declared": o.declared,
-        "error": o.error,
-        "details": o.details,
-    }
-
-
-def outcome_from_dict(d: dict) -> Outcome:
-    """The Outcome stored by :func:`outcome_to_dict`; ValueError when ``d`` is not one
-    (a cache entry rewritten, truncated or from another version)."""
-    try:
-        final, actions, declared = d["final"], d["actions"], d["declared"]
-        error, details = d["error"], d["details"]
-    except (KeyError, TypeError):
-        raise ValueError("not a stored outcome") from None
-    if not (
-        isinstance(final, list)
-        and len(final) == 3
-        and all(isinstance(v, int) and not isinstance(v, bool) for v in final)
-        and isinstance(actions, list)
-        and all(isinstance(a, dict) for a in actions)
-        and isinstance(declared, bool)
-        and isinstance(details, dict)
-        and (error is None or isinstance(error, str))
-    ):
-        raise ValueError("not a stored outcome")
-    x, y, h = final
-    return Outcome(
-        final=Pose((x, y), h), actions=actions, declared=declared, error=error, details=details
-    )

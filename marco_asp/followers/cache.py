@@ -9,8 +9,10 @@ is byte-identical to the original hits the same entries).  So editing one rule m
 recomputes only the runs of variants that load it; the others stay cached.
 
 Storage: one JSON file per key, ``DIR/ab/abcdef....json``, written atomically (temp
-file + rename), so parallel workers can share one cache without locks.  A corrupt or
-unreadable entry is a miss, never an error.
+file + rename), so parallel workers can share one cache without locks.  Nothing on disk
+is trusted: links are never followed, folders are private, and an entry is read back
+only when it parses within a depth limit and meets the stored run's schema
+(:mod:`.stored`); anything else is a miss, never an error, and is rewritten.
 
 Use::
 
@@ -26,15 +28,21 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import itertools
 import json
 import os
+import re
+import secrets
 import shutil
+import stat
 import sys
+import tempfile
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
+import clingo
+
 from ..errors import MarcoError
-from ..io.atomic import write_bytes
 from ..language import wordnet
 from ..package import LEXICON_DIR, PROJECT_ROOT
 
@@ -85,6 +93,12 @@ def wordnet_available() -> bool:
     """Whether the front end has its WordNet fallback: a text parsed without it can
     model an unknown word differently, so it is part of every key."""
     return wordnet.available()
+
+
+def wordnet_version() -> str | None:
+    """The digest of the WordNet data the front end reads (None: none): a copy that
+    lacks a word gives other parses, so it is part of every key."""
+    return wordnet.data_digest() if wordnet.available() else None
 
 
 def tree_digest(globs: Iterable[str], root: str | Path = PROJECT_ROOT) -> str:
@@ -169,8 +183,10 @@ class ResultCache:
 
         ``map`` is a Map or its digest (``Planner.map_digest``, computed once per map);
         ``rule_files`` are the variant's module files in load order (their contents'
-        digests are read again only when a file changes); whether WordNet is available
-        is part of the key; ``extra`` holds any further option that changes results
+        digests are read again only when a file changes; what they ``#include`` comes
+        with ``rules_closure=Planner.rules_digest``); the digest of the WordNet data
+        read, the clingo version, the front end's and the solving code's digests are
+        part of the key; ``extra`` holds any further option that changes results
         (e.g. solver limits).
         """
         return self.key(
@@ -179,25 +195,103 @@ class ResultCache:
             start=start,
             mode=mode,
             rules=[Path(f) for f in rule_files],
-            wordnet=wordnet_available(),
+            wordnet=wordnet_version(),
+            clingo=clingo.__version__,
             front_end=front_end_version(),
             engine=engine_version(),
             **extra,
         )
 
     # -- storage ---------------------------------------------------------------------
+    # Trust nothing on disk: the folder may be shared, and anyone who can write it can
+    # plant a link or a file.  Subfolders and entries are opened relative to the folder
+    # above them and never through a symlink (O_NOFOLLOW), only regular files owned by
+    # this user are read, folders are made private (0700), and an entry is written to a
+    # fresh temporary file and renamed over the entry's name (which replaces a planted
+    # link itself, never its target).
     def _path(self, key: str) -> Path:
         if len(key) < 3 or not all(c in "0123456789abcdef" for c in key):
             raise ValueError(f"not a cache key: {key!r}")
         return self.directory / key[:2] / f"{key}.json"
 
-    def get(self, key: str) -> dict | None:
-        path = self._path(key)
+    def _subfolder(self, key: str, create: bool) -> int | None:
+        """An open descriptor of the entry's two-letter folder (made, private, with
+        ``create``), or None where it is missing or not a folder of this user's."""
+        self._path(key)  # validates the key
         try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            return None  # missing, unreadable or half-written by a crashed writer: a miss
-        return data if isinstance(data, dict) else None
+            if create:
+                self.directory.mkdir(mode=0o700, parents=True, exist_ok=True)
+            top = os.open(self.directory, os.O_RDONLY | os.O_DIRECTORY)
+        except OSError:
+            if create:
+                raise
+            return None
+        try:
+            if create:
+                try:
+                    os.mkdir(key[:2], 0o700, dir_fd=top)
+                except FileExistsError:
+                    pass
+            try:
+                sub = os.open(key[:2], os.O_RDONLY | os.O_DIRECTORY | _NOFOLLOW, dir_fd=top)
+            except OSError:  # missing, a symlink, or no folder
+                if create:
+                    raise MarcoError(f"{self.directory / key[:2]}: not a folder of the cache")
+                return None
+        finally:
+            os.close(top)
+        if not _owned(os.fstat(sub)):
+            os.close(sub)
+            if create:
+                raise MarcoError(f"{self.directory / key[:2]}: belongs to another user")
+            return None
+        return sub
+
+    def read(self, key: str) -> bytes | None:
+        """The entry's bytes, or None: missing, not a regular file of this user's (a
+        symlink, a FIFO, a folder), larger than MAX_ENTRY_BYTES, or unreadable."""
+        sub = self._subfolder(key, create=False)
+        if sub is None:
+            return None
+        try:
+            fd = os.open(f"{key}.json", os.O_RDONLY | _NOFOLLOW | os.O_NONBLOCK, dir_fd=sub)
+        except OSError:
+            return None
+        finally:
+            os.close(sub)
+        try:
+            st = os.fstat(fd)
+            if not stat.S_ISREG(st.st_mode) or not _owned(st) or st.st_size > MAX_ENTRY_BYTES:
+                return None
+            with os.fdopen(fd, "rb") as fh:
+                fd = -1
+                data = fh.read(MAX_ENTRY_BYTES + 1)
+        except OSError:
+            return None
+        finally:
+            if fd >= 0:
+                os.close(fd)
+        return data if len(data) <= MAX_ENTRY_BYTES else None
+
+    def get(self, key: str, validate=None):
+        """The entry of ``key``: a dict, or ``validate(dict)`` when given; None (a miss)
+        for anything that is missing, unsafe to read, not JSON, nested deeper than
+        MAX_ENTRY_DEPTH or failing ``validate`` (a ValueError from it)."""
+        data = self.read(key)
+        if data is None:
+            return None
+        try:
+            value = parse_entry(data)
+        except ValueError:
+            return None  # half-written by a crashed writer, or planted: a miss
+        if not isinstance(value, dict):
+            return None
+        if validate is None:
+            return value
+        try:
+            return validate(value)
+        except ValueError:
+            return None
 
     def put(self, key: str, value: dict) -> None:
         """Store ``value`` (replacing a bad entry: a repair).  A cache that cannot be
@@ -209,9 +303,29 @@ class ResultCache:
             return
         data = json.dumps(value, ensure_ascii=False, separators=(",", ":")).encode("utf-8")
         try:
-            write_bytes(self._path(key), data)
+            self._store(key, data)
         except (MarcoError, OSError) as exc:
             self.disable(str(exc))
+
+    def _store(self, key: str, data: bytes) -> None:
+        sub = self._subfolder(key, create=True)
+        assert sub is not None
+        tmp = f".{key}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | _NOFOLLOW, 0o600, dir_fd=sub)
+            try:
+                with os.fdopen(fd, "wb") as fh:
+                    fh.write(data)
+                # rename replaces whatever has the entry's name, a planted link included
+                os.replace(tmp, f"{key}.json", src_dir_fd=sub, dst_dir_fd=sub)
+            except BaseException:
+                try:
+                    os.unlink(tmp, dir_fd=sub)
+                except OSError:
+                    pass
+                raise
+        finally:
+            os.close(sub)
 
     #: set once the cache could not be written: later puts are skipped
     broken = False
@@ -228,39 +342,72 @@ class ResultCache:
         False, with the one warning, when entries could not be stored there."""
         if self.broken:
             return False
-        probe = self.directory / "probe"
         try:
-            write_bytes(probe, b"")
-            probe.unlink()
+            self.directory.mkdir(mode=0o700, parents=True, exist_ok=True)
+            probe = tempfile.NamedTemporaryFile(dir=self.directory, prefix=".probe-")
+            probe.close()
         except (MarcoError, OSError) as exc:
             self.disable(str(exc))
             return False
         return True
 
     def __contains__(self, key: str) -> bool:
-        return self._path(key).is_file()
+        return self.read(key) is not None
 
     def __len__(self) -> int:
         return sum(1 for _ in self._entries())
 
-    def _entries(self):
+    def _subfolders(self):
+        """The cache's own two-letter folders (real folders, no links)."""
         if not self.directory.is_dir():
             return
         for sub in self.directory.iterdir():
-            if sub.is_dir() and len(sub.name) == 2:
-                yield from sub.glob("*.json")
+            if (
+                len(sub.name) == 2
+                and all(c in "0123456789abcdef" for c in sub.name)
+                and stat.S_ISDIR(sub.lstat().st_mode)
+            ):
+                yield sub
+
+    def _entries(self):
+        for sub in self._subfolders():
+            for entry in sub.glob("*.json"):
+                if stat.S_ISREG(entry.lstat().st_mode):
+                    yield entry
 
     def clear(self) -> None:
-        """Remove every entry (only the cache's own two-letter folders are touched)."""
-        if not self.directory.is_dir():
-            return
-        for sub in list(self.directory.iterdir()):
-            if (
-                sub.is_dir()
-                and len(sub.name) == 2
-                and all(c in "0123456789abcdef" for c in sub.name)
-            ):
-                shutil.rmtree(sub, ignore_errors=True)
+        """Remove every entry (only the cache's own two-letter folders are touched;
+        rmtree does not follow links)."""
+        for sub in list(self._subfolders()):
+            shutil.rmtree(sub, ignore_errors=True)
+
+
+#: the largest cache entry read (a stored run of a 10,000-word text is about 5 MB)
+MAX_ENTRY_BYTES = 64 << 20
+#: how deep an entry may nest (a stored run nests 4 deep)
+MAX_ENTRY_DEPTH = 16
+_NOFOLLOW = getattr(os, "O_NOFOLLOW", 0)
+_STRINGS = re.compile(rb'"(?:[^"\\]|\\.)*"')
+_BRACKETS = re.compile(rb"[^\[\]{}]")
+_DEPTH_STEP = {ord("["): 1, ord("{"): 1, ord("]"): -1, ord("}"): -1}
+
+
+def parse_entry(data: bytes):
+    """A cache entry's JSON, refusing (ValueError) nesting deeper than MAX_ENTRY_DEPTH
+    before parsing: the depth is counted over the brackets outside strings, so a
+    100,000-deep list costs a scan, not a RecursionError."""
+    brackets = _BRACKETS.sub(b"", _STRINGS.sub(b"", data))
+    if brackets and max(itertools.accumulate(_DEPTH_STEP[b] for b in brackets)) > MAX_ENTRY_DEPTH:
+        raise ValueError("nested too deeply")
+    try:
+        return json.loads(data.decode("utf-8"))
+    except (UnicodeDecodeError, RecursionError) as exc:
+        raise ValueError(str(exc)) from None
+
+
+def _owned(st: os.stat_result) -> bool:
+    """Whether a cache file or folder is this user's (root reads root's only, too)."""
+    return not hasattr(os, "getuid") or st.st_uid == os.getuid()
 
 
 _WARNED: set[str] = set()

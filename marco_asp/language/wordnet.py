@@ -26,6 +26,7 @@ names is a concept word, in a main sense of that word, gives the concept.
 from __future__ import annotations
 
 import atexit
+import hashlib
 import os
 import shutil
 import sys
@@ -36,7 +37,14 @@ from collections.abc import Mapping
 from functools import lru_cache
 from pathlib import Path
 
-from .wordnet_setup import DEBIAN_WORDNET_DIR, load_reader, populate, source_complete
+from .wordnet_setup import (
+    DEBIAN_WORDNET_DIR,
+    OPTIONAL_FILES,
+    REQUIRED_FILES,
+    load_reader,
+    populate,
+    source_complete,
+)
 
 MAX_DISTANCE = 3
 """Relation steps from the word to a concept beyond which a word counts as unrelated."""
@@ -201,6 +209,35 @@ def available() -> bool:
 def data_dir() -> Path | None:
     """The directory WordNet is read from, or None when it is missing."""
     return _locate()
+
+
+_DIGEST: dict[tuple, str] = {}
+
+
+def data_digest() -> str | None:
+    """sha256 over the WordNet files the front end reads (names and contents), from the
+    folder it reads them from; None when WordNet is off or missing.  A copy that lacks
+    a word parses a text differently, so this is part of every result-cache key.  The
+    files (about 36 MB) are hashed once per process, again only when one changes."""
+    root = _locate()
+    if root is None:
+        return None
+    names = [n for n in (*REQUIRED_FILES, *OPTIONAL_FILES) if (root / n).is_file()]
+    try:
+        stamp = (str(root),) + tuple(
+            (n, (st := os.stat(root / n)).st_size, st.st_mtime_ns) for n in names
+        )
+        hit = _DIGEST.get(stamp)
+        if hit is None:
+            h = hashlib.sha256()
+            for n in names:
+                h.update(n.encode() + b"\0")
+                with open(root / n, "rb") as fh:
+                    h.update(hashlib.file_digest(fh, "sha256").digest())
+            hit = _DIGEST[stamp] = h.hexdigest()
+    except OSError as exc:
+        return f"unreadable: {exc.strerror}"
+    return hit
 
 
 # --- cheap word list: is this a word WordNet knows? -------------------------------
