@@ -99,8 +99,11 @@ def test_unknown_variant_is_an_error():
 
 
 def test_rules_that_are_not_a_folder(tmp_path):
-    with pytest.raises(MarcoError, match="not a folder"):
+    with pytest.raises(MarcoError, match="no such folder"):
         module_files("full", rules_dir=tmp_path / "missing")
+    (tmp_path / "file.lp").write_text("a.\n", encoding="utf-8")
+    with pytest.raises(MarcoError, match="a file, not a folder"):
+        module_files("full", rules_dir=tmp_path / "file.lp")
 
 
 # -- a rules folder ----------------------------------------------------------------------------

@@ -45,10 +45,13 @@ import clingo
 from ..errors import MarcoError
 from ..followers.cache import engine_version, front_end_version, tree_digest, wordnet_available
 from ..followers.config import FollowerConfig
+from ..io.limits import trim
 from ..package import ASP_DIR
 from .runs import make_state, run_group
 
 LOCAL = re.compile(r"local:(\d+)$")
+#: a scheduler's address: [PROTOCOL://]HOST:PORT (HOST a name, an IPv4 or [IPv6] address)
+ADDRESS = re.compile(r"(?:[a-z][a-z0-9+.-]*://)?(?:\[[0-9a-fA-F:.]+\]|[A-Za-z0-9_.-]+):\d{1,5}")
 
 #: per worker process: (evaluation token, thread id) -> the state of runs.init_worker
 _WORKER_STATE: dict = {}
@@ -279,6 +282,11 @@ class Cluster:
             raise MarcoError("--cluster: empty address (want tcp://HOST:PORT or local:N)")
         match = LOCAL.match(self.address)
         self.local_workers = int(match.group(1)) if match else None
+        if match is None and not ADDRESS.fullmatch(self.address):
+            raise MarcoError(
+                f"--cluster {trim(self.address)}: not an address (want tcp://HOST:PORT,"
+                " HOST:PORT or local:N)"
+            )
         if self.local_workers == 0:
             raise MarcoError("--cluster local:N needs at least one worker")
         self.client = None
@@ -293,7 +301,7 @@ class Cluster:
                 self.client = distributed.Client(self._local)
             else:
                 self.client = distributed.Client(self.address, timeout="20s")
-        except (OSError, TimeoutError) as exc:
+        except (OSError, TimeoutError, ValueError) as exc:
             self.__exit__(None, None, None)
             raise MarcoError(
                 f"--cluster {self.address}: cannot reach a Dask scheduler "

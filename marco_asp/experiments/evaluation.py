@@ -196,6 +196,7 @@ def evaluate_files(
     finally:
         bar.close()
         forget_state()
+    check_not_all_stopped(results, config)
     items = []
     for i, ins in enumerate(instructions):
         item_runs = sorted(results[i], key=lambda r: r["start"][2])
@@ -258,6 +259,20 @@ def stage_times(runs: list[dict]) -> dict:
                 "p95_ms": round(_percentile(values, 95), 3),
             }
     return out
+
+
+def check_not_all_stopped(results: dict[int, list[dict]], config: FollowerConfig) -> None:
+    """MarcoError when a bound stopped every run (the time limit, the ground-size
+    guard): that is rules or limits that cannot work, not a 0% result."""
+    runs = [run for rs in results.values() for run in rs]
+    if runs and all(
+        run["error"] and (run.get("details") or {}).get("stopped") is True for run in runs
+    ):
+        raise MarcoError(
+            f"every one of the {len(runs)} runs stopped at a bound (the time limit of"
+            f" {config.time_limit:g} s, or the ground-size guard), none planned: the rules"
+            " or the time limit cannot work on this corpus (this is not a 0% result)"
+        )
 
 
 def check_followers(paths, maps_dir, follower: str, configs, limit: int | None = None) -> None:

@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from ..errors import MarcoError
-from ..io.limits import load_json, read_text
+from ..io.limits import load_json, read_text, require_folder
 from ..package import PROJECT_ROOT
 
 # -- reading the run ---------------------------------------------------------------
@@ -62,7 +62,7 @@ def resolve_maps_dir(report: Mapping, given: str | Path | None) -> Path:
     if given is not None:
         d = Path(given)
         if not d.is_dir():
-            raise MarcoError(f"--maps {given}: no such folder")
+            require_folder(given, "--maps")
         return d
     candidates = []
     for f in report.get("files") or ():

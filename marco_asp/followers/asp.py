@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import time
 
+from ..errors import MarcoError
+from ..language import parse_text
 from ..language.frontend import get_front_end
 from ..replay.executor import execute
 from ..solving import facts as F
@@ -32,6 +34,16 @@ from .stored import outcome_from_dict, outcome_to_dict
 #: mostly reach the same places (on 30 L paragraphs with the CRF, 8 kept: 277 of 564
 #: groundings reused, 64 kept: 380; plans identical)
 STEPWISE_GROUND_CACHE = 64
+#: the least time a start heading is given when the text's time is nearly spent
+MIN_SOLVE_S = 0.05
+#: the text planned once per map before any run (AspFollower._probe): one step that
+#: every map allows from every place, and where it ends
+PROBE_TEXT = "turn left"
+
+
+def probe_end(start: Pose) -> Pose:
+    """Where :data:`PROBE_TEXT` ends from ``start``: turned left, in place."""
+    return Pose(start.place, (start.heading - 90) % 360)
 
 
 def plan_lines(plan: Plan, sentences: dict[int, str] | None = None) -> list[str]:
@@ -89,6 +101,30 @@ class AspFollower(TaskFollower):
         parse: one error now instead of a failed run per instruction."""
         for m in maps:
             check_syntax(self.planner(m).dynamic_files)
+            self._probe(self.planner(m))
+
+    def _probe(self, planner: Planner) -> None:
+        """Plan :data:`PROBE_TEXT` once on the planner's map, within the bounds of a run:
+        rules that cannot be grounded (an unsafe variable: clingo's file:line), that
+        never stop grounding, or that do not carry out a plain turn (no steps module, an
+        empty one, a variant with no modules) would fail every run, so they are one
+        error now instead of 0% after all of them.  No plan at all is left to the runs
+        (rules may be strict on purpose)."""
+        start = Pose(min(planner.map.places), HEADINGS[0])
+        plan = self.solve(planner, F.as_facts(parse_text(PROBE_TEXT)), start)
+        where = f"on map {planner.map.name}"
+        if plan.stopped or plan.timed_out:
+            raise MarcoError(
+                f"the rules do not plan the one-step text {PROBE_TEXT!r} {where} within"
+                f" the time limit of {self.config.time_limit:g} s (a rule whose grounding"
+                " never ends?): every run would stop there"
+            )
+        if plan.ok and (not plan.steps or plan.final != probe_end(start)):
+            raise MarcoError(
+                f"the rules make no step of the one-step text {PROBE_TEXT!r} {where}: the"
+                f" plan ends at {plan.final}, not {probe_end(start)} (is steps.lp left out,"
+                " or empty? a variant without modules?)"
+            )
 
     def follow(self, task: Task) -> Outcome:
         planner = self.planner(task.map)
@@ -205,10 +241,13 @@ class AspFollower(TaskFollower):
         parsed = self.parse(text)
         return parsed, (time.perf_counter() - t0) * 1000
 
-    def solve(self, planner: Planner, facts, start, mode: str | None = None) -> Plan:
+    def solve(
+        self, planner: Planner, facts, start, mode: str | None = None, time_limit=None
+    ) -> Plan:
         """``planner.solve`` in the planner's solver process (bounded.py): the time limit
-        covers grounding, memory is bounded, Ctrl-C ends it at once."""
-        return self._solver(planner).solve(facts, start, mode or self.config.mode)
+        (``time_limit``, else the configured one) covers grounding, memory is bounded,
+        Ctrl-C ends it at once."""
+        return self._solver(planner).solve(facts, start, mode or self.config.mode, time_limit)
 
     def _solver(self, planner: Planner) -> SolverProcess:
         solver = self._solvers.get(id(planner))
@@ -277,11 +316,19 @@ class AspFollower(TaskFollower):
         the way that fits the text best: each of the four headings is tried, the best
         plan wins (a plan before no plan, then the least cost), the first heading on a
         tie; a plan a bound stopped ends the search (the grounding is the same for every
-        heading: it would stop again).  ``tried`` (a list) gets each (start, plan) solved."""
+        heading: it would stop again).  ``tried`` (a list) gets each (start, plan) solved.
+
+        The time limit bounds the whole text: the headings tried share one deadline
+        (each gets what the ones before left), so a given heading has at least the
+        time any heading has when it is unknown, and never a worse chance of a plan."""
         best = None
+        deadline = time.monotonic() + self.config.time_limit
         for h in [heading] if heading is not None else HEADINGS:
+            left = deadline - time.monotonic()
+            if best is not None and left <= 0:
+                break  # the text's time is spent: the best plan so far
             start = Pose(place, h)
-            plan = self.solve(planner, facts, start)
+            plan = self.solve(planner, facts, start, time_limit=max(left, MIN_SOLVE_S))
             if tried is not None:
                 tried.append((start, plan))
             rank = (not plan.ok, plan.cost)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import stat
 import sys
 from pathlib import Path
 
@@ -23,15 +24,19 @@ import yaml
 from ..errors import MarcoError
 
 MB = 1 << 20
-#: size caps by kind of file, in bytes (the development corpus's largest files are
-#: 0.3 MB for a corpus file, 10 KB for a map, 7 MB for a full evaluation report)
+#: size caps by kind of file (or stream: standard input is read under the same caps), in
+#: bytes.  The development corpus's largest files are 0.3 MB for a corpus file, 10 KB
+#: for a map, 7 MB for a full evaluation report; a trace file of 1 MB is some 40,000
+#: routes of poses, and drawing one costs about a hundred times its size in memory (a
+#: 14 MB trace took 1.4 GB), so traces are capped lower than the rest; a text of 4 MB
+#: is some 700,000 words
 MAX_BYTES = {
     "map": 2 * MB,
     "corpus": 64 * MB,
     "rules": 2 * MB,
     "variants": 1 * MB,
     "report": 512 * MB,
-    "trace": 16 * MB,
+    "trace": 1 * MB,
     "text": 4 * MB,
 }
 #: how deep YAML / JSON may nest (maps nest 3 deep, reports about 6)
@@ -53,6 +58,44 @@ def trim(value, limit: int = 40) -> str:
     if len(text) > limit:
         text = text[:limit] + f"... ({len(text)} characters)"
     return text
+
+
+def why_not(path, want: str = "file") -> str:
+    """Why ``path`` is no ``want`` (``file`` or ``folder``), for an error message: no
+    such file, a symbolic link to something missing, a folder, a device ..."""
+    text = str(path)
+    if os.path.islink(text) and not os.path.exists(text):
+        return f"a symbolic link to {trim(os.readlink(text), 120)}, which does not exist"
+    try:
+        mode = os.stat(text).st_mode
+    except FileNotFoundError:
+        return f"no such {want}"
+    except OSError as exc:
+        return f"cannot be read ({exc.strerror})"
+    if stat.S_ISDIR(mode):
+        return "a folder" if want != "folder" else "a folder"
+    if stat.S_ISREG(mode):
+        return "a file, not a folder" if want == "folder" else "a file"
+    kind = next(
+        (
+            name
+            for test, name in (
+                (stat.S_ISCHR, "a character device"),
+                (stat.S_ISBLK, "a block device"),
+                (stat.S_ISFIFO, "a named pipe"),
+                (stat.S_ISSOCK, "a socket"),
+            )
+            if test(mode)
+        ),
+        "not a regular file",
+    )
+    return f"{kind}, not a {want}"
+
+
+def require_folder(path, option: str) -> None:
+    """MarcoError ``OPTION PATH: why not`` unless ``path`` is a folder."""
+    if not os.path.isdir(str(path)):
+        raise MarcoError(f"{option} {path}: {why_not(path, 'folder')}")
 
 
 def _size_error(path, kind: str, size: int) -> MarcoError:
@@ -83,6 +126,27 @@ def read_bytes(path: str | Path, kind: str) -> bytes:
     return data
 
 
+def read_stdin(kind: str) -> str:
+    """Standard input as UTF-8 text, read up to the cap for ``kind`` and refused beyond
+    it (``parse - </dev/zero`` stops after 4 MB, not at the machine's memory)."""
+    cap = MAX_BYTES[kind]
+    stream = getattr(sys.stdin, "buffer", None)
+    try:
+        if stream is None:  # a test's StringIO
+            text = sys.stdin.read(cap + 1) if sys.stdin is not None else ""
+            data = text.encode("utf-8", "surrogatepass")
+        else:
+            data = stream.read(cap + 1)
+    except OSError as exc:
+        raise MarcoError(f"standard input: cannot read: {exc.strerror}") from None
+    if len(data) > cap:
+        raise MarcoError(
+            f"standard input: larger than the {cap / MB:g} MB allowed for a {kind};"
+            " give a file or a shorter text"
+        )
+    return decode(data, "standard input")
+
+
 def decode(data: bytes, path) -> str:
     try:
         return data.decode("utf-8")
@@ -104,22 +168,31 @@ _FAST = getattr(yaml, "CSafeLoader", None)  # libyaml: about 4x faster than pure
 
 def _check_events(text: str, source) -> None:
     """Refuse aliases (``*name``: a 1 KB "billion laughs" file stands for gigabytes once
-    walked) and nesting deeper than MAX_DEPTH, from the event stream, before composing."""
-    depth = 0
+    walked), nesting deeper than MAX_DEPTH and a key given twice in one mapping (the
+    loader keeps the last silently), from the event stream, before composing."""
+    # one frame per open collection: [is a mapping, a key comes next, the keys seen]
+    frames: list[list] = []
     for event in yaml.parse(text, Loader=_FAST or yaml.SafeLoader):
+        line = event.start_mark.line + 1
         if isinstance(event, yaml.AliasEvent):
-            raise MarcoError(
-                f"{source}: line {event.start_mark.line + 1}: YAML aliases (*name) are not allowed"
-            )
-        if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
-            depth += 1
-            if depth > MAX_DEPTH:
-                raise MarcoError(
-                    f"{source}: line {event.start_mark.line + 1}: YAML nested"
-                    f" more than {MAX_DEPTH} deep"
-                )
+            raise MarcoError(f"{source}: line {line}: YAML aliases (*name) are not allowed")
+        top = frames[-1] if frames else None
+        if isinstance(event, yaml.ScalarEvent):
+            if top is not None and top[0]:
+                if top[1] and event.value in top[2]:
+                    # a second key of the same name silently replaced the first
+                    raise MarcoError(f"{source}: line {line}: key {trim(event.value)} given twice")
+                if top[1]:
+                    top[2].add(event.value)
+                top[1] = not top[1]
+        elif isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+            if top is not None and top[0]:
+                top[1] = not top[1]
+            frames.append([isinstance(event, yaml.MappingStartEvent), True, set()])
+            if len(frames) > MAX_DEPTH:
+                raise MarcoError(f"{source}: line {line}: YAML nested more than {MAX_DEPTH} deep")
         elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
-            depth -= 1
+            frames.pop()
 
 
 def load_yaml(text: str, source) -> object:

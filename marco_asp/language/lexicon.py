@@ -19,7 +19,7 @@ import yaml
 from ..errors import MarcoError
 from ..package import LEXICON_DIR
 from . import wordnet
-from .spelling import repair
+from .spelling import MAX_REPAIR_LENGTH, repair
 from .text import digit_value, tokenize
 
 #: files in lookup priority: when one phrase has senses in several files, the first wins
@@ -160,6 +160,8 @@ def _resolve_unknown(word: str) -> tuple[str, str] | None:
     for base in _inflections(word):
         if lex.lookup(base):
             return base, "inflection"
+    if len(word) > MAX_REPAIR_LENGTH:
+        return None  # no lexicon or WordNet word is that long (spelling.MAX_REPAIR_LENGTH)
     repair, nearest = _helpers()
     if repair is not None and len(word) >= 3:
         try:

@@ -13,6 +13,7 @@ from .clauses import ReadingBuilder
 from .frames import build_frames
 from .instructions import ParseResult, Sentence
 from .lexicon import tag
+from .spelling import MAX_REPAIR_LENGTH
 from .text import split_sentences, tokenize
 
 
@@ -61,7 +62,18 @@ def parse_text(text) -> ParseResult:
         if sm.error:
             warnings.append(f"sentence {n} skipped ({sm.error}): {piece[:80]!r}")
         for d in sm.dropped:
-            warnings.append(f"sentence {n}: dropped unmodelled constituent {d!r}")
+            warnings.append(f"sentence {n}: dropped unmodelled constituent {_quote(d)}")
         for u in sm.unknown:
-            warnings.append(f"sentence {n}: unknown word {u!r}")
+            if len(u) > MAX_REPAIR_LENGTH:
+                warnings.append(
+                    f"sentence {n}: unknown word {_quote(u)}: longer than"
+                    f" {MAX_REPAIR_LENGTH} letters, so not repaired or looked up"
+                )
+            else:
+                warnings.append(f"sentence {n}: unknown word {u!r}")
     return ParseResult(sentences, warnings)
+
+
+def _quote(text: str, limit: int = 80) -> str:
+    """``repr(text)``, cut to ``limit`` characters with the full length said."""
+    return repr(text) if len(text) <= limit else f"{text[:limit]!r}... ({len(text)} characters)"

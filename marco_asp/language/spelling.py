@@ -13,6 +13,9 @@ vocabulary, or gives None when no repair is plausible.  Guards keep it from doin
 - at distance 2 the first letter must match, or the first two letters be swapped;
 - ties go to the candidate sharing the longest prefix, then the same first letter,
   then the nearest length; a tie that remains gives None rather than a coin toss;
+- a word longer than :data:`MAX_REPAIR_LENGTH` letters is left alone: no lexicon word is
+  near that long, and the candidates of a word grow with the square of its length (the
+  two-letter deletions of a 1,000-letter word are half a million strings);
 - a real English word is never "repaired" into another one ("then" is not "the", "hall"
   is not "wall"): a token that WordNet knows (when it is installed), that is a common
   function word, or that is a vocabulary word plus a regular inflection, is no
@@ -66,6 +69,9 @@ we've weren't what's where's who's won't wouldn't you'd you'll you're you've
 _INFLECTIONS = ("s", "es", "ed", "d", "ing", "er", "est", "ly", "'s")
 
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
+#: the longest token spelling repair looks at (the lexicon's longest word has 14 letters,
+#: "interesection" for "intersection" is the longest slip seen in the corpus)
+MAX_REPAIR_LENGTH = 30
 
 
 def _wordnet_knows(word: str) -> bool | None:
@@ -128,7 +134,7 @@ class SpellingRepairer:
         token = word.lower()
         if token in self.vocabulary:
             return self._spelling[token]
-        if not _WORD.fullmatch(token):
+        if len(token) > MAX_REPAIR_LENGTH or not _WORD.fullmatch(token):
             return None
         candidates = self._candidates(token)
         if not candidates:

@@ -92,7 +92,7 @@ def _limit_memory() -> None:
 
 
 def _serve(planner, conn) -> None:
-    """The child's loop: ("solve", (facts, start, mode)) in, ("plan", Plan) out, or
+    """The child's loop: ("solve", (facts, start, mode, time limit)) in, ("plan", Plan) out, or
     ("batch", jobs) in, ("plan", [Plan or None]) out; or an error out."""
     while True:
         try:
@@ -164,11 +164,13 @@ class SolverProcess:
             pass
 
     # -- solving --------------------------------------------------------------------
-    def solve(self, facts, start, mode: str = "joint"):
+    def solve(self, facts, start, mode: str = "joint", time_limit: float | None = None):
+        """``planner.solve`` in the child, within ``time_limit`` (default the planner's:
+        what is left of a text's time when several start headings share it)."""
         if not self._running():  # no process to spare: solve here, without the bounds
-            return self.planner.solve(facts, start, mode)
-        limit = self.planner.time_limit
-        kind, value = self._ask(("solve", (facts, start, mode)))
+            return self.planner.solve(facts, start, mode, time_limit)
+        limit = self.planner.time_limit if time_limit is None else time_limit
+        kind, value = self._ask(("solve", (facts, start, mode, time_limit)), limit)
         if kind == "plan":
             return value
         if kind == "timeout":
@@ -216,10 +218,12 @@ class SolverProcess:
                 return False
         return True
 
-    def _ask(self, request) -> tuple:
-        """Send ``request`` to the child and wait, within the time limit and its grace,
-        for (kind, value); "timeout", "died" and "memory" leave no child behind."""
-        deadline = time.monotonic() + self.planner.time_limit + GRACE
+    def _ask(self, request, limit: float | None = None) -> tuple:
+        """Send ``request`` to the child and wait, within the time limit (``limit``, else
+        the planner's) and its grace, for (kind, value); "timeout", "died" and "memory"
+        leave no child behind."""
+        limit = self.planner.time_limit if limit is None else limit
+        deadline = time.monotonic() + limit + GRACE
         try:
             self.conn.send(request)
             while not self.conn.poll(POLL):

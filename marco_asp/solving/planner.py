@@ -119,9 +119,12 @@ class Planner:
             ctl.assign_external(F.Start(p, h).symbol(), h == start.heading)
 
     # -- solving -------------------------------------------------------------------
-    def solve(self, facts, start: Pose, mode: str = "joint") -> Plan:
+    def solve(
+        self, facts, start: Pose, mode: str = "joint", time_limit: float | None = None
+    ) -> Plan:
         """Plan the instruction ``facts`` (a ParseResult, typed facts, symbols, or ASP
-        text written by hand) from ``start``; the time limit covers the whole text.
+        text written by hand) from ``start``; the time limit (``time_limit``, else the
+        planner's) covers the whole text: one deadline for all its windows.
 
         ``joint`` solves the whole text at once when it fits the joint bound (as every
         corpus paragraph does), else a chain of windows of sentences, each starting
@@ -131,7 +134,8 @@ class Planner:
         """
         if mode not in ("joint", "stepwise"):
             raise MarcoError(f"unknown mode '{mode}' (want joint or stepwise)")
-        deadline = time.perf_counter() + self.time_limit
+        limit = self.time_limit if time_limit is None else time_limit
+        deadline = time.perf_counter() + limit
         facts = F.as_facts(facts)
         by_sentence = split_by_sentence(facts)
         if mode == "stepwise":

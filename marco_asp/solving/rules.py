@@ -18,7 +18,7 @@ from pathlib import Path
 import clingo
 
 from ..errors import MarcoError
-from ..io.limits import load_yaml, read_text, trim
+from ..io.limits import load_yaml, read_text, trim, why_not
 from ..package import ASP_DIR
 
 #: Modules grounded once per map (their atoms become facts for every solve).
@@ -110,7 +110,7 @@ def module_files(
     if rules_dir is not None:
         rdir = Path(rules_dir)
         if not rdir.is_dir():
-            raise MarcoError(f"--rules {rdir}: not a folder")
+            raise MarcoError(f"--rules {rdir}: {why_not(rdir, 'folder')}")
         listed = _all_variant_modules(rules_dir)
         for p in sorted(rdir.glob("*.lp")):
             if p.stem not in known and p.stem not in listed:

@@ -221,6 +221,8 @@ def _parse_xml(path: Path) -> ET.Element:
         raise CorpusError(str(exc)) from None
     except ET.ParseError as exc:
         raise CorpusError(f"{path}: not well-formed XML: {exc}") from None
+    except (ValueError, LookupError) as exc:  # an encoding expat cannot read (UTF-7)
+        raise CorpusError(f"{path}: XML in an unsupported encoding: {exc}") from None
 
 
 # -- Oracle --------------------------------------------------------------------------

@@ -11,6 +11,7 @@ x-1.  A right turn adds 90, a left turn subtracts 90.
 
 from __future__ import annotations
 
+import difflib
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -91,7 +92,7 @@ class Map:
                 pid = int(parts[0])
                 if pid not in self.positions:
                     raise MapError(
-                        f"{self.source or self.name}: no named position {pid}"
+                        f"{self.source or self.name}: no named position {trim(pid)}"
                         f" (known: {', '.join(map(str, sorted(self.positions)))})"
                     )
                 return self.positions[pid]
@@ -102,7 +103,7 @@ class Map:
                 return place
         except ValueError:
             pass
-        raise MapError(f"'{spec}' is neither a named position nor a place 'x,y'")
+        raise MapError(f"{trim(str(spec))} is neither a named position nor a place 'x,y'")
 
     def position_of(self, place: Place) -> int | None:
         for pid, p in self.positions.items():
@@ -252,6 +253,22 @@ def _map_errors(fn):
     return wrapper
 
 
+#: the keys of a YAML map (maps/README.md): at the top, of a place, of a segment
+MAP_KEYS = ("name", "places", "segments")
+PLACE_KEYS = ("at", "object", "position")
+SEGMENT_KEYS = ("from", "to", "floor", "picture")
+
+
+def _known_keys(data: dict, known: tuple[str, ...], source: str, where: str) -> None:
+    """MapError for a key the format does not have (``objet:`` would be ignored, and
+    the lamp silently missing), naming the nearest valid one."""
+    for key in data:
+        if key not in known:
+            near = difflib.get_close_matches(str(key), known, n=1, cutoff=0.5)
+            hint = f"; did you mean '{near[0]}'?" if near else f" (known: {', '.join(known)})"
+            raise MapError(f"{source}: {where}: unknown key {trim(str(key))}{hint}")
+
+
 @_map_errors
 def load_yaml_map(path: str | Path) -> Map:
     return parse_yaml_map(read_text(path, "map"), path)
@@ -265,6 +282,7 @@ def parse_yaml_map(text: str, path: str | Path) -> Map:
     data = load_yaml(text, source)
     if not isinstance(data, dict):
         raise MapError(f"{source}: not a map (want a mapping with name, places, segments)")
+    _known_keys(data, MAP_KEYS, source, "the map")
     name = data.get("name")
     if name is not None and not isinstance(name, (str, int)):
         raise MapError(f"{source}: name: want a plain name, not {trim(name)}")
@@ -279,6 +297,7 @@ def parse_yaml_map(text: str, path: str | Path) -> Map:
         where = f"places[{i}]"
         if not isinstance(entry, dict) or "at" not in entry:
             b.fail(where, "want {at: [x, y], object: ..., position: ...}")
+        _known_keys(entry, PLACE_KEYS, source, where)
         pos = entry.get("position")
         if pos is not None and (not isinstance(pos, int) or isinstance(pos, bool)):
             b.fail(where, f"position must be an integer, not {trim(pos)}")
@@ -290,6 +309,7 @@ def parse_yaml_map(text: str, path: str | Path) -> Map:
         where = f"segments[{i}]"
         if not isinstance(entry, dict) or "from" not in entry or "to" not in entry:
             b.fail(where, "want {from: [x, y], to: [x, y], floor: ..., picture: ...}")
+        _known_keys(entry, SEGMENT_KEYS, source, where)
         if "floor" not in entry:
             b.fail(where, "segment without floor")
         picture = entry.get("picture") or None
@@ -310,6 +330,8 @@ def load_xml_map(path: str | Path) -> Map:
         root = ET.fromstring(read_bytes(path, "map"))
     except ET.ParseError as exc:
         raise MapError(f"{source}: XML syntax error: {exc}") from None
+    except (ValueError, LookupError) as exc:  # an encoding expat cannot read (UTF-7)
+        raise MapError(f"{source}: XML in an unsupported encoding: {exc}") from None
     if root.tag != "map":
         raise MapError(f"{source}: root element is <{root.tag}>, want <map>")
     b = _Builder(root.get("name") or path.stem, source)

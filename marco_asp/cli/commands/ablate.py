@@ -16,7 +16,9 @@ from ...experiments.ablation import (
 from ...experiments.plot import plot_ablation
 from ...experiments.tables import crash_note
 from ...io.atomic import write_json, write_text
+from ...io.limits import require_folder
 from .. import paths
+from ..inputs import count
 from ..options import add_follower_options, follower_config
 
 
@@ -49,7 +51,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument(
         "--limit",
-        type=int,
+        type=count,
         default=None,
         metavar="N",
         help="only the first N instructions of each file (quick runs)",
@@ -82,13 +84,12 @@ def io_paths(args):
 
 
 def run(args) -> int:
-    if not Path(args.maps).is_dir():
-        raise MarcoError(f"--maps {args.maps}: no such folder")
+    require_folder(args.maps, "--maps")
     for f in args.files:
         if not Path(f).is_file():
             raise MarcoError(f"{f}: no such corpus file")
-    if args.rules and not Path(args.rules).is_dir():
-        raise MarcoError(f"--rules {args.rules}: no such folder")
+    if args.rules:
+        require_folder(args.rules, "--rules")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.plot and not args.plot.lower().endswith(".png"):

@@ -7,6 +7,7 @@ from ...experiments.compare import compare_reports, format_markdown, format_text
 from ...experiments.pages import load_run
 from ...io.atomic import write_json, write_text
 from .. import paths
+from ..inputs import count
 
 
 def add_arguments(parser) -> None:
@@ -33,7 +34,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument(
         "--shown",
-        type=int,
+        type=count,
         default=20,
         metavar="N",
         help="won/lost instructions listed on the terminal (default 20)",

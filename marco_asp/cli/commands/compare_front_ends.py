@@ -10,6 +10,7 @@ from ...experiments.front_ends import compare, format_markdown, format_text
 from ...io.atomic import write_text
 from ...io.limits import check_time_limit
 from .. import paths
+from ..inputs import count
 
 
 def add_arguments(parser) -> None:
@@ -23,7 +24,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument(
         "--limit",
-        type=int,
+        type=count,
         default=None,
         metavar="N",
         help="only the first N instructions of each file (quick runs)",

@@ -9,7 +9,7 @@ from ...language import parse_text
 from ...package import __version__
 from ...world.corpus import load_corpus
 from .. import paths
-from ..inputs import corpus_paths, scratch_folder
+from ..inputs import corpus_paths, count, scratch_folder
 from ..outputs import write_json_output
 
 
@@ -24,7 +24,7 @@ def add_arguments(parser) -> None:
         "--json", metavar="PATH", help="also write the figures as JSON to PATH ('-' for stdout)"
     )
     parser.add_argument(
-        "--top", type=int, default=15, help="how many unknown words and gaps to list"
+        "--top", type=count, default=15, help="how many unknown words and gaps to list"
     )
 
 

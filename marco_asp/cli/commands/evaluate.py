@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 from ...errors import MarcoError
 from ...experiments.evaluation import evaluate_files, report_json
 from ...experiments.tables import crash_note, format_markdown, format_tables
+from ...io.limits import require_folder
 from .. import paths
-from ..inputs import corpus_paths, scratch_folder
+from ..inputs import corpus_paths, count, scratch_folder
 from ..options import add_follower_options, follower_config
 from ..outputs import announce_user_modules, write_text_atomic
 
@@ -49,7 +49,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--markdown", metavar="PATH", help="write the tables as Markdown")
     parser.add_argument(
         "--limit",
-        type=int,
+        type=count,
         default=None,
         metavar="N",
         help="only the first N instructions of each file (quick runs)",
@@ -64,8 +64,7 @@ def io_paths(args):
 
 
 def run(args) -> int:
-    if not Path(args.maps).is_dir():
-        raise MarcoError(f"--maps {args.maps}: no such folder")
+    require_folder(args.maps, "--maps")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     config = follower_config(args)

@@ -6,6 +6,7 @@ import sys
 
 from ...errors import MarcoError
 from ...io.atomic import is_stdout
+from ...io.limits import read_text
 from ...replay.render import (
     DASHES,
     ROLE_COLORS,
@@ -61,13 +62,8 @@ def add_arguments(parser) -> None:
 
 def read_trace_file(path: str) -> list[tuple[str, str]]:
     """(where, text) for each route line of ``path``; MarcoError if it cannot be read."""
-    try:
-        with open(path, encoding="utf-8") as fh:
-            lines = fh.read().splitlines()
-    except OSError as exc:
-        raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise MarcoError(f"{path}: not a UTF-8 text file") from None
+    # size-capped (io/limits.py): a trace costs about a hundred times its size to draw
+    lines = read_text(path, "trace").splitlines()
     found = [
         (f"{path}:{n}", line)
         for n, line in enumerate(lines, 1)

@@ -7,6 +7,7 @@ from collections import Counter
 from pathlib import Path
 
 from ...errors import MarcoError
+from ...io.limits import require_folder
 from ...language.tagging.derive import labelled_corpus
 from ...language.tagging.inventory import chunks
 from ...language.tagging.model import train
@@ -44,8 +45,7 @@ def _maps(args) -> str:
 
 def run(args) -> int:
     maps = args.maps or str(Path(args.files[0]).resolve().parent / "maps")
-    if not Path(maps).is_dir():
-        raise MarcoError(f"--maps {maps}: no such folder")
+    require_folder(maps, "--maps")
     out = Path(args.output)
     if not out.resolve().parent.is_dir():
         raise MarcoError(f"-o {out}: folder {out.parent} does not exist")

@@ -16,6 +16,7 @@ from itertools import islice
 from pathlib import Path
 
 from ...errors import MarcoError
+from ...io.limits import why_not
 from .features import sentence_features
 from .tokens import Tok
 
@@ -73,7 +74,9 @@ class CrfModel:
 
         path = Path(path)
         if not path.is_file():
-            raise MarcoError(f"CRF model {path}: no such file (train one with marco-asp train-crf)")
+            raise MarcoError(
+                f"CRF model {path}: {why_not(path)} (want a model file: marco-asp train-crf)"
+            )
         tagger = pycrfsuite.Tagger()
         try:
             tagger.open(str(path))
