@@ -75,7 +75,7 @@ def test_an_entry_replaced_by_a_symlink_leaves_the_decoy_unchanged(tiny):
     rc, again = _evaluate(folder, corpus)
     assert rc == 0 and _success(again) == 1.0  # the uncached result
     assert decoy.read_text(encoding="utf-8") == "precious\n"
-    assert not entry.is_symlink() and json.loads(entry.read_text(encoding="utf-8"))["final"]
+    assert not entry.is_symlink() and _value(entry)["final"]
 
 
 def test_a_symlinked_subfolder_puts_nothing_outside_the_cache(tiny):
@@ -101,10 +101,18 @@ def test_cache_folders_are_private_to_the_user(tiny):
 # -- 3: well-formed but wrong entries ----------------------------------------------------
 
 
+def _value(entry: Path) -> dict:
+    return json.loads(entry.read_text(encoding="utf-8"))["value"]
+
+
 def _rewrite(entry: Path, change) -> None:
-    data = json.loads(entry.read_text(encoding="utf-8"))
+    """Change an entry's value and seal it again (as a writer who knows the format
+    would): the schema alone must catch it."""
+    from marco_asp.followers.cache import seal
+
+    data = _value(entry)
     change(data)
-    entry.write_text(json.dumps(data), encoding="utf-8")
+    entry.write_text(json.dumps(seal(entry.stem, data)), encoding="utf-8")
 
 
 @pytest.mark.parametrize(
@@ -123,7 +131,7 @@ def test_an_entry_that_breaks_the_schema_is_a_miss_and_is_rewritten(tiny, change
     entries = _entries(cache)
 
     def walk(e: Path) -> tuple:
-        d = json.loads(e.read_text(encoding="utf-8"))
+        d = _value(e)
         return d["final"], d["actions"], sorted(d), sorted(d["details"])
 
     good = [walk(e) for e in entries]
@@ -142,7 +150,7 @@ def test_the_stored_schema_refuses_a_string_where_a_number_belongs(tiny):
 
     folder, corpus, cache = tiny
     _evaluate(folder, corpus)
-    entry = json.loads(_entries(cache)[0].read_text(encoding="utf-8"))
+    entry = _value(_entries(cache)[0])
     assert outcome_from_dict(entry).final.heading in (0, 180)
     for key in ("ground_ms", "solve_ms", "replay_ms", "parse_ms"):
         bad = json.loads(json.dumps(entry))
@@ -238,3 +246,19 @@ def test_a_changed_included_rule_file_is_not_served_from_the_cache(tiny):
     rc, again = _evaluate(folder, corpus, "--rules", str(rules))
     assert _success(again) == 0.0
     assert all(r["error"] for it in again["items"] for r in it["runs"])
+
+
+def test_an_entry_changed_by_a_byte_or_moved_to_another_key_is_a_miss(tmp_path):
+    from marco_asp.followers.cache import ResultCache
+
+    cache = ResultCache(tmp_path / "c")
+    a, b = "a" * 64, "b" * 64
+    cache.put(a, {"n": 1, "text": "turn left"})
+    assert cache.get(a) == {"n": 1, "text": "turn left"}
+    path = tmp_path / "c" / "aa" / f"{a}.json"
+    sealed = path.read_bytes()
+    path.write_bytes(sealed.replace(b'"n":1', b'"n":2'))
+    assert cache.get(a) is None
+    (tmp_path / "c" / "bb").mkdir(mode=0o700)
+    (tmp_path / "c" / "bb" / f"{b}.json").write_bytes(sealed)
+    assert cache.get(b) is None

@@ -91,7 +91,7 @@ def test_cache_entries_rewritten_as_empty_objects_are_misses_and_are_repaired(ti
     assert _success(report) == 1.0
     assert all(r["error"] is None for it in report["items"] for r in it["runs"])
     for e in entries:  # repaired: a whole outcome again
-        assert "final" in json.loads(e.read_text(encoding="utf-8"))
+        assert "final" in json.loads(e.read_text(encoding="utf-8"))["value"]
 
 
 def test_a_cache_folder_that_is_a_regular_file_gives_one_warning(tiny, monkeypatch, capsys):

@@ -10,9 +10,11 @@ recomputes only the runs of variants that load it; the others stay cached.
 
 Storage: one JSON file per key, ``DIR/ab/abcdef....json``, written atomically (temp
 file + rename), so parallel workers can share one cache without locks.  Nothing on disk
-is trusted: links are never followed, folders are private, and an entry is read back
-only when it parses within a depth limit and meets the stored run's schema
-(:mod:`.stored`); anything else is a miss, never an error, and is rewritten.
+is trusted: links are never followed, only this user's files are read, folders are
+private, and an entry is read back only when it parses within a depth limit, carries
+its key and a digest of its value that match (:func:`seal`), and meets the stored
+run's schema (:mod:`.stored`); anything else is a miss, never an error, and is
+rewritten.
 
 Use::
 
@@ -47,7 +49,7 @@ from ..language import wordnet
 from ..package import LEXICON_DIR, PROJECT_ROOT
 
 #: bump to invalidate every entry when the stored value's format changes
-CACHE_FORMAT = 1
+CACHE_FORMAT = 2
 ENV_VAR = "MARCO_ASP_CACHE"
 #: the cache's folder under the user's cache folder ($XDG_CACHE_HOME, else ~/.cache)
 CACHE_NAME = "marco-asp"
@@ -274,18 +276,18 @@ class ResultCache:
         return data if len(data) <= MAX_ENTRY_BYTES else None
 
     def get(self, key: str, validate=None):
-        """The entry of ``key``: a dict, or ``validate(dict)`` when given; None (a miss)
-        for anything that is missing, unsafe to read, not JSON, nested deeper than
-        MAX_ENTRY_DEPTH or failing ``validate`` (a ValueError from it)."""
+        """The value stored under ``key``: a dict, or ``validate(dict)`` when given; None
+        (a miss) for anything that is missing, unsafe to read, not JSON, nested deeper
+        than MAX_ENTRY_DEPTH, not sealed for this key (:func:`seal`: an entry moved
+        from another key, or changed by a byte) or failing ``validate`` (a ValueError
+        from it)."""
         data = self.read(key)
         if data is None:
             return None
         try:
-            value = parse_entry(data)
+            value = unseal(key, parse_entry(data))
         except ValueError:
             return None  # half-written by a crashed writer, or planted: a miss
-        if not isinstance(value, dict):
-            return None
         if validate is None:
             return value
         try:
@@ -301,9 +303,9 @@ class ResultCache:
             raise TypeError("cache values are dicts")
         if self.broken:
             return
-        data = json.dumps(value, ensure_ascii=False, separators=(",", ":")).encode("utf-8")
+        data = json.dumps(seal(key, value), ensure_ascii=False, separators=(",", ":"))
         try:
-            self._store(key, data)
+            self._store(key, data.encode("utf-8"))
         except (MarcoError, OSError) as exc:
             self.disable(str(exc))
 
@@ -403,6 +405,30 @@ def parse_entry(data: bytes):
         return json.loads(data.decode("utf-8"))
     except (UnicodeDecodeError, RecursionError) as exc:
         raise ValueError(str(exc)) from None
+
+
+def _value_digest(key: str, value: dict) -> str:
+    text = json.dumps(value, ensure_ascii=False, separators=(",", ":"))
+    return hashlib.sha256(key.encode() + b"\0" + text.encode("utf-8")).hexdigest()
+
+
+def seal(key: str, value: dict) -> dict:
+    """The entry stored for ``value`` under ``key``: the value with the key and a
+    sha256 over both, so that a changed byte, a truncated copy or an entry copied from
+    another key is a miss rather than a wrong result."""
+    return {"key": key, "sha256": _value_digest(key, value), "value": value}
+
+
+def unseal(key: str, entry) -> dict:
+    """The value of a sealed ``entry`` of ``key``; ValueError when it is not one."""
+    if not isinstance(entry, dict) or set(entry) != {"key", "sha256", "value"}:
+        raise ValueError("not a sealed entry")
+    value = entry["value"]
+    if entry["key"] != key or not isinstance(value, dict):
+        raise ValueError("an entry of another key")
+    if entry["sha256"] != _value_digest(key, value):
+        raise ValueError("the entry's digest does not match its value")
+    return value
 
 
 def _owned(st: os.stat_result) -> bool:
