@@ -59,7 +59,8 @@ def add_follower_options(
         type=float,
         metavar="SECONDS",
         dest="time_limit",
-        help="time limit for grounding and solving a text, per start heading"
+        help="time limit for grounding and solving a text (the start headings tried"
+        " when it is unknown share it)"
         f" (default {DEFAULT_TIME_LIMIT:g})",
     )
     group.add_argument(

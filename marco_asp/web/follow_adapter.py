@@ -2,7 +2,7 @@
 
 Everything the page needs from the planner side goes through :class:`FollowAdapter`:
 the variants and modules it may offer, and :meth:`FollowAdapter.follow`, which does what
-``marco-asp follow`` does (the same front end, time limit per start heading, solver
+``marco-asp follow`` does (the same front end, time limit per text, solver
 process and replay; with the heading unknown the same search: the four headings tried,
 the best plan kept by (not ok, cost), the first heading winning ties) and returns plain
 data: plan lines and steps, each implicit action with the module that inferred it,
@@ -44,7 +44,7 @@ FOLLOWERS_KEPT = 6
 
 class FollowAdapter:
     """The follower as the page uses it, for the rules of ``rules_dir`` (None: the
-    shipped ones) and a time limit per start heading, as ``follow --time-limit``."""
+    shipped ones) and a time limit per text, as ``follow --time-limit``."""
 
     def __init__(self, rules_dir: str | Path | None = None, time_limit: float = DEFAULT_TIME_LIMIT):
         check_time_limit(time_limit)

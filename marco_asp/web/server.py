@@ -31,7 +31,7 @@ def create_app(
     time_limit: float = 10.0,
 ) -> Flask:
     """The page for the shipped maps and ``maps_dir``'s, with the rules of ``rules_dir``
-    (None: the shipped ones) and ``time_limit`` seconds per start heading.  A bad
+    (None: the shipped ones) and ``time_limit`` seconds per text.  A bad
     folder or time limit raises MarcoError here, before anything is served."""
     shelf = MapShelf(maps_dir)
     adapter = FollowAdapter(rules_dir, time_limit)

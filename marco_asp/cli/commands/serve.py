@@ -39,7 +39,7 @@ def add_arguments(parser) -> None:
         dest="time_limit",
         metavar="SECONDS",
         help="time limit for grounding and solving a text,"
-        f" per start heading (default {DEFAULT_TIME_LIMIT:g},"
+        f" all start headings together (default {DEFAULT_TIME_LIMIT:g},"
         " as follow)",
     )
 
