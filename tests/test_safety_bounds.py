@@ -21,16 +21,9 @@ import pytest
 
 from marco_asp.cli import main
 from marco_asp.language import spelling
+from tiny_corpus import CORPUS, TINY_YAML
 
 REPO = Path(__file__).resolve().parents[1]
-TINY_YAML = (
-    "name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0], object: lamp}\n"
-    "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n"
-)
-CORPUS = (
-    '<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
-    "<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n"
-)
 #: the bounds of the issue's "must show": 10 s and 500 MB
 SECONDS, MEGABYTES = 10.0, 500
 

@@ -17,24 +17,14 @@ import pytest
 
 from marco_asp import ASP_DIR
 from marco_asp.cli import main
+from tiny_corpus import CORPUS, write_tiny
 
 REPO = Path(__file__).resolve().parents[1]
-TINY_YAML = (
-    "name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0], object: lamp}\n"
-    "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n"
-)
-CORPUS = (
-    '<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
-    "<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n"
-)
 
 
 @pytest.fixture
 def tiny(tmp_path):
-    (tmp_path / "tiny.yaml").write_text(TINY_YAML, encoding="utf-8")
-    corpus = tmp_path / "SingleSentence.tiny.xml"
-    corpus.write_text(CORPUS, encoding="utf-8")
-    return tmp_path, corpus
+    return tmp_path, write_tiny(tmp_path)
 
 
 def _one_error(capsys) -> str:
