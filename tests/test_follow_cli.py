@@ -111,5 +111,5 @@ def test_rules_folder_that_does_not_exist(capsys, tmp_path):
             str(tmp_path / "nope"),
             TEXT,
         ),
-        "not a folder",
+        "no such folder",
     )

@@ -178,7 +178,9 @@ class SolverProcess:
                 status="no plan",
                 final=start,
                 stopped=True,
-                reason=f"grounding and solving did not end within the time limit of {limit:g} s",
+                # the text's limit, of which this solve had what was left
+                reason="grounding and solving did not end within the time limit of"
+                f" {self.planner.time_limit:g} s",
             )
         if kind == "died":
             return Plan(status="no plan", final=start, reason="the solver process died")
