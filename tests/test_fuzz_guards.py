@@ -277,7 +277,8 @@ def test_fuzz_a_resealed_entry_with_wrong_parts_is_a_miss_or_a_well_typed_hit(st
 
 # -- each command's arguments ------------------------------------------------------------
 
-_VALUES = ["", "-", "0", "-1", "1", "90", "1e309", "nan", "x" * 300, "1,0", "..", "/dev/null"]
+#: (run in the temporary folder: a relative value names a file there, "sub/.." the folder)
+_VALUES = ["", "-", "0", "-1", "1", "90", "1e309", "nan", "x" * 300, "1,0", "sub/..", "/dev/null"]
 #: command -> its options with a value (what to fuzz), and the arguments that make a run
 _COMMAND_OPTIONS = {
     "follow": (
@@ -332,11 +333,20 @@ def test_fuzz_each_commands_arguments_give_a_result_or_one_error_line(command, d
             read += [folder / "fuzz.yaml", folder / "map-tiny.xml"]
         before = {p: p.read_bytes() for p in read}
         stdout, stderr = io.StringIO(), io.StringIO()
-        with _Watch("args"), contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
-            try:
-                rc = main(argv)
-            except SystemExit as exc:  # argparse: usage and one error line
-                rc = exc.code
+        cwd = os.getcwd()
+        os.chdir(folder)  # what a relative value writes stays in the temporary folder
+        try:
+            with (
+                _Watch("args"),
+                contextlib.redirect_stdout(stdout),
+                contextlib.redirect_stderr(stderr),
+            ):
+                try:
+                    rc = main(argv)
+                except SystemExit as exc:  # argparse: usage and one error line
+                    rc = exc.code
+        finally:
+            os.chdir(cwd)
         err = stderr.getvalue()
         assert "Traceback" not in err, err
         assert rc in (0, 1, 2, 3), (argv, rc, err)
