@@ -11,6 +11,12 @@ The map, in SAIL's XML (headings: 0 towards y-1, 90 towards x+1, 180 towards y+1
 ``write_corpus(folder, names)`` writes it as ``sail/maps/map-NAME.xml`` for each name,
 with ``sail/SingleSentence.NAME.xml`` and ``sail/Paragraph.NAME.xml`` on it: the layout
 of ``../shared/corpus`` (compare-front-ends wants the names ``grid`` and ``l``).
+
+``write_tiny(folder)`` writes the smallest map and corpus of the safety tests::
+
+    (0,0) --blue-- (1,0)        position 1 at (0,0), a lamp at (1,0)
+
+as ``tiny.yaml`` with one sentence, "turn left", from (0,0) facing 90: the gold pose (0,0,0).
 """
 
 from __future__ import annotations
@@ -71,3 +77,21 @@ def write_corpus(folder: Path, names=("tiny",)) -> Path:
         )
         (sail / f"Paragraph.{name}.xml").write_text(f"<examples>\n{paragraphs}</examples>\n")
     return folder
+
+
+TINY_YAML = (
+    "name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0], object: lamp}\n"
+    "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n"
+)
+CORPUS = (
+    '<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
+    "<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n"
+)
+
+
+def write_tiny(folder: Path) -> Path:
+    """Write tiny.yaml and SingleSentence.tiny.xml into ``folder``; the corpus file."""
+    (folder / "tiny.yaml").write_text(TINY_YAML, encoding="utf-8")
+    corpus = folder / "SingleSentence.tiny.xml"
+    corpus.write_text(CORPUS, encoding="utf-8")
+    return corpus

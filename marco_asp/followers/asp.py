@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import time
 
+from ..errors import MarcoError
+from ..language import parse_text
 from ..language.frontend import get_front_end
 from ..replay.executor import execute, segments
 from ..solving import facts as F
@@ -25,12 +27,23 @@ from ..world.simulator import Pose
 from .cache import default_cache
 from .config import FollowerConfig
 from .interface import Outcome, Task, TaskFollower
+from .stored import outcome_from_dict, outcome_to_dict
 
 #: grounded sentences a stepwise planner keeps: a paragraph's later sentences are
 #: grounded once per place they start from, and the runs from the other start headings
 #: mostly reach the same places (on 30 L paragraphs with the CRF, 8 kept: 277 of 564
 #: groundings reused, 64 kept: 380; plans identical)
 STEPWISE_GROUND_CACHE = 64
+#: the least time a start heading is given when the text's time is nearly spent
+MIN_SOLVE_S = 0.05
+#: the text planned once per map before any run (AspFollower._probe): one step that
+#: every map allows from every place, and where it ends
+PROBE_TEXT = "turn left"
+
+
+def probe_end(start: Pose) -> Pose:
+    """Where :data:`PROBE_TEXT` ends from ``start``: turned left, in place."""
+    return Pose(start.place, (start.heading - 90) % 360)
 
 
 def plan_lines(
@@ -98,6 +111,30 @@ class AspFollower(TaskFollower):
         parse: one error now instead of a failed run per instruction."""
         for m in maps:
             check_syntax(self.planner(m).dynamic_files)
+            self._probe(self.planner(m))
+
+    def _probe(self, planner: Planner) -> None:
+        """Plan :data:`PROBE_TEXT` once on the planner's map, within the bounds of a run:
+        rules that cannot be grounded (an unsafe variable: clingo's file:line), that
+        never stop grounding, or that do not carry out a plain turn (no steps module, an
+        empty one, a variant with no modules) would fail every run, so they are one
+        error now instead of 0% after all of them.  No plan at all is left to the runs
+        (rules may be strict on purpose)."""
+        start = Pose(min(planner.map.places), HEADINGS[0])
+        plan = self.solve(planner, F.as_facts(parse_text(PROBE_TEXT)), start)
+        where = f"on map {planner.map.name}"
+        if plan.stopped or plan.timed_out:
+            raise MarcoError(
+                f"the rules do not plan the one-step text {PROBE_TEXT!r} {where} within"
+                f" the time limit of {self.config.time_limit:g} s (a rule whose grounding"
+                " never ends?): every run would stop there"
+            )
+        if plan.ok and (not plan.steps or plan.final != probe_end(start)):
+            raise MarcoError(
+                f"the rules make no step of the one-step text {PROBE_TEXT!r} {where}: the"
+                f" plan ends at {plan.final}, not {probe_end(start)} (is steps.lp left out,"
+                " or empty? a variant without modules?)"
+            )
 
     def follow(self, task: Task) -> Outcome:
         planner = self.planner(task.map)
@@ -183,19 +220,19 @@ class AspFollower(TaskFollower):
         key = None
         if self.cache is not None:
             # the map's digest is the planner's, made once per map (not once per run)
+            # the rules by the planner's digest: their contents and all they #include
             key = self.cache.run_key(
                 text=text,
                 map=planner.map_digest,
                 start=task.start,
                 rule_files=planner.files,
+                rules_closure=planner.rules_digest,
                 **self.config.cache_key_parts(),
             )
-            hit = self.cache.get(key)
+            # an entry that fails the schema is a miss; the put after the run repairs it
+            hit = self.cache.get(key, outcome_from_dict)
             if hit is not None:
-                try:
-                    return key, outcome_from_dict(hit)
-                except ValueError:
-                    pass  # a bad entry is a miss; the put after the run repairs it
+                return key, hit
         return key, None
 
     def parse(self, text: str):
@@ -214,10 +251,13 @@ class AspFollower(TaskFollower):
         parsed = self.parse(text)
         return parsed, (time.perf_counter() - t0) * 1000
 
-    def solve(self, planner: Planner, facts, start, mode: str | None = None) -> Plan:
+    def solve(
+        self, planner: Planner, facts, start, mode: str | None = None, time_limit=None
+    ) -> Plan:
         """``planner.solve`` in the planner's solver process (bounded.py): the time limit
-        covers grounding, memory is bounded, Ctrl-C ends it at once."""
-        return self._solver(planner).solve(facts, start, mode or self.config.mode)
+        (``time_limit``, else the configured one) covers grounding, memory is bounded,
+        Ctrl-C ends it at once."""
+        return self._solver(planner).solve(facts, start, mode or self.config.mode, time_limit)
 
     def _solver(self, planner: Planner) -> SolverProcess:
         solver = self._solvers.get(id(planner))
@@ -286,11 +326,19 @@ class AspFollower(TaskFollower):
         the way that fits the text best: each of the four headings is tried, the best
         plan wins (a plan before no plan, then the least cost), the first heading on a
         tie; a plan a bound stopped ends the search (the grounding is the same for every
-        heading: it would stop again).  ``tried`` (a list) gets each (start, plan) solved."""
+        heading: it would stop again).  ``tried`` (a list) gets each (start, plan) solved.
+
+        The time limit bounds the whole text: the headings tried share one deadline
+        (each gets what the ones before left), so a given heading has at least the
+        time any heading has when it is unknown, and never a worse chance of a plan."""
         best = None
+        deadline = time.monotonic() + self.config.time_limit
         for h in [heading] if heading is not None else HEADINGS:
+            left = deadline - time.monotonic()
+            if best is not None and left <= 0:
+                break  # the text's time is spent: the best plan so far
             start = Pose(place, h)
-            plan = self.solve(planner, facts, start)
+            plan = self.solve(planner, facts, start, time_limit=max(left, MIN_SOLVE_S))
             if tried is not None:
                 tried.append((start, plan))
             rank = (not plan.ok, plan.cost)
@@ -319,38 +367,3 @@ def instruction_text(ins) -> str:
     if len(ins.sentences) > 1:
         return ". ".join(s.strip().rstrip(".") for s in ins.sentences) + "."
     return ins.text
-
-
-def outcome_to_dict(o: Outcome) -> dict:
-    return {
-        "final": [o.final.place[0], o.final.place[1], o.final.heading],
-        "actions": o.actions,
-        "declared": o.declared,
-        "error": o.error,
-        "details": o.details,
-    }
-
-
-def outcome_from_dict(d: dict) -> Outcome:
-    """The Outcome stored by :func:`outcome_to_dict`; ValueError when ``d`` is not one
-    (a cache entry rewritten, truncated or from another version)."""
-    try:
-        final, actions, declared = d["final"], d["actions"], d["declared"]
-        error, details = d["error"], d["details"]
-    except (KeyError, TypeError):
-        raise ValueError("not a stored outcome") from None
-    if not (
-        isinstance(final, list)
-        and len(final) == 3
-        and all(isinstance(v, int) and not isinstance(v, bool) for v in final)
-        and isinstance(actions, list)
-        and all(isinstance(a, dict) for a in actions)
-        and isinstance(declared, bool)
-        and isinstance(details, dict)
-        and (error is None or isinstance(error, str))
-    ):
-        raise ValueError("not a stored outcome")
-    x, y, h = final
-    return Outcome(
-        final=Pose((x, y), h), actions=actions, declared=declared, error=error, details=details
-    )

@@ -13,6 +13,7 @@ from .clauses import ReadingBuilder
 from .frames import build_frames
 from .instructions import ParseResult, Sentence
 from .lexicon import tag
+from .spelling import MAX_REPAIR_LENGTH
 from .text import split_sentences, tokenize
 
 
@@ -77,14 +78,30 @@ def _word_warnings(n: int, dropped, unknown) -> list[str]:
             continue  # part of a longer dropped constituent, said with it
         new = [u for u in dict.fromkeys(unknown) if u.lower() in words and u not in told]
         told.update(new)
-        said = f"unknown word{'s' if len(new) > 1 else ''} {', '.join(map(repr, new))}"
+        said = f"unknown word{'s' if len(new) > 1 else ''} {', '.join(map(_said, new))}"
         if words == [u.lower() for u in new]:
             lines.append(f"sentence {n}: {said} (dropped)")
         elif new:
-            lines.append(f"sentence {n}: dropped unmodelled constituent {d!r} ({said})")
+            lines.append(f"sentence {n}: dropped unmodelled constituent {_quote(d)} ({said})")
         else:
-            lines.append(f"sentence {n}: dropped unmodelled constituent {d!r}")
+            lines.append(f"sentence {n}: dropped unmodelled constituent {_quote(d)}")
     for u in dict.fromkeys(unknown):
-        if u not in told:
-            lines.append(f"sentence {n}: unknown word {u!r}")
+        if u in told:
+            continue
+        lines.append(f"sentence {n}: unknown word {_said(u)}")
     return lines
+
+
+def _said(word: str) -> str:
+    """An unknown word as a warning names it: quoted (cut when long), and a word too long
+    for spelling repair says so."""
+    if len(word) > MAX_REPAIR_LENGTH:
+        return (
+            f"{_quote(word)}: longer than {MAX_REPAIR_LENGTH} letters, so not repaired or looked up"
+        )
+    return repr(word)
+
+
+def _quote(text: str, limit: int = 80) -> str:
+    """``repr(text)``, cut to ``limit`` characters with the full length said."""
+    return repr(text) if len(text) <= limit else f"{text[:limit]!r}... ({len(text)} characters)"

@@ -18,7 +18,7 @@ from pathlib import Path
 import clingo
 
 from ..errors import MarcoError
-from ..io.limits import load_yaml, read_text, trim
+from ..io.limits import load_yaml, read_text, trim, why_not
 from ..package import ASP_DIR
 
 #: Modules grounded once per map (their atoms become facts for every solve).
@@ -110,7 +110,7 @@ def module_files(
     if rules_dir is not None:
         rdir = Path(rules_dir)
         if not rdir.is_dir():
-            raise MarcoError(f"--rules {rdir}: not a folder")
+            raise MarcoError(f"--rules {rdir}: {why_not(rdir, 'folder')}")
         listed = _all_variant_modules(rules_dir)
         for p in sorted(rdir.glob("*.lp")):
             if p.stem not in known and p.stem not in listed:
@@ -219,6 +219,49 @@ def rule_text(path: str | Path) -> str:
         line = text[: m.start()].count("\n") + 1
         raise MarcoError(f"{path}: line {line}: #script blocks are not allowed in rule modules")
     return text
+
+
+_INCLUDE_RE = re.compile(r'#include\s*"([^"\n]*)"\s*\.')
+#: how many files an ``#include`` closure may hold (a loop of includes ends at the first
+#: repeat; this bounds a chain of distinct files)
+MAX_INCLUDED = 256
+
+
+def included_files(path: str | Path) -> list[Path]:
+    """The files ``path`` brings in by ``#include "FILE".``, and what they include, in
+    order of first inclusion (without ``path`` itself).  A name is resolved as clingo
+    does: from the current folder first, then beside the including file.  Each is read
+    through :func:`rule_text` (size cap, no ``#script``); a missing one is clingo's
+    error, said when the file is parsed."""
+    found: list[Path] = []
+    seen = {Path(path).resolve()}
+    todo = [Path(path)]
+    while todo:
+        current = todo.pop(0)
+        text = _strip_comments(rule_text(current))
+        for name in _INCLUDE_RE.findall(text):
+            target = next((c for c in (Path(name), current.parent / name) if c.is_file()), None)
+            if target is None or target.resolve() in seen:
+                continue
+            if len(found) >= MAX_INCLUDED:
+                raise MarcoError(f"{current}: more than {MAX_INCLUDED} files #include'd")
+            seen.add(target.resolve())
+            found.append(target)
+            todo.append(target)
+    return found
+
+
+def rule_closure(files) -> list[Path]:
+    """``files`` and every file they ``#include`` (each once, in load order): what a
+    solve with them actually reads."""
+    out: list[Path] = []
+    seen: set[Path] = set()
+    for f in files:
+        for p in [Path(f), *included_files(f)]:
+            if p.resolve() not in seen:
+                seen.add(p.resolve())
+                out.append(p)
+    return out
 
 
 def _strip_comments(text: str) -> str:

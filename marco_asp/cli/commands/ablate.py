@@ -15,7 +15,10 @@ from ...experiments.ablation import (
 )
 from ...experiments.plot import plot_ablation
 from ...experiments.tables import crash_note
-from ...io.atomic import check_output, write_json, write_text
+from ...io.atomic import write_json, write_text
+from ...io.limits import require_folder
+from .. import paths
+from ..inputs import count
 from ..options import add_follower_options, follower_config
 from ..outputs import nothing_to_evaluate, result_stream
 
@@ -49,7 +52,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument(
         "--limit",
-        type=int,
+        type=count,
         default=None,
         metavar="N",
         help="only the first N instructions of each file (quick runs)",
@@ -74,22 +77,24 @@ def add_arguments(parser) -> None:
     add_follower_options(parser, variant=False)
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    inputs = paths.files("corpus file", args.files) + paths.folder("map", args.maps)
+    outputs = paths.outputs(args, "json", "markdown", "plot", folders={"save_runs": ["*.json"]})
+    return outputs, inputs + paths.rule_inputs(args)
+
+
 def run(args) -> int:
-    if not Path(args.maps).is_dir():
-        raise MarcoError(f"--maps {args.maps}: no such folder")
+    require_folder(args.maps, "--maps")
     for f in args.files:
         if not Path(f).is_file():
             raise MarcoError(f"{f}: no such corpus file")
-    if args.rules and not Path(args.rules).is_dir():
-        raise MarcoError(f"--rules {args.rules}: no such folder")
+    if args.rules:
+        require_folder(args.rules, "--rules")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.plot and not args.plot.lower().endswith(".png"):
         raise MarcoError(f"--plot {args.plot}: want a .png path")
-    # check outputs before hours of solving, not after
-    for opt in ("json", "markdown", "plot"):
-        check_output(getattr(args, opt), f"--{opt}", inputs=args.files)
-    check_output(args.save_runs, "--save-runs", folder=True)
     # the table is the result, unless stdout carries the JSON (or the Markdown)
     out = result_stream(json=args.json, markdown=args.markdown)
     config = follower_config(args)

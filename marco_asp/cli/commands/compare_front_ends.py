@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import json
 import sys
-from pathlib import Path
 
 from ...errors import MarcoError
 from ...experiments.front_ends import compare, format_markdown, format_text
 from ...io.atomic import write_text
 from ...io.limits import check_time_limit
+from .. import paths
+from ..inputs import count
 from ..outputs import result_stream
 
 
@@ -24,7 +25,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument(
         "--limit",
-        type=int,
+        type=count,
         default=None,
         metavar="N",
         help="only the first N instructions of each file (quick runs)",
@@ -78,13 +79,18 @@ def add_arguments(parser) -> None:
     parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input (the
+    corpus folder's files; --store is read and written by design)."""
+    return paths.outputs(args, "json", "markdown"), paths.folder(
+        "corpus file", args.corpus, recursive=True
+    )
+
+
 def run(args) -> int:
     check_time_limit(args.time_limit)
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
-    for out in (args.json, args.markdown):
-        if out and not Path(out).resolve().parent.is_dir():
-            raise MarcoError(f"{out}: folder {Path(out).parent} does not exist")
     # the table is the result, unless stdout carries the JSON (or the Markdown)
     stream = result_stream(json=args.json, markdown=args.markdown)
 

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 from ...errors import MarcoError
 from ...experiments.evaluation import evaluate_files, report_json
 from ...experiments.tables import crash_note, format_markdown, format_tables
-from ...io.atomic import check_output
-from ..inputs import corpus_paths, scratch_folder
+from ...io.limits import require_folder
+from .. import paths
+from ..inputs import corpus_paths, count, scratch_folder
 from ..options import add_follower_options, follower_config
 from ..outputs import (
     announce_user_modules,
@@ -54,7 +54,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--markdown", metavar="PATH", help="write the tables as Markdown")
     parser.add_argument(
         "--limit",
-        type=int,
+        type=count,
         default=None,
         metavar="N",
         help="only the first N instructions of each file (quick runs)",
@@ -62,15 +62,17 @@ def add_arguments(parser) -> None:
     add_follower_options(parser)
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    inputs = paths.files("corpus file", args.files) + paths.folder("map", args.maps)
+    return paths.outputs(args, "json", "markdown"), inputs + paths.rule_inputs(args)
+
+
 def run(args) -> int:
-    if not Path(args.maps).is_dir():
-        raise MarcoError(f"--maps {args.maps}: no such folder")
+    require_folder(args.maps, "--maps")
     if args.jobs is not None and args.jobs < 1:
         raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     config = follower_config(args)
-    # outputs are checked before the (possibly long) run, not after it
-    check_output(args.json, "--json", inputs=args.files)
-    check_output(args.markdown, "--markdown", inputs=args.files)
     # the tables are the result, unless stdout carries the JSON (or the Markdown)
     out = result_stream(json=args.json, markdown=args.markdown)
     if nothing_to_evaluate(args.limit):

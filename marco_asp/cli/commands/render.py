@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ...errors import MarcoError
-from ...io.atomic import check_output
+from ...io.limits import read_text
 from ...replay.render import (
     DASHES,
     ROLE_COLORS,
@@ -13,6 +13,7 @@ from ...replay.render import (
     render_svg,
 )
 from ...world.maps import load_map
+from .. import paths
 from ..outputs import note, write_text_atomic
 from .view import parse_heading
 
@@ -59,13 +60,8 @@ def add_arguments(parser) -> None:
 
 def read_trace_file(path: str) -> list[tuple[str, str]]:
     """(where, text) for each route line of ``path``; MarcoError if it cannot be read."""
-    try:
-        with open(path, encoding="utf-8") as fh:
-            lines = fh.read().splitlines()
-    except OSError as exc:
-        raise MarcoError(f"{path}: cannot read: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise MarcoError(f"{path}: not a UTF-8 text file") from None
+    # size-capped (io/limits.py): a trace costs about a hundred times its size to draw
+    lines = read_text(path, "trace").splitlines()
     found = [
         (f"{path}:{n}", line)
         for n, line in enumerate(lines, 1)
@@ -76,8 +72,13 @@ def read_trace_file(path: str) -> list[tuple[str, str]]:
     return found
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the outputs and every input."""
+    inputs = paths.map_input(args.map) + paths.files("trace file", args.trace_file)
+    return paths.outputs(args, "output"), inputs
+
+
 def run(args) -> int:
-    check_output(args.output, "-o", inputs=[args.map, *args.trace_file])
 
     sources = [(f"--trace {i}", text) for i, text in enumerate(args.trace, 1)]
     for path in args.trace_file:

@@ -39,9 +39,14 @@ def add_arguments(parser) -> None:
         dest="time_limit",
         metavar="SECONDS",
         help="time limit for grounding and solving a text,"
-        f" per start heading (default {DEFAULT_TIME_LIMIT:g},"
+        f" all start headings together (default {DEFAULT_TIME_LIMIT:g},"
         " as follow)",
     )
+
+
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): serve writes no file."""
+    return [], []
 
 
 def run(args) -> int:

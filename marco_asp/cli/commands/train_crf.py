@@ -7,9 +7,11 @@ from collections import Counter
 from pathlib import Path
 
 from ...errors import MarcoError
+from ...io.limits import require_folder
 from ...language.tagging.derive import labelled_corpus
 from ...language.tagging.inventory import chunks
 from ...language.tagging.model import train
+from .. import paths
 from ..outputs import note
 
 
@@ -30,10 +32,21 @@ def add_arguments(parser) -> None:
     )
 
 
+def io_paths(args):
+    """What the guard compares (marco_asp/io/guard.py): the model, the corpus and maps."""
+    return paths.outputs(args, "output"), paths.files("corpus file", args.files) + paths.folder(
+        "map", _maps(args)
+    )
+
+
+def _maps(args) -> str:
+    """The maps folder: --maps, else sail/maps beside the first file."""
+    return args.maps or str(Path(args.files[0]).resolve().parent / "maps")
+
+
 def run(args) -> int:
     maps = args.maps or str(Path(args.files[0]).resolve().parent / "maps")
-    if not Path(maps).is_dir():
-        raise MarcoError(f"--maps {maps}: no such folder")
+    require_folder(maps, "--maps")
     out = Path(args.output)
     if not out.resolve().parent.is_dir():
         raise MarcoError(f"-o {out}: folder {out.parent} does not exist")
