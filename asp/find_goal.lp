@@ -18,8 +18,8 @@ Models:  MARCO's Find, and Declare-goal with a description.  A find step carries
          A search costs a little (a plan whose earlier steps already end where the
          goal holds is better), and each part of the description the best place
          misses costs as much.
-Reads:   step/2, until/2, described/1, sees/3, unsees/3 (instruction facts); pose/2,
-         ahead/4 (perception.lp); part_holds/5 (views.lp, shapes.lp, fuzzy.lp);
+Reads:   step/2, until/2, described/1, sees/3, unsees/3 (instruction facts); pose/2
+         (perception.lp); walk_dist/3 (routes.lp); part_holds/5 (views.lp, shapes.lp, fuzzy.lp);
          main_begin/3, step_end/3, main_move/6, active/1 (steps.lp); unmet/2 (its own).
 Defines: offer_main(K,P,H,P2,H2,explicit) for find steps, travel_dist(K,D) (the walk's
          length, for prefer.lp's "shortest"), unmet(K,expect),
@@ -31,12 +31,8 @@ Helpers: find_view/2, find_part/2, find_parts/2, find_holds/4, find_seen/3;
          find_best_pose(K,Q,T) a pose where K's description holds best;
          find_search(K)        K is read as a search (a command, or a goal described
                                last); find_moves_after/1, find_moving/1, find_later/2;
-         find_here/3, find_goes/3;
-         find_dist(K,Q,R,D)    place R is D segments from Q, a place where K's
-                               description holds best; find_near/4 (the fewest).
+         find_here/3, find_goes/3.
 *%
-
-#const find_reach = 16.
 
 find_view(K,V) :- step(K,find), until(K,V).
 
@@ -65,14 +61,10 @@ find_search(K) :- step(K,find), described(K), not find_moves_after(K).
 find_here(K,P,H) :- main_begin(K,P,H), step(K,find), find_best(K,B), find_met(K,P,H,B).
 find_goes(K,P,H) :- main_begin(K,P,H), find_search(K), find_best(K,_), not find_here(K,P,H).
 offer_main(K,P,H,P,H,explicit) :- step(K,find), main_begin(K,P,H), not find_goes(K,P,H).
-offer_main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_best_pose(K,Q,T), find_near(K,Q,P,_).
-
-% how far: segments walked from a best place back to each place (the shortest walk);
-% a place further than find_reach segments is not searched for
-find_dist(K,Q,Q,0) :- find_best_pose(K,Q,_).
-find_dist(K,Q,R,D+1) :- find_dist(K,Q,S,D), D < find_reach, ahead(R,_,1,S).
-find_near(K,Q,R,D) :- find_dist(K,Q,R,_), D = #min { D2 : find_dist(K,Q,R,D2) }.
-travel_dist(K,D) :- step(K,find), main_move(K,P,_,Q,_,explicit), P != Q, find_near(K,Q,P,D).
+% how far: the shortest walk to a best place (routes.lp); a place further than
+% find_reach segments is not searched for
+offer_main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_best_pose(K,Q,T), walk_dist(P,Q,_).
+travel_dist(K,D) :- step(K,find), main_move(K,P,_,Q,_,explicit), P != Q, walk_dist(P,Q,D).
 
 penalty(K,find_goal,2) :- step(K,find), main_move(K,P,H,Q,T,explicit), (P,H) != (Q,T).
 penalty(K,find_part,N-B) :- step(K,find), active(K), find_parts(K,N), find_best(K,B), N > B.

@@ -1,11 +1,11 @@
 # Named module sets: which rule files under asp/ a solve loads.  Edit freely; a user's
 # --rules DIR may hold its own variants.yaml whose entries add to or replace these.
 # A variant lists modules by file stem; `base: NAME` plus `without: [...]` derives one.
-# The static modules (world, perception) are grounded once per map.
+# The static modules (world, perception, routes) are grounded once per map.
 full:
-  modules: [defined, world, perception, views, shapes, fuzzy, steps, cas_turn, cas_travel,
-            cas_conditions, verify, infer_turn, infer_travel, explore, find, find_goal,
-            winding, recover, prefer, show]
+  modules: [defined, world, perception, routes, views, shapes, fuzzy, steps, cas_turn,
+            cas_travel, cas_conditions, verify, infer_turn, infer_travel, explore, find,
+            find_goal, winding, recover, prefer, show]
 # a search walks where the text gave no route: an implicit travel too
 no_implicit_travel:
   base: full

@@ -27,6 +27,7 @@ FULL = [
     "defined",
     "world",
     "perception",
+    "routes",
     "views",
     "shapes",
     "fuzzy",

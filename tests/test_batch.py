@@ -94,7 +94,8 @@ def _optimal_plans(planner, symbols, start) -> int:
     begin = F_.Start(F_.Place.of(start.place), start.heading).symbol()
     ctl = clingo.Control(["--opt-mode=optN", "--project=show", "--models=0", "-Wnone"])
     with ast.ProgramBuilder(ctl) as builder:
-        builder.add(planner.static_facts.statement)
+        for part in planner.static_facts:
+            builder.add(part.statement)
         builder.add(Facts(list(symbols) + [begin]).statement)
         for rf in planner.dynamic_rules:
             for stm in rf.statements:

@@ -103,7 +103,9 @@ def test_without_the_canonical_choice_those_rule_files_would_follow_other_plans(
     plain = Planner(grid_map)
     reordered = Planner(grid_map, rules_dir=reversed_rules(tmp_path / "rules"))
     differ = 0
-    for ins in load_corpus(corpus_dir / "sail" / "Paragraph.grid.xml")[:10]:
+    # the whole sample: which of its ties fall differently depends on the rules (since
+    # asp/routes.lp, the first ten paragraphs' all fall alike; paragraph 18's do not)
+    for ins in load_corpus(corpus_dir / "sail" / "Paragraph.grid.xml")[:LIMIT]:
         facts = parse_text(instruction_text(ins))
         for h in HEADINGS:
             start = Pose(ins.start, h)

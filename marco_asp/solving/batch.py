@@ -222,7 +222,7 @@ class Batcher:
 
     def __init__(self, planner):
         self.planner = planner
-        static = {(s.name, len(s.arguments)) for s in planner.static_facts.symbols}
+        static = set(planner.static_parts)
         try:
             #: the dynamic modules transformed, as one rule file for ground_program
             self.program = RuleFile(
@@ -264,7 +264,7 @@ class Batcher:
             begin = F.Start(F.Place.of(start.place), start.heading).symbol()
             facts.extend(_tagged(n, s) for s in (*symbols, begin))
         ctl = ground_program(
-            [self.planner.static_facts, Facts(facts)],
+            [*self.planner.static_facts, Facts(facts)],
             [self.program],
             (),
             self.planner.clingo_args,

@@ -6,8 +6,10 @@ program builder; nothing is formatted as text and parsed again on the way.
 
 * Each rule file is parsed once per process (into clingo's AST, by content digest)
   and its statements are handed to every new grounding.
-* The static modules (world, perception) are grounded once per map and rule content;
-  their atoms become facts for every later solve ("static facts grounded once").
+* The static modules (world, perception, routes) are grounded once per map and rule
+  content; their atoms become facts for every later solve ("static facts grounded
+  once"), those of the predicates the other modules read (a static module's helper
+  predicates, and the map facts only the static modules read, are not handed on).
 """
 
 from __future__ import annotations
@@ -278,7 +280,7 @@ def ground_program(facts, rules, externals=(), clingo_args=(), quiet=False) -> c
 
 # -- the map, once -------------------------------------------------------------------------
 
-_STATIC_CACHE: dict[tuple, Facts] = {}
+_STATIC_CACHE: dict[tuple, tuple] = {}
 
 
 def map_digest(map_symbols) -> str:
@@ -289,7 +291,7 @@ def map_digest(map_symbols) -> str:
     return h.hexdigest()
 
 
-def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_args=()) -> Facts:
+def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_args=()) -> tuple:
     """The atoms of the static modules over the map (the map facts included), grounded
     once per map, rule content and clingo options."""
     key = (digest, rules_digest(files), tuple(clingo_args))
@@ -309,5 +311,66 @@ def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_arg
                 f"the static modules ({', '.join(f.path.name for f in files)}) have no"
                 f" answer set on map {map_name}: the world is unsatisfiable"
             )
-        _STATIC_CACHE[key] = Facts(atoms)
+        _STATIC_CACHE[key] = atoms
     return _STATIC_CACHE[key]
+
+
+#: a predicate: (name, arity)
+Sig = tuple[str, int]
+
+
+class _Mentions(ast.Transformer):
+    """Collects the (name, arity) of every atom a statement mentions."""
+
+    def __init__(self):
+        self.found: set[Sig] = set()
+
+    def visit_SymbolicAtom(self, atom):
+        t = atom.symbol
+        while t.ast_type == ast.ASTType.UnaryOperation:  # -p(X), classical negation
+            t = t.argument
+        for a in t.arguments if t.ast_type == ast.ASTType.Pool else [t]:
+            if a.ast_type == ast.ASTType.Function:
+                self.found.add((a.name, len(a.arguments)))
+            elif (
+                a.ast_type == ast.ASTType.SymbolicTerm
+                and a.symbol.type == clingo.SymbolType.Function
+            ):
+                self.found.add((a.symbol.name, len(a.symbol.arguments)))
+        return atom
+
+
+_MENTIONS: dict[str, frozenset] = {}
+
+
+def mentioned_predicates(rules) -> set[Sig]:
+    """The predicates the statements of ``rules`` (RuleFiles) mention (worked out once
+    per process for each file content)."""
+    out: set[Sig] = set()
+    for rf in rules:
+        if rf.digest not in _MENTIONS:
+            mentions = _Mentions()
+            for stm in rf.statements:
+                mentions(stm)
+            _MENTIONS[rf.digest] = frozenset(mentions.found)
+        out |= _MENTIONS[rf.digest]
+    return out
+
+
+_STATIC_PARTS: dict[tuple, dict[Sig, Facts]] = {}
+
+
+def static_parts(atoms: tuple, wanted: set[Sig]) -> dict[Sig, Facts]:
+    """The static ``atoms`` of the ``wanted`` predicates, one :class:`Facts` per
+    predicate (made once per process): a static module's helper predicates
+    (routes.lp's walks of every length), and map facts only the static modules read,
+    are left out of every grounding, where no rule could read them."""
+    key = (atoms, frozenset(wanted))
+    if key not in _STATIC_PARTS:
+        by_sig: dict[Sig, list] = {}
+        for sym in atoms:
+            sig = (sym.name, len(sym.arguments))
+            if sig in wanted:
+                by_sig.setdefault(sig, []).append(sym)
+        _STATIC_PARTS[key] = {sig: Facts(syms) for sig, syms in sorted(by_sig.items())}
+    return _STATIC_PARTS[key]

@@ -28,7 +28,16 @@ from ..world.simulator import Pose
 from . import facts as F
 from .batch import Batcher
 from .canonical import plan_key
-from .grounding import Facts, ground_program, map_digest, rule_file, rules_digest, static_atoms
+from .grounding import (
+    Facts,
+    ground_program,
+    map_digest,
+    mentioned_predicates,
+    rule_file,
+    rules_digest,
+    static_atoms,
+    static_parts,
+)
 from .plan import Plan, read_plan, walk
 from .rules import STATIC_MODULES, module_files
 from .windows import MEMO_SIZE as WINDOW_MEMO_SIZE
@@ -82,9 +91,13 @@ class Planner:
         map_symbols = F.symbols(F.map_facts(m))
         #: digest of the map's facts, for cache keys
         self.map_digest = map_digest(map_symbols)
-        self.static_facts = static_atoms(
+        atoms = static_atoms(
             map_symbols, self.map_digest, self.static_rules, m.name, self.clingo_args
         )
+        #: the static atoms the dynamic rules read, by predicate
+        self.static_parts = static_parts(atoms, mentioned_predicates(self.dynamic_rules))
+        #: ... as the facts every grounding starts from
+        self.static_facts = list(self.static_parts.values())
         #: recent groundings: (instruction symbols, start place) -> Control.  One
         #: grounding serves the four start headings (the start is an external); which
         #: headings it solved before does not matter: the plan is the canonical one
@@ -104,7 +117,7 @@ class Planner:
         t0 = time.perf_counter()
         p = F.Place.of(start.place)
         ctl = ground_program(
-            [self.static_facts, Facts(fact_symbols)],
+            [*self.static_facts, Facts(fact_symbols)],
             self.dynamic_rules,
             [F.Start(p, h).symbol() for h in HEADINGS],
             self.clingo_args,
@@ -176,7 +189,7 @@ class Planner:
         t0 = time.perf_counter()
         begin = F.Start(F.Place.of(start.place), start.heading).symbol()
         ctl = ground_program(
-            [self.static_facts, Facts(list(symbols) + [begin])],
+            [*self.static_facts, Facts(list(symbols) + [begin])],
             self.dynamic_rules,
             (),
             self.clingo_args,

@@ -22,7 +22,7 @@ from ..io.limits import load_yaml, read_text, trim, why_not
 from ..package import ASP_DIR
 
 #: Modules grounded once per map (their atoms become facts for every solve).
-STATIC_MODULES = ("world", "perception")
+STATIC_MODULES = ("world", "perception", "routes")
 
 
 def _read_variants(path: Path) -> dict:

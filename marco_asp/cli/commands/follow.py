@@ -141,7 +141,7 @@ def run(args) -> int:
             file=facts_out,
         )
         print(
-            "% facts, from which world.lp and perception.lp are grounded once per map",
+            "% facts, from which world.lp, perception.lp and routes.lp are grounded once per map",
             file=facts_out,
         )
         print(facts_text(map_facts(m)).rstrip(), file=facts_out)

@@ -33,7 +33,7 @@ from ...errors import MarcoError
 
 #: the groups of predicates, in the order docs/facts.md lists them
 GROUPS = {
-    "map": "Map facts (made from a map by `map_facts`; read by `asp/world.lp` and `asp/perception.lp`)",
+    "map": "Map facts (made from a map by `map_facts`; read by `asp/world.lp`, `asp/perception.lp` and `asp/routes.lp`)",
     "start": "Start facts (an external atom of the planner: one grounding serves four start headings)",
     "instruction": "Instruction facts (made by the language front end)",
     "perception": "Perception atoms (defined by `asp/perception.lp` from the map facts; "
