@@ -4,7 +4,9 @@ Why: grounding the dynamic modules has a fixed cost of about 15 ms (clingo prepa
 each of some 280 rules, whatever the facts), several times what a single sentence's
 own atoms cost.  A batch pays it once.  Measured in one process on the development
 single sentences: Grid 36.9 ms per run alone, 9.8 ms in batches of 64; L 52.1 against
-13.6 ms (of 1552 and 1784 runs, 64 and 47 given back).  Paragraphs are not batched:
+13.6 ms (of 1552 and 1784 runs, 64 and 47 given back).  A batch gets every statement
+(no pruning, :mod:`marco_asp.solving.pruning`): 64 texts together fire nearly all of
+them (pruned, first 192 sentences of each map: 1% faster).  Paragraphs are not batched:
 their own atoms dominate, and alone one grounding serves four start headings (60
 Grid paragraphs, 240 runs: 50 ms alone, 229 ms batched).
 

@@ -27,6 +27,7 @@ from ..errors import MarcoError
 from ..package import ASP_DIR
 from .bounded import interruptible
 from .clingo_messages import explain
+from .pruning import Sig
 from .rules import check_syntax, included_files, rule_text
 
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
@@ -313,48 +314,6 @@ def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_arg
             )
         _STATIC_CACHE[key] = atoms
     return _STATIC_CACHE[key]
-
-
-#: a predicate: (name, arity)
-Sig = tuple[str, int]
-
-
-class _Mentions(ast.Transformer):
-    """Collects the (name, arity) of every atom a statement mentions."""
-
-    def __init__(self):
-        self.found: set[Sig] = set()
-
-    def visit_SymbolicAtom(self, atom):
-        t = atom.symbol
-        while t.ast_type == ast.ASTType.UnaryOperation:  # -p(X), classical negation
-            t = t.argument
-        for a in t.arguments if t.ast_type == ast.ASTType.Pool else [t]:
-            if a.ast_type == ast.ASTType.Function:
-                self.found.add((a.name, len(a.arguments)))
-            elif (
-                a.ast_type == ast.ASTType.SymbolicTerm
-                and a.symbol.type == clingo.SymbolType.Function
-            ):
-                self.found.add((a.symbol.name, len(a.symbol.arguments)))
-        return atom
-
-
-_MENTIONS: dict[str, frozenset] = {}
-
-
-def mentioned_predicates(rules) -> set[Sig]:
-    """The predicates the statements of ``rules`` (RuleFiles) mention (worked out once
-    per process for each file content)."""
-    out: set[Sig] = set()
-    for rf in rules:
-        if rf.digest not in _MENTIONS:
-            mentions = _Mentions()
-            for stm in rf.statements:
-                mentions(stm)
-            _MENTIONS[rf.digest] = frozenset(mentions.found)
-        out |= _MENTIONS[rf.digest]
-    return out
 
 
 _STATIC_PARTS: dict[tuple, dict[Sig, Facts]] = {}

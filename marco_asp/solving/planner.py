@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from pathlib import Path
 
 import clingo
 
@@ -30,15 +31,16 @@ from .batch import Batcher
 from .canonical import plan_key
 from .grounding import (
     Facts,
+    RuleFile,
     ground_program,
     map_digest,
-    mentioned_predicates,
     rule_file,
     rules_digest,
     static_atoms,
     static_parts,
 )
 from .plan import Plan, read_plan, walk
+from .pruning import Pruner, mentioned_predicates
 from .rules import STATIC_MODULES, module_files
 from .windows import MEMO_SIZE as WINDOW_MEMO_SIZE
 from .windows import fits_jointly, long_text_windows, solve_chain, solve_window, split_by_sentence
@@ -66,6 +68,7 @@ class Planner:
         extra_files=(),
         clingo_args=(),
         files=None,
+        prune: bool = True,
     ):
         self.map = m
         #: options passed through to clingo (--clingo-arg), after the planner's own
@@ -98,6 +101,12 @@ class Planner:
         self.static_parts = static_parts(atoms, mentioned_predicates(self.dynamic_rules))
         #: ... as the facts every grounding starts from
         self.static_facts = list(self.static_parts.values())
+        #: which statements a text can fire (:mod:`.pruning`); the first grounding of a
+        #: planner gets them all, so that clingo's warnings about the rule files (a typo
+        #: in an edited module) show once whatever the text (prune=False: every
+        #: statement for every text; the same plans, more slowly)
+        self.pruner = Pruner(self.dynamic_rules if prune else None, set(self.static_parts))
+        self._whole_once = False
         #: recent groundings: (instruction symbols, start place) -> Control.  One
         #: grounding serves the four start headings (the start is an external); which
         #: headings it solved before does not matter: the plan is the canonical one
@@ -107,6 +116,20 @@ class Planner:
         self._batcher = None
 
     # -- grounding ---------------------------------------------------------------
+    def program(self, symbols, externals=()) -> tuple[list[Facts], list[RuleFile], bool]:
+        """The static atoms and rules a grounding of the fact ``symbols`` (and the
+        ``externals``) gets: the statements the text can fire and the static atoms
+        they read (:mod:`.pruning`), or everything for the planner's first; and
+        whether clingo's messages are to be kept quiet (those of a pruned program do
+        not say what the rule files as written would, e.g. that no rule left can
+        derive ``unmet(K,expect)``; the first grounding shows the real ones)."""
+        if not self.pruner.usable or not self._whole_once:
+            self._whole_once = True
+            return self.static_facts, self.dynamic_rules, False
+        statements, static = self.pruner.select(symbols, externals)
+        rules = RuleFile(Path("<pruned>"), "", tuple(statements))
+        return [self.static_parts[sig] for sig in static], [rules], True
+
     def _control(self, fact_symbols: tuple, start: Pose) -> tuple[clingo.Control, float]:
         """A grounding of the text at ``start``'s place (reused from an earlier start
         heading), and the ms its grounding took now (0 when reused)."""
@@ -116,12 +139,9 @@ class Planner:
             return hit, 0.0
         t0 = time.perf_counter()
         p = F.Place.of(start.place)
-        ctl = ground_program(
-            [*self.static_facts, Facts(fact_symbols)],
-            self.dynamic_rules,
-            [F.Start(p, h).symbol() for h in HEADINGS],
-            self.clingo_args,
-        )
+        starts = [F.Start(p, h).symbol() for h in HEADINGS]
+        static, rules, quiet = self.program(fact_symbols, starts)
+        ctl = ground_program([*static, Facts(fact_symbols)], rules, starts, self.clingo_args, quiet)
         self._grounded.put(key, ctl)
         return ctl, (time.perf_counter() - t0) * 1000
 
@@ -188,12 +208,9 @@ class Planner:
         fact: grounded for this solve only (a long text's window, windows.solve_window)."""
         t0 = time.perf_counter()
         begin = F.Start(F.Place.of(start.place), start.heading).symbol()
-        ctl = ground_program(
-            [*self.static_facts, Facts(list(symbols) + [begin])],
-            self.dynamic_rules,
-            (),
-            self.clingo_args,
-        )
+        symbols = [*symbols, begin]
+        static, rules, quiet = self.program(symbols)
+        ctl = ground_program([*static, Facts(symbols)], rules, (), self.clingo_args, quiet)
         return self._search(ctl, start, deadline, (time.perf_counter() - t0) * 1000)
 
     def _solve_one(self, facts: list[F.Term], start: Pose, deadline: float | None = None) -> Plan:
