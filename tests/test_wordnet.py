@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from marco_asp.language import spelling, wordnet, wordnet_setup
+from marco_asp.language import spelling, wordnet, wordnet_index, wordnet_setup
 from marco_asp.language.wordnet import WordNetUnavailableWarning, nearest_concept
 
 # Lexicon words -> concepts, as the SAIL lexicon would have them.
@@ -239,6 +239,8 @@ def test_setup_populates_an_nltk_data_dir(monkeypatch, tmp_path, capsys, install
     assert not list(target.glob(".*"))  # no temp files left behind
     # Idempotent: a second population writes nothing.
     assert wordnet_setup.populate(wordnet_setup.DEBIAN_WORDNET_DIR, target) == []
+    # ... with the compact lemma index, made from the files beside it
+    assert wordnet_index.usable(target)
     # And nltk finds it the ordinary way through its data path.
     import nltk
 
@@ -317,3 +319,108 @@ def test_the_reader_loads_the_same_indexes_as_nltks_own_stream(installed):
     assert dict(ours._lemma_pos_offset_map) == dict(theirs._lemma_pos_offset_map)
     assert ours._exception_map == theirs._exception_map
     assert ours.synsets("dog") == theirs.synsets("dog")
+
+
+# --- the compact lemma index (wordnet_index) ------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def indexed(tmp_path_factory, installed):
+    """A WordNet folder with the set-up's lemma index, and nltk's reader of its files."""
+    root = tmp_path_factory.mktemp("indexed") / "wordnet"
+    wordnet_setup.populate(wordnet_setup.DEBIAN_WORDNET_DIR, root)
+    full = wordnet_setup.load_reader(root, use_index=False)
+    wordnet_index.write_index(full._lemma_pos_offset_map, root)
+    return root, full
+
+
+def test_the_lemma_index_holds_the_lemma_map_nltk_reads(indexed):
+    import random
+
+    root, full = indexed
+    index = wordnet_index.open_index(root)
+    assert index is not None
+    lemmas = full._lemma_pos_offset_map
+    assert dict(index.entries()) == dict(lemmas)  # every lemma, pos and offset, in order
+    # ... and found by look-up: a sample, the first and last lemmas, words it lacks
+    ordered = sorted(lemmas, key=lambda w: w.encode("utf-8"))
+    for word in random.Random(0).sample(ordered, 2000) + [ordered[0], ordered[-1]]:
+        assert index[word] == lemmas[word] and word in index
+    for word in ("", "qqzx", "zzzzzz", "aaaa0", "dog_"):
+        assert index[word] == {} and word not in index
+
+
+def test_the_reader_with_the_index_looks_up_the_same_synsets(indexed):
+    root, full = indexed
+    fast = wordnet_setup.load_reader(root)
+    assert isinstance(fast._lemma_pos_offset_map, wordnet_index.LemmaIndex)
+    words = list(CONCEPTS) + [
+        "futon",
+        "couches",
+        "wooden",
+        "grassy",
+        "ran",
+        "rose",
+        "bear",
+        "divan",
+        "taboret",
+        "geese",
+        "better",
+        "lying",
+        "qqzx",
+    ]
+    for word in words:
+        for pos in "nvasr":
+            assert fast.synsets(word, pos) == full.synsets(word, pos), (word, pos)
+    counts = [lemma.count() for lemma in fast.lemmas("dog", "n")]
+    assert counts == [lemma.count() for lemma in full.lemmas("dog", "n")]
+
+
+def test_nearest_concepts_are_the_same_with_the_index(indexed, monkeypatch):
+    root, full = indexed
+    words = [
+        "futon",
+        "loveseat",
+        "armchair",
+        "lantern",
+        "steeple",
+        "cement",
+        "moth",
+        "wooden",
+        "grassy",
+        "stroll",
+        "pivot",
+        "halt",
+        "footstool",
+        "divan",
+        "sky",
+    ]
+
+    def concepts(reader_, index: bool):
+        wordnet.reset()
+        if index:
+            monkeypatch.delenv("MARCO_WORDNET_INDEX", raising=False)
+        else:  # the word lists of base_forms read from WordNet's files too
+            monkeypatch.setenv("MARCO_WORDNET_INDEX", "off")
+        monkeypatch.setattr(wordnet, "_locate", lambda: root)
+        monkeypatch.setattr(wordnet, "_reader", reader_)
+        return [nearest_concept(w, CONCEPTS) for w in words] + [
+            wordnet.base_forms(w) for w in words
+        ]
+
+    try:
+        assert concepts(wordnet_setup.load_reader(root), True) == concepts(full, False)
+    finally:
+        wordnet.reset()
+
+
+def test_an_index_made_from_other_files_is_not_used(indexed, tmp_path):
+    root, _ = indexed
+    copy = tmp_path / "wordnet"
+    wordnet_setup.populate(root, copy)
+    (copy / wordnet_index.NAME).write_bytes((root / wordnet_index.NAME).read_bytes())
+    assert wordnet_index.open_index(copy) is not None
+    with open(copy / "index.adv", "a", encoding="utf-8") as fh:
+        fh.write("zzz_extra r 1 0 1 0 00000000\n")  # another WordNet: the index is stale
+    assert wordnet_index.open_index(copy) is None
+    assert "zzz_extra" in wordnet_setup.load_reader(copy)._lemma_pos_offset_map

@@ -12,9 +12,12 @@ out of its root) and read from there.  When neither exists (or
 ``MARCO_WORDNET=off``) the fallback is off: :func:`available` is False,
 :func:`nearest_concept` returns None and one warning is issued per process.
 
-Two levels of cost: :func:`known_word` reads only the index and exception files (about
-0.1 s, once) and is what spelling repair uses; :func:`nearest_concept` needs the full
-reader (about 2 s to load, once per process, on first use).
+Two levels of cost: :func:`known_word` needs only the lemmas and the exception files
+and is what spelling repair uses; :func:`nearest_concept` needs the full reader.  With
+the compact lemma index the set-up writes (:mod:`.wordnet_index`) both look lemmas up
+in it (the reader loads in about 15 ms); without it they read WordNet's index files
+(about 0.1 s for the word lists and 1-2 s for the reader, once per process, on first
+use).
 
 The search (:func:`concept_candidates`): from the word's first senses in its likely
 parts of speech (:func:`readings`), breadth-first up to :data:`MAX_DISTANCE` steps
@@ -37,6 +40,7 @@ from collections.abc import Mapping
 from functools import lru_cache
 from pathlib import Path
 
+from .wordnet_index import LemmaIndex, open_index
 from .wordnet_setup import (
     DEBIAN_WORDNET_DIR,
     OPTIONAL_FILES,
@@ -99,7 +103,7 @@ _lock = threading.RLock()
 _root: Path | None = None
 _located = False
 _warned = False
-_lemmas: dict[str, frozenset[str]] | None = None
+_lemmas: dict[str, frozenset[str] | _IndexedLemmas] | None = None
 _exceptions: dict[str, dict[str, tuple[str, ...]]] | None = None
 _reader = None
 _concept_cache: dict[tuple[str, frozenset], str | None] = {}
@@ -246,7 +250,7 @@ def data_digest() -> str | None:
 def _load_word_lists() -> None:
     global _lemmas, _exceptions
     root = _locate()
-    lemmas: dict[str, frozenset[str]] = {}
+    lemmas: dict[str, frozenset[str] | _IndexedLemmas] = {}
     exceptions: dict[str, dict[str, tuple[str, ...]]] = {}
     if root is not None:
         try:
@@ -257,14 +261,32 @@ def _load_word_lists() -> None:
     _lemmas, _exceptions = lemmas, exceptions
 
 
+class _IndexedLemmas:
+    """The lemmas of one part of speech, looked up in the set-up's lemma index
+    (:mod:`.wordnet_index`) instead of read from the index file."""
+
+    def __init__(self, index: LemmaIndex, pos: str):
+        self.index, self.pos = index, pos
+
+    def __contains__(self, lemma) -> bool:
+        return self.index.has(lemma, self.pos)
+
+
+_POS_LETTER = {"noun": "n", "verb": "v", "adj": "a", "adv": "r"}
+
+
 def _read_word_lists(root: Path, lemmas: dict, exceptions: dict) -> None:
+    index = open_index(root)
     for pos in _SUFFIXES:
-        words = set()
-        with open(root / f"index.{pos}", encoding="utf-8") as fp:
-            for line in fp:
-                if not line.startswith(" "):  # the licence header is indented
-                    words.add(line[: line.find(" ")])
-        lemmas[pos] = frozenset(words)
+        if index is not None:
+            lemmas[pos] = _IndexedLemmas(index, _POS_LETTER[pos])
+        else:
+            words = set()
+            with open(root / f"index.{pos}", encoding="utf-8") as fp:
+                for line in fp:
+                    if not line.startswith(" "):  # the licence header is indented
+                        words.add(line[: line.find(" ")])
+            lemmas[pos] = frozenset(words)
         exc: dict[str, tuple[str, ...]] = {}
         with open(root / f"{pos}.exc", encoding="utf-8") as fp:
             for line in fp:

@@ -7,6 +7,10 @@ needs but Debian does not ship.  The nltk data dir is the first entry of ``NLTK_
 when that is set, else ``~/nltk_data`` (both are on nltk's default search path).
 ``nltk.download()`` cannot be used here: the machines reach no data hub.
 
+It then writes a compact index of WordNet's lemmas there (:mod:`.wordnet_index`), so
+that a process looks up the few words it needs instead of reading all of them when the
+reader loads.
+
 Safe to run again: files already in place with the same size are left alone.  When the
 Debian files are absent it prints a warning and exits 0, so the WordNet fallback simply
 stays off.
@@ -21,6 +25,7 @@ from pathlib import Path
 
 from ..errors import MarcoError
 from ..io.atomic import write_bytes
+from . import wordnet_index
 
 DEBIAN_WORDNET_DIR = Path("/usr/share/wordnet")
 DEBIAN_LICENSE = Path("/usr/share/doc/wordnet-base/copyright")
@@ -164,9 +169,12 @@ def _atomic_write(dst: Path, text: str) -> None:
     _atomic_write_bytes(dst, text.encode("utf-8"))
 
 
-def load_reader(root: Path):
+def load_reader(root: Path, use_index: bool = True):
     """nltk's WordNet reader over ``root``; no multilingual (OMW) data is attached.
 
+    With the lemma index the set-up writes there (:mod:`.wordnet_index`) the reader
+    looks lemmas up in it instead of reading every lemma at load (``use_index``
+    False: read them, as nltk does; the set-up makes the index from that).
     nltk (3.9+) reads only below the directories of ``nltk.data.path``, so ``root``
     is added there first when it is not below one already.
     """
@@ -174,10 +182,11 @@ def load_reader(root: Path):
 
     if str(root) not in nltk.data.path:
         nltk.data.path.append(str(root))
+    index = wordnet_index.open_index(Path(root)) if use_index else None
     with warnings.catch_warnings():
         # The reader warns that multilingual functions are off without OMW: expected.
         warnings.simplefilter("ignore")
-        return _reader_class()(str(root), None)
+        return _reader_class(index)(str(root), None)
 
 
 #: WordNet files nltk's reader reads from start to end, once, when it loads
@@ -188,7 +197,7 @@ SEQUENTIAL_FILES = frozenset(
 )
 
 
-def _reader_class():
+def _reader_class(index=None):
     from nltk.corpus.reader.wordnet import WordNetCorpusReader
 
     class LocalWordNetReader(WordNetCorpusReader):
@@ -197,10 +206,23 @@ def _reader_class():
         nltk builds that map on every load by reading ``index.sense`` twice, the
         second time from whatever ``corpora/wordnet`` its data path finds: half the
         load time, and a LookupError when the data sits only in a private directory.
+        With ``index`` (a :class:`.wordnet_index.LemmaIndex`) the lemma map is the
+        index, looked up lemma by lemma, and the satellites (which only that map
+        needs) are not scanned.
         """
 
         def map_wn(self, version="wordnet"):
             return None
+
+        def _scan_satellites(self):
+            if index is None:
+                super()._scan_satellites()
+
+        def _load_lemma_pos_offset_map(self):
+            if index is None:
+                super()._load_lemma_pos_offset_map()
+            else:
+                self._lemma_pos_offset_map = index
 
         def open(self, fileid):
             """The files the reader only reads through at load (the four lemma
@@ -227,6 +249,11 @@ def main(argv: list[str] | None = None) -> int:
     target = nltk_target_dir()
     try:
         written = populate(source, target)
+        if not wordnet_index.usable(target):
+            # the lemma map as nltk reads it, written once for every later process
+            full = load_reader(target, use_index=False)
+            wordnet_index.write_index(full._lemma_pos_offset_map, target)
+            written.append(wordnet_index.NAME)
         reader = load_reader(target)
         if not reader.synsets("dog"):
             raise RuntimeError("no synsets for 'dog'")
