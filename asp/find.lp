@@ -6,10 +6,11 @@ Models:  "Position 2 is where the yellow and grey floors intersect", "at the cha
          precondition describes is not straight ahead (infer_travel.lp covers that),
          search for it: walk hall by hall (each leg a turn onto an open path and a
          straight travel, up to three legs) to a place where it holds.  A search is
-         the costliest implicit action.  Every pose where the precondition holds,
-         two or three legs away, is offered at one cost: the steps that follow
-         choose among them (and clingo among those that fit equally well); a
-         travel's goal searched for goes to the nearest (below).
+         the costliest implicit action.  It goes to the nearest poses where the
+         precondition holds (the fewest legs, two or three), as a person takes the
+         first match found; the steps that follow choose among those equally near
+         (and the canonical order among those that fit equally well).  A travel's
+         goal searched for goes to the nearest too (below).
          The executor walks the route (a shortest one) between the two poses.
          The same search serves a travel whose goal is not in sight where it
          starts ("go to the sofa" with no sofa down any hall from here): MARCO
@@ -25,6 +26,8 @@ Reads:   step/2, pre/2, until/2, count/2, past/2, path/2, direction/2 (instructi
          holds/3 (views.lp); begin/3, implicit_move/6 (steps.lp).
 Defines: offer_implicit(K,P,H,Q,T,find), penalty(K,find,2|3|4).
 Helpers: pre_target(K,Q,T) (a pose where the precondition of K holds), find_fails/3;
+         pre_reach(K,P,L) (such a pose is L >= 2 legs from place P), pre_legs(K,P,L)
+         (the fewest such legs);
          goal_target(K,Q,T) (a pose one segment before a travel's goal, facing it, or
          facing the hall it names); goal_view(K,V) (the goal of a travel that may be
          searched for); path_view(K,V) (the hall of a travel without a goal, searched
@@ -54,9 +57,12 @@ goal_in_sight(K,P) :- path_view(K,V), holds(V,P,_).
 goal_target(K,Q,T) :- path_view(K,V), holds(V,Q,T).
 
 % how many legs away a pose or a place is (routes.lp), asked only from where a step
-% may begin; one leg to a precondition is a travel straight ahead (infer_travel.lp)
-offer_implicit(K,P,H,Q,T,find) :- begin(K,P,H), pre(K,_), pre_target(K,Q,T),
-                                  legs_to(P,Q,T,L), L >= 2.
+% may begin; one leg to a precondition is a travel straight ahead (infer_travel.lp),
+% so the search goes to the nearest poses two or more legs away
+pre_reach(K,P,L) :- pre(K,_), pre_target(K,Q,T), legs_to(P,Q,T,L), L >= 2.
+pre_legs(K,P,L) :- pre_reach(K,P,_), L = #min { L2 : pre_reach(K,P,L2) }.
+offer_implicit(K,P,H,Q,T,find) :- begin(K,P,H), pre_legs(K,P,L), pre_target(K,Q,T),
+                                  legs_to(P,Q,T,L).
 % a travel's goal or hall out of sight: the search goes to the nearest pose before the
 % goal or facing the hall (the fewest legs; one leg ends with a turn there), as a
 % person takes the first match found (before a travel's goal the follower turns to

@@ -14,6 +14,7 @@ import pytest
 from asp_facts import STRICT, one_step
 from asp_maps import MA, MB, MF, MG, MH, ML, MZ, comb
 from marco_asp.replay.executor import execute
+from marco_asp.solving import facts as F
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 
@@ -161,6 +162,22 @@ def test_find_walks_round_a_corner_to_the_described_place(planner):
 def test_without_find_the_place_round_the_corner_is_not_reached():
     plan = Planner(comb(), without=STRICT + ("find",)).solve(AT_THE_CHAIR_DECLARE, Pose(MA, 90))
     assert plan.final.place != MH and plan.steps[0].unmet == ["pre"]
+
+
+def test_the_search_for_a_precondition_offers_only_the_nearest_poses(planner):
+    # "at the intersection, turn left" from G facing B: B is straight ahead (one leg,
+    # an implicit travel); the search offers Z facing east (two legs: up to B, along
+    # the hall), not the poses three legs away (Z facing west, B facing east or west)
+    facts = one_step(
+        "turn", "direction(K,left). pre(K,v(1,1,1)).", {1: "sees(V,intersection,here)."}
+    )
+    ctl, _ = planner._control(tuple(F.symbols(F.as_facts(facts))), Pose(MG, 0))
+    offered = {
+        (tuple(a.number for a in sa.symbol.arguments[3].arguments), sa.symbol.arguments[4].number)
+        for sa in ctl.symbolic_atoms.by_signature("offer_implicit", 6)
+        if str(sa.symbol.arguments[5]) == "find" and str(sa.symbol.arguments[1]) == "p(1,1)"
+    }
+    assert offered == {(MZ, 90)}
 
 
 # -- find: a travel whose goal is not in sight ---------------------------------------
