@@ -63,7 +63,7 @@ def main() -> int:
 
     planner._search = counted
     print(
-        f"static facts (world, perception) grounded once: {1000 * (time.perf_counter() - t0):.0f} ms"
+        f"static facts (the static modules) grounded once: {1000 * (time.perf_counter() - t0):.0f} ms"
     )
     print(
         f"{'sentences':>9} {'steps':>6} {'windows':>7} {'rules':>8} {'rules/sent':>10}"
