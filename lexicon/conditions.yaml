@@ -53,7 +53,7 @@ category: DECL
 concepts:
   declare: [you are there, you re there, you are here, you have arrived, you will be there,
             you are done, that is it, this is it, that s it, there you are, you made it,
-            your destination, the destination, destination, goal, you have reached it,
+            you have reached it,
             you should be there, you should be done, you are at your destination, done,
             finished, you re done]
 ---

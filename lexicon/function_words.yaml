@@ -7,6 +7,9 @@ concepts:
 category: POSN
 concepts:
   position: [position, pos, postion, postition, positon, spot number, location number]
+  # the goal named as a noun: "your goal is the chair" is "position ? is the chair"
+  goal: [goal, your goal, the goal, destination, your destination, the destination, target,
+         your target, the target, final destination, your final destination]
 ---
 category: PRON
 concepts:

@@ -1,24 +1,24 @@
 """The clauses of one sentence -> its readings: a builder that models each clause by
-its verb (turn, travel, verify, declare, find), carries what the sentence prepared
-("at the corner, ..."), resolves "it" / "there" and ellipsis across clauses and
-sentences, and keeps a second reading where a clause has one."""
+its verb (turn, travel, verify; declare, find and the goal described in :mod:`.goals`),
+carries what the sentence prepared ("at the corner, ..."), resolves "it" / "there" and
+ellipsis across clauses and sentences, and keeps a second reading where a clause has
+one."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from ..solving.facts import Floor, Obj, Thing
-from .instructions import Reading, Sentence, Step, View
+from .clause_base import Clause
+from .goals import GoalClauses
+from .instructions import Reading, Step, View
 from .phrases import Arg, ClauseFrame, DirPhrase, Phrase
-from .travel import fragment_travel, has_goal, place_ahead, split_past, travel_step, turn_onto
+from .travel import fragment_travel, split_past, turn_onto
 from .views import (
     BACK_TO_PLACE,
-    LOCATIVE,
     PRE,
     UNTIL,
-    arg_view,
     away_view,
-    count_of,
     is_np,
     make_view,
     verify_view,
@@ -46,35 +46,8 @@ _VERB_CLASS = {
 }
 
 
-@dataclass
-class _Clause:
-    """One clause being modelled: its frame and what the builder prepared from it."""
-
-    frame: ClauseFrame
-    verb: str | None
-    pre_args: list  # arguments of a verb-less clause before ("at the chair, ...")
-    rest: list  # the clause frames after this one in the sentence
-    args: list  # the arguments without back-to and pre-conditions
-    all_args: list  # ... with the pre-conditions
-    pre: View | None  # where the step begins ("at the corner, turn left")
-    dirs: list  # DirPhrase
-    turn_dirs: list  # the dirs that turn: left, right, around
-    steps: list  # steps already made (from "with your back to the wall")
-
-
-class ReadingBuilder:
+class ReadingBuilder(GoalClauses):
     """Turns the clause frames of one sentence into readings."""
-
-    def __init__(self, model: Sentence, context: dict | None = None):
-        self.model = model
-        #: "referent": the last object, path or place mentioned (this or an earlier
-        #: sentence), what "it" / "there" / "that" stand for
-        self.context = context if context is not None else {}
-        self.turn_only_first = False  # set when reading 1 only turns, reading 2 travels
-
-    def drop(self, what: str) -> None:
-        if what and what not in self.model.dropped:
-            self.model.dropped.append(what)
 
     def build(self, frames: list[ClauseFrame]) -> list[Reading]:
         steps: list[Step] = []
@@ -138,6 +111,7 @@ class ReadingBuilder:
             or f.end
             or f.times
             or f.bare_num is not None
+            or f.subject is not None
             or not f.args
         ):
             return
@@ -266,7 +240,7 @@ class ReadingBuilder:
         back-to turns, the pre-condition, the turning directions); then one handler per
         verb class (turn, travel, verify, declare) models the rest."""
         args = list(pre_args) + f.args
-        c = _Clause(
+        c = Clause(
             frame=f,
             verb=f.verb,
             pre_args=pre_args,
@@ -341,7 +315,7 @@ class ReadingBuilder:
             self.drop(np.words)
 
     # -- verify ----------------------------------------------------------------------
-    def verify_sides(self, c: _Clause):
+    def verify_sides(self, c: Clause):
         """ "to your left is gray floor", "to your left and right should be blue carpet":
         a description of the side paths here, not a turn."""
         sides = list(dict.fromkeys(d.dir for d in c.turn_dirs if d.dir in ("left", "right")))
@@ -354,7 +328,7 @@ class ReadingBuilder:
                 placed.append(a)
         return self.verify_step(c, verify_view(placed, [], c.frame.verb))
 
-    def verify_clause(self, c: _Clause):
+    def verify_clause(self, c: Clause):
         """ "you should see a chair", "there is a bench two segments farther", "the lamp
         will be ahead": a description of the view, checked where the follower is.  The
         ways one can go ("at the end of the hall you can only go left or right") are
@@ -365,135 +339,20 @@ class ReadingBuilder:
             return c.steps, None
         return self.verify_step(c, verify_view(c.all_args, c.dirs, c.verb))
 
-    def verify_step(self, c: _Clause, v: View | None):
+    def verify_step(self, c: Clause, v: View | None):
         if v is not None:
             c.steps.append(Step("verify", {"expect": v}))
         else:
             self.drop(c.frame.words)
         return c.steps, None
 
-    # -- declare ---------------------------------------------------------------------
-    def declare_clause(self, c: _Clause):
-        """ "this is position 5", "stop at the chair", "the next intersection is 7": a
-        declare-goal, after the travel the clause implies."""
-        f, verb, steps, args, pre = c.frame, c.verb, c.steps, c.args, c.pre
-        already_there = all(
-            is_np(a) and a.np.this for a in list(c.pre_args) + f.args if a.prep in PRE
-        )
-        if verb == "stop" and pre is not None and not f.be and not already_there:
-            # "stop at the chair": travel until the chair, then declare
-            args = args + [Arg("until", a.np) for a in list(c.pre_args) + f.args if a.prep in PRE]
-            pre = None
-        travel = (
-            self.travel(f, args, c.dirs)
-            if (verb == "stop" and has_goal(args)) or (verb in ("go", "follow") and args)
-            else None
-        )
-        subject = place_ahead(args) if verb is None and travel is None else None
-        if subject is not None:
-            # "the next intersection is position 7", "the end of this hall is 5", "one
-            # intersection past the lamp is 7": the place named lies ahead: go there
-            np = subject.np
-            as_goal = [Arg(None if np.headcat == "UNIT" else "to", np)]
-            at_args = [a for a in c.all_args if a.prep == "at"]
-            if (
-                pre is not None
-                and at_args
-                and len(at_args) == len([a for a in c.all_args if a.prep in PRE])
-            ):
-                # "the first intersection at the black": the place is described, not a start
-                as_goal += [Arg("to", a.np) for a in at_args]
-                pre = None
-            travel = self.travel(
-                f, as_goal + [a for a in args if a is not subject and a.prep == "past"], []
-            )
-            n = count_of(np)
-            if n and "until" in travel.args and np.headcat != "UNIT":
-                travel.args["count"] = n
-            steps += split_past(travel)
-            args = [a for a in args if a is not subject and a.prep != "past"]
-        if travel is not None:
-            if pre is not None:
-                travel.args["pre"] = pre
-                pre = None
-            steps.append(travel)
-        d = Step("declare")
-        if f.pos is not None:
-            d.args["goal"] = f.pos
-        if pre is not None:
-            d.args["pre"] = pre
-        elif travel is None and args and not f.you:
-            v = self.view_from(args, {None, "at", "on", "in", "to", "between"}, "pre")
-            if v is not None:
-                d.args["pre"] = v
-        steps.append(d)
-        return steps, None
-
-    # -- find: goals described, not routed (asp/find_goal.lp) ---------------------------
-    def find_view(self, args: list[Arg]) -> View | None:
-        """What a place looked for looks like: the objects there, the floors and
-        pictures of its paths, its kind ("the corner of the yellow and the grass
-        floors"); the walls that pictures are on are no place of their own."""
-        return self.view_from(
-            [a for a in args if is_np(a) and not (a.np.headcat == "PLACE" and a.np.head == "wall")],
-            LOCATIVE,
-            "find",
-        )
-
-    def find_clause(self, c: _Clause):
-        """ "find the hall with fish on the walls", "look for the grassy hall": walk to
-        where the description holds (or stay where it already does).  A phrase before
-        the verb ("at the corner, look for the lamp") says where to start; every phrase
-        of the clause itself describes the place looked for."""
-        v = self.find_view(c.frame.args)
-        if v is None:
-            self.drop(c.frame.words)
-            return c.steps, None
-        s = Step("find", {"until": v})
-        pre = self.view_from(c.pre_args, PRE, "pre")
-        if pre is not None:
-            s.args["pre"] = pre
-        return c.steps + [s], None
-
-    def described_goal(self, c: _Clause):
-        """ "it is at the corner of the yellow and the grass floors", "it's where the
-        grassy hall meets a hall with a lamp", "position 1 has a bench": where the goal
-        is, said instead of a route: a described find (searched for when nothing moves
-        after it), and the goal declared there.  Only the goal ("it" opening the
-        sentence, or a named position with what it has) is the subject: "you are at
-        ...", "there is ..." are checks, "the next intersection is 7" a travel.  None
-        when the clause is not such a description."""
-        f = c.frame
-        if c.verb not in (None, "reach") or f.you or c.turn_dirs:
-            return None
-        tokens = self.model.tokens
-        it_first = bool(tokens) and tokens[0].cat == "PRON" and tokens[0].word == "it"
-        position = f.decl or f.pos is not None
-        if not it_first and not (position and any(a.prep == "with" for a in c.all_args)):
-            return None
-        if position and place_ahead(c.args) is not None:
-            return None
-        v = self.find_view(c.all_args)
-        if v is None:
-            return None
-        steps = c.steps + [Step("find", {"until": v, "described": True})]
-        if position:
-            steps.append(Step("declare", {"goal": f.pos} if f.pos is not None else {}))
-        return steps, None
-
-    def fragment_goal(self, pending: list[Arg]) -> list[Step]:
-        """A sentence that is only a place ("at the intersection of the blue and the
-        rose floored halls."): the goal described."""
-        v = self.find_view(pending)
-        return [Step("find", {"until": v, "described": True})] if v is not None else []
-
     # -- turn ------------------------------------------------------------------------
-    def turn_clause(self, c: _Clause):
+    def turn_clause(self, c: Clause):
         if c.verb == "face" or not c.turn_dirs:
             return self.face_clause(c)
         return self.turn_direction_clause(c)
 
-    def face_clause(self, c: _Clause):
+    def face_clause(self, c: Clause):
         """ "face the blue hall", "turn so that the wall is behind you", "face away from
         the dead end": a turn until a view holds."""
         f, steps, args = c.frame, c.steps, c.args
@@ -565,7 +424,7 @@ class ReadingBuilder:
                 return v
         return None
 
-    def turn_direction_clause(self, c: _Clause):
+    def turn_direction_clause(self, c: Clause):
         """ "turn left", "at the second intersection turn right", "turn left to face the
         lamp" (a second reading also travels along what it faces: "turn left onto the
         blue hall")."""
@@ -593,7 +452,7 @@ class ReadingBuilder:
             steps.append(Step("turn", {"direction": extra.dir}))
         return steps, variant
 
-    def take_turn_clause(self, c: _Clause):
+    def take_turn_clause(self, c: Clause):
         """ "take the second left", "take a right onto the blue path", "left": travel to
         the N-th side path, turn, and travel on when the clause says how far."""
         f, steps, args, pre = c.frame, c.steps, c.args, c.pre
@@ -627,7 +486,7 @@ class ReadingBuilder:
         return steps, variant
 
     # -- travel ----------------------------------------------------------------------
-    def travel_clause(self, c: _Clause):
+    def travel_clause(self, c: Clause):
         """ "go down the blue hall to the lamp", "go left onto the red brick", "take the
         black path towards the brick intersection" (a first reading only faces it)."""
         f, steps, args, pre, turn_dirs = c.frame, c.steps, c.args, c.pre, c.turn_dirs
@@ -672,25 +531,3 @@ class ReadingBuilder:
             self.turn_only_first = True
             return [face], steps
         return steps, None
-
-    def pre_count(self, args: list[Arg]) -> int | None:
-        for a in args:
-            if a.prep in PRE and is_np(a):
-                n = a.np.ord
-                if n and n > 1:
-                    return n
-        return None
-
-    def view_from(self, args: list[Arg], preps: set, role: str) -> View | None:
-        atoms = []
-        for a in args:
-            if a.prep in preps:
-                v = arg_view(a, role)
-                if v is not None:
-                    atoms.extend(v.atoms)
-                elif is_np(a) and a.np.headcat not in ("PATH", "UNIT"):
-                    self.drop(a.np.words)
-        return make_view(atoms)
-
-    def travel(self, f: ClauseFrame, args: list[Arg], dirs: list[DirPhrase]) -> Step:
-        return travel_step(f, args, dirs, self.drop)

@@ -16,11 +16,11 @@ from dataclasses import dataclass
 from .grammar import chunk
 from .lexicon import Token
 from .phrases import Arg, ClauseFrame, DirPhrase, NounPhrase, Phrase, Pronoun
+from .subjects import DEMONSTRATIVES, clause_subject
 
 #: condition words that open a subordinate clause with its own (ignored) verb
 _CLAUSE_PREPS = {"until", "when", "at", "so", "after", "before", "past", "to"}
 _STARTERS = {"VERB", "BE", "DECL", "POSN"}
-_DEMONSTRATIVES = {"this", "that", "these", "those"}
 
 
 @dataclass(eq=False)
@@ -71,7 +71,7 @@ def _np_frame(tokens: list[Token]) -> NounPhrase:
             f.size = t.concept
         elif t.cat == "MOD" and t.concept == "winding":
             f.winding = True
-        elif t.cat == "DET" and t.word in _DEMONSTRATIVES:
+        elif t.cat == "DET" and t.word in DEMONSTRATIVES:
             f.this = True
         if t.cat in ("FLOORN", "PATH", "PLACE", "OBJ", "PICN", "UNIT", "POSN", "FLOOR", "PIC"):
             if f.headcat == "PLACE":
@@ -141,6 +141,8 @@ def _starts_clause(items: list, j: int) -> bool:
     if j >= len(items):
         return False
     c = items[j]
+    if _is_tok(c, "NUM", "PRON") and clause_subject(items[j:]) in ("number", "it"):
+        return True  # "..., but 2 is at the corner", "go forward, and it is at the lamp"
     if _is_tok(c, *_STARTERS):
         return True
     if _is_tok(c, "PRON") and c.concept == "you":
@@ -212,6 +214,7 @@ def _clause_frame(items: list) -> ClauseFrame:
         f.after_then = True
         items = items[1:]
         f.words = " ".join(c.words for c in items)
+    f.subject = clause_subject(items)
     prep = None  # a condition word waiting for its object
     cond_you = None  # the word opening "until/when/where you ...", up to its object
     tee = None  # the ways one can go, just said ("... left or right onto X")
@@ -279,7 +282,6 @@ def _clause_frame(items: list) -> ClauseFrame:
                     f.args[-1].np.pos = int(concept)
                 elif prep is None and f.verb is None:
                     f.bare_num = int(concept)  # "the end of this hall is 5", "3 is at ..."
-                    f.num_first = c is items[0]
                 else:
                     f.dropped.append(c.words)
             elif cat in ("DET", "FILL", "MOD", "CONJ", "COMMA", "MEET"):
@@ -448,8 +450,10 @@ def _clause_frame(items: list) -> ClauseFrame:
             if obj.kind == "np":
                 last_np = obj
             prep = None
-    if f.bare_num is not None and (f.be or f.num_first) and f.pos is None and not f.decl:
-        f.decl, f.pos = True, f.bare_num  # a bare number beside "is": a position
+    if f.bare_num is not None and (f.be or f.subject == "number") and f.pos is None and not f.decl:
+        # a bare number beside "is" ("3 is at ...", "the end of this hall is 5"): a
+        # position; a number before a unit or "more" ("2 more blocks") is a count
+        f.decl, f.pos = True, f.bare_num
     if f.pos_at is not None and f.verb is None:
         f.decl, f.pos = True, f.pos_at
     return f

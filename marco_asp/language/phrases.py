@@ -113,7 +113,9 @@ class ClauseFrame:
     whole: bool = False  # "as far as it will go": round its corners
     pos: int | None = None  # the position number named
     bare_num: int | None = None  # a number with no noun ("the end of this hall is 5")
-    num_first: bool = False  # ... said first ("3 is at ...")
+    #: what the clause opens with, when it says what that is (frames._subject):
+    #: position, number, it, this, np
+    subject: str | None = None
     pos_at: int | None = None  # "you are at 6"
     after_then: bool = False  # said after "then" ("..., then the lamp")
     dropped: list = field(default_factory=list)  # words no slot took
