@@ -9,6 +9,12 @@ The comb map (tests/asp_maps.py):
 and the hall map, one blue hall with a lamp at each end:
 
     L ---- o ---- o ---- o ---- o ---- L        x = 0 .. 5
+
+and the hook map (B a lamp between a fish-walled and a tower-walled stretch of blue):
+
+    A ---- B ---- C ---- D                      A-B blue, fish; B-C blue, tower
+    |    (lamp)   |   (chair)
+    E             F (sofa)
 """
 
 from __future__ import annotations
@@ -16,7 +22,7 @@ from __future__ import annotations
 import pytest
 
 from asp_facts import STRICT, one_step
-from asp_maps import MA, MB, MF, MG, MH, ML, MZ, comb, hall, make_map
+from asp_maps import MA, MB, MF, MG, MH, ML, MZ, comb, hall, hook, make_map
 from marco_asp.replay.executor import execute
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
@@ -170,3 +176,123 @@ def test_nothing_seen_anywhere_stays(planner):
     facts = one_step("find", "until(K,v(1,1,1)).", {1: "sees(V,obj(barstool),here)."})
     plan = planner.solve(facts, Pose(MG, 0))
     assert plan.final == Pose(MG, 0) and plan.steps[0].unmet == ["expect"]
+
+
+# -- after a route: stay where its end meets the description, else let the costs choose --
+
+
+def described_as_sentence(n: int, parts: str) -> str:
+    """Sentence ``n``: a described goal whose view has the ``parts`` (written with V)."""
+    k, v = f"s({n},1,1)", f"v({n},1,1)"
+    return (
+        f"sentence({n}). reading({n},1,0). step({k},find). until({k},{v}). view({v}). "
+        + parts.replace("V", v)
+        + f" described({k}).\n"
+    )
+
+
+#: "go forward one segment." (sentence 1)
+ONE_SEGMENT = one_step("travel", "count(K,1).")
+#: "walk to the lamp." (sentence 1)
+TO_THE_LAMP = one_step("travel", "until(K,v(1,1,1)).", {1: "sees(V,obj(lamp),here)."})
+
+
+def test_after_a_route_that_clearly_misses_the_goal_it_is_searched_for(planner):
+    # "go forward one segment. it is at the chair.": B has no chair; H has
+    facts = ONE_SEGMENT + described_as_sentence(2, "sees(V,obj(chair),here).")
+    plan = planner.solve(facts, Pose(MA, 90))
+    assert plan.steps[0].end.place == MB and plan.final.place == MH
+
+
+def test_after_a_route_whose_end_meets_the_goal_the_follower_stays(planner):
+    # "walk to the lamp. it is at the lamp, where the blue hall is."
+    facts = TO_THE_LAMP + described_as_sentence(
+        2, "sees(V,obj(lamp),here). sees(V,floor(blue),any)."
+    )
+    plan = planner.solve(facts, Pose(MA, 90))
+    assert plan.final == Pose(ML, 90)
+
+
+def test_the_hall_arrived_along_does_not_say_which_end_of_the_route():
+    # HOOK: "walk to the lamp. it is the lamp in the fish hall." from A: the follower
+    # arrives at B facing 90 with the fish hall behind it (the hall it walked): the end
+    # meets the description, it stays, facing as it arrived; from C (facing 270, the
+    # fish hall ahead) it stays too
+    lamp_in_the_fish_hall = described_as_sentence(
+        2, "sees(V,obj(lamp),here). sees(V,pic(fish),front)."
+    )
+    p = Planner(hook(), without=STRICT)
+    plan = p.solve(TO_THE_LAMP + lamp_in_the_fish_hall, Pose((0, 0), 90))
+    assert plan.final == Pose((1, 0), 90) and plan.steps[-1].kind == "find"
+    plan = p.solve(TO_THE_LAMP + lamp_in_the_fish_hall, Pose((2, 0), 270))
+    assert plan.final == Pose((1, 0), 270)
+    # with no route before it, the same description from B facing 90 turns to face
+    # the fish hall: there it holds best
+    plan = p.solve(
+        one_step(
+            "find",
+            "until(K,v(1,1,1)). described(K).",
+            {1: "sees(V,obj(lamp),here). sees(V,pic(fish),front)."},
+        ),
+        Pose((1, 0), 90),
+    )
+    assert plan.final == Pose((1, 0), 270)
+
+
+def test_after_a_route_a_goal_that_holds_nowhere_well_is_not_searched_for(planner):
+    # "go forward one segment. it is at the barstool with the sofa and the lamp.": the
+    # best places (F, L) hold one part of three; staying (a failed check, 3) costs less
+    # than a search that misses two parts (2 + 2)
+    three = "sees(V,obj(barstool),here). sees(V,obj(sofa),here). sees(V,obj(lamp),here)."
+    plan = planner.solve(ONE_SEGMENT + described_as_sentence(2, three), Pose(MA, 90))
+    assert plan.final.place == MB and plan.steps[-1].unmet == ["expect"]
+    # with no route before it, the same goal is searched for: the nearest part-match
+    plan = planner.solve(
+        one_step("find", "until(K,v(1,1,1)). described(K).", {1: three}), Pose(MA, 90)
+    )
+    assert plan.final.place == ML
+
+
+def test_a_check_before_a_described_goal_is_no_route(planner):
+    # "you see a wall ahead. it is at the barstool with the sofa and the lamp." from A
+    # facing 270: a check moves nothing, so the goal is searched for as if said first
+    three = "sees(V,obj(barstool),here). sees(V,obj(sofa),here). sees(V,obj(lamp),here)."
+    check = one_step("verify", "expect(K,v(1,1,1)).", {1: "sees(V,wall,front)."})
+    plan = planner.solve(check + described_as_sentence(2, three), Pose(MA, 270))
+    assert plan.final.place == ML
+
+
+# -- a search ends facing the way it walked ------------------------------------------
+
+
+def test_a_search_ends_facing_the_way_it_last_walked(planner):
+    # "find the chair" from A facing 90: east to Z, then south to H: it arrives facing
+    # 180, not as it set out
+    plan = planner.solve(FIND_THE_CHAIR, Pose(MA, 90))
+    assert plan.final == Pose(MH, 180)
+    assert execute(comb(), plan, Pose(MA, 90), FIND_THE_CHAIR).final == plan.final
+
+
+# ZIG: two shortest walks from S to the chair at T, one with a single turn, one zigzag
+#
+#        x=0       x=1       x=2
+# y=0    S ------- a
+#        |         |
+# y=1    b         c ------- d
+#        |                   |
+# y=2    e ------- f ------- T (chair)
+#
+# All floors wood.  S-b-e-f-T turns once (arriving facing 90); S-a-c-d-T turns three
+# times (arriving facing 180).  Both are four segments.
+def zig():
+    places = {(0, 0): None, (1, 0): None, (0, 1): None, (1, 1): None, (2, 1): None}
+    places |= {(0, 2): None, (1, 2): None, (2, 2): "chair"}
+    pairs = [((0, 0), (0, 1)), ((0, 1), (0, 2)), ((0, 2), (1, 2)), ((1, 2), (2, 2))]
+    pairs += [((0, 0), (1, 0)), ((1, 0), (1, 1)), ((1, 1), (2, 1)), ((2, 1), (2, 2))]
+    return make_map("zig", places, [(a, b, "wood", None) for a, b in pairs])
+
+
+@pytest.mark.parametrize("heading", [0, 90, 180, 270])
+def test_a_search_takes_the_walk_with_the_fewest_turns(heading):
+    plan = Planner(zig(), without=STRICT).solve(FIND_THE_CHAIR, Pose((0, 0), heading))
+    assert plan.final == Pose((2, 2), 90)
