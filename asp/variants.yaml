@@ -3,7 +3,7 @@
 # A variant lists modules by file stem; `base: NAME` plus `without: [...]` derives one.
 # The static modules (world, perception) are grounded once per map.
 full:
-  modules: [defined, world, perception, views, shapes, fuzzy, steps, cas_turn, cas_travel,
+  modules: [defined, world, perception, views, shapes, fuzzy, regions, steps, cas_turn, cas_travel,
             cas_conditions, verify, infer_turn, infer_travel, explore, find, find_goal,
             winding, recover, prefer, show]
 # a search walks where the text gave no route: an implicit travel too
@@ -20,3 +20,8 @@ explicit_only:
 no_find_goal:
   base: full
   without: [find_goal]
+# regions as perception (asp/regions.lp) switched off: "the brick area" is then only
+# its floor (the ablation of issue 24)
+no_regions:
+  base: full
+  without: [regions]

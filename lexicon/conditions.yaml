@@ -20,6 +20,8 @@ concepts:
   after: [after, beyond that]
   before: [before, just before, prior to]
   between: [between]
+  # outside a region ("the sofa outside the blue area"; "not in the X area" is read so too)
+  outside: [outside, outside of]
   near: [near, next to, beside, close to, alongside, adjacent to]
   facing: [facing]
   so: [so, so that, such that, in such a way that, in order that]

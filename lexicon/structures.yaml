@@ -24,7 +24,12 @@ concepts:
   # a place inside a hall, not at its end
   middle: [middle, midway, halfway, half way, partway, part way, center, centre]
   wall: [wall, walls]
-  place: [place, area, areas, spot, point, location, region, room, zone, expanse, patch]
+  place: [place, spot, point, location, patch]
+  # a region: a stretch of halls that share a floor, a kind of picture or an object
+  # (asp/regions.lp); "section(s)" and "part(s)" are a segment after a number or a count
+  # word ("two sections", "another section": lexicon.py)
+  region: [area, areas, room, rooms, zone, zones, region, regions, expanse, part, parts,
+           section, sections]
 ---
 category: FLOORN
 concepts:

@@ -30,6 +30,7 @@ FULL = [
     "views",
     "shapes",
     "fuzzy",
+    "regions",
     "steps",
     "cas_turn",
     "cas_travel",
@@ -62,6 +63,7 @@ def stems(files) -> list[str]:
         ("no_implicit_turn", ["infer_turn"]),
         ("explicit_only", ["infer_travel", "infer_turn", "explore", "find", "find_goal"]),
         ("no_find_goal", ["find_goal"]),
+        ("no_regions", ["regions"]),
     ],
 )
 def test_module_files_of_each_shipped_variant(variant, dropped):
@@ -77,6 +79,7 @@ def test_the_shipped_variants_are_exactly_these():
         "no_implicit_turn",
         "explicit_only",
         "no_find_goal",
+        "no_regions",
     }
 
 
@@ -311,5 +314,6 @@ def test_without_flags_match_the_named_variants():
         (("infer_turn",), "no_implicit_turn"),
         (("infer_travel", "find", "find_goal"), "no_implicit_travel"),
         (("find_goal",), "no_find_goal"),
+        (("regions",), "no_regions"),
     ):
         assert module_files("full", without) == module_files(variant)

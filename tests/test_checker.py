@@ -39,6 +39,16 @@ WHATS = [
     "between(obj(lamp),obj(chair))",
     "between(intersection,intersection)",
     "between(obj(sofa),end)",
+    "region(floor(blue))",
+    "region(floor(brick))",
+    "region(pic(fish))",
+    "region(pic(butterfly))",
+    "region(obj(lamp))",
+    "region(obj(easel))",
+    "region_end(floor(blue))",
+    "region_end(pic(tower))",
+    "region_middle(floor(brick))",
+    "region_middle(pic(fish))",
 ]
 WHERES = ["here", "front", "left", "right", "back", "side", "ahead", "any"]
 VIEWS = {
@@ -65,7 +75,10 @@ def planner_holds(m, view_modules) -> dict[tuple, set[str]]:
     return out
 
 
-@pytest.mark.parametrize("view_modules", [("views",), ("views", "shapes", "fuzzy")])
+@pytest.mark.parametrize(
+    "view_modules",
+    [("views",), ("views", "shapes", "fuzzy"), ("views", "shapes", "fuzzy", "regions")],
+)
 @pytest.mark.parametrize("which", ["grid_map", "l_map"])
 def test_simulator_and_planner_perception_agree_on_every_pose(which, view_modules, request):
     m = request.getfixturevalue(which)

@@ -150,7 +150,15 @@ def _readers() -> dict:
 # -- module headers -------------------------------------------------------------------
 
 #: terms a header may write inside a predicate's description (what is seen: floor(F))
-_TERMS = {("obj", 1), ("floor", 1), ("pic", 1), ("between", 2)}
+_TERMS = {
+    ("obj", 1),
+    ("floor", 1),
+    ("pic", 1),
+    ("between", 2),
+    ("region", 1),
+    ("region_end", 1),
+    ("region_middle", 1),
+}
 
 
 def _listed(text: str) -> set:
@@ -302,7 +310,15 @@ def test_docs_list_every_predicate_of_the_layer():
 
 
 def test_docs_list_no_predicate_the_layer_does_not_declare():
-    whats = {w for w in F.THINGS} | {"obj", "floor", "pic", "between"}
+    whats = {w for w in F.THINGS} | {
+        "obj",
+        "floor",
+        "pic",
+        "between",
+        "region",
+        "region_end",
+        "region_middle",
+    }
     for name, arity, line in _doc_signatures():
         if (name, arity) in F.PREDICATES or (name in whats) or name in F.WHERES:
             continue

@@ -10,7 +10,15 @@ from dataclasses import dataclass, replace
 from ..solving.facts import Floor, Obj, Thing
 from .instructions import Reading, Sentence, Step, View
 from .phrases import Arg, ClauseFrame, DirPhrase, Phrase
-from .travel import fragment_travel, has_goal, place_ahead, split_past, travel_step, turn_onto
+from .regions import OUT, attach_regions, remember_travelled
+from .travel import (
+    fragment_travel,
+    has_goal,
+    place_ahead,
+    split_past,
+    travel_step,
+    turn_onto,
+)
 from .views import (
     BACK_TO_PLACE,
     LOCATIVE,
@@ -83,6 +91,7 @@ class ReadingBuilder:
         for i, f in enumerate(frames):
             for d in f.dropped:
                 self.drop(d)
+            attach_regions(f, self.context)
             has_action = f.verb is not None or f.dirs or f.decl or f.pos is not None or f.end
             if not has_action and f.args and all(a.prep in PRE for a in f.args) and not f.be:
                 pending_pre.extend(f.args)
@@ -93,6 +102,7 @@ class ReadingBuilder:
             new, variant = self.clause(f, pending_pre, frames[i + 1 :])
             self.remember(f)
             self.remember_travel(f)
+            remember_travelled(f, self.context)
             pending_pre = []
             if variant is not None and alt is None:
                 alt = steps + variant
@@ -423,7 +433,7 @@ class ReadingBuilder:
         if pre is not None:
             d.args["pre"] = pre
         elif travel is None and args and not f.you:
-            v = self.view_from(args, {None, "at", "on", "in", "to", "between"}, "pre")
+            v = self.view_from(args, {None, "at", "on", "in", "to", "between", OUT}, "pre")
             if v is not None:
                 d.args["pre"] = v
         steps.append(d)
@@ -436,7 +446,7 @@ class ReadingBuilder:
         floors"); the walls that pictures are on are no place of their own."""
         return self.view_from(
             [a for a in args if is_np(a) and not (a.np.headcat == "PLACE" and a.np.head == "wall")],
-            LOCATIVE,
+            LOCATIVE | {OUT},
             "find",
         )
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from .grammar import chunk
 from .lexicon import Token
 from .phrases import Arg, ClauseFrame, DirPhrase, NounPhrase, Phrase, Pronoun
+from .regions import negate_in
 
 #: condition words that open a subordinate clause with its own (ignored) verb
 _CLAUSE_PREPS = {"until", "when", "at", "so", "after", "before", "past", "to"}
@@ -578,6 +579,6 @@ def _condition_idioms(tokens: list[Token]) -> list[Token]:
 
 def build_frames(tokens: list[Token]) -> list[ClauseFrame]:
     """Clause frames of one tagged sentence, in order."""
-    tokens = _condition_idioms(tokens)
+    tokens = negate_in(_condition_idioms(tokens))
     items = _flatten(chunk(tokens), tokens)
     return [_clause_frame(cl) for cl in _split(items)]

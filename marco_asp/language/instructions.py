@@ -43,7 +43,7 @@ class View:
                 Pic: lambda: f"picture {what.w}",
                 Thing: lambda: what.thing,
                 Between: lambda: str(what),
-            }[type(what)]()
+            }.get(type(what), lambda: str(what))()
             parts.append(
                 ("not " if pol == "unsees" else "")
                 + f"{w} {'at ' if where in ('here',) else 'on ' if where in ('left', 'right', 'side', 'back') else ''}{where}"

@@ -250,6 +250,8 @@ def tag(words: list[str], lexicon: Lexicon | None = None) -> list[Token]:
     return tokens
 
 
+#: words that count what follows them ("another section", "one more section")
+_COUNT_WORDS = {"another", "more", "each", "every"}
 _NOMINAL = {"UNIT", "PATH", "PLACE", "FLOOR", "FLOORN", "OBJ", "PIC", "PICN", "DIR", "MOD", "ORD"}
 
 
@@ -292,5 +294,10 @@ def _disambiguate(tokens: list[Token]) -> None:
                 _sense(tok, "ORD")
             else:
                 _sense(tok, "CONJ")
+        elif tok.cat in ("UNIT", "PLACE") and {s.cat for s in tok.senses} >= {"UNIT", "PLACE"}:
+            # "two sections", "another section" are counted segments; "the section with
+            # the butterflies", "the brick section" a region
+            counted = prev is not None and (prev.cat in ("NUM", "ORD") or prev.word in _COUNT_WORDS)
+            _sense(tok, "UNIT" if counted else "PLACE")
         elif tok.cat == "VERB" and tok.concept == "go" and w in ("keep", "pass", "passes"):
             pass

@@ -10,6 +10,7 @@ from dataclasses import replace
 from ..solving.facts import Thing
 from .instructions import Step
 from .phrases import Arg, ClauseFrame, DirPhrase
+from .regions import OUT, features, is_region
 from .views import (
     STRUCT_AT_HERE,
     UNTIL,
@@ -53,6 +54,17 @@ def travel_step(
             else:
                 drop(f"{prep} {np.words}")
             continue
+        if (
+            is_region(np)
+            and features(np)
+            and (prep in ("on", OUT) or (prep is None and f.verb in ("go", "reach")))
+        ):
+            # "walk until you are in the brick room", "head for the brick section",
+            # "walk out of the blue area": the travel ends in the region (or out of it)
+            v = view_of(np, "until")
+            if v is not None:
+                until_atoms.extend(v.atoms)
+            continue
         if options and prep == "toward" and np.headcat == "PLACE" and np.head in STRUCT_AT_HERE:
             until_atoms.append(("sees", Thing(STRUCT_AT_HERE[np.head]), "front"))
             continue
@@ -72,11 +84,14 @@ def travel_step(
             and not np.objs
             and (np.attached or np.size)
             and all(
-                w.kind == "np" and w.headcat in ("PATH", "FLOORN", "FLOOR") for w in np.attached
+                w.kind == "np"
+                and (w.headcat in ("PATH", "FLOORN", "FLOOR") or (np.size and is_region(w)))
+                for w in np.attached
             )
         ):
             # "to the end of the blue hall": the hall named is the one travelled, to its
-            # end; "to the longer end (of the hall)": the travel starts facing that way
+            # end; "to the longer end (of the hall, of the pink area)": the travel starts
+            # facing that way, along the region's floor
             if np.attached:
                 hall = replace(np.attached[0], where=None, attached=list(np.attached[1:]))
                 v = view_of(hall, "path")

@@ -15,9 +15,13 @@ from dataclasses import replace
 from ..solving.facts import Between, Floor, Obj, Pic, Thing
 from .instructions import View
 from .phrases import Arg, DirPhrase, Phrase
+from .regions import entering, features, is_region, region_atoms, shape_atoms
 
 PRE = {"at", "when", "after"}
 UNTIL = {"until", "to", "into", "onto", "before"}
+#: where a region is, by the role its phrase plays: one is in it (a goal, a check, a
+#: place looked for), faces into it, or sees it ahead; a path followed has its floor
+_REGION_WHERE = {"face": "front", "post": "front", "toward": "ahead", "far": "ahead"}
 #: the phrases that say where a place is or what it has ("at the corner", "in the
 #: pink area", "where the halls meet", "with an easel", "between the sofa and the lamp")
 LOCATIVE = {None, "at", "on", "when", "with", "between", "near", "to"}
@@ -59,7 +63,16 @@ def view_of(np: Phrase | None, role: str) -> View | None:
     toward, away, face, verify, post, back)."""
     if np is None or np.kind != "np":
         return None
+    if is_region(np) and features(np) and role not in ("path", "away", "back"):
+        # "the brick area", "the room with the towers": a region, not one place
+        atoms = region_atoms(np, where_of(np, _REGION_WHERE.get(role, "here")))
+        return make_view(atoms + (entering(np) if role == "until" else []))
     atoms = []
+    shape = shape_atoms(np) if role not in ("path", "away", "back") else None
+    if shape is not None:
+        # "the end of the blue area", "the middle of the brick room"
+        atoms += shape
+        np = replace(np, attached=[w for w in np.attached if not is_region(w)])
     parts = [np] + [w for w in np.attached if w.kind == "np"]
     if np.headcat in ("PICN", "FLOORN") and np.where:
         # "the pics of towers are to your back": the pictures named in the of-phrase
@@ -71,6 +84,13 @@ def view_of(np: Phrase | None, role: str) -> View | None:
     several_floors = len(set(floors)) > 1
     for p in parts:
         head, headcat = p.head, p.headcat
+        if p is np and shape is not None:
+            continue  # its end or middle, said of the region above
+        if p is not np and is_region(p) and features(p):
+            # "the sofa in the brick area", "the easel, not in the pink area"
+            if role not in ("path", "away", "back"):
+                atoms += region_atoms(p, "here")
+            continue
         if p.neg:
             if p is not np and p.floors and role in ("face", "path"):
                 # "face the fish hall with no pink floors": not that floor down the hall
@@ -123,7 +143,9 @@ def view_of(np: Phrase | None, role: str) -> View | None:
                 )
             )
         if role == "path" and headcat not in ("PATH", "FLOORN", "FLOOR", "PIC", "PICN"):
-            continue  # only a corridor's floor or pictures describe a path to follow
+            if not is_region(p):
+                continue  # only a corridor's floor or pictures describe a path to follow
+            # "follow the pink floored area": the path has the region's floor
         if role in ("toward", "away", "far") and headcat == "PLACE":
             pass  # "towards the brick intersection": only its floors are seen from afar
         elif role in ("back", "face") and headcat == "PLACE" and head in STRUCT_AT_HERE:

@@ -181,8 +181,8 @@ class ViewId(Term):
 
 class What(Term):
     """What a view expects: an object, a floor, a picture, a kind of thing (path, wall,
-    intersection, corner, deadend, tee, end, middle, long, short), or something between
-    two things."""
+    intersection, corner, deadend, tee, end, middle, long, short), something between
+    two things, or a region (its end, its middle)."""
 
     @classmethod
     def from_symbol(cls, sym: clingo.Symbol) -> What:
@@ -219,6 +219,28 @@ class Between(What):
     y: What
 
 
+@term("region")
+class Region(What):
+    """The region of a floor, a picture or an object: the places that share it, as the
+    follower sees them (asp/regions.lp)."""
+
+    x: What
+
+
+@term("region_end")
+class RegionEnd(What):
+    """Where the region of X ends, walking through it: X behind, not ahead."""
+
+    x: What
+
+
+@term("region_middle")
+class RegionMiddle(What):
+    """Inside the region of X: X ahead and behind."""
+
+    x: What
+
+
 @dataclass(frozen=True)
 class Thing(What):
     """A constant What: ``path``, ``wall``, ``intersection``, ``corner``, ``deadend``,
@@ -234,7 +256,15 @@ class Thing(What):
         return cls(_const_value(sym))
 
 
-_WHAT: dict[str, type[What]] = {"obj": Obj, "floor": Floor, "pic": Pic, "between": Between}
+_WHAT: dict[str, type[What]] = {
+    "obj": Obj,
+    "floor": Floor,
+    "pic": Pic,
+    "between": Between,
+    "region": Region,
+    "region_end": RegionEnd,
+    "region_middle": RegionMiddle,
+}
 THINGS = (
     "path",
     "wall",
