@@ -15,8 +15,9 @@ Models:  MARCO's places and paths as the follower sees them by looking round fro
                        opposite; for a side hall, than the hall the follower stands in
                        ("a short alley to the right", a branch off a longer hall);
          between(X,Y)  X down the corridor one way and Y the opposite way (X, Y an
-                       object obj(O) or a kind of place): "between the bench and the
-                       lamp", "between two intersections".
+                       object obj(O), obj(thing) for any object, or a kind of place):
+                       "between the bench and the lamp", "between two intersections",
+                       "between the two objects".
 Reads:   view_part/3, relative_direction/1, structure/1, lookway/2 (views.lp); pose/2,
          ahead/4, dirsee/4, objsee/2, pk/3, stretch/3, rel/3 (perception.lp).
 Defines: more part_holds/5 atoms for views.lp.
@@ -64,6 +65,7 @@ part_holds(V,short,R,P,H) :- view_part(V,short,R), sizeway(R,R2), shorter_way(P,
 between_end(X) :- view_part(_,between(X,_),_).
 between_end(Y) :- view_part(_,between(_,Y),_).
 seen_way(P,H,obj(O)) :- between_end(obj(O)), ahead(P,H,D,Q), D >= 1, objsee(Q,O).
+seen_way(P,H,obj(thing)) :- between_end(obj(thing)), ahead(P,H,D,Q), D >= 1, objsee(Q,O).
 seen_way(P,H,X) :- between_end(X), structure(X), ahead(P,H,D,Q), D >= 1, pk(Q,H,X).
 part_holds(V,between(X,Y),R,P,H) :- view_part(V,between(X,Y),R), R != front, R != ahead, pose(P,H),
                                     seen_way(P,H2,X), rel(H2,back,H3), seen_way(P,H3,Y).

@@ -3,7 +3,7 @@
 # A variant lists modules by file stem; `base: NAME` plus `without: [...]` derives one.
 # The static modules (world, perception) are grounded once per map.
 full:
-  modules: [defined, world, perception, views, shapes, fuzzy, regions, steps, cas_turn, cas_travel,
+  modules: [defined, world, perception, views, shapes, fuzzy, regions, generic, steps, cas_turn, cas_travel,
             cas_conditions, verify, infer_turn, infer_travel, explore, find, find_goal,
             winding, recover, prefer, show]
 # a search walks where the text gave no route: an implicit travel too

@@ -6,7 +6,9 @@ concepts:
   blue: [blue, blue tiled, blue tile, blue tiles, bvlue, navy, aqua, turquoise]
   brick: [brick, bricks, bricked, red brick, red, brown brick, red stone, rust]
   concrete: [concrete, bare concrete, bare, cement, plain cement, plain, white cement,
-             white, regular concrete, grey concrete, gray concrete, cinder]
+             white, regular concrete, grey concrete, gray concrete, cinder,
+             # a floor with nothing on it is the plain one
+             no tiles, no tile, without tiles, untiled, unpainted, unpainted floor]
   flower: [flower, flowers, flowered, flowery, floral, pink, pink flowered, rose, roses,
            pink flower, pnk]
   grass: [grass, grassy, green, green grass, lawn, turf]

@@ -49,7 +49,7 @@ concepts:
   filler: [please, okay, ok, well, so, again, too, however, though, although, maybe, probably,
            believe, think, guess, hopefully, regardless, of course, perspective, able,
            possible, really, actually, quite, still, almost, sure, certain, way, ways,
-           direction, directions, choice, choices, option, options, thing, things, something,
+           direction, directions, choice, choices, option, options,
            for, as, like, kind, sort, either, even, just, which, whose, who, what,
            many, more, much, most, less, total, click, series, together, brings, leads, lead,
            form, forms, located,

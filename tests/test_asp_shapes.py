@@ -58,6 +58,8 @@ CASES = [
     ("sees(V,between(obj(lamp),obj(chair)),here).", BN, 0, True),  # any heading at N
     ("sees(V,between(obj(chair),obj(lamp)),here).", BM, 90, True),
     ("sees(V,between(obj(lamp),obj(chair)),here).", BX, 90, False),  # the chair is here
+    ("sees(V,between(obj(thing),obj(thing)),here).", BN, 90, True),  # any two objects
+    ("sees(V,between(obj(thing),obj(thing)),here).", BW, 90, False),  # the lamp is here
     ("sees(V,between(obj(lamp),obj(chair)),here).", BZ, 270, False),  # both one way
     ("sees(V,between(obj(lamp),obj(chair)),here).", BS, 0, False),
     ("sees(V,between(obj(lamp),end),here).", BN, 90, True),  # Z's wall east

@@ -31,6 +31,7 @@ FULL = [
     "shapes",
     "fuzzy",
     "regions",
+    "generic",
     "steps",
     "cas_turn",
     "cas_travel",

@@ -49,6 +49,8 @@ WHATS = [
     "region_end(pic(tower))",
     "region_middle(floor(brick))",
     "region_middle(pic(fish))",
+    "obj(thing)",
+    "between(obj(thing),obj(thing))",
 ]
 WHERES = ["here", "front", "left", "right", "back", "side", "ahead", "any"]
 VIEWS = {
@@ -77,7 +79,7 @@ def planner_holds(m, view_modules) -> dict[tuple, set[str]]:
 
 @pytest.mark.parametrize(
     "view_modules",
-    [("views",), ("views", "shapes", "fuzzy"), ("views", "shapes", "fuzzy", "regions")],
+    [("views",), ("views", "shapes", "fuzzy"), ("views", "shapes", "fuzzy", "regions", "generic")],
 )
 @pytest.mark.parametrize("which", ["grid_map", "l_map"])
 def test_simulator_and_planner_perception_agree_on_every_pose(which, view_modules, request):

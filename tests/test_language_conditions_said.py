@@ -226,8 +226,10 @@ def test_a_hall_faced_with_no_floor_of_a_kind_is_not_that_floor():
     # at X the wood hall runs north: facing it, the follower turns away from it
     assert follow(planner, "face the hall with no wood floor", Pose(CX, 0)).final.heading != 0
     assert follow(planner, "face the hall with the wood floor", Pose(CX, 90)).final == Pose(CX, 0)
-    # "no furniture" names no floor: nothing is expected of it
-    assert steps_of("face the hall with no furniture")[0] is None
+    # "no furniture" names no floor, but no object at all down that hall (generic.lp)
+    assert steps_of("face the hall with no furniture")[0] == [
+        ("turn", {"until": (("unsees", "obj(thing)", "front"), ("sees", "path", "front"))})
+    ]
 
 
 def test_a_distance_said_with_a_side_goes_that_way(on_comb):

@@ -8,12 +8,14 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from ..solving.facts import Floor, Obj, Thing
+from .generic import empty_hall_arg, fold_nothing
 from .instructions import Reading, Sentence, Step, View
 from .phrases import Arg, ClauseFrame, DirPhrase, Phrase
 from .regions import OUT, attach_regions, remember_travelled
 from .travel import (
     fragment_travel,
     has_goal,
+    past_beyond,
     place_ahead,
     split_past,
     travel_step,
@@ -92,6 +94,7 @@ class ReadingBuilder:
             for d in f.dropped:
                 self.drop(d)
             attach_regions(f, self.context)
+            fold_nothing(f)
             has_action = f.verb is not None or f.dirs or f.decl or f.pos is not None or f.end
             if not has_action and f.args and all(a.prep in PRE for a in f.args) and not f.be:
                 pending_pre.extend(f.args)
@@ -302,6 +305,9 @@ class ReadingBuilder:
             return self.verify_sides(c)
         if _VERB_CLASS.get(c.verb) == "find" and not c.turn_dirs:
             return self.find_clause(c)
+        empty = empty_hall_arg(c.args) if c.verb in ("turn", "take", "go") else None
+        if empty is not None and not c.dirs and c.pre is None:
+            return self.turn_into_clause(c, empty)
         goal = self.described_goal(c)
         if goal is not None:
             return goal
@@ -349,6 +355,15 @@ class ReadingBuilder:
             steps.append(Step("turn", {"until": View(BACK_TO_PLACE[np.head])}))
         else:
             self.drop(np.words)
+
+    def turn_into_clause(self, c: _Clause, hall: Arg):
+        """ "turn into the side hall with no furniture", "take the empty side hall": at
+        the place where such a hall opens to one side, turn to face down it (how far to
+        go down it, the text says next)."""
+        c.steps.append(
+            Step("turn", {"pre": view_of(hall.np, "until"), "until": view_of(hall.np, "face")})
+        )
+        return c.steps, None
 
     # -- verify ----------------------------------------------------------------------
     def verify_sides(self, c: _Clause):
@@ -660,6 +675,7 @@ class ReadingBuilder:
             travel.args["pre"] = pre
         steps += split_past(travel)
         steps.append(travel)
+        steps += past_beyond(f, travel)
         if turn_dirs and len(steps) >= 2 and steps[-2].kind == "turn":
             turn_only = turn_onto(steps[-2], travel)
             if turn_only is not None:

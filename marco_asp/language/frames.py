@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .generic import generic_idioms
 from .grammar import chunk
 from .lexicon import Token
 from .phrases import Arg, ClauseFrame, DirPhrase, NounPhrase, Phrase, Pronoun
@@ -56,6 +57,8 @@ class _PP:
 def _np_frame(tokens: list[Token]) -> NounPhrase:
     f = NounPhrase(words=" ".join(t.word for t in tokens))
     for t in tokens:
+        if t.cat == "OBJ" and t.concept == "thing" and f.headcat is not None:
+            continue  # "a painting thing": the noun before says what the thing is
         if t.cat == "FLOOR":
             f.floors.append(t.concept)
         elif t.cat == "OBJ":
@@ -579,6 +582,6 @@ def _condition_idioms(tokens: list[Token]) -> list[Token]:
 
 def build_frames(tokens: list[Token]) -> list[ClauseFrame]:
     """Clause frames of one tagged sentence, in order."""
-    tokens = negate_in(_condition_idioms(tokens))
+    tokens = generic_idioms(negate_in(_condition_idioms(tokens)))
     items = _flatten(chunk(tokens), tokens)
     return [_clause_frame(cl) for cl in _split(items)]

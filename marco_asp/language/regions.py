@@ -113,6 +113,11 @@ def attach_regions(f: ClauseFrame, context: dict) -> None:
     kept: list[Arg] = []
     for a in f.args:
         np = a.np
+        if _this_hall(np) and a.prep in IN and kept and "hall" in context:
+            # "the sofa in this hallway", after a travel along or to a hall: the region
+            # of that hall's floor or pictures
+            np = replace(context["hall"], words=np.words, this=True)
+            a.np = np
         if is_region(np) and a.prep in IN | {OUT, None}:
             if not features(np) and np.this and "region" in context:
                 np = replace(context["region"], words=np.words, this=True, neg=False)
@@ -145,16 +150,19 @@ def attach_regions(f: ClauseFrame, context: dict) -> None:
 def remember_travelled(f: ClauseFrame, context: dict) -> None:
     """After a travel to or along a hall of some floor or pictures ("go down this hallway
     until you see the fish hallways"), "this area" is the region of them, unless a
-    region was named since."""
+    region was named since, and "in this hallway" the region of that hall."""
     if f.verb is None:
         return
     for a in reversed(f.args):
         np = a.np
-        if a.prep in ("until", "to", "into", "onto", "along") and np.kind == "np":
+        hall = np.kind == "np" and np.headcat in ("PATH", "FLOOR", "FLOORN")
+        if np.kind == "np" and (
+            a.prep in ("until", "to", "into", "onto", "along") or (a.prep is None and hall)
+        ):
             if np.objs or is_region(np):
                 return
             if np.floors or np.pics:
-                context["region"] = NounPhrase(
+                context["region"] = context["hall"] = NounPhrase(
                     head="region",
                     headcat="PLACE",
                     floors=list(np.floors),
@@ -162,3 +170,13 @@ def remember_travelled(f: ClauseFrame, context: dict) -> None:
                     words=np.words,
                 )
                 return
+
+
+def _this_hall(np: Phrase) -> bool:
+    """ "this hallway", "this hall" with nothing more said of it."""
+    return (
+        np.kind == "np"
+        and np.headcat == "PATH"
+        and np.this
+        and not (np.floors or np.pics or np.objs or np.attached)
+    )

@@ -149,6 +149,12 @@ def travel_step(
                 s.args["path"] = v
             elif v is None and np.headcat not in ("PATH",) and not np.size:
                 drop(np.words)
+        elif prep == "past" and passed_count(np):
+            # "walk past the two objects": to the second, then on past it (past_beyond)
+            v = view_of(np, "until")
+            if v is not None:
+                until_atoms.extend(v.atoms)
+                count = passed_count(np)
         elif prep == "past":
             v = view_of(np, "past")
             if v is not None:
@@ -196,6 +202,21 @@ def travel_step(
         if count:
             s.args["count"] = count
     return s
+
+
+def passed_count(np) -> int | None:
+    """How many things "past the two objects", "past both lamps" counts (two or more
+    objects named with a number): the travel goes on past the last of them."""
+    n = np.num if np.kind == "np" and np.objs else None
+    return n if n and n >= 2 else None
+
+
+def past_beyond(f: ClauseFrame, travel: Step) -> list[Step]:
+    """After a travel to the last of the things counted past ("walk past the two
+    objects"), the segment that takes the follower past it."""
+    if any(a.prep == "past" and passed_count(a.np) for a in f.args) and "until" in travel.args:
+        return [Step("travel", {"count": 1})]
+    return []
 
 
 def turn_onto(turn: Step, travel: Step) -> list[Step] | None:

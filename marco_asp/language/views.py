@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..solving.facts import Between, Floor, Obj, Pic, Thing
+from .generic import is_generic
 from .instructions import View
 from .phrases import Arg, DirPhrase, Phrase
 from .regions import entering, features, is_region, region_atoms, shape_atoms
@@ -50,6 +51,20 @@ _ASIDE_ROLES = {"until", "pre", "face", "post"}
 #: where a hall's length ("the longer end", "a short alley") is judged, by role: the way
 #: faced, unless the phrase names a side (asp/shapes.lp)
 _SIZE_WHERE = {"back": "back", "until": "side", "pre": "side", "verify": "any", "see": "any"}
+
+
+#: the roles in which a hall is the one faced or taken (down the corridor in front)
+_FACED = {"face", "path", "post", "toward"}
+
+
+def _nothing_where(np: Phrase, role: str) -> str:
+    """Where no object is seen, for "no furniture" said of ``np``: down a hall faced or
+    taken, down a side hall looked for, at a place itself ("an empty intersection")."""
+    if np.headcat != "PATH":
+        return "here"
+    if np.where in ("left", "right", "side", "back", "front"):
+        return np.where
+    return "front" if role in _FACED else "side"
 
 
 def where_of(np: Phrase, default: str) -> str:
@@ -90,6 +105,13 @@ def view_of(np: Phrase | None, role: str) -> View | None:
             # "the sofa in the brick area", "the easel, not in the pink area"
             if role not in ("path", "away", "back"):
                 atoms += region_atoms(p, "here")
+            continue
+        if p.neg and p is not np and is_generic(p):
+            # "the hall with no furniture": no object down that hall (or at that place)
+            where = _nothing_where(np, role)
+            atoms.append(("unsees", Obj("thing"), where))
+            if np.headcat == "PATH":
+                atoms.append(("sees", Thing("path"), where))  # and a hall that way
             continue
         if p.neg:
             if p is not np and p.floors and role in ("face", "path"):
@@ -239,7 +261,8 @@ def between_view(np: Phrase) -> View | None:
     terms = []
     for p in [np] + [w for w in np.attached if w.kind == "np"]:
         if p.objs:
-            terms.append(Obj(p.objs[0]))
+            # "between the two objects": one thing each way
+            terms += [Obj(p.objs[0])] * (2 if p.num == 2 and len(p.objs) == 1 else 1)
         elif p.headcat == "PLACE" and p.head in STRUCT_AT_HERE:
             terms += [Thing(STRUCT_AT_HERE[p.head])] * (2 if p.num == 2 else 1)
     if len(terms) < 2:

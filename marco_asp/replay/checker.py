@@ -6,7 +6,7 @@ checker derives the same perception atoms from :func:`marco_asp.world.simulator.
 (the Python perception model, written separately) -- the views of all four headings at
 the follower's place, as turning in place shows them -- and evaluates the instruction's
 view descriptions with the view modules (``VIEW_MODULES``: views.lp, shapes.lp, fuzzy.lp,
-regions.lp).  A Verify that the plan believes met but the
+regions.lp, generic.lp).  A Verify that the plan believes met but the
 simulator's view contradicts points at a perception bug on one side or the other.
 """
 
@@ -106,7 +106,7 @@ def perception_facts(m: Map, v: View) -> list[F.Term]:
 
 #: the modules that say when a view description holds (not how the follower plans),
 #: with defined.lp, which declares the inputs a text may leave without facts (unsees/3)
-VIEW_MODULES = ("defined", "views", "shapes", "fuzzy", "regions")
+VIEW_MODULES = ("defined", "views", "shapes", "fuzzy", "regions", "generic")
 
 
 #: a stand-in name for a view description in a verdict's key: what a view expects, not
