@@ -18,6 +18,7 @@ from ..solving.facts import Floor
 from .clause_base import Clause, ClauseBase
 from .instructions import Step, View
 from .phrases import Arg, NounPhrase
+from .regions import OUT
 from .travel import has_goal, place_ahead, split_past
 from .views import LOCATIVE, PRE, count_of, is_np, make_view
 
@@ -84,7 +85,7 @@ class GoalClauses(ClauseBase):
         if pre is not None:
             d.args["pre"] = pre
         elif travel is None and args and not f.you:
-            v = self.view_from(args, {None, "at", "on", "in", "to", "between"}, "pre")
+            v = self.view_from(args, {None, "at", "on", "in", "to", "between", OUT}, "pre")
             if v is not None:
                 d.args["pre"] = v
         steps.append(d)
@@ -99,7 +100,7 @@ class GoalClauses(ClauseBase):
         the blue hall meets the wood hall") are where they meet: each on some side."""
         v = self.view_from(
             [a for a in args if is_np(a) and not (a.np.headcat == "PLACE" and a.np.head == "wall")],
-            LOCATIVE,
+            LOCATIVE | {OUT},
             "find",
         )
         faced = {what for pol, what, where in v.atoms if isinstance(what, Floor)} if v else set()
