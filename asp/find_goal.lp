@@ -16,7 +16,9 @@ Models:  MARCO's Find, and Declare-goal with a description.  A find step carries
            does not move);
          - a described goal is searched for only when no later step moves: with a
            turn or travel still to come it was said in passing, and is read as a
-           check of where the follower stands (as verify.lp's Verify);
+           check of where the follower stands (as verify.lp's Verify) -- unless it
+           is only a place or an object named alone (named/1: "the lamp. left."),
+           a route said tersely: the way on;
          - a described goal after a route (a turn, travel or find before it): where
            the route's end meets the description -- every part holds there but those
            about the hall the follower arrived along, which any end of that route
@@ -27,7 +29,7 @@ Models:  MARCO's Find, and Declare-goal with a description.  A find step carries
          A search costs a little (a plan whose earlier steps already end where the
          goal holds is better), and each part of the description the best place
          misses costs as much.
-Reads:   step/2, until/2, described/1, sees/3, unsees/3 (instruction facts); pose/2,
+Reads:   step/2, until/2, described/1, named/1, sees/3, unsees/3 (instruction facts); pose/2,
          ahead/4, dirsee/4 (perception.lp); part_holds/5 (views.lp, shapes.lp,
          fuzzy.lp); main_begin/3, step_end/3, main_move/6, active/1 (steps.lp);
          unmet/2 (its own).
@@ -83,6 +85,8 @@ find_later(s(S,R,I),s(S2,R2,I2)) :- step(s(S,R,I),find), step(s(S2,R2,I2),_), S2
 find_later(s(S,R,I),s(S,R,I2)) :- step(s(S,R,I),find), step(s(S,R,I2),_), I2 > I.
 find_search(K) :- step(K,find), not described(K).
 find_search(K) :- step(K,find), described(K), not find_moves_after(K).
+% ... but a place or an object named alone is the way on ("the lamp. left.")
+find_search(K) :- step(K,find), described(K), named(K).
 
 % after a route: where the route's end meets the description, the goal is there.  The
 % floors and pictures seen behind are those of the hall the follower arrived along:

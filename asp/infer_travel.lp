@@ -9,9 +9,10 @@ Models:  "At the corner, turn left" needs a Travel to the corner first: travel a
          opens (the travel between two consecutive turns, or after a travel whose end
          the text left open).
 Reads:   step/2, pre/2, count/2, direction/2 (instruction facts); pose/2, ahead/4,
-         rel/3, dirsee/4 (perception.lp); holds/3 (views.lp); begin/3, implicit_move/6
-         (steps.lp).
-Defines: offer_implicit(K,P,H,Q,T,implicit_travel), penalty(K,implicit_travel,1|2).
+         rel/3, dirsee/4 (perception.lp); holds/3 (views.lp); begin/3, implicit_move/6,
+         active/1 (steps.lp).
+Defines: offer_implicit(K,P,H,Q,T,implicit_travel), penalty(K,implicit_travel,1|2),
+         unmet(K,pre) (a counted place, N >= 2, is not where the step begins).
 Helpers: pre_count/2, pre_count_given/1, pre_fails/3, pre_match/4, pre_rank/5,
          pre_match_turned/5, pre_rank_turned/6; side_open(K,Q,H) (at (Q,H) the side K
          turns to opens), side_open_before/4.
@@ -40,6 +41,10 @@ offer_implicit(K,P,H,Q,H,implicit_travel) :- step(K,turn), direction(K,R), R != 
                                              not side_open_before(K,P,H,D).
 side_open_before(K,P,H,D) :- begin(K,P,H), ahead(P,H,D,_), side_open(K,Q,H), ahead(P,H,D2,Q),
                              D2 >= 1, D2 < D.
+
+% "turn left at the second intersection": the place stood at is at most the first, so a
+% turn made where it begins misses the count (the precondition is not met there)
+unmet(K,pre) :- pre_count(K,N), N >= 2, active(K), implicit_move(K,P,H,P,H,none).
 
 penalty(K,implicit_travel,1) :- implicit_move(K,_,H,_,H,implicit_travel).
 penalty(K,implicit_travel,2) :- implicit_move(K,_,H,_,T,implicit_travel), T != H.

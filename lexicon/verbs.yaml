@@ -16,7 +16,7 @@ concepts:
   take: [take, taek, tke, make, makes, hook]
   follow: [follow, follows, following, followed, trace]
   reach: [reach, reaches, reached, rech, hit, hits, arrive, arrives, arrived, get to, gets to,
-          come to, comes to, run into, meet, meets, bump into, encounter,
+          come to, comes to, arrive at, arrives at, arrived at, run into, meet, meets, bump into, encounter,
           get, gets, end up]
   search: [find, finds, locate, look for, looking for, search for, searching for, seek,
            hunt for]

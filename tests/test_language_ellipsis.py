@@ -41,8 +41,10 @@ def test_a_description_after_then_is_not_a_travel():
     # "is", a side or a direction make it a check or a turn
     assert kinds("walk to the lamp, then the chair should be ahead") == [["travel", "verify"]]
     assert kinds("walk to the lamp. the chair is on your left.")[1] != ["travel"]
-    # no travel before: nothing to continue
-    assert kinds("turn left. then the blue hall.")[1] == ["verify"]
+    # no travel before, but a hall after "then" is still the way on (issue 24, item 4:
+    # "left. then blue."): down it; a hall said with "is" stays a check
+    assert kinds("turn left. then the blue hall.")[1] == ["travel"]
+    assert kinds("turn left. then the blue hall is ahead.")[1] == ["verify"]
 
 
 # -- coordination: two verbs, one goal -------------------------------------------------------

@@ -15,7 +15,7 @@ from .goals import GoalClauses
 from .instructions import Reading, Step, View
 from .phrases import Arg, ClauseFrame, DirPhrase, Phrase
 from .regions import attach_regions, remember_travelled
-from .travel import fragment_travel, past_beyond, split_past, turn_onto
+from .travel import distance_only, fragment_travel, past_beyond, split_past, turn_onto
 from .views import (
     BACK_TO_PLACE,
     PRE,
@@ -105,6 +105,10 @@ class ReadingBuilder(GoalClauses):
         grey hall. then the rose hall." goes down the rose hall.  A phrase that says
         "is", "you", a side or a direction is a description or a turn, not this."""
         last = self.context.get("travel")
+        if last is None and f.after_then and f.args:
+            # "left. then blue.": a hall named after "then" is the way on, down it
+            if all(is_np(a) and a.np.headcat in ("PATH", "FLOOR", "FLOORN") for a in f.args):
+                last = ("go", "along")
         if (
             last is None
             or f.verb is not None
@@ -281,6 +285,8 @@ class ReadingBuilder(GoalClauses):
             c.verb = "take"
         if c.verb is None and fragment_travel(f, c.args):
             c.verb = "go"  # "grassy hall to blue hall", "down the red hall till you hit ..."
+        if c.verb is None and distance_only(f, c.args):
+            c.verb = "go"  # "then one segment.", "2 more blocks.": a distance is a travel
         if f.decl or f.pos is not None or c.verb == "stop":
             return self.declare_clause(c)
         # "there is a bench two segments farther down the hall", "the lamp will be ahead":
@@ -486,6 +492,9 @@ class ReadingBuilder(GoalClauses):
         s = Step("turn", {"direction": d.dir})
         if pre is not None:
             s.args["pre"] = pre
+            k = self.pre_count(c.pre_args + f.args)
+            if k:
+                s.args["count"] = k  # "make a left at the second intersection"
         steps.append(s)
         travel = (
             self.travel(f, args, [x for x in c.dirs if x is not d])
@@ -520,6 +529,9 @@ class ReadingBuilder(GoalClauses):
             if pre is not None:
                 s.args["pre"] = pre
                 pre = None
+                n = self.pre_count(c.pre_args + f.args)
+                if n:
+                    s.args["count"] = n  # "go left at the 2nd corner"
             steps.append(s)
         travel = self.travel(f, args, c.dirs)
         if pre is not None:

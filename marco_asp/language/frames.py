@@ -223,6 +223,7 @@ def _clause_frame(items: list) -> ClauseFrame:
     cond_you = None  # the word opening "until/when/where you ...", up to its object
     tee = None  # the ways one can go, just said ("... left or right onto X")
     last_np = None
+    loose_num: tuple[int, str] | None = None  # a number not before its noun ("two more ...")
     last_with = None  # the noun phrase just attached with "with/containing/of", if any
     coord = None  # an object or pictures just coordinated ("... and the towers")
     for c in items:
@@ -288,6 +289,7 @@ def _clause_frame(items: list) -> ClauseFrame:
                     f.bare_num = int(concept)  # "the end of this hall is 5", "3 is at ..."
                 else:
                     f.dropped.append(c.words)
+                    loose_num = (int(concept), c.words)  # "go two more segments"
             elif cat in ("DET", "FILL", "MOD", "CONJ", "COMMA", "MEET"):
                 pass
             else:
@@ -460,6 +462,13 @@ def _clause_frame(items: list) -> ClauseFrame:
         f.decl, f.pos = True, f.bare_num
     if f.pos_at is not None and f.verb is None:
         f.decl, f.pos = True, f.pos_at
+    units = [a for a in f.args if isinstance(a.np, NounPhrase) and a.np.headcat == "UNIT"]
+    if f.bare_num is not None and not f.decl and units and units[0].np.num is None:
+        # "2 more blocks", "two more segments": the number counts the unit after "more"
+        units[0].np.num, f.bare_num = f.bare_num, None
+    elif loose_num is not None and units and units[0].np.num is None:
+        units[0].np.num = loose_num[0]
+        f.dropped.remove(loose_num[1])
     return f
 
 

@@ -126,6 +126,13 @@ class GoalClauses(ClauseBase):
             s.args["pre"] = pre
         return c.steps + [s], None
 
+    def goal_is_subject(self, c: Clause) -> bool:
+        """Whether the goal itself is the clause's subject ("it is ...", "your goal is
+        ...", "position 2 is ...")."""
+        tokens = self.model.tokens
+        it_first = bool(tokens) and tokens[0].cat == "PRON" and tokens[0].word == "it"
+        return c.frame.subject in _GOAL_SUBJECTS or it_first
+
     def describes_goal(self, c: Clause) -> bool:
         """Whether the clause says where the goal is, by its subject: the goal itself
         ("position 2 is at the chair", "your goal is the chair", "but 2 is at ...",
@@ -133,10 +140,8 @@ class GoalClauses(ClauseBase):
         named as the position ("the chair is position 2", not "this intersection is
         position 2"), or a place or object alone ("the corner with the lamp.")."""
         f = c.frame
-        tokens = self.model.tokens
-        it_first = bool(tokens) and tokens[0].cat == "PRON" and tokens[0].word == "it"
         position = f.decl or f.pos is not None
-        if f.subject in _GOAL_SUBJECTS or it_first:
+        if self.goal_is_subject(c):
             return True
         if position and any(a.prep == "with" for a in c.all_args):
             return True
@@ -188,7 +193,10 @@ class GoalClauses(ClauseBase):
         v = self.find_view(c.all_args)
         if v is None:
             return None
-        steps = c.steps + [Step("find", {"until": v, "described": True})]
+        find = Step("find", {"until": v, "described": True})
+        if not position and not self.goal_is_subject(c) and self.named_alone(c):
+            find.args["named"] = True  # "the lamp.": the way on, even with more to come
+        steps = c.steps + [find]
         if position:
             steps.append(Step("declare", {"goal": f.pos} if f.pos is not None else {}))
         return steps, None

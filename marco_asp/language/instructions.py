@@ -116,7 +116,7 @@ class Sentence:
 #: the step arguments that are not views: name -> fact class
 _VALUE_ARGS = {"direction": F.Direction, "count": F.Count, "goal": F.Goal}
 #: the step arguments that are flags (True): name -> fact class
-_FLAG_ARGS = {"winding": F.Winding, "described": F.Described}
+_FLAG_ARGS = {"winding": F.Winding, "described": F.Described, "named": F.Named}
 _POLARITY = {"sees": F.Sees, "unsees": F.Unsees}
 
 

@@ -271,6 +271,16 @@ def fragment_travel(f: ClauseFrame, args: list[Arg]) -> bool:
     return True
 
 
+def distance_only(f: ClauseFrame, args: list[Arg]) -> bool:
+    """A verb-less, be-less clause that is only a distance ("then one segment.", "2 more
+    blocks.", "three spaces."): how far to go on, the travel's verb left unsaid."""
+    if f.be or f.decl or f.you or f.pos is not None or f.bare_num is not None or not args:
+        return False
+    return all(
+        a.prep is None and is_np(a) and a.np.headcat == "UNIT" and (a.np.num or 0) > 0 for a in args
+    )
+
+
 def place_ahead(args: list[Arg]) -> Arg | None:
     """The subject of "X is position N" when X names a place further on: counted or
     ordered ("the next intersection", "one section down") or the hall's end."""

@@ -75,6 +75,15 @@ class Described(Term):
     k: StepId
 
 
+@term("named", "instruction")
+class Named(Term):
+    """find: a described goal that is only a place or an object named alone ("the
+    lamp.", "the corner of the blue and the wood halls."): the way on, searched for even
+    with moves still to come (a route said tersely: "the lamp. left.")"""
+
+    k: StepId
+
+
 class ViewArg(Term):
     """A step argument that is a view description: ``until(K,V)``, ``pre(K,V)`` ..."""
 
