@@ -20,8 +20,9 @@ explicit_only:
 no_find_goal:
   base: full
   without: [find_goal]
-# regions as perception (asp/regions.lp) switched off: "the brick area" is then only
-# its floor (the ablation of issue 24)
+# regions as perception (asp/regions.lp) switched off (the ablation of issue 24): the
+# front end still reads "the brick area" as a region, whose views then hold nowhere, so
+# this measures what the module's rules add to those readings
 no_regions:
   base: full
   without: [regions]

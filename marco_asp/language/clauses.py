@@ -447,18 +447,23 @@ class ReadingBuilder(GoalClauses):
                 return v
         return None
 
+    def count_the_place(self, turn: Step, c: Clause) -> None:
+        """ "at the second intersection": a turn with a precondition is made at the N-th
+        place ahead where it holds (infer_travel.lp), N the place's ordinal."""
+        n = self.pre_count(c.pre_args + c.frame.args)
+        if n:
+            turn.args["count"] = n
+
     def turn_direction_clause(self, c: Clause):
         """ "turn left", "at the second intersection turn right", "turn left to face the
         lamp" (a second reading also travels along what it faces: "turn left onto the
         blue hall")."""
-        f, steps, args, pre = c.frame, c.steps, c.args, c.pre
+        steps, args, pre = c.steps, c.args, c.pre
         variant = None
         s = Step("turn", {"direction": c.turn_dirs[0].dir})
         if pre is not None:
             s.args["pre"] = pre
-            n = self.pre_count(c.pre_args + f.args)
-            if n:
-                s.args["count"] = n
+            self.count_the_place(s, c)
         post = self.view_from(args, {"to", "toward", "so", "facing", "into", "onto"}, "post")
         if post is not None:
             s.args["post"] = post
@@ -492,9 +497,7 @@ class ReadingBuilder(GoalClauses):
         s = Step("turn", {"direction": d.dir})
         if pre is not None:
             s.args["pre"] = pre
-            k = self.pre_count(c.pre_args + f.args)
-            if k:
-                s.args["count"] = k  # "make a left at the second intersection"
+            self.count_the_place(s, c)  # "make a left at the second intersection"
         steps.append(s)
         travel = (
             self.travel(f, args, [x for x in c.dirs if x is not d])
@@ -529,9 +532,7 @@ class ReadingBuilder(GoalClauses):
             if pre is not None:
                 s.args["pre"] = pre
                 pre = None
-                n = self.pre_count(c.pre_args + f.args)
-                if n:
-                    s.args["count"] = n  # "go left at the 2nd corner"
+                self.count_the_place(s, c)  # "go left at the 2nd corner"
             steps.append(s)
         travel = self.travel(f, args, c.dirs)
         if pre is not None:

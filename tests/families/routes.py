@@ -65,7 +65,7 @@ FAMILIES = [
                 "walk to the lamp and turn left. forward.",
             ),
         ),
-        serves="language/clauses.py (a bare direction: take_turn_clause; a distance alone: travel.distance_only; continue_travel); find_goal.lp (named/1: a place named alone is the way on); infer_travel.lp, cas_travel.lp (count)",
+        serves="language/clauses.py (a bare direction: take_turn_clause; continue_travel), language/travel.py (distance_only: a distance alone), language/frames.py (a number before 'more' counts its unit); find_goal.lp (named/1: a place named alone is the way on); infer_travel.lp, cas_travel.lp (count)",
     ),
     Family(
         name="the second left",
@@ -129,7 +129,7 @@ FAMILIES = [
                 "walk forward till you arrive at the coat rack.",
             ),
         ),
-        serves="lexicon conditions.yaml (until, till), verbs.yaml (reach: reach, get to, come to, hit, arrive at); frames.py (the condition's own verb); cas_travel.lp (until)",
+        serves="lexicon conditions.yaml (until, till), verbs.yaml (reach: reach, get to, come to, hit, arrive at); language/frames.py (the condition's own verb); cas_travel.lp (until)",
     ),
     Family(
         name="terse route: a hall named after then",
