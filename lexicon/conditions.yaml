@@ -20,6 +20,8 @@ concepts:
   after: [after, beyond that]
   before: [before, just before, prior to]
   between: [between]
+  # outside a region ("the sofa outside the blue area"; "not in the X area" is read so too)
+  outside: [outside, outside of]
   near: [near, next to, beside, close to, alongside, adjacent to]
   facing: [facing]
   so: [so, so that, such that, in such a way that, in order that]
@@ -53,7 +55,7 @@ category: DECL
 concepts:
   declare: [you are there, you re there, you are here, you have arrived, you will be there,
             you are done, that is it, this is it, that s it, there you are, you made it,
-            your destination, the destination, destination, goal, you have reached it,
+            you have reached it,
             you should be there, you should be done, you are at your destination, done,
             finished, you re done]
 ---

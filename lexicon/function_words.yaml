@@ -7,6 +7,9 @@ concepts:
 category: POSN
 concepts:
   position: [position, pos, postion, postition, positon, spot number, location number]
+  # the goal named as a noun: "your goal is the chair" is "position ? is the chair"
+  goal: [goal, your goal, the goal, destination, your destination, the destination, target,
+         your target, the target, final destination, your final destination]
 ---
 category: PRON
 concepts:
@@ -49,7 +52,7 @@ concepts:
   filler: [please, okay, ok, well, so, again, too, however, though, although, maybe, probably,
            believe, think, guess, hopefully, regardless, of course, perspective, able,
            possible, really, actually, quite, still, almost, sure, certain, way, ways,
-           direction, directions, choice, choices, option, options, thing, things, something,
+           direction, directions, choice, choices, option, options,
            for, as, like, kind, sort, either, even, just, which, whose, who, what,
            many, more, much, most, less, total, click, series, together, brings, leads, lead,
            form, forms, located,

@@ -13,14 +13,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .generic import generic_idioms
 from .grammar import chunk
 from .lexicon import Token
 from .phrases import Arg, ClauseFrame, DirPhrase, NounPhrase, Phrase, Pronoun
+from .regions import negate_in
+from .subjects import DEMONSTRATIVES, clause_subject
 
 #: condition words that open a subordinate clause with its own (ignored) verb
 _CLAUSE_PREPS = {"until", "when", "at", "so", "after", "before", "past", "to"}
 _STARTERS = {"VERB", "BE", "DECL", "POSN"}
-_DEMONSTRATIVES = {"this", "that", "these", "those"}
 
 
 @dataclass(eq=False)
@@ -55,6 +57,8 @@ class _PP:
 def _np_frame(tokens: list[Token]) -> NounPhrase:
     f = NounPhrase(words=" ".join(t.word for t in tokens))
     for t in tokens:
+        if t.cat == "OBJ" and t.concept == "thing" and f.headcat is not None:
+            continue  # "a painting thing": the noun before says what the thing is
         if t.cat == "FLOOR":
             f.floors.append(t.concept)
         elif t.cat == "OBJ":
@@ -71,7 +75,7 @@ def _np_frame(tokens: list[Token]) -> NounPhrase:
             f.size = t.concept
         elif t.cat == "MOD" and t.concept == "winding":
             f.winding = True
-        elif t.cat == "DET" and t.word in _DEMONSTRATIVES:
+        elif t.cat == "DET" and t.word in DEMONSTRATIVES:
             f.this = True
         if t.cat in ("FLOORN", "PATH", "PLACE", "OBJ", "PICN", "UNIT", "POSN", "FLOOR", "PIC"):
             if f.headcat == "PLACE":
@@ -141,6 +145,8 @@ def _starts_clause(items: list, j: int) -> bool:
     if j >= len(items):
         return False
     c = items[j]
+    if _is_tok(c, "NUM", "PRON") and clause_subject(items[j:]) in ("number", "it"):
+        return True  # "..., but 2 is at the corner", "go forward, and it is at the lamp"
     if _is_tok(c, *_STARTERS):
         return True
     if _is_tok(c, "PRON") and c.concept == "you":
@@ -212,10 +218,12 @@ def _clause_frame(items: list) -> ClauseFrame:
         f.after_then = True
         items = items[1:]
         f.words = " ".join(c.words for c in items)
+    f.subject = clause_subject(items)
     prep = None  # a condition word waiting for its object
     cond_you = None  # the word opening "until/when/where you ...", up to its object
     tee = None  # the ways one can go, just said ("... left or right onto X")
     last_np = None
+    loose_num: tuple[int, str] | None = None  # a number not before its noun ("two more ...")
     last_with = None  # the noun phrase just attached with "with/containing/of", if any
     coord = None  # an object or pictures just coordinated ("... and the towers")
     for c in items:
@@ -279,9 +287,9 @@ def _clause_frame(items: list) -> ClauseFrame:
                     f.args[-1].np.pos = int(concept)
                 elif prep is None and f.verb is None:
                     f.bare_num = int(concept)  # "the end of this hall is 5", "3 is at ..."
-                    f.num_first = c is items[0]
                 else:
                     f.dropped.append(c.words)
+                    loose_num = (int(concept), c.words)  # "go two more segments"
             elif cat in ("DET", "FILL", "MOD", "CONJ", "COMMA", "MEET"):
                 pass
             else:
@@ -448,10 +456,19 @@ def _clause_frame(items: list) -> ClauseFrame:
             if obj.kind == "np":
                 last_np = obj
             prep = None
-    if f.bare_num is not None and (f.be or f.num_first) and f.pos is None and not f.decl:
-        f.decl, f.pos = True, f.bare_num  # a bare number beside "is": a position
+    if f.bare_num is not None and (f.be or f.subject == "number") and f.pos is None and not f.decl:
+        # a bare number beside "is" ("3 is at ...", "the end of this hall is 5"): a
+        # position; a number before a unit or "more" ("2 more blocks") is a count
+        f.decl, f.pos = True, f.bare_num
     if f.pos_at is not None and f.verb is None:
         f.decl, f.pos = True, f.pos_at
+    units = [a for a in f.args if isinstance(a.np, NounPhrase) and a.np.headcat == "UNIT"]
+    if f.bare_num is not None and not f.decl and units and units[0].np.num is None:
+        # "2 more blocks", "two more segments": the number counts the unit after "more"
+        units[0].np.num, f.bare_num = f.bare_num, None
+    elif loose_num is not None and units and units[0].np.num is None:
+        units[0].np.num = loose_num[0]
+        f.dropped.remove(loose_num[1])
     return f
 
 
@@ -578,6 +595,6 @@ def _condition_idioms(tokens: list[Token]) -> list[Token]:
 
 def build_frames(tokens: list[Token]) -> list[ClauseFrame]:
     """Clause frames of one tagged sentence, in order."""
-    tokens = _condition_idioms(tokens)
+    tokens = generic_idioms(negate_in(_condition_idioms(tokens)))
     items = _flatten(chunk(tokens), tokens)
     return [_clause_frame(cl) for cl in _split(items)]

@@ -10,6 +10,7 @@ from dataclasses import replace
 from ..solving.facts import Thing
 from .instructions import Step
 from .phrases import Arg, ClauseFrame, DirPhrase
+from .regions import OUT, features, is_region
 from .views import (
     STRUCT_AT_HERE,
     UNTIL,
@@ -53,6 +54,17 @@ def travel_step(
             else:
                 drop(f"{prep} {np.words}")
             continue
+        if (
+            is_region(np)
+            and features(np)
+            and (prep in ("on", OUT) or (prep is None and f.verb in ("go", "reach")))
+        ):
+            # "walk until you are in the brick room", "head for the brick section",
+            # "walk out of the blue area": the travel ends in the region (or out of it)
+            v = view_of(np, "until")
+            if v is not None:
+                until_atoms.extend(v.atoms)
+            continue
         if options and prep == "toward" and np.headcat == "PLACE" and np.head in STRUCT_AT_HERE:
             until_atoms.append(("sees", Thing(STRUCT_AT_HERE[np.head]), "front"))
             continue
@@ -72,11 +84,14 @@ def travel_step(
             and not np.objs
             and (np.attached or np.size)
             and all(
-                w.kind == "np" and w.headcat in ("PATH", "FLOORN", "FLOOR") for w in np.attached
+                w.kind == "np"
+                and (w.headcat in ("PATH", "FLOORN", "FLOOR") or (np.size and is_region(w)))
+                for w in np.attached
             )
         ):
             # "to the end of the blue hall": the hall named is the one travelled, to its
-            # end; "to the longer end (of the hall)": the travel starts facing that way
+            # end; "to the longer end (of the hall, of the pink area)": the travel starts
+            # facing that way, along the region's floor
             if np.attached:
                 hall = replace(np.attached[0], where=None, attached=list(np.attached[1:]))
                 v = view_of(hall, "path")
@@ -134,6 +149,12 @@ def travel_step(
                 s.args["path"] = v
             elif v is None and np.headcat not in ("PATH",) and not np.size:
                 drop(np.words)
+        elif prep == "past" and passed_count(np):
+            # "walk past the two objects": to the second, then on past it (past_beyond)
+            v = view_of(np, "until")
+            if v is not None:
+                until_atoms.extend(v.atoms)
+                count = passed_count(np)
         elif prep == "past":
             v = view_of(np, "past")
             if v is not None:
@@ -181,6 +202,21 @@ def travel_step(
         if count:
             s.args["count"] = count
     return s
+
+
+def passed_count(np) -> int | None:
+    """How many things "past the two objects", "past both lamps" counts (two or more
+    objects named with a number): the travel goes on past the last of them."""
+    n = np.num if np.kind == "np" and np.objs else None
+    return n if n and n >= 2 else None
+
+
+def past_beyond(f: ClauseFrame, travel: Step) -> list[Step]:
+    """After a travel to the last of the things counted past ("walk past the two
+    objects"), the segment that takes the follower past it."""
+    if any(a.prep == "past" and passed_count(a.np) for a in f.args) and "until" in travel.args:
+        return [Step("travel", {"count": 1})]
+    return []
 
 
 def turn_onto(turn: Step, travel: Step) -> list[Step] | None:
@@ -233,6 +269,16 @@ def fragment_travel(f: ClauseFrame, args: list[Arg]) -> bool:
         ):
             return False  # "the chair to the left of the hall": a description
     return True
+
+
+def distance_only(f: ClauseFrame, args: list[Arg]) -> bool:
+    """A verb-less, be-less clause that is only a distance ("then one segment.", "2 more
+    blocks.", "three spaces."): how far to go on, the travel's verb left unsaid."""
+    if f.be or f.decl or f.you or f.pos is not None or f.bare_num is not None or not args:
+        return False
+    return all(
+        a.prep is None and is_np(a) and a.np.headcat == "UNIT" and (a.np.num or 0) > 0 for a in args
+    )
 
 
 def place_ahead(args: list[Arg]) -> Arg | None:
