@@ -43,7 +43,7 @@ class View:
                 Pic: lambda: f"picture {what.w}",
                 Thing: lambda: what.thing,
                 Between: lambda: str(what),
-            }[type(what)]()
+            }.get(type(what), lambda: str(what))()
             parts.append(
                 ("not " if pol == "unsees" else "")
                 + f"{w} {'at ' if where in ('here',) else 'on ' if where in ('left', 'right', 'side', 'back') else ''}{where}"
@@ -116,7 +116,7 @@ class Sentence:
 #: the step arguments that are not views: name -> fact class
 _VALUE_ARGS = {"direction": F.Direction, "count": F.Count, "goal": F.Goal}
 #: the step arguments that are flags (True): name -> fact class
-_FLAG_ARGS = {"winding": F.Winding, "described": F.Described}
+_FLAG_ARGS = {"winding": F.Winding, "described": F.Described, "named": F.Named}
 _POLARITY = {"sees": F.Sees, "unsees": F.Unsees}
 
 
