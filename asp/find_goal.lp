@@ -30,9 +30,9 @@ Models:  MARCO's Find, and Declare-goal with a description.  A find step carries
          goal holds is better), and each part of the description the best place
          misses costs as much.
 Reads:   step/2, until/2, described/1, named/1, sees/3, unsees/3 (instruction facts); pose/2,
-         ahead/4, dirsee/4 (perception.lp); part_holds/5 (views.lp, shapes.lp,
-         fuzzy.lp); main_begin/3, step_end/3, main_move/6, active/1 (steps.lp);
-         unmet/2 (its own).
+         ahead/4, dirsee/4 (perception.lp); walk_dist/3 (routes.lp); part_holds/5
+         (views.lp, shapes.lp, fuzzy.lp); main_begin/3, step_end/3, main_move/6, active/1
+         (steps.lp); unmet/2 (its own).
 Defines: offer_main(K,P,H,P2,H2,explicit) for find steps, travel_dist(K,D) (the walk's
          length, for prefer.lp's "shortest"), walked(K) (K's move is a walk round
          corners) and walk_turned(K) (... that does not end facing the way it last
@@ -51,8 +51,6 @@ Helpers: find_view/2, find_part/2, find_parts/2, find_holds/4, find_seen/3;
          find_meets(K,P,H)     after a route, the route's end (P,H) meets K's description;
          find_here/3, find_goes/3, find_stays_off/1 (a search declined: stayed where
                                the description does not hold);
-         find_dist(K,Q,R,D)    place R is D segments from Q, a place where K's
-                               description holds best; find_near/4 (the fewest);
          find_last(K,Q,T,R)    a walk that arrives at best pose (Q,T) comes from R;
          find_turns(K,Q,T,S,H,N) a shortest walk from place S (setting off with
                                heading H) to Q arrives facing T after N turns;
@@ -60,7 +58,6 @@ Helpers: find_view/2, find_part/2, find_parts/2, find_holds/4, find_seen/3;
          walked_facing(K)      K's walk arrives facing the way it went.
 *%
 
-#const find_reach = 16.
 #const find_turns = 4.
 
 find_view(K,V) :- step(K,find), until(K,V).
@@ -109,15 +106,11 @@ find_here(K,P,H) :- find_meets(K,P,H).
 find_goes(K,P,H) :- main_begin(K,P,H), find_search(K), find_best(K,_), not find_here(K,P,H).
 offer_main(K,P,H,P,H,explicit) :- step(K,find), main_begin(K,P,H), not find_goes(K,P,H).
 offer_main(K,P,H,P,H,explicit) :- find_goes(K,P,H), find_routed(K).
-offer_main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_best_pose(K,Q,T), find_near(K,Q,P,_).
+% how far: the shortest walk to a best place (routes.lp); a place further than
+% find_reach segments is not searched for
+offer_main(K,P,H,Q,T,explicit) :- find_goes(K,P,H), find_best_pose(K,Q,T), walk_dist(P,Q,_).
 find_stays_off(K) :- find_goes(K,P,H), main_move(K,P,H,P,H,_).
-
-% how far: segments walked from a best place back to each place (the shortest walk);
-% a place further than find_reach segments is not searched for
-find_dist(K,Q,Q,0) :- find_best_pose(K,Q,_).
-find_dist(K,Q,R,D+1) :- find_dist(K,Q,S,D), D < find_reach, ahead(R,_,1,S).
-find_near(K,Q,R,D) :- find_dist(K,Q,R,_), D = #min { D2 : find_dist(K,Q,R,D2) }.
-travel_dist(K,D) :- step(K,find), main_move(K,P,_,Q,_,explicit), P != Q, find_near(K,Q,P,D).
+travel_dist(K,D) :- step(K,find), main_move(K,P,_,Q,_,explicit), P != Q, walk_dist(P,Q,D).
 
 % the walk ends facing the way it last walked: a person walks a shortest way with the
 % fewest turns and arrives facing along its last hall.  find_turns(K,Q,T,S,H,N): from
@@ -127,9 +120,9 @@ travel_dist(K,D) :- step(K,find), main_move(K,P,_,Q,_,explicit), P != Q, find_ne
 find_last(K,Q,T,R) :- find_best_pose(K,Q,T), ahead(R,T,1,Q).
 find_turns(K,Q,T,R,T,0) :- find_last(K,Q,T,R).
 find_turns(K,Q,T,S,H,N+1) :- find_turns(K,Q,T,X,H2,N), ahead(S,H,1,X), H != H2,
-                             N < find_turns, find_near(K,Q,X,D), find_near(K,Q,S,D+1).
-find_turns(K,Q,T,S,H,N) :- find_turns(K,Q,T,X,H,N), ahead(S,H,1,X), find_near(K,Q,X,D),
-                           find_near(K,Q,S,D+1).
+                             N < find_turns, walk_dist(X,Q,D), walk_dist(S,Q,D+1).
+find_turns(K,Q,T,S,H,N) :- find_turns(K,Q,T,X,H,N), ahead(S,H,1,X), walk_dist(X,Q,D),
+                           walk_dist(S,Q,D+1).
 find_fewest(K,Q,S,N) :- find_turns(K,Q,_,S,_,_), N = #min { N2 : find_turns(K,Q,_,S,_,N2) }.
 walked(K) :- main_move(K,P,_,Q,_,explicit), step(K,find), P != Q.
 walked_facing(K) :- walked(K), main_move(K,P,_,Q,T,_), find_turns(K,Q,T,P,_,N),

@@ -4,7 +4,9 @@ Why: grounding the dynamic modules has a fixed cost of about 15 ms (clingo prepa
 each of some 280 rules, whatever the facts), several times what a single sentence's
 own atoms cost.  A batch pays it once.  Measured in one process on the development
 single sentences: Grid 36.9 ms per run alone, 9.8 ms in batches of 64; L 52.1 against
-13.6 ms (of 1552 and 1784 runs, 64 and 47 given back).  Paragraphs are not batched:
+13.6 ms (of 1552 and 1784 runs, 64 and 47 given back).  A batch gets every statement
+(no pruning, :mod:`marco_asp.solving.pruning`): 64 texts together fire nearly all of
+them (pruned, first 192 sentences of each map: 1% faster).  Paragraphs are not batched:
 their own atoms dominate, and alone one grounding serves four start headings (60
 Grid paragraphs, 240 runs: 50 ms alone, 229 ms batched).
 
@@ -222,7 +224,7 @@ class Batcher:
 
     def __init__(self, planner):
         self.planner = planner
-        static = {(s.name, len(s.arguments)) for s in planner.static_facts.symbols}
+        static = set(planner.static_parts)
         try:
             #: the dynamic modules transformed, as one rule file for ground_program
             self.program = RuleFile(
@@ -264,7 +266,7 @@ class Batcher:
             begin = F.Start(F.Place.of(start.place), start.heading).symbol()
             facts.extend(_tagged(n, s) for s in (*symbols, begin))
         ctl = ground_program(
-            [self.planner.static_facts, Facts(facts)],
+            [*self.planner.static_facts, Facts(facts)],
             [self.program],
             (),
             self.planner.clingo_args,
