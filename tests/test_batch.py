@@ -25,8 +25,8 @@ from marco_asp.followers.asp import AspFollower
 from marco_asp.followers.interface import Task
 from marco_asp.language import parse_text
 from marco_asp.solving import facts as F_
-from marco_asp.solving.batch import Batcher, Unbatchable, tagged_statements
-from marco_asp.solving.grounding import Facts, RuleFile
+from marco_asp.solving.batch import Batcher, Unbatchable, batch_program, tagged_statements
+from marco_asp.solving.grounding import Facts, RuleFile, rule_file
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
 from run_items import tied_runs
@@ -178,6 +178,39 @@ def test_tagging_keeps_the_texts_apart_and_the_world_shared():
     text = "\n".join(str(s) for s in tagged_statements([rf], {("thing", 1)}))
     assert "seen(BATCH_N,K,X) :- step(BATCH_N,K,look); thing(X); batch_text(BATCH_N)." in text
     assert "batch_shown(BATCH_N,seen(BATCH_X0,BATCH_X1)) :- seen(BATCH_N,BATCH_X0,BATCH_X1)" in text
+
+
+def test_the_batch_program_is_made_once_per_content_and_is_the_transform(tmp_path):
+    one = tmp_path / "one.lp"
+    one.write_text("seen(K,X) :- step(K,look), thing(X).\n#show seen/2.\n")
+    rf = rule_file(one)
+    program, why = batch_program([rf], {("thing", 1)})
+    assert why == "" and program is not None
+    assert [str(s) for s in program.statements] == [
+        str(s) for s in tagged_statements([rf], {("thing", 1)})
+    ]
+    # the same content and static predicates: the same program, not made again
+    assert batch_program([rf], {("thing", 1)})[0] is program
+    # other static predicates, or an edited file: made anew
+    assert batch_program([rf], {("thing", 1), ("step", 2)})[0] is not program
+    one.write_text("seen(K,X) :- step(K,see), thing(X).\n#show seen/2.\n")
+    edited = batch_program([rule_file(one)], {("thing", 1)})[0]
+    assert edited is not None and "see" in "\n".join(str(s) for s in edited.statements)
+    # a module the transform does not model: no program, and why
+    bad = tmp_path / "bad.lp"
+    bad.write_text("#external e(1).\n")
+    assert batch_program([rule_file(bad)], set()) == (None, "a External statement")
+
+
+def test_a_prepared_follower_has_made_the_batch_program_before_any_run():
+    m = hook()
+    follower = AspFollower(cache=False, without=list(STRICT))
+    follower.prepare([m])
+    planner = follower.planner(m)
+    assert planner._batcher is not None and planner._batcher.usable
+    # a second planner of the same modules (a forked worker's) reuses it
+    other = Planner(m, files=planner.files)
+    assert other.batcher().program is planner._batcher.program
 
 
 def test_follow_many_gives_the_outcomes_of_follow():

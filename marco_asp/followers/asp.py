@@ -111,6 +111,10 @@ class AspFollower(TaskFollower):
         parse: one error now instead of a failed run per instruction."""
         for m in maps:
             check_syntax(self.planner(m).dynamic_files)
+            if self.batches:
+                # the batch transform, made here once: an evaluation's workers (and
+                # their solver processes) are forked from this process and inherit it
+                self.planner(m).batcher()
             self._probe(self.planner(m))
 
     def _probe(self, planner: Planner) -> None:

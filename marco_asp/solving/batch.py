@@ -219,21 +219,38 @@ def _solve_within(ctl: clingo.Control, deadline: float, **options):
         return handle.get()
 
 
+#: (the dynamic modules' paths and digests, the static predicates) -> the batch program
+#: (a RuleFile) or why there is none.  The transform walks every node of every
+#: statement in Python (about 2 s for the shipped modules), and a process plans batches
+#: on two maps whose static predicates are the same, in every worker of an evaluation
+#: and in each worker's solver process: made once per process, and made by
+#: AspFollower.prepare before the workers are forked, so that they inherit it.
+_PROGRAMS: dict[tuple, tuple[RuleFile | None, str]] = {}
+
+
+def batch_program(rules, static: set) -> tuple[RuleFile | None, str]:
+    """(the dynamic ``rules`` (RuleFiles) transformed for a batch, as one rule file for
+    ground_program, or None; why they cannot be batched, or ""), made once per process
+    for each content."""
+    key = (tuple((str(rf.path), rf.digest) for rf in rules), frozenset(static))
+    hit = _PROGRAMS.get(key) if all(rf.digest for rf in rules) else None
+    if hit is None:
+        try:
+            hit = (RuleFile(Path("<batch>"), "", tuple(tagged_statements(rules, static))), "")
+        except Unbatchable as exc:
+            hit = (None, str(exc))
+        if all(rf.digest for rf in rules):
+            _PROGRAMS[key] = hit
+    return hit
+
+
 class Batcher:
     """Plans batches of texts on one planner's map and modules."""
 
     def __init__(self, planner):
         self.planner = planner
-        static = set(planner.static_parts)
-        try:
-            #: the dynamic modules transformed, as one rule file for ground_program
-            self.program = RuleFile(
-                Path("<batch>"), "", tuple(tagged_statements(planner.dynamic_rules, static))
-            )
-        except Unbatchable as exc:
-            self.program, self.why_not = None, str(exc)
-        else:
-            self.why_not = ""
+        #: the dynamic modules transformed, as one rule file for ground_program
+        self.program, self.why_not = batch_program(planner.dynamic_rules, set(planner.static_parts))
         # the first text goes alone: its grounding shows clingo's warnings about the
         # rule files (a typo in an edited module), which a batch's messages would not
         self.warned = False

@@ -113,7 +113,7 @@ class Planner:
         self._grounded: LRU[tuple, clingo.Control] = LRU(ground_cache)
         #: optimal plans of long texts' windows (windows.solve_window)
         self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
-        self._batcher = None
+        self._batcher: Batcher | None = None
 
     # -- grounding ---------------------------------------------------------------
     def program(self, symbols, externals=()) -> tuple[list[Facts], list[RuleFile], bool]:
@@ -196,12 +196,17 @@ class Planner:
         grounded together (:mod:`marco_asp.solving.batch`, a BatchResult): a Plan where it is
         the one the text gets alone, None where the text must be solved alone
         (``solve``).  The time limit covers the batch."""
-        if self._batcher is None:
-            self._batcher = Batcher(self)
         deadline = time.perf_counter() + self.time_limit
-        return self._batcher.solve(
+        return self.batcher().solve(
             [(tuple(F.symbols(F.as_facts(f))), s) for f, s in jobs], deadline
         )
+
+    def batcher(self) -> Batcher:
+        """The planner's Batcher (made on first use: the batch transform of the dynamic
+        modules, once per process for each content, :func:`.batch.batch_program`)."""
+        if self._batcher is None:
+            self._batcher = Batcher(self)
+        return self._batcher
 
     def solve_from(self, symbols, start: Pose, deadline: float) -> Plan:
         """One solve of the instruction facts ``symbols`` from the one pose ``start``, a
