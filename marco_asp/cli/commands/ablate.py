@@ -91,8 +91,6 @@ def run(args) -> int:
             raise MarcoError(f"{f}: no such corpus file")
     if args.rules:
         require_folder(args.rules, "--rules")
-    if args.jobs is not None and args.jobs < 1:
-        raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     if args.plot and not args.plot.lower().endswith(".png"):
         raise MarcoError(f"--plot {args.plot}: want a .png path")
     # the table is the result, unless stdout carries the JSON (or the Markdown)

@@ -89,8 +89,6 @@ def io_paths(args):
 
 def run(args) -> int:
     check_time_limit(args.time_limit)
-    if args.jobs is not None and args.jobs < 1:
-        raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     # the table is the result, unless stdout carries the JSON (or the Markdown)
     stream = result_stream(json=args.json, markdown=args.markdown)
 

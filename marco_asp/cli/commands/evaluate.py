@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import sys
 
-from ...errors import MarcoError
 from ...experiments.evaluation import evaluate_files, report_json
 from ...experiments.tables import crash_note, format_markdown, format_tables
 from ...io.limits import require_folder
@@ -70,8 +69,6 @@ def io_paths(args):
 
 def run(args) -> int:
     require_folder(args.maps, "--maps")
-    if args.jobs is not None and args.jobs < 1:
-        raise MarcoError(f"--jobs must be at least 1, not {args.jobs}")
     config = follower_config(args)
     # the tables are the result, unless stdout carries the JSON (or the Markdown)
     out = result_stream(json=args.json, markdown=args.markdown)
