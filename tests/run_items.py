@@ -30,3 +30,9 @@ def comparable(items):
 def tied_runs(items) -> int:
     """Runs whose plan was chosen among several equally good ones."""
     return sum(r["details"].get("optimal_plans", 0) > 1 for it in items for r in it["runs"])
+
+
+def plan_key(plan):
+    """What two plans of one text must share to be the same plan: all but the timings
+    (ground_ms, solve_ms) and the bookkeeping of the solve (its reason, the tie counts)."""
+    return (plan.status, plan.final, plan.chosen, plan.declared, plan.cost, plan.steps)

@@ -29,7 +29,7 @@ from marco_asp.solving.batch import Batcher, Unbatchable, batch_program, tagged_
 from marco_asp.solving.grounding import Facts, RuleFile, rule_file
 from marco_asp.solving.planner import Planner
 from marco_asp.world.simulator import Pose
-from run_items import tied_runs
+from run_items import plan_key, tied_runs
 
 #: invented sentences, from several poses: turns, travels, goals, a verify, nonsense
 SENTENCES = [
@@ -61,31 +61,6 @@ def jobs():
     return [
         (tuple(F_.symbols(F_.as_facts(parse_text(s)))), pose) for s in SENTENCES for pose in POSES
     ]
-
-
-def _key(plan):
-    return (
-        plan.status,
-        plan.final,
-        plan.chosen,
-        plan.declared,
-        plan.cost,
-        [
-            (
-                s.step,
-                s.kind,
-                s.direction,
-                s.begin,
-                s.mid,
-                s.end,
-                s.inferred,
-                s.skipped,
-                s.relaxed,
-                s.unmet,
-            )
-            for s in plan.steps
-        ],
-    )
 
 
 def _optimal_plans(planner, symbols, start) -> int:
@@ -124,7 +99,7 @@ def test_a_batch_gives_each_text_its_own_plan_or_gives_it_back_when_tied(on_hook
             assert optimal > 1, f"{start}: given back, but it has one optimal plan"
         else:
             assert optimal == 1, f"{start}: {optimal} optimal plans, yet not given back"
-            assert _key(plan) == _key(alone)
+            assert plan_key(plan) == plan_key(alone)
             assert plan.ground_ms > 0 and plan.solve_ms > 0
     # the check is not vacuous: some texts here have several optimal plans, most one
     assert 0 < given_back < len(jobs) // 2
@@ -135,7 +110,7 @@ def test_the_same_text_from_the_same_pose_is_planned_once(on_hook, jobs):
     batcher.warned = True
     twice = [jobs[0], jobs[0], jobs[7]]
     plans = batcher.solve(twice, time.perf_counter() + 60).plans
-    assert plans[0] is not None and _key(plans[0]) == _key(plans[1])
+    assert plans[0] is not None and plan_key(plans[0]) == plan_key(plans[1])
 
 
 def test_the_first_text_goes_alone_so_that_clingo_warnings_are_shown(on_hook, jobs):
@@ -250,7 +225,7 @@ def test_a_tied_text_goes_back_alone_and_its_untied_headings_stay_in_the_batch(o
                 else:
                     assert plan is not None and plan.optimal_plans == 1
                     alone = Planner(hook(), without=STRICT).solve(parse_text(sentence), pose)
-                    assert _key(plan) == _key(alone)
+                    assert plan_key(plan) == plan_key(alone)
             checked += 1
     assert checked, "no sentence here has a tied and an untied heading at C"
 

@@ -21,11 +21,9 @@ import pytest
 
 from marco_asp import ASP_DIR
 from marco_asp.cli import main
+from tiny_corpus import TINY_YAML
 
-TINY_YAML = (
-    "name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0], object: lamp}\n"
-    "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n"
-)
+#: two sentences on the tiny map (tests/tiny_corpus.py), so that a store meets an entry
 CORPUS = (
     '<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
     "<path>[(0, 0, 90), (0, 0, 0)]</path></example>"

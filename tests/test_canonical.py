@@ -32,6 +32,7 @@ from marco_asp.solving.planner import Planner
 from marco_asp.solving.rules import module_files
 from marco_asp.world.maps import HEADINGS
 from marco_asp.world.simulator import Pose
+from run_items import plan_key
 
 #: invented sentences, several of which have equally good plans on HOOK
 SENTENCES = [
@@ -49,31 +50,6 @@ SENTENCES = [
     "stop at the sofa",
 ]
 POSES = [Pose(place, h) for place in (A, B, C, E, F) for h in HEADINGS]
-
-
-def _key(plan):
-    return (
-        plan.status,
-        plan.final,
-        plan.chosen,
-        plan.declared,
-        plan.cost,
-        [
-            (
-                s.step,
-                s.kind,
-                s.direction,
-                s.begin,
-                s.mid,
-                s.end,
-                s.inferred,
-                s.skipped,
-                s.relaxed,
-                s.unmet,
-            )
-            for s in plan.steps
-        ],
-    )
 
 
 def test_the_least_change_of_course_comes_first():
@@ -131,7 +107,7 @@ def tied_cases(on_hook):
     for sentence in SENTENCES:
         for pose in POSES:
             plan = on_hook.solve(parse_text(sentence), pose)
-            cases.append((sentence, pose, _key(plan), plan.optimal_plans))
+            cases.append((sentence, pose, plan_key(plan), plan.optimal_plans))
     assert sum(n > 1 for *_, n in cases) >= 10, "want a sample with ties"
     return cases
 
@@ -140,11 +116,11 @@ def test_the_plan_does_not_depend_on_what_the_grounding_solved_before(tied_cases
     # one planner solving the headings in reverse order, against a fresh planner each
     backwards = Planner(hook(), without=STRICT)
     for sentence, pose, key, _n in reversed(tied_cases):
-        assert _key(backwards.solve(parse_text(sentence), pose)) == key, (sentence, pose)
+        assert plan_key(backwards.solve(parse_text(sentence), pose)) == key, (sentence, pose)
     for sentence, pose, key, n in tied_cases:
         if n > 1:
             fresh = Planner(hook(), without=STRICT)
-            assert _key(fresh.solve(parse_text(sentence), pose)) == key, (sentence, pose)
+            assert plan_key(fresh.solve(parse_text(sentence), pose)) == key, (sentence, pose)
 
 
 def reversed_rules(folder: Path) -> Path:
@@ -166,7 +142,7 @@ def test_an_equivalent_rule_file_gives_the_same_plans(tied_cases, tmp_path):
     # way; tests/test_determinism.py shows the corpus sample where it does not)
     planner = Planner(hook(), without=STRICT, rules_dir=reversed_rules(tmp_path / "rules"))
     for sentence, pose, key, _n in tied_cases:
-        assert _key(planner.solve(parse_text(sentence), pose)) == key, (sentence, pose)
+        assert plan_key(planner.solve(parse_text(sentence), pose)) == key, (sentence, pose)
 
 
 def test_stepwise_and_windowed_chains_take_the_canonical_plan_of_each_part():
@@ -184,5 +160,5 @@ def test_stepwise_and_windowed_chains_take_the_canonical_plan_of_each_part():
         p.solve(parse_text(long_text), Pose((2, 0), 0))
         for p in (Planner(hall(), without=STRICT), warmed)
     ]
-    assert plans[0].optimal_plans >= 2 and _key(plans[0]) == _key(plans[1])
+    assert plans[0].optimal_plans >= 2 and plan_key(plans[0]) == plan_key(plans[1])
     assert plans[0].steps[0].end == Pose((3, 0), 90)

@@ -21,7 +21,7 @@ import pytest
 
 from marco_asp.cli import main
 from marco_asp.language import spelling
-from tiny_corpus import CORPUS, TINY_YAML
+from tiny_corpus import CORPUS, TINY_YAML, write_tiny
 
 REPO = Path(__file__).resolve().parents[1]
 #: the bounds of the issue's "must show": 10 s and 500 MB
@@ -136,9 +136,7 @@ def test_a_corpus_on_standard_input_is_read_up_to_its_cap(tmp_path, monkeypatch,
 def test_jobs_is_capped_by_the_cpus_with_a_note(tmp_path, monkeypatch, capsys):
     from marco_asp.experiments import evaluation
 
-    (tmp_path / "tiny.yaml").write_text(TINY_YAML, encoding="utf-8")
-    corpus = tmp_path / "SingleSentence.tiny.xml"
-    corpus.write_text(CORPUS, encoding="utf-8")
+    corpus = write_tiny(tmp_path)
     asked = []
     real = evaluation.evaluate_files
 
@@ -155,8 +153,6 @@ def test_jobs_is_capped_by_the_cpus_with_a_note(tmp_path, monkeypatch, capsys):
 
 @pytest.mark.parametrize("jobs", ["0", "-3"])
 def test_jobs_below_one_is_an_error(tmp_path, capsys, jobs):
-    (tmp_path / "tiny.yaml").write_text(TINY_YAML, encoding="utf-8")
-    corpus = tmp_path / "SingleSentence.tiny.xml"
-    corpus.write_text(CORPUS, encoding="utf-8")
+    corpus = write_tiny(tmp_path)
     assert main(["evaluate", str(corpus), "--maps", str(tmp_path), "--jobs", jobs]) == 2
     assert "--jobs must be at least 1" in capsys.readouterr().err

@@ -21,15 +21,7 @@ import pytest
 
 from marco_asp import ASP_DIR
 from marco_asp.cli import main
-
-TINY_YAML = (
-    "name: tiny\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0], object: lamp}\n"
-    "segments:\n  - {from: [0, 0], to: [1, 0], floor: blue}\n"
-)
-CORPUS = (
-    '<examples><example id="1-1" map="tiny"><instruction>turn left</instruction>'
-    "<path>[(0, 0, 90), (0, 0, 0)]</path></example></examples>\n"
-)
+from tiny_corpus import CORPUS, TINY_YAML
 
 
 @pytest.fixture
