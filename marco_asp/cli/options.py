@@ -1,6 +1,8 @@
 """The follower options of the command line: one option group, shared by ``follow``,
 ``evaluate`` and ``ablate``, and the one place that turns it into a
-:class:`~marco_asp.followers.config.FollowerConfig`.
+:class:`~marco_asp.followers.config.FollowerConfig`; and the options of a run over
+corpus files (``--maps``, ``--jobs``, ``--cluster``, ``--limit``), written once for the
+commands that take them.
 
 An option left out stays unset (argparse's default None), so that the config's own
 default applies and an evaluation report lists only the options that were given.
@@ -13,6 +15,7 @@ import argparse
 from ..followers.config import MODES, FollowerConfig
 from ..language.frontend import FRONT_ENDS
 from ..solving.planner import DEFAULT_TIME_LIMIT
+from .inputs import count
 
 #: the arguments of the group that become options of the config, by argparse dest
 CONFIG_OPTIONS = (
@@ -100,3 +103,45 @@ def follower_config(args: argparse.Namespace, **fixed) -> FollowerConfig:
     if getattr(args, "no_cache", False):
         given["cache"] = False
     return FollowerConfig.from_options(given, **fixed)
+
+
+# -- the options of a run over corpus files ------------------------------------------
+
+
+def add_maps_option(parser: argparse.ArgumentParser) -> None:
+    """``--maps DIR``, the folder the corpus files' maps are read from (required)."""
+    parser.add_argument(
+        "--maps",
+        required=True,
+        metavar="DIR",
+        help="folder with the maps (map-grid.xml, map-l.xml, ...)",
+    )
+
+
+def add_jobs_option(
+    parser: argparse.ArgumentParser,
+    help: str = "parallel worker processes (default: number of cores)",
+) -> None:
+    """``--jobs N`` (capped by the CPUs, and refused below 1, by cli/app.py)."""
+    parser.add_argument("--jobs", type=int, default=None, metavar="N", help=help)
+
+
+def add_cluster_option(parser: argparse.ArgumentParser) -> None:
+    """``--cluster ADDRESS``: a Dask scheduler instead of the local pool."""
+    parser.add_argument(
+        "--cluster",
+        metavar="ADDRESS",
+        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
+        " local:N starts N workers on this machine (extra [cluster])",
+    )
+
+
+def add_limit_option(parser: argparse.ArgumentParser) -> None:
+    """``--limit N``: the first N instructions of each file."""
+    parser.add_argument(
+        "--limit",
+        type=count,
+        default=None,
+        metavar="N",
+        help="only the first N instructions of each file (quick runs)",
+    )

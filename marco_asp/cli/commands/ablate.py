@@ -18,45 +18,29 @@ from ...experiments.tables import crash_note
 from ...io.atomic import write_json, write_text
 from ...io.limits import require_folder
 from .. import paths
-from ..inputs import count
-from ..options import add_follower_options, follower_config
+from ..options import (
+    add_cluster_option,
+    add_follower_options,
+    add_jobs_option,
+    add_limit_option,
+    add_maps_option,
+    follower_config,
+)
 from ..outputs import nothing_to_evaluate, result_stream
 
 
 def add_arguments(parser) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE", help="corpus files (.xml, .ccgsettrc)")
-    parser.add_argument(
-        "--maps",
-        required=True,
-        metavar="DIR",
-        help="folder with the maps (map-grid.xml, map-l.xml, ...)",
-    )
+    add_maps_option(parser)
     parser.add_argument(
         "--variants",
         metavar="A,B,...",
         help="variants to run (default: full, no_implicit_travel, no_implicit_turn,"
         " explicit_only); '+A,B' runs the defaults plus A and B",
     )
-    parser.add_argument(
-        "--jobs",
-        type=int,
-        default=None,
-        metavar="N",
-        help="parallel worker processes per variant (default: number of cores)",
-    )
-    parser.add_argument(
-        "--cluster",
-        metavar="ADDRESS",
-        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
-        " local:N starts N workers on this machine (extra [cluster])",
-    )
-    parser.add_argument(
-        "--limit",
-        type=count,
-        default=None,
-        metavar="N",
-        help="only the first N instructions of each file (quick runs)",
-    )
+    add_jobs_option(parser, "parallel worker processes per variant (default: number of cores)")
+    add_cluster_option(parser)
+    add_limit_option(parser)
     parser.add_argument("--json", metavar="PATH", help="write table, significance and summaries")
     parser.add_argument("--markdown", metavar="PATH", help="write the table as Markdown")
     parser.add_argument("--plot", metavar="PATH.png", help="success against rating, per variant")

@@ -10,26 +10,14 @@ from ...experiments.front_ends import compare, format_markdown, format_text
 from ...io.atomic import write_text
 from ...io.limits import check_time_limit
 from .. import paths
-from ..inputs import count
+from ..options import add_jobs_option, add_limit_option
 from ..outputs import result_stream
 
 
 def add_arguments(parser) -> None:
     parser.add_argument("corpus", metavar="CORPUS", help="the corpus folder (with sail/)")
-    parser.add_argument(
-        "--jobs",
-        type=int,
-        default=None,
-        metavar="N",
-        help="parallel worker processes (default: number of cores)",
-    )
-    parser.add_argument(
-        "--limit",
-        type=count,
-        default=None,
-        metavar="N",
-        help="only the first N instructions of each file (quick runs)",
-    )
+    add_jobs_option(parser)
+    add_limit_option(parser)
     parser.add_argument(
         "--paragraph-limit",
         type=int,

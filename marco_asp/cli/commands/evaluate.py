@@ -8,8 +8,15 @@ from ...experiments.evaluation import evaluate_files, report_json
 from ...experiments.tables import crash_note, format_markdown, format_tables
 from ...io.limits import require_folder
 from .. import paths
-from ..inputs import corpus_paths, count, scratch_folder
-from ..options import add_follower_options, follower_config
+from ..inputs import corpus_paths, scratch_folder
+from ..options import (
+    add_cluster_option,
+    add_follower_options,
+    add_jobs_option,
+    add_limit_option,
+    add_maps_option,
+    follower_config,
+)
 from ..outputs import (
     announce_user_modules,
     nothing_to_evaluate,
@@ -25,39 +32,17 @@ def add_arguments(parser) -> None:
         metavar="FILE",
         help="corpus files (.xml, .ccgsettrc; '-' reads one from stdin)",
     )
-    parser.add_argument(
-        "--maps",
-        required=True,
-        metavar="DIR",
-        help="folder with the maps (map-grid.xml, map-l.xml, ...)",
-    )
+    add_maps_option(parser)
     parser.add_argument(
         "--follower", default="asp", metavar="NAME", help="asp, stay or gold (default: asp)"
     )
-    parser.add_argument(
-        "--jobs",
-        type=int,
-        default=None,
-        metavar="N",
-        help="parallel worker processes (default: number of cores)",
-    )
-    parser.add_argument(
-        "--cluster",
-        metavar="ADDRESS",
-        help="run on a Dask scheduler (tcp://HOST:PORT) instead of local processes;"
-        " local:N starts N workers on this machine (extra [cluster])",
-    )
+    add_jobs_option(parser)
+    add_cluster_option(parser)
     parser.add_argument(
         "--json", metavar="PATH", help="write the full report as JSON ('-' for stdout)"
     )
     parser.add_argument("--markdown", metavar="PATH", help="write the tables as Markdown")
-    parser.add_argument(
-        "--limit",
-        type=count,
-        default=None,
-        metavar="N",
-        help="only the first N instructions of each file (quick runs)",
-    )
+    add_limit_option(parser)
     add_follower_options(parser)
 
 
