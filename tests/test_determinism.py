@@ -18,8 +18,8 @@ from marco_asp.solving import grounding as grounding_module
 from marco_asp.solving.planner import Planner
 from marco_asp.world.maps import HEADINGS
 from marco_asp.world.simulator import Pose
-from run_items import comparable, tied_runs
-from test_canonical import _key, reversed_rules
+from run_items import comparable, plan_key, tied_runs
+from test_canonical import reversed_rules
 
 #: the first Grid paragraphs: 160 runs, of which a few dozen are tied
 LIMIT = 40
@@ -109,5 +109,5 @@ def test_without_the_canonical_choice_those_rule_files_would_follow_other_plans(
         facts = parse_text(instruction_text(ins))
         for h in HEADINGS:
             start = Pose(ins.start, h)
-            differ += _key(plain.solve(facts, start)) != _key(reordered.solve(facts, start))
+            differ += plan_key(plain.solve(facts, start)) != plan_key(reordered.solve(facts, start))
     assert differ > 0
