@@ -11,6 +11,11 @@ Reads:   step/2 (instruction facts); ahead/4, pk/3 (perception.lp); main_begin/3
          main_move/6 (steps.lp); travel_heading/3 (cas_travel.lp).
 Defines: offer_main(K,P,H,Q,T,relaxed), offer_main(K,P,H,P,H,skip),
          penalty(K,relaxed,6|7), penalty(K,skip,10).
+Solving: a text is first solved without this module, and that plan is kept when it
+         costs less than the cheapest recovery move (6 here: the planner reads it from
+         the penalties below, marco_asp/solving/recovery.py); else with it.  A shape
+         that analysis does not model (a charge with another condition, a move of
+         another module's kind) turns that off: the plans stay the same, only slower.
 *%
 
 offer_main(K,P,H,Q,T,relaxed) :- step(K,travel), main_begin(K,P,H), travel_heading(K,H,T),

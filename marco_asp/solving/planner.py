@@ -9,6 +9,9 @@ once and the static world is grounded once per map (:mod:`.grounding`).
   each from where the previous one ended.
 * A time limit per solve keeps the best plan found so far; an unsatisfiable program or
   no model within the limit is a clear "no plan" with its reason, never a hang.
+* A paragraph is first solved without recovery moves (asp/recover.lp), a third of the
+  ground program, and that plan is kept where no plan with one could be as good
+  (:mod:`.recovery`): the same plans, about four runs in five settled so.
 
 Where the time of a solve goes is kept in :class:`Plan`: ``ground_ms`` (adding the
 facts and rules and grounding) and ``solve_ms`` (search and optimisation).
@@ -41,6 +44,8 @@ from .grounding import (
 )
 from .plan import Plan, read_plan, walk
 from .pruning import Pruner, mentioned_predicates
+from .recovery import analyse as analyse_recovery
+from .recovery import without_recovery
 from .rules import STATIC_MODULES, module_files
 from .windows import MEMO_SIZE as WINDOW_MEMO_SIZE
 from .windows import fits_jointly, long_text_windows, solve_chain, solve_window, split_by_sentence
@@ -107,22 +112,47 @@ class Planner:
         #: statement for every text; the same plans, more slowly)
         self.pruner = Pruner(self.dynamic_rules if prune else None, set(self.static_parts))
         self._whole_once = False
-        #: recent groundings: (instruction symbols, start place) -> Control.  One
-        #: grounding serves the four start headings (the start is an external); which
-        #: headings it solved before does not matter: the plan is the canonical one
+        #: a text is first solved without the recovery moves where that is sound
+        #: (:mod:`.recovery`), with the statements of the program without them
+        self.recovery_cut = analyse_recovery(self.dynamic_rules)
+        self._without_recovery = without_recovery(self.dynamic_rules)
+        self.recovery_pruner = Pruner(
+            self._without_recovery if prune else None, set(self.static_parts)
+        )
+        #: recent groundings: (instruction symbols, start place, without recovery) ->
+        #: Control.  One grounding serves the four start headings (the start is an
+        #: external); which headings it solved before does not matter: the plan is the
+        #: canonical one
         self._grounded: LRU[tuple, clingo.Control] = LRU(ground_cache)
+        #: whether a grounding without recovery can charge no negative cost, by the key
+        #: of its grounding (text, start place)
+        self._nonnegative: LRU[tuple, bool] = LRU(ground_cache)
+        #: texts (and start places) whose plan without recovery was not final from one
+        #: start heading: the others go to the whole program at once (a text that needs
+        #: a recovery move, or costs as much, mostly does from every heading)
+        self._needs_recovery: LRU[tuple, bool] = LRU(ground_cache)
         #: optimal plans of long texts' windows (windows.solve_window)
         self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
         self._batcher: Batcher | None = None
 
     # -- grounding ---------------------------------------------------------------
-    def program(self, symbols, externals=()) -> tuple[list[Facts], list[RuleFile], bool]:
+    def program(
+        self, symbols, externals=(), without_recovery: bool = False
+    ) -> tuple[list[Facts], list[RuleFile], bool]:
         """The static atoms and rules a grounding of the fact ``symbols`` (and the
         ``externals``) gets: the statements the text can fire and the static atoms
         they read (:mod:`.pruning`), or everything for the planner's first; and
         whether clingo's messages are to be kept quiet (those of a pruned program do
         not say what the rule files as written would, e.g. that no rule left can
-        derive ``unmet(K,expect)``; the first grounding shows the real ones)."""
+        derive ``unmet(K,expect)``; the first grounding shows the real ones).
+        ``without_recovery``: the program without the recovery module (:mod:`.recovery`),
+        always quiet (the whole program's grounding shows the messages)."""
+        if without_recovery:
+            if not self.recovery_pruner.usable:
+                return self.static_facts, self._without_recovery, True
+            statements, static = self.recovery_pruner.select(symbols, externals)
+            rules = RuleFile(Path("<pruned>"), "", tuple(statements))
+            return [self.static_parts[sig] for sig in static], [rules], True
         if not self.pruner.usable or not self._whole_once:
             self._whole_once = True
             return self.static_facts, self.dynamic_rules, False
@@ -130,17 +160,19 @@ class Planner:
         rules = RuleFile(Path("<pruned>"), "", tuple(statements))
         return [self.static_parts[sig] for sig in static], [rules], True
 
-    def _control(self, fact_symbols: tuple, start: Pose) -> tuple[clingo.Control, float]:
+    def _control(
+        self, fact_symbols: tuple, start: Pose, without_recovery: bool = False
+    ) -> tuple[clingo.Control, float]:
         """A grounding of the text at ``start``'s place (reused from an earlier start
         heading), and the ms its grounding took now (0 when reused)."""
-        key = (fact_symbols, start.place)
+        key = (fact_symbols, start.place, without_recovery)
         hit = self._grounded.get(key)
         if hit is not None:
             return hit, 0.0
         t0 = time.perf_counter()
         p = F.Place.of(start.place)
         starts = [F.Start(p, h).symbol() for h in HEADINGS]
-        static, rules, quiet = self.program(fact_symbols, starts)
+        static, rules, quiet = self.program(fact_symbols, starts, without_recovery)
         ctl = ground_program([*static, Facts(fact_symbols)], rules, starts, self.clingo_args, quiet)
         self._grounded.put(key, ctl)
         return ctl, (time.perf_counter() - t0) * 1000
@@ -216,27 +248,67 @@ class Planner:
         symbols = [*symbols, begin]
         static, rules, quiet = self.program(symbols)
         ctl = ground_program([*static, Facts(symbols)], rules, (), self.clingo_args, quiet)
-        return self._search(ctl, start, deadline, (time.perf_counter() - t0) * 1000)
+        return self._search(ctl, start, deadline, (time.perf_counter() - t0) * 1000)[0]
 
     def _solve_one(self, facts: list[F.Term], start: Pose, deadline: float | None = None) -> Plan:
         if start.place not in self.map.places:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
         if deadline is None:
             deadline = time.perf_counter() + self.time_limit
-        ctl, ground_ms = self._control(tuple(F.symbols(facts)), start)
+        symbols = tuple(F.symbols(facts))
+        first = self._without_recovery_plan(symbols, start, deadline)
+        if first is not None and first[1]:
+            return first[0]
+        ctl, ground_ms = self._control(symbols, start)
         self._assign_start(ctl, start)
-        return self._search(ctl, start, deadline, ground_ms)
+        plan, _ = self._search(ctl, start, deadline, ground_ms)
+        if first is not None:  # the time the first attempt took is this plan's too
+            plan.ground_ms += first[0].ground_ms
+            plan.solve_ms += first[0].solve_ms
+        return plan
 
-    def _search(self, ctl: clingo.Control, start: Pose, deadline: float, ground_ms: float) -> Plan:
+    def _without_recovery_plan(
+        self, symbols: tuple, start: Pose, deadline: float
+    ) -> tuple[Plan, bool] | None:
+        """The plan of the program without recovery moves and whether it is the whole
+        program's (:mod:`.recovery`), or None where that cut is not sound for the rules
+        (or pruning, which its program is made by, does not apply)."""
+        cut = self.recovery_cut
+        key = (symbols, start.place)
+        if cut is None or not self.pruner.usable or self._needs_recovery.get(key):
+            return None
+        ctl, ground_ms = self._control(symbols, start, without_recovery=True)
+        nonnegative = None if ground_ms else self._nonnegative.get(key)
+        if nonnegative is None:
+            nonnegative = cut.costs_nonnegative(ctl)
+            self._nonnegative.put(key, nonnegative)
+        self._assign_start(ctl, start)
+        plan, priorities = self._search(ctl, start, deadline, ground_ms)
+        final = (
+            nonnegative
+            and plan.status == "optimal"
+            and plan.ties_complete
+            and not plan.timed_out
+            and cut.settles(plan.cost, priorities)
+        )
+        if not final:
+            self._needs_recovery.put(key, True)
+        return plan, final
+
+    def _search(
+        self, ctl: clingo.Control, start: Pose, deadline: float, ground_ms: float
+    ) -> tuple[Plan, list[int]]:
         """Solve a grounded program within what is left of ``deadline``: the first of its
         optimal plans in the canonical order (:mod:`marco_asp.solving.canonical`), or the best
-        plan found in time."""
+        plan found in time; and the priority of each of its cost values."""
         last: list = []
         optimal: dict[frozenset, tuple[list[int], Sequence[clingo.Symbol]]] = {}
+        priorities: list[int] = []
 
         def on_model(model: clingo.Model):
             symbols = model.symbols(shown=True)
             last[:] = [list(model.cost), symbols]
+            priorities[:] = list(model.priority)
             if model.optimality_proven:
                 optimal.setdefault(frozenset(symbols), (list(model.cost), symbols))
                 return len(optimal) < MAX_TIED  # False stops the enumeration
@@ -263,7 +335,7 @@ class Planner:
                 timed_out=not finished,
                 ground_ms=ground_ms,
                 solve_ms=solve_ms,
-            )
+            ), priorities
         exhausted = finished and result.exhausted
         if not optimal and exhausted:
             # an optimisation mode that does not enumerate (a --clingo-arg): the last
@@ -282,4 +354,4 @@ class Planner:
             cost, plan.status, plan.ties_complete = last[0], "best found in time", False
         plan.cost, plan.timed_out = cost, not finished
         plan.ground_ms, plan.solve_ms = ground_ms, solve_ms
-        return plan
+        return plan, priorities

@@ -44,7 +44,7 @@ Sig = tuple[str, int]
 _AT = ast.Location(ast.Position("<pruned>", 1, 1), ast.Position("<pruned>", 1, 1))
 
 
-def _atom_sig(term) -> tuple[Sig, list] | None:
+def atom_signature(term) -> tuple[Sig, list] | None:
     """The predicate of an atom's term and its argument terms, or None (a pool, a
     number, ...)."""
     name = ""
@@ -83,7 +83,7 @@ def _collect(node, found: set[Sig]) -> None:
     if kind == ast.ASTType.SymbolicAtom:
         t = node.symbol
         for alt in t.arguments if t.ast_type == ast.ASTType.Pool else [t]:
-            got = _atom_sig(alt)
+            got = atom_signature(alt)
             if got is not None:
                 found.add(got[0])
         return
@@ -98,7 +98,7 @@ def _collect(node, found: set[Sig]) -> None:
                 _collect(c, found)
 
 
-def _atoms(node) -> set[Sig]:
+def predicates_in(node) -> set[Sig]:
     """The predicates of every symbolic atom in ``node`` (an AST node or a list of them)."""
     found: set[Sig] = set()
     for n in node if isinstance(node, (list, tuple, ast.ASTSequence)) else [node]:
@@ -122,7 +122,7 @@ def _needs(body) -> tuple[Need, ...]:
             or lit.atom.ast_type != ast.ASTType.SymbolicAtom
         ):
             continue
-        got = _atom_sig(lit.atom.symbol)
+        got = atom_signature(lit.atom.symbol)
         if got is None:
             continue
         sig, args = got
@@ -148,16 +148,16 @@ class _Statement:
 def _analyse(stm) -> _Statement:
     kind = stm.ast_type
     if kind == ast.ASTType.Rule:
-        head = _atoms(stm.head)
+        head = predicates_in(stm.head)
         return _Statement(
-            stm, _needs(stm.body), frozenset(head), frozenset(head | _atoms(stm.body))
+            stm, _needs(stm.body), frozenset(head), frozenset(head | predicates_in(stm.body))
         )
     if kind in (ast.ASTType.Minimize, ast.ASTType.ShowTerm):
-        return _Statement(stm, _needs(stm.body), frozenset(), frozenset(_atoms(stm.body)))
+        return _Statement(stm, _needs(stm.body), frozenset(), frozenset(predicates_in(stm.body)))
     if kind == ast.ASTType.External:
-        atom = _atoms(stm.atom)
+        atom = predicates_in(stm.atom)
         return _Statement(
-            stm, _needs(stm.body), frozenset(atom), frozenset(atom | _atoms(stm.body))
+            stm, _needs(stm.body), frozenset(atom), frozenset(atom | predicates_in(stm.body))
         )
     if kind == ast.ASTType.Program:
         if stm.name != "base" or stm.parameters:
@@ -195,7 +195,7 @@ def mentioned_predicates(rules) -> set[Sig]:
                 out |= st.mentions
         except Unprunable:
             for stm in rf.statements:
-                out |= _atoms(stm)
+                out |= predicates_in(stm)
     return out
 
 
