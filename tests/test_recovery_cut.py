@@ -72,7 +72,11 @@ def planner_with(tmp_path, recover: str | None = None, extra: str | None = None)
 
 @pytest.fixture(scope="module")
 def planner():
-    return Planner(comb(), without=STRICT)
+    p = Planner(comb(), without=STRICT)
+    # a planner's first text is grounded whole (clingo's messages about the rule files
+    # as written): the cut begins with its second
+    assert p.solve(TWO_BLOCKS, START).ok
+    return p
 
 
 def test_the_shipped_rules_allow_the_cut(planner):

@@ -275,7 +275,11 @@ class Planner:
         (or pruning, which its program is made by, does not apply)."""
         cut = self.recovery_cut
         key = (symbols, start.place)
-        if cut is None or not self.pruner.usable or self._needs_recovery.get(key):
+        # the planner's first text is grounded whole, with clingo's messages about the
+        # rule files as written (program()): not without recovery
+        if cut is None or not self.pruner.usable or not self._whole_once:
+            return None
+        if self._needs_recovery.get(key):
             return None
         ctl, ground_ms = self._control(symbols, start, without_recovery=True)
         nonnegative = None if ground_ms else self._nonnegative.get(key)

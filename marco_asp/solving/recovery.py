@@ -68,11 +68,16 @@ class RecoveryCut:
     level: int
     #: atoms whose argument gives a weight at ``level`` or above: (predicate, position)
     weight_sources: tuple[tuple[Sig, int], ...]
+    #: the priorities of every #minimize, highest first: the cost vector of a plan
+    #: without recovery must have them all, as the whole program's does (clingo leaves
+    #: out a level with no ground element: crf_decode.lp's level 3 charges only
+    #: recovery moves, and its plans are left to the whole program)
+    priorities: tuple[int, ...] = (2, 1, 0)
 
     def settles(self, cost: Sequence[int], priorities: Sequence[int]) -> bool:
         """Whether an optimum of this cost (one value per priority) without recovery is
         the optimum with it."""
-        if len(cost) != len(priorities):
+        if len(cost) != len(priorities) or tuple(priorities) != self.priorities:
             return False
         for value, priority in zip(cost, priorities):
             if priority > self.level and value != 0:
@@ -230,15 +235,18 @@ def _reads_only_as_allowed(statements) -> bool:
     return True
 
 
-def _levels(statements) -> tuple[int, tuple[tuple[Sig, int], ...]] | None:
-    """The priority of the #minimize over penalty/3 and where the weights at it and
-    above come from, or None (a weight that may be negative, a priority not a number)."""
+def _levels(statements) -> tuple[int, tuple[tuple[Sig, int], ...], tuple[int, ...]] | None:
+    """The priority of the #minimize over penalty/3, where the weights at it and above
+    come from, and every priority (highest first), or None (a weight that may be
+    negative, a priority not a number)."""
     minimizes = [stm for stm in statements if stm.ast_type == ast.ASTType.Minimize]
     level = None
+    every: set[int] = set()
     for stm in minimizes:
         priority = _constant(stm.priority)
         if priority is None or priority.type != clingo.SymbolType.Number:
             return None
+        every.add(priority.number)
         if any(sig == PENALTY for sig, _ in _positive_atoms(stm.body)):
             if level is not None and level != priority.number:
                 return None
@@ -268,7 +276,7 @@ def _levels(statements) -> tuple[int, tuple[tuple[Sig, int], ...]] | None:
         if not found:
             return None
         sources.add(found[0])
-    return level, tuple(sorted(sources))
+    return level, tuple(sorted(sources)), tuple(sorted(every, reverse=True))
 
 
 def _writes_a_negative_weight(statements, sources) -> bool:
@@ -303,7 +311,7 @@ def analyse(dynamic_rules) -> RecoveryCut | None:
     levels = _levels(statements)
     if levels is None or _writes_a_negative_weight(statements, levels[1]):
         return None
-    return RecoveryCut(floor=floor, level=levels[0], weight_sources=levels[1])
+    return RecoveryCut(floor=floor, level=levels[0], weight_sources=levels[1], priorities=levels[2])
 
 
 def without_recovery(dynamic_rules) -> list:
