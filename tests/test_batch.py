@@ -119,8 +119,10 @@ def test_the_first_text_goes_alone_so_that_clingo_warnings_are_shown(on_hook, jo
 
 
 def test_a_text_with_no_plan_gives_the_whole_batch_back(jobs, tmp_path):
-    # a module that forbids left turns: "turn left" has no plan, and the batch no
-    # answer set, so every text is planned alone (where only that one fails)
+    # a module that forbids left turns: "turn left" has no plan, and a batch of the
+    # whole program no answer set, so every text is planned alone (where only that one
+    # fails); first, without recovery moves (solving/recovery.py), it gives up alone
+    # (batch_escape) and the texts settled there keep their plans
     no_left = tmp_path / "no_left.lp"
     no_left.write_text(":- step(K,turn), direction(K,left).\n", encoding="utf-8")
     planner = Planner(hook(), without=STRICT, extra_files=[no_left])
@@ -129,6 +131,12 @@ def test_a_text_with_no_plan_gives_the_whole_batch_back(jobs, tmp_path):
     assert not planner._solve_one(list(F_.as_facts(turn_left[0])), turn_left[1]).ok
     batcher = Batcher(planner)
     batcher.warned = True
+    assert batcher.cut_program is not None
+    plans = batcher.solve([jobs[7], turn_left, jobs[12]], time.perf_counter() + 60).plans
+    assert plans[1] is None
+    alone = planner._solve_one(list(F_.as_facts(jobs[7][0])), jobs[7][1])
+    assert plans[0] is not None and (plans[0].final, plans[0].cost) == (alone.final, alone.cost)
+    batcher.cut_program = None  # the whole program's batch alone
     plans = batcher.solve([jobs[7], turn_left, jobs[12]], time.perf_counter() + 60).plans
     assert plans == [None, None, None]
     assert batcher.solve([jobs[7], jobs[12]], time.perf_counter() + 60).plans[0] is not None

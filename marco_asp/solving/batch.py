@@ -39,7 +39,7 @@ from clingo import ast
 
 from . import facts as F
 from .grounding import FACTS_AT, Facts, RuleFile, ground_program
-from .plan import BatchResult, Plan, read_plan
+from .plan import BatchResult, read_plan
 
 #: texts planned in one grounding (Grid, 300 sentences, 534 runs, ms per run: 15.1 at
 #: 16, 10.2 at 32, 8.4 at 64 and at 128)
@@ -121,68 +121,115 @@ def _plain(name: str, arity: int, variables) -> ast.AST:
 def tagged_statements(rules, static: set) -> list:
     """The statements of the dynamic ``rules`` (RuleFiles) for a batch; raises
     :class:`Unbatchable` on a construct it does not model."""
-    tag, heads = _Tag(static), _HeadCheck(static)
-    in_text = _atom("batch_text", [_TEXT])
     out = [
         ast.ShowSignature(_AT, "batch_shown", 2, True),
         ast.ShowSignature(_AT, "batch_cost", 4, True),
     ]
     ast.parse_string(CHECK, out.append)
     for rf in rules:
-        for stm in rf.statements:
-            kind = stm.ast_type
-            if kind == ast.ASTType.Rule:
-                heads(stm.head)
-                new = tag(stm)
-                out.append(new.update(body=list(new.body) + [in_text]))
-            elif kind == ast.ASTType.Minimize:
-                new = tag(stm)
-                body = list(new.body) + [in_text]
-                out.append(new.update(terms=[_TEXT] + list(new.terms), body=body))
-                # the element itself, so that each text's cost can be summed
-                element = ast.Function(_AT, "", list(stm.terms), 0)
-                out.append(
-                    ast.Rule(
-                        _AT, _atom("batch_cost", [_TEXT, stm.priority, stm.weight, element]), body
-                    )
-                )
-            elif kind == ast.ASTType.ShowSignature:
-                if not stm.name:  # "#show." hides what is not shown
-                    out.append(stm)
-                    continue
-                if (stm.name, stm.arity) in static:
-                    raise Unbatchable(f"#show of the static predicate {stm.name}/{stm.arity}")
-                xs = [ast.Variable(_AT, f"BATCH_X{i}") for i in range(stm.arity)]
-                body = [
-                    tag(
-                        ast.Literal(
-                            _AT, ast.Sign.NoSign, ast.SymbolicAtom(_plain(stm.name, stm.arity, xs))
-                        )
-                    ),
-                    in_text,
-                ]
-                out.append(
-                    ast.Rule(
-                        _AT, _atom("batch_shown", [_TEXT, _plain(stm.name, stm.arity, xs)]), body
-                    )
-                )
-            elif kind == ast.ASTType.ShowTerm:
-                new = tag(stm)
-                out.append(
-                    ast.Rule(
-                        _AT, _atom("batch_shown", [_TEXT, stm.term]), list(new.body) + [in_text]
-                    )
-                )
-            elif kind == ast.ASTType.Program:
-                if stm.name != "base" or stm.parameters:
-                    raise Unbatchable(f"the program part #program {stm.name}")
+        out += _tagged_file(rf, static)
+    return out
+
+
+#: a rule file's statements for a batch, by (path, digest, static predicates): the
+#: whole program and the one without recovery (:func:`escapable`) share them
+_TAGGED: dict[tuple, list] = {}
+
+
+def _tagged_file(rf, static: set) -> list:
+    key = (str(rf.path), rf.digest, frozenset(static))
+    if rf.digest and key in _TAGGED:
+        return _TAGGED[key]
+    tag, heads = _Tag(static), _HeadCheck(static)
+    in_text = _atom("batch_text", [_TEXT])
+    out: list = []
+    for stm in rf.statements:
+        kind = stm.ast_type
+        if kind == ast.ASTType.Rule:
+            heads(stm.head)
+            new = tag(stm)
+            out.append(new.update(body=list(new.body) + [in_text]))
+        elif kind == ast.ASTType.Minimize:
+            new = tag(stm)
+            body = list(new.body) + [in_text]
+            out.append(new.update(terms=[_TEXT] + list(new.terms), body=body))
+            # the element itself, so that each text's cost can be summed
+            element = ast.Function(_AT, "", list(stm.terms), 0)
+            out.append(
+                ast.Rule(_AT, _atom("batch_cost", [_TEXT, stm.priority, stm.weight, element]), body)
+            )
+        elif kind == ast.ASTType.ShowSignature:
+            if not stm.name:  # "#show." hides what is not shown
                 out.append(stm)
-            elif kind in (ast.ASTType.Definition, ast.ASTType.Comment):
-                out.append(stm)
-            elif kind == ast.ASTType.Defined:
-                out.append(tag(stm))
-            else:
-                raise Unbatchable(f"a {kind.name} statement")
+                continue
+            if (stm.name, stm.arity) in static:
+                raise Unbatchable(f"#show of the static predicate {stm.name}/{stm.arity}")
+            xs = [ast.Variable(_AT, f"BATCH_X{i}") for i in range(stm.arity)]
+            body = [
+                tag(
+                    ast.Literal(
+                        _AT, ast.Sign.NoSign, ast.SymbolicAtom(_plain(stm.name, stm.arity, xs))
+                    )
+                ),
+                in_text,
+            ]
+            out.append(
+                ast.Rule(_AT, _atom("batch_shown", [_TEXT, _plain(stm.name, stm.arity, xs)]), body)
+            )
+        elif kind == ast.ASTType.ShowTerm:
+            new = tag(stm)
+            out.append(
+                ast.Rule(_AT, _atom("batch_shown", [_TEXT, stm.term]), list(new.body) + [in_text])
+            )
+        elif kind == ast.ASTType.Program:
+            if stm.name != "base" or stm.parameters:
+                raise Unbatchable(f"the program part #program {stm.name}")
+            out.append(stm)
+        elif kind in (ast.ASTType.Definition, ast.ASTType.Comment):
+            out.append(stm)
+        elif kind == ast.ASTType.Defined:
+            out.append(tag(stm))
+        else:
+            raise Unbatchable(f"a {kind.name} statement")
+    if rf.digest:
+        _TAGGED[key] = out
+    return out
+
+
+#: a text of a batch without recovery moves that gives up (has no plan there)
+ESCAPE = "batch_escape"
+
+
+def _can_fail(head) -> bool:
+    """Whether a rule with this head can leave a text without an answer set: a
+    constraint, or a choice with bounds."""
+    if head.ast_type == ast.ASTType.Literal:
+        atom = head.atom
+        if atom.ast_type == ast.ASTType.BooleanConstant:
+            return True  # a constraint
+        # -p(X): classical negation meets p(X) in no answer set
+        return atom.symbol.ast_type == ast.ASTType.UnaryOperation
+    if head.ast_type == ast.ASTType.Aggregate:
+        return head.left_guard is not None or head.right_guard is not None
+    return True  # a disjunction or a theory atom: not modelled, treated as able to fail
+
+
+def escapable(statements: list, top: int) -> list:
+    """A batch program in which a text may give up: ``batch_escape(N)``, charged at
+    priority ``top`` (above every level of the rules), turns off the text's constraints
+    and bounded choices.  So a text with no plan in this program (the program without
+    recovery, :mod:`.recovery`) gives up alone, not the whole batch; the others keep
+    their optimum, since the texts never meet."""
+    escaped = ast.Function(_AT, ESCAPE, [_TEXT], 0)
+    on = ast.Literal(_AT, ast.Sign.Negation, ast.SymbolicAtom(escaped))
+    out = [ast.ShowSignature(_AT, ESCAPE, 1, True)]
+    for stm in statements:
+        if stm.ast_type == ast.ASTType.Rule and _can_fail(stm.head):
+            stm = stm.update(body=list(stm.body) + [on])
+        out.append(stm)
+    ast.parse_string(
+        f"{{ {ESCAPE}(N) }} :- batch_text(N).\n:~ {ESCAPE}(N). [1@{top},N]", out.append
+    )
     return out
 
 
@@ -244,6 +291,25 @@ def batch_program(rules, static: set) -> tuple[RuleFile | None, str]:
     return hit
 
 
+def cut_batch_program(planner) -> RuleFile | None:
+    """The batch program of the planner's modules without recovery, where a text may
+    give up (:func:`escapable`), or None (no sound recovery cut, or not batchable)."""
+    cut = planner.recovery_cut
+    if cut is None:
+        return None
+    static = set(planner.static_parts)
+    try:
+        statements = tagged_statements(planner.rules_without_recovery, static)
+    except Unbatchable:
+        return None
+    top = max(cut.priorities) + 1
+    return RuleFile(Path("<batch without recovery>"), "", tuple(escapable(statements, top)))
+
+
+#: a job of a batch without recovery whose plan there is not final: to the whole batch
+UNSETTLED = object()
+
+
 class Batcher:
     """Plans batches of texts on one planner's map and modules."""
 
@@ -251,6 +317,10 @@ class Batcher:
         self.planner = planner
         #: the dynamic modules transformed, as one rule file for ground_program
         self.program, self.why_not = batch_program(planner.dynamic_rules, set(planner.static_parts))
+        #: ... without recovery, tried first (:mod:`.recovery`): a text whose optimum there
+        #: is final keeps it, the others go to a batch of the whole program
+        self.cut = planner.recovery_cut
+        self.cut_program = cut_batch_program(planner) if self.program is not None else None
         # the first text goes alone: its grounding shows clingo's warnings about the
         # rule files (a typo in an edited module), which a batch's messages would not
         self.warned = False
@@ -272,6 +342,31 @@ class Batcher:
             self.warned = True
             rest = self.solve(jobs[1:], deadline)
             return BatchResult([None] + rest.plans, rest.ground_ms, rest.solve_ms)
+        if self.cut_program is None:
+            return self._solve(self.program, jobs, deadline)
+        first = self._solve(self.cut_program, jobs, deadline, cut=True)
+        left = [i for i, plan in enumerate(first.plans) if plan is UNSETTLED]
+        plans = list(first.plans)
+        ground_ms, solve_ms = first.ground_ms, first.solve_ms
+        if left:
+            whole = (
+                self._solve(self.program, [jobs[i] for i in left], deadline)
+                if len(left) >= 2
+                else BatchResult.given_back(len(left))
+            )
+            for i, plan in zip(left, whole.plans):
+                if plan is not None:  # its share of the first batch too
+                    plan.ground_ms += first.ground_ms
+                    plan.solve_ms += first.solve_ms
+                plans[i] = plan
+            ground_ms += whole.ground_ms * len(left) / len(jobs)
+            solve_ms += whole.solve_ms * len(left) / len(jobs)
+        return BatchResult(plans, ground_ms, solve_ms)
+
+    def _solve(self, program: RuleFile, jobs, deadline: float, cut: bool = False) -> BatchResult:
+        """One batch of ``program``: a Plan per job, None for a job to be planned alone,
+        and with ``cut`` (the program without recovery) :data:`UNSETTLED` for a job whose
+        plan there is not the whole program's."""
         t0 = time.perf_counter()
         # the same text from the same pose is one text of the batch
         ids: dict[tuple, int] = {}
@@ -284,7 +379,7 @@ class Batcher:
             facts.extend(_tagged(n, s) for s in (*symbols, begin))
         ctl = ground_program(
             [*self.planner.static_facts, Facts(facts)],
-            [self.program],
+            [program],
             (),
             self.planner.clingo_args,
             quiet=True,
@@ -295,11 +390,18 @@ class Batcher:
             now = time.perf_counter()
             return (t1 - t0) * 1000 / len(jobs), (now - t1) * 1000 / len(jobs)
 
+        def back() -> BatchResult:  # every job planned alone, or by the whole batch
+            result = BatchResult.given_back(len(jobs), *shares())
+            if cut:
+                result.plans = [UNSETTLED] * len(jobs)
+            return result
+
         found = self._optimum(ctl, deadline)
         if found is None:
-            return BatchResult.given_back(len(jobs), *shares())
+            return back()
         per: dict[int, list] = defaultdict(list)
         levels: dict[int, dict[int, int]] = defaultdict(dict)
+        escaped: set[int] = set()
         for sym in found:
             n = sym.arguments[0].number
             if sym.name == "batch_shown":
@@ -307,13 +409,27 @@ class Batcher:
             elif sym.name == "batch_cost" and _counted(sym):  # (N, Priority, Weight, Tuple)
                 prio, weight = sym.arguments[1].number, sym.arguments[2].number
                 levels[n][prio] = levels[n].get(prio, 0) + weight
-        tied = self._tied(ctl, levels, set(found), len(ids), deadline)
+            elif sym.name == ESCAPE:
+                escaped.add(n)
+        unsettled: set[int] = set()
+        if cut:
+            assert self.cut is not None
+            if not self.cut.costs_nonnegative(ctl, tagged=True):
+                return back()
+            for n in range(len(ids)):
+                prios = sorted(levels[n], reverse=True)
+                if n in escaped or not self.cut.settles([levels[n][p] for p in prios], prios):
+                    unsettled.add(n)
+        tied = self._tied(ctl, levels, set(found), len(ids), deadline, unsettled)
         if tied is None:
-            return BatchResult.given_back(len(jobs), *shares())
+            return back()
         share_ground, share_solve = shares()
-        plans: list[Plan | None] = []
+        plans: list = []
         for symbols, start in jobs:
             n = ids[(tuple(symbols), start)]
+            if n in unsettled:
+                plans.append(UNSETTLED)
+                continue
             if n in tied:  # alone, the planner takes the canonical one of its plans
                 plans.append(None)
                 continue
@@ -341,7 +457,12 @@ class Batcher:
 
     @staticmethod
     def _tied(
-        ctl, levels: dict[int, dict[int, int]], shown: set, count: int, deadline: float
+        ctl,
+        levels: dict[int, dict[int, int]],
+        shown: set,
+        count: int,
+        deadline: float,
+        unsettled: set[int] = frozenset(),  # type: ignore[assignment]
     ) -> set | None:
         """The texts with another optimal plan: a model in which a text's shown atoms
         differ while its cost stays its optimum, looked for until there is none.
@@ -365,12 +486,17 @@ class Batcher:
             for (n, prio), lits in weighted.items():
                 # :- optimum + 1 <= #sum { W : cost atom of text n at this level }
                 backend.add_weight_rule([], levels[n].get(prio, 0) + 1, lits)
+            # a settled text of a batch without recovery keeps its plan there
+            for n in set(range(count)) - set(unsettled):
+                escape = ctl.symbolic_atoms[clingo.Function(ESCAPE, [clingo.Number(n)])]
+                if escape is not None:
+                    backend.add_rule([], [escape.literal])
         some = ctl.symbolic_atoms[clingo.Function("batch_some")]
         if some is None:
             return set()  # nothing shown, nothing can differ
         ctl.configuration.solve.opt_mode = "ignore"
         ctl.configuration.solve.models = "1"
-        open_texts, tied = set(range(count)), set()
+        open_texts, tied = set(range(count)) - set(unsettled), set()
         for n in open_texts:
             ctl.assign_external(clingo.Function("batch_open", [clingo.Number(n)]), True)
         differs = {n: clingo.Function("batch_differs", [clingo.Number(n)]) for n in open_texts}

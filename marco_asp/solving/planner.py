@@ -115,9 +115,9 @@ class Planner:
         #: a text is first solved without the recovery moves where that is sound
         #: (:mod:`.recovery`), with the statements of the program without them
         self.recovery_cut = analyse_recovery(self.dynamic_rules)
-        self._without_recovery = without_recovery(self.dynamic_rules)
+        self.rules_without_recovery = without_recovery(self.dynamic_rules)
         self.recovery_pruner = Pruner(
-            self._without_recovery if prune else None, set(self.static_parts)
+            self.rules_without_recovery if prune else None, set(self.static_parts)
         )
         #: recent groundings: (instruction symbols, start place, without recovery) ->
         #: Control.  One grounding serves the four start headings (the start is an
@@ -149,7 +149,7 @@ class Planner:
         always quiet (the whole program's grounding shows the messages)."""
         if without_recovery:
             if not self.recovery_pruner.usable:
-                return self.static_facts, self._without_recovery, True
+                return self.static_facts, self.rules_without_recovery, True
             statements, static = self.recovery_pruner.select(symbols, externals)
             rules = RuleFile(Path("<pruned>"), "", tuple(statements))
             return [self.static_parts[sig] for sig in static], [rules], True
