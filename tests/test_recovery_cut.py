@@ -147,3 +147,19 @@ def test_the_plan_is_the_whole_programs(planner, name):
         assert [(s.step, s.mid, s.end, s.skipped, s.relaxed) for s in got.steps] == [
             (s.step, s.mid, s.end, s.skipped, s.relaxed) for s in want.steps
         ]
+
+
+def test_without_pruning_the_cut_gives_the_same_plans():
+    unpruned = Planner(comb(), without=STRICT, prune=False)
+    whole = Planner(comb(), without=STRICT, prune=False)
+    whole.recovery_cut = None
+    for text, _ in TEXTS.values():
+        got, want = unpruned.solve(text, START), whole.solve(text, START)
+        assert (got.status, got.final, got.cost) == (want.status, want.final, want.cost)
+    # from the second text on, a text is tried without recovery: the whole program's
+    # statements less recover.lp's
+    first = unpruned._without_recovery_plan(
+        tuple(F.symbols(F.as_facts(TWO_BLOCKS))), START, time.perf_counter() + 10
+    )
+    assert first is not None and first[1]
+    assert first[0].final == whole.solve(TWO_BLOCKS, START).final

@@ -271,13 +271,12 @@ class Planner:
         self, symbols: tuple, start: Pose, deadline: float
     ) -> tuple[Plan, bool] | None:
         """The plan of the program without recovery moves and whether it is the whole
-        program's (:mod:`.recovery`), or None where that cut is not sound for the rules
-        (or pruning, which its program is made by, does not apply)."""
+        program's (:mod:`.recovery`), or None where that cut is not sound for the rules."""
         cut = self.recovery_cut
         key = (symbols, start.place)
         # the planner's first text is grounded whole, with clingo's messages about the
         # rule files as written (program()): not without recovery
-        if cut is None or not self.pruner.usable or not self._whole_once:
+        if cut is None or not self._whole_once:
             return None
         if self._needs_recovery.get(key):
             return None
