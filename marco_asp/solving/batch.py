@@ -319,7 +319,6 @@ class Batcher:
         self.program, self.why_not = batch_program(planner.dynamic_rules, set(planner.static_parts))
         #: ... without recovery, tried first (:mod:`.recovery`): a text whose optimum there
         #: is final keeps it, the others go to a batch of the whole program
-        self.cut = planner.recovery_cut
         self.cut_program = cut_batch_program(planner) if self.program is not None else None
         # the first text goes alone: its grounding shows clingo's warnings about the
         # rule files (a typo in an edited module), which a batch's messages would not
@@ -413,12 +412,13 @@ class Batcher:
                 escaped.add(n)
         unsettled: set[int] = set()
         if cut:
-            assert self.cut is not None
-            if not self.cut.costs_nonnegative(ctl, tagged=True):
+            rules_cut = self.planner.recovery_cut
+            assert rules_cut is not None  # cut_program is made only with one
+            if not rules_cut.costs_nonnegative(ctl, tagged=True):
                 return back()
             for n in range(len(ids)):
                 prios = sorted(levels[n], reverse=True)
-                if n in escaped or not self.cut.settles([levels[n][p] for p in prios], prios):
+                if n in escaped or not rules_cut.settles([levels[n][p] for p in prios], prios):
                     unsettled.add(n)
         tied = self._tied(ctl, levels, set(found), len(ids), deadline, unsettled)
         if tied is None:

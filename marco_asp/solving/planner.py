@@ -124,9 +124,6 @@ class Planner:
         #: external); which headings it solved before does not matter: the plan is the
         #: canonical one
         self._grounded: LRU[tuple, clingo.Control] = LRU(ground_cache)
-        #: whether a grounding without recovery can charge no negative cost, by the key
-        #: of its grounding (text, start place)
-        self._nonnegative: LRU[tuple, bool] = LRU(ground_cache)
         #: texts (and start places) whose plan without recovery was not final from one
         #: start heading: the others go to the whole program at once (a text that needs
         #: a recovery move, or costs as much, mostly does from every heading)
@@ -150,15 +147,17 @@ class Planner:
         if without_recovery:
             if not self.recovery_pruner.usable:
                 return self.static_facts, self.rules_without_recovery, True
-            statements, static = self.recovery_pruner.select(symbols, externals)
-            rules = RuleFile(Path("<pruned>"), "", tuple(statements))
-            return [self.static_parts[sig] for sig in static], [rules], True
+            return (*self._pruned(self.recovery_pruner, symbols, externals), True)
         if not self.pruner.usable or not self._whole_once:
             self._whole_once = True
             return self.static_facts, self.dynamic_rules, False
-        statements, static = self.pruner.select(symbols, externals)
+        return (*self._pruned(self.pruner, symbols, externals), True)
+
+    def _pruned(self, pruner: Pruner, symbols, externals) -> tuple[list[Facts], list[RuleFile]]:
+        """The static atoms and the statements of ``pruner``'s modules the text can fire."""
+        statements, static = pruner.select(symbols, externals)
         rules = RuleFile(Path("<pruned>"), "", tuple(statements))
-        return [self.static_parts[sig] for sig in static], [rules], True
+        return [self.static_parts[sig] for sig in static], [rules]
 
     def _control(
         self, fact_symbols: tuple, start: Pose, without_recovery: bool = False
@@ -281,18 +280,15 @@ class Planner:
         if self._needs_recovery.get(key):
             return None
         ctl, ground_ms = self._control(symbols, start, without_recovery=True)
-        nonnegative = None if ground_ms else self._nonnegative.get(key)
-        if nonnegative is None:
-            nonnegative = cut.costs_nonnegative(ctl)
-            self._nonnegative.put(key, nonnegative)
         self._assign_start(ctl, start)
         plan, priorities = self._search(ctl, start, deadline, ground_ms)
         final = (
-            nonnegative
-            and plan.status == "optimal"
+            plan.status == "optimal"
             and plan.ties_complete
             and not plan.timed_out
             and cut.settles(plan.cost, priorities)
+            # about 0.4 ms of a paragraph's grounding (first 40 L paragraphs)
+            and cut.costs_nonnegative(ctl)
         )
         if not final:
             self._needs_recovery.put(key, True)

@@ -111,9 +111,9 @@ def predicates_in(node) -> set[Sig]:
 Need = tuple[Sig, tuple[tuple[int, clingo.Symbol], ...]]
 
 
-def _needs(body) -> tuple[Need, ...]:
-    """The positive body literals a statement cannot fire without (plain atoms only: an
-    aggregate or a conditional literal may hold over nothing)."""
+def positive_atoms(body) -> list[tuple[Sig, list]]:
+    """(predicate, argument terms) of each positive plain atom of a body (not an
+    aggregate, a conditional literal or a comparison)."""
     out = []
     for lit in body:
         if (
@@ -123,9 +123,16 @@ def _needs(body) -> tuple[Need, ...]:
         ):
             continue
         got = atom_signature(lit.atom.symbol)
-        if got is None:
-            continue
-        sig, args = got
+        if got is not None:
+            out.append(got)
+    return out
+
+
+def _needs(body) -> tuple[Need, ...]:
+    """The positive body literals a statement cannot fire without (plain atoms only: an
+    aggregate or a conditional literal may hold over nothing)."""
+    out = []
+    for sig, args in positive_atoms(body):
         consts = tuple(
             (i, a.symbol) for i, a in enumerate(args) if a.ast_type == ast.ASTType.SymbolicTerm
         )

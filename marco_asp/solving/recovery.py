@@ -49,7 +49,7 @@ from dataclasses import dataclass
 import clingo
 from clingo import ast
 
-from .pruning import Sig, atom_signature, predicates_in
+from .pruning import Sig, atom_signature, positive_atoms, predicates_in
 
 #: the module whose moves are tried last, by file stem
 RECOVERY_MODULE = "recover"
@@ -72,7 +72,7 @@ class RecoveryCut:
     #: without recovery must have them all, as the whole program's does (clingo leaves
     #: out a level with no ground element: crf_decode.lp's level 3 charges only
     #: recovery moves, and its plans are left to the whole program)
-    priorities: tuple[int, ...] = (2, 1, 0)
+    priorities: tuple[int, ...]
 
     def settles(self, cost: Sequence[int], priorities: Sequence[int]) -> bool:
         """Whether an optimum of this cost (one value per priority) without recovery is
@@ -99,20 +99,6 @@ class RecoveryCut:
                 if w.type == clingo.SymbolType.Number and w.number < 0:
                     return False
         return True
-
-
-def _positive_atoms(body) -> list[tuple[Sig, list]]:
-    out = []
-    for lit in body:
-        if (
-            lit.ast_type == ast.ASTType.Literal
-            and lit.sign == ast.Sign.NoSign
-            and lit.atom.ast_type == ast.ASTType.SymbolicAtom
-        ):
-            got = atom_signature(lit.atom.symbol)
-            if got is not None:
-                out.append(got)
-    return out
 
 
 def _constant(term) -> clingo.Symbol | None:
@@ -162,7 +148,9 @@ def _offered_kinds(statements) -> set[clingo.Symbol] | None:
 def _kinds_and_floor(statements) -> tuple[set[clingo.Symbol], int] | None:
     """The move kinds of the recovery module's statements and their floor, or None (a
     shape not modelled)."""
-    kinds: set[clingo.Symbol] = set()
+    kinds = _offered_kinds(statements)
+    if kinds is None:
+        return None
     charges: list[tuple[clingo.Symbol, int, list[str]]] = []  # (kind, weight, conditions)
     for stm in statements:
         if stm.ast_type in (ast.ASTType.Program, ast.ASTType.Comment):
@@ -174,10 +162,6 @@ def _kinds_and_floor(statements) -> tuple[set[clingo.Symbol], int] | None:
             return None
         sig, args = got
         if sig == OFFER:
-            kind = _constant(args[5])
-            if kind is None:
-                return None
-            kinds.add(kind)
             continue
         if sig != PENALTY:
             return None
@@ -185,13 +169,19 @@ def _kinds_and_floor(statements) -> tuple[set[clingo.Symbol], int] | None:
         if weight is None or weight.type != clingo.SymbolType.Number or weight.number < 0:
             return None
         # the one main_move/6 of a recovery kind the charge is for, and what else it needs
-        moves = [i for i, lit in enumerate(stm.body) if _literal_atom(lit)[0] == MOVE]
+        moves = [
+            (i, args)
+            for i, lit in enumerate(stm.body)
+            for sig, args in positive_atoms([lit])
+            if sig == MOVE
+        ]
         if len(moves) != 1:
             return None
-        kind = _constant(_literal_atom(stm.body[moves[0]])[1][5])
+        where, move_args = moves[0]
+        kind = _constant(move_args[5])
         if kind is None:
             return None
-        others = [str(lit) for i, lit in enumerate(stm.body) if i != moves[0]]
+        others = [str(lit) for i, lit in enumerate(stm.body) if i != where]
         charges.append((kind, weight.number, others))
     if not kinds or any(kind not in kinds for kind, _, _ in charges):
         return None  # a charge for another module's moves would be lost without it
@@ -209,27 +199,18 @@ def _kinds_and_floor(statements) -> tuple[set[clingo.Symbol], int] | None:
     return kinds, min(floors)
 
 
-def _literal_atom(lit) -> tuple[Sig | None, list]:
-    """(predicate, arguments) of a positive plain body literal, else (None, [])."""
-    got = _positive_atoms([lit])
-    return got[0] if got else (None, [])
-
-
 def _reads_only_as_allowed(statements) -> bool:
     """Whether the statements outside the recovery module read ``offer_main/6`` only as
     the condition of a choice and ``penalty/3`` only in a #minimize (or a #show)."""
     for stm in statements:
         kind = stm.ast_type
         if kind == ast.ASTType.Rule:
-            head, body = stm.head, stm.body
-            if OFFER in predicates_in(body) or PENALTY in predicates_in(body):
+            if OFFER in predicates_in(stm.body) or PENALTY in predicates_in(stm.body):
                 return False
             # a choice may read offers in its elements' conditions (steps.lp's main
             # phase); a plain head offer_main/penalty is another module's own
-            if head.ast_type == ast.ASTType.Aggregate and PENALTY in predicates_in(head):
+            if stm.head.ast_type == ast.ASTType.Aggregate and PENALTY in predicates_in(stm.head):
                 return False
-        elif kind == ast.ASTType.Minimize:
-            continue
         elif kind in (ast.ASTType.ShowTerm, ast.ASTType.External):
             if OFFER in predicates_in(stm.body) or PENALTY in predicates_in(stm.body):
                 return False
@@ -240,25 +221,20 @@ def _levels(statements) -> tuple[int, tuple[tuple[Sig, int], ...], tuple[int, ..
     """The priority of the #minimize over penalty/3, where the weights at it and above
     come from, and every priority (highest first), or None (a weight that may be
     negative, a priority not a number)."""
-    minimizes = [stm for stm in statements if stm.ast_type == ast.ASTType.Minimize]
-    level = None
-    every: set[int] = set()
-    for stm in minimizes:
-        priority = _constant(stm.priority)
-        if priority is None or priority.type != clingo.SymbolType.Number:
-            return None
-        every.add(priority.number)
-        if any(sig == PENALTY for sig, _ in _positive_atoms(stm.body)):
-            if level is not None and level != priority.number:
+    minimizes: list[tuple[int, ast.AST]] = []  # (priority, statement)
+    for stm in statements:
+        if stm.ast_type == ast.ASTType.Minimize:
+            written = _constant(stm.priority)
+            if written is None or written.type != clingo.SymbolType.Number:
                 return None
-            level = priority.number
-    if level is None:
+            minimizes.append((written.number, stm))
+    levels = {p for p, stm in minimizes if any(s == PENALTY for s, _ in positive_atoms(stm.body))}
+    if len(levels) != 1:
         return None
+    level = levels.pop()
     sources: set[tuple[Sig, int]] = set()
-    for stm in minimizes:
-        priority = _constant(stm.priority)
-        assert priority is not None
-        if priority.number < level:
+    for priority, stm in minimizes:
+        if priority < level:
             continue
         weight = stm.weight
         constant = _constant(weight)
@@ -270,14 +246,14 @@ def _levels(statements) -> tuple[int, tuple[tuple[Sig, int], ...], tuple[int, ..
             return None
         found = [
             (sig, i)
-            for sig, args in _positive_atoms(stm.body)
+            for sig, args in positive_atoms(stm.body)
             for i, a in enumerate(args)
             if a.ast_type == ast.ASTType.Variable and a.name == weight.name
         ]
         if not found:
             return None
         sources.add(found[0])
-    return level, tuple(sorted(sources)), tuple(sorted(every, reverse=True))
+    return level, tuple(sorted(sources)), tuple(sorted({p for p, _ in minimizes}, reverse=True))
 
 
 def _writes_a_negative_weight(statements, sources) -> bool:
