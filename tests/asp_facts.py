@@ -42,6 +42,17 @@ def p(place) -> str:
     return f"p({place[0]},{place[1]})"
 
 
+#: the view a test's conditions describe (``V`` in them)
+VIEW = "v(1,1,1)"
+
+
+def view_holds(m, modules, conds: str, place, heading) -> bool:
+    """Whether the view of ``conds`` (written with ``V``) holds at the pose on map ``m``,
+    with ``modules`` grounded over it (views.lp among them)."""
+    facts = f"view({VIEW}). " + conds.replace("V", VIEW)
+    return f"holds({VIEW},{p(place)},{heading})" in atoms(m, modules, facts)
+
+
 def one_step(kind: str, args: str = "", views: dict | None = None) -> str:
     """Facts of a one-sentence, one-reading, one-step instruction.
 

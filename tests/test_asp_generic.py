@@ -13,17 +13,16 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import atoms, p
+from asp_facts import VIEW as V
+from asp_facts import atoms, view_holds
 from asp_maps import comb
 
-V = "v(1,1,1)"
 MODULES = ("world", "perception", "views", "generic")
 A, B, L, Z, Y, F, G, H = (0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (5, 0), (1, 1), (3, 1)
 
 
 def holds(conds: str, place, heading, modules=MODULES) -> bool:
-    facts = f"view({V}). " + conds.replace("V", V)
-    return f"holds({V},{p(place)},{heading})" in atoms(comb(), modules, facts)
+    return view_holds(comb(), modules, conds, place, heading)
 
 
 CASES = [

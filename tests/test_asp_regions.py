@@ -14,17 +14,16 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import atoms, p
+from asp_facts import VIEW as V
+from asp_facts import atoms, view_holds
 from families.maps import regions
 
-V = "v(1,1,1)"
 MODULES = ("world", "perception", "views", "regions")
 A, B, C, D, E, F, G, H = (0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (5, 0), (1, 1), (3, 1)
 
 
 def holds(conds: str, place, heading, modules=MODULES) -> bool:
-    facts = f"view({V}). " + conds.replace("V", V)
-    return f"holds({V},{p(place)},{heading})" in atoms(regions(), modules, facts)
+    return view_holds(regions(), modules, conds, place, heading)
 
 
 CASES = [

@@ -11,16 +11,14 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import atoms, p
+from asp_facts import view_holds
 from asp_maps import BM, BN, BS, BW, BX, BZ, branch
 
-V = "v(1,1,1)"
 MODULES = ("world", "perception", "views", "shapes")
 
 
 def holds(conds: str, place, heading, modules=MODULES) -> bool:
-    facts = f"view({V}). " + conds.replace("V", V)
-    return f"holds({V},{p(place)},{heading})" in atoms(branch(), modules, facts)
+    return view_holds(branch(), modules, conds, place, heading)
 
 
 CASES = [

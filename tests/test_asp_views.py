@@ -9,17 +9,15 @@ from __future__ import annotations
 
 import pytest
 
-from asp_facts import atoms, p
+from asp_facts import VIEW as V
+from asp_facts import atoms, p, view_holds
 from asp_maps import CE, CN, CS, CW, CX, A, B, C, D, E, cross, hook
 
 MAPS = {"hook": hook(), "cross": cross()}
-V = "v(1,1,1)"
 
 
 def holds(map_name: str, conds: str, place, heading) -> bool:
-    facts = f"view({V}). " + conds.replace("V", V)
-    found = atoms(MAPS[map_name], ("world", "perception", "views"), facts)
-    return f"holds({V},{p(place)},{heading})" in found
+    return view_holds(MAPS[map_name], ("world", "perception", "views"), conds, place, heading)
 
 
 CASES = [

@@ -109,7 +109,7 @@ def test_a_module_that_reads_the_offers_switches_the_cut_off(tmp_path):
 
 
 def test_costs_that_are_no_number_are_not_charged():
-    cut = RecoveryCut(floor=6, level=2, weight_sources=((("penalty", 3), 2),))
+    cut = RecoveryCut(floor=6, level=2, weight_sources=((("penalty", 3), 2),), priorities=(2, 1, 0))
 
     def ground(text: str) -> clingo.Control:
         ctl = clingo.Control(["-Wnone"])
