@@ -20,12 +20,14 @@ Defines: travel_heading(K,H,T)  travel K begun facing H goes along heading T (T 
 Helpers: travel_start(K,P,T)  where travel K may start: its main phase's place and
                               travel heading;
          stop(K,P,T,D,C)      stopping D segments ahead of P along T costs C;
-         best_stop/5; has_until/1, has_count/1, has_past/1, open_ended/1;
-         until_fails/3, until_match/4, until_rank/5, until_match_past/4,
-         until_rank_past/5; past_fails/3, past_match/4, past_match_before/4,
-         first_past/4; path_breaks/4, path_breaks_before/4, run_end/4; next_cond/3,
-         has_next_cond/2, next_pre_fails/4, next_pre_at/4, next_pre_before/4;
-         names_path/1, followed_by_move/1.
+         best_stop/5          the cheapest of those stops (cheaper_stop/5: there is a
+                              cheaper one);
+         has_until/1, has_count/1, has_past/1, open_ended/1; until_fails/3,
+         until_match/4, until_rank/5, until_match_past/4, until_rank_past/5;
+         past_fails/3, past_match/4, past_match_before/4, first_past/4; path_breaks/4,
+         path_breaks_before/4, run_end/4; next_cond/3, has_next_cond/2,
+         next_pre_fails/4, next_pre_at/4, next_pre_before/4; names_path/1,
+         followed_by_move/1.
 *%
 
 travel_heading(K,H,H)  :- step(K,travel), heading(H), not direction(K,back).
@@ -107,7 +109,12 @@ followed_by_move(K) :- open_ended(K), names_path(K), follows(K,K2), active(K2), 
 followed_by_move(K) :- open_ended(K), names_path(K), follows(K,K2), active(K2), step(K2,turn).
 stop(K,P,T,0,0) :- travel_start(K,P,T), followed_by_move(K).
 
-best_stop(K,P,T,D,C) :- stop(K,P,T,D,_), C = #min { C2 : stop(K,P,T,D,C2) }.
+% the cheapest reading of stopping there.  Written as "no cheaper stop" rather than a
+% #min: which stops exist depends on where the plan begins the travel, and clingo grounds
+% a #min over such atoms as a rule per value with helper atoms for the aggregate (on the
+% first 40 L paragraphs from four headings: solving -19%, grounding -3%, the same plans)
+best_stop(K,P,T,D,C) :- stop(K,P,T,D,C), not cheaper_stop(K,P,T,D,C).
+cheaper_stop(K,P,T,D,C) :- stop(K,P,T,D,C), stop(K,P,T,D,C2), C2 < C.
 
 offer_main(K,P,H,Q,T,explicit) :- step(K,travel), main_begin(K,P,H), travel_heading(K,H,T),
                                   best_stop(K,P,T,D,_), ahead(P,T,D,Q).

@@ -33,9 +33,10 @@ from .rules import check_syntax, included_files, rule_text
 # core-guided optimisation (usc,oll) proves these plans optimal several times faster than
 # the default model-guided search (measured on the slowest corpus paragraphs).  clingo's
 # warnings stay on (the planner shows each once; its info messages, about atoms no rule
-# defines, only for a user's module: _Messages), except "operation undefined": cas_travel.lp's best_stop takes the
-# #min of a set the grounder cannot yet know to be non-empty, so a ground instance with
-# #sup exists that no model can make true, and clingo says so for every travel.
+# defines, only for a user's module: _Messages), except "operation undefined": a rule
+# that takes the #min of a set the grounder cannot yet know to be non-empty has a ground
+# instance with #sup that no model can make true, and clingo says so for each (the
+# modules' #min are guarded by an element, but a user's edit need not be).
 #
 # ``optN`` with ``--project=show``: after the optimum is proven, clingo enumerates every
 # optimal model projected on the shown atoms (the plans), so that the planner can take
