@@ -328,9 +328,14 @@ def static_parts(atoms: tuple, wanted: set[Sig]) -> dict[Sig, Facts]:
     key = (atoms, frozenset(wanted))
     if key not in _STATIC_PARTS:
         by_sig: dict[Sig, list] = {}
+        names = {name for name, _ in wanted}
         for sym in atoms:
-            sig = (sym.name, len(sym.arguments))
-            if sig in wanted:
-                by_sig.setdefault(sig, []).append(sym)
+            # the name first: most atoms are helpers of the static modules, and a
+            # symbol's arguments are a list made for each asking
+            name = sym.name
+            if name in names:
+                sig = (name, len(sym.arguments))
+                if sig in wanted:
+                    by_sig.setdefault(sig, []).append(sym)
         _STATIC_PARTS[key] = {sig: Facts(syms) for sig, syms in sorted(by_sig.items())}
     return _STATIC_PARTS[key]

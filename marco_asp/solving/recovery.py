@@ -204,16 +204,17 @@ def _reads_only_as_allowed(statements) -> bool:
     the condition of a choice and ``penalty/3`` only in a #minimize (or a #show)."""
     for stm in statements:
         kind = stm.ast_type
-        if kind == ast.ASTType.Rule:
-            if OFFER in predicates_in(stm.body) or PENALTY in predicates_in(stm.body):
+        if kind in (ast.ASTType.Rule, ast.ASTType.ShowTerm, ast.ASTType.External):
+            if {OFFER, PENALTY} & predicates_in(stm.body):
                 return False
-            # a choice may read offers in its elements' conditions (steps.lp's main
-            # phase); a plain head offer_main/penalty is another module's own
-            if stm.head.ast_type == ast.ASTType.Aggregate and PENALTY in predicates_in(stm.head):
-                return False
-        elif kind in (ast.ASTType.ShowTerm, ast.ASTType.External):
-            if OFFER in predicates_in(stm.body) or PENALTY in predicates_in(stm.body):
-                return False
+        # a choice may read offers in its elements' conditions (steps.lp's main phase); a
+        # plain head offer_main/penalty is another module's own
+        if (
+            kind == ast.ASTType.Rule
+            and stm.head.ast_type == ast.ASTType.Aggregate
+            and PENALTY in predicates_in(stm.head)
+        ):
+            return False
     return True
 
 
@@ -267,9 +268,24 @@ def _writes_a_negative_weight(statements, sources) -> bool:
     return False
 
 
+#: the cut by the modules' names and contents: a process plans on two maps (an
+#: evaluation's), and the analysis walks every statement in Python (~0.1 s)
+_CUTS: dict[tuple, RecoveryCut | None] = {}
+
+
 def analyse(dynamic_rules) -> RecoveryCut | None:
     """The cut for these dynamic rule modules (RuleFiles), or None where it would not
-    be sound (no recovery module, or a shape the analysis does not model)."""
+    be sound (no recovery module, or a shape the analysis does not model); made once per
+    process for each content."""
+    key = tuple((rf.path.stem, rf.digest) for rf in dynamic_rules)
+    if all(rf.digest for rf in dynamic_rules):
+        if key not in _CUTS:
+            _CUTS[key] = _analyse(dynamic_rules)
+        return _CUTS[key]
+    return _analyse(dynamic_rules)
+
+
+def _analyse(dynamic_rules) -> RecoveryCut | None:
     recovery = [rf for rf in dynamic_rules if rf.path.stem == RECOVERY_MODULE]
     if len(recovery) != 1:
         return None
