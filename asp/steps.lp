@@ -21,7 +21,8 @@ Defines: chosen(S,R), active(K), begin(K,P,H) (pose before K), main_begin(K,P,H)
          offered), final(P,H), step_count(K,N) (the count of K, default 1),
          has_view_goal(K), follows(K,K2) (K2 may come right after K).
 Helpers: has_reading/1, next_step/2, last_step/3, prev_sentence/2, has_sentence/0,
-         first_sentence/1, last_sentence/1, sentence_end(S,P,H) (pose after sentence S).
+         first_sentence/1, last_sentence/1, sentence_end(S,P,H) (pose after sentence S),
+         implicit_made/3, main_made/3 (a move was chosen from that pose).
 *%
 
 has_reading(S) :- reading(S,_,_).
@@ -50,16 +51,21 @@ final(P,H) :- start(P,H), not has_sentence.
 
 % The implicit phase: doing nothing is always offered.
 offer_implicit(K,P,H,P,H,none) :- begin(K,P,H).
-% Exactly one, said as a free choice and a count: the same answer sets as the bounds
-% "1 { ... } 1" on the choice, with about 7% fewer ground rules (clingo's translation
-% of the bounded choice) and a faster search on the corpus paragraphs.
+% Exactly one, said as a free choice, "not two" and "not none": the same answer sets as
+% the bounds "1 { ... } 1" on the choice or a "#count != 1", whose translations clingo
+% searches more slowly (on the first 40 L paragraphs from four headings, in one process:
+% the bounds +4%, the count != 1 +6% against this form).
 { implicit_move(K,P,H,P2,H2,M) : offer_implicit(K,P,H,P2,H2,M) } :- begin(K,P,H).
-:- begin(K,P,H), #count { P2,H2,M : implicit_move(K,P,H,P2,H2,M) } != 1.
+:- begin(K,P,H), 2 #count { P2,H2,M : implicit_move(K,P,H,P2,H2,M) }.
+:- begin(K,P,H), not implicit_made(K,P,H).
+implicit_made(K,P,H) :- implicit_move(K,P,H,_,_,_).
 main_begin(K,P2,H2) :- implicit_move(K,_,_,P2,H2,_).
 
 % The main phase: exactly one of the moves the step allows from where it starts.
 { main_move(K,P,H,P2,H2,T) : offer_main(K,P,H,P2,H2,T) } :- main_begin(K,P,H).
-:- main_begin(K,P,H), #count { P2,H2,T : main_move(K,P,H,P2,H2,T) } != 1.
+:- main_begin(K,P,H), 2 #count { P2,H2,T : main_move(K,P,H,P2,H2,T) }.
+:- main_begin(K,P,H), not main_made(K,P,H).
+main_made(K,P,H) :- main_move(K,P,H,_,_,_).
 step_end(K,P2,H2) :- main_move(K,_,_,P2,H2,_).
 
 step_count(K,N) :- count(K,N).
