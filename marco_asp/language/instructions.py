@@ -129,6 +129,7 @@ class ParseResult:
         self.sentences = sentences
         self.warnings = warnings
         self._lines: list[list[F.Term]] | None = None
+        self._text: str | None = None
 
     def fact_lines(self) -> list[list[F.Term]]:
         """The facts grouped as ``facts_text`` prints them (a view argument with its
@@ -164,6 +165,9 @@ class ParseResult:
         return [fact for line in self.fact_lines() for fact in line]
 
     def facts_text(self) -> str:
-        """The instruction facts as ASP text (for people: ``--facts``, ``parse``)."""
-        lines = [" ".join(f"{fact}." for fact in line) for line in self.fact_lines()]
-        return "\n".join(lines) + ("\n" if lines else "")
+        """The instruction facts as ASP text (for people: ``--facts``, ``parse``; and
+        each run's details, four per text in an evaluation: made once, like the facts)."""
+        if self._text is None:
+            lines = [" ".join(f"{fact}." for fact in line) for line in self.fact_lines()]
+            self._text = "\n".join(lines) + ("\n" if lines else "")
+        return self._text
