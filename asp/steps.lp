@@ -54,7 +54,7 @@ offer_implicit(K,P,H,P,H,none) :- begin(K,P,H).
 % Exactly one, said as a free choice, "not two" and "not none": the same answer sets as
 % the bounds "1 { ... } 1" on the choice or a "#count != 1", whose translations clingo
 % searches more slowly (on the first 40 L paragraphs from four headings, in one process:
-% the bounds +4%, the count != 1 +6% against this form).
+% 1.10 of this form's time with the bounds, 1.06 with the count != 1).
 { implicit_move(K,P,H,P2,H2,M) : offer_implicit(K,P,H,P2,H2,M) } :- begin(K,P,H).
 :- begin(K,P,H), 2 #count { P2,H2,M : implicit_move(K,P,H,P2,H2,M) }.
 :- begin(K,P,H), not implicit_made(K,P,H).
