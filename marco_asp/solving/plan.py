@@ -85,6 +85,28 @@ def walk(plan: Plan) -> list[Pose]:
     return [pose for st in plan.steps for pose in (st.mid, st.end)]
 
 
+#: a plan atom -> its typed fact (None: not a predicate of facts.PREDICATES), for every
+#: atom read so far in this process, up to MAX_READ of them.  A plan has a hundred or so
+#: atoms, each read through a dozen calls into clingo (name, arguments, their types):
+#: 1.5 ms a plan.  The same atoms come back in every plan of a text (four start
+#: headings, tied plans) and in the next texts (steps are numbered the same), and the
+#: facts are frozen, so each is read once.
+_READ: dict = {}
+MAX_READ = 50_000
+_UNREAD = object()
+
+
+def _fact(sym):
+    fact = _READ.get(sym, _UNREAD)
+    if fact is _UNREAD:
+        cls = F.PREDICATES.get((sym.name, len(sym.arguments)))
+        fact = None if cls is None else cls.from_symbol(sym)
+        if len(_READ) >= MAX_READ:
+            _READ.clear()
+        _READ[sym] = fact
+    return fact
+
+
 def read_plan(symbols, start: Pose) -> Plan:
     chosen: dict[int, int] = {}
     kinds: dict[F.StepId, str] = {}
@@ -98,10 +120,9 @@ def read_plan(symbols, start: Pose) -> Plan:
     unmet: dict[F.StepId, list[str]] = {}
     declared, final = False, None
     for sym in symbols:
-        cls = F.PREDICATES.get((sym.name, len(sym.arguments)))
-        if cls is None:
+        fact = _fact(sym)
+        if fact is None:
             continue  # an atom an added module shows for its own reasons
-        fact = cls.from_symbol(sym)
         if isinstance(fact, F.Chosen):
             chosen[fact.s] = fact.r
         elif isinstance(fact, F.Step):
