@@ -117,7 +117,7 @@ def test_costs_that_are_no_number_are_not_charged():
         ctl.ground([("base", [])])
         return ctl
 
-    # cas_travel.lp's penalty(K,stop,#sup), of a #min over nothing
+    # a penalty from a #min over nothing (cas_travel.lp's best_stop was one, once)
     assert cut.costs_nonnegative(ground("{b}. penalty(a,stop,#sup) :- b."))
     assert not cut.costs_nonnegative(ground("{b}. penalty(a,gain,-1) :- b."))
 

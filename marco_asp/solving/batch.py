@@ -462,7 +462,7 @@ class Batcher:
         shown: set,
         count: int,
         deadline: float,
-        unsettled: set[int] = frozenset(),  # type: ignore[assignment]
+        unsettled: set[int],
     ) -> set | None:
         """The texts with another optimal plan: a model in which a text's shown atoms
         differ while its cost stays its optimum, looked for until there is none.
@@ -476,6 +476,9 @@ class Batcher:
         for sym in shown:
             if sym.name == "batch_shown":
                 ctl.assign_external(clingo.Function("batch_was", sym.arguments), True)
+        # the texts whose plan this batch gives (all of them but in a batch without
+        # recovery, where an unsettled one goes on to the whole program's)
+        settled = set(range(count)) - unsettled
         with ctl.backend() as backend:
             weighted: dict[tuple[int, int], list] = defaultdict(list)
             for sa in ctl.symbolic_atoms.by_signature("batch_cost", 4):
@@ -487,7 +490,7 @@ class Batcher:
                 # :- optimum + 1 <= #sum { W : cost atom of text n at this level }
                 backend.add_weight_rule([], levels[n].get(prio, 0) + 1, lits)
             # a settled text of a batch without recovery keeps its plan there
-            for n in set(range(count)) - set(unsettled):
+            for n in settled:
                 escape = ctl.symbolic_atoms[clingo.Function(ESCAPE, [clingo.Number(n)])]
                 if escape is not None:
                     backend.add_rule([], [escape.literal])
@@ -496,7 +499,7 @@ class Batcher:
             return set()  # nothing shown, nothing can differ
         ctl.configuration.solve.opt_mode = "ignore"
         ctl.configuration.solve.models = "1"
-        open_texts, tied = set(range(count)) - set(unsettled), set()
+        open_texts, tied = set(settled), set()
         for n in open_texts:
             ctl.assign_external(clingo.Function("batch_open", [clingo.Number(n)]), True)
         differs = {n: clingo.Function("batch_differs", [clingo.Number(n)]) for n in open_texts}
