@@ -99,16 +99,17 @@ def test_a_view_that_fails_is_reported_as_failing(grid_map):
 
 
 def test_a_view_judged_once_is_not_grounded_again(grid_map, monkeypatch, tmp_path):
-    # the same description under another name at the same pose reuses the verdict;
-    # another heading, another description or edited view rules are grounded afresh
+    # the same description under another name at the same pose reuses the verdict, and
+    # so does another heading at the same place (one grounding judges every heading
+    # there); another description or edited view rules are grounded afresh
     from marco_asp.replay import checker
 
     grounded = []
     real = checker._ground_holding
 
-    def spy(perceived, pose, view_facts, rules):
-        grounded.append((pose, len(view_facts)))
-        return real(perceived, pose, view_facts, rules)
+    def spy(perceived, place, view_facts, rules):
+        grounded.append((place, len(view_facts)))
+        return real(perceived, place, view_facts, rules)
 
     monkeypatch.setattr(checker, "_ground_holding", spy)
     monkeypatch.setattr(checker, "_VERDICTS", checker.LRU(8))
@@ -120,8 +121,12 @@ def test_a_view_judged_once_is_not_grounded_again(grid_map, monkeypatch, tmp_pat
     assert len(grounded) == 1
     # only the description not judged yet is grounded
     assert views_holding(grid_map, pose, yellow.format(n=3) + blue) == {ViewId(3, 1, 1)}
-    assert grounded[-1] == (pose, 2)
-    # facing the other way down the same hall, nothing was judged
+    assert grounded[-1] == (pose.place, 2)
+    # facing the other way down the same hall: judged by the same grounding, and as a
+    # grounding for that heading alone judges it
+    assert views_holding(grid_map, Pose((3, 5), 0), yellow.format(n=1)) == set()
+    assert len(grounded) == 2
+    monkeypatch.setattr(checker, "_VERDICTS", checker.LRU(8))
     assert views_holding(grid_map, Pose((3, 5), 0), yellow.format(n=1)) == set()
     assert len(grounded) == 3
     # an edited views.lp is new rule content: judged again, by its own rules

@@ -113,12 +113,24 @@ VIEW_MODULES = ("defined", "views", "shapes", "fuzzy", "regions", "generic")
 #: what the text calls it, decides where it holds
 _ANY_VIEW = F.ViewId(0, 0, 0)
 
-#: verdicts already reached, per (pose, the perception there, the view rule files): one
-#: view description's atoms under _ANY_VIEW -> whether it holds there.  The four start
+
+class _Judged:
+    """What is known at one place with one perception and one set of view rules: the
+    verdict on each view description judged there, facing each way, and the
+    perception's symbols (made on the first grounding there, for every heading: about 2
+    ms of a check's 10)."""
+
+    def __init__(self) -> None:
+        self.verdicts: dict[tuple[int, frozenset], bool] = {}
+        self.symbols: list | None = None
+
+
+#: verdicts already reached, per (place, the perception there, the view rule files):
+#: (heading, one view description's atoms under _ANY_VIEW) -> whether it holds there.  The four start
 #: headings of an instruction mostly end where the others did, and directors describe
 #: the same few views, so a replay often asks again what was already grounded (about
 #: 11 ms a grounding, three in four asked before over the Grid paragraphs).
-_VERDICTS: LRU[tuple, dict] = LRU(512)
+_VERDICTS: LRU[tuple, _Judged] = LRU(512)
 
 
 def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]:
@@ -142,34 +154,39 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
         if isinstance(fact, (F.View, F.Sees, F.Unsees)):
             by_view.setdefault(fact.v, []).append(fact)
     # the perception is the place's (all four headings): the pose says which one faces
-    where = (pose, perceived, tuple(r.digest for r in rules))
-    known = _VERDICTS.get(where)
-    if known is None:
-        known = {}
-        _VERDICTS.put(where, known)
-    content = {v: frozenset(replace(f, v=_ANY_VIEW) for f in fs) for v, fs in by_view.items()}
+    where = (pose.place, perceived, tuple(r.digest for r in rules))
+    judged = _VERDICTS.get(where)
+    if judged is None:
+        judged = _Judged()
+        _VERDICTS.put(where, judged)
+    known = judged.verdicts
+    content = {
+        v: (pose.heading, frozenset(replace(f, v=_ANY_VIEW) for f in fs))
+        for v, fs in by_view.items()
+    }
     unjudged = [v for v in by_view if content[v] not in known]
     if unjudged:
-        held = _ground_holding(perceived, pose, [f for v in unjudged for f in by_view[v]], rules)
-        for v in unjudged:
-            known[content[v]] = v in held
+        if judged.symbols is None:
+            judged.symbols = F.symbols(perceived)
+        view_facts = [f for v in unjudged for f in by_view[v]]
+        held = _ground_holding(judged.symbols, pose.place, view_facts, rules)
+        # the grounding judged them facing every way: the other headings' verdicts too
+        for h in HEADINGS:
+            for v in unjudged:
+                known[(h, content[v][1])] = (h, v) in held
     return {v for v in by_view if known[content[v]]}
 
 
-def _ground_holding(perceived, pose: Pose, view_facts, rules) -> set[F.ViewId]:
-    """The views among ``view_facts`` that hold at ``pose``, grounded with its
-    perception atoms ``perceived`` and the view ``rules``."""
-    ctl = ground_program([Facts(F.symbols(perceived) + F.symbols(view_facts))], rules)
-    held: set[F.ViewId] = set()
-    p = F.Place.of(pose.place).symbol()
+def _ground_holding(perceived: list, place, view_facts, rules) -> set[tuple[int, F.ViewId]]:
+    """(heading, view) for each view among ``view_facts`` that holds at ``place``
+    facing that heading, grounded with the place's perception atoms (``perceived``,
+    symbols: the views of all four headings) and the view ``rules``."""
+    ctl = ground_program([Facts(perceived + F.symbols(view_facts))], rules)
+    held: set[tuple[int, F.ViewId]] = set()
+    p = F.Place.of(place).symbol()
     with ctl.solve(yield_=True) as handle:
         for model in handle:
             for sym in model.symbols(atoms=True):
-                if (
-                    sym.name == "holds"
-                    and len(sym.arguments) == 3
-                    and sym.arguments[1] == p
-                    and sym.arguments[2].number == pose.heading
-                ):
-                    held.add(F.ViewId.from_symbol(sym.arguments[0]))
+                if sym.name == "holds" and len(sym.arguments) == 3 and sym.arguments[1] == p:
+                    held.add((sym.arguments[2].number, F.ViewId.from_symbol(sym.arguments[0])))
     return held
