@@ -30,6 +30,7 @@ from multiprocessing.connection import Pipe
 from typing import TypeVar
 
 from ..errors import MarcoError, exception_line
+from ..io.limits import available_cpus
 from .plan import BatchResult, Plan
 
 T = TypeVar("T")
@@ -63,7 +64,8 @@ def interruptible(fn: Callable[..., T], *args) -> T | None:
     return result.get("value")
 
 
-def _die_with_parent() -> None:
+def die_with_parent() -> None:
+    """Have this process killed when its parent dies (PR_SET_PDEATHSIG; Linux)."""
     try:
         import ctypes
 
@@ -132,8 +134,11 @@ class SolverProcess:
                 parent_end.close()
                 signal.signal(signal.SIGINT, signal.SIG_IGN)
                 signal.signal(signal.SIGTERM, signal.SIG_DFL)
-                _die_with_parent()
+                die_with_parent()
                 _limit_memory()
+                # this process does nothing but solve: a long text's chain of windows
+                # may be split across the cores (split_chain.py)
+                self.planner.chain_workers = available_cpus()
                 _serve(self.planner, child_end)
             except BaseException:  # noqa: BLE001 - nothing may escape into the parent's code
                 status = 1

@@ -47,8 +47,9 @@ from .pruning import Pruner, mentioned_predicates
 from .recovery import analyse as analyse_recovery
 from .recovery import without_recovery
 from .rules import STATIC_MODULES, module_files
+from .split_chain import solve_split
 from .windows import MEMO_SIZE as WINDOW_MEMO_SIZE
-from .windows import fits_jointly, long_text_windows, solve_chain, solve_window, split_by_sentence
+from .windows import fits_jointly, long_text_windows, solve_chain, split_by_sentence
 
 #: the time limit of a solve (grounding and search) unless one is given: the one
 #: default of the follower's, the command line's and the API's time limit
@@ -130,6 +131,10 @@ class Planner:
         self._needs_recovery: LRU[tuple, bool] = LRU(ground_cache)
         #: optimal plans of long texts' windows (windows.solve_window)
         self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
+        #: processes a long text's chain of windows may be split across
+        #: (:mod:`.split_chain`: the same plan); the solver process (bounded.py) sets its
+        #: CPUs, a planner used in process solves its chains alone
+        self.chain_workers = 1
         self._batcher: Batcher | None = None
 
     # -- grounding ---------------------------------------------------------------
@@ -214,12 +219,13 @@ class Planner:
             return self._solve_one(facts, start, deadline)
         if start.place not in self.map.places:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
-        return solve_chain(
+        return solve_split(
+            self,
             long_text_windows(by_sentence),
             start,
             deadline,
             self.time_limit,
-            lambda s, part, pose, dl: solve_window(self, s, part, pose, dl),
+            self.chain_workers,
         )
 
     def solve_batch(self, jobs):

@@ -22,7 +22,10 @@ before ended (:func:`solve_chain`):
 * **solved once**: a window solved optimally from a pose is remembered, so the same
   window from the same pose again (a text that repeats itself) costs a lookup.  The
   ground program of a renumbered window depends on nothing else, so the plan is the
-  one a second solve would find.
+  one a second solve would find;
+* **on two cores**: for the same reason, the solver process has a helper solve ahead
+  from the middle of the text, from a guessed pose, and takes its windows where the
+  two chains meet (:mod:`.split_chain`): the same plan, in less time.
 """
 
 from __future__ import annotations
