@@ -1,15 +1,20 @@
 #!/usr/bin/env python3
 """Benchmark of long texts (issue 12): two texts followed on the demo map, each in a
 fresh ``marco-asp follow`` process under ``/usr/bin/time -v``, with wall time, CPU time
-(user + sys, children included) and peak memory (the largest resident set of the
-process and its solver child), and what the follower did.
+(user + sys, children included) and peak memory (below), and what the follower did.
 
 * ``10k``: the first 10,000 words of the development paragraphs (Paragraph.grid.xml,
   then Paragraph.l.xml), each paragraph ending in a full stop;
 * ``turn-left``: "turn left and " x 2000 (one sentence of 2000 clauses, 28 KB).
 
-Target: each followed (a plan carried out, not a stop with an error) in under 10 s and
-500 MB.  ``--profile DIR`` also writes a cProfile of each run (of the parent process).
+Targets: each followed (a plan carried out, not a stop with an error) in under 10 s and
+500 MB (issue 12), and the 10,000 words in at most 15 s and 300 MB (issue 20).  Peak
+memory is said twice: the largest resident set of one process (``/usr/bin/time``: the
+command, its solver process, or the solver's helper, solving a long text's windows
+ahead on a second core) and the largest sum over all of them at once (their
+proportional set sizes, so pages they share count once, sampled every 50 ms); the
+targets are checked on the sum.  ``--profile DIR`` also writes a cProfile of each run
+(of the command's own process).
 
 ``--bounds`` also measures the bounds of bounded.py that tests/test_bounded.py checks
 as behaviour only: how long past a 1 s time limit ``follow`` takes to give up on a
@@ -29,12 +34,16 @@ import re
 import subprocess
 import sys
 import tempfile
+import threading
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT.parent / "shared" / "corpus" / "sail"
 WORDS = 10_000
 TARGET_S, TARGET_MB = 10.0, 500.0
+#: issue 20's targets for the 10,000 words
+TARGET_10K_S, TARGET_10K_MB = 15.0, 300.0
 
 
 def text_10k(corpus: Path, words: int = WORDS) -> str:
@@ -79,6 +88,52 @@ def time_v(stderr: str) -> dict:
     }
 
 
+def _children() -> dict[int, list[int]]:
+    """Each process's children (from /proc)."""
+    out: dict[int, list[int]] = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat", encoding="ascii", errors="replace") as fh:
+                ppid = int(fh.read().rsplit(")", 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
+            continue
+        out.setdefault(ppid, []).append(int(entry))
+    return out
+
+
+def _pss_kb(pid: int) -> int:
+    try:
+        with open(f"/proc/{pid}/smaps_rollup", encoding="ascii") as fh:
+            for line in fh:
+                if line.startswith("Pss:"):
+                    return int(line.split()[1])
+    except (OSError, ValueError):
+        pass
+    return 0
+
+
+class TreeMemory(threading.Thread):
+    """The largest sum of the proportional set sizes of a process and its descendants,
+    sampled every 50 ms while it runs."""
+
+    def __init__(self, pid: int):
+        super().__init__(daemon=True)
+        self.pid, self.peak_kb, self.running = pid, 0, True
+
+    def run(self) -> None:
+        while self.running:
+            children = _children()
+            tree, todo = [], [self.pid]
+            while todo:
+                p = todo.pop()
+                tree.append(p)
+                todo += children.get(p, [])
+            self.peak_kb = max(self.peak_kb, sum(_pss_kb(p) for p in tree))
+            time.sleep(0.05)
+
+
 def run(name: str, text: str, args, scratch: Path) -> dict:
     text_file = scratch / f"{name}.txt"
     text_file.write_text(text, encoding="utf-8")
@@ -112,15 +167,22 @@ def run(name: str, text: str, args, scratch: Path) -> dict:
         py = [sys.executable, "-m", "marco_asp"]
     env = dict(os.environ, PYTHONPATH=str(ROOT), MARCO_ASP_CACHE="off")
     with open(text_file, encoding="utf-8") as stdin:
-        proc = subprocess.run(
+        proc = subprocess.Popen(
             ["/usr/bin/time", "-v"] + py + follow,
             stdin=stdin,
             cwd=ROOT,
             env=env,
-            capture_output=True,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
             text=True,
         )
-    figures = time_v(proc.stderr)
+        sampler = TreeMemory(proc.pid)
+        sampler.start()
+        _, stderr = proc.communicate()
+        sampler.running = False
+        sampler.join()
+    figures = time_v(stderr)
+    figures["tree_peak_mb"] = sampler.peak_kb / 1024
     figures["exit"] = proc.returncode
     record = json.loads(out.read_text(encoding="utf-8")) if out.exists() else {}
     outcome = record.get("outcome") or {}
@@ -134,10 +196,8 @@ def run(name: str, text: str, args, scratch: Path) -> dict:
     figures["words"] = len(text.split())
     figures["followed"] = proc.returncode == 0 and bool(outcome) and not outcome.get("error")
     if proc.returncode not in (0, 1):
-        tail = [
-            line for line in proc.stderr.splitlines() if line.strip() and not line.startswith("\t")
-        ][-3:]
-        figures["stderr"] = " | ".join(tail)
+        lines = [line for line in stderr.splitlines() if line.strip()]
+        figures["stderr"] = " | ".join([line for line in lines if not line.startswith("\t")][-3:])
     return figures
 
 
@@ -237,16 +297,30 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory(prefix="bench-long-") as scratch:
         for name in [t for t in args.text or ["10k", "turn-left"] if t != "none"]:
             r = results[name] = run(name, TEXTS[name](args.corpus), args, Path(scratch))
-            met = r["followed"] and r["wall_s"] < TARGET_S and r["peak_mb"] < TARGET_MB
+            met = r["followed"] and r["wall_s"] < TARGET_S and r["tree_peak_mb"] < TARGET_MB
             ok = ok and met
+            targets = (
+                f"{'met' if met else 'NOT met'}: followed, < {TARGET_S:g} s, < {TARGET_MB:g} MB"
+            )
+            if name == "10k":
+                met20 = (
+                    r["followed"]
+                    and r["wall_s"] <= TARGET_10K_S
+                    and r["tree_peak_mb"] <= TARGET_10K_MB
+                )
+                targets += (
+                    f"; {'met' if met20 else 'NOT met'}: at most {TARGET_10K_S:g} s and"
+                    f" {TARGET_10K_MB:g} MB"
+                )
             print(
                 f"{name:>9}: {r['words']} words, wall {r['wall_s']:.1f} s, cpu {r['cpu_s']:.1f} s,"
-                f" peak {r['peak_mb']:.0f} MB, exit {r['exit']}, plan {r['status']}"
+                f" peak {r['peak_mb']:.0f} MB (one process), {r['tree_peak_mb']:.0f} MB (all),"
+                f" exit {r['exit']}, plan {r['status']}"
                 f" ({r['steps']} steps), {r['actions']} actions, final {r['final']}"
                 + (f", reason: {r['reason']}" if r["reason"] else "")
                 + (f", error: {r['error']}" if r["error"] else "")
                 + (f", stderr: {r['stderr']}" if r.get("stderr") else "")
-                + f"  [{'met' if met else 'NOT met'}: followed, < {TARGET_S:g} s, < {TARGET_MB:g} MB]",
+                + f"  [{targets}]",
                 flush=True,
             )
         if args.bounds:
