@@ -4,18 +4,20 @@ Importing any part of nltk runs nltk's ``__init__``, which imports nearly all of
 a few of its modules try scipy (``fisher_exact``, ``betai``, Gale-Church's normal
 distribution) and sklearn on the way, each inside ``try/except ImportError``.  The
 front end uses none of them, yet scipy.stats alone took 0.5 s of nltk's 0.7 s import
-on this machine, paid by every ``follow`` and by every evaluation worker.  So nltk is
-imported once with those packages hidden (``None`` in ``sys.modules`` makes their
-import raise ImportError, which nltk catches); afterwards they import as usual, for
-whoever wants them.
+on this machine, paid by every ``follow`` and by every evaluation worker; numpy,
+tried the same way, only for ``nltk.cluster`` and ALINE's alignment, took 0.1 s more.
+So nltk is imported once with those packages hidden (``None`` in ``sys.modules`` makes
+their import raise ImportError, which nltk catches); afterwards they import as usual,
+for whoever wants them.
 """
 
 from __future__ import annotations
 
 import sys
 
-#: packages nltk tries at import and the front end does not need
-OPTIONAL = ("scipy", "sklearn")
+#: packages nltk tries at import and the front end does not need (numpy is imported
+#: later, as usual, where the experiments' statistics want it)
+OPTIONAL = ("scipy", "sklearn", "numpy")
 
 
 def import_nltk():
