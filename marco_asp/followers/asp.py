@@ -111,6 +111,9 @@ class AspFollower(TaskFollower):
         parse: one error now instead of a failed run per instruction."""
         for m in maps:
             check_syntax(self.planner(m).dynamic_files)
+            # the rules' analyses, made once here: an evaluation's workers fork from this
+            # process and inherit them
+            self.planner(m).analyse()
             if self.batches:
                 # the batch transform, made here once: an evaluation's workers (and
                 # their solver processes) are forked from this process and inherit it
@@ -262,6 +265,11 @@ class AspFollower(TaskFollower):
         (``time_limit``, else the configured one) covers grounding, memory is bounded,
         Ctrl-C ends it at once."""
         return self._solver(planner).solve(facts, start, mode or self.config.mode, time_limit)
+
+    def start_solver(self, planner: Planner) -> None:
+        """Start the planner's solver process now: it analyses the rules (about 0.4 s)
+        while this process parses the text."""
+        self._solver(planner).start()
 
     def _solver(self, planner: Planner) -> SolverProcess:
         solver = self._solvers.get(id(planner))

@@ -139,6 +139,8 @@ class SolverProcess:
                 # this process does nothing but solve: a long text's chain of windows
                 # may be split across the cores (split_chain.py)
                 self.planner.chain_workers = available_cpus()
+                # the rules' analyses, made here while the parent (maybe) parses the text
+                self.planner.analyse()
                 _serve(self.planner, child_end)
             except BaseException:  # noqa: BLE001 - nothing may escape into the parent's code
                 status = 1
@@ -214,6 +216,11 @@ class SolverProcess:
         if kind == "crash":
             raise RuntimeError(value)
         return BatchResult.given_back(len(jobs))
+
+    def start(self) -> None:
+        """Fork the child now (else at the first request): it analyses the planner's rules
+        (Planner.analyse) while this process goes on, e.g. parses the text to solve."""
+        self._running()
 
     def _running(self) -> bool:
         """Whether the child runs, started now if need be: False when no process can be

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from functools import cached_property
 from pathlib import Path
 
 import clingo
@@ -43,9 +44,9 @@ from .grounding import (
     static_parts,
 )
 from .plan import Plan, read_plan, walk
-from .pruning import Pruner, mentioned_predicates
+from .pruning import Pruner, Sig, mentioned_predicates
+from .recovery import RecoveryCut, without_recovery
 from .recovery import analyse as analyse_recovery
-from .recovery import without_recovery
 from .rules import STATIC_MODULES, module_files
 from .split_chain import solve_split
 from .windows import MEMO_SIZE as WINDOW_MEMO_SIZE
@@ -100,26 +101,16 @@ class Planner:
         map_symbols = F.symbols(F.map_facts(m))
         #: digest of the map's facts, for cache keys
         self.map_digest = map_digest(map_symbols)
-        atoms = static_atoms(
+        #: the static modules' atoms over the map (grounded now: a world without an
+        #: answer set is said at once)
+        self._static_atoms = static_atoms(
             map_symbols, self.map_digest, self.static_rules, m.name, self.clingo_args
         )
-        #: the static atoms the dynamic rules read, by predicate
-        self.static_parts = static_parts(atoms, mentioned_predicates(self.dynamic_rules))
-        #: ... as the facts every grounding starts from
-        self.static_facts = list(self.static_parts.values())
-        #: which statements a text can fire (:mod:`.pruning`); the first grounding of a
-        #: planner gets them all, so that clingo's warnings about the rule files (a typo
-        #: in an edited module) show once whatever the text (prune=False: every
-        #: statement for every text; the same plans, more slowly)
-        self.pruner = Pruner(self.dynamic_rules if prune else None, set(self.static_parts))
+        self._prune = prune
+        #: the planner's first grounding gets every statement, so that clingo's warnings
+        #: about the rule files (a typo in an edited module) show once whatever the text
         self._whole_once = False
-        #: a text is first solved without the recovery moves where that is sound
-        #: (:mod:`.recovery`), with the statements of the program without them
-        self.recovery_cut = analyse_recovery(self.dynamic_rules)
         self.rules_without_recovery = without_recovery(self.dynamic_rules)
-        self.recovery_pruner = Pruner(
-            self.rules_without_recovery if prune else None, set(self.static_parts)
-        )
         #: recent groundings: (instruction symbols, start place, without recovery) ->
         #: Control.  One grounding serves the four start headings (the start is an
         #: external); which headings it solved before does not matter: the plan is the
@@ -136,6 +127,42 @@ class Planner:
         #: CPUs, a planner used in process solves its chains alone
         self.chain_workers = 1
         self._batcher: Batcher | None = None
+
+    # -- the dynamic rules analysed (on first use) ---------------------------------
+    # Walking the rules' statements in Python takes about 0.4 s; only the process that
+    # grounds needs it: the solver process makes it (analyse()) while the command parses
+    # the text, an evaluation once before its workers fork.
+
+    @cached_property
+    def static_parts(self) -> dict[Sig, Facts]:
+        """The static atoms the dynamic rules read, by predicate."""
+        return static_parts(self._static_atoms, mentioned_predicates(self.dynamic_rules))
+
+    @cached_property
+    def static_facts(self) -> list[Facts]:
+        """... as the facts every grounding starts from."""
+        return list(self.static_parts.values())
+
+    @cached_property
+    def pruner(self) -> Pruner:
+        """Which statements a text can fire (:mod:`.pruning`; prune=False: every statement
+        for every text, the same plans, more slowly)."""
+        return Pruner(self.dynamic_rules if self._prune else None, set(self.static_parts))
+
+    @cached_property
+    def recovery_cut(self) -> RecoveryCut | None:
+        """Whether a text is first solved without the recovery moves (:mod:`.recovery`)."""
+        return analyse_recovery(self.dynamic_rules)
+
+    @cached_property
+    def recovery_pruner(self) -> Pruner:
+        """The statements of the program without recovery moves a text can fire."""
+        rules = self.rules_without_recovery if self._prune else None
+        return Pruner(rules, set(self.static_parts))
+
+    def analyse(self) -> None:
+        """Make the analyses of the dynamic rules now rather than on first use."""
+        _ = (self.static_facts, self.pruner, self.recovery_cut, self.recovery_pruner)
 
     # -- grounding ---------------------------------------------------------------
     def program(

@@ -107,6 +107,7 @@ def run(args) -> int:
     place = m.resolve_place(args.start)
     follower = AspFollower(config)
     planner = follower.planner(m)  # the rule files are read (a broken one said) first
+    follower.start_solver(planner)  # it analyses the rules while the text is parsed
     # stdout carries one thing: the JSON (--json -) or the picture (--render -), else the
     # facts (--facts), else the plan
     facts_out = result_stream(json=args.json, render=args.render)
