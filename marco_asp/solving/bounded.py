@@ -139,8 +139,10 @@ class SolverProcess:
                 # this process does nothing but solve: a long text's chain of windows
                 # may be split across the cores (split_chain.py)
                 self.planner.chain_workers = available_cpus()
-                # the rules' analyses, made here while the parent (maybe) parses the text
-                self.planner.analyse()
+                try:  # the rules' analyses, made here while the parent parses the text
+                    self.planner.analyse()
+                except Exception:  # noqa: BLE001 - made again by the first request, which says it
+                    pass
                 _serve(self.planner, child_end)
             except BaseException:  # noqa: BLE001 - nothing may escape into the parent's code
                 status = 1
