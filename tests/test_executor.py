@@ -128,9 +128,10 @@ def test_verify_and_declare_are_actions(planner):
 
 
 def test_each_verify_is_checked_with_its_own_views_only(planner, monkeypatch):
-    """A check grounds the views its step expects, not every view of the text (which
+    """A check is handed the views its step expects, not every view of the text (which
     made replaying a long text quadratic), and judges them as before: a path ahead of
-    A facing east holds, an easel at A does not."""
+    A facing east holds, an easel at A does not.  Both checks are at A: one grounding
+    there judges the two (never the travel's view)."""
     from marco_asp.replay import checker
 
     facts = (
@@ -140,17 +141,24 @@ def test_each_verify_is_checked_with_its_own_views_only(planner, monkeypatch):
         + "sentence(3). reading(3,1,0). step(s(3,1,1),travel). path(s(3,1,1),v(3,1,1)).\n"
         "view(v(3,1,1)). sees(v(3,1,1),floor(wood),front).\n"
     )
-    handed = []
-    real = checker.views_holding
+    handed, grounded = [], []
+    real, real_ground = checker.views_holding_at, checker._ground_holding
 
-    def spy(m, pose, view_facts, modules=None):
-        handed.append(sorted({str(f.v) for f in view_facts}))
-        return real(m, pose, view_facts, modules)
+    def spy(m, asked, modules=None):
+        handed.extend(sorted({str(f.v) for f in view_facts}) for _, view_facts in asked)
+        return real(m, asked, modules)
 
-    monkeypatch.setattr(checker, "views_holding", spy)
+    def spy_ground(perceived, place, view_facts, rules):
+        grounded.append(sorted({str(f.v) for f in view_facts}))
+        return real_ground(perceived, place, view_facts, rules)
+
+    monkeypatch.setattr(checker, "views_holding_at", spy)
+    monkeypatch.setattr(checker, "_ground_holding", spy_ground)
+    monkeypatch.setattr(checker, "_VERDICTS", checker.LRU(8))
     start = Pose(MA, 90)
     ex = execute(MAP, planner.solve(facts, start), start, facts)
     assert handed == [["v(1,1,1)"], ["v(2,1,1)"]]
+    assert grounded == [["v(1,1,1)", "v(2,1,1)"]]
     assert [v["holds"] for v in ex.verified] == [True, False]
 
 

@@ -117,12 +117,12 @@ _ANY_VIEW = F.ViewId(0, 0, 0)
 class _Judged:
     """What is known at one place with one perception and one set of view rules: the
     verdict on each view description judged there, facing each way, and the
-    perception's symbols (made on the first grounding there, for every heading: about 2
-    ms of a check's 10)."""
+    perception as the facts of a grounding (made on the first grounding there, for
+    every heading: about 2.5 ms of a check's 10)."""
 
     def __init__(self) -> None:
         self.verdicts: dict[tuple[int, frozenset], bool] = {}
-        self.symbols: list | None = None
+        self.perceived: Facts | None = None
 
 
 #: verdicts already reached, per (place, the perception there, the view rule files):
@@ -141,6 +141,14 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
     are used (default: the shipped views.lp and shapes.lp).  Each view description
     holds or not by its own atoms (views.lp), so each is judged once per perception,
     rule content and atoms (_VERDICTS); only views not judged before are grounded."""
+    return views_holding_at(m, [(pose, view_facts)], modules)[0]
+
+
+def views_holding_at(m: Map, asked, modules=None) -> list[set[F.ViewId]]:
+    """For each (pose, view facts) of ``asked``, the view descriptions that hold there
+    (:func:`views_holding`); the views not judged before are grounded once per place,
+    all those asked there together: a replay's checks at a place it passes again are one
+    grounding (the 10,000 words' 127 checks: 0.78 -> 0.3 s)."""
     files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or [
         ASP_DIR / "views.lp",
         ASP_DIR / "shapes.lp",
@@ -148,40 +156,52 @@ def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]
     if not any(f.stem == "defined" for f in files):
         files = [ASP_DIR / "defined.lp"] + files
     rules = [rule_file(f) for f in files]
-    perceived = tuple(place_facts(m, pose))
-    by_view: dict[F.ViewId, list[F.Term]] = {}
-    for fact in F.as_facts(view_facts):
-        if isinstance(fact, (F.View, F.Sees, F.Unsees)):
-            by_view.setdefault(fact.v, []).append(fact)
-    # the perception is the place's (all four headings): the pose says which one faces
-    where = (pose.place, perceived, tuple(r.digest for r in rules))
-    judged = _VERDICTS.get(where)
-    if judged is None:
-        judged = _Judged()
-        _VERDICTS.put(where, judged)
-    known = judged.verdicts
-    content = {
-        v: (pose.heading, frozenset(replace(f, v=_ANY_VIEW) for f in fs))
-        for v, fs in by_view.items()
-    }
-    unjudged = [v for v in by_view if content[v] not in known]
-    if unjudged:
-        if judged.symbols is None:
-            judged.symbols = F.symbols(perceived)
-        view_facts = [f for v in unjudged for f in by_view[v]]
-        held = _ground_holding(judged.symbols, pose.place, view_facts, rules)
+    digests = tuple(r.digest for r in rules)
+    answers: list[tuple[_Judged, dict]] = []
+    # per place to ground: what is known there, the place, and its views not judged yet
+    # (one view per description: another name for the same atoms has its verdict)
+    todo: dict[tuple, tuple[_Judged, object, dict[frozenset, list[F.Term]]]] = {}
+    for pose, view_facts in asked:
+        perceived = tuple(place_facts(m, pose))
+        by_view: dict[F.ViewId, list[F.Term]] = {}
+        for fact in F.as_facts(view_facts):
+            if isinstance(fact, (F.View, F.Sees, F.Unsees)):
+                by_view.setdefault(fact.v, []).append(fact)
+        # the perception is the place's (all four headings): the pose says which one faces
+        where = (pose.place, perceived, digests)
+        judged = _VERDICTS.get(where)
+        if judged is None:
+            judged = _Judged()
+            _VERDICTS.put(where, judged)
+        content = {
+            v: (pose.heading, frozenset(replace(f, v=_ANY_VIEW) for f in fs))
+            for v, fs in by_view.items()
+        }
+        answers.append((judged, content))
+        for v, key in content.items():
+            if key not in judged.verdicts:
+                views = todo.setdefault(where, (judged, pose.place, {}))[2]
+                views.setdefault(key[1], by_view[v])
+    for (_, perceived, _), (judged, place, views) in todo.items():
+        if judged.perceived is None:
+            judged.perceived = Facts(F.symbols(perceived))
+        facts = [f for fs in views.values() for f in fs]
+        held = _ground_holding(judged.perceived, place, facts, rules)
         # the grounding judged them facing every way: the other headings' verdicts too
-        for h in HEADINGS:
-            for v in unjudged:
-                known[(h, content[v][1])] = (h, v) in held
-    return {v for v in by_view if known[content[v]]}
+        for body, fs in views.items():
+            v = fs[0].v
+            for h in HEADINGS:
+                judged.verdicts[(h, body)] = (h, v) in held
+    return [
+        {v for v, key in content.items() if judged.verdicts[key]} for judged, content in answers
+    ]
 
 
-def _ground_holding(perceived: list, place, view_facts, rules) -> set[tuple[int, F.ViewId]]:
+def _ground_holding(perceived: Facts, place, view_facts, rules) -> set[tuple[int, F.ViewId]]:
     """(heading, view) for each view among ``view_facts`` that holds at ``place``
-    facing that heading, grounded with the place's perception atoms (``perceived``,
-    symbols: the views of all four headings) and the view ``rules``."""
-    ctl = ground_program([Facts(perceived + F.symbols(view_facts))], rules)
+    facing that heading, grounded with the place's perception atoms (``perceived``:
+    the views of all four headings) and the view ``rules``."""
+    ctl = ground_program([perceived, Facts(F.symbols(view_facts))], rules)
     held: set[tuple[int, F.ViewId]] = set()
     p = F.Place.of(place).symbol()
     with ctl.solve(yield_=True) as handle:

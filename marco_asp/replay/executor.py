@@ -117,20 +117,20 @@ def check_verifies(m: Map, plan: Plan, facts, modules=None) -> list[dict]:
     for fact in facts:
         if isinstance(fact, (F.View, F.Sees, F.Unsees)):
             view_facts.setdefault(fact.v, []).append(fact)
-    results = []
-    for st in plan.steps:
-        if st.kind != "verify" or st.step not in expected:
-            continue
-        mine = [f for v in dict.fromkeys(expected[st.step]) for f in view_facts.get(v, [])]
-        held = checker.views_holding(m, st.end, mine, modules)
-        results.append(
-            {
-                "step": st.term,
-                "pose": str(st.end),
-                "holds": all(v in held for v in expected[st.step]),
-            }
-        )
-    return results
+    steps = [st for st in plan.steps if st.kind == "verify" and st.step in expected]
+    asked = [
+        (st.end, [f for v in dict.fromkeys(expected[st.step]) for f in view_facts.get(v, [])])
+        for st in steps
+    ]
+    held = checker.views_holding_at(m, asked, modules)
+    return [
+        {
+            "step": st.term,
+            "pose": str(st.end),
+            "holds": all(v in here for v in expected[st.step]),
+        }
+        for st, here in zip(steps, held)
+    ]
 
 
 def execute(m: Map, plan: Plan, start: Pose, facts=None, modules=None) -> Execution:
