@@ -111,8 +111,9 @@ def check_verifies(m: Map, plan: Plan, facts, modules=None) -> list[dict]:
         if isinstance(fact, F.Expect):
             expected.setdefault(fact.k, []).append(fact.v)
     # each view description holds or not by its own sees/unsees atoms (views.lp), so a
-    # check grounds only the views its step expects: handing every check all the text's
-    # views made replay quadratic in the text (a 10,000-word text: 129 checks x 1400 views)
+    # check is handed only the views its step expects: handing every check all the text's
+    # views made replay quadratic in the text (a 10,000-word text: 129 checks x 1400
+    # views); the checker grounds the checks at one place together
     view_facts: dict[F.ViewId, list[F.Term]] = {}
     for fact in facts:
         if isinstance(fact, (F.View, F.Sees, F.Unsees)):
