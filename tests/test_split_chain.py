@@ -13,6 +13,7 @@ The map, a corridor with a side hall:
 from __future__ import annotations
 
 import random
+import time
 
 import pytest
 
@@ -84,6 +85,17 @@ def test_two_processes_give_the_plan_of_one_and_share_the_windows(corridor, monk
     windows = long_text_windows(split_by_sentence(parse_text(text).facts()))
     assert len(windows) >= 2 * split_chain.MIN_STRETCH
     alone = _solve(corridor, text, workers=1)
+
+    class Finished(split_chain._Helper):
+        """A helper that has solved its stretch before the chain asks it (as when it
+        is faster): what it gives is then the same on any machine."""
+
+        def plan_of(self, j, pose, deadline):
+            while not self.done and time.perf_counter() < deadline:
+                self._take(deadline - time.perf_counter())
+            return super().plan_of(j, pose, deadline)
+
+    monkeypatch.setattr(split_chain, "_Helper", Finished)
     solved: list[int] = []
     split = _solve(corridor, text, workers=2, monkeypatch=monkeypatch, solved=solved)
     _same(alone, split)
