@@ -174,7 +174,9 @@ def evaluate_files(
     # fail early, in one line, on a bad name or option, broken rule files or variants
     # or an unsatisfiable world: before the first run, not as 0% after all of them
     first = get_follower(follower, config)
-    first.prepare(list(maps.values()))
+    first.prepare(
+        list(maps.values()), one_sentence=any(ins.kind == "single" for ins in instructions)
+    )
     run_config = config
     cache = getattr(first, "cache", None)
     if cache is not None and not cache.writable():  # one warning, here, not one per run

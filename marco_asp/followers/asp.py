@@ -105,16 +105,17 @@ class AspFollower(TaskFollower):
             )
         return self._planners[key]
 
-    def prepare(self, maps) -> None:
+    def prepare(self, maps, one_sentence: bool = True) -> None:
         """Rule files parse, the variant resolves, the static world has an answer set
         on every map (all checked by building the planners), and the other modules
-        parse: one error now instead of a failed run per instruction."""
+        parse: one error now instead of a failed run per instruction.  ``one_sentence``
+        False: no one-sentence text will come (paragraphs only), so no batch program."""
         for m in maps:
             check_syntax(self.planner(m).dynamic_files)
             # the rules' analyses, made once here: an evaluation's workers fork from this
             # process and inherit them
             self.planner(m).analyse()
-            if self.batches:
+            if self.batches and one_sentence:
                 # the batch transform, made here once: an evaluation's workers (and
                 # their solver processes) are forked from this process and inherit it
                 self.planner(m).batcher()

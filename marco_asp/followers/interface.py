@@ -152,9 +152,11 @@ class TaskFollower:
                 out.append(exc)
         return out
 
-    def prepare(self, maps) -> None:
+    def prepare(self, maps, one_sentence: bool = True) -> None:
         """Check everything that would make every run fail (rules, options, the world on
-        each map) once, before the first run: MarcoError in one line if something does."""
+        each map) once, before the first run: MarcoError in one line if something does.
+        ``one_sentence``: whether one-sentence texts will come (what a follower makes
+        ready for them alone can be left out when not)."""
 
 
 def action_record(
