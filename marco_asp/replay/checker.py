@@ -126,10 +126,11 @@ class _Judged:
 
 
 #: verdicts already reached, per (place, the perception there, the view rule files):
-#: (heading, one view description's atoms under _ANY_VIEW) -> whether it holds there.  The four start
-#: headings of an instruction mostly end where the others did, and directors describe
-#: the same few views, so a replay often asks again what was already grounded (about
-#: 11 ms a grounding, three in four asked before over the Grid paragraphs).
+#: (heading, one view description's atoms under _ANY_VIEW) -> whether it holds there.
+#: The four start headings of an instruction mostly end where the others did, and
+#: directors describe the same few views, so a replay often asks again what was
+#: already grounded (about 11 ms a grounding, three in four asked before over the Grid
+#: paragraphs).
 _VERDICTS: LRU[tuple, _Judged] = LRU(512)
 
 
