@@ -74,6 +74,18 @@ def die_with_parent() -> None:
         pass
 
 
+def kill_and_reap(pid: int) -> None:
+    """SIGKILL the child process ``pid`` and wait for it (gone already: nothing to do)."""
+    try:
+        os.kill(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    try:
+        os.waitpid(pid, 0)
+    except ChildProcessError:
+        pass
+
+
 def _address_space() -> int:
     try:
         with open("/proc/self/statm") as fh:
@@ -155,14 +167,7 @@ class SolverProcess:
         """Kill the child (if any) and reap it."""
         if self.pid is None:
             return
-        try:
-            os.kill(self.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        try:
-            os.waitpid(self.pid, 0)
-        except ChildProcessError:
-            pass
+        kill_and_reap(self.pid)
         self.conn.close()
         self.pid, self.conn = None, None
 

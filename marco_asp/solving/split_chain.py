@@ -36,12 +36,11 @@ paragraphs are solved whole and never split.
 from __future__ import annotations
 
 import os
-import signal
 import time
 from multiprocessing.connection import Connection, Pipe
 from multiprocessing.sharedctypes import RawValue
 
-from .bounded import die_with_parent
+from .bounded import die_with_parent, kill_and_reap
 from .plan import Plan
 from .windows import solve_chain, solve_window
 
@@ -115,14 +114,7 @@ class _Helper:
     def stop(self) -> None:
         if self.pid is None:
             return
-        try:
-            os.kill(self.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        try:
-            os.waitpid(self.pid, 0)
-        except ChildProcessError:
-            pass
+        kill_and_reap(self.pid)
         self.conn.close()
         self.pid = None
 
