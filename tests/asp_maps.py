@@ -11,7 +11,9 @@ checks each segment joins two existing grid neighbours, as the file readers do.
 
 from __future__ import annotations
 
-from marco_asp.world.maps import Map, Segment
+from pathlib import Path
+
+from marco_asp.world.maps import Map, Segment, parse_yaml_map
 
 
 def make_map(name: str, places: dict, segments: list, positions: dict | None = None) -> Map:
@@ -188,3 +190,27 @@ def wind() -> Map:
             (WG, WC, "wood", None),
         ],
     )
+
+
+# -- CORRIDOR: a corridor with a side hall, as a map file (the solver process's tests
+# and the command line's read it from disk) -----------------------------------------
+#
+#    (0,0) --blue-- (1,0) --blue-- (2,0)        position 1 at (0,0)
+#                     |
+#                   grass
+#                     |
+#                   (1,1)
+CORRIDOR_YAML = (
+    "name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
+    "  - {at: [2, 0]}\n  - {at: [1, 1]}\nsegments:\n"
+    "  - {from: [0, 0], to: [1, 0], floor: blue}\n"
+    "  - {from: [1, 0], to: [2, 0], floor: blue}\n"
+    "  - {from: [1, 0], to: [1, 1], floor: grass}\n"
+)
+
+
+def corridor_file(folder: Path) -> Map:
+    """The CORRIDOR map, written to ``folder``/corridor.yaml and read from there."""
+    path = Path(folder) / "corridor.yaml"
+    path.write_text(CORRIDOR_YAML, encoding="utf-8")
+    return parse_yaml_map(CORRIDOR_YAML, path)

@@ -1,7 +1,7 @@
 """Grounding and solving are bounded in time and memory, Ctrl-C is honoured at once,
 and long texts are solved in windows of sentences.
 
-The map, a corridor with a side hall:
+The map, a corridor with a side hall (tests/asp_maps.py, CORRIDOR):
 
     (0,0) --blue-- (1,0) --blue-- (2,0)        position 1 at (0,0)
                      |
@@ -21,6 +21,7 @@ from pathlib import Path
 
 import pytest
 
+from asp_maps import corridor_file
 from marco_asp.followers.asp import AspFollower
 from marco_asp.solving.planner import Planner
 from marco_asp.solving.windows import (
@@ -32,16 +33,8 @@ from marco_asp.solving.windows import (
     sentence_windows,
     split_by_sentence,
 )
-from marco_asp.world.maps import parse_yaml_map
 from marco_asp.world.simulator import Pose
 
-MAP_YAML = (
-    "name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
-    "  - {at: [2, 0]}\n  - {at: [1, 1]}\nsegments:\n"
-    "  - {from: [0, 0], to: [1, 0], floor: blue}\n"
-    "  - {from: [1, 0], to: [2, 0], floor: blue}\n"
-    "  - {from: [1, 0], to: [1, 1], floor: grass}\n"
-)
 RUNAWAY = "inf(0).\ninf(X+1) :- inf(X).\n"
 #: a grounding that runs for hours in a few MB (10^10 pairs tried, none kept): only the
 #: time limit (or Ctrl-C) can end it, never the ground-size guard
@@ -53,9 +46,7 @@ HANG_GUARD = 120.0
 
 @pytest.fixture
 def corridor(tmp_path):
-    path = tmp_path / "corridor.yaml"
-    path.write_text(MAP_YAML, encoding="utf-8")
-    return parse_yaml_map(MAP_YAML, path)
+    return corridor_file(tmp_path)
 
 
 def _rules(tmp_path, text: str) -> Path:
@@ -149,7 +140,7 @@ def test_ctrl_c_while_grounding_ends_follow(tmp_path, endless_rules):
     is honoured, with a hang guard, not how fast a loaded machine gets there."""
     import marco_asp
 
-    (tmp_path / "corridor.yaml").write_text(MAP_YAML, encoding="utf-8")
+    corridor_file(tmp_path)
     env = {
         **os.environ,
         "MARCO_ASP_CACHE": "off",

@@ -1,7 +1,7 @@
 """A long text's chain of windows solved on two processes gives the plan one process
 gives (marco_asp/solving/split_chain.py).
 
-The map, a corridor with a side hall:
+The map, a corridor with a side hall (tests/asp_maps.py, CORRIDOR):
 
     (0,0) --blue-- (1,0) --blue-- (2,0)        position 1 at (0,0)
                      |
@@ -17,21 +17,14 @@ import time
 
 import pytest
 
+from asp_maps import corridor_file
 from marco_asp.followers.asp import AspFollower
 from marco_asp.language import parse_text
 from marco_asp.solving import split_chain
 from marco_asp.solving.planner import Planner
 from marco_asp.solving.windows import long_text_windows, split_by_sentence
-from marco_asp.world.maps import parse_yaml_map
 from marco_asp.world.simulator import Pose
 
-MAP_YAML = (
-    "name: corridor\nplaces:\n  - {at: [0, 0], position: 1}\n  - {at: [1, 0]}\n"
-    "  - {at: [2, 0]}\n  - {at: [1, 1]}\nsegments:\n"
-    "  - {from: [0, 0], to: [1, 0], floor: blue}\n"
-    "  - {from: [1, 0], to: [2, 0], floor: blue}\n"
-    "  - {from: [1, 0], to: [1, 1], floor: grass}\n"
-)
 SENTENCES = (
     "Turn left.",
     "Turn right.",
@@ -46,9 +39,7 @@ START = Pose((1, 0), 90)
 
 @pytest.fixture
 def corridor(tmp_path):
-    path = tmp_path / "corridor.yaml"
-    path.write_text(MAP_YAML, encoding="utf-8")
-    return parse_yaml_map(MAP_YAML, path)
+    return corridor_file(tmp_path)
 
 
 def _text(sentences: int, seed: int = 7) -> str:
