@@ -90,7 +90,8 @@ class RecoveryCut:
         """Whether no weight the ground program can charge at the penalty priority or
         above (from its atoms) is a negative number.  A weight that is no number
         (``penalty(K,C,#sup)`` from a #min over nothing, which no model makes true) is
-        not charged: clingo drops a #minimize element whose weight is not an integer.  ``tagged``: a batch's program (:mod:`.batch`)."""
+        not charged: clingo drops a #minimize element whose weight is not an integer.
+        ``tagged``: a batch's program (:mod:`.batch`)."""
         shift = 1 if tagged else 0  # a batch's atoms have the text's number first
         for (name, arity), position in self.weight_sources:
             for atom in ctl.symbolic_atoms.by_signature(name, arity + shift):
