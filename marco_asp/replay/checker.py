@@ -12,6 +12,7 @@ simulator's view contradicts points at a perception bug on one side or the other
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import replace
 
 from ..lru import LRU
@@ -109,6 +110,44 @@ def perception_facts(m: Map, v: View) -> list[F.Term]:
 VIEW_MODULES = ("defined", "views", "shapes", "fuzzy", "regions", "generic")
 
 
+class _Perceived:
+    """The perception atoms at one place (:func:`place_facts`), hashed once: they are a
+    verdict's key (:data:`_VERDICTS`), and hashing their hundred-odd facts for every
+    check cost about as much as making them."""
+
+    __slots__ = ("facts", "_hash")
+
+    def __init__(self, facts: tuple[F.Term, ...]):
+        self.facts = facts
+        self._hash = hash(facts)
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, _Perceived) and (
+            other is self or (other._hash == self._hash and other.facts == self.facts)
+        )
+
+
+#: per map (by identity, while it lives): place -> its perception atoms.  A map is not
+#: changed once built, and the simulator's view of a place depends on the map alone
+_PERCEIVED: dict[int, tuple[weakref.ref, dict]] = {}
+
+
+def _perceived_at(m: Map, pose: Pose) -> _Perceived:
+    """:func:`place_facts` at ``pose``'s place, made once per map and place."""
+    entry = _PERCEIVED.get(id(m))
+    if entry is None or entry[0]() is not m:
+        entry = (weakref.ref(m, lambda _ref, key=id(m): _PERCEIVED.pop(key, None)), {})
+        _PERCEIVED[id(m)] = entry
+    by_place = entry[1]
+    seen = by_place.get(pose.place)
+    if seen is None:
+        seen = by_place[pose.place] = _Perceived(tuple(place_facts(m, pose)))
+    return seen
+
+
 #: a stand-in name for a view description in a verdict's key: what a view expects, not
 #: what the text calls it, decides where it holds
 _ANY_VIEW = F.ViewId(0, 0, 0)
@@ -150,6 +189,8 @@ def views_holding_at(m: Map, asked, modules=None) -> list[set[F.ViewId]]:
     (:func:`views_holding`); the views not judged before are grounded once per place,
     all those asked there together: a replay's checks at a place it passes again are one
     grounding (the 10,000 words' 127 checks: 0.78 -> 0.3 s)."""
+    if not asked:  # a plan without Verify steps: no rule file to read
+        return []
     files = [f for f in (modules or []) if f.stem in VIEW_MODULES] or [
         ASP_DIR / "views.lp",
         ASP_DIR / "shapes.lp",
@@ -163,7 +204,7 @@ def views_holding_at(m: Map, asked, modules=None) -> list[set[F.ViewId]]:
     # (one view per description: another name for the same atoms has its verdict)
     todo: dict[tuple, tuple[_Judged, object, dict[frozenset, list[F.Term]]]] = {}
     for pose, view_facts in asked:
-        perceived = tuple(place_facts(m, pose))
+        perceived = _perceived_at(m, pose)
         by_view: dict[F.ViewId, list[F.Term]] = {}
         for fact in F.as_facts(view_facts):
             if isinstance(fact, (F.View, F.Sees, F.Unsees)):
@@ -185,7 +226,7 @@ def views_holding_at(m: Map, asked, modules=None) -> list[set[F.ViewId]]:
                 views.setdefault(key[1], by_view[v])
     for (_, perceived, _), (judged, place, views) in todo.items():
         if judged.perceived is None:
-            judged.perceived = Facts(F.symbols(perceived))
+            judged.perceived = Facts(F.symbols(perceived.facts))
         facts = [f for fs in views.values() for f in fs]
         held = _ground_holding(judged.perceived, place, facts, rules)
         # the grounding judged them facing every way: the other headings' verdicts too
