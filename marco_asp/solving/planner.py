@@ -120,6 +120,9 @@ class Planner:
         #: start heading: the others go to the whole program at once (a text that needs
         #: a recovery move, or costs as much, mostly does from every heading)
         self._needs_recovery: LRU[tuple, bool] = LRU(ground_cache)
+        #: the symbols of recent texts' facts: a text comes once per start heading, and
+        #: making its symbols (about 0.5 ms a paragraph) costs forty times hashing them
+        self._symbols: LRU[tuple, tuple[clingo.Symbol, ...]] = LRU(ground_cache)
         #: optimal plans of long texts' windows (windows.solve_window)
         self.window_memo: LRU = LRU(WINDOW_MEMO_SIZE)
         #: processes a long text's chain of windows may be split across
@@ -205,14 +208,21 @@ class Planner:
         starts = [F.Start(p, h).symbol() for h in HEADINGS]
         static, rules, quiet = self.program(fact_symbols, starts, without_recovery)
         ctl = ground_program([*static, Facts(fact_symbols)], rules, starts, self.clingo_args, quiet)
+        # the start poses left open: each solve assumes its own (start_assumptions)
+        for sym in starts:
+            ctl.assign_external(sym, None)
         self._grounded.put(key, ctl)
         return ctl, (time.perf_counter() - t0) * 1000
 
     @staticmethod
-    def _assign_start(ctl: clingo.Control, start: Pose) -> None:
+    def start_assumptions(start: Pose) -> list[tuple[clingo.Symbol, bool]]:
+        """The solve's assumptions that the text starts at ``start`` and at none of the
+        place's other poses: the same answer sets as setting the externals so, but
+        setting an external after a solve makes clingo update the program (about 0.8 ms
+        a paragraph), and an assumption does not (first 80 L paragraphs, four headings
+        each: 5% faster, the same optimal models)."""
         p = F.Place.of(start.place)
-        for h in HEADINGS:
-            ctl.assign_external(F.Start(p, h).symbol(), h == start.heading)
+        return [(F.Start(p, h).symbol(), h == start.heading) for h in HEADINGS]
 
     # -- solving -------------------------------------------------------------------
     def solve(
@@ -287,17 +297,25 @@ class Planner:
             raise MarcoError(f"start place {start.place} is not on map {self.map.name}")
         if deadline is None:
             deadline = time.perf_counter() + self.time_limit
-        symbols = tuple(F.symbols(facts))
+        symbols = self._symbols_of(facts)
         first = self._without_recovery_plan(symbols, start, deadline)
         if first is not None and first[1]:
             return first[0]
         ctl, ground_ms = self._control(symbols, start)
-        self._assign_start(ctl, start)
-        plan, _ = self._search(ctl, start, deadline, ground_ms)
+        plan, _ = self._search(ctl, start, deadline, ground_ms, self.start_assumptions(start))
         if first is not None:  # the time the first attempt took is this plan's too
             plan.ground_ms += first[0].ground_ms
             plan.solve_ms += first[0].solve_ms
         return plan
+
+    def _symbols_of(self, facts: list[F.Term]) -> tuple[clingo.Symbol, ...]:
+        """The symbols of the typed ``facts`` (made once per text, :attr:`_symbols`)."""
+        key = tuple(facts)
+        symbols = self._symbols.get(key)
+        if symbols is None:
+            symbols = tuple(F.symbols(facts))
+            self._symbols.put(key, symbols)
+        return symbols
 
     def _without_recovery_plan(
         self, symbols: tuple, start: Pose, deadline: float
@@ -313,8 +331,9 @@ class Planner:
         if self._needs_recovery.get(key):
             return None
         ctl, ground_ms = self._control(symbols, start, without_recovery=True)
-        self._assign_start(ctl, start)
-        plan, priorities = self._search(ctl, start, deadline, ground_ms)
+        plan, priorities = self._search(
+            ctl, start, deadline, ground_ms, self.start_assumptions(start)
+        )
         final = (
             plan.status == "optimal"
             and plan.ties_complete
@@ -328,11 +347,17 @@ class Planner:
         return plan, final
 
     def _search(
-        self, ctl: clingo.Control, start: Pose, deadline: float, ground_ms: float
+        self,
+        ctl: clingo.Control,
+        start: Pose,
+        deadline: float,
+        ground_ms: float,
+        assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
     ) -> tuple[Plan, list[int]]:
-        """Solve a grounded program within what is left of ``deadline``: the first of its
-        optimal plans in the canonical order (:mod:`marco_asp.solving.canonical`), or the best
-        plan found in time; and the priority of each of its cost values."""
+        """Solve a grounded program (under ``assumptions``) within what is left of
+        ``deadline``: the first of its optimal plans in the canonical order
+        (:mod:`marco_asp.solving.canonical`), or the best plan found in time; and the
+        priority of each of its cost values."""
         last: list = []
         optimal: dict[frozenset, tuple[list[int], Sequence[clingo.Symbol]]] = {}
         priorities: list[int] = []
@@ -347,7 +372,7 @@ class Planner:
             return True
 
         t0 = time.perf_counter()
-        with ctl.solve(on_model=on_model, async_=True) as handle:
+        with ctl.solve(on_model=on_model, async_=True, assumptions=list(assumptions)) as handle:
             # what grounding left of the time limit (at least a moment to find a model)
             finished = handle.wait(max(0.05, deadline - time.perf_counter()))
             if not finished:
@@ -377,7 +402,12 @@ class Planner:
             plans = [
                 (cost, read_plan(symbols, start), symbols) for cost, symbols in optimal.values()
             ]
-            cost, plan, _ = min(plans, key=lambda c: plan_key(start, walk(c[1]), c[2]))
+            # the first in the canonical order (one plan, most often: it is the first)
+            cost, plan, _ = (
+                plans[0]
+                if len(plans) == 1
+                else min(plans, key=lambda c: plan_key(start, walk(c[1]), c[2]))
+            )
             plan.status = "optimal"
             plan.optimal_plans = len(plans)
             plan.ties_complete = exhausted
