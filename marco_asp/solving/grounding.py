@@ -317,7 +317,10 @@ def static_atoms(map_symbols, digest: str, files, map_name: str = "", clingo_arg
     return _STATIC_CACHE[key]
 
 
-_STATIC_PARTS: dict[tuple, dict[Sig, Facts]] = {}
+#: (the atoms' identity, the wanted predicates) -> (the atoms, their parts).  By identity:
+#: hashing a map's 16,000-19,000 static atoms for each look-up cost more than the rest
+#: of the split; the atoms are kept in the entry, so their identity stays theirs
+_STATIC_PARTS: dict[tuple, tuple[tuple, dict[Sig, Facts]]] = {}
 
 
 def static_parts(atoms: tuple, wanted: set[Sig]) -> dict[Sig, Facts]:
@@ -325,8 +328,9 @@ def static_parts(atoms: tuple, wanted: set[Sig]) -> dict[Sig, Facts]:
     predicate (made once per process): a static module's helper predicates
     (routes.lp's walks of every length), and map facts only the static modules read,
     are left out of every grounding, where no rule could read them."""
-    key = (atoms, frozenset(wanted))
-    if key not in _STATIC_PARTS:
+    key = (id(atoms), frozenset(wanted))
+    hit = _STATIC_PARTS.get(key)
+    if hit is None or hit[0] is not atoms:
         by_sig: dict[Sig, list] = {}
         names = {name for name, _ in wanted}
         for sym in atoms:
@@ -337,5 +341,8 @@ def static_parts(atoms: tuple, wanted: set[Sig]) -> dict[Sig, Facts]:
                 sig = (name, len(sym.arguments))
                 if sig in wanted:
                     by_sig.setdefault(sig, []).append(sym)
-        _STATIC_PARTS[key] = {sig: Facts(syms) for sig, syms in sorted(by_sig.items())}
-    return _STATIC_PARTS[key]
+        hit = _STATIC_PARTS[key] = (
+            atoms,
+            {sig: Facts(syms) for sig, syms in sorted(by_sig.items())},
+        )
+    return hit[1]
