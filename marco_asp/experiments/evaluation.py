@@ -307,5 +307,19 @@ def _percentile(values: list[float], q: float) -> float:
 
 
 def report_json(report: dict) -> str:
-    # default=str: a follower's details might hold a stray non-JSON value; keep the report
-    return json.dumps(report, indent=1, default=str) + "\n"
+    """The report as JSON: a line per top-level key, and per item of ``items`` (each
+    written compactly: json's C encoder, about five times faster than its indenting
+    one, which took 0.4 s for the single-sentence report of Grid and L)."""
+
+    def compact(value) -> str:
+        # default=str: a follower's details might hold a stray non-JSON value; keep the report
+        return json.dumps(value, default=str)
+
+    lines = []
+    for key, value in report.items():
+        if key == "items" and isinstance(value, list) and value:
+            body = "[\n" + ",\n".join(f"  {compact(item)}" for item in value) + "\n ]"
+        else:
+            body = compact(value)
+        lines.append(f" {compact(key)}: {body}")
+    return "{\n" + ",\n".join(lines) + "\n}\n"
