@@ -249,10 +249,10 @@ def _tagged(n: int, sym: clingo.Symbol) -> clingo.Symbol:
     return clingo.Function(sym.name, [clingo.Number(n)] + list(sym.arguments), sym.positive)
 
 
-def _counted(cost: clingo.Symbol) -> bool:
-    """Whether a batch_cost atom counts: clingo drops a weak constraint's element whose
-    weight or priority is not an integer (a #min of nothing, #sup)."""
-    return all(a.type == clingo.SymbolType.Number for a in cost.arguments[1:3])
+def _counted(args: list[clingo.Symbol]) -> bool:
+    """Whether a batch_cost atom (its ``args``) counts: clingo drops a weak constraint's
+    element whose weight or priority is not an integer (a #min of nothing, #sup)."""
+    return args[1].type == clingo.SymbolType.Number and args[2].type == clingo.SymbolType.Number
 
 
 def _solve_within(ctl: clingo.Control, deadline: float, **options):
@@ -402,13 +402,16 @@ class Batcher:
         levels: dict[int, dict[int, int]] = defaultdict(dict)
         escaped: set[int] = set()
         for sym in found:
-            n = sym.arguments[0].number
-            if sym.name == "batch_shown":
-                per[n].append(sym.arguments[1])
-            elif sym.name == "batch_cost" and _counted(sym):  # (N, Priority, Weight, Tuple)
-                prio, weight = sym.arguments[1].number, sym.arguments[2].number
+            # a symbol's name and arguments are each a call into clingo (the arguments
+            # a new list): asked once per atom, some thousands per batch
+            name, args = sym.name, sym.arguments
+            n = args[0].number
+            if name == "batch_shown":
+                per[n].append(args[1])
+            elif name == "batch_cost" and _counted(args):  # (N, Priority, Weight, Tuple)
+                prio, weight = args[1].number, args[2].number
                 levels[n][prio] = levels[n].get(prio, 0) + weight
-            elif sym.name == ESCAPE:
+            elif name == ESCAPE:
                 escaped.add(n)
         unsettled: set[int] = set()
         if cut:
@@ -482,9 +485,10 @@ class Batcher:
         with ctl.backend() as backend:
             weighted: dict[tuple[int, int], list] = defaultdict(list)
             for sa in ctl.symbolic_atoms.by_signature("batch_cost", 4):
-                if not _counted(sa.symbol):
+                args = sa.symbol.arguments
+                if not _counted(args):
                     continue
-                n, prio, weight = (a.number for a in sa.symbol.arguments[:3])
+                n, prio, weight = (a.number for a in args[:3])
                 weighted[(n, prio)].append((sa.literal, weight))
             for (n, prio), lits in weighted.items():
                 # :- optimum + 1 <= #sum { W : cost atom of text n at this level }

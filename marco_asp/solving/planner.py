@@ -272,7 +272,7 @@ class Planner:
         (``solve``).  The time limit covers the batch."""
         deadline = time.perf_counter() + self.time_limit
         return self.batcher().solve(
-            [(tuple(F.symbols(F.as_facts(f))), s) for f, s in jobs], deadline
+            [(self._symbols_of(F.as_facts(f)), s) for f, s in jobs], deadline
         )
 
     def batcher(self) -> Batcher:
