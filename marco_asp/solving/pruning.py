@@ -60,10 +60,6 @@ def atom_signature(term) -> tuple[Sig, list] | None:
     return None
 
 
-def _symbol_sig(sym: clingo.Symbol) -> Sig:
-    return ("-" if not sym.positive else "") + sym.name, len(sym.arguments)
-
-
 #: AST nodes that are terms (or compare terms): no atom lies below them
 _TERMS = {
     ast.ASTType.Variable,
@@ -230,6 +226,14 @@ class Pruner:
         for i, st in enumerate(self.statements):
             for sig in {sig for sig, _ in st.needs}:
                 self._waiting_on[sig].append(i)
+        # per statement, made once (select() goes through them all for every text): the
+        # constant arguments its needs ask of the facts, (predicate, position, constant),
+        # and the predicates it needs
+        self._constants = [
+            tuple((sig, i, sym) for sig, consts in st.needs for i, sym in consts)
+            for st in self.statements
+        ]
+        self._needed = [frozenset(sig for sig, _ in st.needs) for st in self.statements]
 
     @property
     def usable(self) -> bool:
@@ -239,23 +243,28 @@ class Pruner:
         """For a text's fact ``symbols`` and the ``externals`` of its grounding: the
         live statements (in their order) and the static predicates they mention."""
         assert self.statements is not None
-        facts: dict[Sig, list] = defaultdict(list)
-        for sym in list(symbols) + list(externals):
-            facts[_symbol_sig(sym)].append(sym)
-        inputs = {sig for sig in facts if sig not in self.defined}
+        # each fact's arguments, by predicate (a symbol's arguments are a call into
+        # clingo that makes a new list: asked once per fact)
+        facts: dict[Sig, list[list[clingo.Symbol]]] = defaultdict(list)
+        for sym in (*symbols, *externals):
+            args = sym.arguments
+            facts[(("-" if not sym.positive else "") + sym.name, len(args))].append(args)
         # the values each input predicate has at each argument position
         values: dict[Sig, list[set]] = {
-            sig: [{sym.arguments[i] for sym in facts[sig]} for i in range(sig[1])] for sig in inputs
+            sig: [set(column) for column in zip(*rows)]
+            for sig, rows in facts.items()
+            if sig not in self.defined
         }
-        possible: set[Sig] = set(facts) | set(self.static)
-        missing = []
-        for st in self.statements:
-            ok = all(
-                all(sym in values[sig][i] for i, sym in consts)
-                for sig, consts in st.needs
-                if sig in values
-            )
-            missing.append({sig for sig, _ in st.needs if sig not in possible} if ok else None)
+        possible: set[Sig] = set(facts) | self.static
+        missing: list[set[Sig] | None] = []
+        for constants, needed in zip(self._constants, self._needed):
+            ok = True
+            for sig, i, sym in constants:
+                seen = values.get(sig)
+                if seen is not None and sym not in seen[i]:
+                    ok = False
+                    break
+            missing.append(set(needed - possible) if ok else None)
         live = [m is not None and not m for m in missing]
         queue = [i for i, ok in enumerate(live) if ok]
         while queue:
