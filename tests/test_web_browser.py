@@ -46,13 +46,32 @@ def find(driver, css: str):
     return driver.find_element(*_by(css))
 
 
+#: what chromedriver may answer, instead of "stale element", when asked about an element
+#: of a page that is being replaced at that moment
+_DETACHED = "does not belong to the document"
+
+
 def wait_for_new_page(driver, old, css: str):
     """Wait until the page that held ``old`` is replaced and ``css`` is on the new one."""
+    from selenium.common.exceptions import StaleElementReferenceException, WebDriverException
     from selenium.webdriver.support import expected_conditions as EC
     from selenium.webdriver.support.ui import WebDriverWait
 
+    def replaced(_driver) -> bool:
+        try:
+            old.is_enabled()
+        except StaleElementReferenceException:
+            return True
+        except WebDriverException as exc:
+            # mid-navigation the old node is detached before it is stale (CI, 2026-12-20:
+            # "unhandled inspector error: Node with given id does not belong to the document")
+            if _DETACHED in str(exc):
+                return True
+            raise
+        return False
+
     wait = WebDriverWait(driver, 90)
-    wait.until(EC.staleness_of(old))
+    wait.until(replaced)
     return wait.until(EC.presence_of_element_located(_by(css)))
 
 
