@@ -238,18 +238,20 @@ class Facts:
 
 
 def external(sym: clingo.Symbol):
-    """The statement ``#external sym.`` (initially false)."""
+    """The statement ``#external sym. [free]``: left open, so that each solve assumes its
+    value (the planner's start poses: setting an external after a solve makes clingo
+    update the program, an assumption does not)."""
     return ast.External(
         FACTS_AT,
         ast.SymbolicAtom(ast.SymbolicTerm(FACTS_AT, sym)),
         [],
-        ast.SymbolicTerm(FACTS_AT, clingo.Function("false")),
+        ast.SymbolicTerm(FACTS_AT, clingo.Function("free")),
     )
 
 
 def ground_program(facts, rules, externals=(), clingo_args=(), quiet=False) -> clingo.Control:
     """A Control (with the planner's options and ``clingo_args``) with ``facts``
-    (:class:`Facts`), ``externals`` (symbols, initially false) and the ``rules``
+    (:class:`Facts`), ``externals`` (symbols, left open: :func:`external`) and the ``rules``
     (RuleFiles, as parsed) added in this order, and the base program grounded.
     ``quiet``: clingo's warnings are not shown (a program made from the rule files,
     whose messages would not name them as the user wrote them)."""

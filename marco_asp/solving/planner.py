@@ -207,10 +207,8 @@ class Planner:
         p = F.Place.of(start.place)
         starts = [F.Start(p, h).symbol() for h in HEADINGS]
         static, rules, quiet = self.program(fact_symbols, starts, without_recovery)
+        # the start poses are open externals: each solve assumes its own (start_assumptions)
         ctl = ground_program([*static, Facts(fact_symbols)], rules, starts, self.clingo_args, quiet)
-        # the start poses left open: each solve assumes its own (start_assumptions)
-        for sym in starts:
-            ctl.assign_external(sym, None)
         self._grounded.put(key, ctl)
         return ctl, (time.perf_counter() - t0) * 1000
 
