@@ -113,13 +113,20 @@ VIEW_MODULES = ("defined", "views", "shapes", "fuzzy", "regions", "generic")
 class _Perceived:
     """The perception atoms at one place (:func:`place_facts`), hashed once: they are a
     verdict's key (:data:`_VERDICTS`), and hashing their hundred-odd facts for every
-    check cost about as much as making them."""
+    check cost about as much as making them.  With them, as the facts of a grounding
+    (:meth:`grounding_facts`, made on the first check there: about 2.5 ms of its 10)."""
 
-    __slots__ = ("facts", "_hash")
+    __slots__ = ("facts", "_hash", "_grounding_facts")
 
     def __init__(self, facts: tuple[F.Term, ...]):
         self.facts = facts
         self._hash = hash(facts)
+        self._grounding_facts: Facts | None = None
+
+    def grounding_facts(self) -> Facts:
+        if self._grounding_facts is None:
+            self._grounding_facts = Facts(F.symbols(self.facts))
+        return self._grounding_facts
 
     def __hash__(self) -> int:
         return self._hash
@@ -152,25 +159,13 @@ def _perceived_at(m: Map, pose: Pose) -> _Perceived:
 #: what the text calls it, decides where it holds
 _ANY_VIEW = F.ViewId(0, 0, 0)
 
-
-class _Judged:
-    """What is known at one place with one perception and one set of view rules: the
-    verdict on each view description judged there, facing each way, and the
-    perception as the facts of a grounding (made on the first grounding there, for
-    every heading: about 2.5 ms of a check's 10)."""
-
-    def __init__(self) -> None:
-        self.verdicts: dict[tuple[int, frozenset], bool] = {}
-        self.perceived: Facts | None = None
-
-
 #: verdicts already reached, per (place, the perception there, the view rule files):
 #: (heading, one view description's atoms under _ANY_VIEW) -> whether it holds there.
 #: The four start headings of an instruction mostly end where the others did, and
 #: directors describe the same few views, so a replay often asks again what was
 #: already grounded (about 11 ms a grounding, three in four asked before over the Grid
 #: paragraphs).
-_VERDICTS: LRU[tuple, _Judged] = LRU(512)
+_VERDICTS: LRU[tuple, dict[tuple[int, frozenset], bool]] = LRU(512)
 
 
 def views_holding(m: Map, pose: Pose, view_facts, modules=None) -> set[F.ViewId]:
@@ -199,10 +194,11 @@ def views_holding_at(m: Map, asked, modules=None) -> list[set[F.ViewId]]:
         files = [ASP_DIR / "defined.lp"] + files
     rules = [rule_file(f) for f in files]
     digests = tuple(r.digest for r in rules)
-    answers: list[tuple[_Judged, dict]] = []
-    # per place to ground: what is known there, the place, and its views not judged yet
-    # (one view per description: another name for the same atoms has its verdict)
-    todo: dict[tuple, tuple[_Judged, object, dict[frozenset, list[F.Term]]]] = {}
+    answers: list[tuple[dict, dict]] = []
+    # per place to ground: the verdicts known there, its perception, the place, and its
+    # views not judged yet (one view per description: another name for the same atoms
+    # has its verdict)
+    todo: dict[tuple, tuple[dict, _Perceived, object, dict[frozenset, list[F.Term]]]] = {}
     for pose, view_facts in asked:
         perceived = _perceived_at(m, pose)
         by_view: dict[F.ViewId, list[F.Term]] = {}
@@ -213,7 +209,7 @@ def views_holding_at(m: Map, asked, modules=None) -> list[set[F.ViewId]]:
         where = (pose.place, perceived, digests)
         judged = _VERDICTS.get(where)
         if judged is None:
-            judged = _Judged()
+            judged = {}
             _VERDICTS.put(where, judged)
         content = {
             v: (pose.heading, frozenset(replace(f, v=_ANY_VIEW) for f in fs))
@@ -221,22 +217,18 @@ def views_holding_at(m: Map, asked, modules=None) -> list[set[F.ViewId]]:
         }
         answers.append((judged, content))
         for v, key in content.items():
-            if key not in judged.verdicts:
-                views = todo.setdefault(where, (judged, pose.place, {}))[2]
+            if key not in judged:
+                views = todo.setdefault(where, (judged, perceived, pose.place, {}))[3]
                 views.setdefault(key[1], by_view[v])
-    for (_, perceived, _), (judged, place, views) in todo.items():
-        if judged.perceived is None:
-            judged.perceived = Facts(F.symbols(perceived.facts))
+    for judged, perceived, place, views in todo.values():
         facts = [f for fs in views.values() for f in fs]
-        held = _ground_holding(judged.perceived, place, facts, rules)
+        held = _ground_holding(perceived.grounding_facts(), place, facts, rules)
         # the grounding judged them facing every way: the other headings' verdicts too
         for body, fs in views.items():
             v = fs[0].v
             for h in HEADINGS:
-                judged.verdicts[(h, body)] = (h, v) in held
-    return [
-        {v for v, key in content.items() if judged.verdicts[key]} for judged, content in answers
-    ]
+                judged[(h, body)] = (h, v) in held
+    return [{v for v, key in content.items() if judged[key]} for judged, content in answers]
 
 
 def _ground_holding(perceived: Facts, place, view_facts, rules) -> set[tuple[int, F.ViewId]]:
