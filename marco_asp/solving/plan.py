@@ -74,6 +74,13 @@ class Plan:
     def ok(self) -> bool:
         return self.status != "no plan"
 
+    @property
+    def canonical(self) -> bool:
+        """Whether this is the canonical plan of its program: optimal, with every tied
+        optimal plan enumerated, within the time limit (so another process, or another
+        solve, gives the same one)."""
+        return self.status == "optimal" and self.ties_complete and not self.timed_out
+
 
 def _pose(place: F.Place, heading: int) -> Pose:
     return Pose(place.xy, heading)

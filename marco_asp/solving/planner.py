@@ -333,9 +333,7 @@ class Planner:
             ctl, start, deadline, ground_ms, self.start_assumptions(start)
         )
         final = (
-            plan.status == "optimal"
-            and plan.ties_complete
-            and not plan.timed_out
+            plan.canonical
             and cut.settles(plan.cost, priorities)
             # about 0.4 ms of a paragraph's grounding (first 40 L paragraphs)
             and cut.costs_nonnegative(ctl)

@@ -131,8 +131,7 @@ def _solve_ahead(planner, parts, j: int, pose, deadline: float, progress, conn) 
         s, part = parts[j]
         conn.send(("begin", j, pose))
         sub = solve_window(planner, s, part, pose, deadline)
-        canonical = sub.status == "optimal" and sub.ties_complete and not sub.timed_out
-        conn.send(("plan", j, pose, sub if canonical else None))
+        conn.send(("plan", j, pose, sub if sub.canonical else None))
         if not sub.ok:
             break
         pose = sub.final
