@@ -25,6 +25,9 @@ import threading
 import time
 from pathlib import Path
 
+# a sibling module of this script (its folder is first on sys.path when run)
+from proc_tree import descendants, stat_fields
+
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
@@ -72,25 +75,10 @@ class TreeCpu:
 
     def _tree(self) -> dict[int, float]:
         tick = os.sysconf("SC_CLK_TCK")
-        parents, cpu = {}, {}
-        for entry in os.listdir("/proc"):
-            if not entry.isdigit():
-                continue
-            try:
-                with open(f"/proc/{entry}/stat") as f:
-                    fields = f.read().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            parents[int(entry)] = int(fields[1])
-            cpu[int(entry)] = (int(fields[11]) + int(fields[12])) / tick
-        mine, frontier = {os.getpid()}, [os.getpid()]
-        while frontier:
-            p = frontier.pop()
-            kids = [c for c, pp in parents.items() if pp == p and c not in mine]
-            mine.update(kids)
-            frontier.extend(kids)
-        self.parent.update({p: parents[p] for p in mine if p in parents})
-        return {p: cpu[p] for p in mine if p in cpu}
+        fields = stat_fields()
+        mine = descendants(os.getpid(), fields) & set(fields)
+        self.parent.update({p: int(fields[p][1]) for p in mine})
+        return {p: (int(fields[p][11]) + int(fields[p][12])) / tick for p in mine}
 
     def _watch(self):
         while not self._stop.wait(0.2):

@@ -38,6 +38,9 @@ import threading
 import time
 from pathlib import Path
 
+# a sibling module of this script (its folder is first on sys.path when run)
+from proc_tree import descendants, stat_fields
+
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT.parent / "shared" / "corpus" / "sail"
 WORDS = 10_000
@@ -88,21 +91,6 @@ def time_v(stderr: str) -> dict:
     }
 
 
-def _children() -> dict[int, list[int]]:
-    """Each process's children (from /proc)."""
-    out: dict[int, list[int]] = {}
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/stat", encoding="ascii", errors="replace") as fh:
-                ppid = int(fh.read().rsplit(")", 1)[1].split()[1])
-        except (OSError, ValueError, IndexError):
-            continue
-        out.setdefault(ppid, []).append(int(entry))
-    return out
-
-
 def _pss_kb(pid: int) -> int:
     try:
         with open(f"/proc/{pid}/smaps_rollup", encoding="ascii") as fh:
@@ -124,12 +112,7 @@ class TreeMemory(threading.Thread):
 
     def run(self) -> None:
         while self.running:
-            children = _children()
-            tree, todo = [], [self.pid]
-            while todo:
-                p = todo.pop()
-                tree.append(p)
-                todo += children.get(p, [])
+            tree = descendants(self.pid, stat_fields())
             self.peak_kb = max(self.peak_kb, sum(_pss_kb(p) for p in tree))
             time.sleep(0.05)
 
